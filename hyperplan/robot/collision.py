@@ -1,0 +1,165 @@
+"""State validity for one robot in one scene, with python-fcl.
+
+The cost of a check is dominated by Python overhead, not by FCL, so most
+pairs are ruled out before FCL is asked: robot geometries are bounded by
+spheres, scene objects by oriented boxes, and only the pairs whose bounds
+overlap (vectorised in NumPy) reach ``fcl.collide``. Pairs whose relative
+pose can never change (both on the same rigid part of the robot, or a
+fixed link against the scene) are decided once at construction.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import fcl
+import numpy as np
+
+from ..geometry import Shape
+from .kinematics import Kinematics
+from .links import LinkGeometry
+
+
+@dataclass(frozen=True, eq=False)
+class Obstacle:
+    name: str
+    shape: Shape
+    pose: np.ndarray  # 4x4 in the robot base frame
+
+
+def _fcl_transform(t: np.ndarray) -> "fcl.Transform":
+    return fcl.Transform(np.ascontiguousarray(t[:3, :3]), np.ascontiguousarray(t[:3, 3]))
+
+
+def _collide(a, b) -> bool:
+    return fcl.collide(a, b, _REQUEST, fcl.CollisionResult()) > 0
+
+
+_REQUEST = fcl.CollisionRequest()
+
+
+class CollisionChecker:
+    """Decides whether configurations of the planning group are collision-free.
+
+    ``obstacles`` are in the robot base frame. An ``octree`` (an FCL OcTree
+    object, optional) is checked against every moving link geometry.
+    """
+
+    def __init__(self, kinematics: Kinematics, geometries: list[LinkGeometry],
+                 allowed_pairs: set[frozenset[str]], obstacles: list[Obstacle], octree=None):
+        self.kin = kinematics
+        self.geoms = geometries
+        self.obstacles = obstacles
+        kinematics.set_frames([(g.link, g.origin) for g in geometries])
+        anchor = kinematics.frame_anchors
+        n_act = len(kinematics.active)
+        static = anchor == -1  # on the root's rigid body: never moves
+        self._robot_objs = [fcl.CollisionObject(g.shape.to_fcl(), fcl.Transform()) for g in geometries]
+        self._obs_objs = [fcl.CollisionObject(o.shape.to_fcl(), _fcl_transform(o.pose)) for o in obstacles]
+        self._octree_obj = fcl.CollisionObject(octree, fcl.Transform()) if octree is not None else None
+
+        centres, radii = zip(*(g.shape.bounding_sphere() for g in geometries)) if geometries else ((), ())
+        self._sphere_c = np.array(centres).reshape(-1, 3)
+        self._sphere_r = np.array(radii)
+
+        q0 = np.zeros((1, n_act))
+        frames0 = kinematics.frames(q0)[0]
+        for obj, t in zip(self._robot_objs, frames0):
+            obj.setTransform(_fcl_transform(t))
+
+        # self pairs: different links, not allowed to touch
+        pairs = []
+        self.static_collisions: list[str] = []
+        self.notes: list[str] = []
+        for i in range(len(geometries)):
+            for j in range(i + 1, len(geometries)):
+                gi, gj = geometries[i], geometries[j]
+                if gi.link == gj.link or frozenset((gi.link, gj.link)) in allowed_pairs:
+                    continue
+                if anchor[i] == anchor[j]:
+                    # Rigidly attached: no motion can change the answer, so a
+                    # touching pair is part of the model (MoveIt's setup
+                    # assistant disables such "always" pairs too), not a fault.
+                    if _collide(self._robot_objs[i], self._robot_objs[j]):
+                        self.notes.append(f"{gi.link} and {gj.link} are rigidly attached and touch: not checked")
+                    continue
+                pairs.append((i, j))
+        self._self_pairs = np.array(pairs, dtype=int).reshape(-1, 2)
+        self._self_rsum = (self._sphere_r[self._self_pairs[:, 0]] + self._sphere_r[self._self_pairs[:, 1]]
+                           if len(pairs) else np.zeros(0))
+
+        # obstacles as oriented boxes: world -> box-local transform and half extents
+        inv_r, inv_t, half = [], [], []
+        for o in obstacles:
+            c, h = o.shape.local_aabb()
+            r = o.pose[:3, :3]
+            centre_world = o.pose[:3, :3] @ c + o.pose[:3, 3]
+            inv_r.append(r.T)
+            inv_t.append(-r.T @ centre_world)
+            half.append(h)
+        self._obs_inv_r = np.array(inv_r).reshape(-1, 3, 3)
+        self._obs_inv_t = np.array(inv_t).reshape(-1, 3)
+        self._obs_half = np.array(half).reshape(-1, 3)
+
+        moving = np.nonzero(~static)[0]
+        for i in np.nonzero(static)[0]:
+            for k, o in enumerate(obstacles):
+                if _collide(self._robot_objs[i], self._obs_objs[k]):
+                    self.static_collisions.append(f"{geometries[i].link} touches {o.name}")
+            if self._octree_obj is not None and _collide(self._robot_objs[i], self._octree_obj):
+                self.static_collisions.append(f"{geometries[i].link} touches the octomap")
+        self._moving = moving
+        self.checks = 0
+
+    def _sphere_centres(self, frames: np.ndarray) -> np.ndarray:
+        return np.einsum("fij,fj->fi", frames[:, :3, :3], self._sphere_c) + frames[:, :3, 3]
+
+    def is_valid(self, q) -> bool:
+        """True when ``q`` is free of self- and scene collision (bounds are the caller's)."""
+        self.checks += 1
+        if self.static_collisions:
+            return False
+        frames = self.kin.frames(np.asarray(q, dtype=float)[None, :])[0]
+        return self._first_contact(frames) is None
+
+    def contact(self, q) -> str | None:
+        """A description of the first collision at ``q`` (for messages), or None."""
+        if self.static_collisions:
+            return self.static_collisions[0]
+        frames = self.kin.frames(np.asarray(q, dtype=float)[None, :])[0]
+        return self._first_contact(frames)
+
+    def _first_contact(self, frames: np.ndarray) -> str | None:
+        centres = self._sphere_centres(frames)
+        placed = set()
+
+        def place(i):
+            if i not in placed:
+                self._robot_objs[i].setTransform(_fcl_transform(frames[i]))
+                placed.add(i)
+
+        if len(self._obs_objs):
+            mc = centres[self._moving]
+            local = np.einsum("kij,mj->kmi", self._obs_inv_r, mc) + self._obs_inv_t[:, None, :]
+            excess = np.maximum(np.abs(local) - self._obs_half[:, None, :], 0.0)
+            close = np.einsum("kmi,kmi->km", excess, excess) <= self._sphere_r[self._moving][None, :] ** 2
+            for k, m in zip(*np.nonzero(close)):
+                i = int(self._moving[m])
+                place(i)
+                if _collide(self._robot_objs[i], self._obs_objs[k]):
+                    return f"{self.geoms[i].link} touches {self.obstacles[k].name}"
+        if self._octree_obj is not None:
+            for i in self._moving:
+                place(int(i))
+                if _collide(self._robot_objs[i], self._octree_obj):
+                    return f"{self.geoms[i].link} touches the octomap"
+        if len(self._self_pairs):
+            d = centres[self._self_pairs[:, 0]] - centres[self._self_pairs[:, 1]]
+            close = np.einsum("pi,pi->p", d, d) <= self._self_rsum ** 2
+            for p in np.nonzero(close)[0]:
+                i, j = (int(v) for v in self._self_pairs[p])
+                place(i)
+                place(j)
+                if _collide(self._robot_objs[i], self._robot_objs[j]):
+                    return f"{self.geoms[i].link} touches {self.geoms[j].link}"
+        return None

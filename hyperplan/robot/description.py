@@ -1,0 +1,261 @@
+"""Our planning description of a robot (YAML), and the URDF/SRDF it points at.
+
+A robot file says where its URDF and SRDF are, which joints are planned (in
+state-vector order), what every other movable joint is held at, the end
+effector, the home pose, and which link pairs may touch. Nothing about a
+particular robot is known to the code: Fetch and Baxter are just two files
+under ``robots/``.
+
+Paths are relative to the YAML file; ``{models}`` expands to the cache of the
+benchmark's models (fetched on first use, see :mod:`hyperplan.robot.models`).
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yourdfpy
+
+from ..errors import UserError
+from ..yamlio import Fields, load_yaml
+from .kinematics import URDFJoint
+
+ROBOT_FIELDS = {
+    "name", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
+    "end_effector", "home", "velocity_limits", "allowed_collisions",
+    "extra_allowed_collisions", "projection_joints", "base_link",
+}
+
+
+@dataclass
+class RobotDescription:
+    name: str
+    file: str
+    urdf_path: Path
+    srdf_path: Path | None
+    group: str | None
+    joints: list[str]
+    lower: np.ndarray
+    upper: np.ndarray
+    continuous: list[bool]
+    velocity_limits: np.ndarray
+    other_joints: dict[str, float]
+    end_effector: str
+    home: np.ndarray
+    allowed_pairs: set[frozenset[str]]
+    projection_joints: list[int]
+    urdf_joints: list[URDFJoint] = field(repr=False)
+    urdf: yourdfpy.URDF = field(repr=False)
+    root_link: str = ""
+
+    @property
+    def dof(self) -> int:
+        return len(self.joints)
+
+    def in_bounds(self, q: np.ndarray) -> bool:
+        return bool(np.all(q >= self.lower) and np.all(q <= self.upper))
+
+
+def _expand(path_text: str, base: Path) -> Path:
+    if "{models}" in path_text:
+        from .models import models_dir
+        path_text = path_text.replace("{models}", str(models_dir()))
+    p = Path(path_text).expanduser()
+    return p if p.is_absolute() else (base / p)
+
+
+def mesh_resolver(robot_dir: Path):
+    """Map URDF mesh URIs (``package://pkg/...``, relative, ``file://``) to files.
+
+    ``package://`` URIs are tried with and without their first component,
+    because the benchmark's files name meshes as ``package://meshes/...``
+    relative to the robot's own folder.
+    """
+
+    def resolve(fname: str) -> str:
+        if fname.startswith("file://"):
+            return fname[len("file://"):]
+        if fname.startswith("package://"):
+            rest = fname[len("package://"):]
+            for candidate in (robot_dir / rest, robot_dir / rest.split("/", 1)[-1]):
+                if candidate.exists():
+                    return str(candidate)
+            return str(robot_dir / rest)
+        p = Path(fname)
+        return str(p if p.is_absolute() else robot_dir / p)
+
+    return resolve
+
+
+def read_srdf(path: Path) -> tuple[dict[str, list[str]], set[frozenset[str]]]:
+    """Groups (joint lists) and disabled collision pairs from an SRDF."""
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise UserError(f"not valid XML: {exc}", file=str(path)) from None
+    except FileNotFoundError:
+        raise UserError("file not found", file=str(path)) from None
+    groups = {}
+    for g in root.findall("group"):
+        groups[g.get("name")] = [j.get("name") for j in g.findall("joint")]
+    pairs = {frozenset((d.get("link1"), d.get("link2"))) for d in root.findall("disable_collisions")}
+    return groups, pairs
+
+
+def load_urdf(path: Path) -> yourdfpy.URDF:
+    if not path.exists():
+        raise UserError("URDF file not found", file=str(path))
+    try:
+        return yourdfpy.URDF.load(
+            str(path), load_meshes=False, build_scene_graph=False, load_collision_meshes=False,
+            filename_handler=mesh_resolver(path.parent))
+    except (ET.ParseError, ValueError) as exc:
+        raise UserError(f"could not read URDF: {exc}", file=str(path)) from None
+
+
+def urdf_joints(urdf: yourdfpy.URDF) -> list[URDFJoint]:
+    out = []
+    for j in urdf.robot.joints:
+        origin = np.eye(4) if j.origin is None else np.asarray(j.origin, dtype=float)
+        axis = np.array([1.0, 0.0, 0.0]) if j.axis is None else np.asarray(j.axis, dtype=float)
+        norm = np.linalg.norm(axis)
+        out.append(URDFJoint(j.name, j.type, j.parent, j.child, origin,
+                             axis / norm if norm > 0 else axis))
+    return out
+
+
+def root_link(joints: list[URDFJoint], links: list[str]) -> str:
+    children = {j.child for j in joints}
+    roots = [name for name in links if name not in children]
+    if len(roots) != 1:
+        raise ValueError(f"expected one root link, found {roots}")
+    return roots[0]
+
+
+def load_robot(path: str | Path) -> RobotDescription:
+    path = Path(path)
+    f = Fields(load_yaml(path), path)
+    f.reject_unknown(ROBOT_FIELDS)
+    base = path.parent
+    name = f.str("name")
+    urdf_path = _expand(f.str("urdf"), base)
+    srdf_path = _expand(f.str("srdf"), base) if f.has("srdf") else None
+    urdf = load_urdf(urdf_path)
+    joints = urdf_joints(urdf)
+    by_name = {j.name: j for j in joints}
+    link_names = [l.name for l in urdf.robot.links]
+    root = f.str("base_link", default=None) or root_link(joints, link_names)
+
+    groups, srdf_pairs = read_srdf(srdf_path) if srdf_path else ({}, set())
+    group = f.str("group", default=None)
+    if f.has("joints"):
+        active = f.strings("joints")
+    elif group:
+        if group not in groups:
+            raise f.error("group", f"{group!r} is not a group of {srdf_path}; groups: {', '.join(groups) or 'none'}")
+        active = groups[group]
+    else:
+        raise f.error("joints", "missing: list the planned joints or name an SRDF group")
+    for jn in active:
+        if jn not in by_name:
+            raise f.error("joints", f"{jn!r} is not a joint of {urdf_path.name}")
+        if by_name[jn].type not in ("revolute", "continuous", "prismatic"):
+            raise f.error("joints", f"{jn!r} is a {by_name[jn].type} joint; planned joints must move")
+    if len(set(active)) != len(active):
+        raise f.error("joints", "a joint is listed twice")
+
+    continuous_names = set(f.strings("continuous", default=[]) or [])
+    for jn in continuous_names:
+        if jn not in active:
+            raise f.error("continuous", f"{jn!r} is not one of the planned joints")
+    lower, upper, cont, vel = [], [], [], []
+    urdf_by_name = {j.name: j for j in urdf.robot.joints}
+    given_vel = f.get("velocity_limits") or {}
+    if not isinstance(given_vel, dict):
+        raise f.error("velocity_limits", "expected a mapping joint -> rad/s or m/s")
+    for jn in active:
+        uj = urdf_by_name[jn]
+        is_cont = jn in continuous_names or uj.type == "continuous"
+        if is_cont:
+            lo, hi = -math.pi, math.pi
+        else:
+            if uj.limit is None or uj.limit.lower is None or uj.limit.upper is None:
+                raise f.error("joints", f"{jn!r} has no position limits in the URDF; list it under continuous")
+            lo, hi = float(uj.limit.lower), float(uj.limit.upper)
+        v = given_vel.get(jn, uj.limit.velocity if uj.limit is not None else None)
+        if v is None or v <= 0:
+            raise f.error("velocity_limits", f"no positive velocity limit for {jn!r} (URDF has none)")
+        lower.append(lo); upper.append(hi); cont.append(is_cont); vel.append(float(v))
+
+    other = f.get("other_joints") or {}
+    if not isinstance(other, dict):
+        raise f.error("other_joints", "expected a mapping joint -> value")
+    movable_others = [j.name for j in joints if j.type != "fixed" and j.name not in active]
+    for jn in other:
+        if jn not in by_name:
+            raise f.error("other_joints", f"{jn!r} is not a joint of {urdf_path.name}")
+        if jn in active:
+            raise f.error("other_joints", f"{jn!r} is a planned joint")
+    missing = [jn for jn in movable_others if jn not in other]
+    if missing:
+        raise f.error("other_joints", f"no value for movable joint(s) {', '.join(missing)}")
+
+    ee = f.str("end_effector")
+    if ee not in link_names:
+        raise f.error("end_effector", f"{ee!r} is not a link of {urdf_path.name}")
+    home = np.array(f.floats("home", length=len(active)))
+    lo_a, hi_a = np.array(lower), np.array(upper)
+    bad = np.nonzero((home < lo_a) | (home > hi_a))[0]
+    if bad.size:
+        i = int(bad[0])
+        raise f.error("home", f"{active[i]} = {home[i]} is outside [{lo_a[i]}, {hi_a[i]}]")
+
+    allowed_spec = f.get("allowed_collisions", "srdf" if srdf_path else None)
+    if allowed_spec == "srdf":
+        if not srdf_path:
+            raise f.error("allowed_collisions", "'srdf' needs an srdf file")
+        pairs = set(srdf_pairs)
+    elif allowed_spec is None:
+        raise f.error("allowed_collisions",
+                      "missing: no SRDF; compute pairs with `hyperplan robot allowed-collisions` and list them")
+    elif isinstance(allowed_spec, str):
+        pairs = _read_pairs(_expand(allowed_spec, base), f, "allowed_collisions")
+    elif isinstance(allowed_spec, list):
+        pairs = _pairs_from_list(allowed_spec, f, "allowed_collisions")
+    else:
+        raise f.error("allowed_collisions", "expected 'srdf', a file of pairs, or a list of [link, link]")
+    if f.has("extra_allowed_collisions"):
+        pairs |= _pairs_from_list(f.get("extra_allowed_collisions"), f, "extra_allowed_collisions")
+
+    proj_names = f.strings("projection_joints", default=None)
+    if proj_names is None:
+        revolute = [i for i, jn in enumerate(active) if urdf_by_name[jn].type != "prismatic"]
+        proj = revolute[:2]
+    else:
+        for jn in proj_names:
+            if jn not in active:
+                raise f.error("projection_joints", f"{jn!r} is not one of the planned joints")
+        proj = [active.index(jn) for jn in proj_names]
+
+    return RobotDescription(
+        name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
+        joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
+        other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
+        allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root)
+
+
+def _pairs_from_list(value, f: Fields, key: str) -> set[frozenset[str]]:
+    if not isinstance(value, list) or not all(
+            isinstance(p, (list, tuple)) and len(p) == 2 and all(isinstance(x, str) for x in p) for p in value):
+        raise f.error(key, "expected a list of [link, link] pairs")
+    return {frozenset(p) for p in value}
+
+
+def _read_pairs(path: Path, f: Fields, key: str) -> set[frozenset[str]]:
+    data = load_yaml(path)
+    pairs = data.get("allowed_collisions") if isinstance(data, dict) else data
+    return _pairs_from_list(pairs, Fields({key: pairs}, path), key)

@@ -1,0 +1,116 @@
+"""Reading YAML files and checking their fields, with errors that name both."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .errors import UserError
+
+
+def load_yaml(path: str | Path) -> Any:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise UserError("file not found", file=str(path)) from None
+    except (IsADirectoryError, PermissionError) as exc:
+        raise UserError(f"cannot read: {exc.strerror}", file=str(path)) from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise UserError(f"not valid YAML{where}: {problem}", file=str(path)) from None
+
+
+class Fields:
+    """A mapping read from a file, whose accessors raise errors naming file and field."""
+
+    def __init__(self, data: Any, file: str | Path, prefix: str = ""):
+        self.file = str(file)
+        self.prefix = prefix
+        if not isinstance(data, dict):
+            raise UserError(f"expected a mapping, got {type(data).__name__}",
+                            file=self.file, field=prefix or None)
+        self.data = data
+
+    def _field(self, key: str) -> str:
+        return f"{self.prefix}.{key}" if self.prefix else key
+
+    def error(self, key: str, message: str) -> UserError:
+        return UserError(message, file=self.file, field=self._field(key))
+
+    def reject_unknown(self, allowed: set[str] | list[str]) -> None:
+        unknown = sorted(set(self.data) - set(allowed))
+        if unknown:
+            raise UserError(
+                f"unknown field(s) {', '.join(map(str, unknown))}; expected one of {', '.join(sorted(allowed))}",
+                file=self.file, field=self.prefix or None)
+
+    def has(self, key: str) -> bool:
+        return key in self.data and self.data[key] is not None
+
+    def get(self, key: str, default: Any = None) -> Any:
+        return self.data.get(key, default)
+
+    def require(self, key: str) -> Any:
+        if key not in self.data or self.data[key] is None:
+            raise self.error(key, "missing (required)")
+        return self.data[key]
+
+    def str(self, key: str, default: Any = ..., choices: list[str] | None = None) -> str:
+        value = self.require(key) if default is ... else self.data.get(key, default)
+        if value is None:
+            return value
+        if not isinstance(value, str):
+            raise self.error(key, f"expected a string, got {value!r}")
+        if choices is not None and value not in choices:
+            raise self.error(key, f"{value!r} is not one of {', '.join(choices)}")
+        return value
+
+    def number(self, key: str, default: Any = ..., *, low: float | None = None,
+               high: float | None = None, integer: bool = False, strict_low: bool = False) -> float:
+        value = self.require(key) if default is ... else self.data.get(key, default)
+        if value is None:
+            return value
+        kind = "an integer" if integer else "a number"
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or (integer and not isinstance(value, int)):
+            raise self.error(key, f"expected {kind}, got {value!r}")
+        if low is not None and (value <= low if strict_low else value < low):
+            raise self.error(key, f"expected {kind} {'>' if strict_low else '>='} {low}, got {value!r}")
+        if high is not None and value > high:
+            raise self.error(key, f"expected {kind} <= {high}, got {value!r}")
+        return value
+
+    def bool(self, key: str, default: Any = ...) -> bool:
+        value = self.require(key) if default is ... else self.data.get(key, default)
+        if not isinstance(value, bool):
+            raise self.error(key, f"expected true or false, got {value!r}")
+        return value
+
+    def floats(self, key: str, length: int | None = None, default: Any = ...) -> list[float]:
+        value = self.require(key) if default is ... else self.data.get(key, default)
+        if value is None:
+            return value
+        if not isinstance(value, (list, tuple)) or not all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+            raise self.error(key, f"expected a list of numbers, got {value!r}")
+        if length is not None and len(value) != length:
+            raise self.error(key, f"expected {length} numbers, got {len(value)}")
+        return [float(v) for v in value]
+
+    def strings(self, key: str, default: Any = ...) -> list[str]:
+        value = self.require(key) if default is ... else self.data.get(key, default)
+        if value is None:
+            return value
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise self.error(key, f"expected a list of strings, got {value!r}")
+        return list(value)
+
+    def sub(self, key: str, default: Any = ...) -> "Fields":
+        value = self.require(key) if default is ... else self.data.get(key, default)
+        return Fields(value if value is not None else {}, self.file, self._field(key))
