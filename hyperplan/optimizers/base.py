@@ -1,0 +1,236 @@
+"""The optimizer contract: ask for jobs, tell their losses, replay to resume.
+
+An :class:`Optimizer` proposes jobs, each a (configuration, budget) pair
+with a stable string id, and learns from their losses:
+
+``ask() -> Job | None``
+    The next job to run. ``None`` means nothing can be issued until some
+    pending job is told (or the optimizer is :attr:`~Optimizer.finished`).
+    Several jobs may be asked before any is told: evaluations may run in
+    parallel and finish in any order.
+``tell(job_id, loss, status=Status.SUCCESS)``
+    The outcome of an asked job. ``status`` is a :class:`Status`; for
+    ``CRASHED``, ``TIMEOUT`` and ``MEMOUT`` the loss is ignored (it may be
+    ``None``) and the job counts as the worst loss, ``+inf``, for the model
+    and for promotion. A ``SUCCESS`` loss must be a finite number. Telling an
+    unknown job, or one already told, is a bug (``ValueError``).
+``finished``
+    True when every job the optimizer will ever issue has been told.
+``pending_jobs()``
+    Jobs asked but not told yet, in the order they were asked.
+``replay(events)``
+    Resume: the optimizer is a deterministic function of its seed, its
+    settings and the sequence of ask/tell calls; all randomness comes from
+    one ``numpy.random.Generator`` seeded at construction. ``replay`` takes
+    the logged events of an earlier run, in order,
+    ``("ask", job_id[, config])`` and ``("tell", job_id, loss, status)``,
+    re-issues each ask and checks that the re-issued job has the logged id
+    (and config, when logged), applies each tell, and leaves the jobs that
+    were asked but never told pending, for the driver to re-run (see
+    ``pending_jobs()``). A mismatch means the search space, seed or settings
+    differ from the logged run, and is a :class:`~hyperplan.errors.UserError`.
+
+Subclasses implement ``_next_job()`` (returns a new job or ``None``),
+``_on_result(result)`` and ``finished``.
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any
+
+import numpy as np
+
+from hyperplan.errors import UserError
+from hyperplan.space import SearchSpace
+
+__all__ = ["Job", "Optimizer", "Result", "Status", "configs_equal"]
+
+
+class Status(str, Enum):
+    """How an evaluation ended. Anything but SUCCESS counts as loss +inf."""
+
+    SUCCESS = "SUCCESS"
+    CRASHED = "CRASHED"
+    TIMEOUT = "TIMEOUT"
+    MEMOUT = "MEMOUT"
+
+
+@dataclass(frozen=True)
+class Job:
+    """One evaluation to run: ``config`` at ``budget`` seconds.
+
+    ``id`` is ``"<iteration>-<config>-<rung>"``: the Hyperband iteration, the
+    index of the configuration within that iteration, and the rung (stage of
+    successive halving, 0 = first). ``bracket`` is Hyperband's ``s`` (number
+    of promotions the bracket allows). ``model_based`` tells whether the
+    configuration came from a model (BOHB) rather than uniform sampling.
+    """
+
+    id: str
+    config: Mapping[str, Any]
+    budget: float
+    iteration: int
+    bracket: int
+    rung: int
+    config_index: int
+    model_based: bool = False
+
+
+@dataclass(frozen=True)
+class Result:
+    """A told job."""
+
+    job: Job
+    loss: float | None
+    status: Status
+
+    @property
+    def model_loss(self) -> float:
+        """The loss the optimizer uses: ``loss`` on SUCCESS, else +inf."""
+        return float(self.loss) if self.status is Status.SUCCESS else math.inf
+
+
+def configs_equal(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
+    """Same keys and values; floats equal to 12 significant digits (text logs)."""
+    if set(a) != set(b):
+        return False
+    for k, x in a.items():
+        y = b[k]
+        if isinstance(x, (bool, np.bool_)) or isinstance(y, (bool, np.bool_)):
+            if not (isinstance(x, (bool, np.bool_)) and isinstance(y, (bool, np.bool_)) and bool(x) == bool(y)):
+                return False
+        elif isinstance(x, float) or isinstance(y, float):
+            if not (isinstance(x, (int, float)) and isinstance(y, (int, float))):
+                return False
+            if not math.isclose(x, y, rel_tol=1e-12, abs_tol=1e-300):
+                return False
+        elif x != y:
+            return False
+    return True
+
+
+@dataclass
+class _State:
+    jobs: dict[str, Job] = field(default_factory=dict)
+    pending: dict[str, Job] = field(default_factory=dict)
+    results: list[Result] = field(default_factory=list)
+
+
+class Optimizer(ABC):
+    """Base class; see the module docstring for the contract."""
+
+    def __init__(self, space: SearchSpace, *, seed: int):
+        if not isinstance(space, SearchSpace):
+            raise TypeError(f"expected a SearchSpace, got {type(space).__name__}")
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise UserError(f"seed must be a non-negative integer, got {seed!r}", field="seed")
+        self.space = space
+        self.seed = int(seed)
+        self.rng = np.random.default_rng(self.seed)
+        self._state = _State()
+
+    # --- the contract
+    def ask(self) -> Job | None:
+        """The next job to run, or None (see the module docstring)."""
+        job = self._next_job()
+        if job is None:
+            return None
+        if job.id in self._state.jobs:
+            raise AssertionError(f"job id {job.id} issued twice")
+        self._state.jobs[job.id] = job
+        self._state.pending[job.id] = job
+        return job
+
+    def tell(self, job_id: str, loss: float | None, status: Status | str = Status.SUCCESS) -> Result:
+        """Report the outcome of job ``job_id``; returns the recorded Result."""
+        status = Status(status)
+        if job_id not in self._state.jobs:
+            raise ValueError(f"unknown job {job_id!r}")
+        if job_id not in self._state.pending:
+            raise ValueError(f"job {job_id!r} was already told")
+        if status is Status.SUCCESS:
+            if isinstance(loss, bool) or not isinstance(loss, (int, float, np.integer, np.floating)) \
+                    or not math.isfinite(loss):
+                raise ValueError(f"job {job_id!r}: a SUCCESS needs a finite loss, got {loss!r}")
+            loss = float(loss)
+        elif loss is not None:
+            loss = float(loss)
+        job = self._state.pending.pop(job_id)
+        result = Result(job, loss, status)
+        self._state.results.append(result)
+        self._on_result(result)
+        return result
+
+    @property
+    @abstractmethod
+    def finished(self) -> bool:
+        """True when every job this optimizer will issue has been told."""
+
+    def pending_jobs(self) -> list[Job]:
+        """Jobs asked and not yet told, in the order they were asked."""
+        return list(self._state.pending.values())
+
+    @property
+    def results(self) -> tuple[Result, ...]:
+        """Told jobs in the order they were told."""
+        return tuple(self._state.results)
+
+    def incumbent(self) -> Result | None:
+        """Best SUCCESS result on the largest budget that has one (ties: first told)."""
+        best: Result | None = None
+        for r in self._state.results:
+            if r.status is not Status.SUCCESS:
+                continue
+            if best is None or r.job.budget > best.job.budget or (
+                    r.job.budget == best.job.budget and r.loss < best.loss):
+                best = r
+        return best
+
+    def replay(self, events: Iterable[tuple]) -> None:
+        """Re-apply a logged sequence of asks and tells to a fresh optimizer."""
+        if self._state.jobs:
+            raise ValueError("replay() needs a fresh optimizer; this one has already issued jobs")
+        for n, event in enumerate(events):
+            if not isinstance(event, (tuple, list)) or not event:
+                raise ValueError(f"event {n}: expected a tuple ('ask', ...) or ('tell', ...), got {event!r}")
+            kind = event[0]
+            if kind == "ask":
+                if len(event) not in (2, 3):
+                    raise ValueError(f"event {n}: expected ('ask', job_id[, config]), got {event!r}")
+                logged_id = event[1]
+                job = self.ask()
+                if job is None:
+                    raise UserError(f"resume: the log asks job {logged_id} (event {n}) but the optimizer has "
+                                    f"no job to issue; the search space, seed or optimizer settings differ "
+                                    f"from the logged run")
+                if job.id != logged_id:
+                    raise UserError(f"resume: event {n}: the log has job {logged_id} but the optimizer "
+                                    f"re-issued job {job.id}; the search space, seed or optimizer settings "
+                                    f"differ from the logged run")
+                if len(event) == 3 and not configs_equal(job.config, event[2]):
+                    raise UserError(f"resume: event {n}: job {job.id} was logged with config "
+                                    f"{dict(event[2])} but re-issued with {dict(job.config)}; the search "
+                                    f"space, seed or optimizer settings differ from the logged run")
+            elif kind == "tell":
+                if len(event) != 4:
+                    raise ValueError(f"event {n}: expected ('tell', job_id, loss, status), got {event!r}")
+                _, job_id, loss, status = event
+                if job_id not in self._state.pending:
+                    raise UserError(f"resume: event {n}: the log tells job {job_id}, which was not asked "
+                                    f"before or was already told; the log is out of order or corrupt")
+                self.tell(job_id, loss, status)
+            else:
+                raise ValueError(f"event {n}: unknown kind {kind!r}; expected 'ask' or 'tell'")
+
+    # --- for subclasses
+    @abstractmethod
+    def _next_job(self) -> Job | None:
+        """A new job (never issued before) or None."""
+
+    def _on_result(self, result: Result) -> None:  # noqa: B027 - optional hook
+        """Called after each tell."""
