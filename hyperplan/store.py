@@ -296,13 +296,14 @@ def open_study(path: str | os.PathLike, config: Mapping[str, Any],
                                 f"this HyperPlan writes {SCHEMA_VERSION}; use a new output "
                                 "directory or --force-new", file=str(p))
             stored_cfg = json.loads(meta["config"])
-            if fingerprint_of(stored_cfg, keys) != fp:
-                if keys is None:
-                    lines = diff_configs(stored_cfg, now_cfg)
-                else:
-                    lines = [line for k in keys
-                             for line in diff_configs(_lookup(stored_cfg, k), _lookup(now_cfg, k), k)]
-                lines = lines or ["(fingerprints differ)"]
+            # the key-by-key comparison decides (so 1 and 1.0 match); the
+            # fingerprint hash is kept in the header for reference
+            if keys is None:
+                lines = diff_configs(stored_cfg, now_cfg)
+            else:
+                lines = [line for k in keys
+                         for line in diff_configs(_lookup(stored_cfg, k), _lookup(now_cfg, k), k)]
+            if lines:
                 raise UserError(f"config differs from the stored run in {p.parent}: "
                                 + "; ".join(lines)
                                 + "; use a new output directory or --force-new",

@@ -267,3 +267,18 @@ def test_kill_9_loses_nothing_committed(tmp_path):
     assert s.log_ask("after", {"planner": "PRM"}, 1.0)
     assert s.log_result("after", "SUCCESS", 1.0)
     s.close()
+
+
+def test_fingerprint_of_whole_config_and_number_types(tmp_path):
+    import numpy as np
+
+    open_study(tmp_path, {"seed": 1, "q": 0.5, "planners": ["RRT"]}, None).close()
+    # 1 vs 1.0 and numpy scalars compare by value; a list change is one line
+    with pytest.raises(UserError) as e:
+        open_study(tmp_path, {"seed": np.int64(1), "q": 0.5, "planners": ["RRT", "PRM"]}, None)
+    assert "planners: ['RRT'] (stored) vs ['RRT', 'PRM'] (now)" in str(e.value)
+    assert "seed" not in str(e.value)
+    s = open_study(tmp_path, {"seed": 1.0, "q": np.float64(0.5), "planners": ["RRT"]}, None)
+    s.log_ask("j0", {"range": np.float64(2.5), "k": np.int32(3)}, np.float64(1.0))
+    assert s.pending()[0]["config"] == {"range": 2.5, "k": 3}
+    s.close()
