@@ -73,6 +73,7 @@ __all__ = [
 ]
 
 Scalar = str | int | float | bool
+_MISSING = object()
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -239,7 +240,11 @@ class Float(Parameter):
         return (value - self.low) / (self.high - self.low)
 
     def from_unit(self, u: float) -> float:
-        u = min(max(float(u), 0.0), 1.0)
+        u = float(u)
+        if u <= 0.0:
+            return self.low
+        if u >= 1.0:
+            return self.high
         if self.log:
             lo, hi = math.log(self.low), math.log(self.high)
             x = math.exp(lo + u * (hi - lo))
@@ -566,6 +571,9 @@ class SearchSpace:
             ok = True
             for parent, allowed in p.active_when.items():
                 j = self._index[parent]
+                if active[j] and values[parent] is _MISSING:
+                    raise UserError(f"missing value for parameter {parent!r}, which decides whether "
+                                    f"{p.name!r} is active", field=parent)
                 if not active[j] or not any(_same(values[parent], a) for a in allowed):
                     ok = False
                     break
@@ -577,15 +585,10 @@ class SearchSpace:
     def active_names(self, config: Mapping[str, Any]) -> list[str]:
         """Names of the parameters active under ``config`` (declared order).
 
-        Only the values of parents are looked at; a missing active parent is
-        a UserError.
+        Only the values of parents are looked at (unchecked); a missing
+        active parent is a UserError.
         """
-        def value_of(i: int) -> Any:
-            name = self._params[i].name
-            if name not in config:
-                raise UserError(f"missing value for active parameter {name!r}", field=name)
-            return config[name]
-        flags = self._active_flags(value_of)
+        flags = self._active_flags(lambda i: config.get(self._params[i].name, _MISSING))
         return [p.name for p, a in zip(self._params, flags) if a]
 
     def is_active(self, name: str, config: Mapping[str, Any]) -> bool:
@@ -764,6 +767,9 @@ class SearchSpace:
             text = path.read_text(encoding="utf-8")
         except FileNotFoundError:
             raise UserError("no such file; expected a search space YAML file", file=str(path)) from None
+        except (IsADirectoryError, PermissionError) as e:
+            raise UserError(f"cannot read: {e.strerror}; expected a search space YAML file",
+                            file=str(path)) from None
         return cls.from_yaml(text, file=str(path))
 
     # --- restriction
