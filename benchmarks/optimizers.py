@@ -22,7 +22,17 @@ run ``--iterations`` Hyperband iterations, random search runs
 final regret is the true loss of the optimizer's incumbent (best observed
 loss on the largest budget) minus the optimum.
 
-Run: ``python benchmarks/optimizers.py [--seeds 20] [--iterations 10]``.
+Run: ``python benchmarks/optimizers.py [--seeds 20] [--iterations 10]``
+(about 15 s for 20 seeds on one core; BOHB takes nearly all of it).
+
+Measured (HpBandSter's defaults, 10 iterations = 3402 budget units, random
+search 42 configurations at 81): over seeds 0-19, mean final regret BOHB
+0.074, Hyperband 0.104, random search 0.284 (BOHB / random = 0.26); over
+seeds 0-49, BOHB 0.116, Hyperband 0.084, random search 0.269 (BOHB /
+random = 0.43). BOHB's median regret is the lowest in both, but on some
+instances it locks onto a good-but-not-best region of the right planner
+(the good points collapse and with ``min_bandwidth = 1e-3`` the candidates
+cannot leave it); ``--min-bandwidth 0.03`` gives mean 0.086 over seeds 0-49.
 """
 
 from __future__ import annotations
@@ -117,6 +127,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--min-budget", type=float, default=1.0)
     ap.add_argument("--max-budget", type=float, default=81.0)
     ap.add_argument("--eta", type=int, default=3)
+    ap.add_argument("--min-bandwidth", type=float, default=1e-3, help="BOHB's (default 1e-3, HpBandSter's)")
+    ap.add_argument("--bandwidth-factor", type=float, default=3.0, help="BOHB's (default 3, HpBandSter's)")
     args = ap.parse_args(argv)
 
     space = make_space()
@@ -133,7 +145,8 @@ def main(argv: list[str] | None = None) -> int:
         problem = Problem(seed, args.min_budget)
         for name in regrets:
             if name == "BOHB":
-                opt = BOHB(space, seed=seed, **settings)
+                opt = BOHB(space, seed=seed, min_bandwidth=args.min_bandwidth,
+                           bandwidth_factor=args.bandwidth_factor, **settings)
             elif name == "Hyperband":
                 opt = Hyperband(space, seed=seed, **settings)
             else:
