@@ -129,6 +129,13 @@ def test_active_and_inactive_and_nested_conditions():
                     ("planner", "k")}
 
 
+def test_active_names_needs_the_deciding_parents():
+    space = nested_space()
+    with pytest.raises(UserError, match="missing value for parameter 'planner', which decides whether 'x' is active"):
+        space.active_names({})
+    assert space.is_active("k", {"planner": "C"}) and not space.is_active("k", {"planner": "A", "flag": False})
+
+
 def test_conditions_declared_in_any_order_and_on_several_parents():
     space = SearchSpace([
         Int("n", 1, 5, 1, active_when={"flag": [True], "planner": ["A"]}),

@@ -95,7 +95,7 @@ class _Iteration:
         self.done = False
 
     def job(self, c: int) -> Job:
-        return Job(id=f"{self.index}-{c}-{self.rung}", config=self.configs[c],
+        return Job(id=f"{self.index}-{c}-{self.rung}", config=dict(self.configs[c]),
                    budget=self.bracket.budgets[self.rung], iteration=self.index, bracket=self.bracket.s,
                    rung=self.rung, config_index=c, model_based=self.model_based[c])
 

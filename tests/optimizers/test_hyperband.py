@@ -295,3 +295,14 @@ def test_incumbent_is_best_on_largest_budget():
     top = hb.ask()
     hb.tell(top.id, 5.0)  # worse, but on the larger budget
     assert hb.incumbent().job.id == "0-1-1" and hb.finished
+
+
+def test_jobs_carry_their_own_copy_of_the_config():
+    space = SearchSpace([Float("x", 0, 1, 0.5)])
+    hb = Hyperband(space, min_budget=1, max_budget=3, n_iterations=1, seed=0)
+    jobs = [hb.ask() for _ in range(3)]
+    x = [j.config["x"] for j in jobs]
+    for j in jobs:
+        hb.tell(j.id, j.config["x"])
+        j.config["x"] = 99.0  # a driver scribbling on its copy changes nothing
+    assert hb.ask().config == {"x": min(x)}
