@@ -12,6 +12,10 @@ Our format (positions in metres, orientations as quaternions x, y, z, w)::
       - {name: ball, sphere: 0.1, position: [0.5, 0.5, 1.0]}
       - {name: bunny, mesh: bunny.stl, scale: [1, 1, 1], position: [...], orientation: [...]}
     octomap: scene.bt            # optional: an OctoMap file, in the scene frame
+    include: box.yaml            # optional: also the objects of another scene file
+
+``include`` lets one scene stand for several robots: ``baxter_box.yaml`` is
+``box.yaml`` seen from where Baxter stands (its own ``base_offset``).
 
 Objects are given in the scene frame; each becomes ``base_offset @ pose`` in
 the robot base frame, so a whole scene can be moved for a robot that stands
@@ -33,7 +37,7 @@ from ..yamlio import Fields, load_yaml
 
 SHAPE_KEYS = ("box", "cylinder", "sphere", "mesh")
 OBJECT_FIELDS = {"name", *SHAPE_KEYS, "scale", "position", "orientation"}
-SCENE_FIELDS = {"name", "base_offset", "objects", "octomap"}
+SCENE_FIELDS = {"name", "base_offset", "objects", "octomap", "include"}
 
 
 @dataclass
@@ -127,6 +131,14 @@ def scene_from_dict(data, path: str | Path) -> Scene:
     if not isinstance(objects, list):
         raise f.error("objects", "expected a list of objects")
     obstacles, names = [], set()
+    if f.has("include"):
+        inc_path = path.parent / f.str("include")
+        if inc_path.resolve() == path.resolve():
+            raise f.error("include", "a scene cannot include itself")
+        included = load_scene(inc_path)
+        for o in included.obstacles:
+            obstacles.append(Obstacle(o.name, o.shape, offset @ np.linalg.inv(included.base_offset) @ o.pose))
+            names.add(o.name)
     for i, raw in enumerate(objects):
         of = Fields(raw, path, f"objects[{i}]")
         of.reject_unknown(OBJECT_FIELDS)

@@ -1,0 +1,256 @@
+"""The Python engine: OMPL through the ``ompl`` wheel, collision checking with python-fcl.
+
+The validity checker is a Python callback, so a check costs what
+:class:`~hyperplan.robot.collision.CollisionChecker` costs (thousands per
+second, not the native engine's hundreds of thousands).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Iterator
+
+import numpy as np
+
+from ..errors import UserError
+from ..job import Job
+from ..planners import Registry, python_registry
+from ..problem import Problem, load_problem
+from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
+                       RunRecord)
+from ..robot.model import RobotModel
+from .base import Engine
+
+
+def path_duration(states: np.ndarray, velocity_limits: np.ndarray) -> float:
+    """Time to follow a piecewise-linear joint path with every joint within its velocity limit.
+
+    Each segment takes as long as its slowest joint needs (infinite
+    acceleration, as the issue asks; a time parameterisation with
+    acceleration limits would only add to it).
+    """
+    if len(states) < 2:
+        return 0.0
+    steps = np.abs(np.diff(states, axis=0)) / velocity_limits
+    return float(steps.max(axis=1).sum())
+
+
+@dataclass
+class Prepared:
+    """A problem with its model and checker, kept between jobs by a persistent worker."""
+
+    problem: Problem
+    model: RobotModel
+    checker: object
+    start_contact: str | None
+    goal_contact: str | None
+
+
+class PythonEngine(Engine):
+    name = "python"
+
+    def __init__(self):
+        from ompl import base as ob, geometric as og, util as ou
+        self._ob, self._og, self._ou = ob, og, ou
+        ou.setLogLevel(ou.LogLevel.LOG_WARN)
+        self._registry = python_registry()
+        self._prepared: dict[tuple, Prepared] = {}
+        self._classes = {name: getattr(og, name) for name in self._registry.names()}
+
+    def registry(self) -> Registry:
+        return self._registry
+
+    # -- problems -----------------------------------------------------------
+    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02) -> Prepared:
+        key = (str(path), representation, resolution)
+        if key not in self._prepared:
+            problem = load_problem(path)
+            model = RobotModel(problem.robot, problem.other_joints)
+            octree = None
+            obstacles = problem.scene.obstacles
+            if representation == "octomap":
+                from ..scene.octomap import scene_octree
+                octree = scene_octree(problem.scene, resolution)
+                obstacles = []
+            checker = model.checker(obstacles, octree)
+            prepared = Prepared(problem, model, checker,
+                                checker.contact(problem.start), checker.contact(problem.goal))
+            self._prepared[key] = prepared
+        return self._prepared[key]
+
+    # -- planning -----------------------------------------------------------
+    def _setup(self, prep: Prepared, job: Job, spec, params):
+        ob, og = self._ob, self._og
+        robot = prep.problem.robot
+        dof = robot.dof
+        space = ob.RealVectorStateSpace(dof)
+        bounds = ob.RealVectorBounds(dof)
+        for i in range(dof):
+            bounds.setLow(i, float(robot.lower[i]))
+            bounds.setHigh(i, float(robot.upper[i]))
+        space.setBounds(bounds)
+        space.setLongestValidSegmentFraction(job.segment_fraction)
+        ss = og.SimpleSetup(space)
+        checker = prep.checker
+        idx = range(dof)
+        counter = [0]
+
+        def valid(state) -> bool:
+            counter[0] += 1
+            return checker.is_valid([state[i] for i in idx])
+
+        ss.setStateValidityChecker(valid)
+        start, goal = space.allocState(), space.allocState()
+        for i in idx:
+            start[i] = float(prep.problem.start[i])
+            goal[i] = float(prep.problem.goal[i])
+        ss.setStartAndGoalStates(start, goal)
+        si = ss.getSpaceInformation()
+        objective = ob.PathLengthOptimizationObjective(si)
+        # speed: any solution ends the run; convergence: never satisfied, run until the time is up
+        objective.setCostThreshold(ob.Cost(math.inf if job.mode == "speed" else 0.0))
+        ss.setOptimizationObjective(objective)
+        planner = self._classes[spec.name](si)
+        for name, value in params.items():
+            if name == "projection":
+                continue
+            getattr(planner, spec.params[name].setter)(value)
+        if spec.projection:
+            planner.setProjectionEvaluator(self._projection(space, prep, params.get("projection", "shoulder")))
+        ss.setPlanner(planner)
+        ss.setup()
+        return ss, planner, counter, (start, goal, space)
+
+    def _projection(self, space, prep: Prepared, kind: str):
+        ob = self._ob
+        robot = prep.problem.robot
+        if kind == "shoulder":
+            joints = robot.projection_joints
+            cells = [float(robot.upper[j] - robot.lower[j]) / 20.0 for j in joints]
+            return ob.RealVectorOrthogonalProjectionEvaluator(space, cells, joints)
+        model = prep.model
+        dof = robot.dof
+
+        class EndEffectorProjection(ob.ProjectionEvaluator):
+            def getDimension(self):
+                return 3
+
+            def project(self, state, out):
+                p = model.end_effector_pose(np.array([state[i] for i in range(dof)]))[0, :3, 3]
+                out[0], out[1], out[2] = p
+
+        # cell sizes are inferred by OMPL from sampled states (20 cells per axis)
+        return EndEffectorProjection(space)
+
+    def run(self, job: Job) -> Iterator[RunRecord]:
+        spec = self._registry.get(job.planner)
+        params = spec.parse_params(job.params)
+        for path in job.problems:
+            prep = self.prepare(path, job.representation, job.octomap_resolution)
+            yield from self._run_problem(prep, job, spec, params)
+
+    def _invalid(self, prep: Prepared, job: Job) -> str | None:
+        if prep.start_contact is not None:
+            return INVALID_START
+        if prep.goal_contact is not None:
+            return INVALID_GOAL
+        return None
+
+    def _run_problem(self, prep: Prepared, job: Job, spec, params) -> Iterator[RunRecord]:
+        pid = prep.problem.id
+        invalid = self._invalid(prep, job)
+        if invalid:
+            for run in range(job.runs if job.mode == "convergence" else 1):
+                yield RunRecord(pid, run, invalid, 0.0, None, None, None, None, (), 0)
+            return
+        ss, planner, counter, keep = self._setup(prep, job, spec, params)
+        pdef = ss.getProblemDefinition()
+        if job.mode == "convergence":
+            limit = job.budget / job.runs
+            for run in range(job.runs):
+                yield self._one_run(ss, pdef, prep, job, run, limit, counter, anytime=spec.optimizing)
+            return
+        used, run = 0.0, 0
+        while run < job.max_runs:
+            remaining = job.budget - used
+            if remaining <= 1e-3:
+                break
+            started = time.perf_counter()
+            rec = self._one_run(ss, pdef, prep, job, run, remaining, counter, anytime=False)
+            used += time.perf_counter() - started
+            yield rec
+            run += 1
+            if rec.status != EXACT or used >= job.budget:
+                break
+
+    def _solve_anytime(self, ss, limit: float) -> tuple[object, list[tuple[float, float]]]:
+        """Solve in growing slices, reading the best cost between them.
+
+        The wheel cannot bind OMPL's intermediate-solution callback, and
+        RRT*-like planners hand their path to the problem definition only
+        when ``solve`` returns; they resume their tree on the next call, so
+        slicing changes nothing but when we look. Slices start at 5 ms and
+        double up to 1/20 of the run, so the first solution time is known to
+        within its slice.
+        """
+        improvements: list[tuple[float, float]] = []
+        started = time.perf_counter()
+        slice_len = min(0.005, limit)
+        status = None
+        while True:
+            elapsed = time.perf_counter() - started
+            left = limit - elapsed
+            if left <= 1e-4:
+                break
+            status = ss.solve(min(slice_len, left))
+            if ss.haveExactSolutionPath():
+                cost = float(ss.getSolutionPath().length())
+                if not improvements or cost < improvements[-1][1] - 1e-12:
+                    improvements.append((time.perf_counter() - started, cost))
+            slice_len = min(slice_len * 2, max(limit / 20, 0.005))
+        return status, improvements
+
+    def _one_run(self, ss, pdef, prep: Prepared, job: Job, run: int, limit: float,
+                 counter, *, anytime: bool) -> RunRecord:
+        ob = self._ob
+        ss.clear()
+        counter[0] = 0
+        started = time.perf_counter()
+        if anytime:
+            status, improvements = self._solve_anytime(ss, limit)
+        else:
+            status, improvements = ss.solve(limit), []
+        elapsed = time.perf_counter() - started
+        code = status.getStatus()
+        S = ob.PlannerStatus
+        robot = prep.problem.robot
+        if code == S.EXACT_SOLUTION and ss.haveExactSolutionPath():
+            kind = EXACT
+        elif code in (S.EXACT_SOLUTION, S.APPROXIMATE_SOLUTION) and ss.haveSolutionPath():
+            kind = APPROXIMATE
+        elif code == S.CRASH:
+            kind = CRASH
+        elif code == S.INVALID_START:
+            kind = INVALID_START
+        elif code == S.INVALID_GOAL:
+            kind = INVALID_GOAL
+        else:
+            kind = TIMEOUT
+        length = simplified = duration = goal_distance = None
+        if kind in (EXACT, APPROXIMATE):
+            path = ss.getSolutionPath()
+            length = float(path.length())
+            goal_distance = 0.0 if kind == EXACT else float(pdef.getSolutionDifference())
+            if kind == EXACT and job.simplify:
+                simplifier = self._og.PathSimplifier(ss.getSpaceInformation())
+                simplifier.simplify(path, job.simplify_time)
+                simplified = float(path.length())
+            states = np.array([[s[i] for i in range(robot.dof)] for s in path.getStates()])
+            duration = path_duration(states, robot.velocity_limits)
+        cost_over_time = tuple(improvements)
+        if kind == EXACT and job.mode == "convergence" and not cost_over_time:
+            cost_over_time = ((elapsed, length),)
+        return RunRecord(prep.problem.id, run, kind, float(elapsed), length,
+                         simplified, duration, goal_distance, cost_over_time, int(counter[0]))

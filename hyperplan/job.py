@@ -1,0 +1,69 @@
+"""A job: what a worker is asked to do (one planner configuration on some problems)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+from .errors import UserError
+
+MODES = ("speed", "convergence")
+REPRESENTATIONS = ("mesh", "octomap")
+
+
+@dataclass
+class Job:
+    """One configuration, one budget, some problems.
+
+    ``budget`` is the time t (seconds) per problem. In mode ``speed`` the
+    worker re-plans until t is used and the cut-off run is kept last (see
+    :mod:`hyperplan.records`); in mode ``convergence`` it makes ``runs``
+    runs of t/runs seconds. ``max_runs`` bounds re-planning on trivial
+    problems. ``simplify`` turns on path simplification (needed for D_q);
+    its time counts against the budget, as a robot would wait for it.
+    """
+
+    problems: list[str]
+    planner: str
+    params: dict[str, Any] = field(default_factory=dict)
+    budget: float = 1.0
+    mode: str = "speed"
+    runs: int = 10
+    max_runs: int = 1000
+    seed: int = 0
+    engine: str = "python"
+    representation: str = "mesh"
+    octomap_resolution: float = 0.02
+    simplify: bool = False
+    simplify_time: float = 1.0
+    segment_fraction: float = 0.005
+    id: str = ""
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise UserError(f"mode: expected one of {', '.join(MODES)}, got {self.mode!r}")
+        if self.representation not in REPRESENTATIONS:
+            raise UserError(f"representation: expected one of {', '.join(REPRESENTATIONS)}, "
+                            f"got {self.representation!r}")
+        if not (self.budget > 0):
+            raise UserError(f"budget: expected a positive number of seconds, got {self.budget!r}")
+        if self.runs < 1 or self.max_runs < 1:
+            raise UserError("runs and max_runs must be at least 1")
+        if not self.problems:
+            raise UserError("a job needs at least one problem")
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "Job":
+        known = set(cls.__dataclass_fields__)
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise UserError(f"unknown job field(s) {', '.join(unknown)}")
+        return cls(**data)
+
+    def wall_limit(self, grace: float = 5.0) -> float:
+        """Seconds after which a worker still on this job is killed (planning + simplification + slack)."""
+        per_problem = self.budget + (self.simplify_time if self.simplify else 0.0)
+        return len(self.problems) * per_problem * 1.2 + grace

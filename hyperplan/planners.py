@@ -1,0 +1,185 @@
+"""Planner registry: planner name -> constructor, parameter name -> typed setter.
+
+Parameter names are OMPL's ParamSet names, so a configuration reads the same
+for every engine. A planner or parameter the engine does not know is an
+error listing the valid ones; nothing is looked up with ``eval`` or
+``getattr`` on a user-supplied name. ``projection`` is HyperPlan's own
+parameter (the paper's appendix): ``shoulder`` (the robot's two projection
+joints) or ``end_effector`` (FK position of the end effector).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from .errors import UserError
+
+PROJECTIONS = ("shoulder", "end_effector")
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    name: str
+    type: str  # float, int, bool, choice
+    setter: str  # method name on the OMPL class (engine-specific)
+    choices: tuple[str, ...] = ()
+    low: float | None = None
+    high: float | None = None
+
+    def parse(self, value: Any, planner: str) -> Any:
+        """The value as this parameter's type, from YAML or a ``--param k=v`` string."""
+        where = f"planner {planner}: parameter {self.name}"
+        if self.type == "bool":
+            if isinstance(value, bool):
+                return value
+            if isinstance(value, (int, float)) and value in (0, 1):
+                return bool(value)
+            if isinstance(value, str) and value.lower() in ("true", "false", "1", "0", "yes", "no"):
+                return value.lower() in ("true", "1", "yes")
+            raise UserError(f"{where}: expected true or false, got {value!r}")
+        if self.type == "choice":
+            if value not in self.choices:
+                raise UserError(f"{where}: expected one of {', '.join(self.choices)}, got {value!r}")
+            return value
+        try:
+            if self.type == "int":
+                if isinstance(value, float) and not value.is_integer():
+                    raise ValueError
+                number = int(value) if not isinstance(value, str) else int(value, 10)
+            else:
+                number = float(value)
+        except (TypeError, ValueError):
+            raise UserError(f"{where}: expected {'an integer' if self.type == 'int' else 'a number'}, "
+                            f"got {value!r}") from None
+        if isinstance(value, bool):
+            raise UserError(f"{where}: expected a number, got {value!r}")
+        if (self.low is not None and number < self.low) or (self.high is not None and number > self.high):
+            raise UserError(f"{where}: {number} is outside [{self.low}, {self.high}]")
+        return number
+
+
+@dataclass(frozen=True)
+class PlannerSpec:
+    name: str
+    params: dict[str, ParamSpec]
+    projection: bool = False  # needs a projection evaluator
+    optimizing: bool = False  # anytime, asymptotically (near-)optimal
+
+    def parse_params(self, values: dict[str, Any]) -> dict[str, Any]:
+        unknown = [k for k in values if k not in self.params]
+        if unknown:
+            valid = ", ".join(sorted(self.params)) or "none"
+            raise UserError(f"planner {self.name} has no parameter {unknown[0]!r}; valid: {valid}")
+        return {k: self.params[k].parse(v, self.name) for k, v in values.items()}
+
+
+class Registry:
+    """The planners one engine offers."""
+
+    def __init__(self, engine: str, planners: list[PlannerSpec]):
+        self.engine = engine
+        self._planners = {p.name: p for p in planners}
+
+    def names(self) -> list[str]:
+        return list(self._planners)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._planners
+
+    def get(self, name: str) -> PlannerSpec:
+        if name not in self._planners:
+            raise UserError(f"the {self.engine} engine has no planner {name!r}; "
+                            f"valid: {', '.join(sorted(self._planners))}")
+        return self._planners[name]
+
+
+def P(name: str, type: str, setter: str, **kw) -> ParamSpec:  # noqa: N802 - table shorthand
+    return ParamSpec(name, type, setter, **kw)
+
+
+# Building blocks shared by the tables below.
+RANGE = P("range", "float", "setRange", low=0.0)
+GOAL_BIAS = P("goal_bias", "float", "setGoalBias", low=0.0, high=1.0)
+INTERMEDIATE = P("intermediate_states", "bool", "setIntermediateStates")
+PROJECTION = P("projection", "choice", "", choices=PROJECTIONS)
+NEIGHBORS = P("max_nearest_neighbors", "int", "setMaxNearestNeighbors", low=1)
+BORDER = P("border_fraction", "float", "setBorderFraction", low=0.0, high=1.0)
+MIN_VALID = P("min_valid_path_fraction", "float", "setMinValidPathFraction", low=0.0, high=1.0)
+FAILED_SCORE = P("failed_expansion_score_factor", "float", "setFailedExpansionCellScoreFactor", low=0.0, high=1.0)
+REWIRE = P("rewire_factor", "float", "setRewireFactor", low=0.0)
+
+
+def params(*specs: ParamSpec) -> dict[str, ParamSpec]:
+    return {s.name: s for s in specs}
+
+
+_RRTSTAR_PARAMS = params(
+    RANGE, GOAL_BIAS, REWIRE,
+    P("use_k_nearest", "bool", "setKNearest"),
+    P("delay_collision_checking", "bool", "setDelayCC"),
+    P("tree_pruning", "bool", "setTreePruning"),
+    P("prune_threshold", "float", "setPruneThreshold", low=0.0, high=1.0),
+    P("informed_sampling", "bool", "setInformedSampling"),
+    P("sample_rejection", "bool", "setSampleRejection"),
+    P("new_state_rejection", "bool", "setNewStateRejection"),
+    P("use_admissible_heuristic", "bool", "setAdmissibleCostToCome"),
+    P("focus_search", "bool", "setFocusSearch"),
+    P("number_sampling_attempts", "int", "setNumSamplingAttempts", low=1),
+)
+
+_FMT_PARAMS = params(
+    P("num_samples", "int", "setNumSamples", low=1),
+    P("nearest_k", "bool", "setNearestK"),
+    P("radius_multiplier", "float", "setRadiusMultiplier", low=0.0),
+    P("cache_cc", "bool", "setCacheCC"),
+    P("heuristics", "bool", "setHeuristics"),
+    P("extended_fmt", "bool", "setExtendedFMT"),
+)
+
+#: What the ``ompl`` wheel (2.0.1) binds; see reference/ompl.md.
+PYTHON_PLANNERS = [
+    PlannerSpec("PRM", params(NEIGHBORS)),
+    PlannerSpec("PRMstar", {}, optimizing=True),
+    PlannerSpec("RRT", params(RANGE, GOAL_BIAS, INTERMEDIATE)),
+    PlannerSpec("RRTConnect", params(RANGE, INTERMEDIATE)),
+    PlannerSpec("KPIECE1", params(RANGE, GOAL_BIAS, BORDER, FAILED_SCORE, MIN_VALID, PROJECTION), projection=True),
+    PlannerSpec("BKPIECE1", params(RANGE, BORDER, FAILED_SCORE, MIN_VALID, PROJECTION), projection=True),
+    PlannerSpec("LBKPIECE1", params(RANGE, BORDER, MIN_VALID, PROJECTION), projection=True),
+    PlannerSpec("RRTstar", _RRTSTAR_PARAMS, optimizing=True),
+    PlannerSpec("InformedRRTstar", _RRTSTAR_PARAMS, optimizing=True),
+    PlannerSpec("SORRTstar", _RRTSTAR_PARAMS, optimizing=True),
+    PlannerSpec("BITstar", params(
+        REWIRE,
+        P("samples_per_batch", "int", "setSamplesPerBatch", low=1),
+        P("use_k_nearest", "bool", "setUseKNearest"),
+        P("use_graph_pruning", "bool", "setPruning"),
+        P("prune_threshold_as_fractional_cost_change", "float", "setPruneThresholdFraction", low=0.0, high=1.0),
+        P("delay_rewiring_to_first_solution", "bool", "setDelayRewiringUntilInitialSolution"),
+        P("use_just_in_time_sampling", "bool", "setJustInTimeSampling"),
+        P("drop_unconnected_samples_on_prune", "bool", "setDropSamplesOnPrune"),
+        P("stop_on_each_solution_improvement", "bool", "setStopOnSolnImprovement"),
+        P("use_strict_queue_ordering", "bool", "setStrictQueueOrdering"),
+        P("find_approximate_solutions", "bool", "setConsiderApproximateSolutions"),
+    ), optimizing=True),
+    PlannerSpec("FMT", _FMT_PARAMS, optimizing=True),
+    PlannerSpec("BFMT", _FMT_PARAMS, optimizing=True),
+    PlannerSpec("AORRTC", params(RANGE), optimizing=True),
+]
+
+
+def python_registry() -> Registry:
+    return Registry("python", PYTHON_PLANNERS)
+
+
+def describe(registry: Registry) -> list[str]:
+    """One line per planner: name and its parameters, for ``hyperplan planners``."""
+    lines = []
+    for name in registry.names():
+        spec = registry.get(name)
+        ps = ", ".join(f"{p.name}:{p.type if p.type != 'choice' else '|'.join(p.choices)}"
+                       for p in spec.params.values())
+        lines.append(f"{name:16s} {ps or '(no parameters)'}")
+    return lines
+
+
