@@ -1,0 +1,52 @@
+"""The ``hyperplan`` command line: parse, call, print.
+
+Each command lives in its own module under :mod:`hyperplan.commands` with
+``register(subparsers)`` (adds its parser and sets ``func``) so commands can
+be added without touching this file. A :class:`~hyperplan.errors.UserError`
+prints as one line and exits 2; ``--debug`` shows its traceback too.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+
+from . import __version__, commands
+from .errors import UserError
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="hyperplan",
+        description="Select and tune motion planners by hyperparameter optimization (BOHB over OMPL).")
+    parser.add_argument("--version", action="version", version=f"hyperplan {__version__}")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks for errors")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
+        module = importlib.import_module(f"{commands.__name__}.{info.name}")
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except UserError as exc:
+        if args.debug:
+            raise
+        print(f"hyperplan: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("hyperplan: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,16 @@
+"""``hyperplan fetch-models``: put the benchmark's robot models into the cache."""
+
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    p = sub.add_parser("fetch-models", help="download the Fetch/Baxter models (MotionBenchMaker's) into the cache")
+    p.add_argument("--force", action="store_true", help="download again even if cached")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..robot.models import fetch_models
+    path = fetch_models(force=args.force)
+    print(f"robot models in {path}")
+    return 0
