@@ -32,5 +32,9 @@ class Engine(ABC):
         """The planners and parameters this engine offers."""
 
     @abstractmethod
+    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02):
+        """Load a problem (robot, scene, checker) and keep it for later jobs."""
+
+    @abstractmethod
     def run(self, job: Job) -> Iterator[RunRecord]:
         """Plan ``job`` and yield its run records in order."""
