@@ -149,6 +149,22 @@ class Kinematics:
         """For each chosen frame, the actuated joint it rides on (-1: the root's rigid body)."""
         return self._frame_anchor
 
+    def compiled(self) -> dict[str, np.ndarray]:
+        """The compiled tree as plain arrays (copies), for an FK written elsewhere (the native engine).
+
+        ``parent[i]`` is the anchor joint i rides on (-1: root), ``qindex[i]``
+        its index in the state vector; its local motion is ``pre[i] + sin q
+        k1[i] + (1 - cos q) k2[i]`` (prismatic: ``pre[i] + q k1[i]``), and
+        anchor i is ``anchor[parent[i]] @ local``. Joints come parents first.
+        Frame f (see :meth:`set_frames`) is ``anchor[frame_anchor[f]] @ frame_const[f]``.
+        """
+        return {
+            "parent": self._parent.copy(), "pre": self._pre.copy(), "k1": self._k1.copy(),
+            "k2": self._k2.copy(), "is_prismatic": self._is_prismatic.copy(),
+            "qindex": self._qindex.copy(), "frame_anchor": self._frame_anchor.copy(),
+            "frame_const": self._frame_const.copy(),
+        }
+
     def anchors(self, q: np.ndarray) -> np.ndarray:
         """World transforms after each actuated joint: (N, n_active + 1, 4, 4); last is identity."""
         q = np.atleast_2d(np.asarray(q, dtype=float))
