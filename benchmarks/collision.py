@@ -1,0 +1,72 @@
+"""Validity checks per second for Fetch in the Box scene (real meshes, self-collision included), one core.
+
+    python benchmarks/collision.py [--states 5000] [--seed 0]
+
+States are drawn once (uniform in the joint limits, plus states on straight
+segments between valid ones, which is what a planner's motion checks ask
+about) and every engine checks the same ones in this one process. Also
+prints where the Python engine's time goes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def draw_states(model, checker, n: int, rng: np.random.Generator) -> np.ndarray:
+    desc = model.desc
+    uniform = rng.uniform(desc.lower, desc.upper, size=(n // 2, desc.dof))
+    valid = [q for q in uniform if checker.is_valid(q)][:50]
+    segs = []
+    while len(segs) < n - len(uniform):
+        a, b = rng.choice(len(valid), 2, replace=False)
+        for s in np.linspace(0, 1, 20):
+            segs.append((1 - s) * valid[a] + s * valid[b])
+    return np.vstack([uniform, np.array(segs[: n - len(uniform)])])
+
+
+def rate(fn, states) -> tuple[float, float]:
+    t0 = time.perf_counter()
+    verdicts = [fn(q) for q in states]
+    dt = time.perf_counter() - t0
+    return len(states) / dt, float(np.mean(verdicts))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--states", type=int, default=5000)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+
+    from hyperplan.robot.description import load_robot
+    from hyperplan.robot.model import RobotModel
+    from hyperplan.scene.scene import load_scene
+
+    model = RobotModel(load_robot(ROOT / "robots" / "fetch.yaml"))
+    scene = load_scene(ROOT / "scenes" / "box.yaml")
+    checker = model.checker(scene.obstacles)
+    states = draw_states(model, checker, args.states, np.random.default_rng(args.seed))
+    py_rate, py_valid = rate(checker.is_valid, states)
+    print(f"states: {len(states)} (half uniform, half on segments between valid states)")
+    print(f"python engine: {py_rate:,.0f} checks/s (valid fraction {py_valid:.3f})")
+
+    # where the time goes
+    t0 = time.perf_counter()
+    for q in states:
+        model.kinematics.frames(q[None])
+    fk = (time.perf_counter() - t0) / len(states)
+    total = 1.0 / py_rate
+    print(f"  forward kinematics of {len(model.geometries)} link geometries: {fk * 1e6:.1f} us "
+          f"({fk / total:.0%} of a check); broad phase + FCL: {(total - fk) * 1e6:.1f} us")
+    print(f"  {len(checker._self_pairs)} self pairs and {len(checker._moving)}x{len(checker._obs_objs)} "
+          f"link-obstacle pairs, pre-filtered by bounding spheres / oriented boxes")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,113 @@
+// The robot and its scene, natively: forward kinematics over the compiled
+// joint tree (the arrays of hyperplan.robot.kinematics.Kinematics) and FCL
+// collision checks with the same pruning as hyperplan.robot.collision.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fcl/geometry/collision_geometry.h>
+#include <fcl/math/geometry.h>
+
+namespace hp {
+
+// A rigid transform as the top three rows of a 4x4 matrix, row-major.
+struct Affine {
+    double m[12];
+    static Affine identity();
+    static Affine from4x4(const double* rowmajor16);
+    Affine operator*(const Affine& o) const;
+    void apply(const double* p, double* out) const;  // out = R p + t
+    fcl::Transform3d toFcl() const;
+};
+
+// One collision shape: box (x, y, z), cylinder (radius, length), sphere
+// (radius) or a triangle mesh, with a bounding sphere and an AABB in its own
+// frame (as hyperplan.geometry.Shape computes them).
+struct ShapeSpec {
+    std::string kind;
+    std::vector<double> size;
+    std::vector<double> vertices;  // 3 per vertex
+    std::vector<int> faces;        // 3 per triangle
+    double sphere_centre[3];
+    double sphere_radius;
+    double aabb_centre[3];
+    double aabb_half[3];
+};
+
+std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const ShapeSpec& s);
+
+struct JointTree {
+    std::vector<int> parent;          // anchor of the parent, -1 for the root
+    std::vector<Affine> pre, k1, k2;  // per actuated joint
+    std::vector<bool> prismatic;
+    std::vector<int> qindex;
+};
+
+class Robot {
+public:
+    Robot(JointTree tree, int dof, std::vector<int> frame_anchor, std::vector<Affine> frame_const,
+          std::vector<ShapeSpec> shapes, std::vector<std::string> names,
+          std::vector<std::pair<int, int>> self_pairs, int ee_anchor, Affine ee_const);
+
+    int dof() const { return dof_; }
+    std::size_t nFrames() const { return frame_anchor_.size(); }
+    // anchors: n_joints + 1 entries, the last the identity (the root)
+    void anchors(const double* q, Affine* out) const;
+    void frames(const double* q, Affine* out) const;
+    Affine endEffector(const double* q) const;
+
+    const JointTree tree;
+    const int dof_;
+    const std::vector<int> frame_anchor_;
+    const std::vector<Affine> frame_const_;
+    const std::vector<ShapeSpec> shapes_;
+    const std::vector<std::string> names_;
+    const std::vector<std::pair<int, int>> self_pairs_;
+    const int ee_anchor_;
+    const Affine ee_const_;
+    std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geoms_;
+};
+
+struct ObstacleSpec {
+    std::string name;
+    ShapeSpec shape;
+    Affine pose;
+};
+
+class World {
+public:
+    // octree: an OctoMap binary file (.bt, with its header) or the bare
+    // binary data that fcl.OcTree(resolution, data) takes; empty for none
+    World(std::shared_ptr<const Robot> robot, std::vector<ObstacleSpec> obstacles,
+          const std::string& octree, double octree_resolution);
+
+    bool isValid(const double* q) const;
+    // a description of the first collision found at q, or nothing
+    std::optional<std::string> contact(const double* q) const;
+
+    const std::shared_ptr<const Robot> robot;
+    const std::vector<std::string>& staticCollisions() const { return static_collisions_; }
+    const std::vector<std::string>& notes() const { return notes_; }
+    bool hasOctree() const { return octree_ != nullptr; }
+
+private:
+    template <bool Describe>
+    bool firstContact(const double* q, std::string* what) const;
+
+    std::vector<std::string> obstacle_names_;
+    std::vector<std::shared_ptr<fcl::CollisionGeometryd>> obstacle_geoms_;
+    std::vector<fcl::Transform3d> obstacle_tf_;
+    std::vector<Affine> obstacle_inv_;  // world -> obstacle AABB centre frame
+    std::vector<std::array<double, 3>> obstacle_half_;
+    std::shared_ptr<fcl::CollisionGeometryd> octree_;
+    std::vector<int> moving_;
+    std::vector<std::string> static_collisions_;
+    std::vector<std::string> notes_;
+};
+
+}  // namespace hp

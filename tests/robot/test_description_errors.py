@@ -1,0 +1,38 @@
+import pytest
+
+from hyperplan.errors import UserError
+from hyperplan.robot.description import load_robot
+from tests.conftest import ROOT
+
+FETCH = (ROOT / "robots" / "fetch.yaml").read_text()
+
+
+def write(tmp_path, text):
+    p = tmp_path / "robot.yaml"
+    p.write_text(text.replace("{models}", "{models}"))
+    return p
+
+
+def test_unknown_joint_named(tmp_path):
+    p = write(tmp_path, FETCH.replace("wrist_roll_joint]", "wrist_spin_joint]"))
+    with pytest.raises(UserError, match=r"robot.yaml: joints: 'wrist_spin_joint' is not a joint of fetch.urdf"):
+        load_robot(p)
+
+
+def test_home_out_of_bounds(tmp_path):
+    p = write(tmp_path, FETCH.replace("home: [0.1,", "home: [0.9,"))
+    with pytest.raises(UserError, match=r"home: torso_lift_joint = 0.9 is outside"):
+        load_robot(p)
+
+
+def test_unknown_field(tmp_path):
+    p = write(tmp_path, FETCH + "\ncolour: red\n")
+    with pytest.raises(UserError, match=r"unknown field\(s\) colour"):
+        load_robot(p)
+
+
+def test_missing_other_joint_values(tmp_path):
+    text = (ROOT / "robots" / "baxter_left.yaml").read_text()
+    text = "\n".join(l for l in text.splitlines() if not l.startswith("other_joints"))
+    with pytest.raises(UserError, match=r"other_joints: no value for movable joint\(s\) right_s0"):
+        load_robot(write(tmp_path, text))
