@@ -1,0 +1,50 @@
+"""``hyperplan optimize config.yaml``: tune planner choice and parameters (resumable)."""
+
+from __future__ import annotations
+
+import math
+
+
+def register(sub) -> None:
+    p = sub.add_parser("optimize", help="select and tune a planner for the config's problems (BOHB)")
+    p.add_argument("config", metavar="CONFIG.yaml")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: config, else cores)")
+    p.add_argument("--output", default=None, help="output directory (default: the config's)")
+    p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
+    p.add_argument("--no-baseline", action="store_true",
+                   help="skip re-evaluating the best configuration against default RRTConnect at the end")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from ..config import load_config
+    from ..optimize import run_optimization
+    cfg = load_config(args.config)
+    if args.workers is not None:
+        if args.workers < 1:
+            from ..errors import UserError
+            raise UserError(f"--workers: expected at least 1, got {args.workers}")
+        cfg.workers = args.workers
+    if args.output:
+        cfg.output = Path(args.output)
+    print(f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
+          f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), {cfg.workers} worker(s), "
+          f"output {cfg.output}")
+    summary = run_optimization(cfg, force_new=args.force_new)
+    best = summary["best"]
+    if best is None:
+        print("no configuration finished at any budget")
+        return 1
+    print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
+    print(f"written: {summary.get('best_file')}, {summary['csv']}")
+    if not args.no_baseline:
+        from ..baseline import compare_with_baseline
+        cmp = compare_with_baseline(cfg, best["config"])
+        print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
+        print(f"  best configuration: {cmp['best']:.4g}")
+        print(f"  default RRTConnect: {cmp['baseline']:.4g}")
+        if math.isfinite(cmp["best"]) and math.isfinite(cmp["baseline"]) and cmp["best"] > 0:
+            print(f"  baseline / best = {cmp['baseline'] / cmp['best']:.2f}")
+    return 0

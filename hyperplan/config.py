@@ -1,0 +1,182 @@
+"""The run config of ``hyperplan optimize``: load, validate, defaults.
+
+::
+
+    problems: [../scenes/problems/fetch_box.yaml, "../scenes/generated/fetch/box/*.yaml"]
+    robot: ../robots/fetch.yaml        # optional: every problem must use this robot
+    loss: {name: L_q, q: 0.7, l_max: 100}        # or just: L_q | D_q | C_q
+    budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}
+    optimizer: {name: bohb, seed: 0, brackets: 6}  # bohb | hyperband | random; BOHB settings too
+    space: spaces/speed.yaml           # a file (relative to this one or to configs/) or inline mapping
+    engine: auto                       # auto | python | native
+    workers: 2                         # default: one per core
+    output: ../runs/quickstart         # where the SQLite store and reports go
+    representation: mesh               # mesh | octomap
+    memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
+
+Paths are relative to the config file. Every field is checked; unknown keys
+are errors that list the known ones.
+"""
+
+from __future__ import annotations
+
+import glob
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import UserError
+from .losses import Loss, get_loss
+from .space import SearchSpace
+from .yamlio import Fields, load_yaml
+
+TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
+              "output", "representation", "memory_limit_mb", "octomap_resolution", "max_runs",
+              "simplify_time", "segment_fraction"}
+OPTIMIZERS = ("bohb", "hyperband", "random")
+BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
+               "bandwidth_factor", "min_bandwidth"}
+CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
+
+#: the parts of a config that must not change when a run is resumed
+FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
+                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution"]
+
+
+@dataclass
+class RunConfig:
+    file: str
+    problems: list[str]
+    loss: Loss
+    min_budget: float
+    max_budget: float
+    eta: int
+    optimizer: str
+    seed: int
+    brackets: int | None
+    n_configs: int | None
+    bohb: dict[str, Any]
+    space: SearchSpace
+    engine: str
+    workers: int
+    output: Path
+    representation: str
+    memory_limit_mb: int | None
+    octomap_resolution: float
+    max_runs: int
+    simplify_time: float
+    segment_fraction: float
+    robot: str | None = None
+    raw: dict[str, Any] = field(default_factory=dict)
+
+    def fingerprint_dict(self) -> dict[str, Any]:
+        """A JSON-ready summary of what the run is (stored; compared on resume)."""
+        return {
+            "problems": [os.path.relpath(p, Path(self.file).parent) for p in self.problems],
+            "loss": {"name": self.loss.name, **self.loss.params()},
+            "budgets": {"min": self.min_budget, "max": self.max_budget, "eta": self.eta},
+            "optimizer": {"name": self.optimizer, "seed": self.seed, "brackets": self.brackets,
+                          "n_configs": self.n_configs, **self.bohb},
+            "space": self.space.to_dict(),
+            "engine": self.engine,
+            "representation": self.representation,
+            "max_runs": self.max_runs,
+            "simplify_time": self.simplify_time,
+            "segment_fraction": self.segment_fraction,
+            "octomap_resolution": self.octomap_resolution,
+            "workers": self.workers,
+        }
+
+
+def _resolve_problems(value, f: Fields, base: Path) -> list[str]:
+    items = [value] if isinstance(value, str) else value
+    if not isinstance(items, list) or not items or not all(isinstance(v, str) for v in items):
+        raise f.error("problems", "expected a path, a glob, or a list of them")
+    out: list[str] = []
+    for item in items:
+        pattern = str(base / item)
+        matches = sorted(glob.glob(pattern)) if any(ch in item for ch in "*?[") else [pattern]
+        if not matches:
+            raise f.error("problems", f"{item!r} matches no file")
+        for m in matches:
+            if not Path(m).is_file():
+                raise f.error("problems", f"{item!r}: file {m} not found")
+            if m not in out:
+                out.append(m)
+    return out
+
+
+def _space(value, f: Fields, base: Path) -> SearchSpace:
+    if isinstance(value, dict):
+        return SearchSpace.from_dict(value, file=f.file)
+    if not isinstance(value, str):
+        raise f.error("space", "expected a space file or an inline mapping")
+    for candidate in (base / value, CONFIGS_DIR / value, CONFIGS_DIR / "spaces" / value):
+        if candidate.is_file():
+            return SearchSpace.load(candidate)
+    raise f.error("space", f"space file {value!r} not found (looked next to the config and in configs/)")
+
+
+def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
+    path = Path(path)
+    data = load_yaml(path)
+    f = Fields(data, path)
+    if overrides:
+        f.data = {**f.data, **{k: v for k, v in overrides.items() if v is not None}}
+    f.reject_unknown(TOP_FIELDS)
+    base = path.parent
+    problems = _resolve_problems(f.require("problems"), f, base)
+
+    loss_value = f.require("loss")
+    if isinstance(loss_value, str):
+        loss_value = {"name": loss_value}
+    lf = Fields(loss_value, path, "loss")
+    lf.reject_unknown({"name", "q", "l_max", "m"})
+    loss = get_loss(lf.str("name"), q=lf.get("q"), l_max=lf.get("l_max"), m=lf.get("m"), file=str(path))
+
+    bf = f.sub("budgets")
+    bf.reject_unknown({"min", "max", "eta", "iterations"})
+    eta = bf.number("eta", default=3, integer=True, low=2)
+    max_budget = float(bf.number("max", low=0, strict_low=True))
+    if bf.has("iterations"):
+        if bf.has("min"):
+            raise bf.error("iterations", "give min or iterations, not both")
+        iterations = bf.number("iterations", integer=True, low=0)
+        min_budget = max_budget / eta ** iterations
+    else:
+        min_budget = float(bf.number("min", default=max_budget, low=0, strict_low=True))
+    if min_budget > max_budget:
+        raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
+
+    of = f.sub("optimizer", default={})
+    of.reject_unknown({"name", "seed", "brackets", "n_configs", *BOHB_FIELDS})
+    optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
+    seed = of.number("seed", default=0, integer=True, low=0)
+    brackets = of.number("brackets", default=None, integer=True, low=1)
+    n_configs = of.number("n_configs", default=None, integer=True, low=1)
+    bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
+    if bohb and optimizer != "bohb":
+        raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")
+    if n_configs is not None and optimizer != "random":
+        raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
+
+    space = _space(f.get("space", "speed.yaml"), f, base)
+    engine = f.str("engine", default="auto", choices=["auto", "python", "native"])
+    workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
+    output = base / f.str("output", default=f"../runs/{path.stem}")
+    representation = f.str("representation", default="mesh", choices=["mesh", "octomap"])
+    memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
+    robot = f.str("robot", default=None)
+    if robot is not None:
+        robot = str((base / robot).resolve())
+    return RunConfig(
+        file=str(path), problems=problems, loss=loss, min_budget=min_budget, max_budget=max_budget,
+        eta=int(eta), optimizer=optimizer, seed=int(seed), brackets=brackets, n_configs=n_configs,
+        bohb=bohb, space=space, engine=engine, workers=int(workers), output=output,
+        representation=representation, memory_limit_mb=memory,
+        octomap_resolution=float(f.number("octomap_resolution", default=0.02, low=0, strict_low=True)),
+        max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
+        simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
+        segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
+        robot=robot, raw=dict(f.data))

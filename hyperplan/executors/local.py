@@ -1,0 +1,45 @@
+"""A pool of persistent local worker processes (default: one per core)."""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import queue
+from typing import Any
+
+from ..job import Job
+from .process import Outcome, WorkerProcess
+
+
+class LocalExecutor:
+    """Runs planning jobs on ``n`` worker processes that keep problems loaded.
+
+    ``submit`` returns a future resolving to an :class:`Outcome`; a worker
+    that crashed or was killed is restarted for its next job.
+    """
+
+    def __init__(self, n: int, engine: str = "auto", memory_limit_mb: int | None = None):
+        self.n = n
+        self._free: queue.Queue[WorkerProcess] = queue.Queue()
+        self._workers = [WorkerProcess(engine, memory_limit_mb, name=f"w{i}") for i in range(n)]
+        for w in self._workers:
+            self._free.put(w)
+        self._pool = cf.ThreadPoolExecutor(max_workers=n, thread_name_prefix="hyperplan-worker")
+
+    def _run(self, job: Job) -> Outcome:
+        worker = self._free.get()
+        try:
+            return worker.run(job)
+        finally:
+            self._free.put(worker)
+
+    def submit(self, job: Job, tag: Any = None) -> cf.Future:
+        future = self._pool.submit(self._run, job)
+        future.tag = tag  # type: ignore[attr-defined]
+        return future
+
+    def close(self) -> None:
+        for w in self._workers:
+            w.kill()
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for w in self._workers:
+            w.kill()
