@@ -17,10 +17,12 @@ class LocalExecutor:
     that crashed or was killed is restarted for its next job.
     """
 
-    def __init__(self, n: int, engine: str = "auto", memory_limit_mb: int | None = None):
+    def __init__(self, n: int, engine: str = "auto", memory_limit_mb: int | None = None,
+                 command: list[str] | None = None):
         self.n = n
         self._free: queue.Queue[WorkerProcess] = queue.Queue()
-        self._workers = [WorkerProcess(engine, memory_limit_mb, name=f"w{i}") for i in range(n)]
+        self._workers = [WorkerProcess(engine, memory_limit_mb, name=f"w{i}", command=command)
+                         for i in range(n)]
         for w in self._workers:
             self._free.put(w)
         self._pool = cf.ThreadPoolExecutor(max_workers=n, thread_name_prefix="hyperplan-worker")

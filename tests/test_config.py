@@ -1,0 +1,57 @@
+import pytest
+
+from hyperplan.config import load_config
+from hyperplan.errors import UserError
+from tests.conftest import ROOT
+
+BASE = f"""
+problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]
+loss: L_q
+budgets: {{min: 0.1, max: 0.9, eta: 3}}
+"""
+
+
+def cfg(tmp_path, extra=""):
+    p = tmp_path / "c.yaml"
+    p.write_text(BASE + extra)
+    return p
+
+
+def test_defaults(tmp_path):
+    c = load_config(cfg(tmp_path))
+    assert c.optimizer == "bohb" and c.eta == 3 and c.loss.q == 0.7
+    assert c.min_budget == 0.1 and c.max_budget == 0.9
+    assert "RRTConnect" in c.space.parameters[c.space.names.index("planner")].choices
+
+
+def test_iterations_form(tmp_path):
+    p = tmp_path / "c.yaml"
+    p.write_text(BASE.replace("{min: 0.1, max: 0.9, eta: 3}", "{max: 729, iterations: 7}"))
+    c = load_config(p)
+    assert c.min_budget == pytest.approx(1 / 3)
+
+
+@pytest.mark.parametrize("extra, message", [
+    ("colour: red\n", r"c.yaml: unknown field\(s\) colour; expected one of"),
+    ("workers: 0\n", r"c.yaml: workers: expected an integer >= 1, got 0"),
+    ("engine: gpu\n", r"c.yaml: engine: 'gpu' is not one of auto, python, native"),
+    ("optimizer: {name: smac}\n", r"c.yaml: optimizer.name: 'smac' is not one of bohb, hyperband, random"),
+    ("optimizer: {name: random, top_n_percent: 10}\n", r"optimizer.top_n_percent: is a BOHB setting"),
+    ("space: nowhere.yaml\n", r"c.yaml: space: space file 'nowhere.yaml' not found"),
+])
+def test_errors_name_file_and_field(tmp_path, extra, message):
+    with pytest.raises(UserError, match=message):
+        load_config(cfg(tmp_path, extra))
+
+
+def test_bad_budgets_and_problems(tmp_path):
+    p = tmp_path / "c.yaml"
+    p.write_text(BASE.replace("min: 0.1", "min: 2"))
+    with pytest.raises(UserError, match=r"budgets.min: 2.0 is larger than max 0.9"):
+        load_config(p)
+    p.write_text(BASE.replace("fetch_box.yaml", "nope_*.yaml"))
+    with pytest.raises(UserError, match=r"problems: .*nope_\*.yaml' matches no file"):
+        load_config(p)
+    p.write_text(BASE.replace("loss: L_q", "loss: {name: L_q, q: 1.5}"))
+    with pytest.raises(UserError, match=r"loss.q"):
+        load_config(p)
