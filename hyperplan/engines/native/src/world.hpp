@@ -104,6 +104,7 @@ private:
     std::vector<fcl::Transform3d> obstacle_tf_;
     std::vector<Affine> obstacle_inv_;  // world -> obstacle AABB centre frame
     std::vector<std::array<double, 3>> obstacle_half_;
+    std::vector<Affine> obstacle_box_;  // frame of the obstacle's AABB
     std::shared_ptr<fcl::CollisionGeometryd> octree_;
     std::vector<int> moving_;
     std::vector<std::string> static_collisions_;

@@ -1,0 +1,251 @@
+"""The native engine: FK, collision checking and OMPL planning in our C++ extension.
+
+The Python side parses robots, scenes and problems as the Python engine does
+(:mod:`hyperplan.problem`, :mod:`hyperplan.robot`) and hands the result over
+as plain arrays: the compiled joint tree of
+:class:`~hyperplan.robot.kinematics.Kinematics`, every link geometry (mesh
+arrays or primitives) with its frame, the self-collision pairs left after the
+allowed-collision matrix and rigid-pair pruning, and the scene's obstacles
+(and optionally an octree). A planning run then happens entirely in C++,
+with the GIL released: validity checks never touch Python.
+
+Runs follow the Python engine exactly (:mod:`hyperplan.engines.python`):
+``speed`` re-plans until the budget is used and keeps the cut-off run last,
+``convergence`` makes ``runs`` runs of ``budget / runs`` and records the best
+cost over time (OMPL's intermediate-solution callback, plus the planner's
+"best cost" progress property polled every 5 ms for planners that do not
+call it).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass
+from typing import Any, Iterator
+
+import numpy as np
+
+from ...errors import UserError
+from ...job import Job
+from ...planners import PROJECTIONS, ParamSpec, PlannerSpec, Registry
+from ...problem import Problem, load_problem
+from ...records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
+from ...robot.description import RobotDescription
+from ...robot.kinematics import Kinematics
+from ...robot.links import LinkGeometry, link_geometries
+from ..base import Engine
+from . import _native
+
+#: OMPL's console levels (ompl::msg::LogLevel)
+LOG_WARN = 4
+
+_TYPES = {"bool": "bool", "int": "int", "uint": "int", "float": "float"}
+
+
+def native_registry() -> Registry:
+    """Every planner the extension allocates, with its OMPL ParamSet parameters.
+
+    Parameter names and types come from the planner's own ``params()``
+    (bool, integer, real); unsigned parameters get a lower bound of 0.
+    OMPL's range suggestions are hints, not limits, so they are not used to
+    reject values. Planners that take a projection get HyperPlan's
+    ``projection`` parameter (``shoulder`` or ``end_effector``).
+    """
+    specs = []
+    for name in _native.planner_names():
+        info = _native.planner_info(name)
+        params: dict[str, ParamSpec] = {}
+        for p in info["params"]:
+            kind = _TYPES.get(p["type"])
+            if kind is None:  # a string parameter: none of the geometric planners has one today
+                continue
+            params[p["name"]] = ParamSpec(p["name"], kind, "", low=0.0 if p["type"] == "uint" else None)
+        if info["projection"]:
+            params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS)
+        specs.append(PlannerSpec(name, params, projection=bool(info["projection"]),
+                                 optimizing=bool(info["optimizing"])))
+    return Registry("native", specs)
+
+
+def _param_string(value: Any) -> str:
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    return repr(float(value))
+
+
+def _shape_dict(shape) -> dict:
+    centre, radius = shape.bounding_sphere()
+    aabb_c, aabb_h = shape.local_aabb()
+    d = {"kind": shape.kind, "size": [float(v) for v in shape.size],
+         "sphere_centre": np.asarray(centre, dtype=float), "sphere_radius": float(radius),
+         "aabb_centre": np.asarray(aabb_c, dtype=float), "aabb_half": np.asarray(aabb_h, dtype=float)}
+    if shape.kind == "mesh":
+        d["vertices"] = np.ascontiguousarray(shape.vertices, dtype=float)
+        d["faces"] = np.ascontiguousarray(shape.faces, dtype=np.int64)
+    return d
+
+
+def self_pairs(geometries: list[LinkGeometry], allowed: set[frozenset[str]], anchors: np.ndarray) -> np.ndarray:
+    """Pairs of geometries to check against each other, as the Python checker picks them.
+
+    Different links, not allowed to touch (the SRDF's disabled pairs), and
+    not rigidly attached (same anchor: no motion changes their answer).
+    """
+    pairs = []
+    for i in range(len(geometries)):
+        for j in range(i + 1, len(geometries)):
+            gi, gj = geometries[i], geometries[j]
+            if gi.link == gj.link or frozenset((gi.link, gj.link)) in allowed or anchors[i] == anchors[j]:
+                continue
+            pairs.append((i, j))
+    return np.array(pairs, dtype=np.int64).reshape(-1, 2)
+
+
+def robot_arrays(desc: RobotDescription, other_joints: dict[str, float] | None = None,
+                 geometries: list[LinkGeometry] | None = None) -> dict:
+    """The keyword arguments of ``_native.Robot`` for one robot with its other joints held."""
+    values = dict(desc.other_joints)
+    values.update(other_joints or {})
+    geoms = geometries if geometries is not None else link_geometries(desc)
+    kin = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, values)
+    kin.set_frames([(g.link, g.origin) for g in geoms])
+    tree = kin.compiled()
+    tree["is_prismatic"] = tree["is_prismatic"].astype(np.int64)
+    ee = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, values)
+    ee.set_frames([(desc.end_effector, np.eye(4))])
+    ee_tree = ee.compiled()
+    return {
+        "tree": tree, "dof": desc.dof, "shapes": [_shape_dict(g.shape) for g in geoms],
+        "names": [g.link for g in geoms],
+        "self_pairs": self_pairs(geoms, desc.allowed_pairs, tree["frame_anchor"]),
+        "ee_anchor": int(ee_tree["frame_anchor"][0]), "ee_const": ee_tree["frame_const"][0],
+    }
+
+
+def obstacle_dicts(obstacles) -> list[dict]:
+    return [{"name": o.name, "shape": _shape_dict(o.shape), "pose": np.asarray(o.pose, dtype=float)}
+            for o in obstacles]
+
+
+def _octree_bytes(problem: Problem, resolution: float) -> bytes:
+    """The scene as OctoMap binary data, from :mod:`hyperplan.scene.octomap`."""
+    try:
+        from ...scene import octomap
+    except ImportError:
+        octomap = None
+    make = getattr(octomap, "scene_octree_bytes", None)
+    if make is None:
+        raise UserError("representation octomap: the native engine needs the scene as OctoMap bytes "
+                        "(hyperplan.scene.octomap.scene_octree_bytes), which this version lacks; "
+                        "use representation: mesh or engine: python")
+    return bytes(make(problem.scene, resolution))
+
+
+@dataclass
+class NativePrepared:
+    """A problem with its native world, kept between jobs by a persistent worker."""
+
+    problem: Problem
+    world: Any  # _native.World
+    start_contact: str | None
+    goal_contact: str | None
+
+
+class NativeEngine(Engine):
+    name = "native"
+
+    def __init__(self):
+        _native.set_log_level(LOG_WARN)
+        self._registry = native_registry()
+        self._robots: dict[tuple, Any] = {}
+        self._prepared: dict[tuple, NativePrepared] = {}
+
+    def registry(self) -> Registry:
+        return self._registry
+
+    # -- problems -----------------------------------------------------------
+    def robot(self, desc: RobotDescription, other_joints: dict[str, float] | None = None):
+        """The native robot (FK + geometry), built once per robot file and held joints."""
+        values = dict(desc.other_joints)
+        values.update(other_joints or {})
+        key = (str(desc.file), tuple(sorted(values.items())))
+        if key not in self._robots:
+            self._robots[key] = _native.Robot(**robot_arrays(desc, other_joints))
+        return self._robots[key]
+
+    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02) -> NativePrepared:
+        key = (str(path), representation, resolution)
+        if key not in self._prepared:
+            problem = load_problem(path)
+            robot = self.robot(problem.robot, problem.other_joints)
+            if representation == "octomap":
+                world = _native.World(robot, [], _octree_bytes(problem, resolution), resolution)
+            else:
+                world = _native.World(robot, obstacle_dicts(problem.scene.obstacles))
+            self._prepared[key] = NativePrepared(problem, world, world.contact(problem.start),
+                                                 world.contact(problem.goal))
+        return self._prepared[key]
+
+    # -- planning -----------------------------------------------------------
+    def _planning(self, prep: NativePrepared, job: Job, spec: PlannerSpec, params: dict):
+        robot = prep.problem.robot
+        native_params = [(k, _param_string(v)) for k, v in params.items() if k != "projection"]
+        projection = params.get("projection", "shoulder") if spec.projection else ""
+        try:
+            return _native.Planning(
+                prep.world, [float(v) for v in robot.lower], [float(v) for v in robot.upper],
+                [float(v) for v in prep.problem.start], [float(v) for v in prep.problem.goal],
+                [float(v) for v in robot.velocity_limits], float(job.segment_fraction),
+                [int(j) for j in robot.projection_joints], spec.name, native_params, projection,
+                job.mode == "speed")
+        except ValueError as exc:
+            raise UserError(str(exc)) from None
+
+    def run(self, job: Job) -> Iterator[RunRecord]:
+        spec = self._registry.get(job.planner)
+        params = spec.parse_params(job.params)
+        for path in job.problems:
+            prep = self.prepare(path, job.representation, job.octomap_resolution)
+            yield from self._run_problem(prep, job, spec, params)
+
+    def _run_problem(self, prep: NativePrepared, job: Job, spec: PlannerSpec, params: dict) -> Iterator[RunRecord]:
+        pid = prep.problem.id
+        invalid = INVALID_START if prep.start_contact is not None else (
+            INVALID_GOAL if prep.goal_contact is not None else None)
+        if invalid:
+            for run in range(job.runs if job.mode == "convergence" else 1):
+                yield RunRecord(pid, run, invalid, 0.0, None, None, None, None, (), 0)
+            return
+        planning = self._planning(prep, job, spec, params)
+        if job.mode == "convergence":
+            limit = job.budget / job.runs
+            for run in range(job.runs):
+                yield self._one_run(planning, pid, job, run, limit, record_costs=True)
+            return
+        used, run = 0.0, 0
+        while run < job.max_runs:
+            remaining = job.budget - used
+            if remaining <= 1e-3:
+                break
+            started = time.perf_counter()
+            rec = self._one_run(planning, pid, job, run, remaining, record_costs=False)
+            used += time.perf_counter() - started
+            yield rec
+            run += 1
+            if rec.status != EXACT or used >= job.budget:
+                break
+
+    def _one_run(self, planning, pid: str, job: Job, run: int, limit: float, *, record_costs: bool) -> RunRecord:
+        r = planning.run(limit, job.simplify, job.simplify_time, record_costs)
+        if r["status"] == "crash" and r["message"]:
+            print(f"hyperplan: {job.planner} crashed on {pid}: {r['message']}", file=sys.stderr)
+        goal_distance = r["goal_distance"]
+        if goal_distance is not None and not math.isfinite(goal_distance):
+            goal_distance = None
+        return RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
+                         r["duration"], goal_distance, tuple(tuple(p) for p in r["cost_over_time"]),
+                         int(r["checks"]))

@@ -1,0 +1,259 @@
+// Python bindings of the native engine (module hyperplan.engines.native._native).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <ompl/config.h>
+#include <ompl/util/Console.h>
+
+#include "planning.hpp"
+#include "world.hpp"
+
+namespace py = pybind11;
+using hp::Affine;
+
+namespace {
+
+using DArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using IArray = py::array_t<long long, py::array::c_style | py::array::forcecast>;
+
+std::vector<Affine> transforms(const DArray& a, const char* what) {
+    if (a.ndim() != 3 || a.shape(1) != 4 || a.shape(2) != 4)
+        throw std::invalid_argument(std::string(what) + ": expected an (N, 4, 4) array");
+    std::vector<Affine> out(a.shape(0));
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) out[i] = Affine::from4x4(a.data(i, 0, 0));
+    return out;
+}
+
+Affine transform(const DArray& a, const char* what) {
+    if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+        throw std::invalid_argument(std::string(what) + ": expected a 4x4 array");
+    return Affine::from4x4(a.data());
+}
+
+std::vector<int> ints(const IArray& a) {
+    std::vector<int> out(a.size());
+    for (py::ssize_t i = 0; i < a.size(); ++i) out[i] = static_cast<int>(a.data()[i]);
+    return out;
+}
+
+void vec3(const py::dict& d, const char* key, double* out) {
+    DArray a = d[key].cast<DArray>();
+    if (a.size() != 3) throw std::invalid_argument(std::string("shape ") + key + ": expected 3 numbers");
+    for (int i = 0; i < 3; ++i) out[i] = a.data()[i];
+}
+
+// {kind, size, vertices, faces, sphere_centre, sphere_radius, aabb_centre, aabb_half}
+hp::ShapeSpec shapeSpec(const py::dict& d) {
+    hp::ShapeSpec s;
+    s.kind = d["kind"].cast<std::string>();
+    s.size = d["size"].cast<std::vector<double>>();
+    if (s.kind == "mesh") {
+        DArray v = d["vertices"].cast<DArray>();
+        IArray f = d["faces"].cast<IArray>();
+        if (v.ndim() != 2 || v.shape(1) != 3) throw std::invalid_argument("mesh vertices: expected (N, 3)");
+        if (f.ndim() != 2 || f.shape(1) != 3) throw std::invalid_argument("mesh faces: expected (M, 3)");
+        s.vertices.assign(v.data(), v.data() + v.size());
+        s.faces = ints(f);
+    }
+    vec3(d, "sphere_centre", s.sphere_centre);
+    s.sphere_radius = d["sphere_radius"].cast<double>();
+    vec3(d, "aabb_centre", s.aabb_centre);
+    vec3(d, "aabb_half", s.aabb_half);
+    return s;
+}
+
+std::shared_ptr<hp::Robot> makeRobot(const py::dict& tree, int dof, const py::list& shapes,
+                                     const std::vector<std::string>& names, const IArray& self_pairs,
+                                     int ee_anchor, const DArray& ee_const) {
+    hp::JointTree t;
+    t.parent = ints(tree["parent"].cast<IArray>());
+    t.pre = transforms(tree["pre"].cast<DArray>(), "pre");
+    t.k1 = transforms(tree["k1"].cast<DArray>(), "k1");
+    t.k2 = transforms(tree["k2"].cast<DArray>(), "k2");
+    for (auto v : ints(tree["is_prismatic"].cast<IArray>())) t.prismatic.push_back(v != 0);
+    t.qindex = ints(tree["qindex"].cast<IArray>());
+    auto anchor = ints(tree["frame_anchor"].cast<IArray>());
+    auto consts = transforms(tree["frame_const"].cast<DArray>(), "frame_const");
+    std::vector<hp::ShapeSpec> specs;
+    for (auto s : shapes) specs.push_back(shapeSpec(s.cast<py::dict>()));
+    std::vector<std::pair<int, int>> pairs;
+    auto flat = ints(self_pairs);
+    if (flat.size() % 2) throw std::invalid_argument("self_pairs: expected (P, 2)");
+    for (std::size_t i = 0; i < flat.size(); i += 2) pairs.emplace_back(flat[i], flat[i + 1]);
+    return std::make_shared<hp::Robot>(std::move(t), dof, std::move(anchor), std::move(consts), std::move(specs),
+                                       names, std::move(pairs), ee_anchor, transform(ee_const, "ee_const"));
+}
+
+const double* row(const DArray& q, int dof, py::ssize_t i) {
+    if (q.ndim() != 2 || q.shape(1) != dof) throw std::invalid_argument("expected an (N, dof) array of states");
+    return q.data(i, 0);
+}
+
+DArray asBatch(DArray q) {
+    if (q.ndim() == 1) return DArray(q.reshape({py::ssize_t(1), q.shape(0)}));
+    return q;
+}
+
+py::dict toDict(const hp::RunResult& r) {
+    py::dict d;
+    d["status"] = r.status;
+    d["time"] = r.time;
+    d["length"] = r.length ? py::cast(*r.length) : py::none();
+    d["simplified_length"] = r.simplified_length ? py::cast(*r.simplified_length) : py::none();
+    d["duration"] = r.duration ? py::cast(*r.duration) : py::none();
+    d["goal_distance"] = r.goal_distance ? py::cast(*r.goal_distance) : py::none();
+    py::list cot;
+    for (const auto& c : r.cost_over_time) cot.append(py::make_tuple(c.first, c.second));
+    d["cost_over_time"] = cot;
+    d["checks"] = r.checks;
+    d["message"] = r.message;
+    return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_native, m) {
+    m.doc() = "HyperPlan's native engine: FK, FCL collision checking and OMPL planning in C++";
+    m.attr("OMPL_VERSION") = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                              std::to_string(OMPL_PATCH_VERSION);
+
+    m.def("set_log_level", [](int level) { ompl::msg::setLogLevel(static_cast<ompl::msg::LogLevel>(level)); },
+          "OMPL's console level: 0 dev2, 1 dev1, 2 debug, 3 info, 4 warn, 5 error, 6 none");
+    m.def("planner_names", &hp::plannerNames);
+    m.def("planner_info", [](const std::string& name) {
+        const auto info = hp::plannerInfo(name);
+        py::dict d;
+        d["name"] = info.name;
+        py::list params;
+        for (const auto& p : info.params) {
+            py::dict pd;
+            pd["name"] = p.name;
+            pd["type"] = p.type;
+            pd["range"] = p.range;
+            pd["default"] = p.value;
+            params.append(pd);
+        }
+        d["params"] = params;
+        d["projection"] = info.projection;
+        d["optimizing"] = info.optimizing;
+        d["multithreaded"] = info.multithreaded;
+        return d;
+    });
+
+    py::class_<hp::Robot, std::shared_ptr<hp::Robot>>(m, "Robot")
+        .def(py::init(&makeRobot), py::arg("tree"), py::arg("dof"), py::arg("shapes"), py::arg("names"),
+             py::arg("self_pairs"), py::arg("ee_anchor"), py::arg("ee_const"))
+        .def_property_readonly("dof", &hp::Robot::dof)
+        .def_property_readonly("n_frames", &hp::Robot::nFrames)
+        .def("frames",
+             [](const hp::Robot& r, const DArray& q0) {
+                 DArray q = asBatch(q0);
+                 const py::ssize_t n = q.shape(0), nf = static_cast<py::ssize_t>(r.nFrames());
+                 py::array_t<double> out({n, nf, py::ssize_t(4), py::ssize_t(4)});
+                 auto o = out.mutable_unchecked<4>();
+                 std::vector<Affine> f(nf);
+                 for (py::ssize_t i = 0; i < n; ++i) {
+                     r.frames(row(q, r.dof(), i), f.data());
+                     for (py::ssize_t k = 0; k < nf; ++k) {
+                         for (int a = 0; a < 3; ++a)
+                             for (int b = 0; b < 4; ++b) o(i, k, a, b) = f[k].m[4 * a + b];
+                         o(i, k, 3, 0) = o(i, k, 3, 1) = o(i, k, 3, 2) = 0.0;
+                         o(i, k, 3, 3) = 1.0;
+                     }
+                 }
+                 return out;
+             },
+             "World transforms of the geometry frames: (N, F, 4, 4)")
+        .def("end_effector",
+             [](const hp::Robot& r, const DArray& q0) {
+                 DArray q = asBatch(q0);
+                 const py::ssize_t n = q.shape(0);
+                 py::array_t<double> out({n, py::ssize_t(4), py::ssize_t(4)});
+                 auto o = out.mutable_unchecked<3>();
+                 for (py::ssize_t i = 0; i < n; ++i) {
+                     const Affine t = r.endEffector(row(q, r.dof(), i));
+                     for (int a = 0; a < 3; ++a)
+                         for (int b = 0; b < 4; ++b) o(i, a, b) = t.m[4 * a + b];
+                     o(i, 3, 0) = o(i, 3, 1) = o(i, 3, 2) = 0.0;
+                     o(i, 3, 3) = 1.0;
+                 }
+                 return out;
+             },
+             "World transform(s) of the end effector link: (N, 4, 4)");
+
+    py::class_<hp::World, std::shared_ptr<hp::World>>(m, "World")
+        .def(py::init([](std::shared_ptr<hp::Robot> robot, const py::list& obstacles, py::bytes octree,
+                         double resolution) {
+                 std::vector<hp::ObstacleSpec> obs;
+                 for (auto item : obstacles) {
+                     auto d = item.cast<py::dict>();
+                     hp::ObstacleSpec o;
+                     o.name = d["name"].cast<std::string>();
+                     o.shape = shapeSpec(d["shape"].cast<py::dict>());
+                     o.pose = transform(d["pose"].cast<DArray>(), "obstacle pose");
+                     obs.push_back(std::move(o));
+                 }
+                 return std::make_shared<hp::World>(robot, std::move(obs), std::string(octree), resolution);
+             }),
+             py::arg("robot"), py::arg("obstacles"), py::arg("octree") = py::bytes(), py::arg("resolution") = 0.0)
+        .def_property_readonly("static_collisions", &hp::World::staticCollisions)
+        .def_property_readonly("has_octree", &hp::World::hasOctree)
+        .def("is_valid",
+             [](const hp::World& w, const DArray& q) {
+                 if (q.ndim() != 1 || q.shape(0) != w.robot->dof())
+                     throw std::invalid_argument("expected one state of dof values");
+                 return w.isValid(q.data());
+             })
+        .def("is_valid_many",
+             [](const hp::World& w, const DArray& q) {
+                 const int dof = w.robot->dof();
+                 const py::ssize_t n = q.ndim() == 2 ? q.shape(0) : 0;
+                 if (n) row(q, dof, 0);
+                 py::array_t<bool> out(n);
+                 bool* o = out.mutable_data();
+                 {
+                     py::gil_scoped_release release;
+                     for (py::ssize_t i = 0; i < n; ++i) o[i] = w.isValid(q.data(i, 0));
+                 }
+                 return out;
+             },
+             "Validity of each row of an (N, dof) array (the GIL is released)")
+        .def("contact", [](const hp::World& w, const DArray& q) {
+            if (q.ndim() != 1 || q.shape(0) != w.robot->dof())
+                throw std::invalid_argument("expected one state of dof values");
+            return w.contact(q.data());
+        });
+
+    py::class_<hp::Planning>(m, "Planning")
+        .def(py::init([](std::shared_ptr<hp::World> world, std::vector<double> lower, std::vector<double> upper,
+                         std::vector<double> start, std::vector<double> goal, std::vector<double> velocity,
+                         double segment_fraction, std::vector<unsigned int> projection_joints,
+                         const std::string& planner, const std::vector<std::pair<std::string, std::string>>& params,
+                         const std::string& projection, bool speed) {
+                 hp::ProblemSpec p;
+                 p.lower = std::move(lower);
+                 p.upper = std::move(upper);
+                 p.start = std::move(start);
+                 p.goal = std::move(goal);
+                 p.velocity = std::move(velocity);
+                 p.segment_fraction = segment_fraction;
+                 p.projection_joints = std::move(projection_joints);
+                 return std::make_unique<hp::Planning>(world, p, planner, params, projection, speed);
+             }),
+             py::arg("world"), py::arg("lower"), py::arg("upper"), py::arg("start"), py::arg("goal"),
+             py::arg("velocity"), py::arg("segment_fraction"), py::arg("projection_joints"), py::arg("planner"),
+             py::arg("params"), py::arg("projection"), py::arg("speed"))
+        .def("run",
+             [](hp::Planning& p, double limit, bool simplify, double simplify_time, bool record_costs) {
+                 hp::RunResult r;
+                 {
+                     py::gil_scoped_release release;
+                     r = p.run(limit, simplify, simplify_time, record_costs);
+                 }
+                 return toDict(r);
+             },
+             py::arg("limit"), py::arg("simplify") = false, py::arg("simplify_time") = 1.0,
+             py::arg("record_costs") = false, "One planning run of at most limit seconds (the GIL is released)")
+        .def_property_readonly("progress_properties", &hp::Planning::progressProperties);
+}

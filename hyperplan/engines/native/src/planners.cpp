@@ -1,0 +1,204 @@
+// Every OMPL 1.5 geometric planner that plans on a plain state space with a
+// start and a goal state, allocated by name; its ParamSet described.
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+#include <ompl/base/GenericParam.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+
+#include <ompl/geometric/planners/AnytimePathShortening.h>
+#include <ompl/geometric/planners/cforest/CForest.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rlrt/BiRLRT.h>
+#include <ompl/geometric/planners/rlrt/RLRT.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/rrt/pRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sbl/pSBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+
+#include "planning.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace hp {
+namespace {
+
+using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+template <class P>
+Factory make() {
+    return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); };
+}
+
+const std::map<std::string, Factory>& factories() {
+    static const std::map<std::string, Factory> table = {
+        {"ABITstar", make<og::ABITstar>()},
+        {"AITstar", make<og::AITstar>()},
+        {"AnytimePathShortening", make<og::AnytimePathShortening>()},
+        {"BFMT", make<og::BFMT>()},
+        {"BITstar", make<og::BITstar>()},
+        {"BKPIECE1", make<og::BKPIECE1>()},
+        {"BiEST", make<og::BiEST>()},
+        {"BiRLRT", make<og::BiRLRT>()},
+        {"BiTRRT", make<og::BiTRRT>()},
+        {"CForest", make<og::CForest>()},
+        {"EST", make<og::EST>()},
+        {"FMT", make<og::FMT>()},
+        {"InformedRRTstar", make<og::InformedRRTstar>()},
+        {"KPIECE1", make<og::KPIECE1>()},
+        {"LBKPIECE1", make<og::LBKPIECE1>()},
+        {"LBTRRT", make<og::LBTRRT>()},
+        {"LazyLBTRRT", make<og::LazyLBTRRT>()},
+        {"LazyPRM", make<og::LazyPRM>()},
+        {"LazyPRMstar", make<og::LazyPRMstar>()},
+        {"LazyRRT", make<og::LazyRRT>()},
+        {"PDST", make<og::PDST>()},
+        {"PRM", make<og::PRM>()},
+        {"PRMstar", make<og::PRMstar>()},
+        {"ProjEST", make<og::ProjEST>()},
+        {"RLRT", make<og::RLRT>()},
+        {"RRT", make<og::RRT>()},
+        {"RRTConnect", make<og::RRTConnect>()},
+        {"RRTXstatic", make<og::RRTXstatic>()},
+        {"RRTsharp", make<og::RRTsharp>()},
+        {"RRTstar", make<og::RRTstar>()},
+        {"SBL", make<og::SBL>()},
+        {"SORRTstar", make<og::SORRTstar>()},
+        {"SPARS", make<og::SPARS>()},
+        {"SPARStwo", make<og::SPARStwo>()},
+        {"SST", make<og::SST>()},
+        {"STRIDE", make<og::STRIDE>()},
+        {"TRRT", make<og::TRRT>()},
+        {"pRRT", make<og::pRRT>()},
+        {"pSBL", make<og::pSBL>()},
+    };
+    return table;
+}
+
+template <class P>
+bool trySet(const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& proj) {
+    if (auto p = std::dynamic_pointer_cast<P>(planner)) {
+        p->setProjectionEvaluator(proj);
+        return true;
+    }
+    return false;
+}
+
+template <class T>
+bool isType(const ob::GenericParamPtr& p) {
+    return dynamic_cast<const ob::SpecificParam<T>*>(p.get()) != nullptr;
+}
+
+std::string paramType(const ob::GenericParamPtr& p) {
+    if (isType<bool>(p)) return "bool";
+    if (isType<int>(p) || isType<long>(p) || isType<long long>(p) || isType<char>(p)) return "int";
+    if (isType<unsigned int>(p) || isType<unsigned long>(p) || isType<unsigned long long>(p)) return "uint";
+    if (isType<double>(p) || isType<float>(p) || isType<long double>(p)) return "float";
+    if (isType<std::string>(p)) return "string";
+    return "unknown";
+}
+
+// A throwaway space to ask planners what they offer.
+ob::SpaceInformationPtr dummySpace() {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State*) { return true; });
+    si->setup();
+    return si;
+}
+
+}  // namespace
+
+std::vector<std::string> plannerNames() {
+    std::vector<std::string> out;
+    for (const auto& kv : factories()) out.push_back(kv.first);
+    return out;
+}
+
+ob::PlannerPtr allocatePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+    auto it = factories().find(name);
+    if (it == factories().end()) {
+        std::string valid;
+        for (const auto& n : plannerNames()) valid += (valid.empty() ? "" : ", ") + n;
+        throw std::invalid_argument("the native engine has no planner '" + name + "'; valid: " + valid);
+    }
+    return it->second(si);
+}
+
+bool usesProjection(const std::string& name) {
+    static const char* names[] = {"KPIECE1", "BKPIECE1", "LBKPIECE1", "SBL", "pSBL", "STRIDE", "ProjEST", "PDST"};
+    for (const char* n : names)
+        if (name == n) return true;
+    return false;
+}
+
+void setProjection(const std::string& name, const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& proj) {
+    const bool done = trySet<og::KPIECE1>(planner, proj) || trySet<og::BKPIECE1>(planner, proj) ||
+                      trySet<og::LBKPIECE1>(planner, proj) || trySet<og::SBL>(planner, proj) ||
+                      trySet<og::pSBL>(planner, proj) || trySet<og::STRIDE>(planner, proj) ||
+                      trySet<og::ProjEST>(planner, proj) || trySet<og::PDST>(planner, proj);
+    if (!done) throw std::invalid_argument("planner " + name + " takes no projection");
+}
+
+PlannerInfo plannerInfo(const std::string& name) {
+    static const ob::SpaceInformationPtr si = dummySpace();
+    // reading some defaults makes OMPL warn about options that no longer do anything
+    const auto level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    struct Restore {
+        ompl::msg::LogLevel level;
+        ~Restore() { ompl::msg::setLogLevel(level); }
+    } restore{level};
+    auto planner = allocatePlanner(name, si);
+    PlannerInfo info;
+    info.name = name;
+    for (const auto& kv : planner->params().getParams()) {
+        ParamInfo p;
+        p.name = kv.first;
+        p.type = paramType(kv.second);
+        p.range = kv.second->getRangeSuggestion();
+        p.value = kv.second->getValue();
+        info.params.push_back(p);
+    }
+    info.projection = usesProjection(name);
+    info.optimizing = planner->getSpecs().optimizingPaths;
+    info.multithreaded = planner->getSpecs().multithreaded;
+    return info;
+}
+
+}  // namespace hp

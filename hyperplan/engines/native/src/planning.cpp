@@ -1,0 +1,268 @@
+#include "planning.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateProjections.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace hp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
+
+class Checker : public ob::StateValidityChecker {
+public:
+    Checker(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
+            std::shared_ptr<std::atomic<std::uint64_t>> count)
+        : ob::StateValidityChecker(si), world_(std::move(world)), count_(std::move(count)) {}
+
+    bool isValid(const ob::State* state) const override {
+        count_->fetch_add(1, std::memory_order_relaxed);
+        return world_->isValid(state->as<ob::RealVectorStateSpace::StateType>()->values);
+    }
+
+private:
+    std::shared_ptr<const World> world_;
+    std::shared_ptr<std::atomic<std::uint64_t>> count_;
+};
+
+// The end effector's position by forward kinematics (OMPL infers the cell sizes).
+class EndEffectorProjection : public ob::ProjectionEvaluator {
+public:
+    EndEffectorProjection(const ob::StateSpacePtr& space, std::shared_ptr<const Robot> robot)
+        : ob::ProjectionEvaluator(space), robot_(std::move(robot)) {}
+
+    unsigned int getDimension() const override { return 3; }
+
+    void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> out) const override {
+        const Affine t = robot_->endEffector(state->as<ob::RealVectorStateSpace::StateType>()->values);
+        out[0] = t.m[3];
+        out[1] = t.m[7];
+        out[2] = t.m[11];
+    }
+
+private:
+    std::shared_ptr<const Robot> robot_;
+};
+
+std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s.empty() ? "none" : s;
+}
+
+double pathDuration(og::PathGeometric& path, const std::vector<double>& velocity) {
+    const auto& states = path.getStates();
+    double total = 0.0;
+    for (std::size_t k = 1; k < states.size(); ++k) {
+        const double* a = states[k - 1]->as<ob::RealVectorStateSpace::StateType>()->values;
+        const double* b = states[k]->as<ob::RealVectorStateSpace::StateType>()->values;
+        double slowest = 0.0;
+        for (std::size_t i = 0; i < velocity.size(); ++i)
+            slowest = std::max(slowest, std::fabs(b[i] - a[i]) / velocity[i]);
+        total += slowest;
+    }
+    return total;
+}
+
+}  // namespace
+
+Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& name,
+                   const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
+                   bool mode_speed)
+    : world_(std::move(world)), problem_(problem), checks_(std::make_shared<std::atomic<std::uint64_t>>(0)) {
+    const std::size_t dof = problem.lower.size();
+    if (dof == 0 || problem.upper.size() != dof || problem.start.size() != dof || problem.goal.size() != dof ||
+        problem.velocity.size() != dof)
+        throw std::invalid_argument("bounds, start, goal and velocity limits need one value per joint");
+    if (static_cast<std::size_t>(world_->robot->dof()) != dof)
+        throw std::invalid_argument("the problem's joints do not match the robot's");
+    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dof));
+    ob::RealVectorBounds bounds(static_cast<unsigned int>(dof));
+    for (std::size_t i = 0; i < dof; ++i) {
+        bounds.setLow(i, problem.lower[i]);
+        bounds.setHigh(i, problem.upper[i]);
+    }
+    space->setBounds(bounds);
+    space->setLongestValidSegmentFraction(problem.segment_fraction);
+    ss_ = std::make_shared<og::SimpleSetup>(space);
+    auto si = ss_->getSpaceInformation();
+    ss_->setStateValidityChecker(std::make_shared<Checker>(si, world_, checks_));
+    ob::ScopedState<> start(space), goal(space);
+    for (std::size_t i = 0; i < dof; ++i) {
+        start[i] = problem.start[i];
+        goal[i] = problem.goal[i];
+    }
+    ss_->setStartAndGoalStates(start, goal);
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ob::Cost(mode_speed ? std::numeric_limits<double>::infinity() : 0.0));
+    ss_->setOptimizationObjective(objective);
+
+    planner_ = allocatePlanner(name, si);
+    std::vector<std::string> names;
+    planner_->params().getParamNames(names);
+    for (const auto& kv : params) {
+        if (!planner_->params().hasParam(kv.first))
+            throw std::invalid_argument("planner " + name + " has no parameter '" + kv.first + "'; valid: " +
+                                        join(names));
+        if (!planner_->params().setParam(kv.first, kv.second)) {
+            const auto& p = planner_->params().getParam(kv.first);
+            throw std::invalid_argument("planner " + name + ": parameter " + kv.first + ": OMPL refused the value '" +
+                                        kv.second + "' (suggested range " + p->getRangeSuggestion() +
+                                        "); valid parameters: " + join(names));
+        }
+    }
+    if (usesProjection(name)) {
+        ob::ProjectionEvaluatorPtr proj;
+        if (projection.empty() || projection == "shoulder") {
+            std::vector<double> cells;
+            for (unsigned int j : problem.projection_joints) {
+                if (j >= dof) throw std::invalid_argument("projection joint out of range");
+                cells.push_back((problem.upper[j] - problem.lower[j]) / 20.0);
+            }
+            proj = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, cells,
+                                                                                 problem.projection_joints);
+        } else if (projection == "end_effector") {
+            proj = std::make_shared<EndEffectorProjection>(space, world_->robot);
+        } else {
+            throw std::invalid_argument("projection: expected shoulder or end_effector, got '" + projection + "'");
+        }
+        setProjection(name, planner_, proj);
+    } else if (!projection.empty()) {
+        throw std::invalid_argument("planner " + name + " takes no projection");
+    }
+    ss_->setPlanner(planner_);
+    // setup() before any clear(): AITstar::clear() on a planner that was never set up crashes (OMPL 1.5.2)
+    ss_->setup();
+}
+
+std::vector<std::string> Planning::progressProperties() const {
+    std::vector<std::string> out;
+    for (const auto& kv : planner_->getPlannerProgressProperties()) out.push_back(kv.first);
+    return out;
+}
+
+RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs) {
+    RunResult r;
+    ss_->clear();
+    checks_->store(0);
+    {
+        std::lock_guard<std::mutex> lock(cost_mutex_);
+        costs_.clear();
+    }
+    const auto started = Clock::now();
+    auto record = [this, started](double cost) {
+        if (!std::isfinite(cost)) return;
+        const double t = seconds(started, Clock::now());
+        std::lock_guard<std::mutex> lock(cost_mutex_);
+        if (costs_.empty() || cost < costs_.back().second - 1e-12) costs_.emplace_back(t, cost);
+    };
+    auto pdef = ss_->getProblemDefinition();
+    if (record_costs)
+        pdef->setIntermediateSolutionCallback(
+            [record](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+                record(cost.value());
+            });
+    else
+        pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
+
+    // OMPL's benchmark tool reads the "best cost" progress property while the
+    // planner runs; planners that do not call the callback report this way
+    std::function<std::string()> best_cost;
+    if (record_costs)
+        for (const auto& kv : planner_->getPlannerProgressProperties())
+            if (kv.first.rfind("best cost", 0) == 0) best_cost = kv.second;
+    std::mutex poll_mutex;
+    std::condition_variable poll_cv;
+    bool done = false;
+    std::thread poller;
+    if (best_cost)
+        poller = std::thread([&] {
+            std::unique_lock<std::mutex> lock(poll_mutex);
+            while (!poll_cv.wait_for(lock, std::chrono::milliseconds(5), [&] { return done; })) {
+                const std::string v = best_cost();
+                char* end = nullptr;
+                const double c = std::strtod(v.c_str(), &end);
+                if (end != v.c_str()) record(c);
+            }
+        });
+
+    ob::PlannerStatus status;
+    bool crashed = false;
+    try {
+        status = ss_->solve(limit);
+    } catch (const std::exception& e) {
+        crashed = true;
+        r.message = e.what();
+    }
+    const auto finished = Clock::now();
+    if (poller.joinable()) {
+        {
+            std::lock_guard<std::mutex> lock(poll_mutex);
+            done = true;
+        }
+        poll_cv.notify_all();
+        poller.join();
+    }
+    r.time = seconds(started, finished);
+    r.checks = checks_->load();
+    using S = ob::PlannerStatus;
+    const auto code = static_cast<S::StatusType>(status);
+    if (crashed || code == S::CRASH)
+        r.status = "crash";
+    else if (code == S::EXACT_SOLUTION && ss_->haveExactSolutionPath())
+        r.status = "exact";
+    else if ((code == S::EXACT_SOLUTION || code == S::APPROXIMATE_SOLUTION) && ss_->haveSolutionPath())
+        r.status = "approximate";
+    else if (code == S::INVALID_START)
+        r.status = "invalid_start";
+    else if (code == S::INVALID_GOAL)
+        r.status = "invalid_goal";
+    else
+        r.status = "timeout";
+    if (r.status == "exact" || r.status == "approximate") {
+        og::PathGeometric& path = ss_->getSolutionPath();
+        r.length = path.length();
+        if (r.status == "exact") {
+            r.goal_distance = 0.0;
+        } else {
+            const double d = pdef->getSolutionDifference();
+            if (std::isfinite(d) && d >= 0) r.goal_distance = d;
+        }
+        if (r.status == "exact" && simplify) {
+            og::PathSimplifier simplifier(ss_->getSpaceInformation());
+            simplifier.simplify(path, simplify_time);
+            r.simplified_length = path.length();
+        }
+        r.duration = pathDuration(path, problem_.velocity);
+    }
+    {
+        std::lock_guard<std::mutex> lock(cost_mutex_);
+        for (const auto& c : costs_)
+            if (c.first <= r.time) r.cost_over_time.push_back(c);
+    }
+    // the solution the planner handed over last is the best one found
+    if (record_costs && r.status == "exact" &&
+        (r.cost_over_time.empty() || *r.length < r.cost_over_time.back().second - 1e-12))
+        r.cost_over_time.emplace_back(r.time, *r.length);
+    pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
+    return r;
+}
+
+}  // namespace hp

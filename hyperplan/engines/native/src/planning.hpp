@@ -1,0 +1,85 @@
+// Planning with OMPL on a World: planners by name, ParamSet parameters,
+// projections, one run at a time (the Python side loops over runs, as the
+// Python engine does, so finished runs reach the caller at once).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "world.hpp"
+
+namespace hp {
+
+struct ParamInfo {
+    std::string name;
+    std::string type;   // bool, int, uint, float, string
+    std::string range;  // OMPL's range suggestion
+    std::string value;  // OMPL's default
+};
+
+struct PlannerInfo {
+    std::string name;
+    std::vector<ParamInfo> params;
+    bool projection = false;  // takes a projection evaluator
+    bool optimizing = false;  // OMPL's PlannerSpecs::optimizingPaths
+    bool multithreaded = false;
+};
+
+std::vector<std::string> plannerNames();
+PlannerInfo plannerInfo(const std::string& name);
+ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
+bool usesProjection(const std::string& name);
+void setProjection(const std::string& name, const ompl::base::PlannerPtr& planner,
+                   const ompl::base::ProjectionEvaluatorPtr& projection);
+
+struct RunResult {
+    std::string status;  // exact, approximate, timeout, crash, invalid_start, invalid_goal
+    double time = 0.0;
+    std::optional<double> length, simplified_length, duration, goal_distance;
+    std::vector<std::pair<double, double>> cost_over_time;
+    std::uint64_t checks = 0;
+    std::string message;  // what a crash said
+};
+
+struct ProblemSpec {
+    std::vector<double> lower, upper, start, goal, velocity;
+    double segment_fraction = 0.005;
+    std::vector<unsigned int> projection_joints;
+};
+
+class Planning {
+public:
+    // mode_speed: the first solution ends a run (cost threshold +inf);
+    // otherwise the run goes on until its time is up (threshold 0).
+    Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& planner,
+             const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
+             bool mode_speed);
+
+    // record_costs: keep the best cost over time (intermediate-solution
+    // callback, and OMPL's "best cost" progress property polled meanwhile)
+    RunResult run(double limit, bool simplify, double simplify_time, bool record_costs);
+
+    std::vector<std::string> progressProperties() const;
+
+private:
+    std::shared_ptr<const World> world_;
+    ProblemSpec problem_;
+    std::shared_ptr<ompl::geometric::SimpleSetup> ss_;
+    ompl::base::PlannerPtr planner_;
+    std::shared_ptr<std::atomic<std::uint64_t>> checks_;
+    std::mutex cost_mutex_;
+    std::vector<std::pair<double, double>> costs_;
+};
+
+}  // namespace hp
