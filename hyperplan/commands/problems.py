@@ -1,0 +1,64 @@
+"""``hyperplan problems generate|import-mbm``: make problem sets (scene classes, MotionBenchMaker's)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def register(sub) -> None:
+    p = sub.add_parser("problems", help="generate problem sets from scene classes, or import MotionBenchMaker's")
+    psub = p.add_subparsers(dest="problems_command", metavar="ACTION")
+
+    g = psub.add_parser("generate", help="sample instances of a scene class (start home, goal by IK, RRTConnect-checked)")
+    g.add_argument("--robot", required=True, help="robot key of the class file's robots: (fetch, baxter)")
+    g.add_argument("--class", dest="class_name", required=True,
+                   help="class name (scenes/classes/NAME.yaml: box, shelf, table, tall, narrow) or a class file")
+    g.add_argument("--count", type=int, default=20, help="instances to keep (default 20)")
+    g.add_argument("--seed", type=int, default=0, help="random seed (default 0); same seed, same files")
+    g.add_argument("--out", required=True, help="output folder (created; a previous generated set there is replaced)")
+    g.add_argument("--solve-time", type=float, default=10.0,
+                   help="seconds RRTConnect gets to solve an instance, else it is dropped (default 10)")
+    g.add_argument("--ik-restarts", type=int, default=100, help="random IK restarts per attempt (default 100)")
+    g.add_argument("--max-attempts", type=int, default=None,
+                   help="give up after this many sampled scenes (default max(100, 25 x count))")
+    g.add_argument("--moveit", action="store_true", help="also write MoveIt scene/request YAML under moveit/")
+    g.set_defaults(func=run_generate)
+
+    m = psub.add_parser("import-mbm", help="turn MotionBenchMaker's published problems into problem files")
+    m.add_argument("--robot", required=True, help="fetch, baxter, panda or ur5 (the cached model's folder)")
+    m.add_argument("--class", dest="class_name", default=None,
+                   help="our class name (box, shelf, table, tall, narrow) or an MBM set name; default: all sets")
+    m.add_argument("--out", default=None, help="output folder (default: mbm/ROBOT)")
+    m.add_argument("--robot-file", default=None, help="robot YAML to plan with (default: robots/ROBOT.yaml)")
+    m.add_argument("--limit", type=int, default=None, help="import only the first N problems of each set")
+    m.add_argument("--check", action="store_true", help="also report how many starts and goals are valid for us")
+    m.set_defaults(func=run_import)
+
+    def no_action(args):
+        p.print_help()
+        return 2
+
+    p.set_defaults(func=no_action)
+
+
+def run_generate(args) -> int:
+    from ..problems.generate import Settings, generate
+    s = Settings(robot=args.robot, class_name=args.class_name, count=args.count, seed=args.seed,
+                 out=Path(args.out), solve_time=args.solve_time, ik_restarts=args.ik_restarts,
+                 max_attempts=args.max_attempts, moveit=args.moveit)
+    m = generate(s)
+    print(f"{len(m['instances'])} problems in {args.out} ({m['attempts']} attempts)")
+    return 0
+
+
+def run_import(args) -> int:
+    from ..problems.mbm_import import import_mbm
+    out = Path(args.out) if args.out else Path("mbm") / args.robot
+    summary = import_mbm(args.robot, out, class_name=args.class_name, robot_file=args.robot_file,
+                         limit=args.limit, check=args.check)
+    for name, info in summary.items():
+        line = f"{name}: {info['count']} problems in {info['folder']}"
+        if "valid" in info:
+            line += f" ({info['valid']} valid at start and goal for us)"
+        print(line)
+    return 0
