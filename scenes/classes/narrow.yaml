@@ -41,3 +41,7 @@ robots:
     robot: ../../robots/baxter_left.yaml
     base_offset: {position: [0.1, 0, -0.7]}
     ee_offset: {position: [0, 0, -0.25], orientation: [0, -0.707, 0, 0.707]}
+    # The deep row (x = 1.1, grasp pose 1.25 m ahead) is at the edge of Baxter's
+    # reach (Can1 never reachable, the others in 20-50 % of variations before
+    # collisions); Baxter takes the front row, as for shelf and tall.
+    grasp_objects: [Can2, Can4, Can6, Can8, Can10]

@@ -27,3 +27,8 @@ robots:
     robot: ../../robots/baxter_left.yaml
     base_offset: {position: [0.4, 0, -0.7]}
     ee_offset: {position: [0, 0, -0.25], orientation: [0, -0.707, 0, 0.707]}
+    # Can1 stands 1.3 m ahead of Baxter's base here: its grasp pose (1.35 m) is
+    # beyond the arm's ~1.25 m horizontal reach but for a few variations, and
+    # none of those passed the checks in a trial (0 of 18 attempts). Baxter
+    # takes the front can, as MBM's own published Baxter sets do (see tall.yaml).
+    grasp_objects: [Can3]

@@ -35,3 +35,7 @@ robots:
     robot: ../../robots/baxter_left.yaml
     base_offset: {position: [0.5, 0, -1]}
     ee_offset: {position: [0, 0, -0.25], orientation: [0, -0.707, 0, 0.707]}
+    # The deep column is 1.4 m ahead of Baxter here (grasp pose 1.45 m, out of
+    # reach). MBM's published Baxter sets (bookshelf_tall_both_arms easy, medium,
+    # hard: 1,800 goals) all grasp the front column Can3/6/9 (easy_queries_tall).
+    grasp_objects: [Can3, Can6, Can9]
