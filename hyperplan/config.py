@@ -13,6 +13,7 @@
     output: ../runs/quickstart         # where the SQLite store and reports go
     representation: mesh               # mesh | octomap
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
+    executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
 
 Paths are relative to the config file. Every field is checked; unknown keys
 are errors that list the known ones.
@@ -33,7 +34,8 @@ from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction"}
+              "simplify_time", "segment_fraction", "executor"}
+EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
                "bandwidth_factor", "min_bandwidth"}
@@ -68,6 +70,8 @@ class RunConfig:
     simplify_time: float
     segment_fraction: float
     robot: str | None = None
+    executor: str = "local"
+    scheduler: str | None = None
     raw: dict[str, Any] = field(default_factory=dict)
 
     def fingerprint_dict(self) -> dict[str, Any]:
@@ -167,6 +171,14 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     output = base / f.str("output", default=f"../runs/{path.stem}")
     representation = f.str("representation", default="mesh", choices=["mesh", "octomap"])
     memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
+    ef = f.sub("executor", default={})
+    ef.reject_unknown({"kind", "scheduler"})
+    executor = ef.str("kind", default="local", choices=list(EXECUTORS))
+    scheduler = ef.str("scheduler", default=None)
+    if executor == "dask" and not scheduler:
+        raise ef.error("scheduler", "missing: the Dask scheduler's address, e.g. tcp://host:8786")
+    if executor == "local" and scheduler:
+        raise ef.error("scheduler", "is for kind: dask")
     robot = f.str("robot", default=None)
     if robot is not None:
         robot = str((base / robot).resolve())
@@ -179,4 +191,4 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, raw=dict(f.data))
+        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data))
