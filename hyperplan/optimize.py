@@ -157,13 +157,14 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
     progress.done = finished_before
     own_executor = executor is None
     if own_executor:
-        from .executors.local import LocalExecutor
-        executor = LocalExecutor(cfg.workers, cfg.engine, cfg.memory_limit_mb)
+        from .executors import make_executor
+        executor = make_executor(cfg)
+    slots = getattr(executor, "slots", cfg.workers)
     running: dict[cf.Future, OptJob] = {}
     evaluations = 0
     try:
         while True:
-            while len(running) < cfg.workers and (max_evaluations is None or evaluations + len(running) < max_evaluations):
+            while len(running) < slots and (max_evaluations is None or evaluations + len(running) < max_evaluations):
                 job = rerun.pop(0) if rerun else opt.ask()
                 if job is None:
                     break

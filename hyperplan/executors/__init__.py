@@ -14,3 +14,12 @@ MEMOUT        the worker ran out of its memory limit                  +inf (wors
 The store keeps non-SUCCESS evaluations with a NULL loss and the records
 that arrived before the end.
 """
+
+
+def make_executor(cfg, workers: int | None = None):
+    """The executor a run config asks for (``executor.kind``)."""
+    if cfg.executor == "dask":
+        from .dask import DaskExecutor
+        return DaskExecutor(cfg.scheduler, engine=cfg.engine, memory_limit_mb=cfg.memory_limit_mb)
+    from .local import LocalExecutor
+    return LocalExecutor(workers or cfg.workers, cfg.engine, cfg.memory_limit_mb)

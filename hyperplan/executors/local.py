@@ -27,6 +27,11 @@ class LocalExecutor:
             self._free.put(w)
         self._pool = cf.ThreadPoolExecutor(max_workers=n, thread_name_prefix="hyperplan-worker")
 
+    @property
+    def slots(self) -> int:
+        """How many jobs can run at once."""
+        return self.n
+
     def _run(self, job: Job) -> Outcome:
         worker = self._free.get()
         try:
