@@ -1,0 +1,112 @@
+"""Generation: deterministic for a seed, goals on the grasp target, MoveIt export, bounded failure."""
+
+import filecmp
+
+import numpy as np
+import pytest
+
+pytest.importorskip("ompl")
+
+from hyperplan.cli import main  # noqa: E402
+from hyperplan.errors import UserError  # noqa: E402
+from hyperplan.ik import pose_error  # noqa: E402
+from hyperplan.problem import load_problem  # noqa: E402
+from hyperplan.problems.classes import grasp_target, load_class  # noqa: E402
+from hyperplan.problems.generate import Settings, generate  # noqa: E402
+from hyperplan.robot.model import RobotModel  # noqa: E402
+from hyperplan.yamlio import load_yaml  # noqa: E402
+
+# A small, easy class: a can on a low table in front of Fetch, grasped from the front.
+EASY = """
+name: easy
+objects:
+  - {{name: top, box: [0.5, 0.8, 0.04], position: [0.95, 0, 0.6]}}
+  - {{name: Can1, cylinder: {{radius: 0.03, length: 0.12}}, position: [0.8, 0, 0.68]}}
+variation:
+  scene: {{position: [0.05, 0.05, 0.05], rpy: [0, 0, 0.3]}}
+  objects:
+    - {{names: [Can1], position: [0.03, 0.1, 0]}}
+grasp:
+  objects: [Can1]
+  offset: {{position: [-0.2, 0, 0.02]}}
+robots:
+  fetch: {{robot: {robot}}}
+"""
+
+
+@pytest.fixture()
+def easy_class(tmp_path, root):
+    p = tmp_path / "easy.yaml"
+    p.write_text(EASY.format(robot=root / "robots" / "fetch.yaml"))
+    return p
+
+
+def _generate(easy_class, out, **kw):
+    s = Settings(robot="fetch", class_name=str(easy_class), count=2, seed=7, out=out, solve_time=5.0,
+                 ik_restarts=20, **kw)
+    return generate(s, log=lambda msg: None)
+
+
+def test_same_seed_same_files(easy_class, tmp_path):
+    a, b = tmp_path / "one" / "set", tmp_path / "two" / "set"
+    _generate(easy_class, a)
+    _generate(easy_class, b)
+    names = sorted(p.name for p in a.iterdir())
+    assert names == sorted(p.name for p in b.iterdir())
+    assert {"problem0001.yaml", "problem0002.yaml", "scene0001.yaml", "scene0002.yaml",
+            "manifest.yaml", "README.md"} <= set(names)
+    match, mismatch, errors = filecmp.cmpfiles(a, b, names, shallow=False)
+    assert not mismatch and not errors
+    # another seed gives other scenes
+    c = tmp_path / "three" / "set"
+    s = Settings(robot="fetch", class_name=str(easy_class), count=1, seed=8, out=c, solve_time=5.0,
+                 ik_restarts=20)
+    generate(s, log=lambda msg: None)
+    assert (c / "scene0001.yaml").read_text() != (a / "scene0001.yaml").read_text()
+
+
+def test_goal_reaches_the_grasp_target_and_moveit_export_matches(easy_class, tmp_path):
+    out = tmp_path / "set"
+    m = _generate(easy_class, out, moveit=True)
+    cls = load_class(easy_class)
+    placement = cls.placement("fetch")
+    for inst in m["instances"]:
+        prob = load_problem(out / inst["problem"])
+        model = RobotModel(prob.robot)
+        checker = model.checker(prob.scene.obstacles)
+        assert checker.is_valid(prob.start) and checker.is_valid(prob.goal)
+        obj = next(o for o in prob.scene.obstacles if o.name == inst["target"])
+        target = grasp_target(obj.pose, cls.grasp_offset, placement.ee_offset)
+        dp, dr = pose_error(model.end_effector_pose(prob.goal)[0], target)
+        assert dp <= cls.position_tolerance and dr <= cls.orientation_tolerance
+        # the same problem through MoveIt's files
+        mv = out / "moveit" / "problem.yaml"
+        mv.write_text(f"robot: {prob.robot.file}\nscene: {inst['moveit'][0].split('/')[-1]}\n"
+                      f"request: {inst['moveit'][1].split('/')[-1]}\n")
+        other = load_problem(mv)
+        assert np.allclose(other.start, prob.start) and np.allclose(other.goal, prob.goal)
+        assert [o.name for o in other.scene.obstacles] == [o.name for o in prob.scene.obstacles]
+        for o1, o2 in zip(other.scene.obstacles, prob.scene.obstacles):
+            assert np.allclose(o1.pose, o2.pose, atol=1e-5) and o1.shape.kind == o2.shape.kind
+            assert np.allclose(o1.shape.size, o2.shape.size)
+        mv.unlink()
+
+
+def test_unreachable_target_ends_with_a_clear_error(tmp_path, root):
+    far = tmp_path / "far.yaml"
+    far.write_text(EASY.format(robot=root / "robots" / "fetch.yaml").replace("[0.8, 0, 0.68]", "[4.0, 0, 0.68]"))
+    with pytest.raises(UserError, match=r"only 0 of 1 instances after 2 attempts \(rejected: 2 no ik\)"):
+        generate(Settings(robot="fetch", class_name=str(far), count=1, seed=0, out=tmp_path / "o",
+                          max_attempts=2, ik_restarts=2), log=lambda msg: None)
+    assert load_yaml(tmp_path / "o" / "manifest.yaml")["rejected"]["no_ik"] == 2
+
+
+def test_cli_errors_are_user_errors(tmp_path, capsys):
+    assert main(["problems", "generate", "--robot", "fetch", "--class", "kitchen", "--out", str(tmp_path / "x")]) == 2
+    assert "unknown class 'kitchen'" in capsys.readouterr().err
+    assert main(["problems", "generate", "--robot", "panda", "--class", "box", "--out", str(tmp_path / "x")]) == 2
+    assert "no placement for robot 'panda'" in capsys.readouterr().err
+    (tmp_path / "busy").mkdir()
+    (tmp_path / "busy" / "notes.txt").write_text("mine")
+    assert main(["problems", "generate", "--robot", "fetch", "--class", "box", "--out", str(tmp_path / "busy")]) == 2
+    assert "not a generated set" in capsys.readouterr().err
