@@ -51,7 +51,12 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
     from .errors import UserError
     from .job import Job
 
-    engine = get_engine(engine_name)
+    try:
+        engine = get_engine(engine_name)
+    except UserError as exc:
+        send({"type": "error", "id": None, "message": str(exc), "kind": "user"})
+        out.flush()
+        os._exit(2)
     send({"type": "ready", "pid": os.getpid(), "engine": engine.name})
     for line in sys.stdin:
         line = line.strip()

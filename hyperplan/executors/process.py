@@ -72,6 +72,9 @@ class WorkerProcess:
         self._stderr_tail.clear()
         threading.Thread(target=self._drain_stderr, args=(self._proc,), daemon=True).start()
         msg = self._read_message(time.monotonic() + STARTUP_LIMIT)
+        if isinstance(msg, dict) and msg.get("type") == "error" and msg.get("kind") == "user":
+            self.kill()
+            raise UserError(msg["message"])
         if msg is None or msg is _EOF or msg.get("type") != "ready":
             tail = self.stderr_tail()
             self.kill()
