@@ -1,0 +1,23 @@
+# box class, instance 2 for fetch: made by `hyperplan problems generate` (seed 0, attempt 2); see manifest.yaml
+id: fetch-box-0002
+robot: ../../../../robots/fetch.yaml
+scene: scene0002.yaml
+start:
+  torso_lift_joint: 0.1
+  shoulder_pan_joint: 1.32
+  shoulder_lift_joint: 1.4
+  upperarm_roll_joint: -0.2
+  elbow_flex_joint: 1.72
+  forearm_roll_joint: 0.0
+  wrist_flex_joint: 1.66
+  wrist_roll_joint: 0.0
+goal:
+  torso_lift_joint: 0.384939
+  shoulder_pan_joint: -0.94875
+  shoulder_lift_joint: -0.242254
+  upperarm_roll_joint: -2.415526
+  elbow_flex_joint: -0.877295
+  forearm_roll_joint: -0.782314
+  wrist_flex_joint: -1.153902
+  wrist_roll_joint: -2.954475
+description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'
