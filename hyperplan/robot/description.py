@@ -136,7 +136,7 @@ def root_link(joints: list[URDFJoint], links: list[str]) -> str:
     return roots[0]
 
 
-def load_robot(path: str | Path) -> RobotDescription:
+def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescription:
     path = Path(path)
     f = Fields(load_yaml(path), path)
     f.reject_unknown(ROBOT_FIELDS)
@@ -219,6 +219,8 @@ def load_robot(path: str | Path) -> RobotDescription:
         if not srdf_path:
             raise f.error("allowed_collisions", "'srdf' needs an srdf file")
         pairs = set(srdf_pairs)
+    elif allowed_spec is None and not require_allowed:
+        pairs = set()
     elif allowed_spec is None:
         raise f.error("allowed_collisions",
                       "missing: no SRDF; compute pairs with `hyperplan robot allowed-collisions` and list them")
