@@ -168,7 +168,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     space = _space(f.get("space", "speed.yaml"), f, base)
     engine = f.str("engine", default="auto", choices=["auto", "python", "native"])
     workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
-    output = base / f.str("output", default=f"../runs/{path.stem}")
+    output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
     representation = f.str("representation", default="mesh", choices=["mesh", "octomap"])
     memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
     ef = f.sub("executor", default={})
