@@ -1,0 +1,23 @@
+# table class, instance 16 for fetch: made by `hyperplan problems generate` (seed 0, attempt 28); see manifest.yaml
+id: fetch-table-0016
+robot: ../../../../robots/fetch.yaml
+scene: scene0016.yaml
+start:
+  torso_lift_joint: 0.1
+  shoulder_pan_joint: 1.32
+  shoulder_lift_joint: 1.4
+  upperarm_roll_joint: -0.2
+  elbow_flex_joint: 1.72
+  forearm_roll_joint: 0.0
+  wrist_flex_joint: 1.66
+  wrist_roll_joint: 0.0
+goal:
+  torso_lift_joint: 0.057658
+  shoulder_pan_joint: -1.044266
+  shoulder_lift_joint: 0.810289
+  upperarm_roll_joint: -1.325891
+  elbow_flex_joint: -2.117581
+  forearm_roll_joint: -0.537582
+  wrist_flex_joint: 1.35384
+  wrist_roll_joint: 1.009927
+description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

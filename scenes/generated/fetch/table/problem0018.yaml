@@ -1,0 +1,23 @@
+# table class, instance 18 for fetch: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
+id: fetch-table-0018
+robot: ../../../../robots/fetch.yaml
+scene: scene0018.yaml
+start:
+  torso_lift_joint: 0.1
+  shoulder_pan_joint: 1.32
+  shoulder_lift_joint: 1.4
+  upperarm_roll_joint: -0.2
+  elbow_flex_joint: 1.72
+  forearm_roll_joint: 0.0
+  wrist_flex_joint: 1.66
+  wrist_roll_joint: 0.0
+goal:
+  torso_lift_joint: 0.329185
+  shoulder_pan_joint: 1.486783
+  shoulder_lift_joint: 1.293556
+  upperarm_roll_joint: -0.795492
+  elbow_flex_joint: 1.822678
+  forearm_roll_joint: 1.282668
+  wrist_flex_joint: -0.537862
+  wrist_roll_joint: 1.676755
+description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

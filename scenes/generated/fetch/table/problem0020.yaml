@@ -1,0 +1,23 @@
+# table class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 33); see manifest.yaml
+id: fetch-table-0020
+robot: ../../../../robots/fetch.yaml
+scene: scene0020.yaml
+start:
+  torso_lift_joint: 0.1
+  shoulder_pan_joint: 1.32
+  shoulder_lift_joint: 1.4
+  upperarm_roll_joint: -0.2
+  elbow_flex_joint: 1.72
+  forearm_roll_joint: 0.0
+  wrist_flex_joint: 1.66
+  wrist_roll_joint: 0.0
+goal:
+  torso_lift_joint: 0.125868
+  shoulder_pan_joint: 0.901596
+  shoulder_lift_joint: -0.256372
+  upperarm_roll_joint: -2.101673
+  elbow_flex_joint: -2.233486
+  forearm_roll_joint: 3.141593
+  wrist_flex_joint: -1.755724
+  wrist_roll_joint: -0.986641
+description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'
