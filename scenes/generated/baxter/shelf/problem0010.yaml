@@ -1,0 +1,21 @@
+# shelf class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+id: baxter-shelf-0010
+robot: ../../../../robots/baxter_left.yaml
+scene: scene0010.yaml
+start:
+  left_s0: -0.00345
+  left_s1: 0.01189
+  left_e0: 0.00422
+  left_e1: 1.39861
+  left_w0: 0.01457
+  left_w1: 0.23892
+  left_w2: 0.00077
+goal:
+  left_s0: -1.393983
+  left_s1: -0.384708
+  left_e0: 2.220632
+  left_e1: 1.886051
+  left_w0: 1.589268
+  left_w1: -0.508591
+  left_w2: -2.598294
+description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'
