@@ -10,6 +10,9 @@ def register(sub) -> None:
     p.add_argument("config", metavar="CONFIG.yaml")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: config, else cores)")
     p.add_argument("--output", default=None, help="output directory (default: the config's)")
+    p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
+                   help="run the evaluations on this Dask scheduler's workers, e.g. tcp://host:8786 "
+                        "(overrides the config's executor)")
     p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
     p.add_argument("--no-baseline", action="store_true",
                    help="skip re-evaluating the best configuration against default RRTConnect at the end")
@@ -29,6 +32,9 @@ def run(args) -> int:
         cfg.workers = args.workers
     if args.output:
         cfg.output = Path(args.output)
+    if args.dask_scheduler:
+        cfg.executor = "dask"
+        cfg.scheduler = args.dask_scheduler
     print(f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
           f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), {cfg.workers} worker(s), "
           f"output {cfg.output}")
