@@ -145,6 +145,8 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
     cfg.output.mkdir(parents=True, exist_ok=True)
     store = open_study(cfg.output, cfg.fingerprint_dict(), FINGERPRINT_KEYS, config_file=cfg.file,
                        force_new=force_new)
+    from .evaluate import write_run_config
+    write_run_config(cfg)  # run.yaml (paths absolute): what evaluate, report and portfolio read back
     opt = make_optimizer(cfg, space)
     events = store.events()
     opt.replay(events)
