@@ -1,0 +1,67 @@
+"""``hyperplan evaluate RUN_DIR``: Table I (optimized vs baseline, octomap, generalization)."""
+
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    p = sub.add_parser("evaluate", help="the paper's Table I row: optimized vs baseline, octomaps, "
+                                        "other problems of the class and of other classes")
+    p.add_argument("run_dir", metavar="RUN_DIR", nargs="?",
+                   help="an optimize output directory (with run.yaml and best.yaml)")
+    p.add_argument("--config", metavar="BEST.yaml", default=None,
+                   help="the planner configuration to evaluate (default: the run's best.yaml)")
+    p.add_argument("--run-config", metavar="CONFIG.yaml", default=None,
+                   help="the run config (problems, loss, engine); default: RUN_DIR/run.yaml")
+    p.add_argument("--budget", type=float, default=None, help="test budget t in seconds per problem "
+                                                               "(default: the run's max budget)")
+    p.add_argument("--within-class", action="store_true",
+                   help="also the other problem files in the training problems' folders")
+    p.add_argument("--across-classes", action="store_true",
+                   help="also every other problem of the same robot under --generated-root")
+    p.add_argument("--generated-root", default=None,
+                   help="where --across-classes looks for problems (default: scenes/generated)")
+    p.add_argument("--no-octomap", action="store_true", help="skip the octomap columns")
+    p.add_argument("--resolution", type=float, default=None,
+                   help="octomap resolution in metres (default: the run's octomap_resolution, 0.02)")
+    p.add_argument("--na-threshold", type=float, default=600.0,
+                   help="losses above this print as N/A (default 600, as in the paper)")
+    p.add_argument("--label", default=None, help="the table row's problem class (default: from the "
+                                                 "training problems' folder, else the run's name)")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: the run's)")
+    p.add_argument("--output", default=None,
+                   help="where the store and tables go (default: RUN_DIR/evaluate)")
+    p.add_argument("--force-new", action="store_true", help="start the evaluation store over")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from ..errors import UserError
+    from ..evaluate import EVAL_DIR, best_of_run, evaluate, load_run, print_summary, write_tables
+    if args.run_dir is None and (args.config is None or args.run_config is None):
+        raise UserError("give RUN_DIR, or --config BEST.yaml with --run-config CONFIG.yaml")
+    cfg = load_run(args.run_dir, args.run_config)
+    if args.workers is not None:
+        if args.workers < 1:
+            raise UserError(f"--workers: expected at least 1, got {args.workers}")
+        cfg.workers = args.workers
+    if args.resolution is not None:
+        if not args.resolution > 0:
+            raise UserError(f"--resolution: expected a positive size in metres, got {args.resolution}")
+        cfg.octomap_resolution = args.resolution
+    if args.config:
+        from ..config_file import read_planner_config
+        planner, params = read_planner_config(args.config)
+        config = {"planner": planner, **params}
+    else:
+        config = best_of_run(args.run_dir)
+    out = Path(args.output) if args.output else Path(cfg.output) / EVAL_DIR
+    ev = evaluate(cfg, config, budget=args.budget, within_class=args.within_class,
+                  across_classes=args.across_classes, generated_root=args.generated_root,
+                  octomap=not args.no_octomap, store_dir=out, na_threshold=args.na_threshold,
+                  label=args.label, force_new=args.force_new)
+    files = write_tables([ev], out)
+    print_summary(ev)
+    print(f"written: {files['markdown']}, {files['csv']}, {files['json']}")
+    return 0
