@@ -10,7 +10,12 @@ this module: the two libompl builds share symbol names.
 
 from __future__ import annotations
 
-from . import _native  # noqa: F401 - ImportError here means "not built"
+try:
+    from . import _native  # noqa: F401
+except ImportError as exc:  # not built: the build found no OMPL/FCL/OctoMap, or a pure-Python install
+    raise ImportError("the extension hyperplan.engines.native._native is not built (install libompl-dev "
+                      "libfcl-dev liboctomap-dev libeigen3-dev, then reinstall the package): "
+                      f"{exc}") from exc
 from .engine import NativeEngine, NativePrepared, native_registry, robot_arrays
 
 __all__ = ["NativeEngine", "NativePrepared", "native_registry", "robot_arrays"]

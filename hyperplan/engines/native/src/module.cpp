@@ -255,5 +255,6 @@ PYBIND11_MODULE(_native, m) {
              },
              py::arg("limit"), py::arg("simplify") = false, py::arg("simplify_time") = 1.0,
              py::arg("record_costs") = false, "One planning run of at most limit seconds (the GIL is released)")
-        .def_property_readonly("progress_properties", &hp::Planning::progressProperties);
+        .def_property_readonly("progress_properties", &hp::Planning::progressProperties)
+        .def("param_values", &hp::Planning::paramValues, "The planner's parameters as OMPL reports them");
 }

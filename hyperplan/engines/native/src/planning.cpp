@@ -117,7 +117,16 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     planner_ = allocatePlanner(name, si);
     std::vector<std::string> names;
     planner_->params().getParamNames(names);
-    for (const auto& kv : params) {
+    // Some setters depend on others: LazyPRM's max_nearest_neighbors builds its connection
+    // strategy from the range as it is at that moment (0 before setup: no edges at all), and
+    // setting range afterwards resets the strategy. So range goes first, and every value is set
+    // again once the planner is set up.
+    std::vector<std::pair<std::string, std::string>> ordered;
+    for (const auto& kv : params)
+        if (kv.first == "range") ordered.push_back(kv);
+    for (const auto& kv : params)
+        if (kv.first != "range") ordered.push_back(kv);
+    for (const auto& kv : ordered) {
         if (!planner_->params().hasParam(kv.first))
             throw std::invalid_argument("planner " + name + " has no parameter '" + kv.first + "'; valid: " +
                                         join(names));
@@ -150,11 +159,18 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     ss_->setPlanner(planner_);
     // setup() before any clear(): AITstar::clear() on a planner that was never set up crashes (OMPL 1.5.2)
     ss_->setup();
+    for (const auto& kv : ordered) planner_->params().setParam(kv.first, kv.second);
 }
 
 std::vector<std::string> Planning::progressProperties() const {
     std::vector<std::string> out;
     for (const auto& kv : planner_->getPlannerProgressProperties()) out.push_back(kv.first);
+    return out;
+}
+
+std::map<std::string, std::string> Planning::paramValues() const {
+    std::map<std::string, std::string> out;
+    planner_->params().getParams(out);
     return out;
 }
 
@@ -171,7 +187,8 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
         if (!std::isfinite(cost)) return;
         const double t = seconds(started, Clock::now());
         std::lock_guard<std::mutex> lock(cost_mutex_);
-        if (costs_.empty() || cost < costs_.back().second - 1e-12) costs_.emplace_back(t, cost);
+        // a better solution, not the same one reported twice (callback and poller)
+        if (costs_.empty() || cost < costs_.back().second * (1.0 - 1e-9)) costs_.emplace_back(t, cost);
     };
     auto pdef = ss_->getProblemDefinition();
     if (record_costs)
@@ -259,7 +276,7 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
     }
     // the solution the planner handed over last is the best one found
     if (record_costs && r.status == "exact" &&
-        (r.cost_over_time.empty() || *r.length < r.cost_over_time.back().second - 1e-12))
+        (r.cost_over_time.empty() || *r.length < r.cost_over_time.back().second * (1.0 - 1e-9)))
         r.cost_over_time.emplace_back(r.time, *r.length);
     pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
     return r;

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -71,6 +72,8 @@ public:
     RunResult run(double limit, bool simplify, double simplify_time, bool record_costs);
 
     std::vector<std::string> progressProperties() const;
+    // the planner's parameters as OMPL reports them now
+    std::map<std::string, std::string> paramValues() const;
 
 private:
     std::shared_ptr<const World> world_;
