@@ -1,0 +1,222 @@
+"""Helper process for tests/engines/test_native.py: one engine per process.
+
+    python tests/engines/native_probe.py COMMAND '<json arguments>'
+
+prints one JSON object on its last line of stdout. The test process itself
+never loads the native extension, because other tests load the ``ompl``
+wheel there and the two libompl builds must not meet in one process.
+
+Commands:
+- ``available``: whether the extension imports (and why not);
+- ``validity``: native vs :class:`~hyperplan.robot.collision.CollisionChecker`
+  (python-fcl, which can share a process with the native engine's libfcl)
+  on random configurations: verdicts, FK, self pairs;
+- ``registry``: planners and parameters, and the errors for bad ones;
+- ``plan``: run a job with an engine chosen by name, return its records.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+
+def available(_args):
+    try:
+        from hyperplan.engines.native import _native
+    except ImportError as exc:
+        return {"available": False, "reason": str(exc)}
+    return {"available": True, "ompl": _native.OMPL_VERSION}
+
+
+def validity(args):
+    """``cases``: [[robot yaml, scene yaml], ...]; ``n`` random configurations each."""
+    from hyperplan.engines.native import _native, robot_arrays
+    from hyperplan.engines.native.engine import obstacle_dicts
+    from hyperplan.robot.description import load_robot
+    from hyperplan.robot.model import RobotModel
+    from hyperplan.scene.scene import load_scene
+
+    out = []
+    models = {}
+    for robot_file, scene_file in args["cases"]:
+        if robot_file not in models:
+            desc = load_robot(ROOT / robot_file)
+            model = RobotModel(desc)
+            arrays = robot_arrays(desc, geometries=model.geometries)
+            models[robot_file] = (desc, model, arrays, _native.Robot(**arrays))
+        desc, model, arrays, robot = models[robot_file]
+        scene = load_scene(ROOT / scene_file)
+        checker = model.checker(scene.obstacles)
+        world = _native.World(robot, obstacle_dicts(scene.obstacles))
+        rng = np.random.default_rng(args.get("seed", 0))
+        q = rng.uniform(desc.lower, desc.upper, size=(args["n"], desc.dof))
+        t0 = time.perf_counter()
+        native = world.is_valid_many(q)
+        t1 = time.perf_counter()
+        python = np.array([checker.is_valid(x) for x in q])
+        t2 = time.perf_counter()
+        bad = np.nonzero(native != python)[0]
+        fk = float(np.abs(robot.frames(q[:2000]) - checker.kin.frames(q[:2000])).max())
+        ee = float(np.abs(robot.end_effector(q[:2000]) - model.end_effector_pose(q[:2000])).max())
+        single = [bool(world.is_valid(x)) for x in q[:200]]
+        contacts = [world.contact(x) for x in q[:200]]
+        out.append({
+            "robot": robot_file, "scene": scene_file,
+            "n": int(len(q)), "mismatches": int(len(bad)),
+            "first_mismatch": q[bad[0]].tolist() if len(bad) else None,
+            "valid_fraction": float(native.mean()), "python_valid_fraction": float(python.mean()),
+            "fk_max_diff": fk, "ee_max_diff": ee,
+            "same_self_pairs": bool(np.array_equal(arrays["self_pairs"], checker._self_pairs)),
+            "single_matches_batch": single == native[:200].tolist(),
+            "contact_matches_verdict": [c is None for c in contacts] == native[:200].tolist(),
+            "native_rate": len(q) / (t1 - t0), "python_rate": len(q) / (t2 - t1),
+            "static_collisions": list(world.static_collisions), "python_static": list(checker.static_collisions),
+        })
+    return {"cases": out}
+
+
+def octree_data(points, resolution: float, depth: int = 12, tree_depth: int = 16):
+    """OctoMap binary data (what ``fcl.OcTree(resolution, data)`` reads) for occupied cubes.
+
+    Each point occupies the cube of the depth-``depth`` node containing it
+    (side ``resolution * 2 ** (tree_depth - depth)``). Written by hand from
+    OctoMap's format: per inner node two bytes, two bits per child (01
+    occupied leaf, 11 inner), children in depth-first order. Returns the
+    data and the number of nodes (the ``size`` of a .bt header).
+    """
+    half = 1 << (tree_depth - 1)
+    tree: dict = {}
+    for p in points:
+        key = [int(np.floor(c / resolution)) + half for c in p]
+        node = tree
+        for level in range(depth):
+            bit = tree_depth - 1 - level
+            child = sum(((key[j] >> bit) & 1) << j for j in range(3))
+            if level == depth - 1:
+                node[child] = "occupied"
+            else:
+                node = node.setdefault(child, {})
+                if node == "occupied":
+                    break
+    out = bytearray()
+    count = [1]
+
+    def write(node: dict):
+        b = [0, 0]
+        for child, sub in node.items():
+            code = 1 if sub == "occupied" else 3
+            b[child // 4] |= code << (2 * (child % 4)) if code == 3 else 1 << (2 * (child % 4) + 1)
+            count[0] += 1
+        out.extend(bytes(b))
+        for child in range(8):
+            if isinstance(node.get(child), dict):
+                write(node[child])
+
+    write(tree)
+    return bytes(out), count[0]
+
+
+def octree(args):
+    """Native vs python-fcl against the same octree: verdicts on random configurations."""
+    import fcl
+
+    from hyperplan.engines.native import _native, robot_arrays
+    from hyperplan.robot.description import load_robot
+    from hyperplan.robot.model import RobotModel
+
+    desc = load_robot(ROOT / args["robot"])
+    model = RobotModel(desc)
+    res = args["resolution"]
+    rng = np.random.default_rng(args.get("seed", 0))
+    # a slab of cubes in front of the robot and a column beside it
+    pts = [(x, y, 0.7) for x in np.arange(0.5, 1.0, 0.08) for y in np.arange(-0.4, 0.4, 0.08)]
+    pts += [(0.4, -0.5, z) for z in np.arange(0.2, 1.4, 0.08)]
+    data, size = octree_data(pts, res, depth=args.get("depth", 12))
+    # python-fcl converts the data to a vector of (signed) char
+    checker = model.checker([], fcl.OcTree(res, [v - 256 if v > 127 else v for v in data]))
+    robot = _native.Robot(**robot_arrays(desc, geometries=model.geometries))
+    bare = _native.World(robot, [], data, res)
+    header = (f"# Octomap OcTree binary file\nid OcTree\nsize {size}\nres {res}\ndata\n").encode() + data
+    with_header = _native.World(robot, [], header, 0.0)
+    q = rng.uniform(desc.lower, desc.upper, size=(args["n"], desc.dof))
+    a = bare.is_valid_many(q)
+    b = with_header.is_valid_many(q)
+    py = np.array([checker.is_valid(x) for x in q])
+    contact = next((bare.contact(x) for x in q if bare.contact(x) and "octomap" in bare.contact(x)), None)
+    return {"n": int(len(q)), "mismatches": int((a != py).sum()), "header_mismatches": int((a != b).sum()),
+            "valid_fraction": float(a.mean()), "octomap_contact": contact, "has_octree": bare.has_octree}
+
+
+def registry(_args):
+    from hyperplan.engines.native import NativeEngine
+    from hyperplan.errors import UserError
+    from hyperplan.job import Job
+
+    engine = NativeEngine()
+    reg = engine.registry()
+    out = {"planners": {n: {"params": sorted(reg.get(n).params), "projection": reg.get(n).projection,
+                             "optimizing": reg.get(n).optimizing} for n in reg.names()}}
+    problem = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
+    errors = {}
+    for key, job in {
+        "unknown_param": Job(problems=[problem], planner="RRTConnect", params={"rnage": 1.0}),
+        "bad_value": Job(problems=[problem], planner="RRT", params={"goal_bias": "lots"}),
+        "bad_projection": Job(problems=[problem], planner="KPIECE1", params={"projection": "elbow"}),
+        "unknown_planner": Job(problems=[problem], planner="RRTConect"),
+    }.items():
+        try:
+            list(engine.run(job))
+            errors[key] = None
+        except UserError as exc:
+            errors[key] = str(exc)
+    out["errors"] = errors
+    # values set by name come back from OMPL's ParamSet
+    prep = engine.prepare(problem)
+    values = {}
+    for planner, params in {"RRT": {"range": 1.25, "goal_bias": 0.3, "intermediate_states": True},
+                            "RRTXstatic": {"rejection_variant": 2, "use_k_nearest": False},
+                            "AITstar": {"samples_per_batch": 1347, "use_k_nearest": True},
+                            "SST": {"selection_radius": 0.7, "pruning_radius": 0.05},
+                            "KPIECE1": {"border_fraction": 0.8, "range": 1.17}}.items():
+        spec = engine.registry().get(planner)
+        job = Job(problems=[problem], planner=planner, params=params)
+        planning = engine._planning(prep, job, spec, spec.parse_params(params))
+        got = planning.param_values()
+        values[planner] = {k: got[k] for k in params}
+    out["values"] = values
+    return out
+
+
+def plan(args):
+    from hyperplan.engines import get_engine
+    from hyperplan.job import Job
+
+    engine = get_engine(args["engine"])
+    loaded = {"ompl_wheel": "ompl" in sys.modules,
+              "native": "hyperplan.engines.native._native" in sys.modules}
+    records = []
+    for job in args["jobs"]:
+        job = dict(job)
+        job["problems"] = [str(ROOT / p) for p in job["problems"]]
+        t0 = time.perf_counter()
+        recs = [r.to_dict() for r in engine.run(Job(**job))]
+        records.append({"planner": job["planner"], "records": recs, "wall": time.perf_counter() - t0})
+    return {"engine": engine.name, "loaded": loaded, "jobs": records}
+
+
+COMMANDS = {"available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
+
+if __name__ == "__main__":
+    command = sys.argv[1]
+    arguments = json.loads(sys.argv[2]) if len(sys.argv) > 2 else {}
+    result = COMMANDS[command](arguments)
+    sys.stdout.write("\n" + json.dumps(result) + "\n")
+    sys.stdout.flush()
