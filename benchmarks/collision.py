@@ -5,7 +5,8 @@
 States are drawn once (uniform in the joint limits, plus states on straight
 segments between valid ones, which is what a planner's motion checks ask
 about) and every engine checks the same ones in this one process. Also
-prints where the Python engine's time goes.
+prints where the Python engine's time goes, then the native engine's rate on
+the same states (when it is built) and the ratio.
 """
 
 from __future__ import annotations
@@ -66,6 +67,37 @@ def main() -> None:
           f"({fk / total:.0%} of a check); broad phase + FCL: {(total - fk) * 1e6:.1f} us")
     print(f"  {len(checker._self_pairs)} self pairs and {len(checker._moving)}x{len(checker._obs_objs)} "
           f"link-obstacle pairs, pre-filtered by bounding spheres / oriented boxes")
+
+    native_rates(model, scene, checker, states, py_rate)
+
+
+def native_rates(model, scene, checker, states, py_rate: float) -> None:
+    """The native engine on the same states, in this process (python-fcl and its libfcl coexist).
+
+    ``is_valid_many`` loops in C++ as a planner's checks do (one thread);
+    the per-call figure adds Python's call overhead on top.
+    """
+    try:
+        from hyperplan.engines.native import _native, robot_arrays
+        from hyperplan.engines.native.engine import obstacle_dicts
+    except ImportError as exc:
+        print(f"native engine: not built ({exc})")
+        return
+    robot = _native.Robot(**robot_arrays(model.desc, geometries=model.geometries))
+    world = _native.World(robot, obstacle_dicts(scene.obstacles))
+    world.is_valid_many(states[:200])  # warm up
+    best = 0.0
+    for _ in range(3):
+        t0 = time.perf_counter()
+        verdicts = world.is_valid_many(states)
+        best = max(best, len(states) / (time.perf_counter() - t0))
+    per_call, _ = rate(world.is_valid, states)
+    python_verdicts = np.array([checker.is_valid(q) for q in states])
+    agree = int((verdicts == python_verdicts).sum())
+    print(f"native engine: {best:,.0f} checks/s (best of 3; valid fraction {verdicts.mean():.3f}); "
+          f"{per_call:,.0f} checks/s called one by one from Python")
+    print(f"  same verdict on {agree}/{len(states)} states")
+    print(f"ratio native / python: {best / py_rate:.1f}x")
 
 
 if __name__ == "__main__":
