@@ -496,7 +496,8 @@ def write_tables(evaluations: list[Evaluation], out_dir: str | Path, stem: str =
     return {"markdown": md, "csv": csv_path, "json": raw}
 
 
-def print_summary(ev: Evaluation, stream=sys.stdout) -> None:
+def print_summary(ev: Evaluation, stream=None) -> None:
+    stream = stream or sys.stdout
     print(markdown_table([ev]), file=stream)
     for n in notes(ev):
         print(f"  {n}", file=stream)

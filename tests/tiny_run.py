@@ -1,0 +1,30 @@
+"""A tiny real optimization run (fetch_box, budgets 0.1..0.3 s, 6 evaluations) for the report tests."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hyperplan.config import load_config
+from hyperplan.optimize import run_optimization
+from tests.conftest import ROOT
+
+CONFIG = f"""
+problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]
+loss: L_q
+budgets: {{min: 0.1, max: 0.3, eta: 3}}
+optimizer: {{name: hyperband, seed: 3, brackets: 2}}
+space: speed.yaml
+engine: python
+workers: 2
+output: run
+"""
+
+
+def make_tiny_run(folder: Path) -> Path:
+    """Run (or resume) the tiny optimization in ``folder``; returns its run directory."""
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / "tiny.yaml"
+    path.write_text(CONFIG)
+    summary = run_optimization(load_config(path), say=lambda s: None)
+    assert summary["finished"] and summary["best"] is not None
+    return folder / "run"
