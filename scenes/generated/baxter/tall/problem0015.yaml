@@ -1,0 +1,21 @@
+# tall class, instance 15 for baxter: made by `hyperplan problems generate` (seed 0, attempt 41); see manifest.yaml
+id: baxter-tall-0015
+robot: ../../../../robots/baxter_left.yaml
+scene: scene0015.yaml
+start:
+  left_s0: -0.00345
+  left_s1: 0.01189
+  left_e0: 0.00422
+  left_e1: 1.39861
+  left_w0: 0.01457
+  left_w1: 0.23892
+  left_w2: 0.00077
+goal:
+  left_s0: -1.421337
+  left_s1: -0.67908
+  left_e0: -0.280251
+  left_e1: 1.085996
+  left_w0: 0.076199
+  left_w1: -0.382135
+  left_w2: 0.146298
+description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'
