@@ -143,6 +143,20 @@ def load_run(run_dir: str | Path | None, run_config: str | Path | None = None) -
     return cfg
 
 
+def resolve_engine(engine: str) -> str:
+    """``auto`` as the workers will see it: ``native`` when the extension is built, else ``python``.
+
+    Evaluations and races name the engine they ran with, so that numbers made
+    before and after the native engine was built are never mixed."""
+    if engine != "auto":
+        return engine
+    try:
+        from .engines.native import native_registry  # noqa: F401
+    except ImportError:
+        return "python"
+    return "native"
+
+
 def best_of_run(run_dir: str | Path) -> dict[str, Any]:
     """The run's best configuration (``best.yaml``, else the store's best) as a flat config."""
     run_dir = Path(run_dir)
@@ -266,6 +280,7 @@ class Evaluation:
     columns: list[Column]
     na_threshold: float
     store_dir: Path
+    engine: str = ""
     wall_time: float = 0.0
     jobs_run: int = 0
     jobs_reused: int = 0
@@ -314,6 +329,7 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
     if not (na_threshold > 0):
         raise UserError(f"--na-threshold: expected a positive loss, got {na_threshold!r}")
     problem_ids(cfg)   # the training problems load and share the robot
+    cfg.engine = resolve_engine(cfg.engine)
     training = [str(Path(p).resolve()) for p in cfg.problems]
     sets = {"training": training}
     sets["within"] = within_class_problems(cfg) if within_class else []
@@ -346,7 +362,8 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
             todo = todo[:max_jobs]
         ran = _run_jobs(cfg, store, todo, budget, executor, say, planning_job, score)
         evaluation = Evaluation(label or _default_label(cfg), dict(config), budget, cfg.loss.name,
-                                columns, float(na_threshold), store_dir, jobs_run=ran, jobs_reused=reused)
+                                columns, float(na_threshold), store_dir, cfg.engine, jobs_run=ran,
+                                jobs_reused=reused)
         _fill_columns(cfg, store, evaluation, configs)
     finally:
         store.close()
@@ -458,7 +475,7 @@ def markdown_table(evaluations: list[Evaluation]) -> str:
 
 
 def notes(ev: Evaluation) -> list[str]:
-    out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem; losses over {ev.na_threshold:g} "
+    out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem, {ev.engine} engine; losses over {ev.na_threshold:g} "
            "(or with a failed job) print as N/A; – = not evaluated."]
     for c in ev.columns:
         bits = [f"{len(c.problems)} problem(s)"]
@@ -486,7 +503,7 @@ def write_tables(evaluations: list[Evaluation], out_dir: str | Path, stem: str =
         w.writerows(table_rows(evaluations))
     raw = out_dir / f"{stem}.json"
     raw.write_text(json.dumps([{
-        "label": ev.label, "config": ev.config, "budget": ev.budget, "loss": ev.loss_name,
+        "label": ev.label, "config": ev.config, "budget": ev.budget, "loss": ev.loss_name, "engine": ev.engine,
         "na_threshold": ev.na_threshold,
         "columns": {c.title: {"loss": c.loss if c.loss is None or math.isfinite(c.loss) else "inf",
                               "configuration": c.config_name, "representation": c.representation,

@@ -360,6 +360,7 @@ class RaceComparison:
     portfolio_median: float | None
     single_median: float | None
     wins: dict[int, int]
+    engine: str = ""
 
     @property
     def speedup(self) -> float:
@@ -375,6 +376,8 @@ class RaceComparison:
 def compare_races(cfg, members: list[dict], problems: list[str], budget: float, races: int,
                   say: Callable[[str], None] = print) -> RaceComparison:
     """Race the portfolio and its best single member on the same problems; the speedup."""
+    from .evaluate import resolve_engine
+    cfg.engine = resolve_engine(cfg.engine)   # both sides of the comparison on the same engine
     say(f"racing the portfolio ({len(members)} processes) {races} times per problem:")
     port = race_portfolio(cfg, members, problems, budget, races, say)
     say("the best single configuration, the same races on one process:")
@@ -391,7 +394,7 @@ def compare_races(cfg, members: list[dict], problems: list[str], budget: float, 
         if r.winner is not None:
             wins[r.winner + 1] = wins.get(r.winner + 1, 0) + 1
     return RaceComparison(len(members), races, budget, os.cpu_count() or 1, pl, sl, pp, sp,
-                          median(port), median(single), wins)
+                          median(port), median(single), wins, cfg.engine)
 
 
 # ----------------------------------------------------------------------------- output
@@ -410,7 +413,8 @@ def selection_markdown(sel: Selection) -> str:
 def comparison_markdown(cmp: RaceComparison) -> str:
     med = (f"; median race time {cmp.single_median:.3f} s -> {cmp.portfolio_median:.3f} s "
            f"(x{cmp.median_speedup:.2f})" if cmp.median_speedup else "")
-    return (f"Measured: {cmp.races} races per problem at t = {cmp.budget:g} s on {cmp.cores} core(s): "
+    return (f"Measured: {cmp.races} races per problem at t = {cmp.budget:g} s on {cmp.cores} core(s), "
+            f"{cmp.engine} engine: "
             f"portfolio of {cmp.size} loss {cmp.portfolio_loss:.4g}, best single configuration "
             f"{cmp.single_loss:.4g}: speedup x{cmp.speedup:.2f}{med}. Wins per member: "
             + ", ".join(f"#{k}: {v}" for k, v in sorted(cmp.wins.items())) + ".\n")

@@ -27,6 +27,8 @@ def register(sub) -> None:
                    help="losses above this print as N/A (default 600, as in the paper)")
     p.add_argument("--label", default=None, help="the table row's problem class (default: from the "
                                                  "training problems' folder, else the run's name)")
+    p.add_argument("--engine", choices=["auto", "python", "native"], default=None,
+                   help="planning engine (default: the run's; auto = native when built)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the run's)")
     p.add_argument("--output", default=None,
                    help="where the store and tables go (default: RUN_DIR/evaluate)")
@@ -46,6 +48,8 @@ def run(args) -> int:
         if args.workers < 1:
             raise UserError(f"--workers: expected at least 1, got {args.workers}")
         cfg.workers = args.workers
+    if args.engine is not None:
+        cfg.engine = args.engine
     if args.resolution is not None:
         if not args.resolution > 0:
             raise UserError(f"--resolution: expected a positive size in metres, got {args.resolution}")

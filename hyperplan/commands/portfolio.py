@@ -19,6 +19,8 @@ def register(sub) -> None:
     p.add_argument("--races", type=int, default=5, help="races per problem with --run (default 5)")
     p.add_argument("--problems", nargs="+", default=None, metavar="PROBLEM.yaml",
                    help="problems to race on (default: the run's problems)")
+    p.add_argument("--engine", choices=["auto", "python", "native"], default=None,
+                   help="engine for --run (default: the run's; auto = native when built)")
     p.add_argument("--run-config", default=None, help="the run config (default: RUN_DIR/run.yaml)")
     p.add_argument("--output", default=None, help="where to write (default: RUN_DIR/portfolio)")
     p.set_defaults(func=run)
@@ -36,6 +38,8 @@ def run(args) -> int:
     if args.races < 1:
         raise UserError(f"--races: expected at least 1, got {args.races}")
     cfg = load_run(args.run_dir, args.run_config)
+    if args.engine is not None:
+        cfg.engine = args.engine
     sel = select(cfg, args.run_dir, args.size, budget=args.budget, distinct=args.distinct,
                  draws=args.draws, seed=args.seed)
     print(selection_markdown(sel))
