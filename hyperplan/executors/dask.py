@@ -44,7 +44,10 @@ on the nodes (a warning names them).
 
 What must be on every node: hyperplan itself (the same version), with the
 engine the config asks for, and the same ``dask``/``distributed`` versions as
-the machine running ``optimize``.
+the machine running ``optimize``. ``engine: auto`` is resolved on that machine
+(native when built there, else python) and the workers are told the result,
+so every evaluation of a run plans with the engine its search space was
+restricted to; a node that lacks it fails the job loudly.
 
 A worker lost mid-evaluation
 ----------------------------
@@ -402,6 +405,19 @@ def evaluate(job: dict[str, Any], digest: str, engine: str, memory_limit_mb: int
 
 
 # ============================================================================ client side
+def resolve_engine(engine: str) -> str:
+    """``auto`` as this machine resolves it, so the workers use the engine whose planners the
+    search space was restricted to (a node without the native engine then fails loudly instead
+    of quietly planning with the other engine)."""
+    if engine != "auto":
+        return engine
+    try:
+        from ..engines.native import native_registry  # noqa: F401
+    except ImportError:
+        return "python"
+    return "native"
+
+
 class DaskExecutor:
     """Runs planning jobs on the workers of a Dask scheduler (see the module docstring).
 
@@ -421,7 +437,7 @@ class DaskExecutor:
         if not scheduler_address:
             raise UserError("executor: dask needs the scheduler's address, e.g. tcp://host:8786")
         self.address = scheduler_address
-        self.engine = engine
+        self.engine = resolve_engine(engine)
         self.memory_limit_mb = memory_limit_mb
         self.retries = retries
         self.resubmits = resubmits
@@ -546,6 +562,7 @@ class LocalDaskCluster:
         self.scheduler = None
         self.workers: dict[str, Any] = {}     # name -> subprocess.Popen
         self.address: str | None = None
+        self.worker_addresses: dict[str, str] = {}  # name -> address, once started
         self._logs: list[Any] = []
 
     def _spawn(self, cmd: list[str], log_name: str, env: dict[str, str]):

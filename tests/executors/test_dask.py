@@ -1,6 +1,5 @@
 """Evaluations on a real Dask cluster on localhost: a worker SIGKILLed mid-evaluation, bundles, the CLI option."""
 
-import os
 import signal
 import threading
 import time
@@ -205,3 +204,88 @@ def test_dask_scheduler_option_selects_the_dask_executor(tmp_path, monkeypatch):
     monkeypatch.setattr(optimize_mod, "run_optimization", fake_run)
     cli.main(["optimize", str(tmp_path / "c.yaml"), "--no-baseline", "--dask-scheduler", "tcp://127.0.0.1:8786"])
     assert seen["cfg"].executor == "dask" and seen["cfg"].scheduler == "tcp://127.0.0.1:8786"
+
+
+_DEAD = type("DeadWorker", (), {"address": "tcp://127.0.0.1:2"})()
+
+
+class _FakeFuture:
+    def __init__(self, outcome):
+        self.outcome = outcome
+        self.released = False
+
+    def result(self):
+        if isinstance(self.outcome, BaseException):
+            raise self.outcome
+        return self.outcome
+
+    def release(self):
+        self.released = True
+
+
+class _FakeClient:
+    """Answers each submit with the next scripted result (an exception or a return value)."""
+
+    def __init__(self, script, status="running"):
+        self.script = list(script)
+        self.status = status
+        self.keys = []
+        self.futures = []
+
+    def submit(self, fn, *args, key, pure, retries):
+        self.keys.append(key)
+        self.futures.append(_FakeFuture(self.script.pop(0)))
+        return self.futures[-1]
+
+
+def _executor_with(client, resubmits=2):
+    import concurrent.futures as cf
+    import threading
+    from hyperplan.executors.dask import Bundle, DaskExecutor
+    ex = DaskExecutor.__new__(DaskExecutor)
+    ex.address, ex.engine, ex.memory_limit_mb = "tcp://127.0.0.1:1", "python", None
+    ex.retries, ex.resubmits, ex._closed = 2, resubmits, False
+    ex.client = client
+    ex.bundle = lambda problems: Bundle(files={"p.yaml": b""}, problems=["p.yaml"])
+    ex._pool = cf.ThreadPoolExecutor(2)
+    ex._bundle_lock = threading.Lock()
+    return ex
+
+
+def _job():
+    from hyperplan.job import Job
+    return Job(problems=[FETCH_BOX], planner="RRTConnect", budget=0.1, id="0-1-0")
+
+
+def test_killed_worker_and_lost_futures_are_resubmitted_under_new_keys():
+    import concurrent.futures as cf
+    from distributed.scheduler import KilledWorker
+    from hyperplan.executors.process import Outcome
+    from hyperplan.optimizers.base import Status
+    done = Outcome(Status.SUCCESS, worker="w")
+    client = _FakeClient([KilledWorker("k", _DEAD, 0), cf.CancelledError("lost"), ("outcome", done)])
+    ex = _executor_with(client)
+    out = ex.submit(_job()).result(timeout=10)
+    assert out.status == Status.SUCCESS and out.timings["dask_resubmits"] == 2.0
+    assert len(set(client.keys)) == 3 and all(k.startswith("hyperplan-0-1-0-") for k in client.keys)
+    assert all(f.released for f in client.futures)
+    ex._pool.shutdown()
+
+
+def test_a_job_that_keeps_losing_workers_ends_crashed_and_a_lost_scheduler_stops_the_run():
+    import concurrent.futures as cf
+    from distributed.scheduler import KilledWorker
+    from hyperplan.errors import UserError
+    from hyperplan.optimizers.base import Status
+    ex = _executor_with(_FakeClient([KilledWorker("k", _DEAD, 0)] * 3), resubmits=2)
+    out = ex.submit(_job()).result(timeout=10)
+    assert out.status == Status.CRASHED and "lost 3 times" in out.message
+    ex._pool.shutdown()
+    ex = _executor_with(_FakeClient([cf.CancelledError("gone")], status="closing"))
+    with pytest.raises(UserError, match="lost the connection to the Dask scheduler"):
+        ex.submit(_job()).result(timeout=10)
+    ex._pool.shutdown()
+    ex = _executor_with(_FakeClient([("user-error", "unknown parameter 'x'")]))
+    with pytest.raises(UserError, match="unknown parameter"):
+        ex.submit(_job()).result(timeout=10)
+    ex._pool.shutdown()
