@@ -84,6 +84,16 @@ class Settings:
         return f"{cmd} --out {out_text}"
 
 
+def _round_inside(q: np.ndarray, lo: np.ndarray, hi: np.ndarray, digits: int = 6) -> np.ndarray:
+    """``q`` rounded to ``digits`` decimals, never outside [lo, hi] (IK solutions often sit on a bound)."""
+    scale = 10.0 ** digits
+    lo_in = np.ceil(np.asarray(lo) * scale - 1e-6) / scale
+    hi_in = np.floor(np.asarray(hi) * scale + 1e-6) / scale
+    lo_in = np.where(lo_in < lo, lo_in + 1 / scale, lo_in)
+    hi_in = np.where(hi_in > hi, hi_in - 1 / scale, hi_in)
+    return np.round(np.clip(np.round(q, digits), lo_in, hi_in), digits)
+
+
 def _prepare_out(out: Path) -> None:
     """Create ``out``, or clear a previous generated set there; refuse to mix with other files."""
     out.mkdir(parents=True, exist_ok=True)
@@ -161,7 +171,7 @@ def generate(s: Settings, log=None) -> dict:
                 rejected["no_ik"] += 1
                 log(f"attempt {k}: no IK for {sample.target}")
                 continue
-            goal = np.clip(np.round(q, 6), desc.lower, desc.upper)
+            goal = _round_inside(q, desc.lower, desc.upper)
             dp, dr = pose_error(model.end_effector_pose(goal)[0], target)
             if dp > cls.position_tolerance or dr > cls.orientation_tolerance or not checker.is_valid(goal):
                 rejected["goal_after_rounding"] += 1
