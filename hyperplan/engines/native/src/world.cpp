@@ -265,6 +265,15 @@ World::World(std::shared_ptr<const Robot> robot_, std::vector<ObstacleSpec> obst
         if (!ok) throw std::invalid_argument("could not read the octree data");
         octree_ = std::make_shared<fcl::OcTreed>(tree);
         octree_->computeLocalAABB();
+        // the box around every known cell: links outside it cannot touch the octree
+        double lo[3], hi[3];
+        tree->getMetricMin(lo[0], lo[1], lo[2]);
+        tree->getMetricMax(hi[0], hi[1], hi[2]);
+        octree_box_ = Affine::identity();
+        for (int a = 0; a < 3; ++a) {
+            octree_box_.m[4 * a + 3] = 0.5 * (lo[a] + hi[a]);
+            octree_half_[a] = std::max(0.0, 0.5 * (hi[a] - lo[a]));
+        }
     }
 
     // geometries on the root's rigid body never move: decide them once
@@ -366,11 +375,20 @@ bool World::firstContact(const double* q, std::string* what) const {
             return true;
         }
     if (octree_) {
-        for (int i : moving_)
+        for (int i : moving_) {
+            double d2 = 0.0;
+            for (int a = 0; a < 3; ++a) {
+                const double e = std::fabs(centres[3 * i + a] - octree_box_.m[4 * a + 3]) - octree_half_[a];
+                if (e > 0) d2 += e * e;
+            }
+            const double rr = r.shapes_[i].sphere_radius + kSlack;
+            if (d2 > rr * rr) continue;
+            if (obbApart(boxes[i], r.shapes_[i].aabb_half, octree_box_, octree_half_)) continue;
             if (collide(r.geoms_[i].get(), tf(i), octree_.get(), fcl::Transform3d::Identity())) {
                 if (Describe) *what = r.names_[i] + " touches the octomap";
                 return true;
             }
+        }
     }
     for (int id = no * nm; id < no * nm + np; ++id)
         if (test(id)) {

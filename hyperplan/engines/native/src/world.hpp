@@ -106,6 +106,8 @@ private:
     std::vector<std::array<double, 3>> obstacle_half_;
     std::vector<Affine> obstacle_box_;  // frame of the obstacle's AABB
     std::shared_ptr<fcl::CollisionGeometryd> octree_;
+    Affine octree_box_;  // centre of the box around the octree's known cells
+    double octree_half_[3] = {0.0, 0.0, 0.0};
     std::vector<int> moving_;
     std::vector<std::string> static_collisions_;
     std::vector<std::string> notes_;
