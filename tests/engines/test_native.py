@@ -152,15 +152,21 @@ SPEED_PLANNERS = SPEED["planner"]["choices"]
 CONVERGENCE_PLANNERS = CONVERGENCE["planner"]["choices"]
 
 # Unidirectional trees reach the goal inside the box only with luck (the Python engine fails as
-# often): with the space's defaults RRT solved 5 of 8 10-second runs, RRT* 3 of 6. They run in
-# the slow test with more time; SST with parameters from inside its space that solve.
+# often). Measured with the space's defaults, 10-second runs: RRT solved 5 of 8, RRT* 3 of 6,
+# RRTXstatic 3 of 6, LBTRRT 2 of 6 (4 s); SST none in 30 s, but 4 of 6 with the parameters below
+# (inside its space). They run in the slow test with more time.
 SLOW_SPEED = {"RRT": {}}
 SLOW_CONVERGENCE = {
     "RRTstar": {},
     "RRTXstatic": {},
+    "LBTRRT": {},
     "SST": {"goal_bias": 0.2, "range": 2.0, "selection_radius": 0.5, "pruning_radius": 0.1},
 }
-FAST_CONVERGENCE_BUDGET = {"BITstar": 2.0, "AITstar": 2.0, "LBTRRT": 4.0}
+# three runs of 1.5 s each (at least one must solve and improve; AIT* now and then finds nothing)
+FAST_CONVERGENCE_BUDGET = {"BITstar": 4.5, "AITstar": 4.5}
+# LazyPRM with the defaults (k = 10, range = 2) solved 9 of 12 10-second runs, with range = 5
+# 12 of 12 (median 0.2 s)
+FAST_SPEED_PARAMS = {"LazyPRM": {"max_nearest_neighbors": 10, "range": 5.0}}
 
 
 def _speed_job(planner, budget, params=None, problem=BOX, **kw):
@@ -221,10 +227,10 @@ def native_runs(bad_goal_problem):
     })
     for p in SPEED_PLANNERS:
         if p not in SLOW_SPEED:
-            jobs[f"space:{p}"] = _speed_job(p, 10.0)
+            jobs[f"space:{p}"] = _speed_job(p, 10.0, {**_defaults(SPEED, p), **FAST_SPEED_PARAMS.get(p, {})})
     for p in CONVERGENCE_PLANNERS:
         if p not in SLOW_CONVERGENCE:
-            jobs[f"space:{p}"] = _convergence_job(p, FAST_CONVERGENCE_BUDGET[p])
+            jobs[f"space:{p}"] = _convergence_job(p, FAST_CONVERGENCE_BUDGET[p], runs=3)
     return _run("native", jobs)
 
 
