@@ -92,12 +92,20 @@ def native_rates(model, scene, checker, states, py_rate: float) -> None:
         verdicts = world.is_valid_many(states)
         best = max(best, len(states) / (time.perf_counter() - t0))
     per_call, _ = rate(world.is_valid, states)
+    # CPU time as well: on a machine shared with other work, wall-clock rates sink with the load
+    t0 = time.process_time()
     python_verdicts = np.array([checker.is_valid(q) for q in states])
+    py_cpu = len(states) / (time.process_time() - t0)
+    t0 = time.process_time()
+    for _ in range(3):
+        world.is_valid_many(states)
+    native_cpu = 3 * len(states) / (time.process_time() - t0)
     agree = int((verdicts == python_verdicts).sum())
     print(f"native engine: {best:,.0f} checks/s (best of 3; valid fraction {verdicts.mean():.3f}); "
           f"{per_call:,.0f} checks/s called one by one from Python")
     print(f"  same verdict on {agree}/{len(states)} states")
     print(f"ratio native / python: {best / py_rate:.1f}x")
+    print(f"per CPU second: python {py_cpu:,.0f}, native {native_cpu:,.0f} checks, ratio {native_cpu / py_cpu:.1f}x")
 
 
 if __name__ == "__main__":
