@@ -1,0 +1,23 @@
+# shelf class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+id: fetch-shelf-0004
+robot: ../../../../robots/fetch.yaml
+scene: scene0004.yaml
+start:
+  torso_lift_joint: 0.1
+  shoulder_pan_joint: 1.32
+  shoulder_lift_joint: 1.4
+  upperarm_roll_joint: -0.2
+  elbow_flex_joint: 1.72
+  forearm_roll_joint: 0.0
+  wrist_flex_joint: 1.66
+  wrist_roll_joint: 0.0
+goal:
+  torso_lift_joint: 0.38427
+  shoulder_pan_joint: -0.371259
+  shoulder_lift_joint: 1.02643
+  upperarm_roll_joint: -1.58133
+  elbow_flex_joint: -1.50936
+  forearm_roll_joint: 2.084223
+  wrist_flex_joint: -1.068164
+  wrist_roll_joint: -1.504598
+description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

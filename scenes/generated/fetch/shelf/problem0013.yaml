@@ -1,0 +1,23 @@
+# shelf class, instance 13 for fetch: made by `hyperplan problems generate` (seed 0, attempt 40); see manifest.yaml
+id: fetch-shelf-0013
+robot: ../../../../robots/fetch.yaml
+scene: scene0013.yaml
+start:
+  torso_lift_joint: 0.1
+  shoulder_pan_joint: 1.32
+  shoulder_lift_joint: 1.4
+  upperarm_roll_joint: -0.2
+  elbow_flex_joint: 1.72
+  forearm_roll_joint: 0.0
+  wrist_flex_joint: 1.66
+  wrist_roll_joint: 0.0
+goal:
+  torso_lift_joint: 0.382777
+  shoulder_pan_joint: 0.320015
+  shoulder_lift_joint: 1.406769
+  upperarm_roll_joint: -0.951469
+  elbow_flex_joint: -1.312912
+  forearm_roll_joint: -0.294058
+  wrist_flex_joint: -0.176353
+  wrist_roll_joint: 0.423283
+description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

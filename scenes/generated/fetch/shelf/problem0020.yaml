@@ -1,0 +1,23 @@
+# shelf class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 78); see manifest.yaml
+id: fetch-shelf-0020
+robot: ../../../../robots/fetch.yaml
+scene: scene0020.yaml
+start:
+  torso_lift_joint: 0.1
+  shoulder_pan_joint: 1.32
+  shoulder_lift_joint: 1.4
+  upperarm_roll_joint: -0.2
+  elbow_flex_joint: 1.72
+  forearm_roll_joint: 0.0
+  wrist_flex_joint: 1.66
+  wrist_roll_joint: 0.0
+goal:
+  torso_lift_joint: 0.344625
+  shoulder_pan_joint: 0.239365
+  shoulder_lift_joint: -0.898433
+  upperarm_roll_joint: 0.853914
+  elbow_flex_joint: -1.734705
+  forearm_roll_joint: -1.149504
+  wrist_flex_joint: 1.270403
+  wrist_roll_joint: -1.27759
+description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'
