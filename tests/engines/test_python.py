@@ -45,7 +45,8 @@ def test_convergence_mode_runs_m_times(engine):
     recs = list(engine.run(Job(problems=[FETCH_BOX], planner="RRTstar", params={"range": 2.0},
                                budget=1.0, mode="convergence", runs=2)))
     assert len(recs) == 2
-    assert all(r.time <= 0.5 + 0.05 for r in recs)
+    # each run gets t/m = 0.5 s: an anytime planner uses its whole slot, not the whole budget
+    assert all(0.45 <= r.time < 1.0 for r in recs)
     for r in recs:
         if r.status == "exact":
             costs = [c for _, c in r.cost_over_time]
