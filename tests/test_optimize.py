@@ -3,6 +3,7 @@
 import json
 import os
 import signal
+import sqlite3
 import subprocess
 import sys
 import textwrap
@@ -51,7 +52,10 @@ def test_kill_mid_run_then_resume_loses_and_repeats_nothing(tmp_path):
     while time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.2)
         if (out / "hyperplan.sqlite").exists():
-            before = results(out)
+            try:
+                before = results(out)
+            except sqlite3.OperationalError:
+                continue  # the file exists but its tables are not written yet
             if len(before) >= 2:
                 break
     assert proc.poll() is None, "the run finished before it could be killed"

@@ -36,7 +36,8 @@ def run(args) -> int:
         cfg.executor = "dask"
         cfg.scheduler = args.dask_scheduler
     print(f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
-          f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), {cfg.workers} worker(s), "
+          f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), "
+          f"{'Dask at ' + cfg.scheduler if cfg.executor == 'dask' else f'{cfg.workers} worker(s)'}, "
           f"output {cfg.output}")
     summary = run_optimization(cfg, force_new=args.force_new)
     best = summary["best"]
