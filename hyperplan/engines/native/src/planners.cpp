@@ -1,5 +1,9 @@
 // Every OMPL 1.5 geometric planner that plans on a plain state space with a
 // start and a goal state, allocated by name; its ParamSet described.
+// Left out: LazyLBTRRT (Debian's 1.5.2 aborts on an assertion in
+// LPAstarOnGraph::removeEdge on the Fetch box problem), and the planners that
+// need more than a space and a goal (QRRT, TSRRT, VFRRT, XXL, the
+// experience-based Lightning/Thunder).
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -34,7 +38,6 @@
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -82,7 +85,6 @@ const std::map<std::string, Factory>& factories() {
         {"KPIECE1", make<og::KPIECE1>()},
         {"LBKPIECE1", make<og::LBKPIECE1>()},
         {"LBTRRT", make<og::LBTRRT>()},
-        {"LazyLBTRRT", make<og::LazyLBTRRT>()},
         {"LazyPRM", make<og::LazyPRM>()},
         {"LazyPRMstar", make<og::LazyPRMstar>()},
         {"LazyRRT", make<og::LazyRRT>()},
