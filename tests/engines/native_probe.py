@@ -212,7 +212,32 @@ def plan(args):
     return {"engine": engine.name, "loaded": loaded, "jobs": records}
 
 
-COMMANDS = {"available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
+def gil(_args):
+    """A 1-second solve in a thread while this thread counts: the GIL must be free meanwhile."""
+    import threading
+
+    from hyperplan.engines.native import NativeEngine
+    from hyperplan.job import Job
+
+    engine = NativeEngine()
+    problem = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
+    prep = engine.prepare(problem)
+    spec = engine.registry().get("RRTstar")
+    job = Job(problems=[problem], planner="RRTstar", mode="convergence", budget=1.0, runs=1)
+    planning = engine._planning(prep, job, spec, {})
+    result = {}
+    thread = threading.Thread(target=lambda: result.update(planning.run(1.0, False, 0.0, True)))
+    t0 = time.perf_counter()
+    thread.start()
+    ticks = 0
+    while thread.is_alive():
+        ticks += 1
+        time.sleep(0.001)
+    return {"ticks": ticks, "wall": time.perf_counter() - t0, "status": result.get("status"),
+            "checks": result.get("checks")}
+
+
+COMMANDS = {"gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
 
 if __name__ == "__main__":
     command = sys.argv[1]

@@ -277,6 +277,13 @@ def test_projections_and_parameters_reach_ompl(native_runs, job):
     assert r["status"] == "exact", r
 
 
+def test_solve_releases_the_gil():
+    r = probe("gil")
+    assert r["checks"] > 1000 and r["wall"] >= 0.9
+    # with the GIL held the counting thread would not run until the solve returned
+    assert r["ticks"] > 100, r
+
+
 def test_octree_same_verdicts_as_python_fcl():
     r = probe("octree", {"robot": "robots/fetch.yaml", "resolution": 0.02, "n": 3000, "seed": 2})
     assert r["has_octree"]
