@@ -183,18 +183,20 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
         costs_.clear();
     }
     const auto started = Clock::now();
-    auto record = [this, started](double cost) {
+    // The callback hands over the cost itself; the progress property prints it with a few
+    // digits only, so a polled value counts as better only when clearly lower (the same
+    // solution reported both ways must not look like an improvement).
+    auto record = [this, started](double cost, double tolerance) {
         if (!std::isfinite(cost)) return;
         const double t = seconds(started, Clock::now());
         std::lock_guard<std::mutex> lock(cost_mutex_);
-        // a better solution, not the same one reported twice (callback and poller)
-        if (costs_.empty() || cost < costs_.back().second * (1.0 - 1e-9)) costs_.emplace_back(t, cost);
+        if (costs_.empty() || cost < costs_.back().second * (1.0 - tolerance)) costs_.emplace_back(t, cost);
     };
     auto pdef = ss_->getProblemDefinition();
     if (record_costs)
         pdef->setIntermediateSolutionCallback(
             [record](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-                record(cost.value());
+                record(cost.value(), 1e-9);
             });
     else
         pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
@@ -216,7 +218,7 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
                 const std::string v = best_cost();
                 char* end = nullptr;
                 const double c = std::strtod(v.c_str(), &end);
-                if (end != v.c_str()) record(c);
+                if (end != v.c_str()) record(c, 1e-4);
             }
         });
 
@@ -274,10 +276,16 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
         for (const auto& c : costs_)
             if (c.first <= r.time) r.cost_over_time.push_back(c);
     }
-    // the solution the planner handed over last is the best one found
-    if (record_costs && r.status == "exact" &&
-        (r.cost_over_time.empty() || *r.length < r.cost_over_time.back().second * (1.0 - 1e-9)))
-        r.cost_over_time.emplace_back(r.time, *r.length);
+    // the solution the planner handed over last is the best one found: the last point is its
+    // exact length (a polled, rounded cost of the same path is corrected)
+    if (record_costs && r.status == "exact") {
+        auto& cot = r.cost_over_time;
+        if (!cot.empty() && std::fabs(*r.length - cot.back().second) <= 1e-4 * *r.length &&
+            (cot.size() < 2 || *r.length < cot[cot.size() - 2].second))
+            cot.back().second = *r.length;
+        else if (cot.empty() || *r.length < cot.back().second)
+            cot.emplace_back(r.time, *r.length);
+    }
     pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
     return r;
 }
