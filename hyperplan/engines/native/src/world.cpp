@@ -366,7 +366,8 @@ bool World::firstContact(const double* q, std::string* what) const {
     // states of a planner are close, and the answer does not depend on order.
     thread_local const World* last_world = nullptr;
     thread_local int last_id = -1;
-    if (!Describe && last_world == this && last_id >= 0 && test(last_id)) return true;
+    // (a World built where a freed one was must not inherit its index: hence the range check)
+    if (!Describe && last_world == this && last_id >= 0 && last_id < no * nm + np && test(last_id)) return true;
     for (int id = 0; id < no * nm; ++id)
         if (test(id)) {
             if (Describe) describe(id);
