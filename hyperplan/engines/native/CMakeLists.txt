@@ -2,7 +2,17 @@
 # see [tool.scikit-build] in pyproject.toml). Without OMPL, FCL or OctoMap the
 # extension is skipped with a message and the package installs as pure Python.
 cmake_minimum_required(VERSION 3.18)
-project(hyperplan_native LANGUAGES CXX)
+project(hyperplan_native LANGUAGES NONE)
+
+# no C++ compiler: no native engine, but the package still installs
+include(CheckLanguage)
+check_language(CXX)
+if(NOT CMAKE_CXX_COMPILER)
+  message(WARNING "hyperplan: no C++ compiler found; not building the native engine. "
+                  "The package installs with the Python engine only.")
+  return()
+endif()
+enable_language(CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
