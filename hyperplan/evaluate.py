@@ -59,6 +59,7 @@ from .baseline import BASELINE
 from .config import CONFIGS_DIR, RunConfig, load_config
 from .config_file import read_planner_config, split_config
 from .errors import UserError
+from .engines.describe import resolve_engine  # noqa: F401 - re-exported for portfolio
 
 RUN_CONFIG = "run.yaml"
 EVAL_DIR = "evaluate"
@@ -141,20 +142,6 @@ def load_run(run_dir: str | Path | None, run_config: str | Path | None = None) -
     cfg = load_config(path)
     cfg.output = run_dir
     return cfg
-
-
-def resolve_engine(engine: str) -> str:
-    """``auto`` as the workers will see it: ``native`` when the extension is built, else ``python``.
-
-    Evaluations and races name the engine they ran with, so that numbers made
-    before and after the native engine was built are never mixed."""
-    if engine != "auto":
-        return engine
-    try:
-        from .engines.native import native_registry  # noqa: F401
-    except ImportError:
-        return "python"
-    return "native"
 
 
 def best_of_run(run_dir: str | Path) -> dict[str, Any]:

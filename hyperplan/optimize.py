@@ -23,21 +23,9 @@ from .executors.process import Outcome
 from .job import Job as PlanningJob
 from .optimizers import BOHB, Hyperband, RandomSearch, Status
 from .optimizers.base import Job as OptJob
-from .planners import Registry, python_registry
+from .engines.describe import engine_registry
+from .planners import Registry
 from .store import open_study
-
-
-def engine_registry(engine: str) -> Registry:
-    """The planners the configured engine offers, without loading OMPL in this process."""
-    if engine in ("native", "auto"):
-        try:
-            from .engines.native import native_registry
-        except ImportError:
-            if engine == "native":
-                raise UserError("engine: the native engine is not built; use engine: python") from None
-        else:
-            return native_registry()
-    return python_registry()
 
 
 def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], None]):

@@ -183,3 +183,18 @@ def describe(registry: Registry) -> list[str]:
     return lines
 
 
+
+
+def registry_to_dict(registry: Registry) -> dict:
+    return {"engine": registry.engine, "planners": [
+        {"name": spec.name, "projection": spec.projection, "optimizing": spec.optimizing,
+         "params": [{"name": p.name, "type": p.type, "setter": p.setter, "choices": list(p.choices),
+                     "low": p.low, "high": p.high} for p in spec.params.values()]}
+        for spec in (registry.get(n) for n in registry.names())]}
+
+
+def registry_from_dict(data: dict) -> Registry:
+    specs = [PlannerSpec(p["name"], {q["name"]: ParamSpec(q["name"], q["type"], q["setter"], tuple(q["choices"]),
+                                                          q["low"], q["high"]) for q in p["params"]},
+                         projection=p["projection"], optimizing=p["optimizing"]) for p in data["planners"]]
+    return Registry(data["engine"], specs)

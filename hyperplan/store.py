@@ -274,6 +274,8 @@ def open_study(path: str | os.PathLike, config: Mapping[str, Any],
     keys = None if fingerprint_keys is None else [str(k) for k in fingerprint_keys]
     now_cfg = _normalise(config)
     fp = fingerprint_of(now_cfg, keys)
+    if not p.exists():
+        _create_empty(p)
     try:
         conn = _connect(p, readonly=False)
     except sqlite3.DatabaseError as err:
@@ -317,6 +319,20 @@ def open_study(path: str | os.PathLike, config: Mapping[str, Any],
         conn.close()
         raise
     return Store(p, conn, readonly=False)
+
+
+def _create_empty(p: Path) -> None:
+    """Create the file with its tables under a temporary name and rename it into place,
+    so a reader that finds the file always finds the tables too."""
+    tmp = p.with_name(f".{p.name}.init-{os.getpid()}")
+    conn = sqlite3.connect(str(tmp), isolation_level=None)
+    try:
+        for stmt in _SCHEMA.split(";"):
+            if stmt.strip():
+                conn.execute(stmt)
+    finally:
+        conn.close()
+    os.replace(tmp, p)
 
 
 def open_store(path: str | os.PathLike, *, readonly: bool = True) -> "Store":

@@ -92,6 +92,7 @@ _COMPLETE = ".complete"
 # plus a thread that ends the process when its parent (the Dask worker) is gone.
 _WATCHED_WORKER = """\
 import os, runpy, sys, threading, time
+from ..engines.describe import resolve_engine
 parent = os.getppid()
 def _watch():
     while True:
@@ -405,19 +406,6 @@ def evaluate(job: dict[str, Any], digest: str, engine: str, memory_limit_mb: int
 
 
 # ============================================================================ client side
-def resolve_engine(engine: str) -> str:
-    """``auto`` as this machine resolves it, so the workers use the engine whose planners the
-    search space was restricted to (a node without the native engine then fails loudly instead
-    of quietly planning with the other engine)."""
-    if engine != "auto":
-        return engine
-    try:
-        from ..engines.native import native_registry  # noqa: F401
-    except ImportError:
-        return "python"
-    return "native"
-
-
 class DaskExecutor:
     """Runs planning jobs on the workers of a Dask scheduler (see the module docstring).
 

@@ -1,0 +1,55 @@
+"""``python -m hyperplan.engines.describe ENGINE``: an engine's planner registry as JSON.
+
+The optimizing process asks this in a child process, so it never loads an
+engine (and its OMPL build) itself.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import os
+import subprocess
+import sys
+
+
+@functools.lru_cache(maxsize=None)
+def engine_registry(engine: str):
+    """The planners ``engine`` offers, asked of a child process, so the caller loads no engine."""
+    from ..errors import UserError
+    from ..planners import registry_from_dict
+    proc = subprocess.run([sys.executable, "-m", "hyperplan.engines.describe", engine],
+                          capture_output=True, text=True, timeout=300)
+    lines = [line for line in proc.stdout.splitlines() if line.startswith("{")]
+    if proc.returncode != 0 or not lines:
+        raise RuntimeError(f"could not list the {engine} engine's planners: {proc.stderr.strip()[-500:]}")
+    data = json.loads(lines[-1])
+    if "error" in data:
+        raise UserError(data["error"])
+    return registry_from_dict(data)
+
+
+def resolve_engine(engine: str) -> str:
+    """``auto`` as the workers will see it (``native`` when the extension is built, else ``python``).
+
+    Runs, evaluations and races name the engine they ran with, so numbers made
+    with different engines are never mixed."""
+    return engine if engine != "auto" else engine_registry(engine).engine
+
+
+def main() -> None:
+    from ..errors import UserError
+    from ..planners import registry_to_dict
+    from . import get_engine
+    name = sys.argv[1] if len(sys.argv) > 1 else "auto"
+    try:
+        data = registry_to_dict(get_engine(name).registry())
+    except UserError as exc:
+        data = {"error": str(exc)}
+    sys.stdout.write(json.dumps(data) + "\n")
+    sys.stdout.flush()
+    os._exit(0)  # skip interpreter teardown of the bindings
+
+
+if __name__ == "__main__":
+    main()
