@@ -1,0 +1,27 @@
+# narrow class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 65); see manifest.yaml
+name: narrow-fetch-0019
+base_offset:
+  position: [-0.061249, -0.086037, 0.0]
+  orientation: [0.0, 0.0, -0.290766, 0.956794]
+objects:
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.143174, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.44808, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.144132, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.180662, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.309639, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.338315, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.439457, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.435664, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.354697, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.374017, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: shelf_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: shelf_middle_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.6], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: shelf_middle, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.85], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: shelf_middle_top, box: [0.62, 1, 0.04], position: [1.0, 0.0, 1.1], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: shelf_top, box: [0.62, 1, 0.04], position: [1.0, 0.0, 1.35], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: shelf_top_top, box: [0.62, 1, 0.04], position: [1.0, 0.0, 1.6], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: shelf_vert, box: [0.62, 0.04, 1.4], position: [1.0, 0.0, 0.9], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: leg_fr, box: [0.04, 0.04, 1.64], position: [0.7, 0.5, 0.82], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: leg_fl, box: [0.04, 0.04, 1.64], position: [0.7, -0.5, 0.82], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: leg_br, box: [0.04, 0.04, 1.64], position: [1.3, 0.5, 0.82], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: leg_bl, box: [0.04, 0.04, 1.64], position: [1.3, -0.5, 0.82], orientation: [0.0, 0.0, 0.0, 1.0]}
