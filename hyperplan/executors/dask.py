@@ -82,6 +82,7 @@ from typing import Any
 from ..errors import UserError
 from ..job import Job
 from ..optimizers.base import Status
+from ..engines.describe import resolve_engine
 from .process import Outcome, WorkerProcess
 
 POOL_PLUGIN = "hyperplan-planners"
@@ -92,7 +93,6 @@ _COMPLETE = ".complete"
 # plus a thread that ends the process when its parent (the Dask worker) is gone.
 _WATCHED_WORKER = """\
 import os, runpy, sys, threading, time
-from ..engines.describe import resolve_engine
 parent = os.getppid()
 def _watch():
     while True:
