@@ -8,11 +8,12 @@ builds share symbol names.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from typing import Iterator
+import time
+from typing import Callable, Iterator
 
 from ..job import Job
 from ..planners import Registry
-from ..records import RunRecord
+from ..records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
 
 
 class Engine(ABC):
@@ -38,3 +39,45 @@ class Engine(ABC):
     @abstractmethod
     def run(self, job: Job) -> Iterator[RunRecord]:
         """Plan ``job`` and yield its run records in order."""
+
+
+def invalid_status(start_contact: str | None, goal_contact: str | None) -> str | None:
+    """``invalid_start``/``invalid_goal`` when the start/goal state is in collision, else None."""
+    if start_contact is not None:
+        return INVALID_START
+    if goal_contact is not None:
+        return INVALID_GOAL
+    return None
+
+
+def invalid_records(problem: str, status: str, job: Job) -> Iterator[RunRecord]:
+    """What an unplannable problem yields: one record (speed) or ``runs`` records (convergence)."""
+    for run in range(job.runs if job.mode == "convergence" else 1):
+        yield RunRecord(problem, run, status, 0.0, None, None, None, None, (), 0)
+
+
+def schedule_runs(job: Job, one_run: Callable[[int, float, bool], RunRecord]) -> Iterator[RunRecord]:
+    """The paper's two modes, for every engine.
+
+    ``one_run(run, time_limit, convergence)`` plans once. Mode ``convergence``:
+    ``job.runs`` runs of exactly t/runs. Mode ``speed``: re-plan, each run
+    getting the time that is left, until the budget t is used, a run fails
+    (the cut-off run, kept last) or ``job.max_runs`` runs were made.
+    """
+    if job.mode == "convergence":
+        limit = job.budget / job.runs
+        for run in range(job.runs):
+            yield one_run(run, limit, True)
+        return
+    used, run = 0.0, 0
+    while run < job.max_runs:
+        remaining = job.budget - used
+        if remaining <= 1e-3:
+            break
+        started = time.perf_counter()
+        rec = one_run(run, remaining, False)
+        used += time.perf_counter() - started
+        yield rec
+        run += 1
+        if rec.status != EXACT or used >= job.budget:
+            break

@@ -14,14 +14,13 @@ from typing import Iterator
 
 import numpy as np
 
-from ..errors import UserError
 from ..job import Job
 from ..planners import Registry, python_registry
 from ..problem import Problem, load_problem
 from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
                        RunRecord)
 from ..robot.model import RobotModel
-from .base import Engine
+from .base import Engine, invalid_records, invalid_status, schedule_runs
 
 
 def path_duration(states: np.ndarray, velocity_limits: np.ndarray) -> float:
@@ -151,39 +150,15 @@ class PythonEngine(Engine):
             prep = self.prepare(path, job.representation, job.octomap_resolution)
             yield from self._run_problem(prep, job, spec, params)
 
-    def _invalid(self, prep: Prepared, job: Job) -> str | None:
-        if prep.start_contact is not None:
-            return INVALID_START
-        if prep.goal_contact is not None:
-            return INVALID_GOAL
-        return None
-
     def _run_problem(self, prep: Prepared, job: Job, spec, params) -> Iterator[RunRecord]:
-        pid = prep.problem.id
-        invalid = self._invalid(prep, job)
+        invalid = invalid_status(prep.start_contact, prep.goal_contact)
         if invalid:
-            for run in range(job.runs if job.mode == "convergence" else 1):
-                yield RunRecord(pid, run, invalid, 0.0, None, None, None, None, (), 0)
+            yield from invalid_records(prep.problem.id, invalid, job)
             return
-        ss, planner, counter, keep = self._setup(prep, job, spec, params)
+        ss, _planner, counter, _keep = self._setup(prep, job, spec, params)
         pdef = ss.getProblemDefinition()
-        if job.mode == "convergence":
-            limit = job.budget / job.runs
-            for run in range(job.runs):
-                yield self._one_run(ss, pdef, prep, job, run, limit, counter, anytime=spec.optimizing)
-            return
-        used, run = 0.0, 0
-        while run < job.max_runs:
-            remaining = job.budget - used
-            if remaining <= 1e-3:
-                break
-            started = time.perf_counter()
-            rec = self._one_run(ss, pdef, prep, job, run, remaining, counter, anytime=False)
-            used += time.perf_counter() - started
-            yield rec
-            run += 1
-            if rec.status != EXACT or used >= job.budget:
-                break
+        yield from schedule_runs(job, lambda run, limit, convergence: self._one_run(
+            ss, pdef, prep, job, run, limit, counter, anytime=convergence and spec.optimizing))
 
     def _solve_anytime(self, ss, limit: float) -> tuple[object, list[tuple[float, float]]]:
         """Solve in growing slices, reading the best cost between them.

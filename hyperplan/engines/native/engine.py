@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import math
 import sys
-import time
 from dataclasses import dataclass
 from typing import Any, Iterator
 
@@ -31,11 +30,11 @@ from ...errors import UserError
 from ...job import Job
 from ...planners import PROJECTIONS, ParamSpec, PlannerSpec, Registry
 from ...problem import Problem, load_problem
-from ...records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
+from ...records import RunRecord
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.links import LinkGeometry, link_geometries
-from ..base import Engine
+from ..base import Engine, invalid_records, invalid_status, schedule_runs
 from . import _native
 
 #: OMPL's console levels (ompl::msg::LogLevel)
@@ -214,30 +213,13 @@ class NativeEngine(Engine):
 
     def _run_problem(self, prep: NativePrepared, job: Job, spec: PlannerSpec, params: dict) -> Iterator[RunRecord]:
         pid = prep.problem.id
-        invalid = INVALID_START if prep.start_contact is not None else (
-            INVALID_GOAL if prep.goal_contact is not None else None)
+        invalid = invalid_status(prep.start_contact, prep.goal_contact)
         if invalid:
-            for run in range(job.runs if job.mode == "convergence" else 1):
-                yield RunRecord(pid, run, invalid, 0.0, None, None, None, None, (), 0)
+            yield from invalid_records(pid, invalid, job)
             return
         planning = self._planning(prep, job, spec, params)
-        if job.mode == "convergence":
-            limit = job.budget / job.runs
-            for run in range(job.runs):
-                yield self._one_run(planning, pid, job, run, limit, record_costs=True)
-            return
-        used, run = 0.0, 0
-        while run < job.max_runs:
-            remaining = job.budget - used
-            if remaining <= 1e-3:
-                break
-            started = time.perf_counter()
-            rec = self._one_run(planning, pid, job, run, remaining, record_costs=False)
-            used += time.perf_counter() - started
-            yield rec
-            run += 1
-            if rec.status != EXACT or used >= job.budget:
-                break
+        yield from schedule_runs(job, lambda run, limit, convergence: self._one_run(
+            planning, pid, job, run, limit, record_costs=convergence))
 
     def _one_run(self, planning, pid: str, job: Job, run: int, limit: float, *, record_costs: bool) -> RunRecord:
         r = planning.run(limit, job.simplify, job.simplify_time, record_costs)
