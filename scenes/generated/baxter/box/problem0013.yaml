@@ -1,0 +1,21 @@
+# box class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 306); see manifest.yaml
+id: baxter-box-0013
+robot: ../../../../robots/baxter_right.yaml
+scene: scene0013.yaml
+start:
+  right_s0: 0.00115
+  right_s1: 0.01457
+  right_e0: 0.0023
+  right_e1: 1.41586
+  right_w0: -0.00115
+  right_w1: 0.2531
+  right_w2: -0.18868
+goal:
+  right_s0: -0.571997
+  right_s1: 0.149168
+  right_e0: -0.96838
+  right_e1: 0.954658
+  right_w0: 1.32724
+  right_w1: 0.996451
+  right_w2: -0.443419
+description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

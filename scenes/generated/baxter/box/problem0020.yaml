@@ -1,0 +1,21 @@
+# box class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 474); see manifest.yaml
+id: baxter-box-0020
+robot: ../../../../robots/baxter_right.yaml
+scene: scene0020.yaml
+start:
+  right_s0: 0.00115
+  right_s1: 0.01457
+  right_e0: 0.0023
+  right_e1: 1.41586
+  right_w0: -0.00115
+  right_w1: 0.2531
+  right_w2: -0.18868
+goal:
+  right_s0: -1.105705
+  right_s1: -0.070663
+  right_e0: -0.558637
+  right_e1: 0.757107
+  right_w0: 0.674623
+  right_w1: 1.004206
+  right_w2: -0.210048
+description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'
