@@ -36,9 +36,17 @@ class Engine(ABC):
     def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02):
         """Load a problem (robot, scene, checker) and keep it for later jobs."""
 
-    @abstractmethod
     def run(self, job: Job) -> Iterator[RunRecord]:
-        """Plan ``job`` and yield its run records in order."""
+        """Plan ``job`` and yield its run records in order, problem by problem."""
+        spec = self.registry().get(job.planner)
+        params = spec.parse_params(job.params)
+        for path in job.problems:
+            prep = self.prepare(path, job.representation, job.octomap_resolution)
+            yield from self._run_problem(prep, job, spec, params)
+
+    @abstractmethod
+    def _run_problem(self, prep, job: Job, spec, params: dict) -> Iterator[RunRecord]:
+        """The records of one prepared problem (see :func:`schedule_runs`)."""
 
 
 def invalid_status(start_contact: str | None, goal_contact: str | None) -> str | None:

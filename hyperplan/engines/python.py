@@ -143,13 +143,6 @@ class PythonEngine(Engine):
         # cell sizes are inferred by OMPL from sampled states (20 cells per axis)
         return EndEffectorProjection(space)
 
-    def run(self, job: Job) -> Iterator[RunRecord]:
-        spec = self._registry.get(job.planner)
-        params = spec.parse_params(job.params)
-        for path in job.problems:
-            prep = self.prepare(path, job.representation, job.octomap_resolution)
-            yield from self._run_problem(prep, job, spec, params)
-
     def _run_problem(self, prep: Prepared, job: Job, spec, params) -> Iterator[RunRecord]:
         invalid = invalid_status(prep.start_contact, prep.goal_contact)
         if invalid:

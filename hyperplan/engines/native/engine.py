@@ -204,13 +204,6 @@ class NativeEngine(Engine):
         except ValueError as exc:
             raise UserError(str(exc)) from None
 
-    def run(self, job: Job) -> Iterator[RunRecord]:
-        spec = self._registry.get(job.planner)
-        params = spec.parse_params(job.params)
-        for path in job.problems:
-            prep = self.prepare(path, job.representation, job.octomap_resolution)
-            yield from self._run_problem(prep, job, spec, params)
-
     def _run_problem(self, prep: NativePrepared, job: Job, spec: PlannerSpec, params: dict) -> Iterator[RunRecord]:
         pid = prep.problem.id
         invalid = invalid_status(prep.start_contact, prep.goal_contact)
