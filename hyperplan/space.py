@@ -185,7 +185,7 @@ class Parameter:
         raise NotImplementedError
 
 
-def _check_bounds(p: Float | Int, integer: bool) -> None:
+def _check_bounds(p: _Bounded, integer: bool) -> None:
     what = "an integer" if integer else "a number"
     ok = _is_integer if integer else _is_number
     for key in ("low", "high"):
@@ -204,16 +204,16 @@ def _check_bounds(p: Float | Int, integer: bool) -> None:
         raise UserError(f"default {p.default} is outside [{p.low}, {p.high}]", field=p.name)
 
 
-@dataclass(frozen=True)
-class Float(Parameter):
-    """A real number in ``[low, high]``, uniform or on a log scale."""
+@dataclass(frozen=True, init=False)
+class _Bounded(Parameter):
+    """What Float and Int share: ``[low, high]``, optionally on a log scale."""
 
-    low: float = 0.0
-    high: float = 1.0
+    low: Any = 0
+    high: Any = 1
     log: bool = False
-    kind = "float"
+    _cast = float  # the Python type bounds and default are stored as
 
-    def __init__(self, name: str, low: float, high: float, default: float, *, log: bool = False,
+    def __init__(self, name: str, low, high, default, *, log: bool = False,
                  active_when: Mapping[str, Sequence] | None = None):
         object.__setattr__(self, "low", low)
         object.__setattr__(self, "high", high)
@@ -221,10 +221,32 @@ class Float(Parameter):
         Parameter.__init__(self, name, default, dict(active_when or {}))
 
     def _check(self) -> None:
-        _check_bounds(self, integer=False)
+        _check_bounds(self, integer=self._cast is int)
         for key in ("low", "high", "default"):
-            object.__setattr__(self, key, float(getattr(self, key)))
+            object.__setattr__(self, key, self._cast(getattr(self, key)))
         object.__setattr__(self, "log", bool(self.log))
+
+    def describe(self) -> str:
+        return f"{self.kind} in [{self.low}, {self.high}]" + (" (log)" if self.log else "")
+
+    def _dict(self) -> dict:
+        d: dict = {"low": self.low, "high": self.high}
+        if self.log:
+            d["log"] = True
+        d["default"] = self.default
+        return d
+
+    def _fields(self) -> dict:
+        return dict(name=self.name, low=self.low, high=self.high, default=self.default, log=self.log,
+                    active_when=self.active_when)
+
+
+@dataclass(frozen=True, init=False)
+class Float(_Bounded):
+    """A real number in ``[low, high]``, uniform or on a log scale."""
+
+    kind = "float"
+    _cast = float
 
     def check_value(self, value: Any) -> float:
         if not _is_number(value) or not math.isfinite(value):
@@ -252,42 +274,13 @@ class Float(Parameter):
             x = self.low + u * (self.high - self.low)
         return min(max(x, self.low), self.high)
 
-    def describe(self) -> str:
-        return f"float in [{self.low}, {self.high}]" + (" (log)" if self.log else "")
 
-    def _dict(self) -> dict:
-        d: dict = {"low": self.low, "high": self.high}
-        if self.log:
-            d["log"] = True
-        d["default"] = self.default
-        return d
-
-    def _fields(self) -> dict:
-        return dict(name=self.name, low=self.low, high=self.high, default=self.default, log=self.log,
-                    active_when=self.active_when)
-
-
-@dataclass(frozen=True)
-class Int(Parameter):
+@dataclass(frozen=True, init=False)
+class Int(_Bounded):
     """An integer in ``[low, high]``, uniform or on a log scale."""
 
-    low: int = 0
-    high: int = 1
-    log: bool = False
     kind = "int"
-
-    def __init__(self, name: str, low: int, high: int, default: int, *, log: bool = False,
-                 active_when: Mapping[str, Sequence] | None = None):
-        object.__setattr__(self, "low", low)
-        object.__setattr__(self, "high", high)
-        object.__setattr__(self, "log", log)
-        Parameter.__init__(self, name, default, dict(active_when or {}))
-
-    def _check(self) -> None:
-        _check_bounds(self, integer=True)
-        for key in ("low", "high", "default"):
-            object.__setattr__(self, key, int(getattr(self, key)))
-        object.__setattr__(self, "log", bool(self.log))
+    _cast = int
 
     def _edges(self) -> tuple[float, float]:
         if self.log:
@@ -315,14 +308,6 @@ class Int(Parameter):
         k = math.floor(x + 0.5)
         return int(min(max(k, self.low), self.high))
 
-    def describe(self) -> str:
-        return f"int in [{self.low}, {self.high}]" + (" (log)" if self.log else "")
-
-    _dict = Float._dict
-
-    def _fields(self) -> dict:
-        return dict(name=self.name, low=self.low, high=self.high, default=self.default, log=self.log,
-                    active_when=self.active_when)
 
 
 @dataclass(frozen=True)
