@@ -21,7 +21,6 @@ made one, and the portfolio if ``hyperplan portfolio`` has).
 from __future__ import annotations
 
 import html
-import math
 import sqlite3
 from collections import Counter
 from pathlib import Path
@@ -148,6 +147,10 @@ def plot_search(rows, path: str | Path, *, title: str | None = None, top: int = 
         handles.append(Line2D([], [], marker="x", ls="", color=GREY, label=f"failed ({len(failed)})"))
     ax.legend(handles=handles, fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
     ax.set_title(title or "sampled configurations", fontsize=9)
+    return _save(fig, path)
+
+
+def _save(fig, path: str | Path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -188,11 +191,7 @@ def plot_incumbent(rows, path: str | Path, *, title: str | None = None) -> Path:
     ax.grid(color="#eeeeee")
     ax.legend(fontsize=7, title="budget", title_fontsize=7, frameon=False)
     ax.set_title(title or "incumbent over time", fontsize=9)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    return path
+    return _save(fig, path)
 
 
 # ----------------------------------------------------------------------------- text
