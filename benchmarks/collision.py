@@ -6,7 +6,10 @@ States are drawn once (uniform in the joint limits, plus states on straight
 segments between valid ones, which is what a planner's motion checks ask
 about) and every engine checks the same ones in this one process. Also
 prints where the Python engine's time goes, then the native engine's rate on
-the same states (when it is built) and the ratio.
+the same states (when it is built) and the ratio, and the native engine's
+sphere model of the robot (``collision: spheres``) on the same states:
+checks per CPU-second, the ratio to the native mesh checks of this run, and
+how many states the spheres call free that collide on meshes (false free).
 """
 
 from __future__ import annotations
@@ -106,6 +109,28 @@ def native_rates(model, scene, checker, states, py_rate: float) -> None:
     print(f"  same verdict on {agree}/{len(states)} states")
     print(f"ratio native / python: {best / py_rate:.1f}x")
     print(f"per CPU second: python {py_cpu:,.0f}, native {native_cpu:,.0f} checks, ratio {native_cpu / py_cpu:.1f}x")
+    sphere_rate(model, scene, robot, states, verdicts, native_cpu)
+
+
+def sphere_rate(model, scene, robot, states, mesh_verdicts, mesh_cpu: float) -> None:
+    """The sphere model (``collision: spheres``) on the same states, against the native mesh checks."""
+    from hyperplan.engines.native import _native
+    from hyperplan.engines.native.engine import obstacle_dicts
+    from hyperplan.engines.native.spheres import sphere_arrays
+    from hyperplan.robot.spheres import robot_spheres
+
+    spheres = robot_spheres(model.desc, geometries=model.geometries)
+    world = _native.World(robot, obstacle_dicts(scene.obstacles), spheres=sphere_arrays(model.desc, spheres))
+    world.is_valid_many(states[:200])  # warm up
+    t0 = time.process_time()
+    for _ in range(3):
+        verdicts = world.is_valid_many(states)
+    cpu = 3 * len(states) / (time.process_time() - t0)
+    false_free = int((verdicts & ~mesh_verdicts).sum())
+    false_collision = int((~verdicts & mesh_verdicts).sum())
+    print(f"sphere model ({spheres.source}, {spheres.count} spheres): {cpu:,.0f} checks per CPU second, "
+          f"{cpu / mesh_cpu:.1f}x native mesh; false free {false_free}, false collision {false_collision} "
+          f"({false_collision / max(1, int(mesh_verdicts.sum())):.1%} of mesh-free states)")
 
 
 if __name__ == "__main__":

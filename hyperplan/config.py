@@ -12,6 +12,7 @@
     workers: 2                         # default: one per core
     output: ../runs/quickstart         # where the SQLite store and reports go
     representation: mesh               # mesh | octomap
+    collision: mesh                    # the robot: mesh (exact) | spheres (native engine)
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
 
@@ -33,7 +34,7 @@ from .space import SearchSpace
 from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
-              "output", "representation", "memory_limit_mb", "octomap_resolution", "max_runs",
+              "output", "representation", "collision", "memory_limit_mb", "octomap_resolution", "max_runs",
               "simplify_time", "segment_fraction", "executor"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
@@ -70,6 +71,7 @@ class RunConfig:
     simplify_time: float
     segment_fraction: float
     robot: str | None = None
+    collision: str = "mesh"
     executor: str = "local"
     scheduler: str | None = None
     raw: dict[str, Any] = field(default_factory=dict)
@@ -85,6 +87,8 @@ class RunConfig:
             "space": self.space.to_dict(),
             "engine": self.engine,
             "representation": self.representation,
+            # only when not the default, so stores made before this field resume
+            **({"collision": self.collision} if self.collision != "mesh" else {}),
             "max_runs": self.max_runs,
             "simplify_time": self.simplify_time,
             "segment_fraction": self.segment_fraction,
@@ -170,6 +174,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
     output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
     representation = f.str("representation", default="mesh", choices=["mesh", "octomap"])
+    collision = f.str("collision", default="mesh", choices=["mesh", "spheres"])
     memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
     ef = f.sub("executor", default={})
     ef.reject_unknown({"kind", "scheduler"})
@@ -191,4 +196,4 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data))
+        robot=robot, collision=collision, executor=executor, scheduler=scheduler, raw=dict(f.data))

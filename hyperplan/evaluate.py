@@ -93,6 +93,7 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         "workers": cfg.workers,
         "output": str(Path(cfg.output).resolve()),
         "representation": cfg.representation,
+        "collision": cfg.collision,
         "octomap_resolution": cfg.octomap_resolution,
         "max_runs": cfg.max_runs,
         "simplify_time": cfg.simplify_time,
@@ -268,6 +269,7 @@ class Evaluation:
     na_threshold: float
     store_dir: Path
     engine: str = ""
+    collision: str = "mesh"  # the robot's collision model in every column
     wall_time: float = 0.0
     jobs_run: int = 0
     jobs_reused: int = 0
@@ -277,8 +279,10 @@ class Evaluation:
 
 
 def _job_id(name: str, config: dict, representation: str, resolution: float, budget: float,
-            problem: str) -> str:
+            problem: str, collision: str = "mesh") -> str:
     rep = representation if representation == "mesh" else f"octomap@{resolution:g}"
+    if collision != "mesh":  # robot model; mesh ids stay as they were, so older stores resume
+        rep += f"+{collision}"
     return f"{name}:{config_hash(config)}|{rep}|t={budget:g}|{problem}"
 
 
@@ -287,7 +291,8 @@ def plan_jobs(cfg: RunConfig, configs: dict[str, dict], columns: list[Column], b
     for col in columns:
         config = configs[col.config_name]
         for p in col.problems:
-            jid = _job_id(col.config_name, config, col.representation, cfg.octomap_resolution, budget, p)
+            jid = _job_id(col.config_name, config, col.representation, cfg.octomap_resolution, budget, p,
+                          cfg.collision)
             jobs.setdefault(jid, EvalJob(jid, col.config_name, config, col.representation, p))
     return list(jobs.values())
 
@@ -349,8 +354,8 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
             todo = todo[:max_jobs]
         ran = _run_jobs(cfg, store, todo, budget, executor, say, planning_job, score)
         evaluation = Evaluation(label or _default_label(cfg), dict(config), budget, cfg.loss.name,
-                                columns, float(na_threshold), store_dir, cfg.engine, jobs_run=ran,
-                                jobs_reused=reused)
+                                columns, float(na_threshold), store_dir, cfg.engine, collision=cfg.collision,
+                                jobs_run=ran, jobs_reused=reused)
         _fill_columns(cfg, store, evaluation, configs)
     finally:
         store.close()
@@ -410,7 +415,7 @@ def _fill_columns(cfg, store, evaluation: Evaluation, configs) -> None:
         per: dict[str, float] = {}
         for p in col.problems:
             jid = _job_id(col.config_name, config, col.representation, cfg.octomap_resolution,
-                          evaluation.budget, p)
+                          evaluation.budget, p, cfg.collision)
             r = results.get(jid)
             pid = load_problem(p).id
             if r is None:
@@ -462,7 +467,8 @@ def markdown_table(evaluations: list[Evaluation]) -> str:
 
 
 def notes(ev: Evaluation) -> list[str]:
-    out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem, {ev.engine} engine; losses over {ev.na_threshold:g} "
+    out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem, {ev.engine} engine"
+           f"{', robot as spheres' if ev.collision == 'spheres' else ''}; losses over {ev.na_threshold:g} "
            "(or with a failed job) print as N/A; – = not evaluated."]
     for c in ev.columns:
         bits = [f"{len(c.problems)} problem(s)"]
@@ -494,6 +500,7 @@ def write_tables(evaluations: list[Evaluation], out_dir: str | Path, stem: str =
         "na_threshold": ev.na_threshold,
         "columns": {c.title: {"loss": c.loss if c.loss is None or math.isfinite(c.loss) else "inf",
                               "configuration": c.config_name, "representation": c.representation,
+                              "collision": ev.collision,
                               "problems": c.problems, "per_problem": c.per_problem, "failed": c.failed,
                               "invalid_start_or_goal": c.invalid, "missing": c.missing}
                     for c in ev.columns}} for ev in evaluations], indent=1, default=str))

@@ -9,6 +9,8 @@ from .errors import UserError
 
 MODES = ("speed", "convergence")
 REPRESENTATIONS = ("mesh", "octomap")
+#: the robot's collision model: its meshes (exact) or spheres covering them (native engine)
+COLLISION_MODELS = ("mesh", "spheres")
 
 
 @dataclass
@@ -34,6 +36,7 @@ class Job:
     engine: str = "python"
     representation: str = "mesh"
     octomap_resolution: float = 0.02
+    collision: str = "mesh"
     simplify: bool = False
     simplify_time: float = 1.0
     segment_fraction: float = 0.005
@@ -45,6 +48,8 @@ class Job:
         if self.representation not in REPRESENTATIONS:
             raise UserError(f"representation: expected one of {', '.join(REPRESENTATIONS)}, "
                             f"got {self.representation!r}")
+        if self.collision not in COLLISION_MODELS:
+            raise UserError(f"collision: expected one of {', '.join(COLLISION_MODELS)}, got {self.collision!r}")
         if not (self.budget > 0):
             raise UserError(f"budget: expected a positive number of seconds, got {self.budget!r}")
         if self.runs < 1 or self.max_runs < 1:

@@ -68,6 +68,7 @@ def planning_job(cfg: RunConfig, config: dict, budget: float, job_id: str, probl
     return PlanningJob(problems=list(problems or cfg.problems), planner=planner, params=params,
                        budget=float(budget), mode=cfg.loss.mode, runs=cfg.loss.m or 10,
                        max_runs=cfg.max_runs, engine=cfg.engine, representation=cfg.representation,
+                       collision=cfg.collision,
                        octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
                        simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id)
 

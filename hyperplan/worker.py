@@ -69,7 +69,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
             job = Job.from_dict(data)
             t0 = time.perf_counter()
             for path in job.problems:
-                engine.prepare(path, job.representation, job.octomap_resolution)
+                engine.prepare(path, job.representation, job.octomap_resolution, job.collision)
             t1 = time.perf_counter()
             send({"type": "started", "id": job_id})
             for record in engine.run(job):

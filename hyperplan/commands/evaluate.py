@@ -29,6 +29,8 @@ def register(sub) -> None:
                                                  "training problems' folder, else the run's name)")
     p.add_argument("--engine", choices=["auto", "python", "native"], default=None,
                    help="planning engine (default: the run's; auto = native when built)")
+    p.add_argument("--collision", choices=["mesh", "spheres"], default=None,
+                   help="the robot's collision model in every column, octomap ones too (default: the run's)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the run's)")
     p.add_argument("--output", default=None,
                    help="where the store and tables go (default: RUN_DIR/evaluate)")
@@ -50,6 +52,8 @@ def run(args) -> int:
         cfg.workers = args.workers
     if args.engine is not None:
         cfg.engine = args.engine
+    if args.collision is not None:
+        cfg.collision = args.collision
     if args.resolution is not None:
         if not args.resolution > 0:
             raise UserError(f"--resolution: expected a positive size in metres, got {args.resolution}")

@@ -27,6 +27,8 @@ def register(sub) -> None:
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
     p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
     p.add_argument("--representation", default="mesh", choices=["mesh", "octomap"])
+    p.add_argument("--collision", default="mesh", choices=["mesh", "spheres"],
+                   help="the robot's collision model: mesh (exact) or spheres (native engine)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
@@ -75,7 +77,7 @@ def run(args) -> int:
     problems = check_problems(args.problems)
     job = Job(problems=[str(p) for p in args.problems], planner=planner, params=params, budget=args.time,
               mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000, engine=args.engine,
-              representation=args.representation, simplify=args.simplify)
+              representation=args.representation, collision=args.collision, simplify=args.simplify)
     worker = WorkerProcess(engine=args.engine)
     try:
         outcome = worker.run(job)
@@ -85,7 +87,8 @@ def run(args) -> int:
     for r in outcome.records:
         by_problem.setdefault(r.problem, []).append(r)
     summary = {"planner": planner, "params": params, "time_budget": args.time, "status": outcome.status.value,
-               "message": outcome.message, "problems": {}}
+               "message": outcome.message, "representation": args.representation, "collision": args.collision,
+               "problems": {}}
     for pid, recs in by_problem.items():
         solved = [r for r in recs if r.status == "exact"]
         summary["problems"][pid] = {

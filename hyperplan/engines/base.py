@@ -33,15 +33,20 @@ class Engine(ABC):
         """The planners and parameters this engine offers."""
 
     @abstractmethod
-    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02):
-        """Load a problem (robot, scene, checker) and keep it for later jobs."""
+    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02,
+                collision: str = "mesh"):
+        """Load a problem (robot, scene, checker) and keep it for later jobs.
+
+        ``collision`` is the robot's model: ``mesh`` or ``spheres``; an engine
+        without a sphere model raises :class:`UserError` for ``spheres``.
+        """
 
     def run(self, job: Job) -> Iterator[RunRecord]:
         """Plan ``job`` and yield its run records in order, problem by problem."""
         spec = self.registry().get(job.planner)
         params = spec.parse_params(job.params)
         for path in job.problems:
-            prep = self.prepare(path, job.representation, job.octomap_resolution)
+            prep = self.prepare(path, job.representation, job.octomap_resolution, job.collision)
             yield from self._run_problem(prep, job, spec, params)
 
     @abstractmethod

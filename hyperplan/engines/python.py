@@ -62,7 +62,11 @@ class PythonEngine(Engine):
         return self._registry
 
     # -- problems -----------------------------------------------------------
-    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02) -> Prepared:
+    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02,
+                collision: str = "mesh") -> Prepared:
+        if collision != "mesh":
+            raise UserError(f"collision: {collision} needs the native engine (engine: native); "
+                            "the Python engine checks meshes only")
         key = (str(path), representation, resolution)
         if key not in self._prepared:
             problem = load_problem(path)

@@ -27,7 +27,7 @@ from .kinematics import URDFJoint
 ROBOT_FIELDS = {
     "name", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
     "end_effector", "home", "velocity_limits", "allowed_collisions",
-    "extra_allowed_collisions", "projection_joints", "base_link",
+    "extra_allowed_collisions", "projection_joints", "base_link", "spheres",
 }
 
 
@@ -51,6 +51,7 @@ class RobotDescription:
     urdf_joints: list[URDFJoint] = field(repr=False)
     urdf: yourdfpy.URDF = field(repr=False)
     root_link: str = ""
+    spheres_path: Path | None = None  # a spherized URDF for collision: spheres
 
     @property
     def dof(self) -> int:
@@ -243,11 +244,16 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
                 raise f.error("projection_joints", f"{jn!r} is not one of the planned joints")
         proj = [active.index(jn) for jn in proj_names]
 
+    spheres_path = _expand(f.str("spheres"), base) if f.has("spheres") else None
+    if spheres_path is not None and not spheres_path.exists():
+        raise f.error("spheres", f"sphere file {spheres_path} not found")
+
     return RobotDescription(
         name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
         joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
         other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
-        allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root)
+        allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root,
+        spheres_path=spheres_path)
 
 
 def _pairs_from_list(value, f: Fields, key: str) -> set[frozenset[str]]:

@@ -57,7 +57,9 @@ pybind11_add_module(_native
   src/module.cpp
   src/world.cpp
   src/planning.cpp
-  src/planners.cpp)
+  src/planners.cpp
+  src/spheres.cpp
+  src/motion.cpp)
 target_include_directories(_native PRIVATE ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(_native PRIVATE ${HYPERPLAN_OMPL_LIBRARY} fcl ${OCTOMAP_LIBRARIES} Eigen3::Eigen)
 message(STATUS "hyperplan: building the native engine against OMPL ${OMPL_VERSION}, FCL ${fcl_VERSION}, "

@@ -34,8 +34,10 @@ from ...records import RunRecord
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.links import LinkGeometry, link_geometries
+from ...robot.spheres import robot_spheres
 from ..base import Engine, invalid_records, invalid_status, schedule_runs
 from . import _native
+from .spheres import sphere_arrays
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -176,15 +178,24 @@ class NativeEngine(Engine):
             self._robots[key] = _native.Robot(**robot_arrays(desc, other_joints))
         return self._robots[key]
 
-    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02) -> NativePrepared:
-        key = (str(path), representation, resolution)
+    def spheres(self, desc: RobotDescription, other_joints: dict[str, float] | None = None) -> dict:
+        """The robot's sphere model (:mod:`hyperplan.robot.spheres`) as World takes it, once per robot."""
+        key = ("spheres", str(desc.file), tuple(sorted((other_joints or {}).items())))
+        if key not in self._robots:
+            self._robots[key] = sphere_arrays(desc, robot_spheres(desc), other_joints)
+        return self._robots[key]
+
+    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02,
+                collision: str = "mesh") -> NativePrepared:
+        key = (str(path), representation, resolution, collision)
         if key not in self._prepared:
             problem = load_problem(path)
             robot = self.robot(problem.robot, problem.other_joints)
+            spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
             if representation == "octomap":
-                world = _native.World(robot, [], _octree_bytes(problem, resolution), resolution)
+                world = _native.World(robot, [], _octree_bytes(problem, resolution), resolution, spheres=spheres)
             else:
-                world = _native.World(robot, obstacle_dicts(problem.scene.obstacles))
+                world = _native.World(robot, obstacle_dicts(problem.scene.obstacles), spheres=spheres)
             self._prepared[key] = NativePrepared(problem, world, world.contact(problem.start),
                                                  world.contact(problem.goal))
         return self._prepared[key]

@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 
 #include "planning.hpp"
+#include "spheres.hpp"
 #include "world.hpp"
 
 namespace py = pybind11;
@@ -111,6 +112,28 @@ py::dict toDict(const hp::RunResult& r) {
     return d;
 }
 
+// {groups: [{link, anchor, centres (N, 3), radii (N,)}], self_pairs: (P, 2) group indices}
+hp::SphereModelSpec sphereModel(const py::dict& d) {
+    hp::SphereModelSpec m;
+    for (auto item : d["groups"].cast<py::list>()) {
+        auto g = item.cast<py::dict>();
+        hp::SphereGroupSpec s;
+        s.link = g["link"].cast<std::string>();
+        s.anchor = g["anchor"].cast<int>();
+        DArray c = g["centres"].cast<DArray>();
+        DArray r = g["radii"].cast<DArray>();
+        if (c.ndim() != 2 || c.shape(1) != 3 || r.ndim() != 1 || r.shape(0) != c.shape(0))
+            throw std::invalid_argument("sphere group " + s.link + ": expected centres (N, 3) and radii (N,)");
+        s.centres.assign(c.data(), c.data() + c.size());
+        s.radii.assign(r.data(), r.data() + r.size());
+        m.groups.push_back(std::move(s));
+    }
+    auto flat = ints(d["self_pairs"].cast<IArray>());
+    if (flat.size() % 2) throw std::invalid_argument("sphere self_pairs: expected (P, 2)");
+    for (std::size_t i = 0; i < flat.size(); i += 2) m.self_pairs.emplace_back(flat[i], flat[i + 1]);
+    return m;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -184,7 +207,7 @@ PYBIND11_MODULE(_native, m) {
 
     py::class_<hp::World, std::shared_ptr<hp::World>>(m, "World")
         .def(py::init([](std::shared_ptr<hp::Robot> robot, const py::list& obstacles, py::bytes octree,
-                         double resolution) {
+                         double resolution, const py::object& spheres) {
                  std::vector<hp::ObstacleSpec> obs;
                  for (auto item : obstacles) {
                      auto d = item.cast<py::dict>();
@@ -194,9 +217,16 @@ PYBIND11_MODULE(_native, m) {
                      o.pose = transform(d["pose"].cast<DArray>(), "obstacle pose");
                      obs.push_back(std::move(o));
                  }
-                 return std::make_shared<hp::World>(robot, std::move(obs), std::string(octree), resolution);
+                 std::optional<hp::SphereModelSpec> model;
+                 if (!spheres.is_none()) model = sphereModel(spheres.cast<py::dict>());
+                 return std::make_shared<hp::World>(robot, std::move(obs), std::string(octree), resolution,
+                                                    model ? &*model : nullptr);
              }),
-             py::arg("robot"), py::arg("obstacles"), py::arg("octree") = py::bytes(), py::arg("resolution") = 0.0)
+             py::arg("robot"), py::arg("obstacles"), py::arg("octree") = py::bytes(), py::arg("resolution") = 0.0,
+             py::arg("spheres") = py::none(),
+             "spheres: check the robot as this sphere model (hyperplan.robot.spheres) instead of its meshes")
+        .def_property_readonly("n_spheres",
+                               [](const hp::World& w) { return w.spheres() ? w.spheres()->nSpheres() : 0; })
         .def_property_readonly("static_collisions", &hp::World::staticCollisions)
         .def_property_readonly("has_octree", &hp::World::hasOctree)
         .def("is_valid",

@@ -1,5 +1,7 @@
 #include "world.hpp"
 
+#include "spheres.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -237,8 +239,9 @@ Affine Robot::endEffector(const double* q) const {
 
 // ---------------------------------------------------------------- World
 World::World(std::shared_ptr<const Robot> robot_, std::vector<ObstacleSpec> obstacles,
-             const std::string& octree, double octree_resolution)
+             const std::string& octree, double octree_resolution, const SphereModelSpec* spheres)
     : robot(std::move(robot_)) {
+    std::shared_ptr<octomap::OcTree> octomap_tree;
     for (auto& o : obstacles) {
         obstacle_names_.push_back(o.name);
         obstacle_geoms_.push_back(makeGeometry(o.shape));
@@ -263,6 +266,7 @@ World::World(std::shared_ptr<const Robot> robot_, std::vector<ObstacleSpec> obst
         bool ok = octree.compare(0, header.size(), header) == 0 ? tree->readBinary(in)
                                                                  : static_cast<bool>(tree->readBinaryData(in));
         if (!ok) throw std::invalid_argument("could not read the octree data");
+        octomap_tree = tree;
         octree_ = std::make_shared<fcl::OcTreed>(tree);
         octree_->computeLocalAABB();
         // the box around every known cell: links outside it cannot touch the octree
@@ -274,6 +278,11 @@ World::World(std::shared_ptr<const Robot> robot_, std::vector<ObstacleSpec> obst
             octree_box_.m[4 * a + 3] = 0.5 * (lo[a] + hi[a]);
             octree_half_[a] = std::max(0.0, 0.5 * (hi[a] - lo[a]));
         }
+    }
+
+    if (spheres) {
+        spheres_ = std::make_shared<SphereChecker>(robot, *spheres, obstacles, octomap_tree.get());
+        return;
     }
 
     // geometries on the root's rigid body never move: decide them once
@@ -401,12 +410,18 @@ bool World::firstContact(const double* q, std::string* what) const {
     return false;
 }
 
+const std::vector<std::string>& World::staticCollisions() const {
+    return spheres_ ? spheres_->staticCollisions() : static_collisions_;
+}
+
 bool World::isValid(const double* q) const {
+    if (spheres_) return spheres_->isValid(q);
     if (!static_collisions_.empty()) return false;
     return !firstContact<false>(q, nullptr);
 }
 
 std::optional<std::string> World::contact(const double* q) const {
+    if (spheres_) return spheres_->contact(q);
     if (!static_collisions_.empty()) return static_collisions_.front();
     std::string what;
     if (firstContact<true>(q, &what)) return what;

@@ -73,6 +73,9 @@ public:
     std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geoms_;
 };
 
+class SphereChecker;
+struct SphereModelSpec;
+
 struct ObstacleSpec {
     std::string name;
     ShapeSpec shape;
@@ -83,17 +86,20 @@ class World {
 public:
     // octree: an OctoMap binary file (.bt, with its header) or the bare
     // binary data that fcl.OcTree(resolution, data) takes; empty for none
+    // spheres: check the robot as this sphere model instead of its meshes
     World(std::shared_ptr<const Robot> robot, std::vector<ObstacleSpec> obstacles,
-          const std::string& octree, double octree_resolution);
+          const std::string& octree, double octree_resolution, const SphereModelSpec* spheres = nullptr);
 
     bool isValid(const double* q) const;
     // a description of the first collision found at q, or nothing
     std::optional<std::string> contact(const double* q) const;
 
     const std::shared_ptr<const Robot> robot;
-    const std::vector<std::string>& staticCollisions() const { return static_collisions_; }
+    const std::vector<std::string>& staticCollisions() const;
     const std::vector<std::string>& notes() const { return notes_; }
     bool hasOctree() const { return octree_ != nullptr; }
+    // the sphere model this world checks, or null (meshes)
+    const SphereChecker* spheres() const { return spheres_.get(); }
 
 private:
     template <bool Describe>
@@ -111,6 +117,7 @@ private:
     std::vector<int> moving_;
     std::vector<std::string> static_collisions_;
     std::vector<std::string> notes_;
+    std::shared_ptr<const SphereChecker> spheres_;
 };
 
 }  // namespace hp

@@ -1,0 +1,35 @@
+// Motion validation that checks the states of an edge in batches (the sphere
+// model): the end state first, then the interior states in bisection order,
+// several per call, interpolated into one flat buffer without OMPL states.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include "world.hpp"
+
+namespace hp {
+
+class BatchMotionValidator : public ompl::base::MotionValidator {
+public:
+    // how many states of an edge go to the checker per call
+    static constexpr int kBatch = 8;
+
+    BatchMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const World> world,
+                         std::shared_ptr<std::atomic<std::uint64_t>> checks);
+
+    bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+    bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                     std::pair<ompl::base::State*, double>& lastValid) const override;
+
+private:
+    std::shared_ptr<const World> world_;
+    std::shared_ptr<std::atomic<std::uint64_t>> checks_;
+    unsigned int dof_;
+};
+
+}  // namespace hp

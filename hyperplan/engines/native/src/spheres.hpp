@@ -1,0 +1,116 @@
+// The sphere model of a robot: every link a set of spheres, checked against
+// the scene with closed-form sphere-box / sphere-cylinder / sphere-sphere
+// tests, FCL sphere-BVH for scene meshes, a distance field plus cell look-up
+// for an octree, and sphere-sphere tests for self-collision.
+//
+// A check is sound for the mesh model only as far as the spheres cover the
+// link meshes; hyperplan.robot.spheres builds (and measures) sphere sets that do.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fcl/geometry/collision_geometry.h>
+
+#include "world.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+// One link's spheres, centres in the frame of the link's anchor (the frame
+// after actuated joint `anchor`; -1: the robot's root).
+struct SphereGroupSpec {
+    std::string link;
+    int anchor = -1;
+    std::vector<double> centres;  // 3 per sphere
+    std::vector<double> radii;
+};
+
+struct SphereModelSpec {
+    std::vector<SphereGroupSpec> groups;
+    std::vector<std::pair<int, int>> self_pairs;  // group indices
+};
+
+// Occupied cells of an octree on a regular grid, with the distance from each
+// cell centre to the nearest occupied cell centre (metres).
+class VoxelField {
+public:
+    explicit VoxelField(const octomap::OcTree& tree);
+    // does a sphere (centre, radius) touch an occupied cell?
+    bool touches(const double* c, double r) const;
+    bool empty() const { return n_[0] == 0; }
+
+private:
+    bool occupied(int i, int j, int k) const { return occ_[index(i, j, k)] != 0; }
+    std::size_t index(int i, int j, int k) const {
+        return (static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i;
+    }
+    double lo_[3] = {0, 0, 0};
+    double res_ = 0.0;
+    int n_[3] = {0, 0, 0};
+    std::vector<unsigned char> occ_;
+    std::vector<float> dist_;
+};
+
+class SphereChecker {
+public:
+    SphereChecker(std::shared_ptr<const Robot> robot, const SphereModelSpec& model,
+                  const std::vector<ObstacleSpec>& obstacles, const octomap::OcTree* octree);
+
+    bool isValid(const double* q) const;
+    std::optional<std::string> contact(const double* q) const;
+    // the first invalid state of k states (rows of dof values), or k when all are valid;
+    // counts how many it checked in *checked
+    int firstInvalid(const double* qs, int k, int* checked) const;
+
+    std::size_t nSpheres() const { return r_.size(); }
+    const std::vector<std::string>& staticCollisions() const { return static_collisions_; }
+
+private:
+    struct Group {
+        std::string link;
+        int anchor;
+        int first, count;  // range in the sphere arrays
+        double centre[3];  // bounding sphere, anchor frame
+        double radius;
+        std::vector<int> meshes;  // the robot's geometries of this link (to confirm self-collisions)
+    };
+    struct Obstacle {
+        std::string name;
+        int kind;  // 0 box, 1 cylinder, 2 sphere, 3 mesh
+        double size[3];
+        Affine inv;   // world -> obstacle frame
+        Affine pose;  // obstacle frame -> world
+        // bounding box (obstacle frame) of a mesh: centre, half extents
+        double aabb_c[3], aabb_h[3];
+        std::shared_ptr<fcl::CollisionGeometryd> geom;  // meshes only
+    };
+
+    // world positions of every sphere and bounding sphere at q (thread-local scratch)
+    void place(const double* q, double* x, double* y, double* z, double* bx, double* by, double* bz) const;
+    template <bool Describe>
+    bool collides(const double* q, std::string* what) const;
+    // do the meshes of two links touch at q? (frames: the robot's geometry frames, placed on first use)
+    bool meshesTouch(const Group& a, const Group& b, const double* q, std::vector<Affine>& frames,
+                     bool& placed) const;
+    bool groupHitsObstacle(int g, const Obstacle& o, const double* x, const double* y, const double* z,
+                           int* sphere) const;
+
+    std::shared_ptr<const Robot> robot_;
+    std::vector<Group> groups_;
+    std::vector<int> moving_;  // groups not on the root's rigid body
+    std::vector<std::pair<int, int>> self_pairs_;
+    // sphere arrays, structure of arrays; local centres in the anchor frame
+    std::vector<double> lx_, ly_, lz_, r_;
+    std::vector<int> sphere_anchor_;
+    std::vector<Obstacle> obstacles_;
+    std::unique_ptr<VoxelField> voxels_;
+    std::vector<std::string> static_collisions_;
+};
+
+}  // namespace hp

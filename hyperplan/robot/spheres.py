@@ -1,0 +1,352 @@
+"""Sphere models of a robot: each link a few spheres that cover its collision geometry.
+
+A sphere model stands in for the meshes in fast collision checks (the
+native engine's ``collision: spheres``). It is only safe if it is
+*conservative*: wherever a link's mesh is, one of its spheres is too, so a
+state the spheres call free is free for the meshes as well.
+
+Where the spheres come from (:func:`robot_spheres`):
+
+``shipped``
+    A spherized URDF (every collision element a ``<sphere>``), named by the
+    robot YAML's ``spheres:`` field or found next to the robot's URDF as
+    ``<name>_spherized.urdf``. Such files are hand-made and need not cover
+    the meshes.
+``fitted``
+    Our own fitting from the link's collision geometry (:func:`fit_spheres`).
+``augmented`` (the default when a spherized URDF exists, else ``fitted``)
+    The shipped spheres, plus fitted spheres over whatever part of the
+    link's surface they leave uncovered.
+
+Coverage is decided triangle by triangle: a ball is convex, so a triangle
+whose three corners lie in one ball lies in it entirely. A link's geometry
+is triangulated (meshes as they are, boxes by their faces, cylinders by a
+fine inscribed prism whose distance to the round surface is added to the
+inset) and triangles longer than :data:`EDGE` are split into similar ones
+so that clusters can be small; every triangle is then assigned to a sphere
+that holds its corners at least :data:`MARGIN` inside. So the whole surface,
+not only its vertices, is inside the spheres by at least :data:`MARGIN`.
+FCL's mesh tests are surface tests, so this is what conservativeness against
+them needs. A sphere geometry is taken as it is (plus the margin).
+
+Fitted spheres are cached in ``$HYPERPLAN_CACHE/spheres`` (default
+``~/.cache/hyperplan/spheres``), keyed by a hash of the link's geometry
+(mesh vertices and faces, primitive sizes, origins), the spheres it
+augments and the fitting parameters.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UserError
+from .links import LinkGeometry, link_geometries
+
+#: how far (m) inside a sphere every surface point of a link lies
+MARGIN = 0.001
+#: triangles longer than this (m) are split before fitting
+EDGE = 0.02
+#: sides of the prism that stands in for a cylinder
+CYLINDER_SECTIONS = 64
+#: fitting stops splitting once no sphere sticks out more than this (m) past its points ...
+TOLERANCE = 0.008
+#: ... or the link has this many spheres
+MAX_SPHERES = 32
+SOURCES = ("auto", "shipped", "fitted", "augmented")
+_FIT_VERSION = 3
+
+
+@dataclass(frozen=True, eq=False)
+class LinkSpheres:
+    """The spheres of one link; centres (N, 3) in the link frame, radii (N,)."""
+
+    link: str
+    centres: np.ndarray
+    radii: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class SphereModel:
+    """A robot's spheres, link by link, and where they came from."""
+
+    links: list[LinkSpheres]
+    source: str  # shipped, fitted or augmented
+    file: str = ""  # the spherized URDF, if any
+
+    @property
+    def count(self) -> int:
+        return int(sum(len(s.radii) for s in self.links))
+
+
+# ---------------------------------------------------------------- spherized URDFs
+def read_spherized_urdf(path: str | Path) -> dict[str, LinkSpheres]:
+    """The ``<sphere>`` collision elements of every link of a URDF (centres from their origins)."""
+    path = Path(path)
+    try:
+        root = ET.parse(path).getroot()
+    except FileNotFoundError:
+        raise UserError("sphere file not found", file=str(path)) from None
+    except ET.ParseError as exc:
+        raise UserError(f"not valid XML: {exc}", file=str(path)) from None
+    out = {}
+    for link in root.findall("link"):
+        centres, radii = [], []
+        for col in link.findall("collision"):
+            sphere = col.find("geometry/sphere")
+            if sphere is None:
+                continue
+            origin = col.find("origin")
+            try:
+                xyz = [float(v) for v in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split()]
+                r = float(sphere.get("radius"))
+            except (TypeError, ValueError):
+                raise UserError(f"link {link.get('name')}: a sphere needs a numeric radius and origin xyz",
+                                file=str(path)) from None
+            if len(xyz) != 3 or not r > 0:
+                raise UserError(f"link {link.get('name')}: expected origin xyz of 3 numbers and a positive radius",
+                                file=str(path))
+            centres.append(xyz)
+            radii.append(r)
+        if radii:
+            out[link.get("name")] = LinkSpheres(link.get("name"), np.array(centres, dtype=float),
+                                                np.array(radii, dtype=float))
+    return out
+
+
+def shipped_file(desc) -> Path | None:
+    """The robot's spherized URDF: the YAML's ``spheres`` field, else ``<urdf stem>_spherized.urdf`` beside it."""
+    given = getattr(desc, "spheres_path", None)
+    if given is not None:
+        return Path(given)
+    candidate = Path(desc.urdf_path).with_name(Path(desc.urdf_path).stem + "_spherized.urdf")
+    return candidate if candidate.exists() else None
+
+
+# ---------------------------------------------------------------- triangles
+def _subdivided(tri: np.ndarray, edge: float) -> np.ndarray:
+    """Triangles (F, 3, 3), each longer than ``edge`` split into n^2 similar ones (n = ceil(longest / edge))."""
+    lengths = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
+    n_all = np.maximum(1, np.ceil(lengths / edge).astype(int))
+    out = [tri[n_all == 1]]
+    for n in np.unique(n_all):
+        if n == 1:
+            continue
+        t = tri[n_all == n]
+        # sub-triangles in barycentric steps of 1/n: "up" (i, j), (i+1, j), (i, j+1) and "down" ones
+        ups = [((i, j), (i + 1, j), (i, j + 1)) for i in range(n) for j in range(n - i)]
+        downs = [((i + 1, j), (i + 1, j + 1), (i, j + 1)) for i in range(n) for j in range(n - i - 1)]
+        w = np.array([[(1 - (a + b) / n, a / n, b / n) for a, b in corners] for corners in ups + downs])
+        out.append(np.einsum("skc,fcd->fskd", w, t).reshape(-1, 3, 3))
+    return np.concatenate(out)
+
+
+def link_triangles(geometry: LinkGeometry, edge: float = EDGE) -> tuple[np.ndarray, float]:
+    """The geometry's surface as triangles (F, 3, 3) in the link frame, and how far the true surface may lie
+    outside them (a cylinder's round side beyond its prism's faces; 0 otherwise)."""
+    shape = geometry.shape
+    slack = 0.0
+    if shape.kind == "mesh":
+        v, f = np.asarray(shape.vertices, dtype=float), np.asarray(shape.faces, dtype=np.int64)
+    elif shape.kind == "cylinder":
+        import trimesh
+        r, length = shape.size
+        mesh = trimesh.creation.cylinder(radius=r, height=length, sections=CYLINDER_SECTIONS)
+        v, f = np.asarray(mesh.vertices, dtype=float), np.asarray(mesh.faces, dtype=np.int64)
+        slack = r * (1 - np.cos(np.pi / CYLINDER_SECTIONS))
+    else:
+        mesh = shape.to_trimesh()
+        v, f = np.asarray(mesh.vertices, dtype=float), np.asarray(mesh.faces, dtype=np.int64)
+    v = v @ geometry.origin[:3, :3].T + geometry.origin[:3, 3]
+    return _subdivided(v[f], edge), slack
+
+
+def uncovered(tri: np.ndarray, centres: np.ndarray, radii: np.ndarray, inset: float) -> np.ndarray:
+    """Mask of the triangles (F, 3, 3) whose corners are not all at least ``inset`` inside one sphere."""
+    out = np.ones(len(tri), dtype=bool)
+    if len(radii) == 0:
+        return out
+    for start in range(0, len(tri), 2048):
+        t = tri[start:start + 2048]  # (B, 3, 3)
+        d = np.linalg.norm(t[:, :, None, :] - centres[None, None], axis=3) - radii[None, None]  # (B, 3, S)
+        out[start:start + 2048] = ~(d.max(axis=1) <= -inset).any(axis=1)
+    return out
+
+
+# ---------------------------------------------------------------- fitting
+def _enclosing(points: np.ndarray) -> tuple[np.ndarray, float]:
+    """A small ball around the points: the better of the box centre and Badoiu-Clarkson iterations."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    best_c = (lo + hi) / 2
+    best_r = float(np.linalg.norm(points - best_c, axis=1).max())
+    c = best_c.copy()
+    for i in range(1, 60):
+        d = np.linalg.norm(points - c, axis=1)
+        far = int(d.argmax())
+        if d[far] < best_r:
+            best_c, best_r = c.copy(), float(d[far])
+        c += (points[far] - c) / (i + 1)
+    d = float(np.linalg.norm(points - c, axis=1).max())
+    return (c, d) if d < best_r else (best_c, best_r)
+
+
+def _axes(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Principal axes (rows) of the points and their extents along them, longest first."""
+    centred = points - points.mean(axis=0)
+    axes = np.linalg.svd(centred[:: max(1, len(points) // 2000)], full_matrices=False)[2]
+    proj = centred @ axes.T
+    return axes, proj.max(axis=0) - proj.min(axis=0)
+
+
+def _excess(points: np.ndarray, radius: float) -> float:
+    """How far a ball of this radius around the points sticks out past them, roughly.
+
+    A slice of a tube or a round lump has a ball about as big as half its
+    middle extent; more than that is slack that splitting can remove.
+    """
+    if len(points) < 2:
+        return 0.0
+    _, ext = _axes(points)
+    return radius - 0.5 * float(np.sort(ext)[-2]) if len(ext) > 1 else radius
+
+
+def _split(tri: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two halves of the triangles: cut across the longest principal axis of their centroids, at its middle."""
+    centroids = tri.mean(axis=1)
+    axes, _ = _axes(centroids) if len(centroids) > 1 else (np.eye(3), None)
+    proj = (centroids - centroids.mean(axis=0)) @ axes[0]
+    left = proj < 0.5 * (proj.min() + proj.max())
+    if left.all() or not left.any():  # degenerate (all centroids equal): split by index
+        left = np.arange(len(tri)) < len(tri) // 2
+    return tri[left], tri[~left]
+
+
+def fit_spheres(tri: np.ndarray, inset: float, tolerance: float = TOLERANCE,
+                max_spheres: int = MAX_SPHERES) -> tuple[np.ndarray, np.ndarray]:
+    """Few spheres, each triangle (F, 3, 3) with all three corners at least ``inset`` inside one of them.
+
+    Starts from one ball around every corner and keeps cutting the
+    triangles of the ball that sticks out most (:func:`_excess`) in two
+    across their longest axis, until no ball sticks out more than
+    ``tolerance`` or there are ``max_spheres``. Each ball encloses the
+    corners of its own triangles, so coverage holds at every step.
+    """
+    tri = np.asarray(tri, dtype=float).reshape(-1, 3, 3)
+    if len(tri) == 0:
+        return np.zeros((0, 3)), np.zeros(0)
+    clusters = [tri]
+    balls = [_enclosing(tri.reshape(-1, 3))]
+    excess = [_excess(tri.reshape(-1, 3), balls[0][1])]
+    while len(balls) < max_spheres:
+        k = int(np.argmax(excess))
+        if excess[k] <= tolerance or len(clusters[k]) < 2:
+            break
+        halves = _split(clusters.pop(k))
+        balls.pop(k)
+        excess.pop(k)
+        for h in halves:
+            pts = h.reshape(-1, 3)
+            clusters.append(h)
+            balls.append(_enclosing(pts))
+            excess.append(_excess(pts, balls[-1][1]))
+    centres = np.array([c for c, _ in balls])
+    radii = np.array([r + inset for _, r in balls])
+    return centres, radii
+
+
+# ---------------------------------------------------------------- the model
+def _cache_dir() -> Path:
+    env = os.environ.get("HYPERPLAN_CACHE")
+    base = Path(env) if env else Path.home() / ".cache" / "hyperplan"
+    return base / "spheres"
+
+
+def _geometry_key(geoms: list[LinkGeometry], base: LinkSpheres | None, margin: float) -> str:
+    h = hashlib.sha256()
+    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES)).encode())
+    for g in geoms:
+        s = g.shape
+        h.update(s.kind.encode())
+        h.update(repr(tuple(float(v) for v in s.size)).encode())
+        h.update(np.ascontiguousarray(g.origin, dtype=float).tobytes())
+        if s.kind == "mesh":
+            h.update(np.ascontiguousarray(s.vertices, dtype=float).tobytes())
+            h.update(np.ascontiguousarray(s.faces, dtype=np.int64).tobytes())
+    if base is not None:
+        h.update(np.ascontiguousarray(base.centres, dtype=float).tobytes())
+        h.update(np.ascontiguousarray(base.radii, dtype=float).tobytes())
+    return h.hexdigest()[:32]
+
+
+def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None = None,
+                 margin: float = MARGIN, cache: bool = True) -> LinkSpheres:
+    """Spheres covering one link's geometry: ``base`` plus fitted spheres over what it leaves uncovered.
+
+    Sphere geometries are used as they are (radius + margin); the rest is
+    triangulated and fitted. The result is cached by the geometry's contents.
+    """
+    path = _cache_dir() / f"{_geometry_key(geoms, base, margin)}.npz"
+    if cache and path.exists():
+        try:
+            with np.load(path) as data:
+                return LinkSpheres(link, data["centres"], data["radii"])
+        except (OSError, ValueError, KeyError):
+            pass  # a damaged cache entry is refitted and rewritten
+    centres = [np.zeros((0, 3))] if base is None else [base.centres]
+    radii = [np.zeros(0)] if base is None else [base.radii]
+    tris, inset = [], margin
+    for g in geoms:
+        if g.shape.kind == "sphere":
+            centres.append(g.origin[:3, 3][None])
+            radii.append(np.array([g.shape.size[0] + margin]))
+        else:
+            t, slack = link_triangles(g)
+            tris.append(t)
+            inset = max(inset, margin + slack)
+    if tris:
+        tri = np.concatenate(tris)
+        missing = tri[uncovered(tri, np.vstack(centres), np.concatenate(radii), inset)]
+        c, r = fit_spheres(missing, inset)
+        centres.append(c)
+        radii.append(r)
+    out = LinkSpheres(link, np.vstack(centres), np.concatenate(radii))
+    if cache:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
+        np.savez(tmp, centres=out.centres, radii=out.radii)
+        os.replace(tmp, path)
+    return out
+
+
+def robot_spheres(desc, source: str = "auto", geometries: list[LinkGeometry] | None = None,
+                  cache: bool = True) -> SphereModel:
+    """The sphere model of a robot (see the module docstring for ``source``)."""
+    if source not in SOURCES:
+        raise UserError(f"spheres: expected one of {', '.join(SOURCES)}, got {source!r}")
+    geoms = geometries if geometries is not None else link_geometries(desc)
+    by_link: dict[str, list[LinkGeometry]] = {}
+    for g in geoms:
+        by_link.setdefault(g.link, []).append(g)
+    file = shipped_file(desc)
+    if source == "auto":
+        source = "augmented" if file is not None else "fitted"
+    if source in ("shipped", "augmented") and file is None:
+        raise UserError(f"spheres: {source} spheres need a spherized URDF (the robot's `spheres:` field, "
+                        f"or {Path(desc.urdf_path).stem}_spherized.urdf beside its URDF)", file=str(desc.file))
+    shipped = read_spherized_urdf(file) if file is not None and source != "fitted" else {}
+    links = []
+    if source == "shipped":
+        links = [shipped[name] for name in shipped]
+    else:
+        for name in dict.fromkeys(list(by_link) + list(shipped)):
+            if name in by_link:
+                links.append(link_spheres(name, by_link[name], shipped.get(name), cache=cache))
+            else:  # spheres for a link without collision geometry: kept as shipped
+                links.append(shipped[name])
+    links = [s for s in links if len(s.radii)]
+    return SphereModel(links, source, str(file) if file is not None and source != "fitted" else "")
