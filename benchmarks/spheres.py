@@ -29,29 +29,6 @@ SCENES = {"fetch": ["box", "shelf", "table"], "baxter_left": ["baxter_box", "bax
           "baxter_right": ["baxter_box", "baxter_shelf", "baxter_table"]}
 
 
-def near_states(mesh, lower, upper, n: int, rng: np.random.Generator) -> np.ndarray:
-    """States within a short step of the mesh collision boundary, on both sides of it."""
-    out = []
-    while len(out) < n:
-        q = rng.uniform(lower, upper, size=(2048, len(lower)))
-        free = mesh.is_valid_many(q)
-        a, b = q[free], q[~free]
-        k = min(len(a), len(b))
-        if k == 0:
-            continue
-        a, b = a[:k], b[:k]
-        lo, hi = np.zeros(k), np.ones(k)  # a + t (b - a): free at lo, colliding at hi
-        for _ in range(8):
-            mid = (lo + hi) / 2
-            ok = mesh.is_valid_many(a + mid[:, None] * (b - a))
-            lo = np.where(ok, mid, lo)
-            hi = np.where(ok, hi, mid)
-        side = rng.random(k) < 0.5
-        t = np.where(side, lo, hi)
-        out.extend(a + t[:, None] * (b - a))
-    return np.array(out[:n])
-
-
 def cpu_rate(world, states) -> tuple[float, np.ndarray]:
     t0 = time.process_time()
     verdicts = world.is_valid_many(states)
@@ -68,7 +45,7 @@ def main() -> None:
 
     from hyperplan.engines.native import _native, robot_arrays
     from hyperplan.engines.native.engine import obstacle_dicts
-    from hyperplan.engines.native.spheres import sphere_arrays
+    from hyperplan.engines.native.spheres import near_states, sphere_arrays
     from hyperplan.robot.description import load_robot
     from hyperplan.robot.spheres import robot_spheres, shipped_file
     from hyperplan.scene.scene import load_scene

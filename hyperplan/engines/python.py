@@ -14,6 +14,7 @@ from typing import Iterator
 
 import numpy as np
 
+from ..errors import UserError
 from ..job import Job
 from ..planners import Registry, python_registry
 from ..problem import Problem, load_problem

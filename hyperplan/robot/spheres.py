@@ -59,7 +59,7 @@ TOLERANCE = 0.008
 #: ... or the link has this many spheres
 MAX_SPHERES = 32
 SOURCES = ("auto", "shipped", "fitted", "augmented")
-_FIT_VERSION = 3
+_FIT_VERSION = 5
 
 
 @dataclass(frozen=True, eq=False)
@@ -215,15 +215,29 @@ def _excess(points: np.ndarray, radius: float) -> float:
     return radius - 0.5 * float(np.sort(ext)[-2]) if len(ext) > 1 else radius
 
 
+def _box_ball(points: np.ndarray) -> float:
+    """Radius of the ball around the points' box centre that holds them (a quick size estimate)."""
+    centre = (points.min(axis=0) + points.max(axis=0)) / 2
+    return float(np.sqrt(((points - centre) ** 2).sum(axis=1).max()))
+
+
 def _split(tri: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two halves of the triangles: cut across the longest principal axis of their centroids, at its middle."""
+    """Two halves of the triangles: a cut through the middle of their centroids across one principal
+    axis, the one whose halves need the least ball volume."""
     centroids = tri.mean(axis=1)
     axes, _ = _axes(centroids) if len(centroids) > 1 else (np.eye(3), None)
-    proj = (centroids - centroids.mean(axis=0)) @ axes[0]
-    left = proj < 0.5 * (proj.min() + proj.max())
-    if left.all() or not left.any():  # degenerate (all centroids equal): split by index
-        left = np.arange(len(tri)) < len(tri) // 2
-    return tri[left], tri[~left]
+    best, best_volume = None, np.inf
+    for axis in axes:
+        proj = (centroids - centroids.mean(axis=0)) @ axis
+        left = proj < 0.5 * (proj.min() + proj.max())
+        if left.all() or not left.any():
+            continue
+        volume = _box_ball(tri[left].reshape(-1, 3)) ** 3 + _box_ball(tri[~left].reshape(-1, 3)) ** 3
+        if volume < best_volume:
+            best, best_volume = left, volume
+    if best is None:  # degenerate (all centroids equal): split by index
+        best = np.arange(len(tri)) < len(tri) // 2
+    return tri[best], tri[~best]
 
 
 def fit_spheres(tri: np.ndarray, inset: float, tolerance: float = TOLERANCE,
@@ -255,7 +269,7 @@ def fit_spheres(tri: np.ndarray, inset: float, tolerance: float = TOLERANCE,
             balls.append(_enclosing(pts))
             excess.append(_excess(pts, balls[-1][1]))
     centres = np.array([c for c, _ in balls])
-    radii = np.array([r + inset for _, r in balls])
+    radii = np.array([r + inset + 1e-9 for _, r in balls])  # (+1e-9: the farthest corner is on the ball)
     return centres, radii
 
 

@@ -31,3 +31,31 @@ def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict
                        "radii": np.ascontiguousarray(s.radii, dtype=float)})
     pairs = self_pairs([SimpleNamespace(link=s.link) for s in model.links], desc.allowed_pairs, tree["frame_anchor"])
     return {"groups": groups, "self_pairs": pairs}
+
+
+def near_states(mesh, lower, upper, n: int, rng: np.random.Generator) -> np.ndarray:
+    """``n`` states close to ``mesh``'s collision boundary, on both sides of it (for agreement checks).
+
+    Segments from a free to a colliding uniform state are bisected 8 times
+    on ``mesh`` (a native World); each state is the last free or the first
+    colliding end, at random.
+    """
+    out = []
+    while len(out) < n:
+        q = rng.uniform(lower, upper, size=(2048, len(lower)))
+        free = mesh.is_valid_many(q)
+        a, b = q[free], q[~free]
+        k = min(len(a), len(b))
+        if k == 0:
+            continue
+        a, b = a[:k], b[:k]
+        lo, hi = np.zeros(k), np.ones(k)  # a + t (b - a): free at lo, colliding at hi
+        for _ in range(8):
+            mid = (lo + hi) / 2
+            ok = mesh.is_valid_many(a + mid[:, None] * (b - a))
+            lo = np.where(ok, mid, lo)
+            hi = np.where(ok, hi, mid)
+        side = rng.random(k) < 0.5
+        t = np.where(side, lo, hi)
+        out.extend(a + t[:, None] * (b - a))
+    return np.array(out[:n])

@@ -112,7 +112,8 @@ py::dict toDict(const hp::RunResult& r) {
     return d;
 }
 
-// {groups: [{link, anchor, centres (N, 3), radii (N,)}], self_pairs: (P, 2) group indices}
+// {groups: [{link, anchor, centres (N, 3), radii (N,)}], self_pairs: (P, 2) group indices,
+//  confirm_self: bool (optional, default true)}
 hp::SphereModelSpec sphereModel(const py::dict& d) {
     hp::SphereModelSpec m;
     for (auto item : d["groups"].cast<py::list>()) {
@@ -131,6 +132,7 @@ hp::SphereModelSpec sphereModel(const py::dict& d) {
     auto flat = ints(d["self_pairs"].cast<IArray>());
     if (flat.size() % 2) throw std::invalid_argument("sphere self_pairs: expected (P, 2)");
     for (std::size_t i = 0; i < flat.size(); i += 2) m.self_pairs.emplace_back(flat[i], flat[i + 1]);
+    if (d.contains("confirm_self")) m.confirm_self = d["confirm_self"].cast<bool>();
     return m;
 }
 

@@ -38,8 +38,9 @@ inline double boxDist2(double px, double py, double pz, const double* c, const d
 
 // Does any of n spheres touch the primitive? Centres in the world; inv maps
 // world -> primitive frame. Returns 1 if so (branch-free, vectorized).
-HP_SIMD int anyTouches(int kind, const double* size, const double* inv, const double* x, const double* y,
-                       const double* z, const double* r, int n) {
+inline __attribute__((always_inline)) int touches(int kind, const double* size, const double* inv,
+                                                  const double* x, const double* y, const double* z, const double* r,
+                                                  int n) {
     int hit = 0;
     const double m0 = inv[0], m1 = inv[1], m2 = inv[2], m3 = inv[3];
     const double m4 = inv[4], m5 = inv[5], m6 = inv[6], m7 = inv[7];
@@ -80,16 +81,35 @@ HP_SIMD int anyTouches(int kind, const double* size, const double* inv, const do
     return hit;
 }
 
-// Does the sphere (x0, y0, z0, r0) touch any of n spheres?
-HP_SIMD int anyOverlap(double x0, double y0, double z0, double r0, const double* x, const double* y,
+// touches() over a link's spheres, compiled per instruction set
+HP_SIMD int anyTouches(int kind, const double* size, const double* inv, const double* x, const double* y,
                        const double* z, const double* r, int n) {
-    int hit = 0;
+    return touches(kind, size, inv, x, y, z, r, n);
+}
+
+// centres of n spheres placed by the rigid transform m (3x4, row-major)
+HP_SIMD void transformPoints(const double* m, const double* lx, const double* ly, const double* lz, double* x,
+                             double* y, double* z, int n) {
     for (int i = 0; i < n; ++i) {
-        const double dx = x[i] - x0, dy = y[i] - y0, dz = z[i] - z0;
-        const double rr = r[i] + r0 + kSlack;
-        hit |= (dx * dx + dy * dy + dz * dz <= rr * rr);
+        x[i] = m[0] * lx[i] + m[1] * ly[i] + m[2] * lz[i] + m[3];
+        y[i] = m[4] * lx[i] + m[5] * ly[i] + m[6] * lz[i] + m[7];
+        z[i] = m[8] * lx[i] + m[9] * ly[i] + m[10] * lz[i] + m[11];
     }
-    return hit;
+}
+
+// Per-thread scratch space, looked up once per check (thread_local access in a
+// shared library is a function call).
+struct Scratch {
+    std::vector<Affine> anchors, frames;
+    std::vector<double> buf;
+    std::vector<int> na, nb;
+    std::vector<char> placed;
+    fcl::CollisionResultd result;
+};
+
+Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
 }
 
 // Felzenszwalb and Huttenlocher's 1-D squared distance transform of n values
@@ -228,7 +248,7 @@ bool VoxelField::touches(const double* c, double r) const {
 // ---------------------------------------------------------------- SphereChecker
 SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereModelSpec& model,
                              const std::vector<ObstacleSpec>& obstacles, const octomap::OcTree* octree)
-    : robot_(std::move(robot)), self_pairs_(model.self_pairs) {
+    : robot_(std::move(robot)), self_pairs_(model.self_pairs), confirm_self_(model.confirm_self) {
     const int nj = static_cast<int>(robot_->tree.parent.size());
     for (const auto& g : model.groups) {
         if (g.anchor < -1 || g.anchor >= nj) throw std::invalid_argument("sphere group " + g.link + ": anchor out of range");
@@ -286,6 +306,18 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
             ob.aabb_c[a] = o.shape.aabb_centre[a];
             ob.aabb_h[a] = o.shape.aabb_half[a];
         }
+        {
+            double h[3], centre[3], lc[3] = {0, 0, 0};
+            for (int a = 0; a < 3; ++a) h[a] = o.shape.aabb_half[a];
+            if (o.shape.kind == "mesh")
+                for (int a = 0; a < 3; ++a) lc[a] = o.shape.aabb_centre[a];
+            o.pose.apply(lc, centre);
+            for (int i = 0; i < 3; ++i) {
+                const double w = std::fabs(m[4 * i]) * h[0] + std::fabs(m[4 * i + 1]) * h[1] + std::fabs(m[4 * i + 2]) * h[2];
+                ob.lo[i] = centre[i] - w - 1e-9;
+                ob.hi[i] = centre[i] + w + 1e-9;
+            }
+        }
         if (o.shape.kind == "box") {
             ob.kind = kBox;
         } else if (o.shape.kind == "cylinder") {
@@ -307,7 +339,8 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
     const std::size_t ns = r_.size(), ng = groups_.size();
     std::vector<double> x(ns), y(ns), z(ns), bx(ng), by(ng), bz(ng);
     std::vector<double> q0(robot_->dof(), 0.0);
-    place(q0.data(), x.data(), y.data(), z.data(), bx.data(), by.data(), bz.data());
+    place(q0.data(), bx.data(), by.data(), bz.data());
+    for (std::size_t g = 0; g < ng; ++g) placeGroup(static_cast<int>(g), x.data(), y.data(), z.data());
     for (std::size_t g = 0; g < ng; ++g) {
         if (groups_[g].anchor >= 0) continue;
         int s;
@@ -327,26 +360,26 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
     }
 }
 
-void SphereChecker::place(const double* q, double* x, double* y, double* z, double* bx, double* by,
-                          double* bz) const {
+void SphereChecker::place(const double* q, double* bx, double* by, double* bz) const {
     const int nj = static_cast<int>(robot_->tree.parent.size());
-    thread_local std::vector<Affine> anc;
+    std::vector<Affine>& anc = scratch().anchors;
     anc.resize(nj + 1);
     robot_->anchors(q, anc.data());
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-        const Group& G = groups_[g];
-        const double* m = anc[G.anchor < 0 ? nj : G.anchor].m;
-        const int a = G.first, b = G.first + G.count;
-        for (int i = a; i < b; ++i) {
-            x[i] = m[0] * lx_[i] + m[1] * ly_[i] + m[2] * lz_[i] + m[3];
-            y[i] = m[4] * lx_[i] + m[5] * ly_[i] + m[6] * lz_[i] + m[7];
-            z[i] = m[8] * lx_[i] + m[9] * ly_[i] + m[10] * lz_[i] + m[11];
-        }
-        const double* c = G.centre;
+        const double* m = anc[groups_[g].anchor < 0 ? nj : groups_[g].anchor].m;
+        const double* c = groups_[g].centre;
         bx[g] = m[0] * c[0] + m[1] * c[1] + m[2] * c[2] + m[3];
         by[g] = m[4] * c[0] + m[5] * c[1] + m[6] * c[2] + m[7];
         bz[g] = m[8] * c[0] + m[9] * c[1] + m[10] * c[2] + m[11];
     }
+}
+
+void SphereChecker::placeGroup(int g, double* x, double* y, double* z) const {
+    const int nj = static_cast<int>(robot_->tree.parent.size());
+    const Group& G = groups_[g];
+    const double* m = scratch().anchors[G.anchor < 0 ? nj : G.anchor].m;
+    const int a = G.first;
+    transformPoints(m, lx_.data() + a, ly_.data() + a, lz_.data() + a, x + a, y + a, z + a, G.count);
 }
 
 bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, const double* x, const double* y, const double* z,
@@ -356,14 +389,14 @@ bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, const double* x,
     if (o.kind != kMesh) {
         if (!anyTouches(o.kind, o.size, o.inv.m, x + a, y + a, z + a, r_.data() + a, n)) return false;
         for (int i = a; i < a + n; ++i)  // which one (rare: only on a hit)
-            if (anyTouches(o.kind, o.size, o.inv.m, x + i, y + i, z + i, r_.data() + i, 1)) {
+            if (touches(o.kind, o.size, o.inv.m, x + i, y + i, z + i, r_.data() + i, 1)) {
                 *sphere = i;
                 return true;
             }
         return false;
     }
     static const fcl::CollisionRequestd request;
-    thread_local fcl::CollisionResultd result;
+    fcl::CollisionResultd& result = scratch().result;
     const fcl::Transform3d otf = o.pose.toFcl();
     for (int i = a; i < a + n; ++i) {
         // the mesh's bounding box first
@@ -393,7 +426,7 @@ bool SphereChecker::meshesTouch(const Group& a, const Group& b, const double* q,
         placed = true;
     }
     static const fcl::CollisionRequestd request;
-    thread_local fcl::CollisionResultd result;
+    fcl::CollisionResultd& result = scratch().result;
     for (int i : a.meshes)
         for (int j : b.meshes) {
             result.clear();
@@ -407,7 +440,8 @@ bool SphereChecker::meshesTouch(const Group& a, const Group& b, const double* q,
 template <bool Describe>
 bool SphereChecker::collides(const double* q, std::string* what) const {
     const std::size_t ns = r_.size(), ng = groups_.size();
-    thread_local std::vector<double> buf;
+    Scratch& scr = scratch();
+    std::vector<double>& buf = scr.buf;
     buf.resize(3 * ns + 3 * ng);
     double* x = buf.data();
     double* y = x + ns;
@@ -415,15 +449,33 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     double* bx = z + ns;
     double* by = bx + ng;
     double* bz = by + ng;
-    place(q, x, y, z, bx, by, bz);
+    place(q, bx, by, bz);
     const double* r = r_.data();
+    // a link's spheres are placed when its bounding sphere first meets something
+    std::vector<char>& placed = scr.placed;
+    placed.assign(ng, 0);
+    auto ensure = [&](int g) {
+        if (!placed[g]) {
+            placeGroup(g, x, y, z);
+            placed[g] = 1;
+        }
+    };
 
     for (const auto& o : obstacles_) {
         for (int g : moving_) {
             const Group& G = groups_[g];
-            // the link's bounding sphere first
+            // the link's bounding sphere first: against the obstacle's world box, then its own shape
+            {
+                const double c[3] = {bx[g], by[g], bz[g]};
+                double d2 = 0.0;
+                for (int a = 0; a < 3; ++a) {
+                    const double e = std::max({o.lo[a] - c[a], c[a] - o.hi[a], 0.0});
+                    d2 += e * e;
+                }
+                if (d2 > (G.radius + kSlack) * (G.radius + kSlack)) continue;
+            }
             if (o.kind != kMesh) {
-                if (!anyTouches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &G.radius, 1)) continue;
+                if (!touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &G.radius, 1)) continue;
             } else {
                 const double p[3] = {bx[g], by[g], bz[g]};
                 double local[3];
@@ -432,6 +484,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
                 if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
             }
             int s;
+            ensure(g);
             if (groupHitsObstacle(g, o, x, y, z, &s)) {
                 if (Describe) *what = G.link + " (sphere " + std::to_string(s - G.first) + ") touches " + o.name;
                 return true;
@@ -443,6 +496,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
             const Group& G = groups_[g];
             const double bc[3] = {bx[g], by[g], bz[g]};
             if (!voxels_->touches(bc, G.radius)) continue;
+            ensure(g);
             for (int i = G.first; i < G.first + G.count; ++i) {
                 const double c[3] = {x[i], y[i], z[i]};
                 if (voxels_->touches(c, r[i])) {
@@ -456,22 +510,41 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     // links, a tucked arm) than the spheres' outward slack, so a sphere hit
     // between two links is confirmed on their meshes. A miss needs no
     // confirmation: the spheres cover the meshes.
-    thread_local std::vector<Affine> frames;
-    bool placed = false;
+    std::vector<Affine>& frames = scr.frames;
+    bool frames_placed = false;
     for (const auto& p : self_pairs_) {
         const Group& A = groups_[p.first];
         const Group& B = groups_[p.second];
         const double dx = bx[p.first] - bx[p.second], dy = by[p.first] - by[p.second], dz = bz[p.first] - bz[p.second];
         const double rr = A.radius + B.radius + kSlack;
         if (dx * dx + dy * dy + dz * dz > rr * rr) continue;
-        bool hit = false;
-        for (int i = A.first; !hit && i < A.first + A.count; ++i) {
-            // against B's bounding sphere first, then B's spheres
-            if (!anyOverlap(x[i], y[i], z[i], r[i], bx + p.second, by + p.second, bz + p.second, &B.radius, 1))
-                continue;
-            hit = anyOverlap(x[i], y[i], z[i], r[i], x + B.first, y + B.first, z + B.first, r + B.first, B.count);
+        ensure(p.first);
+        ensure(p.second);
+        // each link's spheres that reach the other's bounding sphere, then those against each other
+        std::vector<int>& na = scr.na;
+        std::vector<int>& nb = scr.nb;
+        na.clear();
+        nb.clear();
+        for (int i = A.first; i < A.first + A.count; ++i) {
+            const double ex = x[i] - bx[p.second], ey = y[i] - by[p.second], ez = z[i] - bz[p.second];
+            const double er = r[i] + B.radius + kSlack;
+            if (ex * ex + ey * ey + ez * ez <= er * er) na.push_back(i);
         }
-        if (!hit || !meshesTouch(A, B, q, frames, placed)) continue;
+        if (na.empty()) continue;
+        for (int j = B.first; j < B.first + B.count; ++j) {
+            const double ex = x[j] - bx[p.first], ey = y[j] - by[p.first], ez = z[j] - bz[p.first];
+            const double er = r[j] + A.radius + kSlack;
+            if (ex * ex + ey * ey + ez * ez <= er * er) nb.push_back(j);
+        }
+        bool hit = false;
+        for (std::size_t u = 0; !hit && u < na.size(); ++u)
+            for (std::size_t v = 0; !hit && v < nb.size(); ++v) {
+                const int i = na[u], j = nb[v];
+                const double ex = x[i] - x[j], ey = y[i] - y[j], ez = z[i] - z[j];
+                const double er = r[i] + r[j] + kSlack;
+                hit = ex * ex + ey * ey + ez * ez <= er * er;
+            }
+        if (!hit || (confirm_self_ && !meshesTouch(A, B, q, frames, frames_placed))) continue;
         if (Describe) *what = A.link + " touches " + B.link;
         return true;
     }

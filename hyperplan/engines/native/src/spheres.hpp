@@ -34,6 +34,8 @@ struct SphereGroupSpec {
 struct SphereModelSpec {
     std::vector<SphereGroupSpec> groups;
     std::vector<std::pair<int, int>> self_pairs;  // group indices
+    // a sphere hit between two links is confirmed on their meshes (exact self-collision)
+    bool confirm_self = true;
 };
 
 // Occupied cells of an octree on a regular grid, with the distance from each
@@ -88,11 +90,14 @@ private:
         Affine pose;  // obstacle frame -> world
         // bounding box (obstacle frame) of a mesh: centre, half extents
         double aabb_c[3], aabb_h[3];
+        double lo[3], hi[3];  // world-axis box around the obstacle (a quick first test)
         std::shared_ptr<fcl::CollisionGeometryd> geom;  // meshes only
     };
 
-    // world positions of every sphere and bounding sphere at q (thread-local scratch)
-    void place(const double* q, double* x, double* y, double* z, double* bx, double* by, double* bz) const;
+    // the joint frames at q (kept in thread-local scratch) and every link's bounding sphere centre
+    void place(const double* q, double* bx, double* by, double* bz) const;
+    // the centres of link g's spheres, from the frames of the last place()
+    void placeGroup(int g, double* x, double* y, double* z) const;
     template <bool Describe>
     bool collides(const double* q, std::string* what) const;
     // do the meshes of two links touch at q? (frames: the robot's geometry frames, placed on first use)
@@ -105,6 +110,7 @@ private:
     std::vector<Group> groups_;
     std::vector<int> moving_;  // groups not on the root's rigid body
     std::vector<std::pair<int, int>> self_pairs_;
+    bool confirm_self_;
     // sphere arrays, structure of arrays; local centres in the anchor frame
     std::vector<double> lx_, ly_, lz_, r_;
     std::vector<int> sphere_anchor_;

@@ -1,0 +1,77 @@
+"""Default RRTConnect on MotionBenchMaker's Fetch problems: the robot as spheres against the robot as meshes.
+
+    python benchmarks/planning_spheres.py MBM_DIR [--every 5] [--time 10] [--seed 0]
+
+MBM_DIR holds the sets imported by ``hyperplan problems import-mbm --robot
+fetch --out MBM_DIR`` (one folder per set). Every ``--every``-th problem of
+each set is planned once with each collision model, both in this one process
+(native engine), alternating per problem so that machine load hits both
+alike. Prints per set and overall: solved counts, the median solve time
+(unsolved runs count as the time limit) and the ratio mesh / spheres.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+
+def median_time(records, limit: float) -> float:
+    return float(np.median([r.time if r.status == "exact" else limit for r in records])) if records else math.nan
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("mbm_dir")
+    parser.add_argument("--every", type=int, default=5)
+    parser.add_argument("--time", type=float, default=10.0)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
+    args = parser.parse_args()
+
+    from hyperplan.engines.native import NativeEngine
+    from hyperplan.job import Job
+
+    engine = NativeEngine()
+    root = Path(args.mbm_dir)
+    sets = args.sets.split(",") if args.sets else sorted(p.name for p in root.iterdir() if p.is_dir())
+    models = ("mesh", "spheres")
+    overall = {m: [] for m in models}
+    t_start = time.time()
+    for name in sets:
+        files = sorted((root / name).glob("problem*.yaml"))[:: args.every]
+        per = {m: [] for m in models}
+        for k, path in enumerate(files):
+            order = models if k % 2 == 0 else models[::-1]
+            for m in order:
+                job = Job(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
+                          engine="native", collision=m, seed=args.seed)
+                rec = next(iter(engine.run(job)))
+                per[m].append(rec)
+        line = [f"{name:17s} {len(files):3d} problems"]
+        for m in models:
+            solved = sum(r.status == "exact" for r in per[m])
+            bad = sum(r.status in ("invalid_start", "invalid_goal") for r in per[m])
+            line.append(f"{m}: solved {solved}, median {median_time(per[m], args.time) * 1e3:8.1f} ms"
+                        + (f" ({bad} invalid start/goal)" if bad else ""))
+            overall[m] += per[m]
+        ratio = median_time(per["mesh"], args.time) / median_time(per["spheres"], args.time)
+        print("; ".join(line) + f"; ratio {ratio:.1f}x", flush=True)
+    line = [f"{'all':17s} {len(overall['mesh']):3d} problems"]
+    for m in models:
+        solved = sum(r.status == "exact" for r in overall[m])
+        line.append(f"{m}: solved {solved}, median {median_time(overall[m], args.time) * 1e3:8.1f} ms")
+    ratio = median_time(overall["mesh"], args.time) / median_time(overall["spheres"], args.time)
+    print("; ".join(line) + f"; ratio {ratio:.1f}x (wall {time.time() - t_start:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()

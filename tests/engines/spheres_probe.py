@@ -1,0 +1,96 @@
+"""Helper process for tests/engines/test_native_spheres.py (one engine per process, as native_probe.py).
+
+    python tests/engines/spheres_probe.py COMMAND '<json arguments>'
+
+prints one JSON object on its last line of stdout. Commands:
+- ``agreement``: spheres against meshes on uniform and near-boundary states
+  of one robot and scene: false free, false collision, the home state;
+- ``octree``: the same against an octree (sphere robot vs mesh robot, same octree);
+- ``plan``: jobs with ``collision: spheres`` through the native engine.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+
+def _compare(mesh, spheres, states) -> dict:
+    truth = mesh.is_valid_many(states)
+    verdict = spheres.is_valid_many(states)
+    return {"n": int(len(states)), "mesh_free": int(truth.sum()),
+            "false_free": int((verdict & ~truth).sum()), "false_collision": int((~verdict & truth).sum())}
+
+
+def agreement(args):
+    from hyperplan.engines.native import _native, robot_arrays
+    from hyperplan.engines.native.engine import obstacle_dicts
+    from hyperplan.engines.native.spheres import near_states, sphere_arrays
+    from hyperplan.robot.description import load_robot
+    from hyperplan.robot.spheres import robot_spheres
+    from hyperplan.scene.scene import load_scene
+
+    desc = load_robot(ROOT / args["robot"])
+    robot = _native.Robot(**robot_arrays(desc))
+    obstacles = obstacle_dicts(load_scene(ROOT / args["scene"]).obstacles)
+    mesh = _native.World(robot, obstacles)
+    model = robot_spheres(desc, args.get("source", "auto"))
+    spheres = _native.World(robot, obstacles, spheres=sphere_arrays(desc, model))
+    rng = np.random.default_rng(args.get("seed", 0))
+    uniform = rng.uniform(desc.lower, desc.upper, size=(args["n"], desc.dof))
+    near = near_states(mesh, desc.lower, desc.upper, args["n"], rng)
+    return {"source": model.source, "n_spheres": spheres.n_spheres, "uniform": _compare(mesh, spheres, uniform),
+            "near": _compare(mesh, spheres, near), "home": spheres.contact(desc.home),
+            "home_mesh": mesh.contact(desc.home), "static": list(spheres.static_collisions)}
+
+
+def octree(args):
+    from native_probe import octree_data
+
+    from hyperplan.engines.native import _native, robot_arrays
+    from hyperplan.engines.native.spheres import near_states, sphere_arrays
+    from hyperplan.robot.description import load_robot
+    from hyperplan.robot.spheres import robot_spheres
+
+    desc = load_robot(ROOT / args["robot"])
+    res = args["resolution"]
+    pts = [(x, y, 0.7) for x in np.arange(0.5, 1.0, 0.04) for y in np.arange(-0.4, 0.4, 0.04)]
+    pts += [(0.4, -0.5, z) for z in np.arange(0.2, 1.4, 0.04)]
+    data, _ = octree_data(pts, res, depth=args.get("depth", 16))
+    robot = _native.Robot(**robot_arrays(desc))
+    mesh = _native.World(robot, [], data, res)
+    spheres = _native.World(robot, [], data, res, spheres=sphere_arrays(desc, robot_spheres(desc)))
+    rng = np.random.default_rng(args.get("seed", 0))
+    uniform = rng.uniform(desc.lower, desc.upper, size=(args["n"], desc.dof))
+    near = near_states(mesh, desc.lower, desc.upper, args["n"], rng)
+    contact = next((spheres.contact(q) for q in uniform if spheres.contact(q) and "octomap" in spheres.contact(q)),
+                   None)
+    return {"uniform": _compare(mesh, spheres, uniform), "near": _compare(mesh, spheres, near),
+            "octomap_contact": contact}
+
+
+def plan(args):
+    from hyperplan.engines.native import NativeEngine
+    from hyperplan.job import Job
+
+    engine = NativeEngine()
+    out = []
+    for job in args["jobs"]:
+        job = dict(job)
+        job["problems"] = [str(ROOT / p) for p in job["problems"]]
+        out.append([r.to_dict() for r in engine.run(Job(**job))])
+    return {"jobs": out}
+
+
+COMMANDS = {"agreement": agreement, "octree": octree, "plan": plan}
+
+if __name__ == "__main__":
+    result = COMMANDS[sys.argv[1]](json.loads(sys.argv[2]) if len(sys.argv) > 2 else {})
+    sys.stdout.write("\n" + json.dumps(result) + "\n")
+    sys.stdout.flush()

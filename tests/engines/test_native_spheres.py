@@ -1,0 +1,84 @@
+"""collision: spheres in the native engine: conservative against meshes, usable for planning.
+
+Every check runs in a child process (``spheres_probe.py``): the native
+extension never loads next to the ``ompl`` wheel of the other tests.
+The large-N measurement (100,000 states per robot and scene) is
+``benchmarks/spheres.py`` and the slow test below.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PROBE = Path(__file__).with_name("spheres_probe.py")
+
+
+def probe(command: str, args: dict, timeout: float = 900) -> dict:
+    proc = subprocess.run([sys.executable, str(PROBE), command, json.dumps(args)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=timeout)
+    if proc.returncode != 0:
+        raise AssertionError(f"probe {command} failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def _native_built() -> bool:
+    proc = subprocess.run([sys.executable, "-c", "import hyperplan.engines.native"], cwd=ROOT, capture_output=True)
+    return proc.returncode == 0
+
+
+pytestmark = pytest.mark.skipif(not _native_built(), reason="native engine not built")
+
+
+@pytest.mark.parametrize("robot,scene", [("robots/fetch.yaml", "scenes/box.yaml"),
+                                         ("robots/baxter_left.yaml", "scenes/baxter_table.yaml")])
+def test_spheres_never_call_a_colliding_state_free(robot, scene):
+    r = probe("agreement", {"robot": robot, "scene": scene, "n": 3000})
+    for kind in ("uniform", "near"):
+        c = r[kind]
+        assert c["false_free"] == 0, (kind, c)
+        assert 0 < c["mesh_free"] < c["n"]  # both verdicts occur, so the comparison means something
+        # the sphere slack costs some free states, not most of them
+        assert c["false_collision"] <= 0.25 * c["mesh_free"], (kind, c)
+    assert r["home"] is None and r["home_mesh"] is None  # the start pose stays free
+    assert r["static"] == []
+
+
+def test_shipped_spheres_are_measured_not_trusted():
+    """The spherized URDF the model cache ships is thinner than Fetch's meshes: it calls colliding states free."""
+    r = probe("agreement", {"robot": "robots/fetch.yaml", "scene": "scenes/box.yaml", "n": 3000,
+                            "source": "shipped"})
+    assert r["source"] == "shipped" and r["n_spheres"] == 111
+    assert r["near"]["false_free"] > 0
+
+
+def test_sphere_robot_against_an_octree():
+    r = probe("octree", {"robot": "robots/fetch.yaml", "resolution": 0.02, "n": 3000})
+    for kind in ("uniform", "near"):
+        assert r[kind]["false_free"] == 0, (kind, r[kind])
+        assert r[kind]["false_collision"] <= 0.25 * r[kind]["mesh_free"], (kind, r[kind])
+    assert r["octomap_contact"] and "touches the octomap" in r["octomap_contact"]
+
+
+def test_planning_on_spheres_box_and_octomap():
+    base = {"planner": "RRTConnect", "budget": 10.0, "max_runs": 1, "engine": "native", "collision": "spheres"}
+    r = probe("plan", {"jobs": [dict(base, problems=["scenes/problems/fetch_box.yaml"]),
+                                dict(base, problems=["scenes/problems/fetch_box.yaml"], representation="octomap")]})
+    for records in r["jobs"]:
+        assert records[0]["status"] == "exact", records
+        assert records[0]["checks"] > 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot,scene", [("robots/fetch.yaml", s) for s in
+                                         ("scenes/box.yaml", "scenes/shelf.yaml", "scenes/table.yaml")]
+                         + [("robots/baxter_left.yaml", s) for s in
+                            ("scenes/baxter_box.yaml", "scenes/baxter_shelf.yaml", "scenes/baxter_table.yaml")])
+def test_no_false_free_on_100k_states(robot, scene):
+    r = probe("agreement", {"robot": robot, "scene": scene, "n": 50_000}, timeout=3600)
+    assert r["uniform"]["false_free"] == 0 and r["near"]["false_free"] == 0, r

@@ -1,0 +1,175 @@
+"""Sphere models: reading spherized URDFs, conservative fitting, the cache, an unseen robot."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from hyperplan.errors import UserError
+from hyperplan.robot import spheres as S
+from hyperplan.robot.description import load_robot
+from hyperplan.robot.links import link_geometries
+
+URDF = """<?xml version="1.0"?>
+<robot name="stick">
+  <link name="base"><collision><geometry><box size="0.3 0.3 0.1"/></geometry></collision></link>
+  <link name="upper">
+    <collision><origin xyz="0 0 0.2" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.4"/></geometry></collision>
+  </link>
+  <link name="lower">
+    <collision><origin xyz="0 0 0.15" rpy="0.3 0 0"/><geometry><mesh filename="lower.stl"/></geometry></collision>
+  </link>
+  <link name="tip"><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="upper"/><origin xyz="0 0 0.05"/>
+    <axis xyz="0 1 0"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="upper"/><child link="lower"/><origin xyz="0 0 0.4"/>
+    <axis xyz="0 1 0"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="j3" type="fixed"><parent link="lower"/><child link="tip"/><origin xyz="0 0 0.3"/></joint>
+</robot>
+"""
+
+ROBOT = """name: stick
+urdf: stick.urdf
+joints: [j1, j2]
+end_effector: tip
+home: [0.0, 0.0]
+allowed_collisions: [[base, upper], [upper, lower], [lower, tip]]
+"""
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("HYPERPLAN_CACHE", str(tmp_path / "cache"))
+    return tmp_path / "cache" / "spheres"
+
+
+@pytest.fixture
+def stick(tmp_path):
+    """A robot no sphere file exists for: a box, a cylinder, a mesh (a capsule) and a sphere."""
+    trimesh.creation.capsule(height=0.2, radius=0.03, count=[12, 12]).export(tmp_path / "lower.stl")
+    (tmp_path / "stick.urdf").write_text(URDF)
+    (tmp_path / "stick.yaml").write_text(ROBOT)
+    return load_robot(tmp_path / "stick.yaml")
+
+
+def all_triangles_covered(model: S.SphereModel, desc) -> int:
+    """How many triangles of the robot's collision geometry no single sphere of its link holds."""
+    by_link = {s.link: s for s in model.links}
+    missing = 0
+    for g in link_geometries(desc):
+        s = by_link[g.link]
+        if g.shape.kind == "sphere":  # an exact sphere: some sphere must contain it
+            d = np.linalg.norm(s.centres - g.origin[:3, 3], axis=1) + g.shape.size[0] - s.radii
+            missing += int(not (d <= 0).any())
+            continue
+        tri, slack = S.link_triangles(g)
+        missing += int(S.uncovered(tri, s.centres, s.radii, S.MARGIN + slack).sum())
+    return missing
+
+
+def test_fit_covers_every_triangle_with_the_inset():
+    rng = np.random.default_rng(3)
+    corners = rng.normal(size=(400, 1, 3)) * [0.2, 0.05, 0.05]
+    tri = corners + rng.normal(size=(400, 3, 3)) * 0.01  # small triangles around a long blob
+    centres, radii = S.fit_spheres(tri, 0.002)
+    assert 1 < len(radii) <= S.MAX_SPHERES
+    assert not S.uncovered(tri, centres, radii, 0.002).any()
+    # tight, not merely big: 5 mm smaller and some triangle is left out
+    assert S.uncovered(tri, centres, radii - 0.005, 0.0).any()
+
+
+def test_subdivision_keeps_the_surface():
+    tri = np.array([[[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0]]], dtype=float)
+    sub = S._subdivided(tri, 0.02)
+    assert len(sub) == 64  # longest edge 0.141: n = 8, n^2 similar triangles
+    area = 0.5 * np.linalg.norm(np.cross(sub[:, 1] - sub[:, 0], sub[:, 2] - sub[:, 0]), axis=1).sum()
+    assert area == pytest.approx(0.005)
+    assert np.linalg.norm(sub - np.roll(sub, -1, axis=1), axis=2).max() <= 0.02 + 1e-12
+
+
+def test_unseen_robot_gets_fitted_conservative_spheres(stick, cache):
+    assert S.shipped_file(stick) is None
+    model = S.robot_spheres(stick)
+    assert model.source == "fitted"
+    assert {s.link for s in model.links} == {"base", "upper", "lower", "tip"}
+    assert all_triangles_covered(model, stick) == 0
+    tip = next(s for s in model.links if s.link == "tip")
+    assert tip.radii.tolist() == [pytest.approx(0.05 + S.MARGIN)]  # exact sphere geometry, taken as it is
+    upper = next(s for s in model.links if s.link == "upper")
+    # the cylinder's round side (radius 0.04) is inside with the margin: sample it densely
+    a = np.linspace(0, 2 * np.pi, 720)
+    z = np.linspace(0.0, 0.4, 81)
+    pts = np.array([[0.04 * np.cos(t), 0.04 * np.sin(t), h] for t in a for h in z])
+    d = (np.linalg.norm(pts[:, None] - upper.centres[None], axis=2) - upper.radii[None]).min(axis=1)
+    assert d.max() <= -S.MARGIN + 1e-9
+    # few spheres, not far outside: the cylinder's spheres stay within a few cm of it
+    assert len(upper.radii) < S.MAX_SPHERES
+    assert upper.radii.max() < 0.1
+
+
+def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path):
+    first = S.robot_spheres(stick)
+    files = sorted(cache.glob("*.npz"))
+    assert len(files) == 4  # one entry per link
+    again = S.robot_spheres(stick)
+    for a, b in zip(first.links, again.links):
+        assert np.array_equal(a.centres, b.centres) and np.array_equal(a.radii, b.radii)
+    assert sorted(cache.glob("*.npz")) == files  # nothing refitted
+    # a changed mesh gets a new entry; the others stay
+    trimesh.creation.capsule(height=0.25, radius=0.03, count=[12, 12]).export(tmp_path / "lower.stl")
+    from hyperplan.geometry import _MESH_CACHE
+    _MESH_CACHE.clear()
+    changed = S.robot_spheres(load_robot(tmp_path / "stick.yaml"))
+    assert len(list(cache.glob("*.npz"))) == 5
+    lower = next(s for s in changed.links if s.link == "lower")
+    assert not np.array_equal(lower.centres, next(s for s in first.links if s.link == "lower").centres)
+
+
+def test_damaged_cache_entry_is_refitted(stick, cache):
+    S.robot_spheres(stick)
+    for f in cache.glob("*.npz"):
+        f.write_bytes(b"not an npz")
+    model = S.robot_spheres(stick)
+    assert all_triangles_covered(model, stick) == 0
+
+
+def test_robot_yaml_names_its_sphere_file(stick, tmp_path, cache):
+    (tmp_path / "mine.urdf").write_text(
+        '<robot name="s"><link name="upper"><collision><origin xyz="0 0 0.2"/>'
+        '<geometry><sphere radius="0.25"/></geometry></collision></link></robot>')
+    (tmp_path / "stick2.yaml").write_text(ROBOT + "spheres: mine.urdf\n")
+    desc = load_robot(tmp_path / "stick2.yaml")
+    assert S.shipped_file(desc) == tmp_path / "mine.urdf"
+    shipped = S.robot_spheres(desc, "shipped")
+    assert [s.link for s in shipped.links] == ["upper"] and shipped.links[0].radii.tolist() == [0.25]
+    # augmented: that one big sphere already holds the whole cylinder, so nothing is added to it
+    aug = S.robot_spheres(desc, "auto")
+    assert aug.source == "augmented"
+    upper = next(s for s in aug.links if s.link == "upper")
+    assert len(upper.radii) == 1
+    assert all_triangles_covered(aug, desc) == 0
+
+
+def test_bad_sphere_files_are_one_line_errors(stick, tmp_path):
+    (tmp_path / "bad.yaml").write_text(ROBOT + "spheres: missing.urdf\n")
+    with pytest.raises(UserError, match="spheres"):
+        load_robot(tmp_path / "bad.yaml")
+    (tmp_path / "broken.urdf").write_text('<robot><link name="a"><collision><geometry><sphere radius="x"/>'
+                                          "</geometry></collision></link></robot>")
+    with pytest.raises(UserError, match="numeric radius"):
+        S.read_spherized_urdf(tmp_path / "broken.urdf")
+    with pytest.raises(UserError, match="expected one of"):
+        S.robot_spheres(stick, "magic")
+    with pytest.raises(UserError, match="spherized URDF"):
+        S.robot_spheres(stick, "shipped")
+
+
+def test_fetch_shipped_spheres_and_the_default_model(root):
+    desc = load_robot(root / "robots" / "fetch.yaml")
+    shipped = S.read_spherized_urdf(S.shipped_file(desc))
+    assert sum(len(s.radii) for s in shipped.values()) == 111
+    model = S.robot_spheres(desc)
+    assert model.source == "augmented"
+    # every triangle of every Fetch link is inside one sphere of its link, margin included
+    assert all_triangles_covered(model, desc) == 0
