@@ -120,17 +120,19 @@ def sphere_rate(model, scene, robot, states, mesh_verdicts, mesh_cpu: float) -> 
     from hyperplan.robot.spheres import robot_spheres
 
     spheres = robot_spheres(model.desc, geometries=model.geometries)
-    world = _native.World(robot, obstacle_dicts(scene.obstacles), spheres=sphere_arrays(model.desc, spheres))
-    world.is_valid_many(states[:200])  # warm up
-    t0 = time.process_time()
-    for _ in range(3):
-        verdicts = world.is_valid_many(states)
-    cpu = 3 * len(states) / (time.process_time() - t0)
-    false_free = int((verdicts & ~mesh_verdicts).sum())
-    false_collision = int((~verdicts & mesh_verdicts).sum())
-    print(f"sphere model ({spheres.source}, {spheres.count} spheres): {cpu:,.0f} checks per CPU second, "
-          f"{cpu / mesh_cpu:.1f}x native mesh; false free {false_free}, false collision {false_collision} "
-          f"({false_collision / max(1, int(mesh_verdicts.sum())):.1%} of mesh-free states)")
+    for label, confirm in (("sphere model", True), ("  spheres alone (hits not confirmed)", False)):
+        arrays = sphere_arrays(model.desc, spheres, confirm=confirm)
+        world = _native.World(robot, obstacle_dicts(scene.obstacles), spheres=arrays)
+        world.is_valid_many(states[:200])  # warm up
+        t0 = time.process_time()
+        for _ in range(3):
+            verdicts = world.is_valid_many(states)
+        cpu = 3 * len(states) / (time.process_time() - t0)
+        false_free = int((verdicts & ~mesh_verdicts).sum())
+        false_collision = int((~verdicts & mesh_verdicts).sum())
+        print(f"{label} ({spheres.source}, {spheres.count} spheres): {cpu:,.0f} checks per CPU second, "
+              f"{cpu / mesh_cpu:.1f}x native mesh; false free {false_free}, false collision {false_collision} "
+              f"({false_collision / max(1, int(mesh_verdicts.sum())):.1%} of mesh-free states)")
 
 
 if __name__ == "__main__":

@@ -12,8 +12,10 @@ native engine on meshes and on each sphere model:
 - ``false collision``: the spheres call a mesh-free state colliding (share of the mesh-free states);
 - checks per CPU-second of each model, and the ratio to meshes.
 
-The sphere models are the robot's shipped spherized URDF as it is
-(``shipped``) and the model ``collision: spheres`` uses (``default``).
+Three sphere checkers:
+- ``shipped``: the robot's spherized URDF as it is, sphere hits taken as collisions (as VAMP uses them);
+- ``alone``: our conservative spheres (:mod:`hyperplan.robot.spheres`), sphere hits taken as collisions;
+- ``spheres``: what ``collision: spheres`` runs: our spheres decide "free", a hit is confirmed on the meshes.
 """
 
 from __future__ import annotations
@@ -54,11 +56,13 @@ def main() -> None:
     for name in args.robots.split(","):
         desc = load_robot(ROOT / "robots" / f"{name}.yaml")
         robot = _native.Robot(**robot_arrays(desc))
+        ours = robot_spheres(desc)
         models = {}
         if shipped_file(desc) is not None:
-            models["shipped"] = robot_spheres(desc, "shipped")
-        models["default"] = robot_spheres(desc)
-        print(f"{name}: " + ", ".join(f"{k} = {m.source}, {m.count} spheres" for k, m in models.items()))
+            models["shipped"] = (robot_spheres(desc, "shipped"), False)
+        models["alone"] = (ours, False)
+        models["spheres"] = (ours, True)
+        print(f"{name}: " + ", ".join(f"{k} = {m.source}, {m.count} spheres" for k, (m, _) in models.items()))
         scenes = args.scenes.split(",") if args.scenes else SCENES.get(name, ["box"])
         for scene_name in scenes:
             scene = load_scene(ROOT / "scenes" / f"{scene_name}.yaml")
@@ -71,17 +75,17 @@ def main() -> None:
                 mesh_rate, truth = cpu_rate(mesh, states)
                 line = [f"  {scene_name:13s} {label:15s} {len(states):7d} states, mesh-free {truth.mean():.3f}, "
                         f"mesh {mesh_rate:,.0f} checks/CPU-s"]
-                for key, model in models.items():
-                    world = _native.World(robot, obstacles, spheres=sphere_arrays(desc, model))
+                for key, (model, confirm) in models.items():
+                    world = _native.World(robot, obstacles, spheres=sphere_arrays(desc, model, confirm=confirm))
                     rate, verdict = cpu_rate(world, states)
                     ff = int((verdict & ~truth).sum())
                     fc = int((~verdict & truth).sum())
-                    if key == "default":
+                    if key != "shipped":
                         total_ff += ff
                     line.append(f"{key}: false free {ff}, false collision {fc / max(1, truth.sum()):.2%}, "
                                 f"{rate:,.0f} checks/CPU-s ({rate / mesh_rate:.1f}x)")
                 print("; ".join(line), flush=True)
-    print(f"false free of the default sphere model, all robots and scenes: {total_ff}")
+    print(f"false free of our spheres (alone and confirmed), all robots and scenes: {total_ff}")
 
 
 if __name__ == "__main__":

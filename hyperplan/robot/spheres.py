@@ -358,9 +358,7 @@ def robot_spheres(desc, source: str = "auto", geometries: list[LinkGeometry] | N
         links = [shipped[name] for name in shipped]
     else:
         for name in dict.fromkeys(list(by_link) + list(shipped)):
-            if name in by_link:
+            if name in by_link:  # (a shipped link without collision geometry has nothing to cover)
                 links.append(link_spheres(name, by_link[name], shipped.get(name), cache=cache))
-            else:  # spheres for a link without collision geometry: kept as shipped
-                links.append(shipped[name])
     links = [s for s in links if len(s.radii)]
     return SphereModel(links, source, str(file) if file is not None and source != "fitted" else "")

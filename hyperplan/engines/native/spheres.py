@@ -11,11 +11,16 @@ from ...robot.kinematics import Kinematics
 from ...robot.spheres import SphereModel
 
 
-def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict[str, float] | None = None) -> dict:
+def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict[str, float] | None = None,
+                  confirm: bool = True) -> dict:
     """Each link's spheres with centres in the frame of the joint it rides on, and the link pairs to test.
 
     Self pairs follow the mesh checker's rule: different links, not allowed
-    to touch, not rigidly attached.
+    to touch, not rigidly attached. ``confirm``: a sphere hit is checked
+    again on the link's meshes, so the verdicts are exactly the meshes' (the
+    spheres only decide "free", which they may since they cover the meshes);
+    without it a sphere hit is a collision (faster on colliding states,
+    with false collisions).
     """
     from .engine import self_pairs
 
@@ -30,7 +35,7 @@ def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict
         groups.append({"link": s.link, "anchor": int(anchor), "centres": np.ascontiguousarray(centres, dtype=float),
                        "radii": np.ascontiguousarray(s.radii, dtype=float)})
     pairs = self_pairs([SimpleNamespace(link=s.link) for s in model.links], desc.allowed_pairs, tree["frame_anchor"])
-    return {"groups": groups, "self_pairs": pairs}
+    return {"groups": groups, "self_pairs": pairs, "confirm": bool(confirm)}
 
 
 def near_states(mesh, lower, upper, n: int, rng: np.random.Generator) -> np.ndarray:

@@ -113,7 +113,7 @@ py::dict toDict(const hp::RunResult& r) {
 }
 
 // {groups: [{link, anchor, centres (N, 3), radii (N,)}], self_pairs: (P, 2) group indices,
-//  confirm_self: bool (optional, default true)}
+//  confirm: bool (optional, default true: a sphere hit is confirmed on the meshes)}
 hp::SphereModelSpec sphereModel(const py::dict& d) {
     hp::SphereModelSpec m;
     for (auto item : d["groups"].cast<py::list>()) {
@@ -132,7 +132,7 @@ hp::SphereModelSpec sphereModel(const py::dict& d) {
     auto flat = ints(d["self_pairs"].cast<IArray>());
     if (flat.size() % 2) throw std::invalid_argument("sphere self_pairs: expected (P, 2)");
     for (std::size_t i = 0; i < flat.size(); i += 2) m.self_pairs.emplace_back(flat[i], flat[i + 1]);
-    if (d.contains("confirm_self")) m.confirm_self = d["confirm_self"].cast<bool>();
+    if (d.contains("confirm")) m.confirm = d["confirm"].cast<bool>();
     return m;
 }
 

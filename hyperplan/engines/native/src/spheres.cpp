@@ -247,8 +247,10 @@ bool VoxelField::touches(const double* c, double r) const {
 
 // ---------------------------------------------------------------- SphereChecker
 SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereModelSpec& model,
-                             const std::vector<ObstacleSpec>& obstacles, const octomap::OcTree* octree)
-    : robot_(std::move(robot)), self_pairs_(model.self_pairs), confirm_self_(model.confirm_self) {
+                             const std::vector<ObstacleSpec>& obstacles, const octomap::OcTree* octree,
+                             std::shared_ptr<const fcl::CollisionGeometryd> octree_geometry)
+    : robot_(std::move(robot)), self_pairs_(model.self_pairs), confirm_(model.confirm),
+      octree_geom_(std::move(octree_geometry)) {
     const int nj = static_cast<int>(robot_->tree.parent.size());
     for (const auto& g : model.groups) {
         if (g.anchor < -1 || g.anchor >= nj) throw std::invalid_argument("sphere group " + g.link + ": anchor out of range");
@@ -326,8 +328,9 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
             ob.kind = kSphere;
         } else {
             ob.kind = kMesh;
-            ob.geom = makeGeometry(o.shape);
         }
+        ob.geom = makeGeometry(o.shape);
+        ob.tf = o.pose.toFcl();
         obstacles_.push_back(std::move(ob));
     }
     if (octree) {
@@ -344,14 +347,20 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
     for (std::size_t g = 0; g < ng; ++g) {
         if (groups_[g].anchor >= 0) continue;
         int s;
+        std::vector<Affine> frames;
+        bool placed = false;
         for (const auto& o : obstacles_)
-            if (groupHitsObstacle(static_cast<int>(g), o, x.data(), y.data(), z.data(), &s))
+            if (groupHitsObstacle(static_cast<int>(g), o, x.data(), y.data(), z.data(), &s) &&
+                (!confirm_ || meshTouches(groups_[g], o.geom.get(), o.tf, q0.data(), frames, placed)))
                 static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(s - groups_[g].first) +
                                              ") touches " + o.name);
         if (voxels_)
             for (int i = groups_[g].first; i < groups_[g].first + groups_[g].count; ++i) {
                 const double c[3] = {x[i], y[i], z[i]};
                 if (voxels_->touches(c, r_[i])) {
+                    if (confirm_ && !meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(),
+                                                 q0.data(), frames, placed))
+                        break;
                     static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(i - groups_[g].first) +
                                                  ") touches the octomap");
                     break;
@@ -437,6 +446,23 @@ bool SphereChecker::meshesTouch(const Group& a, const Group& b, const double* q,
     return false;
 }
 
+bool SphereChecker::meshTouches(const Group& a, const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf,
+                                const double* q, std::vector<Affine>& frames, bool& placed) const {
+    if (!placed) {
+        frames.resize(robot_->nFrames());
+        robot_->frames(q, frames.data());
+        placed = true;
+    }
+    if (a.meshes.empty()) return true;  // nothing finer to ask: the spheres decide
+    static const fcl::CollisionRequestd request;
+    fcl::CollisionResultd& result = scratch().result;
+    for (int i : a.meshes) {
+        result.clear();
+        if (fcl::collide(robot_->geoms_[i].get(), frames[i].toFcl(), geom, tf, request, result) > 0) return true;
+    }
+    return false;
+}
+
 template <bool Describe>
 bool SphereChecker::collides(const double* q, std::string* what) const {
     const std::size_t ns = r_.size(), ng = groups_.size();
@@ -451,6 +477,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     double* bz = by + ng;
     place(q, bx, by, bz);
     const double* r = r_.data();
+    bool frames_placed = false;  // the meshes' frames, for confirming a sphere hit
     // a link's spheres are placed when its bounding sphere first meets something
     std::vector<char>& placed = scr.placed;
     placed.assign(ng, 0);
@@ -485,7 +512,8 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
             }
             int s;
             ensure(g);
-            if (groupHitsObstacle(g, o, x, y, z, &s)) {
+            if (groupHitsObstacle(g, o, x, y, z, &s) &&
+                (!confirm_ || meshTouches(G, o.geom.get(), o.tf, q, scr.frames, frames_placed))) {
                 if (Describe) *what = G.link + " (sphere " + std::to_string(s - G.first) + ") touches " + o.name;
                 return true;
             }
@@ -500,6 +528,9 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
             for (int i = G.first; i < G.first + G.count; ++i) {
                 const double c[3] = {x[i], y[i], z[i]};
                 if (voxels_->touches(c, r[i])) {
+                    if (confirm_ && !meshTouches(G, octree_geom_.get(), fcl::Transform3d::Identity(), q, scr.frames,
+                                                 frames_placed))
+                        break;  // this link's meshes are clear of the octree
                     if (Describe) *what = G.link + " (sphere " + std::to_string(i - G.first) + ") touches the octomap";
                     return true;
                 }
@@ -511,7 +542,6 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     // between two links is confirmed on their meshes. A miss needs no
     // confirmation: the spheres cover the meshes.
     std::vector<Affine>& frames = scr.frames;
-    bool frames_placed = false;
     for (const auto& p : self_pairs_) {
         const Group& A = groups_[p.first];
         const Group& B = groups_[p.second];
@@ -544,7 +574,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
                 const double er = r[i] + r[j] + kSlack;
                 hit = ex * ex + ey * ey + ez * ez <= er * er;
             }
-        if (!hit || (confirm_self_ && !meshesTouch(A, B, q, frames, frames_placed))) continue;
+        if (!hit || (confirm_ && !meshesTouch(A, B, q, frames, frames_placed))) continue;
         if (Describe) *what = A.link + " touches " + B.link;
         return true;
     }

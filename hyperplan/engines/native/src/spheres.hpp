@@ -34,8 +34,9 @@ struct SphereGroupSpec {
 struct SphereModelSpec {
     std::vector<SphereGroupSpec> groups;
     std::vector<std::pair<int, int>> self_pairs;  // group indices
-    // a sphere hit between two links is confirmed on their meshes (exact self-collision)
-    bool confirm_self = true;
+    // a sphere hit is confirmed on the link's meshes (so the verdicts are the meshes'),
+    // or taken as a collision (pure spheres: conservative, with false collisions)
+    bool confirm = true;
 };
 
 // Occupied cells of an octree on a regular grid, with the distance from each
@@ -62,7 +63,8 @@ private:
 class SphereChecker {
 public:
     SphereChecker(std::shared_ptr<const Robot> robot, const SphereModelSpec& model,
-                  const std::vector<ObstacleSpec>& obstacles, const octomap::OcTree* octree);
+                  const std::vector<ObstacleSpec>& obstacles, const octomap::OcTree* octree,
+                  std::shared_ptr<const fcl::CollisionGeometryd> octree_geometry);
 
     bool isValid(const double* q) const;
     std::optional<std::string> contact(const double* q) const;
@@ -91,7 +93,8 @@ private:
         // bounding box (obstacle frame) of a mesh: centre, half extents
         double aabb_c[3], aabb_h[3];
         double lo[3], hi[3];  // world-axis box around the obstacle (a quick first test)
-        std::shared_ptr<fcl::CollisionGeometryd> geom;  // meshes only
+        std::shared_ptr<fcl::CollisionGeometryd> geom;  // FCL's, to confirm a sphere hit
+        fcl::Transform3d tf;
     };
 
     // the joint frames at q (kept in thread-local scratch) and every link's bounding sphere centre
@@ -103,6 +106,9 @@ private:
     // do the meshes of two links touch at q? (frames: the robot's geometry frames, placed on first use)
     bool meshesTouch(const Group& a, const Group& b, const double* q, std::vector<Affine>& frames,
                      bool& placed) const;
+    // does a link's mesh touch a scene geometry at q?
+    bool meshTouches(const Group& a, const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf,
+                     const double* q, std::vector<Affine>& frames, bool& placed) const;
     bool groupHitsObstacle(int g, const Obstacle& o, const double* x, const double* y, const double* z,
                            int* sphere) const;
 
@@ -110,7 +116,8 @@ private:
     std::vector<Group> groups_;
     std::vector<int> moving_;  // groups not on the root's rigid body
     std::vector<std::pair<int, int>> self_pairs_;
-    bool confirm_self_;
+    bool confirm_;
+    std::shared_ptr<const fcl::CollisionGeometryd> octree_geom_;
     // sphere arrays, structure of arrays; local centres in the anchor frame
     std::vector<double> lx_, ly_, lz_, r_;
     std::vector<int> sphere_anchor_;

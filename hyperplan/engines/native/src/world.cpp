@@ -281,7 +281,7 @@ World::World(std::shared_ptr<const Robot> robot_, std::vector<ObstacleSpec> obst
     }
 
     if (spheres) {
-        spheres_ = std::make_shared<SphereChecker>(robot, *spheres, obstacles, octomap_tree.get());
+        spheres_ = std::make_shared<SphereChecker>(robot, *spheres, obstacles, octomap_tree.get(), octree_);
         return;
     }
 
