@@ -68,6 +68,9 @@ def main() -> None:
             scene = load_scene(ROOT / "scenes" / f"{scene_name}.yaml")
             obstacles = obstacle_dicts(scene.obstacles)
             mesh = _native.World(robot, obstacles)
+            if mesh.static_collisions:  # every state collides: nothing to compare
+                print(f"  {scene_name:13s} skipped: {mesh.static_collisions[0]} (fixed parts touch the scene)")
+                continue
             rng = np.random.default_rng(args.seed)
             uniform = rng.uniform(desc.lower, desc.upper, size=(args.states - args.states // 2, desc.dof))
             near = near_states(mesh, desc.lower, desc.upper, args.states // 2, rng)

@@ -43,15 +43,21 @@ def near_states(mesh, lower, upper, n: int, rng: np.random.Generator) -> np.ndar
 
     Segments from a free to a colliding uniform state are bisected 8 times
     on ``mesh`` (a native World); each state is the last free or the first
-    colliding end, at random.
+    colliding end, at random. Raises ValueError when 100 rounds of uniform
+    states find no free or no colliding one (e.g. a robot whose fixed parts
+    touch the scene).
     """
     out = []
+    empty_rounds = 0
     while len(out) < n:
         q = rng.uniform(lower, upper, size=(2048, len(lower)))
         free = mesh.is_valid_many(q)
         a, b = q[free], q[~free]
         k = min(len(a), len(b))
         if k == 0:
+            empty_rounds += 1
+            if empty_rounds >= 100:
+                raise ValueError("no boundary to sample: every uniform state is free, or every one collides")
             continue
         a, b = a[:k], b[:k]
         lo, hi = np.zeros(k), np.ones(k)  # a + t (b - a): free at lo, colliding at hi
