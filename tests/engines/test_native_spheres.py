@@ -91,8 +91,8 @@ def test_planning_on_spheres_box_and_octomap():
 @pytest.mark.slow
 @pytest.mark.parametrize("robot,scene", [("robots/fetch.yaml", s) for s in
                                          ("scenes/box.yaml", "scenes/shelf.yaml", "scenes/table.yaml")]
-                         + [("robots/baxter_left.yaml", s) for s in
-                            ("scenes/baxter_box.yaml", "scenes/baxter_shelf.yaml", "scenes/baxter_table.yaml")])
+                         + [("robots/baxter_left.yaml", s) for s in  # (in baxter_box every state collides)
+                            ("scenes/baxter_shelf.yaml", "scenes/baxter_table.yaml")])
 def test_no_false_free_on_100k_states(robot, scene):
     r = probe("agreement", {"robot": robot, "scene": scene, "n": 50_000, "confirm": False}, timeout=3600)
     assert r["uniform"]["false_free"] == 0 and r["near"]["false_free"] == 0, r
