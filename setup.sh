@@ -1,17 +1,87 @@
 #!/usr/bin/env bash
-# One-command setup: system libraries for the native engine (when we are root),
-# the package with its test extras, and the benchmark's robot models.
+# One-command setup, safe to rerun:
+#   1. (root only) the system libraries of the native engine, and python3-venv;
+#   2. a virtual environment, .venv in this folder, unless PYTHON names an
+#      interpreter to install into (it must not be an externally managed one);
+#   3. the package with its test extras (the native engine is compiled when its
+#      libraries are there; reruns rebuild only what changed);
+#   4. the benchmark's robot models into the model cache (kept between runs).
+# It never installs into the system's Python (PEP 668) and never uses
+# --break-system-packages.
 set -euo pipefail
 cd "$(dirname "$0")"
-PY=${PYTHON:-python3}
-if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+say() { echo "setup: $*" >&2; }
+die() { say "$*"; exit 1; }
+
+NATIVE_LIBS="libompl-dev libfcl-dev liboctomap-dev libeigen3-dev"
+BASE_PY=${PYTHON:-python3}
+command -v "$BASE_PY" >/dev/null || die "no $BASE_PY found; install Python 3.11 or newer (apt-get install python3 python3-venv) or set PYTHON=/path/to/python3.11"
+"$BASE_PY" -c 'import sys; sys.exit(sys.version_info < (3, 11))' \
+  || die "Python 3.11 or newer is needed, $("$BASE_PY" -c 'import sys; print(sys.executable, sys.version.split()[0])') found; install python3.11 (e.g. apt-get install python3.11 python3.11-venv) and rerun with PYTHON=python3.11"
+
+root=0; [ "$(id -u)" = 0 ] && root=1
+have_apt=0; command -v apt-get >/dev/null && have_apt=1
+
+if [ $root = 1 ] && [ $have_apt = 1 ]; then
   # libompl-dev & co. let the build compile the native engine; without them
-  # everything still works on the Python engine.
-  apt-get update -qq || echo "setup: apt-get update failed; continuing" >&2
+  # everything still works on the Python engine. g++ builds it; python3-venv
+  # is what Debian's python3 needs for `-m venv`.
+  apt-get update -qq || say "apt-get update failed; continuing"
+  v=$("$BASE_PY" -c 'import sys; print(f"{sys.version_info[0]}.{sys.version_info[1]}")')
+  pydev=""
+  [ "$("$BASE_PY" -c 'import sys; print(sys.base_prefix)')" = /usr ] && pydev="python$v-dev"  # headers of Debian's own python
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-    libompl-dev libfcl-dev liboctomap-dev libeigen3-dev >/dev/null \
-    || echo "setup: could not install the native engine's libraries; the Python engine will be used" >&2
+    $NATIVE_LIBS g++ $pydev >/dev/null \
+    || say "could not install the native engine's libraries; the Python engine will be used"
+  if ! "$BASE_PY" -c 'import ensurepip, venv' 2>/dev/null; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "python$v-venv" >/dev/null \
+      || say "could not install python$v-venv"
+  fi
+else
+  if [ $root = 0 ]; then
+    say "not root: skipping the system libraries of the native engine ($NATIVE_LIBS)."
+  else
+    say "no apt-get: skipping the system libraries of the native engine ($NATIVE_LIBS)."
+  fi
+  say "Unless they are installed already, plans run on the Python engine; for the native one later:"
+  say "  sudo apt-get install $NATIVE_LIBS g++ && bash setup.sh"
 fi
+
+# Libraries there but no compiler: the build would silently fall back to the
+# Python engine, which is not what someone who installed them wants.
+if [ -e /usr/include/ompl-1.5/ompl/config.h ] || ls /usr/include/ompl-*/ompl/config.h >/dev/null 2>&1; then
+  if ! command -v c++ >/dev/null && ! command -v g++ >/dev/null; then
+    die "the native engine's libraries are installed but there is no C++ compiler; install one (sudo apt-get install g++) and rerun, or uninstall libompl-dev to use the Python engine only"
+  fi
+fi
+
+if [ -n "${PYTHON:-}" ]; then
+  # An explicit interpreter: install into it (a venv or a user-managed Python).
+  if "$PYTHON" -c 'import sys, sysconfig, os; sys.exit(not (sys.prefix == sys.base_prefix and os.path.exists(os.path.join(sysconfig.get_path("stdlib"), "EXTERNALLY-MANAGED"))))'; then
+    die "PYTHON=$PYTHON is externally managed (PEP 668); unset PYTHON to install into ./.venv"
+  fi
+  PY=$PYTHON
+  VENV=""
+else
+  VENV=.venv
+  if [ -x "$VENV/bin/python" ] && "$VENV/bin/python" -c 'import sys; sys.exit(sys.version_info < (3, 11))' 2>/dev/null; then
+    say "reusing $VENV"
+  else
+    rm -rf "$VENV"
+    "$BASE_PY" -m venv "$VENV" 2>/dev/null || {
+      v=$("$BASE_PY" -c 'import sys; print(f"{sys.version_info[0]}.{sys.version_info[1]}")')
+      die "$BASE_PY cannot make a virtual environment; install python$v-venv (sudo apt-get install python$v-venv) and rerun"
+    }
+  fi
+  PY=$VENV/bin/python
+fi
+
 "$PY" -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 "$PY" -m pip install -q -e '.[test]'
 "$PY" -m hyperplan.cli fetch-models
+"$PY" -m hyperplan.cli --version
+if [ -n "$VENV" ]; then
+  say "done. Activate the environment in your shell with:  . $VENV/bin/activate"
+else
+  say "done (installed into $PY)."
+fi

@@ -17,11 +17,31 @@ from . import __version__, commands
 from .errors import UserError
 
 
+class _Version(argparse.Action):
+    """``--version``: the version, and which engine ``engine: auto`` resolves to."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .engines.describe import engine_registry  # runs a child process: keeps OMPL out of this one
+        try:
+            reg = engine_registry("auto")
+            engine = f"engine: {reg.engine} ({len(reg.names())} planners)"
+            if reg.engine != "native":
+                engine += ("; the native engine is not built (apt-get install libompl-dev libfcl-dev "
+                           "liboctomap-dev libeigen3-dev g++, then rerun bash setup.sh)")
+        except (RuntimeError, UserError) as exc:
+            engine = f"engine: unavailable ({exc})"
+        print(f"hyperplan {__version__}; {engine}")
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="hyperplan",
         description="Select and tune motion planners by hyperparameter optimization (BOHB over OMPL).")
-    parser.add_argument("--version", action="version", version=f"hyperplan {__version__}")
+    parser.add_argument("--version", action=_Version, help="show the version and the engine plans run on")
     parser.add_argument("--debug", action="store_true", help="show tracebacks for errors")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):

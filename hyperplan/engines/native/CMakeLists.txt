@@ -50,6 +50,13 @@ endif()
 # libompl-dev does not pull in; libompl.so itself records what it needs.
 find_library(HYPERPLAN_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS})
 
+# the Python headers (python3-dev) are not on every machine that has the C++ libraries
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+if(NOT Python_Development.Module_FOUND)
+  message(WARNING "hyperplan: not building the native engine, missing: the Python headers "
+                  "(apt-get install python3-dev). The package installs with the Python engine only.")
+  return()
+endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
 
