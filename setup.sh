@@ -26,16 +26,18 @@ if [ $root = 1 ] && [ $have_apt = 1 ]; then
   # libompl-dev & co. let the build compile the native engine; without them
   # everything still works on the Python engine. g++ builds it; python3-venv
   # is what Debian's python3 needs for `-m venv`.
-  apt-get update -qq || say "apt-get update failed; continuing"
   v=$("$BASE_PY" -c 'import sys; print(f"{sys.version_info[0]}.{sys.version_info[1]}")')
-  pydev=""
-  [ "$("$BASE_PY" -c 'import sys; print(sys.base_prefix)')" = /usr ] && pydev="python$v-dev"  # headers of Debian's own python
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-    $NATIVE_LIBS g++ $pydev >/dev/null \
-    || say "could not install the native engine's libraries; the Python engine will be used"
-  if ! "$BASE_PY" -c 'import ensurepip, venv' 2>/dev/null; then
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "python$v-venv" >/dev/null \
-      || say "could not install python$v-venv"
+  want="$NATIVE_LIBS g++"
+  # headers and venv of Debian's own python
+  [ "$("$BASE_PY" -c 'import sys; print(sys.base_prefix)')" = /usr ] && want="$want python$v-dev python$v-venv"
+  missing=""
+  for p in $want; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+  done
+  if [ -n "$missing" ]; then
+    apt-get update -qq || say "apt-get update failed; continuing"
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null \
+      || say "could not install$missing; without them the Python engine will be used"
   fi
 else
   if [ $root = 0 ]; then
