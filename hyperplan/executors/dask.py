@@ -238,15 +238,17 @@ class _Collector:
         if not isinstance(data, dict):
             return
         base = path.parent
+        packages = data.get("packages") if isinstance(data.get("packages"), dict) else {}
+        packages = {k: self.ref(v, base, path, models_ok=True) for k, v in packages.items() if isinstance(v, str)}
         if isinstance(data.get("urdf"), str):
-            self.urdf(self.ref(data["urdf"], base, path, models_ok=True))
+            self.urdf(self.ref(data["urdf"], base, path, models_ok=True), packages)
         if isinstance(data.get("srdf"), str):
             self.add(self.ref(data["srdf"], base, path, models_ok=True), "SRDF")
         allowed = data.get("allowed_collisions")
         if isinstance(allowed, str) and allowed != "srdf":
             self.add(self.ref(allowed, base, path, models_ok=True), "allowed-collisions file")
 
-    def urdf(self, path: Path) -> None:
+    def urdf(self, path: Path, packages: dict[str, Path] | None = None) -> None:
         from ..robot.description import mesh_resolver
         if not self._once("urdf", _lexical(path)):
             return
@@ -255,7 +257,7 @@ class _Collector:
             root = ET.parse(path).getroot()
         except ET.ParseError as exc:
             raise UserError(f"not valid XML: {exc}", file=str(path)) from None
-        resolve = mesh_resolver(path.parent)
+        resolve = mesh_resolver(path.parent, packages)
         # only collision meshes: planning never reads the visual ones
         for collision in root.iter("collision"):
             for mesh in collision.iter("mesh"):
@@ -263,7 +265,7 @@ class _Collector:
                 if name:
                     if name.startswith("file://") or Path(name).is_absolute():
                         self.absolute.add(f"{path}: {name}")
-                    self.add(Path(resolve(name)), "collision mesh")
+                    self.add(resolve.resolve(name, what="collision mesh", file=str(path)), "collision mesh")
 
     def scene(self, path: Path) -> None:
         from ..yamlio import load_yaml

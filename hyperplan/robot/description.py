@@ -8,6 +8,8 @@ under ``robots/``.
 
 Paths are relative to the YAML file; ``{models}`` expands to the cache of the
 benchmark's models (fetched on first use, see :mod:`hyperplan.robot.models`).
+``packages:`` maps ROS package names to folders for the URDF's
+``package://`` mesh URIs (the lookup order is in :mod:`hyperplan.robot.uris`).
 """
 
 from __future__ import annotations
@@ -23,11 +25,12 @@ import yourdfpy
 from ..errors import UserError
 from ..yamlio import Fields, load_yaml
 from .kinematics import URDFJoint
+from .uris import MeshResolver
 
 ROBOT_FIELDS = {
     "name", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
     "end_effector", "home", "velocity_limits", "allowed_collisions",
-    "extra_allowed_collisions", "projection_joints", "base_link",
+    "extra_allowed_collisions", "projection_joints", "base_link", "packages",
 }
 
 
@@ -51,6 +54,7 @@ class RobotDescription:
     urdf_joints: list[URDFJoint] = field(repr=False)
     urdf: yourdfpy.URDF = field(repr=False)
     root_link: str = ""
+    packages: dict[str, Path] = field(default_factory=dict)
 
     @property
     def dof(self) -> int:
@@ -68,27 +72,23 @@ def _expand(path_text: str, base: Path) -> Path:
     return p if p.is_absolute() else (base / p)
 
 
-def mesh_resolver(robot_dir: Path):
-    """Map URDF mesh URIs (``package://pkg/...``, relative, ``file://``) to files.
+def mesh_resolver(robot_dir: Path, packages: dict[str, Path] | None = None) -> MeshResolver:
+    """Maps the URDF's mesh URIs to files, in the order :mod:`hyperplan.robot.uris` documents."""
+    return MeshResolver(robot_dir, packages)
 
-    ``package://`` URIs are tried with and without their first component,
-    because the benchmark's files name meshes as ``package://meshes/...``
-    relative to the robot's own folder.
-    """
 
-    def resolve(fname: str) -> str:
-        if fname.startswith("file://"):
-            return fname[len("file://"):]
-        if fname.startswith("package://"):
-            rest = fname[len("package://"):]
-            for candidate in (robot_dir / rest, robot_dir / rest.split("/", 1)[-1]):
-                if candidate.exists():
-                    return str(candidate)
-            return str(robot_dir / rest)
-        p = Path(fname)
-        return str(p if p.is_absolute() else robot_dir / p)
-
-    return resolve
+def read_packages(f: Fields, base: Path) -> dict[str, Path]:
+    """The ``packages:`` map (package name -> folder, relative to the robot YAML)."""
+    value = f.get("packages") or {}
+    if not isinstance(value, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in value.items()):
+        raise f.error("packages", "expected a mapping package name -> folder")
+    out = {}
+    for name, folder in value.items():
+        path = _expand(folder, base)
+        if not path.is_dir():
+            raise f.error("packages", f"{name}: folder {path} not found")
+        out[name] = path
+    return out
 
 
 def read_srdf(path: Path) -> tuple[dict[str, list[str]], set[frozenset[str]]]:
@@ -106,13 +106,13 @@ def read_srdf(path: Path) -> tuple[dict[str, list[str]], set[frozenset[str]]]:
     return groups, pairs
 
 
-def load_urdf(path: Path) -> yourdfpy.URDF:
+def load_urdf(path: Path, packages: dict[str, Path] | None = None) -> yourdfpy.URDF:
     if not path.exists():
         raise UserError("URDF file not found", file=str(path))
     try:
         return yourdfpy.URDF.load(
             str(path), load_meshes=False, build_scene_graph=False, load_collision_meshes=False,
-            filename_handler=mesh_resolver(path.parent))
+            filename_handler=mesh_resolver(path.parent, packages))
     except (ET.ParseError, ValueError) as exc:
         raise UserError(f"could not read URDF: {exc}", file=str(path)) from None
 
@@ -144,7 +144,8 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
     name = f.str("name")
     urdf_path = _expand(f.str("urdf"), base)
     srdf_path = _expand(f.str("srdf"), base) if f.has("srdf") else None
-    urdf = load_urdf(urdf_path)
+    packages = read_packages(f, base)
+    urdf = load_urdf(urdf_path, packages)
     joints = urdf_joints(urdf)
     by_name = {j.name: j for j in joints}
     link_names = [l.name for l in urdf.robot.links]
@@ -247,7 +248,8 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
         joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
         other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
-        allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root)
+        allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root,
+        packages=packages)
 
 
 def _pairs_from_list(value, f: Fields, key: str) -> set[frozenset[str]]:

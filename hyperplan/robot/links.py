@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import UserError
 from ..geometry import Shape, load_mesh
 from .description import RobotDescription, mesh_resolver
 
@@ -20,7 +19,7 @@ class LinkGeometry:
 
 
 def link_geometries(desc: RobotDescription) -> list[LinkGeometry]:
-    resolve = mesh_resolver(Path(desc.urdf_path).parent)
+    resolve = mesh_resolver(Path(desc.urdf_path).parent, desc.packages)
     out = []
     for link in desc.urdf.robot.links:
         for col in link.collisions:
@@ -33,10 +32,8 @@ def link_geometries(desc: RobotDescription) -> list[LinkGeometry]:
             elif g.sphere is not None:
                 shape = Shape("sphere", (float(g.sphere.radius),))
             elif g.mesh is not None:
-                path = Path(resolve(g.mesh.filename))
-                if not path.exists():
-                    raise UserError(f"link {link.name}: collision mesh {g.mesh.filename} not found at {path}",
-                                    file=str(desc.urdf_path))
+                path = resolve.resolve(g.mesh.filename, what=f"link {link.name}: collision mesh",
+                                       file=str(desc.urdf_path))
                 scale = g.mesh.scale if g.mesh.scale is not None else (1.0, 1.0, 1.0)
                 if np.isscalar(scale):
                     scale = (float(scale),) * 3
