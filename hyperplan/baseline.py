@@ -32,3 +32,30 @@ def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | N
 
 def compare_with_baseline(cfg: RunConfig, best_config: dict) -> dict[str, float]:
     return evaluate_configs(cfg, {"best": dict(best_config), "baseline": dict(BASELINE)})
+
+
+def explain_comparison(best: float, baseline: float, *, loss_name: str, min_budget: float,
+                       max_budget: float) -> list[str]:
+    """What the final re-evaluation means, in words: who won, and when the tuned one lost, why it may have.
+
+    Losses are lower-is-better; ``inf`` means nothing finished. L_q and D_q are
+    seconds, so a baseline far below the budget means the problems are easy.
+    """
+    if not math.isfinite(best) and not math.isfinite(baseline):
+        return ["neither configuration finished the re-evaluation"]
+    if not math.isfinite(best):
+        return ["the tuned configuration LOSES: it did not finish the re-evaluation, default RRTConnect did"]
+    if best <= baseline:
+        if best > 0 and math.isfinite(baseline):
+            return [f"baseline / best = {baseline / best:.2f}: the tuned configuration wins"]
+        return ["the tuned configuration wins"]
+    lines = [f"the tuned configuration LOSES to default RRTConnect: baseline / best = {baseline / best:.2f} "
+             f"({best:.4g} against {baseline:.4g}, lower is better)"]
+    why = []
+    if loss_name in ("L_q", "D_q") and baseline < 0.1 * max_budget:
+        why.append(f"the problems may be too easy: default RRTConnect needs {baseline:.3g} s of the {max_budget:g} s "
+                   f"budget, so planners barely differ and one re-evaluation is mostly noise; tune on harder problems")
+    why.append(f"the budgets ({min_budget:g}..{max_budget:g} s) may be too small to separate planners: at the "
+               f"small rungs every planner fails or every planner succeeds, and the optimizer learns little; "
+               f"raise budgets.min and budgets.max or run more brackets")
+    return lines + [f"  possible reason: {w}" for w in why]

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 
 
 def register(sub) -> None:
@@ -52,6 +51,8 @@ def run(args) -> int:
         print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
         print(f"  best configuration: {cmp['best']:.4g}")
         print(f"  default RRTConnect: {cmp['baseline']:.4g}")
-        if math.isfinite(cmp["best"]) and math.isfinite(cmp["baseline"]) and cmp["best"] > 0:
-            print(f"  baseline / best = {cmp['baseline'] / cmp['best']:.2f}")
+        from ..baseline import explain_comparison
+        for line in explain_comparison(cmp["best"], cmp["baseline"], loss_name=cfg.loss.name,
+                                       min_budget=cfg.min_budget, max_budget=cfg.max_budget):
+            print(f"  {line}")
     return 0

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +28,9 @@ def register(sub) -> None:
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
     p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
     p.add_argument("--representation", default="mesh", choices=["mesh", "octomap"])
-    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--json", action="store_true",
+                   help="print one JSON object: the summary per problem (add --records for every run record)")
+    p.add_argument("--records", action="store_true", help="with --json: include every run record")
     p.set_defaults(func=run)
 
 
@@ -72,6 +75,8 @@ def run(args) -> int:
         planner = planner or planner_cfg
     params.update(parse_params(args.param))
     planner = planner or "RRTConnect"
+    if args.records and not args.json:
+        raise UserError("--records: only with --json")
     problems = check_problems(args.problems)
     job = Job(problems=[str(p) for p in args.problems], planner=planner, params=params, budget=args.time,
               mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000, engine=args.engine,
@@ -94,11 +99,15 @@ def run(args) -> int:
             "length": float(np.median([r.length for r in solved])) if solved else None,
             "simplified_length": (float(np.median([r.simplified_length for r in solved]))
                                   if solved and solved[0].simplified_length is not None else None),
+            "statuses": dict(Counter(r.status for r in recs)),
             "records": [r.to_dict() for r in recs],
         }
     first = next(iter(summary["problems"].values()))
     summary.update(solved=first["solved"] > 0, time=first["time"], length=first["length"])
     if args.json:
+        if not args.records:
+            for s in summary["problems"].values():
+                del s["records"]
         print(json.dumps(summary))
     else:
         print(f"{planner} {params or ''} on {len(problems)} problem(s), t = {args.time:g} s, {outcome.status.value}"
