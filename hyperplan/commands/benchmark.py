@@ -1,0 +1,81 @@
+"""``hyperplan benchmark PROBLEMS... --config A.yaml --config B.yaml``: compare fixed configurations."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from ..errors import UserError
+
+
+def register(sub) -> None:
+    p = sub.add_parser("benchmark", help="benchmark planner configurations on problems (solved %%, times, lengths)")
+    p.add_argument("problems", nargs="+", metavar="PROBLEM", help="problem files or folders of them")
+    p.add_argument("--config", action="append", default=[], metavar="CONFIG.yaml",
+                   help="a configuration file (as optimize writes best.yaml); repeatable")
+    p.add_argument("--planner", default=None, help="also benchmark this planner (with --param)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="parameter of --planner, repeatable")
+    p.add_argument("--runs", type=int, default=1, help="runs per configuration and problem (default 1)")
+    p.add_argument("--time", type=float, default=10.0, help="time limit t of each run, seconds (default 10)")
+    p.add_argument("--q", type=float, default=0.7, help="quantile of planning time to report (default 0.7)")
+    p.add_argument("--every", type=int, default=1, metavar="K",
+                   help="take every K-th problem of each folder (default: all)")
+    p.add_argument("--output", default="runs/benchmark", help="output folder (default runs/benchmark)")
+    p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
+    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")
+    p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS", help="run on this Dask scheduler's workers")
+    p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..benchmark import (check_problem, problem_files, print_line, read_configs, run_benchmark,
+                             summarize, validate_configs, write_outputs)
+    from ..commands.plan import parse_params
+    from ..engines.describe import resolve_engine
+    if args.runs < 1:
+        raise UserError(f"--runs: expected at least 1, got {args.runs}")
+    if not args.time > 0:
+        raise UserError(f"--time: expected a positive number of seconds, got {args.time}")
+    if not 0 < args.q <= 1:
+        raise UserError(f"--q: expected a number in (0, 1], got {args.q}")
+    if args.every < 1:
+        raise UserError(f"--every: expected at least 1, got {args.every}")
+    if args.workers is not None and args.workers < 1:
+        raise UserError(f"--workers: expected at least 1, got {args.workers}")
+    engine = resolve_engine(args.engine)
+    configs = validate_configs(read_configs(args.config, args.planner, parse_params(args.param)), engine)
+    files = problem_files(args.problems, args.every)
+    problems = [check_problem(f) for f in files]
+    ids = [p.id for p in problems]
+    dup = sorted({i for i in ids if ids.count(i) > 1})
+    if dup:
+        raise UserError(f"two problem files share the id {dup[0]}; benchmark them separately",
+                        file=next(p.path for p in problems if p.id == dup[0]), field="id")
+    invalid = [p for p in problems if p.invalid]
+    for p in invalid:
+        print(f"invalid problem {p.path}: {p.invalid}")
+    output = Path(args.output)
+    print(f"benchmarking {len(configs)} configuration(s) on {len(problems) - len(invalid)} problem(s) "
+          f"({len(invalid)} invalid), {args.runs} run(s) each, t = {args.time:g} s, engine {engine}, output {output}")
+    executor = None
+    if args.dask_scheduler:
+        from ..executors.dask import DaskExecutor
+        executor = DaskExecutor(args.dask_scheduler, engine=engine)
+    try:
+        counts = run_benchmark(configs, problems, time=args.time, runs=args.runs, output=output, engine=engine,
+                               workers=args.workers or os.cpu_count() or 1, executor=executor,
+                               force_new=args.force_new, on_result=print_line)
+    finally:
+        if executor is not None:
+            executor.close()
+    summary = summarize(output, problems, configs, time=args.time, q=args.q)
+    paths = write_outputs(output, summary, problems, configs, time=args.time, q=args.q, runs=args.runs)
+    for c in configs:
+        s = summary["classes"].get((c.label, "all"))
+        if s:
+            print(f"{c.label}: solved {s['solved']}/{s['runs']} runs, median time "
+                  f"{s['median_time'] if s['median_time'] is None else round(s['median_time'], 3)} s")
+    print(f"{counts['new']} new run(s) of {counts['runs']}; written: " + ", ".join(str(p) for p in paths.values()))
+    return 0
