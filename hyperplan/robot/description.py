@@ -226,7 +226,10 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         raise f.error("allowed_collisions",
                       "missing: no SRDF; compute pairs with `hyperplan robot allowed-collisions` and list them")
     elif isinstance(allowed_spec, str):
-        pairs = _read_pairs(_expand(allowed_spec, base), f, "allowed_collisions")
+        pairs_path = _expand(allowed_spec, base)
+        # computing the pairs (require_allowed=False) may be what will write this file
+        pairs = (_read_pairs(pairs_path, f, "allowed_collisions") if require_allowed or pairs_path.exists()
+                 else set())
     elif isinstance(allowed_spec, list):
         pairs = _pairs_from_list(allowed_spec, f, "allowed_collisions")
     else:

@@ -7,12 +7,16 @@ Our format (positions in metres, orientations as quaternions x, y, z, w)::
       position: [0.3, -0.2, -0.95]
       orientation: [0, 0, 0.707, -0.707]
     objects:
-      - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0, 0.44]}
+      - {name: base, box: {size: [0.7, 0.7, 0.04]}, position: [0.8, 0, 0.44]}
       - {name: can, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0, 0.55]}
-      - {name: ball, sphere: 0.1, position: [0.5, 0.5, 1.0]}
-      - {name: bunny, mesh: bunny.stl, scale: [1, 1, 1], position: [...], orientation: [...]}
+      - {name: ball, sphere: {radius: 0.1}, position: [0.5, 0.5, 1.0]}
+      - {name: bunny, mesh: {file: bunny.stl, scale: [1, 1, 1]}, position: [...], orientation: [...]}
     octomap: scene.bt            # optional: an OctoMap file, in the scene frame
     include: box.yaml            # optional: also the objects of another scene file
+
+Every primitive is a mapping of its named dimensions; the older shorthand
+(``box: [x, y, z]``, ``sphere: r``, ``mesh: file`` with ``scale`` beside it)
+is still read. The full reference is ``docs/scene.md``.
 
 ``include`` lets one scene stand for several robots: ``baxter_box.yaml`` is
 ``box.yaml`` seen from where Baxter stands (its own ``base_offset``).
@@ -58,13 +62,13 @@ class Scene:
             entry = {"name": o.name}
             s = o.shape
             if s.kind == "box":
-                entry["box"] = list(s.size)
+                entry["box"] = {"size": list(s.size)}
             elif s.kind == "cylinder":
                 entry["cylinder"] = {"radius": s.size[0], "length": s.size[1]}
             elif s.kind == "sphere":
-                entry["sphere"] = s.size[0]
+                entry["sphere"] = {"radius": s.size[0]}
             else:
-                entry["mesh"] = s.source
+                entry["mesh"] = {"file": s.source}
             entry["position"] = [float(v) for v in pose[:3, 3]]
             entry["orientation"] = [float(v) for v in matrix_to_quat(pose[:3, :3])]
             objs.append(entry)
@@ -86,28 +90,50 @@ def read_pose(f: Fields) -> np.ndarray:
 
 
 def _read_shape(f: Fields, base: Path) -> Shape:
+    """One primitive: a mapping of its named dimensions (``box: {size: [x, y, z]}``,
+    ``sphere: {radius: r}``, ``cylinder: {radius: r, length: l}``, ``mesh: {file: f, scale: [...]}``).
+    The older shorthand forms (``box: [x, y, z]``, ``sphere: r``, ``mesh: f`` with ``scale`` beside it)
+    are read too."""
     present = [k for k in SHAPE_KEYS if k in f.data]
     if len(present) != 1:
         raise UserError(f"give exactly one of {', '.join(SHAPE_KEYS)}, found {present or 'none'}",
                         file=f.file, field=f.prefix)
     kind = present[0]
+    value = f.get(kind)
     if kind == "box":
-        size = f.floats("box", length=3)
+        if isinstance(value, dict):
+            b = f.sub("box")
+            b.reject_unknown({"size"})
+            size = b.floats("size", length=3)
+        else:
+            size = f.floats("box", length=3)
         if min(size) <= 0:
             raise f.error("box", f"sizes must be positive, got {size}")
         return Shape("box", tuple(size))
     if kind == "sphere":
+        if isinstance(value, dict):
+            sph = f.sub("sphere")
+            sph.reject_unknown({"radius"})
+            return Shape("sphere", (float(sph.number("radius", low=0, strict_low=True)),))
         return Shape("sphere", (float(f.number("sphere", low=0, strict_low=True)),))
     if kind == "cylinder":
         c = f.sub("cylinder")
         c.reject_unknown({"radius", "length"})
         return Shape("cylinder", (float(c.number("radius", low=0, strict_low=True)),
                                   float(c.number("length", low=0, strict_low=True))))
-    path = Path(f.str("mesh"))
+    if isinstance(value, dict):
+        if f.has("scale"):
+            raise f.error("scale", "give the scale inside mesh: {file: ..., scale: [...]}")
+        m = f.sub("mesh")
+        m.reject_unknown({"file", "scale"})
+        name, scale = m.str("file"), m.floats("scale", length=3, default=[1.0, 1.0, 1.0])
+        where = m
+    else:
+        name, scale, where = f.str("mesh"), f.floats("scale", length=3, default=[1.0, 1.0, 1.0]), f
+    path = Path(name)
     path = path if path.is_absolute() else base / path
     if not path.exists():
-        raise f.error("mesh", f"mesh file {path} not found")
-    scale = f.floats("scale", length=3, default=[1.0, 1.0, 1.0])
+        raise where.error("file" if where is not f else "mesh", f"mesh file {path} not found")
     return load_mesh(path, scale)
 
 
