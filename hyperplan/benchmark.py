@@ -28,11 +28,10 @@ from __future__ import annotations
 import concurrent.futures as cf
 import csv
 import math
-import sys
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import yaml
@@ -128,9 +127,13 @@ def validate_configs(configs: list[BenchConfig], engine: str) -> list[BenchConfi
 
 def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, time: float, runs: int,
                   output: Path, engine: str = "auto", workers: int = 2, executor=None,
-                  representation: str = "mesh", force_new: bool = False,
-                  on_result: Callable[[str, Any, int, int], None] | None = None) -> dict[str, int]:
-    """Plan every (configuration, valid problem, run) not yet stored; returns counts."""
+                  representation: str = "mesh", force_new: bool = False, stream=None,
+                  live: bool | None = None) -> dict[str, int]:
+    """Plan every (configuration, valid problem, run) not yet stored; returns counts.
+
+    Progress goes to ``stream`` (default stdout): one line per run, and a live
+    bar when it is a terminal (``live`` forces it on or off)."""
+    from .progress import LiveProgress
     from .store import open_study
     output.mkdir(parents=True, exist_ok=True)
     valid = [p for p in problems if p.invalid is None]
@@ -151,29 +154,32 @@ def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, t
     running: dict[cf.Future, str] = {}
     finished = len(done)
     total = len(done) + len(todo)
+    progress = LiveProgress("benchmark", total=total * time, done=len(done) * time, jobs=total,
+                            jobs_done=len(done), stream=stream, live=live)
     try:
-        while todo or running:
-            while todo and len(running) < slots:
-                c, p, i = todo.pop(0)
-                job_id = f"{c.label}/{p.id}/{i}"
-                store.log_ask(job_id, c.config(), time)
-                job = Job(problems=[p.path], planner=c.planner, params=c.params, budget=time, max_runs=1,
-                          engine=engine, representation=representation, id=job_id, seed=i)
-                running[executor.submit(job)] = job_id
-            ready, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
-            for future in ready:
-                job_id = running.pop(future)
-                outcome = future.result()
-                recs = [r.to_dict() for r in outcome.records]
-                status = outcome.status.value
-                loss = None
-                if status == "SUCCESS":
-                    loss = recs[0]["time"] if recs and recs[0]["status"] == "exact" else time
-                store.log_result(job_id, status, loss, None, recs, outcome.wall_time, outcome.worker,
-                                 {"message": outcome.message} if outcome.message else None)
-                finished += 1
-                if on_result:
-                    on_result(job_id, outcome, finished, total)
+        with progress:
+            while todo or running:
+                while todo and len(running) < slots:
+                    c, p, i = todo.pop(0)
+                    job_id = f"{c.label}/{p.id}/{i}"
+                    store.log_ask(job_id, c.config(), time)
+                    job = Job(problems=[p.path], planner=c.planner, params=c.params, budget=time, max_runs=1,
+                              engine=engine, representation=representation, id=job_id, seed=i)
+                    running[executor.submit(job)] = job_id
+                    progress.submitted()
+                ready, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
+                for future in ready:
+                    job_id = running.pop(future)
+                    outcome = future.result()
+                    recs = [r.to_dict() for r in outcome.records]
+                    status = outcome.status.value
+                    loss = None
+                    if status == "SUCCESS":
+                        loss = recs[0]["time"] if recs and recs[0]["status"] == "exact" else time
+                    store.log_result(job_id, status, loss, None, recs, outcome.wall_time, outcome.worker,
+                                     {"message": outcome.message} if outcome.message else None)
+                    finished += 1
+                    progress.finished(time, result_line(job_id, outcome, finished, total))
     finally:
         if own:
             executor.close()
@@ -337,9 +343,9 @@ def plot_boxes(times: dict, configs: list[BenchConfig], classes: list[str], budg
     fig.savefig(path, dpi=110)
 
 
-def print_line(job_id: str, outcome, done: int, total: int, stream=sys.stdout) -> None:
+def result_line(job_id: str, outcome, done: int, total: int) -> str:
     """One line per finished run, for logs."""
     rec = outcome.records[0] if outcome.records else None
     what = (f"{rec.status} in {rec.time:.3f} s" if rec is not None and outcome.status.value == "SUCCESS"
             else outcome.status.value + (f": {outcome.message}" if outcome.message else ""))
-    print(f"[{done:5d}/{total}] {job_id}: {what}", file=stream, flush=True)
+    return f"[{done:5d}/{total}] {job_id}: {what}"

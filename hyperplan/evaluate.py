@@ -371,7 +371,10 @@ def _run_jobs(cfg, store, todo: list[EvalJob], budget: float, executor, say, pla
     running: dict[cf.Future, EvalJob] = {}
     n = 0
     t0 = time.monotonic()
+    from .progress import LiveProgress
+    live = LiveProgress("evaluate", total=len(todo) * budget, jobs=len(todo))
     try:
+        live.__enter__()
         while pending or running:
             while pending and len(running) < slots:
                 job = pending.pop(0)
@@ -379,6 +382,7 @@ def _run_jobs(cfg, store, todo: list[EvalJob], budget: float, executor, say, pla
                 pj = planning_job(cfg, job.config, budget, job.job_id, problems=[job.problem])
                 pj = dataclasses.replace(pj, representation=job.representation)
                 running[executor.submit(pj)] = job
+                live.submitted()
             finished, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
             for future in finished:
                 job = running.pop(future)
@@ -393,7 +397,9 @@ def _run_jobs(cfg, store, todo: list[EvalJob], budget: float, executor, say, pla
                 value = f"{loss:.4g}" if loss is not None else status.value
                 say(f"[{n:4d}/{len(todo)}] {time.monotonic() - t0:6.0f}s  {job.config_name:9s} "
                     f"{job.representation:7s} {pid}: {value}")
+                live.finished(budget)
     finally:
+        live.__exit__(None, None, None)
         if own:
             executor.close()
     return n

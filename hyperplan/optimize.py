@@ -101,11 +101,17 @@ def problem_ids(cfg: RunConfig) -> list[str]:
 
 
 class Progress:
-    def __init__(self, total_hint: int | None, stream=sys.stdout):
-        self.done = 0
+    """One line per evaluation, and a live bar on a terminal (:class:`~hyperplan.progress.LiveProgress`)."""
+
+    def __init__(self, total_hint: int | None, stream=None, work: float | None = None, work_done: float = 0.0,
+                 done: int = 0):
+        from .progress import LiveProgress
+        self.done = done
         self.total = total_hint
-        self.stream = stream
+        self.stream = stream if stream is not None else sys.stdout
         self.started = time.monotonic()
+        self.live = LiveProgress("optimize", total=work, done=work_done, jobs=total_hint, jobs_done=done,
+                                 stream=self.stream)
 
     def line(self, job: OptJob, status: Status, loss, incumbent) -> None:
         self.done += 1
@@ -115,9 +121,11 @@ class Progress:
         inc = (f" | best {incumbent.loss:.4g} @ {incumbent.job.budget:g}s "
                f"{split_config(dict(incumbent.job.config))[0]}") if incumbent else ""
         value = f"{loss:.4g}" if loss is not None and math.isfinite(loss) else status.value
-        print(f"[{self.done:4d}{total}] {time.monotonic() - self.started:6.0f}s  it {job.iteration} "
-              f"bracket {job.bracket} rung {job.rung}  t={job.budget:g}s  {planner}({short})  "
-              f"loss {value}{inc}", file=self.stream, flush=True)
+        best = (f"{incumbent.loss:.4g} {split_config(dict(incumbent.job.config))[0]} @ {incumbent.job.budget:g}s"
+                if incumbent else None)
+        self.live.finished(job.budget, f"[{self.done:4d}{total}] {time.monotonic() - self.started:6.0f}s  "
+                           f"it {job.iteration} bracket {job.bracket} rung {job.rung}  t={job.budget:g}s  "
+                           f"{planner}({short})  loss {value}{inc}", best)
 
 
 def _fmt(v):
@@ -143,8 +151,10 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
     if events:
         say(f"resuming {cfg.output}: {finished_before} evaluations done, {len(rerun)} to run again")
     total = getattr(opt, "schedule", None)
-    progress = Progress(sum(sum(b.n) for b in total) if total and hasattr(total[0], "n") else None)
-    progress.done = finished_before
+    brackets = total if total and hasattr(total[0], "n") else None
+    done_work = sum(r["budget"] for r in store.results(include_records=False))
+    progress = Progress(sum(sum(b.n) for b in brackets) if brackets else None, done=finished_before,
+                        work=sum(b.cost for b in brackets) if brackets else None, work_done=done_work)
     own_executor = executor is None
     if own_executor:
         from .executors import make_executor
@@ -153,6 +163,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
     running: dict[cf.Future, OptJob] = {}
     evaluations = 0
     try:
+        progress.live.__enter__()
         while True:
             while len(running) < slots and (max_evaluations is None or evaluations + len(running) < max_evaluations):
                 job = rerun.pop(0) if rerun else opt.ask()
@@ -160,6 +171,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
                     break
                 store.log_ask(job.id, dict(job.config), job.budget, job.iteration, job.bracket, job.rung)
                 running[executor.submit(planning_job(cfg, job.config, job.budget, job.id))] = job
+                progress.live.submitted()
             if not running:
                 break
             done, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
@@ -174,6 +186,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
                 evaluations += 1
                 progress.line(job, status, loss, opt.incumbent())
     finally:
+        progress.live.__exit__(None, None, None)
         if own_executor:
             executor.close()
     summary = write_outputs(cfg, store)

@@ -30,7 +30,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..benchmark import (check_problem, problem_files, print_line, read_configs, run_benchmark,
+    from ..benchmark import (check_problem, problem_files, read_configs, run_benchmark,
                              summarize, validate_configs, write_outputs)
     from ..commands.plan import parse_params
     from ..engines.describe import resolve_engine
@@ -66,7 +66,7 @@ def run(args) -> int:
     try:
         counts = run_benchmark(configs, problems, time=args.time, runs=args.runs, output=output, engine=engine,
                                workers=args.workers or os.cpu_count() or 1, executor=executor,
-                               force_new=args.force_new, on_result=print_line)
+                               force_new=args.force_new)
     finally:
         if executor is not None:
             executor.close()
