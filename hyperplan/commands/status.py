@@ -1,0 +1,20 @@
+"""``hyperplan status RUN_DIR``: progress, incumbent, counts and failures of a run (read-only)."""
+
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    p = sub.add_parser("status", help="show a running or finished run's progress, incumbent, counts and failures")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="a directory holding hyperplan.sqlite")
+    p.add_argument("--failures", type=int, default=10, help="how many of the last failures to list (default 10)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..errors import UserError
+    from ..status import format_status, read_status
+    if args.failures < 0:
+        raise UserError(f"--failures: expected 0 or more, got {args.failures}")
+    for line in format_status(args.run_dir, read_status(args.run_dir), args.failures):
+        print(line)
+    return 0
