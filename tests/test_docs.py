@@ -88,3 +88,14 @@ def test_primitive_forms_agree(tmp_path):
     from hyperplan.errors import UserError
     with pytest.raises(UserError, match=r"bad.yaml: objects\[0\].sphere: unknown field\(s\) diameter"):
         load_scene(bad)
+
+
+def test_readme_worked_example_files_load():
+    """examples/panda: the README's "Add your own robot" files (the robot is not one we ship)."""
+    from hyperplan.problems.classes import load_class
+    from hyperplan.robot.description import load_robot
+    from hyperplan.robot.links import link_geometries
+    desc = load_robot(ROOT / "examples" / "panda" / "panda.yaml")
+    assert desc.dof == 7 and len(desc.allowed_pairs) == 10 and link_geometries(desc)
+    cls = load_class(ROOT / "examples" / "panda" / "tabletop.yaml")
+    assert cls.placement("panda").robot == (ROOT / "examples" / "panda" / "panda.yaml").resolve()

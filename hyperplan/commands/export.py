@@ -34,10 +34,12 @@ def _robot_of(config_path: Path, robot: str | None, source: str | None):
     from ..robot.description import load_robot
     if robot:
         return load_robot(robot, require_allowed=False), None
+    from ..evaluate import RUN_CONFIG, load_run, problem_robot
+    if (config_path.parent / RUN_CONFIG).is_file():   # best.yaml in its run folder
+        source = str(config_path.parent)
     if not source:
         raise UserError("no source run recorded in the file: give --robot ROBOT.yaml", file=str(config_path),
                         field="source")
-    from ..evaluate import load_run, problem_robot
     try:
         cfg = load_run(source)
     except UserError as err:

@@ -1,0 +1,12 @@
+# Franka Emika Panda (7 DOF), a robot HyperPlan does not ship: its URDF and
+# meshes come from the PyPI sdist the model cache is filled from
+# (`hyperplan fetch-models`). Used by the README's "Add your own robot".
+name: panda
+urdf: "{models}/panda/panda.urdf"
+joints: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
+other_joints: {}                 # every other joint of this URDF is fixed
+end_effector: panda_hand
+home: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]
+projection_joints: [panda_joint1, panda_joint2]
+# computed by `hyperplan robot allowed-collisions examples/panda/panda.yaml --out examples/panda/allowed.yaml`
+allowed_collisions: allowed.yaml
