@@ -8,7 +8,7 @@ as MotionBenchMaker's problem configs do. Positions in metres, quaternions
     mbm_name: box                   # optional: MotionBenchMaker's name for it
     objects:                        # the nominal scene, in the class frame;
       - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0, 0.55]}
-      - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0, 0.44]}
+      - {name: base, box: {size: [0.7, 0.7, 0.04]}, position: [0.8, 0, 0.44]}
       # ... entries exactly as in our scene YAML (hyperplan/scene/scene.py)
     variation:                      # uniform in [-b, +b] for every number b
       scene: {position: [0.1, 0.1, 0.1], rpy: [0, 0, 1.57]}
