@@ -52,12 +52,25 @@ def _robot_of(config_path: Path, robot: str | None, source: str | None):
     return load_robot(path, require_allowed=False), cfg
 
 
+def _checked(path: Path, planner: str, params: dict) -> dict:
+    """The parameters parsed by the planner registry: a typo is an error, not a setting MoveIt ignores."""
+    from ..engines.describe import engine_registry
+    registry = engine_registry("auto")
+    if planner not in registry:
+        return params   # a planner this engine lacks: exported as given (export_moveit notes MoveIt's view)
+    try:
+        return registry.get(planner).parse_params(params)
+    except UserError as err:
+        raise UserError(err.detail, file=str(path), field="params") from None
+
+
 def run_moveit(args) -> int:
     from ..config_file import read_planner_config
     from ..exports.moveit import export_moveit
     from ..yamlio import Fields, load_yaml
     path = Path(args.config)
     planner, params = read_planner_config(path)
+    params = _checked(path, planner, params)
     source = Fields(load_yaml(path), path).get("source")
     desc, cfg = _robot_of(path, args.robot, source if isinstance(source, str) else None)
     group = args.group or desc.group

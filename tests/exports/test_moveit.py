@@ -101,3 +101,8 @@ def test_bad_input(tmp_path, capsys):
     assert len(err) == 1 and "source" in err[0] and "--robot" in err[0]
     assert main(["export", "moveit", str(best), "--robot", str(FETCH), "--name", "has space"]) == 2
     assert "--name" in capsys.readouterr().err
+    best.write_text("planner: RRTConnect\nparams: {rnage: 1.0}\n")
+    assert main(["export", "moveit", str(best), "--robot", str(FETCH)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"hyperplan: error: {best}: params: planner RRTConnect has no "
+                                               "parameter 'rnage'; valid: ")
