@@ -282,6 +282,12 @@ def _job_id(name: str, config: dict, representation: str, resolution: float, bud
     return f"{name}:{config_hash(config)}|{rep}|t={budget:g}|{problem}"
 
 
+def job_representation(job_id: str) -> str:
+    """``octomap@<resolution>`` for an evaluate job on the octomap version of its problem, else ``""``."""
+    parts = job_id.split("|")
+    return parts[1] if len(parts) == 4 and parts[1].startswith("octomap@") else ""
+
+
 def plan_jobs(cfg: RunConfig, configs: dict[str, dict], columns: list[Column], budget: float) -> list[EvalJob]:
     jobs: dict[str, EvalJob] = {}
     for col in columns:

@@ -27,7 +27,8 @@ invalid_start / invalid_goal -> Invalid start / Invalid goal. An evaluation
 that ended CRASHED, TIMEOUT or MEMOUT without a record for a problem adds one
 run with status Crash (Timeout for TIMEOUT) there, so failures count.
 Best cost over time, when recorded, becomes the progress properties
-``time REAL`` and ``best cost REAL``.
+``time REAL`` and ``best cost REAL``. The octomap jobs of an ``evaluate``
+store are experiments of their own (``<problem>_octomap_<resolution>``).
 
 The time limit of an experiment is the budget t per problem; in ``speed``
 mode a worker re-plans until t is used, so one planner entry holds all those
@@ -116,19 +117,25 @@ def _safe_name(text: str) -> str:
 
 
 def collect(results: Iterable[dict[str, Any]], problems: list[str] | None = None) -> dict:
-    """``{(problem, budget): {config_key: (config, [records])}}`` from store results."""
+    """``{(problem, budget): {config_key: (config, [records])}}`` from store results.
+
+    The octomap jobs of an evaluate store are experiments of their own: the
+    problem is named ``<problem>@octomap@<resolution>``."""
+    from ..evaluate import job_representation
     experiments: dict[tuple[str, float], dict[str, tuple[dict, list]]] = defaultdict(dict)
     for r in results:
         config = dict(r["config"])
         key = _config_key(config)
+        variant = job_representation(str(r.get("job_id", "")))
+        suffix = f"@{variant}" if variant else ""
         seen = set()
         for rec in r.get("records") or []:
             seen.add(rec["problem"])
-            experiments[(rec["problem"], float(r["budget"]))].setdefault(key, (config, []))[1].append(rec)
+            experiments[(rec["problem"] + suffix, float(r["budget"]))].setdefault(key, (config, []))[1].append(rec)
         if r["status"] != "SUCCESS":
             expected = set(problems or []) | set((r.get("per_problem_losses") or {}))
             for pid in sorted(expected - seen):
-                entry = experiments[(pid, float(r["budget"]))].setdefault(key, (config, []))
+                entry = experiments[(pid + suffix, float(r["budget"]))].setdefault(key, (config, []))
                 entry[1].append(_failure_record(pid, r["status"], float(r["budget"])))
     return experiments
 
@@ -144,7 +151,7 @@ def write_logs(experiments: dict, out_dir: Path, *, setup: str, seed: int = 0, m
     written = []
     for (problem, budget), configs in sorted(experiments.items()):
         lines: list[str] = []
-        name = f"{_safe_name(problem).replace('/', '_')}_t{budget:g}s"
+        name = f"{_safe_name(problem).replace('/', '_').replace('@', '_')}_t{budget:g}s"
         per_planner = defaultdict(list)
         for config, _ in configs.values():
             per_planner[config.get("planner")].append(config)

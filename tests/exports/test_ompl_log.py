@@ -82,6 +82,15 @@ def test_configurations_progress_and_failures(tmp_path):
     assert progress == [(0.1, 4.0), (0.4, 3.0), (0.1, 4.0), (0.4, 3.0)]
 
 
+def test_evaluate_octomap_jobs_are_their_own_experiments():
+    rec = {"problem": "p1", "run": 0, "status": "exact", "time": 0.5, "length": 3.0, "simplified_length": None,
+           "goal_distance": 0.0, "cost_over_time": [], "checks": 1}
+    results = [{"job_id": f"optimized:abc|{rep}|t=1|/x/p1.yaml", "config": {"planner": "RRTConnect"},
+                "budget": 1.0, "status": "SUCCESS", "records": [rec], "per_problem_losses": {"p1": 0.5}}
+               for rep in ("mesh", "octomap@0.02")]
+    assert sorted(collect(results)) == [("p1", 1.0), ("p1@octomap@0.02", 1.0)]
+
+
 def test_bad_input(tmp_path, capsys):
     assert main(["export", "ompl-benchmark", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
