@@ -29,7 +29,7 @@ import concurrent.futures as cf
 import csv
 import math
 from collections import defaultdict
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -193,15 +193,10 @@ class Cell:
     """The runs of one configuration on one problem (or one class)."""
 
     runs: int = 0
-    solved_times: list[float] = None
-    all_times: list[float] = None
-    lengths: list[float] = None
-    failures: int = 0   # jobs that crashed or timed out
-
-    def __post_init__(self):
-        self.solved_times = self.solved_times or []
-        self.all_times = self.all_times or []
-        self.lengths = self.lengths or []
+    solved_times: list[float] = field(default_factory=list)
+    all_times: list[float] = field(default_factory=list)   # unsolved runs at the time limit
+    lengths: list[float] = field(default_factory=list)
+    failures: int = 0   # jobs that crashed, timed out or ran out of memory
 
     def add(self, records: list[dict], status: str, budget: float) -> None:
         self.runs += 1
