@@ -2,6 +2,8 @@
 
 import csv
 
+import pytest
+
 import yaml
 
 from hyperplan.cli import main
@@ -71,3 +73,24 @@ def test_bad_input(tmp_path, capsys):
     assert main(["benchmark", str(tmp_path / "nowhere")]) == 2
     assert "no such problem file or folder" in capsys.readouterr().err
     assert main(["benchmark", str(box), "--runs", "0"]) == 2
+
+
+@pytest.mark.slow   # starts a scheduler and a worker: about a minute on a loaded machine
+def test_benchmark_on_a_dask_cluster(tmp_path, capsys):
+    pytest.importorskip("distributed")
+    from hyperplan.executors.dask import LocalDaskCluster
+    box = make_problems(tmp_path)
+    cluster = LocalDaskCluster(1, tmp_path / "cluster", env={"HYPERPLAN_CACHE": str(tmp_path / "cache")})
+    try:
+        address = cluster.start(timeout=60)
+        out = tmp_path / "bench"
+        assert main(["benchmark", str(box), "--runs", "2", "--time", "0.3", "--engine", "python",
+                     "--dask-scheduler", address, "--output", str(out)]) == 0
+        assert "2 new run(s) of 2" in capsys.readouterr().out
+    finally:
+        cluster.stop()
+    with open_store(out) as store:
+        rows = store.results()
+    assert sorted(r["job_id"] for r in rows) == ["RRTConnect/fetch-box-nominal/0", "RRTConnect/fetch-box-nominal/1"]
+    assert all(r["status"] == "SUCCESS" and r["worker"].startswith("tcp://") for r in rows)
+    assert (tmp_path / "cache" / "bundles").is_dir()
