@@ -23,7 +23,10 @@ How problems travel (no shared file system)
 -------------------------------------------
 Before the first job on a set of problems, the executor packs every file the
 problems need into a *bundle*: the problem files, the robot YAML, its URDF,
-SRDF, allowed-collision list and the URDF's collision meshes, the scene files
+SRDF, allowed-collision list and the URDF's collision meshes (a package a
+mesh was found in through ROS_PACKAGE_PATH or AMENT_PREFIX_PATH is added to
+the bundled robot file's ``packages:``, as the nodes lack that
+environment), the scene files
 (with their includes, mesh files and OctoMaps) and MoveIt request files. The
 files keep their layout relative to one common folder, so every relative
 reference inside them still holds. The robot models cache (``{models}`` in a
@@ -78,6 +81,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+import yaml
 
 from ..errors import UserError
 from ..job import Job
@@ -179,6 +184,8 @@ class _Collector:
         self.expand: set[Path] = set()
         self.absolute: set[str] = set()
         self.uses_models = False
+        # robot file -> {package: folder} for packages found through the ROS environment
+        self.env_packages: dict[Path, dict[str, Path]] = {}
         self._seen: set[tuple[str, Path]] = set()
 
     def _once(self, kind: str, path: Path) -> bool:
@@ -241,14 +248,14 @@ class _Collector:
         packages = data.get("packages") if isinstance(data.get("packages"), dict) else {}
         packages = {k: self.ref(v, base, path, models_ok=True) for k, v in packages.items() if isinstance(v, str)}
         if isinstance(data.get("urdf"), str):
-            self.urdf(self.ref(data["urdf"], base, path, models_ok=True), packages)
+            self.urdf(self.ref(data["urdf"], base, path, models_ok=True), packages, owner=_lexical(path))
         if isinstance(data.get("srdf"), str):
             self.add(self.ref(data["srdf"], base, path, models_ok=True), "SRDF")
         allowed = data.get("allowed_collisions")
         if isinstance(allowed, str) and allowed != "srdf":
             self.add(self.ref(allowed, base, path, models_ok=True), "allowed-collisions file")
 
-    def urdf(self, path: Path, packages: dict[str, Path] | None = None) -> None:
+    def urdf(self, path: Path, packages: dict[str, Path] | None = None, owner: Path | None = None) -> None:
         from ..robot.description import mesh_resolver
         if not self._once("urdf", _lexical(path)):
             return
@@ -266,6 +273,9 @@ class _Collector:
                     if name.startswith("file://") or Path(name).is_absolute():
                         self.absolute.add(f"{path}: {name}")
                     self.add(resolve.resolve(name, what="collision mesh", file=str(path)), "collision mesh")
+                    found = resolve.environment_package(name)
+                    if found and owner is not None:
+                        self.env_packages.setdefault(owner, {})[found[0]] = _lexical(found[1])
 
     def scene(self, path: Path) -> None:
         from ..yamlio import load_yaml
@@ -302,6 +312,13 @@ def make_bundle(problems: list[str]) -> Bundle:
         return Path(os.path.relpath(p, root)).as_posix()
 
     files = {rel(lex): src.read_bytes() for lex, src in c.files.items()}
+    for robot, found in c.env_packages.items():
+        # the nodes lack this machine's ROS environment: the bundled robot file names those packages
+        data = yaml.safe_load(files[rel(robot)])
+        given = data.get("packages") if isinstance(data.get("packages"), dict) else {}
+        data["packages"] = {**{pkg: os.path.relpath(folder, robot.parent) for pkg, folder in found.items()},
+                            **given}
+        files[rel(robot)] = yaml.safe_dump(data, sort_keys=False).encode()
     bundle = Bundle(files=files, problems=[rel(_lexical(p)) for p in problems],
                     expand_models=sorted(rel(p) for p in c.expand),
                     models=rel(models_lex) if models_lex is not None else None,

@@ -106,6 +106,22 @@ class MeshResolver:
         out.append(("beside the URDF", self.urdf_dir / rest))
         return out
 
+    def environment_package(self, uri: str) -> tuple[str, Path] | None:
+        """(package, its folder) when ``uri`` resolves through ROS_PACKAGE_PATH or AMENT_PREFIX_PATH
+        (what a machine without that environment must be told in a ``packages:`` map), else None."""
+        if not uri.startswith("package://"):
+            return None
+        pkg, _, rest = uri[len("package://"):].partition("/")
+        for where, path in self.candidates(uri):
+            if path.is_file():
+                if not where.startswith(("ROS_PACKAGE_PATH", "AMENT_PREFIX_PATH")):
+                    return None
+                root = path
+                for _ in Path(rest).parts:
+                    root = root.parent
+                return pkg, root
+        return None
+
     def resolve(self, uri: str, *, what: str = "mesh", file: str | None = None) -> Path:
         """The existing file ``uri`` names; a UserError listing the places tried if there is none."""
         tried = self.candidates(uri)

@@ -148,3 +148,20 @@ def test_packages_field_checked(tmp_path):
     robot = setup_robot(tmp_path, "m/arm.obj", "packages: [a, b]\n")
     with pytest.raises(UserError, match=r"packages: expected a mapping package name -> folder"):
         load_robot(robot)
+
+
+def test_dask_bundle_names_environment_packages(tmp_path, monkeypatch):
+    """A node without this machine's ROS_PACKAGE_PATH still finds the meshes the bundle carries."""
+    from hyperplan.executors.dask import make_bundle
+    write_package(tmp_path / "ws" / "src" / "desc_folder", "tiny_description", 0.2)
+    monkeypatch.setenv("ROS_PACKAGE_PATH", str(tmp_path / "ws" / "src"))
+    robot = setup_robot(tmp_path, "package://tiny_description/meshes/arm.obj")
+    (tmp_path / "scene.yaml").write_text("objects: []\n")
+    problem = tmp_path / "p.yaml"
+    problem.write_text("robot: tiny.yaml\nscene: scene.yaml\nstart: [0.0]\ngoal: [0.5]\n")
+    bundle = make_bundle([str(problem)])
+    monkeypatch.delenv("ROS_PACKAGE_PATH")
+    unpacked = bundle.unpack(tmp_path / "node")
+    robot_copy = unpacked / bundle.problems[0].replace("p.yaml", "tiny.yaml")
+    assert loaded_size(robot_copy) == pytest.approx(0.2)
+    assert load_robot(robot_copy).packages["tiny_description"].is_relative_to(unpacked)
