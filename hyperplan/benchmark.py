@@ -47,6 +47,7 @@ class BenchConfig:
     label: str
     planner: str
     params: dict[str, Any]
+    file: str | None = None    # the configuration file it came from (None: --planner/--param)
 
     def config(self) -> dict[str, Any]:
         return {"planner": self.planner, **self.params}
@@ -108,13 +109,13 @@ def read_configs(config_files: list[str], planner: str | None, params: dict[str,
     out: list[BenchConfig] = []
     for f in config_files:
         name, p = read_planner_config(f)
-        out.append(BenchConfig(Path(f).stem, name, dict(p)))
+        out.append(BenchConfig(Path(f).stem, name, dict(p), str(f)))
     if planner or params or not out:
         out.append(BenchConfig(planner or "RRTConnect", planner or "RRTConnect", dict(params)))
     labels = [c.label for c in out]
     for i, c in enumerate(out):
         if labels.count(c.label) > 1:
-            out[i] = BenchConfig(f"{c.label}-{labels[:i].count(c.label) + 1}", c.planner, c.params)
+            out[i] = BenchConfig(f"{c.label}-{labels[:i].count(c.label) + 1}", c.planner, c.params, c.file)
     return out
 
 
@@ -122,7 +123,16 @@ def validate_configs(configs: list[BenchConfig], engine: str) -> list[BenchConfi
     """Parameters parsed by the engine's registry (unknown planner or parameter: one-line error)."""
     from .engines.describe import engine_registry
     registry = engine_registry(engine)
-    return [BenchConfig(c.label, c.planner, registry.get(c.planner).parse_params(c.params)) for c in configs]
+    out = []
+    for c in configs:
+        try:
+            out.append(BenchConfig(c.label, c.planner, registry.get(c.planner).parse_params(c.params), c.file))
+        except UserError as err:
+            if c.file is None:
+                raise
+            raise UserError(err.detail, file=c.file, field="planner" if c.planner not in registry else "params") \
+                from None
+    return out
 
 
 def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, time: float, runs: int,

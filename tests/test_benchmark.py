@@ -70,6 +70,14 @@ def test_bad_input(tmp_path, capsys):
     assert main(["benchmark", str(box), "--planner", "RRTConnect", "--param", "rnage=1", "--engine", "python"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "'rnage'" in err[0] and "valid: " in err[0]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("planner: RRTConnect\nparams: {rnage: 1}\n")
+    assert main(["benchmark", str(box), "--config", str(bad), "--engine", "python"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"hyperplan: error: {bad}: params: planner RRTConnect has no")
+    bad.write_text("planner: RRTConect\n")
+    assert main(["benchmark", str(box), "--config", str(bad), "--engine", "python"]) == 2
+    assert capsys.readouterr().err.startswith(f"hyperplan: error: {bad}: planner: the python engine has no planner")
     assert main(["benchmark", str(tmp_path / "nowhere")]) == 2
     assert "no such problem file or folder" in capsys.readouterr().err
     assert main(["benchmark", str(box), "--runs", "0"]) == 2
