@@ -147,7 +147,10 @@ def write_logs(experiments: dict, out_dir: Path, *, setup: str, seed: int = 0, m
         raise UserError("the store has no finished evaluation with run records: nothing to export")
     host = _safe_name(host or socket.gethostname() or "UNKNOWN")
     date = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(started or time.time()))
-    out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"cannot make the log folder: {exc.strerror}", file=str(out_dir)) from None
     written = []
     for (problem, budget), configs in sorted(experiments.items()):
         lines: list[str] = []

@@ -8,6 +8,7 @@ from collections import Counter
 import pytest
 
 from hyperplan.cli import main
+from hyperplan.errors import UserError
 from hyperplan.exports.ompl_log import PLANNER_STATUS, collect, write_logs
 from hyperplan.store import open_store
 
@@ -95,3 +96,8 @@ def test_bad_input(tmp_path, capsys):
     assert main(["export", "ompl-benchmark", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "hyperplan.sqlite" in err[0]
+    results = [{"config": {"planner": "RRT"}, "budget": 1.0, "status": "CRASHED", "records": [],
+                "per_problem_losses": None}]
+    (tmp_path / "a_file").write_text("")
+    with pytest.raises(UserError, match=r"a_file: cannot make the log folder"):
+        write_logs(collect(results, ["p1"]), tmp_path / "a_file", setup="")
