@@ -87,7 +87,10 @@ def run_moveit(args) -> int:
         sys.stdout.write(text)
         return 0
     out = Path(args.out) if args.out else path.with_name("ompl_planning.yaml")
-    out.write_text(text)
+    try:
+        out.write_text(text)
+    except OSError as exc:
+        raise UserError(f"cannot write: {exc.strerror}", file=str(out)) from None
     print(f"wrote {out}: planner config {export.name} ({export.entry['type']}) for group {group}")
     print(f"put it in your MoveIt config package's config/ompl_planning.yaml: the {export.name} entry under "
           f"planner_configs, {export.name} in {group}'s planner_configs list; then plan with planner_id "
