@@ -25,3 +25,14 @@ def test_computed_pairs_stand_in_for_a_missing_srdf(tmp_path):
     qs = np.random.default_rng(5).uniform(desc.lower, desc.upper, size=(400, desc.dof))
     agree = np.mean([computed.is_valid(q) == srdf.is_valid(q) for q in qs])
     assert agree > 0.9  # the SRDF also disables never-colliding pairs, which we keep checking
+
+
+def test_help_gives_the_steps_in_order(capsys):
+    import pytest as _pytest
+    from hyperplan.cli import main
+    with _pytest.raises(SystemExit):
+        main(["robot", "allowed-collisions", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    write, run, name = (text.index(s) for s in ("(1) write the robot YAML", "(2) run this command with --out",
+                                                "(3) put allowed_collisions: allowed.yaml"))
+    assert write < run < name
