@@ -12,7 +12,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from ..errors import UserError
-    from ..status import format_status, read_status
+    from ..run_status import format_status, read_status
     if args.failures < 0:
         raise UserError(f"--failures: expected 0 or more, got {args.failures}")
     for line in format_status(args.run_dir, read_status(args.run_dir), args.failures):
