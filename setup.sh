@@ -19,6 +19,10 @@ command -v "$BASE_PY" >/dev/null || die "no $BASE_PY found; install Python 3.11 
 "$BASE_PY" -c 'import sys; sys.exit(sys.version_info < (3, 11))' \
   || die "Python 3.11 or newer is needed, $("$BASE_PY" -c 'import sys; print(sys.executable, sys.version.split()[0])') found; install python3.11 (e.g. apt-get install python3.11 python3.11-venv) and rerun with PYTHON=python3.11"
 
+if [ -n "${PYTHON:-}" ] && "$PYTHON" -c 'import sys, sysconfig, os; sys.exit(not (sys.prefix == sys.base_prefix and os.path.exists(os.path.join(sysconfig.get_path("stdlib"), "EXTERNALLY-MANAGED"))))'; then
+  die "PYTHON=$PYTHON is externally managed (PEP 668): pip may not install into it; unset PYTHON to install into ./.venv"
+fi
+
 root=0; [ "$(id -u)" = 0 ] && root=1
 have_apt=0; command -v apt-get >/dev/null && have_apt=1
 
@@ -58,10 +62,6 @@ if [ -e /usr/include/ompl-1.5/ompl/config.h ] || ls /usr/include/ompl-*/ompl/con
 fi
 
 if [ -n "${PYTHON:-}" ]; then
-  # An explicit interpreter: install into it (a venv or a user-managed Python).
-  if "$PYTHON" -c 'import sys, sysconfig, os; sys.exit(not (sys.prefix == sys.base_prefix and os.path.exists(os.path.join(sysconfig.get_path("stdlib"), "EXTERNALLY-MANAGED"))))'; then
-    die "PYTHON=$PYTHON is externally managed (PEP 668); unset PYTHON to install into ./.venv"
-  fi
   PY=$PYTHON
   VENV=""
 else
