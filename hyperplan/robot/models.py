@@ -77,9 +77,16 @@ def fetch_models(force: bool = False) -> Path:
                 rel = member.name[len(prefix):]
                 if not rel or rel.split("/")[0] not in ROBOTS:
                     continue
+                if rel.startswith("/") or ".." in rel.split("/"):
+                    raise UserError(f"{archives[0].name}: refusing the unsafe member {member.name!r}")
                 member.name = rel
                 members.append(member)
-            tar.extractall(staging, members=members, filter="data")
+            # Only plain files and folders under the robots' own names get
+            # here; Python < 3.11.4 (Debian 12's 3.11.2) has no extraction filters.
+            if hasattr(tarfile, "data_filter"):
+                tar.extractall(staging, members=members, filter="data")
+            else:
+                tar.extractall(staging, members=members)
         (staging / _MARKER).write_text(f"{SOURCE_PACKAGE}=={SOURCE_VERSION}\n")
         if root.exists():
             shutil.rmtree(root)
