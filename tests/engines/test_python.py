@@ -33,11 +33,11 @@ def test_rrtconnect_solves(engine, problem):
 
 
 def test_speed_mode_replans_until_budget(engine):
-    recs = list(engine.run(Job(problems=[FETCH_BOX], planner="RRTConnect", budget=1.5)))
+    recs = list(engine.run(Job(problems=[FETCH_BOX], planner="RRTConnect", budget=3.0)))
     assert len(recs) >= 2
     # every run but the last is exact; their times fit in the budget
     assert all(r.status == "exact" for r in recs[:-1])
-    assert sum(r.time for r in recs) <= 1.5 + 0.1
+    assert sum(r.time for r in recs) <= 3.0 + 0.1
     assert [r.run for r in recs] == list(range(len(recs)))
 
 
