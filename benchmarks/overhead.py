@@ -31,12 +31,12 @@ def main() -> None:
     args = parser.parse_args()
 
     from hyperplan.executors.local import LocalExecutor
-    from hyperplan.job import Job
+    from hyperplan.job import PlanningJob
 
     pool = LocalExecutor(args.workers, args.engine)
     try:
         t0 = time.monotonic()
-        futures = [pool.submit(Job(problems=PROBLEMS, planner="RRTConnect", budget=args.budget,
+        futures = [pool.submit(PlanningJob(problems=PROBLEMS, planner="RRTConnect", budget=args.budget,
                                    engine=args.engine, id=f"j{i}")) for i in range(args.jobs)]
         outcomes = [f.result() for f in cf.as_completed(futures)]
         wall = time.monotonic() - t0

@@ -5,29 +5,32 @@ from __future__ import annotations
 import math
 
 from .config import RunConfig
+from .executors.local import LocalExecutor
+from .runner import Ask, Scored, planning_job, problem_ids, run_jobs
 
 BASELINE = {"planner": "RRTConnect"}
 
 
 def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | None = None) -> dict[str, float]:
     """Loss of each named configuration on the config's problems at ``budget`` (default: max), in parallel."""
-    import concurrent.futures as cf
-
-    from .executors.local import LocalExecutor
-    from .optimize import planning_job, problem_ids, score
     budget = budget or cfg.max_budget
     ids = problem_ids(cfg)
-    executor = LocalExecutor(min(cfg.workers, len(configs)), cfg.engine, cfg.memory_limit_mb)
-    try:
-        futures = {executor.submit(planning_job(cfg, c, budget, f"eval-{name}")): name
-                   for name, c in configs.items()}
-        out = {}
-        for future in cf.as_completed(futures):
-            status, loss, _ = score(cfg, future.result(), budget, ids)
-            out[futures[future]] = loss if loss is not None else math.inf
-        return out
-    finally:
-        executor.close()
+    todo = list(configs.items())
+    out: dict[str, float] = {}
+
+    def next_ask() -> Ask | None:
+        if not todo:
+            return None
+        name, config = todo.pop(0)
+        return Ask(f"eval-{name}", config, budget, planning_job(cfg, config, budget, f"eval-{name}"), ids,
+                   tag=name)
+
+    def on_result(done: Scored) -> None:
+        out[done.ask.tag] = done.loss if done.loss is not None else math.inf
+
+    with LocalExecutor(min(cfg.workers, len(configs)), cfg.engine, cfg.memory_limit_mb) as executor:
+        run_jobs(cfg, executor, next_ask, on_result)
+    return out
 
 
 def compare_with_baseline(cfg: RunConfig, best_config: dict) -> dict[str, float]:

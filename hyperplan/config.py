@@ -1,4 +1,4 @@
-"""The run config of ``hyperplan optimize``: load, validate, defaults.
+"""The run config of ``hyperplan optimize``: load, validate, defaults, and ``run.yaml``.
 
 ::
 
@@ -16,18 +16,25 @@
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
 
 Paths are relative to the config file. Every field is checked; unknown keys
-are errors that list the known ones.
+are errors that list the known ones. ``run.yaml`` in a run's output directory
+(:func:`write_run_config`) is the same config made self-contained: absolute
+paths, the space inline; evaluate, report and portfolio read it back with
+:func:`load_run`.
 """
 
 from __future__ import annotations
 
 import glob
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import yaml
+
+from .engines import ENGINES
 from .errors import UserError
+from .job import DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .space import SearchSpace
 from .yamlio import Fields, load_yaml
@@ -41,13 +48,17 @@ BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fr
                "bandwidth_factor", "min_bandwidth"}
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
+RUN_CONFIG = "run.yaml"
+
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
                     "max_runs", "simplify_time", "segment_fraction", "octomap_resolution"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class RunConfig:
+    """A validated run config; change it with ``load_config(path, overrides=...)``."""
+
     file: str
     problems: list[str]
     loss: Loss
@@ -72,7 +83,6 @@ class RunConfig:
     robot: str | None = None
     executor: str = "local"
     scheduler: str | None = None
-    raw: dict[str, Any] = field(default_factory=dict)
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -123,6 +133,7 @@ def _space(value, f: Fields, base: Path) -> SearchSpace:
 
 
 def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
+    """The config file at ``path``; ``overrides`` replace its top-level fields (None values are ignored)."""
     path = Path(path)
     data = load_yaml(path)
     f = Fields(data, path)
@@ -166,10 +177,10 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
     space = _space(f.get("space", "speed.yaml"), f, base)
-    engine = f.str("engine", default="auto", choices=["auto", "python", "native"])
+    engine = f.str("engine", default="auto", choices=list(ENGINES))
     workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
     output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
-    representation = f.str("representation", default="mesh", choices=["mesh", "octomap"])
+    representation = f.str("representation", default="mesh", choices=list(REPRESENTATIONS))
     memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
     ef = f.sub("executor", default={})
     ef.reject_unknown({"kind", "scheduler"})
@@ -187,8 +198,71 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         eta=int(eta), optimizer=optimizer, seed=int(seed), brackets=brackets, n_configs=n_configs,
         bohb=bohb, space=space, engine=engine, workers=int(workers), output=output,
         representation=representation, memory_limit_mb=memory,
-        octomap_resolution=float(f.number("octomap_resolution", default=0.02, low=0, strict_low=True)),
+        octomap_resolution=float(f.number("octomap_resolution", default=DEFAULT_OCTOMAP_RESOLUTION, low=0,
+                                          strict_low=True)),
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data))
+        robot=robot, executor=executor, scheduler=scheduler)
+
+
+def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
+    """The run config as a self-contained config file: absolute paths, the space inline."""
+    out: dict[str, Any] = {
+        "problems": [str(Path(p).resolve()) for p in cfg.problems],
+        "loss": dict(cfg.loss.params()),
+        "budgets": {"min": cfg.min_budget, "max": cfg.max_budget, "eta": cfg.eta},
+        "optimizer": {"name": cfg.optimizer, "seed": cfg.seed, **cfg.bohb},
+        "space": cfg.space.to_dict(),
+        "engine": cfg.engine,
+        "workers": cfg.workers,
+        "output": str(Path(cfg.output).resolve()),
+        "representation": cfg.representation,
+        "octomap_resolution": cfg.octomap_resolution,
+        "max_runs": cfg.max_runs,
+        "simplify_time": cfg.simplify_time,
+        "segment_fraction": cfg.segment_fraction,
+    }
+    if cfg.brackets is not None:
+        out["optimizer"]["brackets"] = cfg.brackets
+    if cfg.n_configs is not None:
+        out["optimizer"]["n_configs"] = cfg.n_configs
+    if cfg.memory_limit_mb is not None:
+        out["memory_limit_mb"] = cfg.memory_limit_mb
+    if cfg.robot:
+        out["robot"] = str(cfg.robot)
+    out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
+    return out
+
+
+def write_run_config(cfg: RunConfig) -> Path:
+    """Write ``run.yaml`` into the run's output directory, atomically."""
+    out = Path(cfg.output)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / RUN_CONFIG
+    text = (f"# The run config of {cfg.file}, paths made absolute (written by hyperplan optimize).\n"
+            + yaml.safe_dump(run_config_dict(cfg), sort_keys=False))
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+    return path
+
+
+def load_run(run_dir: str | Path | None, run_config: str | Path | None = None,
+             overrides: dict[str, Any] | None = None) -> RunConfig:
+    """The RunConfig of a run directory (its ``run.yaml``, or ``run_config`` when given), with ``overrides``."""
+    overrides = dict(overrides or {})
+    if run_dir is not None:
+        overrides["output"] = str(Path(run_dir).resolve())
+    if run_config is not None:
+        return load_config(run_config, overrides=overrides)
+    if run_dir is None:
+        raise UserError("give a run directory or --run-config")
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise UserError("no such run directory", file=str(run_dir))
+    path = run_dir / RUN_CONFIG
+    if not path.is_file():
+        raise UserError(f"no {RUN_CONFIG} (runs from before it was written): pass --run-config "
+                        "CONFIG.yaml, the config the run was made with", file=str(run_dir))
+    return load_config(path, overrides=overrides)

@@ -1,4 +1,4 @@
-"""A job: what a worker is asked to do (one planner configuration on some problems)."""
+"""A planning job: what a worker is asked to do (one planner configuration on some problems)."""
 
 from __future__ import annotations
 
@@ -9,10 +9,12 @@ from .errors import UserError
 
 MODES = ("speed", "convergence")
 REPRESENTATIONS = ("mesh", "octomap")
+#: voxel size (m) of a scene turned into an OctoMap
+DEFAULT_OCTOMAP_RESOLUTION = 0.02
 
 
 @dataclass
-class Job:
+class PlanningJob:
     """One configuration, one budget, some problems.
 
     ``budget`` is the time t (seconds) per problem. In mode ``speed`` the
@@ -21,6 +23,7 @@ class Job:
     runs of t/runs seconds. ``max_runs`` bounds re-planning on trivial
     problems. ``simplify`` turns on path simplification (needed for D_q);
     its time counts against the budget, as a robot would wait for it.
+    Unknown fields in :meth:`from_dict` are errors.
     """
 
     problems: list[str]
@@ -30,10 +33,8 @@ class Job:
     mode: str = "speed"
     runs: int = 10
     max_runs: int = 1000
-    seed: int = 0
-    engine: str = "python"
     representation: str = "mesh"
-    octomap_resolution: float = 0.02
+    octomap_resolution: float = DEFAULT_OCTOMAP_RESOLUTION
     simplify: bool = False
     simplify_time: float = 1.0
     segment_fraction: float = 0.005
@@ -56,7 +57,7 @@ class Job:
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "Job":
+    def from_dict(cls, data: dict[str, Any]) -> "PlanningJob":
         known = set(cls.__dataclass_fields__)
         unknown = sorted(set(data) - known)
         if unknown:

@@ -7,91 +7,14 @@ several problems) into one number per problem and their mean over problems::
     per_problem = loss.per_problem(records_by_problem, budget)   # {problem: float}
     value = loss.aggregate(per_problem)                          # mean over problems
 
-``loss.mode`` tells the worker how to produce the records (``speed``: re-plan
-until ``t`` is used up; ``convergence``: ``loss.m`` runs of ``t/m`` seconds);
-``loss.run_time_limit(t)`` is the time limit of one planning run.
+``loss.mode`` tells the worker how to produce the records (``speed`` or
+``convergence``). Only ``exact`` runs count as solved, their times clipped to
+the limit. The formulas, the defaults (``q = 0.7``, ``m = 10``, ``l_max``) and
+why they were chosen are in ``docs/losses.md``.
 
-Notation: ``Q_q`` is the q-quantile computed by :func:`numpy.quantile` with
-its default *linear* interpolation (method ``"linear"``: for sorted samples
-x_0..x_{n-1}, position h = q·(n-1), Q = x_floor(h) + (h - floor h)·(x_ceil(h) - x_floor(h))).
-``d`` is a run's ``goal_distance``; "d unknown" means no run had a path
-(``goal_distance`` None).
-
-**Solved runs.** A run counts as solved iff its status is ``exact``. Its solve
-time is clipped to the time limit (``min(time, t)``; in convergence mode
-``min(t0, t/m)``): OMPL checks the termination condition between iterations,
-so a solution may be reported slightly after the limit; it still counts, and
-clipping keeps the paper's guarantee that a solved problem never has a larger
-loss than ``t`` (``L_q``). Every other status is unsolved. In particular a
-``crash`` run (the planner failed inside an otherwise working job) is treated
-as *unsolved with unknown d*; ``invalid_start``/``invalid_goal`` likewise.
-Failures of the evaluation itself (the worker died, timed out, ran out of
-memory) are not this module's business: the executor reports them as
-``CRASHED``/``TIMEOUT``/``MEMOUT`` with loss +inf for the optimizer, and the
-store keeps them with loss NULL.
-
-**L_q (planning speed), mode speed.** Per problem, with the records of the job::
-
-    exact runs exist:     Q_q({min(time_j, t) : run j exact})
-    none solved, some d:  t + d²       d = the smallest goal distance of the runs
-    no run has a d:       t + ℓ_max    ("no path at all" counts ℓ_max in place
-                                        of d², consistent with C_q's 2ℓ_max)
-
-The cut-off last run (and any crashed run) is not a sample of the quantile;
-it only supplies ``d`` when nothing was solved.
-
-**D_q (planning + execution time), mode speed.** Per run::
-
-    exact:                 D_j = min(time_j, t) + duration_j
-    unsolved, d known:     D_j = t + ℓ_max + d²
-    unsolved, d unknown:   D_j = t + 2ℓ_max
-
-The paper takes the quantile over the ``m_{t,i}`` *solved* runs, so when some
-runs solved, the unsolved ones (the cut-off run, crashes) are dropped and
-``D_q = Q_q`` of the exact runs' D_j. When none solved, the loss is the single
-unsolved value, with d the smallest goal distance among the runs (as in L_q).
-
-**C_q (convergence to optimality), mode convergence.** The records are
-exactly ``m`` runs of ``T = t/m`` seconds each. Per run, with ``ℓ(τ)`` the
-best cost as a step function of ``cost_over_time`` (each cost holds from its
-point until the next one, the last until T; points after T are ignored) and
-``t0`` the time of the first point::
-
-    exact:                 C_j = (1/T)·(t0·ℓ(t0) + ∫_{t0}^{T} ℓ(τ) dτ),  t0 clipped to T
-    unsolved, d known:     C_j = ℓ_max + d²
-    unsolved, d unknown:   C_j = 2ℓ_max
-    C_q = Q_q({C_j : j = 1..m})
-
-An exact run with an empty ``cost_over_time`` (a planner that does not
-report costs) uses its ``length`` as a constant cost from ``time`` on.
-
-**Over a set of problems** every loss is the mean of the per-problem losses
-(:meth:`Loss.aggregate`).
-
-**Defaults.** ``q = 0.7`` (the paper's experiments and the 2021 code).
-``m = 10`` runs for C_q (paper and 2021 code). ``ℓ_max`` per loss:
-
-* ``D_q``: 100. The paper calls ℓ_max "a user-defined upper bound on path
-  length"; in D_q it is added to seconds of planning time, so it is in
-  seconds of trajectory duration. 100 s is far above the duration of any
-  arm motion we plan (a few seconds) yet keeps a failed problem from
-  swamping the mean over problems by orders of magnitude.
-* ``L_q``: 100, the same scale as D_q. Here ℓ_max only stands in for d² when
-  no run produced any path (a crash, an invalid start or goal); d is a
-  joint-space distance (radians for revolute joints), so ℓ_max = 100 ranks
-  "no path" like an approximate path that ends 10 units from the goal,
-  which is far for an arm (more than 1.5 turns summed over the joints):
-  no path counts worse than any realistic approximate path, as the paper's
-  2ℓ_max does for C_q. Raise it for robots with very wide joint ranges.
-* ``C_q``: 1e5, the constant of the 2021 code. It is in units of path cost
-  (joint-space length) and must exceed any achievable path cost so that an
-  unsolved run is always worse than a solved one.
-
-**Errors.** Bad loss parameters (name, q outside [0, 1], ℓ_max ≤ 0, m < 1)
-are :class:`~hyperplan.errors.UserError` (they come from the run config).
-A non-positive budget, records filed under the wrong problem, duplicate run
-indices, a wrong number of convergence runs or an exact run without the data
-its loss needs are caller bugs and raise :class:`ValueError`.
+Bad loss parameters are :class:`~hyperplan.errors.UserError`; records that
+break the run-record contract (wrong problem, duplicate runs, missing data)
+are caller bugs and raise :class:`ValueError`.
 """
 
 from __future__ import annotations

@@ -9,23 +9,22 @@ were asked but never finished are run again, nothing finished is re-run.
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import math
 import sys
 import time
-from pathlib import Path
 from typing import Callable
 
-from .config import FINGERPRINT_KEYS, RunConfig
+from .config import FINGERPRINT_KEYS, RunConfig, write_run_config
 from .config_file import split_config, write_planner_config
-from .errors import UserError
-from .executors.process import Outcome
-from .job import Job as PlanningJob
-from .optimizers import BOHB, Hyperband, RandomSearch, Status
-from .optimizers.base import Job as OptJob
 from .engines.describe import engine_registry
+from .errors import UserError
+from .executors.base import Executor
+from .optimizers import BOHB, Hyperband, Job, RandomSearch
 from .planners import Registry
+from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
+from .status import Status
 from .store import open_study
+from .store_export import write_csv
 
 
 def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], None]):
@@ -63,43 +62,6 @@ def make_optimizer(cfg: RunConfig, space):
                n_iterations=cfg.brackets, seed=cfg.seed, **cfg.bohb)
 
 
-def planning_job(cfg: RunConfig, config: dict, budget: float, job_id: str, problems=None) -> PlanningJob:
-    planner, params = split_config(dict(config))
-    return PlanningJob(problems=list(problems or cfg.problems), planner=planner, params=params,
-                       budget=float(budget), mode=cfg.loss.mode, runs=cfg.loss.m or 10,
-                       max_runs=cfg.max_runs, engine=cfg.engine, representation=cfg.representation,
-                       octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
-                       simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id)
-
-
-def score(cfg: RunConfig, outcome: Outcome, budget: float, problem_ids: list[str]):
-    """(status, loss, per-problem losses) of a finished job."""
-    if outcome.status != Status.SUCCESS:
-        return outcome.status, None, {}
-    by_problem = {pid: [] for pid in problem_ids}
-    for r in outcome.records:
-        by_problem.setdefault(r.problem, []).append(r)
-    missing = [pid for pid, recs in by_problem.items() if not recs]
-    if missing:
-        return Status.CRASHED, None, {}
-    loss, per_problem = cfg.loss.evaluate(by_problem, budget)
-    return Status.SUCCESS, loss, per_problem
-
-
-def problem_ids(cfg: RunConfig) -> list[str]:
-    from .problem import load_problem
-    ids = []
-    for p in cfg.problems:
-        problem = load_problem(p)
-        if cfg.robot and str(Path(problem.robot.file).resolve()) != cfg.robot:
-            raise UserError(f"problem {p} uses robot {problem.robot.file}, not {cfg.robot}",
-                            file=cfg.file, field="robot")
-        ids.append(problem.id)
-    if len(set(ids)) != len(ids):
-        raise UserError(f"two problems share an id: {ids}", file=cfg.file, field="problems")
-    return ids
-
-
 class Progress:
     def __init__(self, total_hint: int | None, stream=sys.stdout):
         self.done = 0
@@ -107,7 +69,7 @@ class Progress:
         self.stream = stream
         self.started = time.monotonic()
 
-    def line(self, job: OptJob, status: Status, loss, incumbent) -> None:
+    def line(self, job: Job, status: Status, loss, incumbent) -> None:
         self.done += 1
         planner, params = split_config(dict(job.config))
         short = ", ".join(f"{k}={_fmt(v)}" for k, v in params.items())
@@ -124,7 +86,7 @@ def _fmt(v):
     return f"{v:.3g}" if isinstance(v, float) else str(v)
 
 
-def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
+def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Executor | None = None,
                      say: Callable[[str], None] = print, max_evaluations: int | None = None) -> dict:
     """Run (or resume) the optimization; returns a summary with the best configuration."""
     registry = engine_registry(cfg.engine)
@@ -133,8 +95,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
     cfg.output.mkdir(parents=True, exist_ok=True)
     store = open_study(cfg.output, cfg.fingerprint_dict(), FINGERPRINT_KEYS, config_file=cfg.file,
                        force_new=force_new)
-    from .evaluate import write_run_config
-    write_run_config(cfg)  # run.yaml (paths absolute): what evaluate, report and portfolio read back
+    write_run_config(cfg)  # what evaluate, report and portfolio read back
     opt = make_optimizer(cfg, space)
     events = store.events()
     opt.replay(events)
@@ -142,43 +103,27 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
     rerun = list(opt.pending_jobs())
     if events:
         say(f"resuming {cfg.output}: {finished_before} evaluations done, {len(rerun)} to run again")
-    total = getattr(opt, "schedule", None)
-    progress = Progress(sum(sum(b.n) for b in total) if total and hasattr(total[0], "n") else None)
+    progress = Progress(opt.total_jobs)
     progress.done = finished_before
-    own_executor = executor is None
-    if own_executor:
-        from .executors import make_executor
-        executor = make_executor(cfg)
-    slots = getattr(executor, "slots", cfg.workers)
-    running: dict[cf.Future, OptJob] = {}
-    evaluations = 0
+
+    def next_ask() -> Ask | None:
+        job = rerun.pop(0) if rerun else opt.ask()
+        if job is None:
+            return None
+        return Ask(job.id, job.config, job.budget, planning_job(cfg, job.config, job.budget, job.id), ids,
+                   job.iteration, job.bracket, job.rung, tag=job)
+
+    def on_result(done: Scored) -> None:
+        opt.tell(done.ask.job_id, done.loss, done.status)
+        progress.line(done.ask.tag, done.status, done.loss, opt.incumbent())
+
     try:
-        while True:
-            while len(running) < slots and (max_evaluations is None or evaluations + len(running) < max_evaluations):
-                job = rerun.pop(0) if rerun else opt.ask()
-                if job is None:
-                    break
-                store.log_ask(job.id, dict(job.config), job.budget, job.iteration, job.bracket, job.rung)
-                running[executor.submit(planning_job(cfg, job.config, job.budget, job.id))] = job
-            if not running:
-                break
-            done, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
-            for future in done:
-                job = running.pop(future)
-                outcome: Outcome = future.result()
-                status, loss, per_problem = score(cfg, outcome, job.budget, ids)
-                store.log_result(job.id, status.value, loss, per_problem,
-                                 [r.to_dict() for r in outcome.records], outcome.wall_time, outcome.worker,
-                                 {**outcome.timings, "message": outcome.message} if outcome.message else outcome.timings)
-                opt.tell(job.id, loss, status)
-                evaluations += 1
-                progress.line(job, status, loss, opt.incumbent())
+        with executor_for(cfg, executor) as ex:
+            run_jobs(cfg, ex, next_ask, on_result, store=store, limit=max_evaluations)
+        summary = write_outputs(cfg, store)
     finally:
-        if own_executor:
-            executor.close()
-    summary = write_outputs(cfg, store)
+        store.close()
     summary["finished"] = opt.finished
-    store.close()
     return summary
 
 
@@ -186,7 +131,7 @@ def write_outputs(cfg: RunConfig, store) -> dict:
     """best.yaml (the best configuration at the largest budget) and evaluations.csv."""
     best = store.best()
     csv_path = cfg.output / "evaluations.csv"
-    store.write_csv(csv_path)
+    write_csv(store, csv_path)
     summary = {"best": best, "csv": str(csv_path)}
     if best is not None:
         path = cfg.output / "best.yaml"

@@ -16,6 +16,8 @@ from typing import Any
 from .errors import UserError
 
 PROJECTIONS = ("shoulder", "end_effector")
+#: the projection of a planner that takes one when the configuration names none
+DEFAULT_PROJECTION = "shoulder"
 
 
 @dataclass(frozen=True)
@@ -137,7 +139,7 @@ _FMT_PARAMS = params(
     P("extended_fmt", "bool", "setExtendedFMT"),
 )
 
-#: What the ``ompl`` wheel (2.0.1) binds; see reference/ompl.md.
+#: What the ``ompl`` wheel (2.0.1) binds.
 PYTHON_PLANNERS = [
     PlannerSpec("PRM", params(NEIGHBORS)),
     PlannerSpec("PRMstar", {}, optimizing=True),

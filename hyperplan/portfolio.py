@@ -1,52 +1,11 @@
 """``hyperplan portfolio``: greedy portfolio selection (paper section III-D) and real races.
 
-A portfolio of N configurations runs N planners in parallel on the same
-problem; the first solution wins and the others are stopped. Selection needs
-the loss such a race would have, per problem, for any set of candidates.
-
-**What is estimated, from what.** The per-problem *losses* that the store
-logs are quantiles of each configuration's solve times; the quantile of a
-race (a minimum of solve times) cannot be had from them -- the best
-per-problem loss among the members is only an upper bound (a race is never
-slower than its fastest member, and usually faster: the paper's
-"randomness is exploited"). So the selection uses the **run records**: in
-speed mode the worker re-plans each problem until the budget is used, so an
-evaluation holds several independent solve times per problem, the empirical
-distribution of that configuration's solve time there. A race of members
-``c_1..c_N`` on problem p is simulated by drawing one solve time (with its
-path duration, for D_q) from each member's samples and keeping the earliest;
-``draws`` such races (seeded) become synthetic run records, and the run's own
-loss function turns them into the portfolio's per-problem loss; the mean over
-problems is the portfolio loss. A member with no solved run on p never wins
-there; if no member solved p, the race is unsolved with the smallest goal
-distance of the members (the loss's ``t + d²`` case). With N = 1 this is a
-bootstrap of the configuration's own logged loss.
-
-**Which evaluations.** Only those at the **largest budget** (the test
-budget): a configuration that did not solve a problem at a small budget may
-solve it at the large one, so records from different budgets are not samples
-of the same distribution; the largest budget also has the most samples and
-holds the configurations Hyperband promoted. Several evaluations of the same
-configuration at that budget are pooled. ``--budget`` picks another budget
-that was evaluated.
-
-**Greedy.** Start from the empty portfolio; N times, add the candidate that
-minimises the estimated portfolio loss. A candidate may be added again
-(``--distinct`` forbids it): N copies of a high-variance configuration are
-a legitimate portfolio (paper III-D). The first pick is the best single
-configuration by the same estimate: what the portfolio is measured against.
-
-**Races** (:func:`race_portfolio`): N persistent worker processes (problems
-loaded before any clock starts) each get the same problem with a single
-planning run of at most t seconds; as soon as one reports an exact solution
-the others are killed (and restarted, problem re-loaded, before the next
-race, so every race starts warm). The race's time is the winner's planning
-time. The best single configuration gets the same races on one worker. Both
-sets of races go through the run's loss (each race is one run), and the
-speedup is ``loss(single) / loss(portfolio)``; the median race times are
-reported too. N processes on fewer cores share them: a portfolio larger than
-the machine's core count pays for that in its times (reported with the
-result).
+:func:`select` estimates the loss of a set of configurations raced on the
+same problem (first solution wins) by simulated races drawn from the run
+records logged at the largest budget, and adds greedily the candidate that
+lowers it most. :func:`race_portfolio` runs real races, one worker process
+per member; :func:`compare_races` measures the portfolio against its best
+single member. What is estimated from what, and why, is in ``docs/portfolio.md``.
 """
 
 from __future__ import annotations
@@ -56,16 +15,24 @@ import dataclasses
 import json
 import math
 import os
-import signal
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
+import yaml
 
+from .config import RunConfig
+from .config_file import describe_config, planner_config_dict
+from .engines.describe import resolve_engine
 from .errors import UserError
+from .executors.process import WorkerProcess
+from .problem import load_problem
 from .records import EXACT, RunRecord
+from .runner import planning_job
+from .status import Status
+from .store import open_store
 
 PORTFOLIO_DIR = "portfolio"
 DRAWS = 400
@@ -113,9 +80,8 @@ def _key(config: dict) -> str:
 
 def load_candidates(run_dir: str | Path, budget: float | None = None) -> tuple[float, list[Candidate], list[str]]:
     """The configurations evaluated at ``budget`` (default: the largest) with their run records."""
-    from .store import open_store
     with open_store(run_dir) as store:
-        rows = [r for r in store.results(include_records=True) if r["status"] == "SUCCESS"]
+        rows = [r for r in store.results(include_records=True) if r["status"] == Status.SUCCESS.value]
     if not rows:
         raise UserError("the run has no successful evaluation", file=str(run_dir))
     budgets = sorted({r["budget"] for r in rows})
@@ -263,29 +229,15 @@ class RaceResult:
     record: RunRecord | None
 
 
-def _kill_group(worker) -> None:
-    pid = worker.pid
-    if pid is not None:
-        try:
-            os.killpg(pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-
-
 def race_portfolio(cfg, configs: list[dict], problems: list[str], budget: float, races: int,
                    say: Callable[[str], None] = print) -> list[RaceResult]:
     """Race ``configs`` (one worker process each) ``races`` times on each problem; first solution wins."""
-    from .executors.process import WorkerProcess
-    from .optimize import planning_job
-    from .optimizers import Status
-    from .problem import load_problem
     workers = [WorkerProcess(cfg.engine, cfg.memory_limit_mb, name=f"p{i}") for i in range(len(configs))]
     results: list[RaceResult] = []
     pool = cf.ThreadPoolExecutor(max_workers=len(configs))
 
     def job(i, problem, t, jid):
-        j = planning_job(cfg, configs[i], t, jid, problems=[problem])
-        return dataclasses.replace(j, max_runs=1, representation=cfg.representation)
+        return planning_job(cfg, configs[i], t, jid, problems=[problem], max_runs=1)
 
     def warm(problem):
         # load the problem in every worker (a restarted one too) before any clock starts
@@ -309,7 +261,7 @@ def race_portfolio(cfg, configs: list[dict], problems: list[str], budget: float,
                         wall = time.monotonic() - started
                         for k, w in enumerate(workers):
                             if k != i:
-                                _kill_group(w)   # the others are stopped; their run() returns CRASHED
+                                w.interrupt()   # the others are stopped; their run() returns CRASHED
                     elif winner is None and rec is not None:
                         if best_cut is None or (rec.goal_distance is not None and
                                                 (best_cut.goal_distance is None or
@@ -373,11 +325,10 @@ class RaceComparison:
         return None
 
 
-def compare_races(cfg, members: list[dict], problems: list[str], budget: float, races: int,
+def compare_races(cfg: RunConfig, members: list[dict], problems: list[str], budget: float, races: int,
                   say: Callable[[str], None] = print) -> RaceComparison:
     """Race the portfolio and its best single member on the same problems; the speedup."""
-    from .evaluate import resolve_engine
-    cfg.engine = resolve_engine(cfg.engine)   # both sides of the comparison on the same engine
+    cfg = dataclasses.replace(cfg, engine=resolve_engine(cfg.engine))   # both sides on the same engine
     say(f"racing the portfolio ({len(members)} processes) {races} times per problem:")
     port = race_portfolio(cfg, members, problems, budget, races, say)
     say("the best single configuration, the same races on one process:")
@@ -399,7 +350,6 @@ def compare_races(cfg, members: list[dict], problems: list[str], budget: float, 
 
 # ----------------------------------------------------------------------------- output
 def selection_markdown(sel: Selection) -> str:
-    from .evaluate import describe_config
     lines = [f"Greedy portfolio from {len(sel.candidates)} configurations evaluated at t = {sel.budget:g} s "
              f"({sel.loss_name}, {len(sel.problems)} problem(s)); loss estimated from the logged run records "
              "by simulated races (first solution wins).", "",
@@ -421,15 +371,13 @@ def comparison_markdown(cmp: RaceComparison) -> str:
 
 
 def write_outputs(sel: Selection, out_dir: str | Path, cmp: RaceComparison | None = None) -> dict[str, Path]:
-    import yaml
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     md = out / "portfolio.md"
     md.write_text(selection_markdown(sel) + ("\n" + comparison_markdown(cmp) if cmp else ""))
     members = out / "portfolio.yaml"
     members.write_text(yaml.safe_dump({"budget": sel.budget, "loss": sel.loss_name, "configurations": [
-        {"planner": s.config["planner"], "params": {k: v for k, v in s.config.items() if k != "planner"}}
-        for s in sel.steps]}, sort_keys=False))
+        planner_config_dict(s.config) for s in sel.steps]}, sort_keys=False))
     raw = out / "portfolio.json"
     data = {"budget": sel.budget, "loss": sel.loss_name, "problems": sel.problems,
             "steps": [dataclasses.asdict(s) for s in sel.steps]}

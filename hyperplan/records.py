@@ -5,7 +5,7 @@ a budget ``t`` (seconds). For every planning run the worker emits one
 :class:`RunRecord`; the loss functions (:mod:`hyperplan.losses`) turn the
 records of a job into one number.
 
-Fields (the DESIGN.md run record)::
+Fields::
 
     problem            problem id
     run                index of the run within the job (0, 1, ...), per problem
@@ -66,7 +66,7 @@ CRASH = "crash"
 INVALID_START = "invalid_start"
 INVALID_GOAL = "invalid_goal"
 
-#: Every status a run record may carry, in DESIGN.md order.
+#: Every status a run record may carry (a run status; see :mod:`hyperplan.status` for evaluation statuses).
 STATUSES = (EXACT, APPROXIMATE, TIMEOUT, CRASH, INVALID_START, INVALID_GOAL)
 #: Statuses of a run cut off by the time limit (possibly with an approximate path).
 CUT_OFF_STATUSES = frozenset({APPROXIMATE, TIMEOUT})
@@ -96,7 +96,7 @@ class RunRecord:
         return self.status == EXACT
 
     def to_dict(self) -> dict[str, Any]:
-        """A JSON-ready dict with exactly the DESIGN.md fields."""
+        """A JSON-ready dict with exactly the fields above."""
         return {
             "problem": self.problem,
             "run": self.run,

@@ -21,13 +21,15 @@ made one, and the portfolio if ``hyperplan portfolio`` has).
 from __future__ import annotations
 
 import html
-import sqlite3
 from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from .config_file import split_config
+from .config import RUN_CONFIG, load_run
+from .config_file import describe_config, split_config
 from .errors import UserError
+from .evaluate import EVAL_DIR
+from .store import open_store
 
 GREY = "#9a9a9a"
 #: planners past this rank in the legend are grey
@@ -46,18 +48,9 @@ def _matplotlib():
 
 def load_results(run_dir: str | Path) -> list[dict[str, Any]]:
     """The run's evaluations (without run records), each with ``time``: seconds since the run's first ask."""
-    from .store import db_path, open_store
-    run_dir = Path(run_dir)
-    with open_store(run_dir) as store:
+    with open_store(Path(run_dir)) as store:
         rows = store.results(include_records=False)
-    # the event times are not part of Store's API; read them from the same file, read-only
-    path = db_path(run_dir)
-    uri = "file:" + str(path.resolve()).replace("?", "%3f").replace("#", "%23") + "?mode=ro"
-    conn = sqlite3.connect(uri, uri=True)
-    try:
-        at = dict(conn.execute("SELECT seq, at FROM events").fetchall())
-    finally:
-        conn.close()
+        at = store.event_times()
     t0 = min(at.values()) if at else 0.0
     for r in rows:
         r["time"] = at.get(r["tell_seq"], t0) - t0
@@ -255,7 +248,6 @@ def _md_to_html(md: str) -> str:
 def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top: int = TOP_PLANNERS,
                  title: str | None = None) -> dict[str, Path]:
     """Write fig2.png, incumbent.png, report.md and report.html for a run (default: into RUN_DIR/report)."""
-    from .evaluate import EVAL_DIR, describe_config
     run_dir = Path(run_dir)
     out = Path(out_dir) if out_dir is not None else run_dir / "report"
     rows = load_results(run_dir)
@@ -268,10 +260,9 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     statuses = Counter(r["status"] for r in rows)
     budgets = sorted({r["budget"] for r in rows})
     md = [f"# HyperPlan report: {name}", ""]
-    run_yaml = run_dir / "run.yaml"
+    run_yaml = run_dir / RUN_CONFIG
     loss_name = ""
     if run_yaml.is_file():
-        from .evaluate import load_run
         try:
             cfg = load_run(run_dir)
             loss_name = cfg.loss.name

@@ -51,7 +51,6 @@ declared order:
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -61,6 +60,7 @@ import numpy as np
 import yaml
 
 from hyperplan.errors import UserError
+from hyperplan.yamlio import parse_yaml
 
 __all__ = [
     "Bool",
@@ -177,9 +177,6 @@ class Parameter:
 
     def with_condition(self, active_when: Mapping[str, tuple]) -> Parameter:
         return type(self)(**{**self._fields(), "active_when": dict(active_when)})
-
-    def with_default(self, default: Any) -> Parameter:
-        return type(self)(**{**self._fields(), "default": default})
 
     def _fields(self) -> dict:
         raise NotImplementedError
@@ -409,42 +406,6 @@ _KEYS = {
 }
 
 
-# --------------------------------------------------------------------------
-# YAML loading (YAML 1.2 floats such as 1e-2, duplicate keys are errors)
-# --------------------------------------------------------------------------
-
-
-class _Loader(yaml.SafeLoader):
-    pass
-
-
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
-        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
-        |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)
-        |\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
-)
-
-
-def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = False) -> dict:
-    loader.flatten_mapping(node)
-    out: dict = {}
-    for key_node, value_node in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        if key in out:
-            line = key_node.start_mark.line + 1
-            raise UserError(f"line {line}: duplicate key {key!r}; each key may appear only once")
-        out[key] = loader.construct_object(value_node, deep=deep)
-    return out
-
-
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
 # --------------------------------------------------------------------------
@@ -735,7 +696,7 @@ class SearchSpace:
     @classmethod
     def from_yaml(cls, text: str, *, file: str | None = None) -> SearchSpace:
         try:
-            data = yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+            data = parse_yaml(text)
         except yaml.YAMLError as e:
             mark = getattr(e, "problem_mark", None)
             where = f"line {mark.line + 1}: " if mark is not None else ""

@@ -31,14 +31,11 @@ Conventions the rest of the code relies on:
 * job ids are strings chosen by the optimizer, unique within the study;
 * ``loss`` is ``None`` in :meth:`Store.results` for non-SUCCESS evaluations and
   ``float('inf')`` in :meth:`Store.events` (what the optimizer is told);
-* configurations are JSON objects (numpy scalars are converted); nested dicts
-  are flattened to dotted column names in the CSV export.
+* configurations are JSON objects (numpy scalars are converted).
 """
 
 from __future__ import annotations
 
-import csv
-import hashlib
 import json
 import math
 import os
@@ -50,20 +47,14 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from hyperplan.errors import UserError
+from hyperplan.fingerprint import diff_configs, fingerprint_of, lookup
 from hyperplan.records import RunRecord
+from hyperplan.status import Status
 
 DB_NAME = "hyperplan.sqlite"
 SCHEMA_VERSION = 1
 
-SUCCESS = "SUCCESS"
-CRASHED = "CRASHED"
-TIMEOUT = "TIMEOUT"
-MEMOUT = "MEMOUT"
-EVAL_STATUSES = (SUCCESS, CRASHED, TIMEOUT, MEMOUT)
-
-#: Fixed CSV columns, before the parameters and the per-problem losses.
-CSV_FIXED = ("job_id", "iteration", "bracket", "rung", "budget", "status", "loss",
-             "wall_time", "worker")
+EVAL_STATUSES = tuple(s.value for s in Status)
 
 _SCHEMA = f"""
 CREATE TABLE IF NOT EXISTS meta (
@@ -106,9 +97,6 @@ CREATE TABLE IF NOT EXISTS results (
 );
 """
 
-_MISSING = object()
-
-
 # ----------------------------------------------------------------------------- helpers
 def db_path(path: str | os.PathLike) -> Path:
     """The database file for ``path``: ``path`` itself if it is an existing file
@@ -139,54 +127,6 @@ def _dumps(obj: Any, **kw: Any) -> str:
 def _normalise(obj: Any) -> Any:
     """``obj`` as it reads back from JSON (tuples -> lists, numpy -> Python)."""
     return json.loads(_dumps(obj))
-
-
-def _lookup(config: Any, dotted: str) -> Any:
-    node = config
-    for part in dotted.split("."):
-        if not isinstance(node, Mapping) or part not in node:
-            return _MISSING
-        node = node[part]
-    return node
-
-
-def fingerprint_of(config: Mapping[str, Any], keys: Sequence[str] | None) -> str:
-    """sha256 of the canonical JSON of the ``keys`` (dotted paths) of ``config``
-    (the whole config when ``keys`` is None)."""
-    if keys is None:
-        part: Any = config
-    else:
-        part = {k: v for k in keys if (v := _lookup(config, k)) is not _MISSING}
-    text = _dumps(part, sort_keys=True, separators=(",", ":"))
-    return hashlib.sha256(text.encode()).hexdigest()
-
-
-def _fmt(value: Any) -> str:
-    if value is _MISSING:
-        return "absent"
-    text = repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
-
-
-def diff_configs(stored: Any, now: Any, prefix: str = "") -> list[str]:
-    """Readable key-by-key differences of two nested dicts:
-    ``["loss.name: 'L_q' (stored) vs 'D_q' (now)", ...]``."""
-    if isinstance(stored, Mapping) and isinstance(now, Mapping):
-        out: list[str] = []
-        keys = list(stored) + [k for k in now if k not in stored]
-        for k in keys:
-            name = f"{prefix}.{k}" if prefix else str(k)
-            out += diff_configs(stored.get(k, _MISSING), now.get(k, _MISSING), name)
-        return out
-    if stored is _MISSING and now is _MISSING:
-        return []
-    if stored is not _MISSING and now is not _MISSING and type(stored) is type(now) \
-            and stored == now:
-        return []
-    if isinstance(stored, Real) and isinstance(now, Real) and not isinstance(stored, bool) \
-            and not isinstance(now, bool) and stored == now:
-        return []   # 1 vs 1.0
-    return [f"{prefix or '(config)'}: {_fmt(stored)} (stored) vs {_fmt(now)} (now)"]
 
 
 def _connect(path: Path, readonly: bool) -> sqlite3.Connection:
@@ -304,7 +244,7 @@ def open_study(path: str | os.PathLike, config: Mapping[str, Any],
                 lines = diff_configs(stored_cfg, now_cfg)
             else:
                 lines = [line for k in keys
-                         for line in diff_configs(_lookup(stored_cfg, k), _lookup(now_cfg, k), k)]
+                         for line in diff_configs(lookup(stored_cfg, k), lookup(now_cfg, k), k)]
             if lines:
                 raise UserError(f"config differs from the stored run in {p.parent}: "
                                 + "; ".join(lines)
@@ -473,7 +413,7 @@ class Store:
         if status not in EVAL_STATUSES:
             raise ValueError(f"status must be one of {', '.join(EVAL_STATUSES)}, got {status!r}")
         value = _opt_float(loss, "loss")
-        if status == SUCCESS:
+        if status == Status.SUCCESS.value:
             if value is None or not math.isfinite(value):
                 raise ValueError(f"a SUCCESS needs a finite loss, got {loss!r}")
         else:
@@ -576,68 +516,11 @@ class Store:
                              (b, abs(b)), order="r.loss, r.seq", limit="LIMIT 1")
         return rows[0] if rows else None
 
-    def write_csv(self, path: str | os.PathLike) -> int:
-        """Write all finished evaluations to ``path``, one row each; returns the row count.
-
-        Columns: job_id, iteration, bracket, rung, budget, status, loss,
-        wall_time, worker; then every configuration parameter (the union over
-        all configurations, in order of first appearance; nested dicts as
-        dotted names; a parameter named like a fixed column becomes
-        ``config.<name>``), blank where inactive; then ``loss[<problem>]`` for
-        every problem. Written to a temporary file and renamed into place.
-        """
-        rows = self.results(include_records=False)
-        params: dict[str, None] = {}
-        problems: dict[str, None] = {}
-        flat_rows = []
-        for r in rows:
-            flat = _flatten(r["config"])
-            flat_rows.append(flat)
-            for k in flat:
-                params.setdefault(k, None)
-            for k in r["per_problem_losses"] or {}:
-                problems.setdefault(k, None)
-        reserved = set(CSV_FIXED) | {f"loss[{p}]" for p in problems}
-        param_cols = {k: (f"config.{k}" if k in reserved else k) for k in params}
-        header = [*CSV_FIXED, *param_cols.values(), *(f"loss[{p}]" for p in problems)]
-
-        target = Path(path)
-        tmp = target.with_name(f".{target.name}.tmp-{os.getpid()}")
-        with open(tmp, "w", newline="", encoding="utf-8") as fh:
-            w = csv.writer(fh)
-            w.writerow(header)
-            for r, flat in zip(rows, flat_rows):
-                per = r["per_problem_losses"] or {}
-                w.writerow([*(_cell(r[c]) for c in CSV_FIXED),
-                            *(_cell(flat.get(k, _MISSING)) for k in params),
-                            *(_cell(per.get(p, _MISSING)) for p in problems)])
-        os.replace(tmp, target)
-        return len(rows)
+    def event_times(self) -> dict[int, float]:
+        """When each event was logged: sequence number -> Unix time."""
+        return {r["seq"]: r["at"] for r in self._read("SELECT seq, at FROM events")}
 
     # -- checks --------------------------------------------------------------------
     def integrity_check(self) -> str:
         """SQLite's ``PRAGMA integrity_check`` (``"ok"`` when the file is sound)."""
         return self._read("PRAGMA integrity_check")[0]["integrity_check"]
-
-
-def _flatten(config: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for k, v in config.items():
-        name = f"{prefix}{k}"
-        if isinstance(v, Mapping) and v:
-            out.update(_flatten(v, name + "."))
-        else:
-            out[name] = v
-    return out
-
-
-def _cell(value: Any) -> str:
-    if value is _MISSING or value is None:
-        return ""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        return repr(value)
-    if isinstance(value, (list, dict)):
-        return json.dumps(value)
-    return str(value)

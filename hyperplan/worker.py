@@ -13,7 +13,7 @@ per line:
   when a job cannot run (a bad problem file, an unknown parameter).
 
 The process's file descriptor 1 is pointed at stderr before any engine
-loads, so whatever OMPL prints cannot corrupt the message stream. Loaded
+loads (importing :mod:`hyperplan.engines` loads none; :func:`get_engine` does), so whatever OMPL prints cannot corrupt the message stream. Loaded
 problems stay in memory between jobs: a persistent worker pays for robots,
 meshes and scenes once.
 """
@@ -27,6 +27,10 @@ import resource
 import sys
 import time
 import traceback
+
+from .engines import ENGINES, get_engine
+from .errors import UserError
+from .job import PlanningJob
 
 
 def _protocol_stream():
@@ -47,9 +51,6 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         limit = memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
-    from .engines import get_engine
-    from .errors import UserError
-    from .job import Job
 
     try:
         engine = get_engine(engine_name)
@@ -66,7 +67,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         try:
             data = json.loads(line)
             job_id = data.get("id")
-            job = Job.from_dict(data)
+            job = PlanningJob.from_dict(data)
             t0 = time.perf_counter()
             for path in job.problems:
                 engine.prepare(path, job.representation, job.octomap_resolution)
@@ -92,7 +93,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m hyperplan.worker")
-    parser.add_argument("--engine", default="auto", help="python, native or auto")
+    parser.add_argument("--engine", default="auto", choices=list(ENGINES))
     parser.add_argument("--memory-limit", type=int, default=None, metavar="MB",
                         help="address-space limit of this process")
     args = parser.parse_args(argv)

@@ -1,13 +1,56 @@
-"""Reading YAML files and checking their fields, with errors that name both."""
+"""Reading YAML files and checking their fields, with errors that name both.
+
+Every YAML file of the project is read the same way: YAML 1.2 floats
+(``5e-3`` is a number, not a string) and a duplicate key is an error.
+"""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from .errors import UserError
+
+
+class _Loader(yaml.SafeLoader):
+    pass
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+        |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+        |[-+]?\.(?:inf|Inf|INF)
+        |\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list("-+0123456789."),
+)
+
+
+def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    loader.flatten_mapping(node)
+    out: dict = {}
+    for key_node, value_node in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in out:
+            line = key_node.start_mark.line + 1
+            raise UserError(f"line {line}: duplicate key {key!r}; each key may appear only once")
+        out[key] = loader.construct_object(value_node, deep=deep)
+    return out
+
+
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def parse_yaml(text: str) -> Any:
+    """``text`` as YAML (see the module docstring); a duplicate key is a :class:`UserError`."""
+    return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
 
 
 def load_yaml(path: str | Path) -> Any:
@@ -19,7 +62,9 @@ def load_yaml(path: str | Path) -> Any:
     except (IsADirectoryError, PermissionError) as exc:
         raise UserError(f"cannot read: {exc.strerror}", file=str(path)) from None
     try:
-        return yaml.safe_load(text)
+        return parse_yaml(text)
+    except UserError as exc:
+        raise UserError(exc.detail, file=str(path)) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""

@@ -13,8 +13,11 @@ import pytest
 
 from hyperplan.cli import main
 from hyperplan.errors import UserError
-from hyperplan.evaluate import (across_class_problems, best_of_run, evaluate, format_loss, load_run,
-                                markdown_table, within_class_problems, write_tables)
+from hyperplan.config import load_run
+from hyperplan.config_file import best_of_run
+from hyperplan.evaluate import evaluate
+from hyperplan.problem_sets import across_class_problems, within_class_problems
+from hyperplan.tables import format_loss, markdown_table, write_tables
 from hyperplan.store import open_store
 from tests.conftest import ROOT
 from tests.tiny_run import make_tiny_run

@@ -1,12 +1,13 @@
 """hyperplan portfolio on a tiny real run: greedy selection from run records, real races."""
 
+import dataclasses
 import math
 
 import pytest
 
 from hyperplan.cli import main
 from hyperplan.errors import UserError
-from hyperplan.evaluate import load_run
+from hyperplan.config import load_run
 from hyperplan.losses import get_loss
 from hyperplan.portfolio import (Estimator, compare_races, load_candidates, race_loss, select,
                                  write_outputs)
@@ -50,7 +51,7 @@ def test_single_member_estimate_is_its_own_loss_and_greedy_never_gets_worse(run_
     assert len({s.added for s in distinct.steps}) == 3
     with pytest.raises(UserError, match="--distinct"):
         select(cfg, run_dir, 4, distinct=True)
-    cfg.loss = get_loss("C_q")
+    cfg = dataclasses.replace(cfg, loss=get_loss("C_q"))
     with pytest.raises(UserError, match="not a first-solution race"):
         select(cfg, run_dir, 2)
 

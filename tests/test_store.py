@@ -1,4 +1,3 @@
-import csv
 import math
 import os
 import signal
@@ -165,33 +164,13 @@ def test_force_new_moves_old_store_aside(tmp_path):
         assert o.events() == [("ask", "j0")]
 
 
-def test_csv_columns_for_conditional_parameters(store, tmp_path):
-    jobs = [
-        ("j0", {"planner": "PRM", "max_nearest_neighbors": 5}, "SUCCESS", 0.4, {"p1": 0.3, "p2": 0.5}),
-        ("j1", {"planner": "RRT", "range": 10.5, "goal_bias": 0.05, "intermediate_states": True},
-         "SUCCESS", 0.2, {"p1": 0.1, "p2": 0.3}),
-        ("j2", {"planner": "KPIECE", "range": 3.0, "projection": "end effector"},
-         "CRASHED", None, None),
-    ]
-    for i, (jid, cfg, status, loss, per) in enumerate(jobs):
-        store.log_ask(jid, cfg, 1.0, iteration=0, bracket=1, rung=0)
-        store.log_result(jid, status, loss, per, None, 1.25 + i, f"w{i}")
-    out = tmp_path / "results.csv"
-    assert store.write_csv(out) == 3
-    with open(out, newline="") as fh:
-        reader = csv.DictReader(fh)
-        header = reader.fieldnames
-        rows = list(reader)
-    assert header == ["job_id", "iteration", "bracket", "rung", "budget", "status", "loss",
-                      "wall_time", "worker", "planner", "max_nearest_neighbors", "range",
-                      "goal_bias", "intermediate_states", "projection", "loss[p1]", "loss[p2]"]
-    assert rows[0]["max_nearest_neighbors"] == "5" and rows[0]["range"] == ""
-    assert rows[1]["range"] == "10.5" and rows[1]["intermediate_states"] == "true"
-    assert rows[1]["max_nearest_neighbors"] == "" and rows[1]["loss[p1]"] == "0.1"
-    assert rows[2]["projection"] == "end effector" and rows[2]["status"] == "CRASHED"
-    assert rows[2]["loss"] == "" and rows[2]["loss[p2]"] == "" and rows[2]["wall_time"] == "3.25"
-    assert [r["job_id"] for r in rows] == ["j0", "j1", "j2"]
-    assert all(len(r) == len(header) for r in rows)
+def test_event_times_are_the_log_order(store):
+    before = time.time()
+    store.log_ask("j0", {"planner": "RRT"}, 1.0)
+    store.log_result("j0", "SUCCESS", 0.5)
+    times = store.event_times()
+    assert sorted(times) == [1, 2]
+    assert before - 1 <= times[1] <= times[2] <= time.time() + 1
 
 
 def test_readers_alongside_the_writer(store, tmp_path):

@@ -2,6 +2,16 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
+from ..config import load_run
+from ..config_file import best_of_run, read_planner_config
+from ..engines import ENGINES
+from ..errors import UserError
+from ..evaluate import EVAL_DIR, evaluate
+from ..job import DEFAULT_OCTOMAP_RESOLUTION
+from ..tables import print_summary, write_tables
+
 
 def register(sub) -> None:
     p = sub.add_parser("evaluate", help="the paper's Table I row: optimized vs baseline, octomaps, "
@@ -22,12 +32,13 @@ def register(sub) -> None:
                    help="where --across-classes looks for problems (default: scenes/generated)")
     p.add_argument("--no-octomap", action="store_true", help="skip the octomap columns")
     p.add_argument("--resolution", type=float, default=None,
-                   help="octomap resolution in metres (default: the run's octomap_resolution, 0.02)")
+                   help="octomap resolution in metres (default: the run's octomap_resolution, "
+                        f"{DEFAULT_OCTOMAP_RESOLUTION:g})")
     p.add_argument("--na-threshold", type=float, default=600.0,
                    help="losses above this print as N/A (default 600, as in the paper)")
     p.add_argument("--label", default=None, help="the table row's problem class (default: from the "
                                                  "training problems' folder, else the run's name)")
-    p.add_argument("--engine", choices=["auto", "python", "native"], default=None,
+    p.add_argument("--engine", choices=list(ENGINES), default=None,
                    help="planning engine (default: the run's; auto = native when built)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the run's)")
     p.add_argument("--output", default=None,
@@ -37,25 +48,15 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from pathlib import Path
-
-    from ..errors import UserError
-    from ..evaluate import EVAL_DIR, best_of_run, evaluate, load_run, print_summary, write_tables
     if args.run_dir is None and (args.config is None or args.run_config is None):
         raise UserError("give RUN_DIR, or --config BEST.yaml with --run-config CONFIG.yaml")
-    cfg = load_run(args.run_dir, args.run_config)
-    if args.workers is not None:
-        if args.workers < 1:
-            raise UserError(f"--workers: expected at least 1, got {args.workers}")
-        cfg.workers = args.workers
-    if args.engine is not None:
-        cfg.engine = args.engine
-    if args.resolution is not None:
-        if not args.resolution > 0:
-            raise UserError(f"--resolution: expected a positive size in metres, got {args.resolution}")
-        cfg.octomap_resolution = args.resolution
+    if args.workers is not None and args.workers < 1:
+        raise UserError(f"--workers: expected at least 1, got {args.workers}")
+    if args.resolution is not None and not args.resolution > 0:
+        raise UserError(f"--resolution: expected a positive size in metres, got {args.resolution}")
+    cfg = load_run(args.run_dir, args.run_config, overrides={
+        "workers": args.workers, "engine": args.engine, "octomap_resolution": args.resolution})
     if args.config:
-        from ..config_file import read_planner_config
         planner, params = read_planner_config(args.config)
         config = {"planner": planner, **params}
     else:

@@ -1,6 +1,7 @@
 """``hyperplan fetch-models``: put the benchmark's robot models into the cache."""
 
 from __future__ import annotations
+from ..robot.models import fetch_models
 
 
 def register(sub) -> None:
@@ -10,7 +11,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..robot.models import fetch_models
     path = fetch_models(force=args.force)
     print(f"robot models in {path}")
     return 0

@@ -3,6 +3,12 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
+
+from ..baseline import compare_with_baseline
+from ..config import load_config
+from ..errors import UserError
+from ..optimize import run_optimization
 
 
 def register(sub) -> None:
@@ -20,21 +26,12 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from pathlib import Path
-
-    from ..config import load_config
-    from ..optimize import run_optimization
-    cfg = load_config(args.config)
-    if args.workers is not None:
-        if args.workers < 1:
-            from ..errors import UserError
-            raise UserError(f"--workers: expected at least 1, got {args.workers}")
-        cfg.workers = args.workers
-    if args.output:
-        cfg.output = Path(args.output)
-    if args.dask_scheduler:
-        cfg.executor = "dask"
-        cfg.scheduler = args.dask_scheduler
+    if args.workers is not None and args.workers < 1:
+        raise UserError(f"--workers: expected at least 1, got {args.workers}")
+    cfg = load_config(args.config, overrides={
+        "workers": args.workers,
+        "output": str(Path(args.output).resolve()) if args.output else None,
+        "executor": {"kind": "dask", "scheduler": args.dask_scheduler} if args.dask_scheduler else None})
     print(f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
           f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), "
           f"{'Dask at ' + cfg.scheduler if cfg.executor == 'dask' else f'{cfg.workers} worker(s)'}, "
@@ -47,7 +44,6 @@ def run(args) -> int:
     print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
     if not args.no_baseline:
-        from ..baseline import compare_with_baseline
         cmp = compare_with_baseline(cfg, best["config"])
         print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
         print(f"  best configuration: {cmp['best']:.4g}")

@@ -8,7 +8,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..config_file import read_planner_config
+from ..engines import ENGINES
 from ..errors import UserError
+from ..executors.process import WorkerProcess
+from ..job import REPRESENTATIONS, MODES, PlanningJob
+from ..problem import load_problem
+from ..robot.model import RobotModel
+from ..status import Status
 
 
 def register(sub) -> None:
@@ -20,13 +27,13 @@ def register(sub) -> None:
     p.add_argument("--config", default=None, metavar="BEST.yaml",
                    help="take planner and parameters from a configuration file (as written by optimize)")
     p.add_argument("--time", type=float, default=10.0, help="time budget t per problem, seconds")
-    p.add_argument("--mode", choices=["speed", "convergence"], default="speed",
+    p.add_argument("--mode", choices=list(MODES), default="speed",
                    help="speed: re-plan until t is used; convergence: --runs runs of t/runs")
     p.add_argument("--runs", type=int, default=10, help="runs in convergence mode")
     p.add_argument("--once", action="store_true", help="plan once per problem instead of re-planning")
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
-    p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
-    p.add_argument("--representation", default="mesh", choices=["mesh", "octomap"])
+    p.add_argument("--engine", default="auto", choices=list(ENGINES))
+    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS))
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
@@ -43,8 +50,6 @@ def parse_params(items: list[str]) -> dict[str, str]:
 
 def check_problems(paths: list[str]):
     """Load each problem here, so a bad file or a colliding start fails before any worker starts."""
-    from ..problem import load_problem
-    from ..robot.model import RobotModel
     loaded = []
     for path in paths:
         problem = load_problem(path)
@@ -61,21 +66,16 @@ def check_problems(paths: list[str]):
 
 
 def run(args) -> int:
-    from ..executors.process import WorkerProcess
-    from ..job import Job
-    from ..optimizers.base import Status
-
     planner, params = args.planner, {}
     if args.config:
-        from ..config_file import read_planner_config
         planner_cfg, params = read_planner_config(args.config)
         planner = planner or planner_cfg
     params.update(parse_params(args.param))
     planner = planner or "RRTConnect"
     problems = check_problems(args.problems)
-    job = Job(problems=[str(p) for p in args.problems], planner=planner, params=params, budget=args.time,
-              mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000, engine=args.engine,
-              representation=args.representation, simplify=args.simplify)
+    job = PlanningJob(problems=[str(p) for p in args.problems], planner=planner, params=params,
+                      budget=args.time, mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000,
+                      representation=args.representation, simplify=args.simplify)
     worker = WorkerProcess(engine=args.engine)
     try:
         outcome = worker.run(job)

@@ -2,6 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
+from ..config import load_run
+from ..engines import ENGINES
+from ..errors import UserError
+from ..portfolio import (PORTFOLIO_DIR, compare_races, comparison_markdown, select, selection_markdown,
+                         write_outputs)
+
 
 def register(sub) -> None:
     p = sub.add_parser("portfolio", help="select N configurations that run in parallel (first solution "
@@ -19,7 +27,7 @@ def register(sub) -> None:
     p.add_argument("--races", type=int, default=5, help="races per problem with --run (default 5)")
     p.add_argument("--problems", nargs="+", default=None, metavar="PROBLEM.yaml",
                    help="problems to race on (default: the run's problems)")
-    p.add_argument("--engine", choices=["auto", "python", "native"], default=None,
+    p.add_argument("--engine", choices=list(ENGINES), default=None,
                    help="engine for --run (default: the run's; auto = native when built)")
     p.add_argument("--run-config", default=None, help="the run config (default: RUN_DIR/run.yaml)")
     p.add_argument("--output", default=None, help="where to write (default: RUN_DIR/portfolio)")
@@ -27,19 +35,11 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from pathlib import Path
-
-    from ..errors import UserError
-    from ..evaluate import load_run
-    from ..portfolio import (PORTFOLIO_DIR, compare_races, comparison_markdown, select,
-                             selection_markdown, write_outputs)
     if args.draws < 10:
         raise UserError(f"--draws: expected at least 10, got {args.draws}")
     if args.races < 1:
         raise UserError(f"--races: expected at least 1, got {args.races}")
-    cfg = load_run(args.run_dir, args.run_config)
-    if args.engine is not None:
-        cfg.engine = args.engine
+    cfg = load_run(args.run_dir, args.run_config, overrides={"engine": args.engine})
     sel = select(cfg, args.run_dir, args.size, budget=args.budget, distinct=args.distinct,
                  draws=args.draws, seed=args.seed)
     print(selection_markdown(sel))

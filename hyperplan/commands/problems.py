@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from pathlib import Path
+from ..problems.generate import Settings, generate
+from ..problems.mbm_import import import_mbm
 
 
 def register(sub) -> None:
@@ -42,7 +44,6 @@ def register(sub) -> None:
 
 
 def run_generate(args) -> int:
-    from ..problems.generate import Settings, generate
     s = Settings(robot=args.robot, class_name=args.class_name, count=args.count, seed=args.seed,
                  out=Path(args.out), solve_time=args.solve_time, ik_restarts=args.ik_restarts,
                  max_attempts=args.max_attempts, moveit=args.moveit)
@@ -52,7 +53,6 @@ def run_generate(args) -> int:
 
 
 def run_import(args) -> int:
-    from ..problems.mbm_import import import_mbm
     out = Path(args.out) if args.out else Path("mbm") / args.robot
     summary = import_mbm(args.robot, out, class_name=args.class_name, robot_file=args.robot_file,
                          limit=args.limit, check=args.check)

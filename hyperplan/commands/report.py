@@ -1,6 +1,8 @@
 """``hyperplan report RUN_DIR``: Fig. 2, the incumbent over time, a Markdown/HTML report."""
 
 from __future__ import annotations
+from ..errors import UserError
+from ..report import write_report
 
 
 def register(sub) -> None:
@@ -17,8 +19,6 @@ def register(sub) -> None:
 def run(args) -> int:
     from pathlib import Path
 
-    from ..errors import UserError
-    from ..report import write_report
     if args.top < 1:
         raise UserError(f"--top: expected at least 1, got {args.top}")
     if not Path(args.run_dir).is_dir():

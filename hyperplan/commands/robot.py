@@ -5,6 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import yaml
+from ..errors import UserError
+from ..robot.allowed import compute_allowed_pairs
+from ..robot.description import load_robot
 
 
 def register(sub) -> None:
@@ -24,9 +27,6 @@ def register(sub) -> None:
 
 
 def run_allowed(args) -> int:
-    from ..errors import UserError
-    from ..robot.allowed import compute_allowed_pairs
-    from ..robot.description import load_robot
     if args.samples < 1:
         raise UserError(f"--samples: expected at least 1, got {args.samples}")
     # the robot file may not list allowed collisions yet: that is why we are here

@@ -1,6 +1,8 @@
 """``hyperplan show PROBLEM.yaml --out view.png``: picture of a problem (offscreen, no display)."""
 
 from __future__ import annotations
+from ..errors import UserError
+from ..problems.render import render_problem
 
 
 def register(sub) -> None:
@@ -19,8 +21,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..errors import UserError
-    from ..problems.render import render_problem
     if args.width < 50 or args.height < 50:
         raise UserError(f"image too small: {args.width}x{args.height}", field="--width/--height")
     out = render_problem(args.problem, args.out, width=args.width, height=args.height, elev=args.elev,

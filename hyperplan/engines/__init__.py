@@ -32,17 +32,6 @@ def loaded_engine() -> str | None:
     return None
 
 
-def native_available() -> bool:
-    """True when the native extension is built and this process may load it."""
-    if loaded_engine() == "python":
-        return False
-    try:
-        from . import native  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 def get_engine(name: str = "auto") -> Engine:
     """The engine called ``name``; ``auto`` is native when built, else python."""
     if name not in ENGINES:
@@ -55,6 +44,7 @@ def get_engine(name: str = "auto") -> Engine:
                         "engine must run in a process of its own (their libompl symbols clash)")
     if name in ("native", "auto"):
         try:
+            # the engines load OMPL on import: only the worker that plans imports one
             from .native import NativeEngine
         except ImportError as exc:
             if name == "native":
@@ -62,5 +52,5 @@ def get_engine(name: str = "auto") -> Engine:
                                 "use engine: python, or see the README") from None
         else:
             return NativeEngine()
-    from .python import PythonEngine
+    from .python import PythonEngine  # loads the ompl wheel (see above)
     return PythonEngine()

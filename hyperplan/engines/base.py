@@ -7,13 +7,31 @@ builds share symbol names.
 
 from __future__ import annotations
 
-from abc import ABC, abstractmethod
+import dataclasses
 import time
-from typing import Callable, Iterator
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import Any, Callable, Iterator
 
-from ..job import Job
-from ..planners import Registry
+from ..job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
+from ..planners import DEFAULT_PROJECTION, PlannerSpec, Registry
+from ..problem import Problem, load_problem
 from ..records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
+
+
+@dataclass
+class Prepared:
+    """A loaded problem with the engine's collision world, kept between jobs by a persistent worker.
+
+    ``world`` answers ``contact(q) -> str | None`` (what a state touches);
+    ``model`` is whatever else the engine keeps per problem.
+    """
+
+    problem: Problem
+    world: Any
+    start_contact: str | None
+    goal_contact: str | None
+    model: Any = None
 
 
 class Engine(ABC):
@@ -23,30 +41,70 @@ class Engine(ABC):
     is finished, so a caller that is killed keeps every finished run. It
     raises :class:`~hyperplan.errors.UserError` for a bad planner or
     parameter before any planning starts, and never for a planner that
-    merely fails: that is a record with status ``timeout``/``crash``.
+    merely fails: that is a record with status ``timeout``/``crash``. A
+    problem whose start or goal is in collision yields ``invalid_start`` /
+    ``invalid_goal`` records without planning. Subclasses build the world
+    (:meth:`_world`) and plan one valid problem (:meth:`_run_problem`).
     """
 
     name: str = ""
+
+    def __init__(self):
+        self._prepared: dict[tuple, Prepared] = {}
 
     @abstractmethod
     def registry(self) -> Registry:
         """The planners and parameters this engine offers."""
 
-    @abstractmethod
-    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02):
-        """Load a problem (robot, scene, checker) and keep it for later jobs."""
+    def prepare(self, path: str, representation: str = "mesh",
+                resolution: float = DEFAULT_OCTOMAP_RESOLUTION) -> Prepared:
+        """Load a problem (robot, scene, collision world) once; later jobs reuse it."""
+        key = (str(path), representation, resolution)
+        if key not in self._prepared:
+            problem = load_problem(path)
+            world, model = self._world(problem, representation, resolution)
+            self._prepared[key] = Prepared(problem, world, world.contact(problem.start),
+                                           world.contact(problem.goal), model)
+        return self._prepared[key]
 
-    def run(self, job: Job) -> Iterator[RunRecord]:
+    @abstractmethod
+    def _world(self, problem: Problem, representation: str, resolution: float) -> tuple[Any, Any]:
+        """(collision world, per-problem model) of a loaded problem."""
+
+    def run(self, job: PlanningJob) -> Iterator[RunRecord]:
         """Plan ``job`` and yield its run records in order, problem by problem."""
         spec = self.registry().get(job.planner)
         params = spec.parse_params(job.params)
         for path in job.problems:
             prep = self.prepare(path, job.representation, job.octomap_resolution)
+            invalid = invalid_status(prep.start_contact, prep.goal_contact)
+            if invalid:
+                yield from invalid_records(prep.problem.id, invalid, job)
+                continue
             yield from self._run_problem(prep, job, spec, params)
 
     @abstractmethod
-    def _run_problem(self, prep, job: Job, spec, params: dict) -> Iterator[RunRecord]:
-        """The records of one prepared problem (see :func:`schedule_runs`)."""
+    def _run_problem(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec,
+                     params: dict) -> Iterator[RunRecord]:
+        """The records of one plannable problem (see :func:`schedule_runs` and :func:`finish_record`)."""
+
+
+def projection_of(spec: PlannerSpec, params: dict) -> str:
+    """The projection a planner uses: the configured one, else the default; "" for planners without one."""
+    return params.get("projection", DEFAULT_PROJECTION) if spec.projection else ""
+
+
+def records_costs(job: PlanningJob, spec: PlannerSpec) -> bool:
+    """Whether a run records its best cost over time: convergence mode, planners that optimize."""
+    return job.mode == "convergence" and spec.optimizing
+
+
+def finish_record(rec: RunRecord, job: PlanningJob) -> RunRecord:
+    """A run's record with the convergence-mode rule applied: an exact run without recorded costs
+    holds its own length from the time it was found."""
+    if rec.status == EXACT and job.mode == "convergence" and not rec.cost_over_time:
+        return dataclasses.replace(rec, cost_over_time=((rec.time, rec.length),))
+    return rec
 
 
 def invalid_status(start_contact: str | None, goal_contact: str | None) -> str | None:
@@ -58,13 +116,13 @@ def invalid_status(start_contact: str | None, goal_contact: str | None) -> str |
     return None
 
 
-def invalid_records(problem: str, status: str, job: Job) -> Iterator[RunRecord]:
+def invalid_records(problem: str, status: str, job: PlanningJob) -> Iterator[RunRecord]:
     """What an unplannable problem yields: one record (speed) or ``runs`` records (convergence)."""
     for run in range(job.runs if job.mode == "convergence" else 1):
         yield RunRecord(problem, run, status, 0.0, None, None, None, None, (), 0)
 
 
-def schedule_runs(job: Job, one_run: Callable[[int, float, bool], RunRecord]) -> Iterator[RunRecord]:
+def schedule_runs(job: PlanningJob, one_run: Callable[[int, float, bool], RunRecord]) -> Iterator[RunRecord]:
     """The paper's two modes, for every engine.
 
     ``one_run(run, time_limit, convergence)`` plans once. Mode ``convergence``:

@@ -11,13 +11,15 @@ import json
 import os
 import subprocess
 import sys
+from ..errors import UserError
+from ..planners import registry_from_dict
+from ..planners import registry_to_dict
+from . import get_engine
 
 
 @functools.lru_cache(maxsize=None)
 def engine_registry(engine: str):
     """The planners ``engine`` offers, asked of a child process, so the caller loads no engine."""
-    from ..errors import UserError
-    from ..planners import registry_from_dict
     proc = subprocess.run([sys.executable, "-m", "hyperplan.engines.describe", engine],
                           capture_output=True, text=True, timeout=300)
     lines = [line for line in proc.stdout.splitlines() if line.startswith("{")]
@@ -38,9 +40,6 @@ def resolve_engine(engine: str) -> str:
 
 
 def main() -> None:
-    from ..errors import UserError
-    from ..planners import registry_to_dict
-    from . import get_engine
     name = sys.argv[1] if len(sys.argv) > 1 else "auto"
     try:
         data = registry_to_dict(get_engine(name).registry())

@@ -9,26 +9,26 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 from typing import Iterator
 
 import numpy as np
 
-from ..job import Job
+from ..job import PlanningJob
 from ..planners import Registry, python_registry
-from ..problem import Problem, load_problem
+from ..problem import Problem
 from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
                        RunRecord)
 from ..robot.model import RobotModel
-from .base import Engine, invalid_records, invalid_status, schedule_runs
+from ..scene.octomap import scene_octree
+from .base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
 
 
 def path_duration(states: np.ndarray, velocity_limits: np.ndarray) -> float:
     """Time to follow a piecewise-linear joint path with every joint within its velocity limit.
 
     Each segment takes as long as its slowest joint needs (infinite
-    acceleration, as the issue asks; a time parameterisation with
-    acceleration limits would only add to it).
+    acceleration; a time parameterisation with acceleration limits would
+    only add to it). The native engine computes the same in C++.
     """
     if len(states) < 2:
         return 0.0
@@ -36,51 +36,29 @@ def path_duration(states: np.ndarray, velocity_limits: np.ndarray) -> float:
     return float(steps.max(axis=1).sum())
 
 
-@dataclass
-class Prepared:
-    """A problem with its model and checker, kept between jobs by a persistent worker."""
-
-    problem: Problem
-    model: RobotModel
-    checker: object
-    start_contact: str | None
-    goal_contact: str | None
-
-
 class PythonEngine(Engine):
     name = "python"
 
     def __init__(self):
-        from ompl import base as ob, geometric as og, util as ou
+        super().__init__()
+        from ompl import base as ob, geometric as og, util as ou  # this engine's OMPL: only in its worker
         self._ob, self._og, self._ou = ob, og, ou
         ou.setLogLevel(ou.LogLevel.LOG_WARN)
         self._registry = python_registry()
-        self._prepared: dict[tuple, Prepared] = {}
         self._classes = {name: getattr(og, name) for name in self._registry.names()}
 
     def registry(self) -> Registry:
         return self._registry
 
     # -- problems -----------------------------------------------------------
-    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02) -> Prepared:
-        key = (str(path), representation, resolution)
-        if key not in self._prepared:
-            problem = load_problem(path)
-            model = RobotModel(problem.robot, problem.other_joints)
-            octree = None
-            obstacles = problem.scene.obstacles
-            if representation == "octomap":
-                from ..scene.octomap import scene_octree
-                octree = scene_octree(problem.scene, resolution)
-                obstacles = []
-            checker = model.checker(obstacles, octree)
-            prepared = Prepared(problem, model, checker,
-                                checker.contact(problem.start), checker.contact(problem.goal))
-            self._prepared[key] = prepared
-        return self._prepared[key]
+    def _world(self, problem: Problem, representation: str, resolution: float):
+        model = RobotModel(problem.robot, problem.other_joints)
+        if representation == "octomap":
+            return model.checker([], scene_octree(problem.scene, resolution)), model
+        return model.checker(problem.scene.obstacles), model
 
     # -- planning -----------------------------------------------------------
-    def _setup(self, prep: Prepared, job: Job, spec, params):
+    def _setup(self, prep: Prepared, job: PlanningJob, spec, params):
         ob, og = self._ob, self._og
         robot = prep.problem.robot
         dof = robot.dof
@@ -92,7 +70,7 @@ class PythonEngine(Engine):
         space.setBounds(bounds)
         space.setLongestValidSegmentFraction(job.segment_fraction)
         ss = og.SimpleSetup(space)
-        checker = prep.checker
+        checker = prep.world
         idx = range(dof)
         counter = [0]
 
@@ -117,7 +95,7 @@ class PythonEngine(Engine):
                 continue
             getattr(planner, spec.params[name].setter)(value)
         if spec.projection:
-            planner.setProjectionEvaluator(self._projection(space, prep, params.get("projection", "shoulder")))
+            planner.setProjectionEvaluator(self._projection(space, prep, projection_of(spec, params)))
         ss.setPlanner(planner)
         ss.setup()
         return ss, planner, counter, (start, goal, space)
@@ -143,15 +121,12 @@ class PythonEngine(Engine):
         # cell sizes are inferred by OMPL from sampled states (20 cells per axis)
         return EndEffectorProjection(space)
 
-    def _run_problem(self, prep: Prepared, job: Job, spec, params) -> Iterator[RunRecord]:
-        invalid = invalid_status(prep.start_contact, prep.goal_contact)
-        if invalid:
-            yield from invalid_records(prep.problem.id, invalid, job)
-            return
+    def _run_problem(self, prep: Prepared, job: PlanningJob, spec, params) -> Iterator[RunRecord]:
         ss, _planner, counter, _keep = self._setup(prep, job, spec, params)
         pdef = ss.getProblemDefinition()
-        yield from schedule_runs(job, lambda run, limit, convergence: self._one_run(
-            ss, pdef, prep, job, run, limit, counter, anytime=convergence and spec.optimizing))
+        anytime = records_costs(job, spec)
+        yield from schedule_runs(job, lambda run, limit, _convergence: finish_record(self._one_run(
+            ss, pdef, prep, job, run, limit, counter, anytime=anytime), job))
 
     def _solve_anytime(self, ss, limit: float) -> tuple[object, list[tuple[float, float]]]:
         """Solve in growing slices, reading the best cost between them.
@@ -180,7 +155,7 @@ class PythonEngine(Engine):
             slice_len = min(slice_len * 2, max(limit / 20, 0.005))
         return status, improvements
 
-    def _one_run(self, ss, pdef, prep: Prepared, job: Job, run: int, limit: float,
+    def _one_run(self, ss, pdef, prep: Prepared, job: PlanningJob, run: int, limit: float,
                  counter, *, anytime: bool) -> RunRecord:
         ob = self._ob
         ss.clear()
@@ -217,8 +192,5 @@ class PythonEngine(Engine):
                 simplified = float(path.length())
             states = np.array([[s[i] for i in range(robot.dof)] for s in path.getStates()])
             duration = path_duration(states, robot.velocity_limits)
-        cost_over_time = tuple(improvements)
-        if kind == EXACT and job.mode == "convergence" and not cost_over_time:
-            cost_over_time = ((elapsed, length),)
         return RunRecord(prep.problem.id, run, kind, float(elapsed), length,
-                         simplified, duration, goal_distance, cost_over_time, int(counter[0]))
+                         simplified, duration, goal_distance, tuple(improvements), int(counter[0]))

@@ -1,25 +1,18 @@
 """Where evaluations run: a pool of local worker processes, or a Dask cluster.
 
-Every evaluation ends with a status and, for the optimizer, a cost:
-
-============  ======================================================  =================
-status        when                                                    cost (loss)
-============  ======================================================  =================
-SUCCESS       the worker finished the job                             the loss function
-TIMEOUT       the job ran past its wall limit; the worker was killed  +inf (worst)
-CRASHED       the worker died (signal, exit) or hit a bug             +inf (worst)
-MEMOUT        the worker ran out of its memory limit                  +inf (worst)
-============  ======================================================  =================
-
-The store keeps non-SUCCESS evaluations with a NULL loss and the records
-that arrived before the end.
+The contract is :class:`~hyperplan.executors.base.Executor`; how an
+evaluation can end, and what each ending costs, is in :mod:`hyperplan.status`.
 """
 
+from __future__ import annotations
 
-def make_executor(cfg, workers: int | None = None):
+from .base import Executor
+from .dask import DaskExecutor
+from .local import LocalExecutor
+
+
+def make_executor(cfg, workers: int | None = None) -> Executor:
     """The executor a run config asks for (``executor.kind``)."""
     if cfg.executor == "dask":
-        from .dask import DaskExecutor
         return DaskExecutor(cfg.scheduler, engine=cfg.engine, memory_limit_mb=cfg.memory_limit_mb)
-    from .local import LocalExecutor
     return LocalExecutor(workers or cfg.workers, cfg.engine, cfg.memory_limit_mb)

@@ -4,17 +4,16 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import queue
-from typing import Any
 
-from ..job import Job
-from .process import Outcome, WorkerProcess
+from ..job import PlanningJob
+from .base import Executor, Outcome
+from .process import WorkerProcess
 
 
-class LocalExecutor:
+class LocalExecutor(Executor):
     """Runs planning jobs on ``n`` worker processes that keep problems loaded.
 
-    ``submit`` returns a future resolving to an :class:`Outcome`; a worker
-    that crashed or was killed is restarted for its next job.
+    A worker that crashed or was killed is restarted for its next job.
     """
 
     def __init__(self, n: int, engine: str = "auto", memory_limit_mb: int | None = None,
@@ -29,20 +28,17 @@ class LocalExecutor:
 
     @property
     def slots(self) -> int:
-        """How many jobs can run at once."""
         return self.n
 
-    def _run(self, job: Job) -> Outcome:
+    def _run(self, job: PlanningJob) -> Outcome:
         worker = self._free.get()
         try:
             return worker.run(job)
         finally:
             self._free.put(worker)
 
-    def submit(self, job: Job, tag: Any = None) -> cf.Future:
-        future = self._pool.submit(self._run, job)
-        future.tag = tag  # type: ignore[attr-defined]
-        return future
+    def submit(self, job: PlanningJob) -> cf.Future:
+        return self._pool.submit(self._run, job)
 
     def close(self) -> None:
         for w in self._workers:

@@ -1,7 +1,6 @@
 """One worker subprocess seen from the caller: send a job, collect its outcome, never hang.
 
-A job ends in one of four ways (SMAC-style statuses, each with a documented
-cost in :mod:`hyperplan.executors`): SUCCESS (the worker said ``done``),
+A job ends in one of four ways (the statuses of :mod:`hyperplan.status`): SUCCESS (the worker said ``done``),
 TIMEOUT (still running at the job's wall limit: the worker is killed),
 CRASHED (the worker died, or reported a bug), MEMOUT (the worker ran out of
 its memory limit). Records that arrived before the end are kept either way.
@@ -20,27 +19,15 @@ import subprocess
 import sys
 import threading
 import time
-from dataclasses import dataclass, field
-from typing import Any
-
 from ..errors import UserError
-from ..job import Job
-from ..optimizers.base import Status
+from ..job import PlanningJob
 from ..records import RunRecord
+from ..status import Status
+from .base import Outcome
 
 STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
 _EOF = {"type": "eof"}
 _MEMOUT_MARKERS = ("MemoryError", "std::bad_alloc", "out of memory", "Cannot allocate memory")
-
-
-@dataclass
-class Outcome:
-    status: Status
-    records: list[RunRecord] = field(default_factory=list)
-    message: str = ""
-    wall_time: float = 0.0
-    worker: str = ""
-    timings: dict[str, float] = field(default_factory=dict)
 
 
 class WorkerProcess:
@@ -94,6 +81,15 @@ class WorkerProcess:
     def alive(self) -> bool:
         return self._proc is not None and self._proc.poll() is None
 
+    def interrupt(self) -> None:
+        """Kill the process group now, from any thread: a job running in :meth:`run` ends CRASHED."""
+        proc = self._proc
+        if proc is not None and proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+
     def kill(self) -> None:
         if self._proc is None:
             return
@@ -140,7 +136,7 @@ class WorkerProcess:
         return json.loads(line)
 
     # -- jobs -------------------------------------------------------------------
-    def run(self, job: Job, *, grace: float = 5.0) -> Outcome:
+    def run(self, job: PlanningJob, *, grace: float = 5.0) -> Outcome:
         started = time.monotonic()
         if not self.alive():
             if self._proc is not None:

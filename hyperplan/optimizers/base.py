@@ -16,6 +16,8 @@ with a stable string id, and learns from their losses:
     unknown job, or one already told, is a bug (``ValueError``).
 ``finished``
     True when every job the optimizer will ever issue has been told.
+``total_jobs``
+    How many jobs it will issue in all, or ``None`` when that is not fixed.
 ``pending_jobs()``
     Jobs asked but not told yet, in the order they were asked.
 ``replay(events)``
@@ -40,29 +42,22 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from enum import Enum
 from typing import Any
 
 import numpy as np
 
 from hyperplan.errors import UserError
 from hyperplan.space import SearchSpace
+from hyperplan.status import Status
 
 __all__ = ["Job", "Optimizer", "Result", "Status", "configs_equal"]
 
 
-class Status(str, Enum):
-    """How an evaluation ended. Anything but SUCCESS counts as loss +inf."""
-
-    SUCCESS = "SUCCESS"
-    CRASHED = "CRASHED"
-    TIMEOUT = "TIMEOUT"
-    MEMOUT = "MEMOUT"
-
-
 @dataclass(frozen=True)
 class Job:
-    """One evaluation to run: ``config`` at ``budget`` seconds.
+    """One evaluation the optimizer asks for: ``config`` at ``budget`` seconds.
+
+    (The :class:`~hyperplan.job.PlanningJob` a worker runs is made from it.)
 
     ``id`` is ``"<iteration>-<config>-<rung>"``: the Hyperband iteration, the
     index of the configuration within that iteration, and the rung (stage of
@@ -170,6 +165,11 @@ class Optimizer(ABC):
     @abstractmethod
     def finished(self) -> bool:
         """True when every job this optimizer will issue has been told."""
+
+    @property
+    def total_jobs(self) -> int | None:
+        """How many jobs this optimizer issues in all (None: not fixed in advance)."""
+        return None
 
     def pending_jobs(self) -> list[Job]:
         """Jobs asked and not yet told, in the order they were asked."""

@@ -137,8 +137,7 @@ class Hyperband(Optimizer):
     """Hyperband (Li et al. 2017) with HpBandSter's schedule; random sampling.
 
     ``n_iterations`` is the number of Hyperband iterations (one bracket each);
-    the default runs every bracket once. Use :meth:`from_iterations` for the
-    2021 code's setup.
+    the default runs every bracket once.
     """
 
     def __init__(self, space: SearchSpace, *, min_budget: float, max_budget: float, eta: int = 3,
@@ -158,25 +157,14 @@ class Hyperband(Optimizer):
         self.budgets = hyperband_schedule(min_budget, max_budget, eta, 1)[0].budgets
         self._iterations: list[_Iteration] = []
 
-    @classmethod
-    def from_iterations(cls, space: SearchSpace, *, max_budget: float, num_iterations: int, eta: int = 3,
-                        n_iterations: int | None = None, seed: int, **kwargs: Any):
-        """The 2021 code's setup: ``min_budget = max_budget / eta**num_iterations``.
-
-        ``n_iterations`` defaults to ``num_iterations`` as there (7 iterations
-        of max 729 s cost 34,992 budget-seconds, the reference's "~35,000").
-        """
-        if isinstance(num_iterations, bool) or not isinstance(num_iterations, int) or num_iterations < 0:
-            raise UserError(f"num_iterations must be a non-negative integer, got {num_iterations!r}",
-                            field="num_iterations")
-        _check_budgets(max_budget, max_budget, eta)
-        return cls(space, min_budget=max_budget / eta ** num_iterations, max_budget=max_budget, eta=eta,
-                   n_iterations=num_iterations if n_iterations is None else n_iterations, seed=seed, **kwargs)
-
     @property
     def total_budget(self) -> float:
         """Budget of the whole schedule if every job uses all of its budget."""
         return sum(b.cost for b in self.schedule)
+
+    @property
+    def total_jobs(self) -> int:
+        return sum(sum(b.n) for b in self.schedule)
 
     @property
     def finished(self) -> bool:

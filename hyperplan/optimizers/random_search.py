@@ -30,6 +30,10 @@ class RandomSearch(Optimizer):
         self._issued = 0
 
     @property
+    def total_jobs(self) -> int | None:
+        return self.n_configs
+
+    @property
     def finished(self) -> bool:
         return self.n_configs is not None and self._issued == self.n_configs and not self.pending_jobs()
 

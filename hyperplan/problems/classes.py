@@ -1,60 +1,12 @@
 """Scene classes: a nominal scene, how it varies, what to grasp, where each robot stands.
 
 A class file (``scenes/classes/<name>.yaml``) describes a family of problems,
-as MotionBenchMaker's problem configs do. Positions in metres, quaternions
-``[x, y, z, w]``, angles in radians::
-
-    name: box                       # the class name (--class box)
-    mbm_name: box                   # optional: MotionBenchMaker's name for it
-    objects:                        # the nominal scene, in the class frame;
-      - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0, 0.55]}
-      - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0, 0.44]}
-      # ... entries exactly as in our scene YAML (hyperplan/scene/scene.py)
-    variation:                      # uniform in [-b, +b] for every number b
-      scene: {position: [0.1, 0.1, 0.1], rpy: [0, 0, 1.57]}
-      objects:
-        - {names: [Can1], position: [0, 0.2, 0], rpy: [0, 0, 0]}
-    grasp:
-      objects: [Can1]               # the target is drawn uniformly from these
-      offset: {position: [0, 0, 0.25], orientation: [0, 0.707, 0, 0.707]}
-      position_tolerance: 0.01      # m, |p_ee - p_target|
-      orientation_tolerance: 0.01   # rad, angle between the two rotations
-    robots:                         # --robot picks one entry
-      fetch:
-        robot: ../../robots/fetch.yaml        # relative to this file
-      baxter:
-        robot: ../../robots/baxter_right.yaml
-        base_offset: {position: [0.3, -0.2, -0.95], orientation: [0, 0, 0.707, -0.707]}
-        ee_offset: {position: [0, 0, -0.15], orientation: [0, -0.707, 0, 0.707]}
-        grasp_objects: [Can1]       # optional: this robot's own target list
-
-``rpy`` is roll, pitch, yaw about the fixed x, y, z axes (R = Rz Ry Rx);
-omitted position/orientation/rpy entries are zero (identity).
-
-How an instance is placed (MotionBenchMaker's convention, checked against its
-published Baxter problems, see below). With ``B`` the robot's
-``base_offset``, ``V`` the sampled whole-scene variation (translation t and
-rotation R, both in the *robot base frame*: the scene turns about the
-robot's vertical axis, not about its own centre), ``O`` an object's nominal
-pose and ``L`` its own sampled variation (applied in the object's frame)::
-
-    object in robot base frame  = V · B · O · L
-    IK target of the end effector = (V · B · O_target · L_target) · G · E⁻¹
-
-where ``G`` is the grasp offset and ``E`` the robot's ``ee_offset`` (the
-pose of the grasp frame in the end-effector link's frame). Evidence: in all
-1,800 published Baxter problems (bookshelf_tall_both_arms easy/medium/hard,
-base offset (0.5, 0, -1), ee offset (0, 0, -0.25) with quaternion
-(0, -0.707, 0, 0.707)) both grippers sit at exactly ``O · G · E⁻¹`` of a
-front can -- 0.05 m past the can centre and 0.05 m above it, gripper z
-pointing forward -- within 0.0084 m and 0.017 rad (MBM's per-axis
-tolerances), and the shelf sits at ``B · O`` plus at most ±0.1 m. The
-Fetch sets (identity offsets) show the scene yaw turning about the robot's
-origin: a box at yaw -1.39 stands at (0.15, -0.76), not at (0.8, 0).
-
-A generated scene file stores ``V · B`` as its ``base_offset`` and
-``O · L`` per object, so :func:`hyperplan.scene.scene.load_scene` gives the
-objects in the robot base frame again.
+as MotionBenchMaker's problem configs do: ``name``, ``objects`` (the nominal
+scene, entries as in our scene YAML), ``variation`` (uniform in [-b, +b]),
+``grasp`` (targets, offset, tolerances) and ``robots`` (per robot: robot
+file, ``base_offset``, ``ee_offset``). Every field is checked. The format,
+the placement convention (object = V·B·O·L) and the evidence for it are in
+``docs/problem-classes.md``.
 """
 
 from __future__ import annotations

@@ -40,6 +40,7 @@ import numpy as np
 
 from ..errors import UserError
 from ..ik import pose_error, solve_ik
+from ..job import PlanningJob
 from ..problem import cached_robot
 from ..robot.model import RobotModel
 from ..scene.scene import scene_from_dict
@@ -139,8 +140,8 @@ def generate(s: Settings, log=None) -> dict:
         (out / "moveit").mkdir()
     robot_ref = path_ref(placement.robot, out)
 
+    # the ompl wheel is loaded only by the command that generates problems, never on import
     from ..engines.python import PythonEngine
-    from ..job import Job
     _seed_ompl(s.seed)
     engine = PythonEngine()
 
@@ -182,8 +183,8 @@ def generate(s: Settings, log=None) -> dict:
             dump_yaml(adir / "scene.yaml", scene_data)
             dump_yaml(adir / "problem.yaml",
                       problem_dict(f"attempt{k}", str(placement.robot), "scene.yaml", desc, start, goal))
-            job = Job(problems=[str(adir / "problem.yaml")], planner="RRTConnect", budget=s.solve_time,
-                      max_runs=1, seed=s.seed)
+            job = PlanningJob(problems=[str(adir / "problem.yaml")], planner="RRTConnect",
+                              budget=s.solve_time, max_runs=1)
             t0 = time.time()
             records = list(engine.run(job))
             solve = time.time() - t0

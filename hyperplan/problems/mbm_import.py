@@ -31,6 +31,9 @@ from pathlib import Path
 from ..errors import UserError
 from .classes import repo_root
 from .export import dump_yaml, path_ref
+from ..robot.models import models_dir
+from ..problem import load_problem
+from ..robot.model import RobotModel
 
 # our class name -> MBM's set name
 CLASS_TO_MBM = {"box": "box", "shelf": "bookshelf_small", "table": "table_pick",
@@ -57,7 +60,6 @@ allowed_collisions: srdf
 
 
 def archive_path(robot: str) -> Path:
-    from ..robot.models import models_dir
     path = models_dir() / robot / "problems.tar.bz2"
     if not path.exists():
         raise UserError(f"no published problems for {robot!r} at {path}; robots with problem sets: "
@@ -158,8 +160,6 @@ def import_mbm(robot: str, out: Path, *, class_name: str | None = None, robot_fi
 
 
 def _count_valid(problem_files: list[Path]) -> int:
-    from ..problem import load_problem
-    from ..robot.model import RobotModel
     valid = 0
     for p in problem_files:
         prob = load_problem(p)

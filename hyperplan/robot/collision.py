@@ -38,6 +38,26 @@ def _collide(a, b) -> bool:
 _REQUEST = fcl.CollisionRequest()
 
 
+def self_collision_pairs(geometries: list[LinkGeometry], allowed: set[frozenset[str]],
+                         anchors: np.ndarray) -> tuple[np.ndarray, list[tuple[int, int]]]:
+    """The pairs of robot geometries to check against each other, as an ``(n, 2)`` index array,
+    and the rigidly attached pairs left out.
+
+    A pair is checked when its links differ, are not allowed to touch (the
+    SRDF's disabled pairs) and are not rigidly attached (same anchor): no
+    motion can change the answer of a rigid pair, so one that touches is part
+    of the model (MoveIt's setup assistant disables such "always" pairs too).
+    """
+    pairs, rigid = [], []
+    for i in range(len(geometries)):
+        for j in range(i + 1, len(geometries)):
+            gi, gj = geometries[i], geometries[j]
+            if gi.link == gj.link or frozenset((gi.link, gj.link)) in allowed:
+                continue
+            (rigid if anchors[i] == anchors[j] else pairs).append((i, j))
+    return np.array(pairs, dtype=np.int64).reshape(-1, 2), rigid
+
+
 class CollisionChecker:
     """Decides whether configurations of the planning group are collision-free.
 
@@ -67,26 +87,15 @@ class CollisionChecker:
         for obj, t in zip(self._robot_objs, frames0):
             obj.setTransform(_fcl_transform(t))
 
-        # self pairs: different links, not allowed to touch
-        pairs = []
         self.static_collisions: list[str] = []
         self.notes: list[str] = []
-        for i in range(len(geometries)):
-            for j in range(i + 1, len(geometries)):
-                gi, gj = geometries[i], geometries[j]
-                if gi.link == gj.link or frozenset((gi.link, gj.link)) in allowed_pairs:
-                    continue
-                if anchor[i] == anchor[j]:
-                    # Rigidly attached: no motion can change the answer, so a
-                    # touching pair is part of the model (MoveIt's setup
-                    # assistant disables such "always" pairs too), not a fault.
-                    if _collide(self._robot_objs[i], self._robot_objs[j]):
-                        self.notes.append(f"{gi.link} and {gj.link} are rigidly attached and touch: not checked")
-                    continue
-                pairs.append((i, j))
-        self._self_pairs = np.array(pairs, dtype=int).reshape(-1, 2)
+        self._self_pairs, rigid = self_collision_pairs(geometries, allowed_pairs, anchor)
+        for i, j in rigid:
+            if _collide(self._robot_objs[i], self._robot_objs[j]):
+                self.notes.append(f"{geometries[i].link} and {geometries[j].link} are rigidly attached "
+                                  "and touch: not checked")
         self._self_rsum = (self._sphere_r[self._self_pairs[:, 0]] + self._sphere_r[self._self_pairs[:, 1]]
-                           if len(pairs) else np.zeros(0))
+                           if len(self._self_pairs) else np.zeros(0))
 
         # obstacles as oriented boxes: world -> box-local transform and half extents
         inv_r, inv_t, half = [], [], []

@@ -23,6 +23,7 @@ import yourdfpy
 from ..errors import UserError
 from ..yamlio import Fields, load_yaml
 from .kinematics import URDFJoint
+from .models import models_dir
 
 ROBOT_FIELDS = {
     "name", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
@@ -62,7 +63,6 @@ class RobotDescription:
 
 def _expand(path_text: str, base: Path) -> Path:
     if "{models}" in path_text:
-        from .models import models_dir
         path_text = path_text.replace("{models}", str(models_dir()))
     p = Path(path_text).expanduser()
     return p if p.is_absolute() else (base / p)

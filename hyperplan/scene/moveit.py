@@ -66,8 +66,8 @@ def _mesh(raw, file: Path, field: str) -> Shape:
     return Shape("mesh", (), verts, tris, f"{file}:{field}")
 
 
-def planning_scene_from_dict(data: dict, path: Path):
-    from .scene import Scene
+def planning_scene_obstacles(data: dict, path: Path) -> list[Obstacle]:
+    """The obstacles of a MoveIt PlanningScene mapping (its ``world.collision_objects``)."""
     world = Fields(data, path).sub("world")
     objects = world.get("collision_objects") or []
     obstacles = []
@@ -96,7 +96,7 @@ def planning_scene_from_dict(data: dict, path: Path):
             obstacles.append(Obstacle(f"{name}/mesh{k}", shape,
                                       object_pose @ _pose(mp, path, f"{field}.mesh_poses[{k}]")))
         del frame  # MBM writes base_link; frames other than the robot base are not resolved
-    return Scene(str(data.get("name") or path.stem), str(path), obstacles)
+    return obstacles
 
 
 def read_request(path: str | Path) -> dict:

@@ -1,29 +1,10 @@
 """The octomap representation of a scene: its obstacles voxelized into an OctoMap.
 
-The paper's "octomap" columns evaluate a planner on an artificial octomap of
-each scene (what a perception pipeline would hand the planner). Here:
-
-* every obstacle (box, cylinder, sphere, mesh; robot base frame) becomes a
-  triangle mesh (:meth:`~hyperplan.geometry.Shape.to_trimesh`) and is
-  voxelized by trimesh on the octomap's grid, then **filled**
-  (``VoxelGrid.fill``) so solids are solid, not shells;
-* the cells at the boundary are then decided exactly: every cell within one
-  cell of trimesh's surface voxels is kept iff it overlaps the real shape
-  (boxes and spheres by a vectorized separating-axis test, cylinders and
-  meshes by FCL). So the octomap holds exactly the cells that overlap an
-  obstacle: it **covers** every obstacle (a state in collision with the mesh
-  scene is in collision with the octomap) and **inflates** it by less than
-  one cell (at most ``resolution`` along an axis, ``resolution·√3`` at a
-  corner) -- the paper's "slightly inflates the obstacle size";
-* a scene's ``octomap: file.bt`` (an OctoMap binary file, in the scene frame)
-  is added: its occupied leaves are moved by the scene's ``base_offset`` and
-  re-gridded the same way (exact cube-vs-cell overlap), so a ``.bt`` at
-  another resolution or a rotated base offset still works;
-* the cells go into an ``octomap.OcTree`` (octomap-python), pruned, and the
-  tree's binary data into python-fcl's ``fcl.OcTree``.
-
-Cell ``k`` (integer triple) is the cube ``[k·r, (k+1)·r)`` -- OctoMap's own
-keys, up to its 2^15 offset. API::
+The octomap holds exactly the cells of side ``resolution`` that overlap an
+obstacle: it covers every obstacle (a state in collision with the mesh scene
+is in collision with the octomap) and inflates it by less than one cell. A
+scene's own ``octomap: file.bt`` is added. How it is built is in
+``docs/octomap.md``. API::
 
     scene_octree(scene, resolution)        -> fcl.OcTree (what CollisionChecker takes)
     scene_octree_bytes(scene, resolution)  -> bytes of a .bt file (the native engine's input)
@@ -38,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
+from ..job import DEFAULT_OCTOMAP_RESOLUTION
 
 #: a cell only touching a shape (overlap below this fraction of a cell) is not occupied
 _TOUCH = 1e-6
@@ -65,13 +47,6 @@ def _check_resolution(resolution: float) -> float:
 
 
 # ----------------------------------------------------------------------------- exact cell tests
-def _cells_in_aabb(lo: np.ndarray, hi: np.ndarray, r: float) -> np.ndarray:
-    a = np.floor(lo / r).astype(np.int64)
-    b = np.floor(hi / r).astype(np.int64)
-    axes = [np.arange(a[i], b[i] + 1) for i in range(3)]
-    return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-
-
 def _box_overlaps(keys: np.ndarray, r: float, pose: np.ndarray, half: np.ndarray,
                   touch: float = _TOUCH, centres: np.ndarray | None = None) -> np.ndarray:
     """Which cells overlap the oriented box (``pose``: 4x4, ``half``: half extents) by more
@@ -277,7 +252,7 @@ def fcl_octree(data: bytes, resolution: float):
     return fcl.OcTree(float(resolution), np.frombuffer(payload, dtype=np.int8).tolist())
 
 
-def scene_octree(scene, resolution: float = 0.02):
+def scene_octree(scene, resolution: float = DEFAULT_OCTOMAP_RESOLUTION):
     """The scene's octomap as an FCL ``OcTree`` in the robot base frame (see the module doc)."""
     r = _check_resolution(resolution)
     return fcl_octree(scene_octree_bytes(scene, r), r)

@@ -31,9 +31,10 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..geometry import Shape, load_mesh, pose_matrix
+from ..geometry import Shape, load_mesh, matrix_to_quat, pose_matrix
 from ..robot.collision import Obstacle
 from ..yamlio import Fields, load_yaml
+from .moveit import planning_scene_obstacles
 
 SHAPE_KEYS = ("box", "cylinder", "sphere", "mesh")
 OBJECT_FIELDS = {"name", *SHAPE_KEYS, "scale", "position", "orientation"}
@@ -52,7 +53,6 @@ class Scene:
         """Our YAML form (meshes are written by file)."""
         objs = []
         inv = np.linalg.inv(self.base_offset)
-        from ..geometry import matrix_to_quat
         for o in self.obstacles:
             pose = inv @ o.pose
             entry = {"name": o.name}
@@ -115,8 +115,7 @@ def load_scene(path: str | Path) -> Scene:
     path = Path(path)
     data = load_yaml(path)
     if isinstance(data, dict) and "world" in data:
-        from .moveit import planning_scene_from_dict
-        return planning_scene_from_dict(data, path)
+        return Scene(str(data.get("name") or path.stem), str(path), planning_scene_obstacles(data, path))
     return scene_from_dict(data, path)
 
 

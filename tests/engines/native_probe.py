@@ -158,7 +158,7 @@ def octree(args):
 def registry(_args):
     from hyperplan.engines.native import NativeEngine
     from hyperplan.errors import UserError
-    from hyperplan.job import Job
+    from hyperplan.job import PlanningJob
 
     engine = NativeEngine()
     reg = engine.registry()
@@ -167,10 +167,10 @@ def registry(_args):
     problem = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
     errors = {}
     for key, job in {
-        "unknown_param": Job(problems=[problem], planner="RRTConnect", params={"rnage": 1.0}),
-        "bad_value": Job(problems=[problem], planner="RRT", params={"goal_bias": "lots"}),
-        "bad_projection": Job(problems=[problem], planner="KPIECE1", params={"projection": "elbow"}),
-        "unknown_planner": Job(problems=[problem], planner="RRTConect"),
+        "unknown_param": PlanningJob(problems=[problem], planner="RRTConnect", params={"rnage": 1.0}),
+        "bad_value": PlanningJob(problems=[problem], planner="RRT", params={"goal_bias": "lots"}),
+        "bad_projection": PlanningJob(problems=[problem], planner="KPIECE1", params={"projection": "elbow"}),
+        "unknown_planner": PlanningJob(problems=[problem], planner="RRTConect"),
     }.items():
         try:
             list(engine.run(job))
@@ -187,7 +187,7 @@ def registry(_args):
                             "SST": {"selection_radius": 0.7, "pruning_radius": 0.05},
                             "KPIECE1": {"border_fraction": 0.8, "range": 1.17}}.items():
         spec = engine.registry().get(planner)
-        job = Job(problems=[problem], planner=planner, params=params)
+        job = PlanningJob(problems=[problem], planner=planner, params=params)
         planning = engine._planning(prep, job, spec, spec.parse_params(params))
         got = planning.param_values()
         values[planner] = {k: got[k] for k in params}
@@ -197,7 +197,7 @@ def registry(_args):
 
 def plan(args):
     from hyperplan.engines import get_engine
-    from hyperplan.job import Job
+    from hyperplan.job import PlanningJob
 
     engine = get_engine(args["engine"])
     loaded = {"ompl_wheel": "ompl" in sys.modules,
@@ -207,7 +207,7 @@ def plan(args):
         job = dict(job)
         job["problems"] = [str(ROOT / p) for p in job["problems"]]
         t0 = time.perf_counter()
-        recs = [r.to_dict() for r in engine.run(Job(**job))]
+        recs = [r.to_dict() for r in engine.run(PlanningJob(**job))]
         records.append({"planner": job["planner"], "records": recs, "wall": time.perf_counter() - t0})
     return {"engine": engine.name, "loaded": loaded, "jobs": records}
 
@@ -217,13 +217,13 @@ def gil(_args):
     import threading
 
     from hyperplan.engines.native import NativeEngine
-    from hyperplan.job import Job
+    from hyperplan.job import PlanningJob
 
     engine = NativeEngine()
     problem = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
     prep = engine.prepare(problem)
     spec = engine.registry().get("RRTstar")
-    job = Job(problems=[problem], planner="RRTstar", mode="convergence", budget=1.0, runs=1)
+    job = PlanningJob(problems=[problem], planner="RRTstar", mode="convergence", budget=1.0, runs=1)
     planning = engine._planning(prep, job, spec, {})
     result = {}
     thread = threading.Thread(target=lambda: result.update(planning.run(1.0, False, 0.0, True)))

@@ -8,7 +8,7 @@ pytest.importorskip("ompl")
 
 from hyperplan.engines.python import PythonEngine, path_duration  # noqa: E402
 from hyperplan.errors import UserError  # noqa: E402
-from hyperplan.job import Job  # noqa: E402
+from hyperplan.job import PlanningJob  # noqa: E402
 from tests.conftest import ROOT  # noqa: E402
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
@@ -22,7 +22,7 @@ def engine():
 
 @pytest.mark.parametrize("problem", [FETCH_BOX, BAXTER_TABLE])
 def test_rrtconnect_solves(engine, problem):
-    recs = list(engine.run(Job(problems=[problem], planner="RRTConnect", budget=10.0, max_runs=1,
+    recs = list(engine.run(PlanningJob(problems=[problem], planner="RRTConnect", budget=10.0, max_runs=1,
                                simplify=True)))
     assert len(recs) == 1
     r = recs[0]
@@ -33,7 +33,7 @@ def test_rrtconnect_solves(engine, problem):
 
 
 def test_speed_mode_replans_until_budget(engine):
-    recs = list(engine.run(Job(problems=[FETCH_BOX], planner="RRTConnect", budget=1.5)))
+    recs = list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=1.5)))
     assert len(recs) >= 2
     # every run but the last is exact; their times fit in the budget
     assert all(r.status == "exact" for r in recs[:-1])
@@ -42,7 +42,7 @@ def test_speed_mode_replans_until_budget(engine):
 
 
 def test_convergence_mode_runs_m_times(engine):
-    recs = list(engine.run(Job(problems=[FETCH_BOX], planner="RRTstar", params={"range": 2.0},
+    recs = list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="RRTstar", params={"range": 2.0},
                                budget=1.0, mode="convergence", runs=2)))
     assert len(recs) == 2
     # each run gets t/m = 0.5 s: an anytime planner uses its whole slot, not the whole budget
@@ -55,16 +55,16 @@ def test_convergence_mode_runs_m_times(engine):
 
 def test_projection_planners_accept_both_projections(engine):
     for proj in ("shoulder", "end_effector"):
-        recs = list(engine.run(Job(problems=[FETCH_BOX], planner="LBKPIECE1",
+        recs = list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="LBKPIECE1",
                                    params={"projection": proj, "range": 1.0}, budget=2.0, max_runs=1)))
         assert recs and recs[0].status in ("exact", "approximate", "timeout")
 
 
 def test_unknown_planner_and_parameter_list_valid_ones(engine):
     with pytest.raises(UserError, match=r"no planner 'RRTFoo'; valid: .*RRTConnect"):
-        list(engine.run(Job(problems=[FETCH_BOX], planner="RRTFoo")))
+        list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="RRTFoo")))
     with pytest.raises(UserError, match=r"RRTConnect has no parameter 'goal_bias'; valid: intermediate_states, range"):
-        list(engine.run(Job(problems=[FETCH_BOX], planner="RRTConnect", params={"goal_bias": 0.1})))
+        list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", params={"goal_bias": 0.1})))
 
 
 def test_path_duration_uses_slowest_joint():

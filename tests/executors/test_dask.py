@@ -11,7 +11,8 @@ psutil = pytest.importorskip("psutil")
 
 from hyperplan.config import load_config  # noqa: E402
 from hyperplan.executors import make_executor  # noqa: E402
-from hyperplan.executors.dask import LocalDaskCluster, make_bundle  # noqa: E402
+from hyperplan.executors.bundle import make_bundle
+from hyperplan.executors.dask_cluster import LocalDaskCluster  # noqa: E402
 from hyperplan.executors.local import LocalExecutor  # noqa: E402
 from hyperplan.optimize import run_optimization  # noqa: E402
 from hyperplan.store import open_store  # noqa: E402
@@ -241,7 +242,8 @@ class _FakeClient:
 def _executor_with(client, resubmits=2):
     import concurrent.futures as cf
     import threading
-    from hyperplan.executors.dask import Bundle, DaskExecutor
+    from hyperplan.executors.bundle import Bundle
+    from hyperplan.executors.dask import DaskExecutor
     ex = DaskExecutor.__new__(DaskExecutor)
     ex.address, ex.engine, ex.memory_limit_mb = "tcp://127.0.0.1:1", "python", None
     ex.retries, ex.resubmits, ex._closed = 2, resubmits, False
@@ -253,15 +255,15 @@ def _executor_with(client, resubmits=2):
 
 
 def _job():
-    from hyperplan.job import Job
-    return Job(problems=[FETCH_BOX], planner="RRTConnect", budget=0.1, id="0-1-0")
+    from hyperplan.job import PlanningJob
+    return PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=0.1, id="0-1-0")
 
 
 def test_killed_worker_and_lost_futures_are_resubmitted_under_new_keys():
     import concurrent.futures as cf
     from distributed.scheduler import KilledWorker
-    from hyperplan.executors.process import Outcome
-    from hyperplan.optimizers.base import Status
+    from hyperplan.executors.base import Outcome
+    from hyperplan.status import Status
     done = Outcome(Status.SUCCESS, worker="w")
     client = _FakeClient([KilledWorker("k", _DEAD, 0), cf.CancelledError("lost"), ("outcome", done)])
     ex = _executor_with(client)
@@ -276,7 +278,7 @@ def test_a_job_that_keeps_losing_workers_ends_crashed_and_a_lost_scheduler_stops
     import concurrent.futures as cf
     from distributed.scheduler import KilledWorker
     from hyperplan.errors import UserError
-    from hyperplan.optimizers.base import Status
+    from hyperplan.status import Status
     ex = _executor_with(_FakeClient([KilledWorker("k", _DEAD, 0)] * 3), resubmits=2)
     out = ex.submit(_job()).result(timeout=10)
     assert out.status == Status.CRASHED and "lost 3 times" in out.message

@@ -8,8 +8,8 @@ import time
 import pytest
 
 from hyperplan.executors.process import WorkerProcess
-from hyperplan.job import Job
-from hyperplan.optimizers.base import Status
+from hyperplan.job import PlanningJob
+from hyperplan.status import Status
 from tests.conftest import ROOT
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
@@ -40,7 +40,7 @@ def fake_worker(behaviour: str) -> list[str]:
 
 
 def job(budget=0.2):
-    return Job(problems=["p.yaml"], planner="RRTConnect", budget=budget, id="j")
+    return PlanningJob(problems=["p.yaml"], planner="RRTConnect", budget=budget, id="j")
 
 
 def test_hang_is_a_timeout_and_keeps_records():
@@ -77,9 +77,9 @@ def test_worker_restarts_after_crash():
 def test_real_worker_persists_between_jobs():
     w = WorkerProcess(engine="python")
     try:
-        first = w.run(Job(problems=[FETCH_BOX], planner="RRTConnect", budget=0.5))
+        first = w.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=0.5))
         pid = w.pid
-        second = w.run(Job(problems=[FETCH_BOX], planner="RRTConnect", budget=0.5))
+        second = w.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=0.5))
         assert first.status == second.status == Status.SUCCESS
         assert w.pid == pid
         assert second.timings["load"] < 0.05  # the problem stayed loaded
@@ -92,7 +92,7 @@ def test_real_worker_killed_at_its_wall_limit():
     # a planner job whose budget is tiny but whose wall limit we shrink below its real run time
     w = WorkerProcess(engine="python")
     try:
-        j = Job(problems=[FETCH_BOX], planner="RRTstar", budget=5.0, mode="convergence", runs=1)
+        j = PlanningJob(problems=[FETCH_BOX], planner="RRTstar", budget=5.0, mode="convergence", runs=1)
         j.budget = 5.0
         out = w.run(j, grace=-5.5)  # wall limit = 5*1.2 - 5.5 = 0.5 s after loading
         assert out.status == Status.TIMEOUT

@@ -5,9 +5,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from hyperplan.config import load_config
 from hyperplan.errors import UserError
+from hyperplan.optimize import make_optimizer
 from hyperplan.optimizers import Hyperband, Status, hyperband_schedule, num_stages
 from hyperplan.space import Bool, Categorical, Float, SearchSpace, load
+from tests.conftest import ROOT
 
 SPEED = Path(__file__).resolve().parents[2] / "configs" / "spaces" / "speed.yaml"
 
@@ -72,15 +75,17 @@ def test_schedule_min_27_max_2187_eta_3():
     check_table(as_table(hyperband_schedule(27, 2187, 3)), SCHEDULE_2187)
 
 
-def test_from_iterations_matches_the_2021_setup():
-    space = load(SPEED)
-    hb = Hyperband.from_iterations(space, max_budget=729, num_iterations=7, seed=0)
+def test_the_2021_setup_from_a_config(tmp_path):
+    """``budgets: {max: 729, iterations: 7}`` with 7 brackets is the 2021 code's schedule."""
+    (tmp_path / "c.yaml").write_text(
+        f"problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]\nloss: L_q\n"
+        "budgets: {max: 729, iterations: 7}\noptimizer: {name: hyperband, brackets: 7}\n")
+    cfg = load_config(tmp_path / "c.yaml")
+    hb = make_optimizer(cfg, load(SPEED))
     assert math.isclose(hb.min_budget, 1 / 3) and hb.n_iterations == 7 and hb.stages == 8
     check_table(as_table(hb.schedule), SCHEDULE_729[:7])
-    assert math.isclose(hb.total_budget, 34992)  # the reference's "~35,000 planner-seconds"
-    conv = Hyperband.from_iterations(space, max_budget=2187, num_iterations=4, seed=0)
-    assert conv.min_budget == 27 and conv.n_iterations == 4
-    check_table(as_table(conv.schedule), SCHEDULE_2187[:4])
+    assert math.isclose(hb.total_budget, 34992)  # the 2021 code's "~35,000 planner-seconds"
+    assert hb.total_jobs == sum(sum(b.n) for b in hb.schedule)
 
 
 @pytest.mark.parametrize("kwargs, message", [

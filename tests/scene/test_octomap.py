@@ -165,8 +165,8 @@ def test_octomap_of_the_box_scene_keeps_the_problem_solvable_state_free(fetch):
     desc = prep.problem.robot
     qs = rng.uniform(desc.lower, desc.upper, size=(150, desc.dof))
     for q in qs:   # the octomap never frees a state the meshes block
-        if not mesh.checker.is_valid(q):
-            assert not prep.checker.is_valid(q)
+        if not mesh.world.is_valid(q):
+            assert not prep.world.is_valid(q)
 
 
 def test_bad_inputs_are_user_errors(tmp_path):

@@ -16,6 +16,6 @@ except ImportError as exc:  # not built: the build found no OMPL/FCL/OctoMap, or
     raise ImportError("the extension hyperplan.engines.native._native is not built (install libompl-dev "
                       "libfcl-dev liboctomap-dev libeigen3-dev, then reinstall the package): "
                       f"{exc}") from exc
-from .engine import NativeEngine, NativePrepared, native_registry, robot_arrays
+from .engine import NativeEngine, native_registry, robot_arrays
 
-__all__ = ["NativeEngine", "NativePrepared", "native_registry", "robot_arrays"]
+__all__ = ["NativeEngine", "native_registry", "robot_arrays"]

@@ -21,21 +21,22 @@ from __future__ import annotations
 
 import math
 import sys
-from dataclasses import dataclass
 from typing import Any, Iterator
 
 import numpy as np
 
 from ...errors import UserError
-from ...job import Job
+from ...job import PlanningJob
 from ...planners import PROJECTIONS, ParamSpec, PlannerSpec, Registry
-from ...problem import Problem, load_problem
+from ...problem import Problem
 from ...records import RunRecord
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
+from ...robot.collision import self_collision_pairs
 from ...robot.links import LinkGeometry, link_geometries
-from ..base import Engine, invalid_records, invalid_status, schedule_runs
+from ..base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
 from . import _native
+from ...scene.octomap import scene_octree_bytes
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -88,22 +89,6 @@ def _shape_dict(shape) -> dict:
     return d
 
 
-def self_pairs(geometries: list[LinkGeometry], allowed: set[frozenset[str]], anchors: np.ndarray) -> np.ndarray:
-    """Pairs of geometries to check against each other, as the Python checker picks them.
-
-    Different links, not allowed to touch (the SRDF's disabled pairs), and
-    not rigidly attached (same anchor: no motion changes their answer).
-    """
-    pairs = []
-    for i in range(len(geometries)):
-        for j in range(i + 1, len(geometries)):
-            gi, gj = geometries[i], geometries[j]
-            if gi.link == gj.link or frozenset((gi.link, gj.link)) in allowed or anchors[i] == anchors[j]:
-                continue
-            pairs.append((i, j))
-    return np.array(pairs, dtype=np.int64).reshape(-1, 2)
-
-
 def robot_arrays(desc: RobotDescription, other_joints: dict[str, float] | None = None,
                  geometries: list[LinkGeometry] | None = None) -> dict:
     """The keyword arguments of ``_native.Robot`` for one robot with its other joints held."""
@@ -120,7 +105,7 @@ def robot_arrays(desc: RobotDescription, other_joints: dict[str, float] | None =
     return {
         "tree": tree, "dof": desc.dof, "shapes": [_shape_dict(g.shape) for g in geoms],
         "names": [g.link for g in geoms],
-        "self_pairs": self_pairs(geoms, desc.allowed_pairs, tree["frame_anchor"]),
+        "self_pairs": self_collision_pairs(geoms, desc.allowed_pairs, tree["frame_anchor"])[0],
         "ee_anchor": int(ee_tree["frame_anchor"][0]), "ee_const": ee_tree["frame_const"][0],
     }
 
@@ -130,38 +115,14 @@ def obstacle_dicts(obstacles) -> list[dict]:
             for o in obstacles]
 
 
-def _octree_bytes(problem: Problem, resolution: float) -> bytes:
-    """The scene as OctoMap binary data, from :mod:`hyperplan.scene.octomap`."""
-    try:
-        from ...scene import octomap
-    except ImportError:
-        octomap = None
-    make = getattr(octomap, "scene_octree_bytes", None)
-    if make is None:
-        raise UserError("representation octomap: the native engine needs the scene as OctoMap bytes "
-                        "(hyperplan.scene.octomap.scene_octree_bytes), which this version lacks; "
-                        "use representation: mesh or engine: python")
-    return bytes(make(problem.scene, resolution))
-
-
-@dataclass
-class NativePrepared:
-    """A problem with its native world, kept between jobs by a persistent worker."""
-
-    problem: Problem
-    world: Any  # _native.World
-    start_contact: str | None
-    goal_contact: str | None
-
-
 class NativeEngine(Engine):
     name = "native"
 
     def __init__(self):
+        super().__init__()
         _native.set_log_level(LOG_WARN)
         self._registry = native_registry()
         self._robots: dict[tuple, Any] = {}
-        self._prepared: dict[tuple, NativePrepared] = {}
 
     def registry(self) -> Registry:
         return self._registry
@@ -176,24 +137,18 @@ class NativeEngine(Engine):
             self._robots[key] = _native.Robot(**robot_arrays(desc, other_joints))
         return self._robots[key]
 
-    def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02) -> NativePrepared:
-        key = (str(path), representation, resolution)
-        if key not in self._prepared:
-            problem = load_problem(path)
-            robot = self.robot(problem.robot, problem.other_joints)
-            if representation == "octomap":
-                world = _native.World(robot, [], _octree_bytes(problem, resolution), resolution)
-            else:
-                world = _native.World(robot, obstacle_dicts(problem.scene.obstacles))
-            self._prepared[key] = NativePrepared(problem, world, world.contact(problem.start),
-                                                 world.contact(problem.goal))
-        return self._prepared[key]
+    def _world(self, problem: Problem, representation: str, resolution: float):
+        robot = self.robot(problem.robot, problem.other_joints)
+        if representation == "octomap":
+            octree = bytes(scene_octree_bytes(problem.scene, resolution))
+            return _native.World(robot, [], octree, resolution), None
+        return _native.World(robot, obstacle_dicts(problem.scene.obstacles)), None
 
     # -- planning -----------------------------------------------------------
-    def _planning(self, prep: NativePrepared, job: Job, spec: PlannerSpec, params: dict):
+    def _planning(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec, params: dict):
         robot = prep.problem.robot
         native_params = [(k, _param_string(v)) for k, v in params.items() if k != "projection"]
-        projection = params.get("projection", "shoulder") if spec.projection else ""
+        projection = projection_of(spec, params)
         try:
             return _native.Planning(
                 prep.world, [float(v) for v in robot.lower], [float(v) for v in robot.upper],
@@ -204,17 +159,14 @@ class NativeEngine(Engine):
         except ValueError as exc:
             raise UserError(str(exc)) from None
 
-    def _run_problem(self, prep: NativePrepared, job: Job, spec: PlannerSpec, params: dict) -> Iterator[RunRecord]:
-        pid = prep.problem.id
-        invalid = invalid_status(prep.start_contact, prep.goal_contact)
-        if invalid:
-            yield from invalid_records(pid, invalid, job)
-            return
+    def _run_problem(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec,
+                     params: dict) -> Iterator[RunRecord]:
         planning = self._planning(prep, job, spec, params)
-        yield from schedule_runs(job, lambda run, limit, convergence: self._one_run(
-            planning, pid, job, run, limit, record_costs=convergence))
+        record_costs = records_costs(job, spec)
+        yield from schedule_runs(job, lambda run, limit, _convergence: finish_record(self._one_run(
+            planning, prep.problem.id, job, run, limit, record_costs=record_costs), job))
 
-    def _one_run(self, planning, pid: str, job: Job, run: int, limit: float, *, record_costs: bool) -> RunRecord:
+    def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *, record_costs: bool) -> RunRecord:
         r = planning.run(limit, job.simplify, job.simplify_time, record_costs)
         if r["status"] == "crash" and r["message"]:
             print(f"hyperplan: {job.planner} crashed on {pid}: {r['message']}", file=sys.stderr)

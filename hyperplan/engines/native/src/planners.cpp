@@ -120,6 +120,19 @@ bool trySet(const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& pro
     return false;
 }
 
+using ProjectionSetter = bool (*)(const ob::PlannerPtr&, const ob::ProjectionEvaluatorPtr&);
+
+// The one list of planners that take a projection, with how to give it to them.
+const std::map<std::string, ProjectionSetter>& projectionSetters() {
+    static const std::map<std::string, ProjectionSetter> table = {
+        {"BKPIECE1", &trySet<og::BKPIECE1>}, {"KPIECE1", &trySet<og::KPIECE1>},
+        {"LBKPIECE1", &trySet<og::LBKPIECE1>}, {"PDST", &trySet<og::PDST>},
+        {"ProjEST", &trySet<og::ProjEST>}, {"SBL", &trySet<og::SBL>},
+        {"STRIDE", &trySet<og::STRIDE>}, {"pSBL", &trySet<og::pSBL>},
+    };
+    return table;
+}
+
 template <class T>
 bool isType(const ob::GenericParamPtr& p) {
     return dynamic_cast<const ob::SpecificParam<T>*>(p.get()) != nullptr;
@@ -162,19 +175,12 @@ ob::PlannerPtr allocatePlanner(const std::string& name, const ob::SpaceInformati
     return it->second(si);
 }
 
-bool usesProjection(const std::string& name) {
-    static const char* names[] = {"KPIECE1", "BKPIECE1", "LBKPIECE1", "SBL", "pSBL", "STRIDE", "ProjEST", "PDST"};
-    for (const char* n : names)
-        if (name == n) return true;
-    return false;
-}
+bool usesProjection(const std::string& name) { return projectionSetters().count(name) > 0; }
 
 void setProjection(const std::string& name, const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& proj) {
-    const bool done = trySet<og::KPIECE1>(planner, proj) || trySet<og::BKPIECE1>(planner, proj) ||
-                      trySet<og::LBKPIECE1>(planner, proj) || trySet<og::SBL>(planner, proj) ||
-                      trySet<og::pSBL>(planner, proj) || trySet<og::STRIDE>(planner, proj) ||
-                      trySet<og::ProjEST>(planner, proj) || trySet<og::PDST>(planner, proj);
-    if (!done) throw std::invalid_argument("planner " + name + " takes no projection");
+    const auto it = projectionSetters().find(name);
+    if (it == projectionSetters().end() || !it->second(planner, proj))
+        throw std::invalid_argument("planner " + name + " takes no projection");
 }
 
 PlannerInfo plannerInfo(const std::string& name) {
