@@ -40,7 +40,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from hyperplan.config import load_config  # noqa: E402
-from hyperplan.executors.dask import DaskExecutor
+from hyperplan.executors.dask import DaskExecutor  # noqa: E402
 from hyperplan.executors.dask_cluster import LocalDaskCluster  # noqa: E402
 from hyperplan.optimize import run_optimization  # noqa: E402
 
