@@ -1,6 +1,8 @@
+import dataclasses
+
 import pytest
 
-from hyperplan.config import load_config
+from hyperplan.config import RUN_CONFIG, load_config, load_run, write_run_config
 from hyperplan.errors import UserError
 from tests.conftest import ROOT
 
@@ -55,3 +57,29 @@ def test_bad_budgets_and_problems(tmp_path):
     p.write_text(BASE.replace("loss: L_q", "loss: {name: L_q, q: 1.5}"))
     with pytest.raises(UserError, match=r"loss.q"):
         load_config(p)
+
+
+def test_yaml_1_2_floats_and_duplicate_keys_as_in_space_files(tmp_path):
+    assert load_config(cfg(tmp_path, "segment_fraction: 5e-3\n")).segment_fraction == 0.005
+    with pytest.raises(UserError, match="line 5: duplicate key 'loss'"):
+        load_config(cfg(tmp_path, "loss: D_q\n"))
+
+
+def test_overrides_replace_fields_and_the_config_is_frozen(tmp_path):
+    c = load_config(cfg(tmp_path), overrides={"workers": 3, "engine": "python", "output": str(tmp_path / "o"),
+                                              "octomap_resolution": None})
+    assert (c.workers, c.engine, c.output) == (3, "python", tmp_path / "o")
+    assert c.octomap_resolution == 0.02   # None: not overridden
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        c.workers = 1
+    with pytest.raises(UserError, match="workers"):
+        load_config(cfg(tmp_path), overrides={"workers": 0})
+
+
+def test_run_yaml_round_trip(tmp_path):
+    c = load_config(cfg(tmp_path, f"output: {tmp_path / 'run'}\nsegment_fraction: 0.01\n"))
+    path = write_run_config(c)
+    assert path == tmp_path / "run" / RUN_CONFIG
+    back = load_run(tmp_path / "run", overrides={"workers": 5})
+    assert back.fingerprint_dict()["space"] == c.fingerprint_dict()["space"]
+    assert (back.segment_fraction, back.workers, back.output) == (0.01, 5, (tmp_path / "run").resolve())
