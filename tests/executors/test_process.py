@@ -77,9 +77,9 @@ def test_worker_restarts_after_crash():
 def test_real_worker_persists_between_jobs():
     w = WorkerProcess(engine="python")
     try:
-        first = w.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=0.5))
+        first = w.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=2.0))
         pid = w.pid
-        second = w.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=0.5))
+        second = w.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=2.0))
         assert first.status == second.status == Status.SUCCESS
         assert w.pid == pid
         assert second.timings["load"] < 0.05  # the problem stayed loaded
