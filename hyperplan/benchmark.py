@@ -25,7 +25,6 @@ and ``benchmark.png`` (box plots of planning time per class, unsolved at t).
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import csv
 import math
 from collections import defaultdict
@@ -36,8 +35,20 @@ from typing import Any
 import numpy as np
 import yaml
 
+from .config import RunConfig
+from .config_file import read_planner_config
+from .engines.describe import engine_registry
 from .errors import UserError
-from .job import Job
+from .job import DEFAULT_OCTOMAP_RESOLUTION
+from .losses import get_loss
+from .problem import load_problem
+from .problem_sets import _problem_header
+from .progress import LiveProgress
+from .report import _matplotlib
+from .robot.model import RobotModel
+from .runner import Ask, Scored, executor_for, planning_job, run_jobs
+from .space import SearchSpace
+from .store import open_store, open_study
 
 FINGERPRINT_KEYS = ["configs", "problems", "time", "runs", "engine", "representation"]
 
@@ -63,7 +74,6 @@ class ProblemEntry:
 
 def problem_files(items: list[str], every: int = 1) -> list[Path]:
     """Problem files from files and folders (a folder: its problem files, sorted), every ``every``-th of each."""
-    from .evaluate import _problem_header
     out: list[Path] = []
     for item in items:
         p = Path(item)
@@ -83,8 +93,6 @@ def problem_files(items: list[str], every: int = 1) -> list[Path]:
 
 def check_problem(path: Path) -> ProblemEntry:
     """Load a problem and check its start and goal; a user error makes it invalid, not fatal."""
-    from .problem import load_problem
-    from .robot.model import RobotModel
     try:
         problem = load_problem(path)
         checker = RobotModel(problem.robot, problem.other_joints).checker(problem.scene.obstacles)
@@ -97,7 +105,6 @@ def check_problem(path: Path) -> ProblemEntry:
                                     f"the {name} state is in collision ({contact})")
         return ProblemEntry(str(path), problem.id, path.parent.name)
     except UserError as err:
-        from .evaluate import _problem_header
         header = _problem_header(path) or {}
         pid = header.get("id") if isinstance(header.get("id"), str) else path.stem
         return ProblemEntry(str(path), pid, path.parent.name, str(err))
@@ -105,7 +112,6 @@ def check_problem(path: Path) -> ProblemEntry:
 
 def read_configs(config_files: list[str], planner: str | None, params: dict[str, str]) -> list[BenchConfig]:
     """The configurations to compare: each --config file, then --planner/--param; default RRTConnect."""
-    from .config_file import read_planner_config
     out: list[BenchConfig] = []
     for f in config_files:
         name, p = read_planner_config(f)
@@ -121,7 +127,6 @@ def read_configs(config_files: list[str], planner: str | None, params: dict[str,
 
 def validate_configs(configs: list[BenchConfig], engine: str) -> list[BenchConfig]:
     """Parameters parsed by the engine's registry (unknown planner or parameter: one-line error)."""
-    from .engines.describe import engine_registry
     registry = engine_registry(engine)
     out = []
     for c in configs:
@@ -135,16 +140,32 @@ def validate_configs(configs: list[BenchConfig], engine: str) -> list[BenchConfi
     return out
 
 
+def bench_run_config(configs: list[BenchConfig], problems: list[str], *, time: float, output: Path, engine: str,
+                     workers: int, representation: str = "mesh", scheduler: str | None = None):
+    """The benchmark as a run config, for the job loop: one budget t, one planning query per job.
+
+    Its loss (stored with each job, L_q of the one run) is not what the tables
+    report: they are computed from the run records."""
+    planners = sorted({c.planner for c in configs})
+    space = SearchSpace.from_dict({"parameters": {"planner": {"type": "categorical", "choices": planners,
+                                                              "default": planners[0]}}})
+    return RunConfig(file=str(output / "benchmark"), problems=list(problems), loss=get_loss("L_q"),
+                     min_budget=time, max_budget=time, eta=3, optimizer="random", seed=0, brackets=None,
+                     n_configs=None, bohb={}, space=space, engine=engine, workers=workers, output=output,
+                     representation=representation, memory_limit_mb=None,
+                     octomap_resolution=DEFAULT_OCTOMAP_RESOLUTION, max_runs=1, simplify_time=1.0,
+                     segment_fraction=0.005, executor="dask" if scheduler else "local", scheduler=scheduler)
+
+
 def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, time: float, runs: int,
                   output: Path, engine: str = "auto", workers: int = 2, executor=None,
-                  representation: str = "mesh", force_new: bool = False, stream=None,
-                  live: bool | None = None) -> dict[str, int]:
+                  scheduler: str | None = None, representation: str = "mesh", force_new: bool = False,
+                  stream=None, live: bool | None = None) -> dict[str, int]:
     """Plan every (configuration, valid problem, run) not yet stored; returns counts.
 
-    Progress goes to ``stream`` (default stdout): one line per run, and a live
-    bar when it is a terminal (``live`` forces it on or off)."""
-    from .progress import LiveProgress
-    from .store import open_study
+    Runs on ``executor``, else the Dask cluster at ``scheduler``, else ``workers``
+    local processes. Progress goes to ``stream`` (default stdout): one line
+    per run, and a live bar when it is a terminal (``live`` forces it on or off)."""
     output.mkdir(parents=True, exist_ok=True)
     valid = [p for p in problems if p.invalid is None]
     (output / "invalid.yaml").write_text(yaml.safe_dump(
@@ -153,46 +174,33 @@ def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, t
                    "problems": [p.path for p in valid], "time": time, "runs": runs, "engine": engine,
                    "representation": representation}
     store = open_study(output, fingerprint, FINGERPRINT_KEYS, force_new=force_new)
+    cfg = bench_run_config(configs, [p.path for p in valid], time=time, output=output, engine=engine,
+                           workers=workers, representation=representation, scheduler=scheduler)
     done = {r["job_id"] for r in store.results(include_records=False)}
     todo = [(c, p, i) for p in valid for c in configs for i in range(runs)
             if f"{c.label}/{p.id}/{i}" not in done]
-    own = executor is None
-    if own:
-        from .executors.local import LocalExecutor
-        executor = LocalExecutor(workers, engine)
-    slots = getattr(executor, "slots", workers)
-    running: dict[cf.Future, str] = {}
-    finished = len(done)
     total = len(done) + len(todo)
     progress = LiveProgress("benchmark", total=total * time, done=len(done) * time, jobs=total,
                             jobs_done=len(done), stream=stream, live=live)
+    finished = [len(done)]
+
+    def next_ask() -> Ask | None:
+        if not todo:
+            return None
+        c, p, i = todo.pop(0)
+        job_id = f"{c.label}/{p.id}/{i}"
+        progress.submitted()
+        return Ask(job_id, c.config(), time, planning_job(cfg, c.config(), time, job_id, problems=[p.path],
+                                                          max_runs=1), [p.id])
+
+    def on_result(done_job: Scored) -> None:
+        finished[0] += 1
+        progress.finished(time, result_line(done_job.ask.job_id, done_job.outcome, finished[0], total))
+
     try:
-        with progress:
-            while todo or running:
-                while todo and len(running) < slots:
-                    c, p, i = todo.pop(0)
-                    job_id = f"{c.label}/{p.id}/{i}"
-                    store.log_ask(job_id, c.config(), time)
-                    job = Job(problems=[p.path], planner=c.planner, params=c.params, budget=time, max_runs=1,
-                              engine=engine, representation=representation, id=job_id, seed=i)
-                    running[executor.submit(job)] = job_id
-                    progress.submitted()
-                ready, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
-                for future in ready:
-                    job_id = running.pop(future)
-                    outcome = future.result()
-                    recs = [r.to_dict() for r in outcome.records]
-                    status = outcome.status.value
-                    loss = None
-                    if status == "SUCCESS":
-                        loss = recs[0]["time"] if recs and recs[0]["status"] == "exact" else time
-                    store.log_result(job_id, status, loss, None, recs, outcome.wall_time, outcome.worker,
-                                     {"message": outcome.message} if outcome.message else None)
-                    finished += 1
-                    progress.finished(time, result_line(job_id, outcome, finished, total))
+        with progress, executor_for(cfg, executor) as ex:
+            run_jobs(cfg, ex, next_ask, on_result, store=store)
     finally:
-        if own:
-            executor.close()
         store.close()
     return {"runs": total, "new": total - len(done), "invalid": len(problems) - len(valid)}
 
@@ -235,7 +243,6 @@ class Cell:
 def summarize(output: Path, problems: list[ProblemEntry], configs: list[BenchConfig], *, time: float,
               q: float) -> dict[str, Any]:
     """Per (configuration, problem) and (configuration, class) statistics from the store."""
-    from .store import open_store
     by_id = {p.id: p for p in problems}
     per_problem: dict[tuple[str, str], Cell] = defaultdict(Cell)
     per_class: dict[tuple[str, str], Cell] = defaultdict(Cell)
@@ -326,7 +333,6 @@ def write_outputs(output: Path, summary: dict, problems: list[ProblemEntry], con
 
 def plot_boxes(times: dict, configs: list[BenchConfig], classes: list[str], budget: float, path: Path) -> None:
     """Box plots of planning time per class, one box per configuration (unsolved runs at t)."""
-    from .report import _matplotlib
     Figure = _matplotlib()
     fig = Figure(figsize=(max(6.0, 1.2 * len(classes) * len(configs)), 4.0))
     ax = fig.add_subplot(1, 1, 1)

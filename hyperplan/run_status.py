@@ -13,7 +13,9 @@ from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Any
 
+from .optimizers.hyperband import hyperband_schedule
 from .store import EVAL_STATUSES
+from .store import open_store
 
 
 def scheduled_jobs(config: dict[str, Any]) -> int | None:
@@ -25,7 +27,6 @@ def scheduled_jobs(config: dict[str, Any]) -> int | None:
         return None
     if optimizer.get("name") == "random":
         return optimizer.get("n_configs")
-    from .optimizers.hyperband import hyperband_schedule
     try:
         brackets = hyperband_schedule(float(budgets["min"]), float(budgets["max"]), int(budgets.get("eta", 3)),
                                       optimizer.get("brackets"))
@@ -35,7 +36,6 @@ def scheduled_jobs(config: dict[str, Any]) -> int | None:
 
 
 def read_status(run_dir: str | Path) -> dict[str, Any]:
-    from .store import open_store
     with open_store(run_dir) as store:
         config = store.config
         results = store.results(include_records=False)

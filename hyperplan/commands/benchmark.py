@@ -5,7 +5,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from ..benchmark import (check_problem, problem_files, read_configs, run_benchmark, summarize,
+                         validate_configs, write_outputs)
+from ..engines.describe import resolve_engine
 from ..errors import UserError
+from .plan import parse_params
 
 
 def register(sub) -> None:
@@ -30,10 +34,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..benchmark import (check_problem, problem_files, read_configs, run_benchmark,
-                             summarize, validate_configs, write_outputs)
-    from ..commands.plan import parse_params
-    from ..engines.describe import resolve_engine
     if args.runs < 1:
         raise UserError(f"--runs: expected at least 1, got {args.runs}")
     if not args.time > 0:
@@ -59,17 +59,9 @@ def run(args) -> int:
     output = Path(args.output)
     print(f"benchmarking {len(configs)} configuration(s) on {len(problems) - len(invalid)} problem(s) "
           f"({len(invalid)} invalid), {args.runs} run(s) each, t = {args.time:g} s, engine {engine}, output {output}")
-    executor = None
-    if args.dask_scheduler:
-        from ..executors.dask import DaskExecutor
-        executor = DaskExecutor(args.dask_scheduler, engine=engine)
-    try:
-        counts = run_benchmark(configs, problems, time=args.time, runs=args.runs, output=output, engine=engine,
-                               workers=args.workers or os.cpu_count() or 1, executor=executor,
-                               force_new=args.force_new)
-    finally:
-        if executor is not None:
-            executor.close()
+    counts = run_benchmark(configs, problems, time=args.time, runs=args.runs, output=output, engine=engine,
+                           workers=args.workers or os.cpu_count() or 1, scheduler=args.dask_scheduler,
+                           force_new=args.force_new)
     summary = summarize(output, problems, configs, time=args.time, q=args.q)
     paths = write_outputs(output, summary, problems, configs, time=args.time, q=args.q, runs=args.runs)
     for c in configs:

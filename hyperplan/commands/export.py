@@ -5,7 +5,15 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from ..config import RUN_CONFIG, load_run
+from ..config_file import read_planner_config
+from ..engines.describe import engine_registry
 from ..errors import UserError
+from ..exports.moveit import export_moveit
+from ..exports.ompl_log import export_store
+from ..problem_sets import problem_robot
+from ..robot.description import load_robot
+from ..yamlio import Fields, load_yaml
 
 
 def register(sub) -> None:
@@ -31,10 +39,8 @@ def register(sub) -> None:
 
 def _robot_of(config_path: Path, robot: str | None, source: str | None):
     """(robot description, the source run's config or None): --robot, else the run that wrote the file."""
-    from ..robot.description import load_robot
     if robot:
         return load_robot(robot, require_allowed=False), None
-    from ..evaluate import RUN_CONFIG, load_run, problem_robot
     if (config_path.parent / RUN_CONFIG).is_file():   # best.yaml in its run folder
         source = str(config_path.parent)
     if not source:
@@ -54,7 +60,6 @@ def _robot_of(config_path: Path, robot: str | None, source: str | None):
 
 def _checked(path: Path, planner: str, params: dict) -> dict:
     """The parameters parsed by the planner registry: a typo is an error, not a setting MoveIt ignores."""
-    from ..engines.describe import engine_registry
     registry = engine_registry("auto")
     if planner not in registry:
         return params   # a planner this engine lacks: exported as given (export_moveit notes MoveIt's view)
@@ -65,9 +70,6 @@ def _checked(path: Path, planner: str, params: dict) -> dict:
 
 
 def run_moveit(args) -> int:
-    from ..config_file import read_planner_config
-    from ..exports.moveit import export_moveit
-    from ..yamlio import Fields, load_yaml
     path = Path(args.config)
     planner, params = read_planner_config(path)
     params = _checked(path, planner, params)
@@ -99,7 +101,6 @@ def run_moveit(args) -> int:
 
 
 def run_ompl_log(args) -> int:
-    from ..exports.ompl_log import export_store
     folder, logs = export_store(args.run_dir, args.out)
     print(f"wrote {len(logs)} experiment log(s) (one per problem and budget) into {folder}")
     print(f"make a Planner Arena database: python -m ompl.ompl_benchmark_statistics {folder}/*.log -d benchmark.db "

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from ..errors import UserError
+from ..run_status import format_status, read_status
+
 
 def register(sub) -> None:
     p = sub.add_parser("status", help="show a running or finished run's progress, incumbent, counts and failures")
@@ -11,8 +14,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..errors import UserError
-    from ..run_status import format_status, read_status
     if args.failures < 0:
         raise UserError(f"--failures: expected 0 or more, got {args.failures}")
     for line in format_status(args.run_dir, read_status(args.run_dir), args.failures):

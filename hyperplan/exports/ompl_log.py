@@ -47,6 +47,8 @@ from typing import Any, Iterable
 
 from .. import __version__
 from ..errors import UserError
+from ..evaluate import job_representation
+from ..store import open_store
 
 #: OMPL's PlannerStatus names, in enum order (ompl/base/PlannerStatus.h).
 PLANNER_STATUS = ("Unknown status", "Invalid start", "Invalid goal", "Unrecognized goal type", "Timeout",
@@ -121,7 +123,6 @@ def collect(results: Iterable[dict[str, Any]], problems: list[str] | None = None
 
     The octomap jobs of an evaluate store are experiments of their own: the
     problem is named ``<problem>@octomap@<resolution>``."""
-    from ..evaluate import job_representation
     experiments: dict[tuple[str, float], dict[str, tuple[dict, list]]] = defaultdict(dict)
     for r in results:
         config = dict(r["config"])
@@ -202,7 +203,6 @@ def write_logs(experiments: dict, out_dir: Path, *, setup: str, seed: int = 0, m
 
 def export_store(run_dir: str | Path, out: str | Path | None = None) -> tuple[Path, list[Path]]:
     """Write ``run_dir``'s store as OMPL benchmark logs; returns (folder, log files)."""
-    from ..store import open_store
     run_dir = Path(run_dir)
     with open_store(run_dir) as store:
         cfg = store.config
