@@ -86,7 +86,7 @@ def test_bad_input(tmp_path, capsys):
 @pytest.mark.slow   # starts a scheduler and a worker: about a minute on a loaded machine
 def test_benchmark_on_a_dask_cluster(tmp_path, capsys):
     pytest.importorskip("distributed")
-    from hyperplan.executors.dask import LocalDaskCluster
+    from hyperplan.executors.dask_cluster import LocalDaskCluster
     box = make_problems(tmp_path)
     cluster = LocalDaskCluster(1, tmp_path / "cluster", env={"HYPERPLAN_CACHE": str(tmp_path / "cache")})
     try:
