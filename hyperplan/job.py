@@ -21,6 +21,14 @@ class Job:
     runs of t/runs seconds. ``max_runs`` bounds re-planning on trivial
     problems. ``simplify`` turns on path simplification (needed for D_q);
     its time counts against the budget, as a robot would wait for it.
+
+    ``paths`` asks the worker to send each solved run's waypoints along with
+    its record (they are large, so only when a caller uses them);
+    ``validate_paths`` re-validates every exact solution with the other
+    engine's checker at ``validation_factor`` times the motion validator's
+    resolution (:mod:`hyperplan.validation`) and turns an invalid one into
+    status ``invalid_path``. Validation time is not planning time: it does
+    not count against the budget, and extends the job's wall limit.
     """
 
     problems: list[str]
@@ -37,6 +45,9 @@ class Job:
     simplify: bool = False
     simplify_time: float = 1.0
     segment_fraction: float = 0.005
+    paths: bool = False
+    validate_paths: bool = False
+    validation_factor: float = 10.0
     id: str = ""
 
     def __post_init__(self):
@@ -51,6 +62,8 @@ class Job:
             raise UserError("runs and max_runs must be at least 1")
         if not self.problems:
             raise UserError("a job needs at least one problem")
+        if not (self.validation_factor >= 1):
+            raise UserError(f"validation_factor: expected a number >= 1, got {self.validation_factor!r}")
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

@@ -10,6 +10,7 @@ Fields (the DESIGN.md run record)::
     problem            problem id
     run                index of the run within the job (0, 1, ...), per problem
     status             exact | approximate | timeout | crash | invalid_start | invalid_goal
+                       | invalid_path
     time               seconds the planner spent on this run
     length             joint-space length of the path (None when there is no path)
     simplified_length  length after path simplification (None when not simplified)
@@ -43,6 +44,13 @@ Semantics the engines, the worker and the losses agree on:
 * ``invalid_start`` / ``invalid_goal``: the problem cannot be planned (the
   start or goal state is in collision or out of bounds); no path, d unknown.
   In ``convergence`` mode the worker still emits ``m`` records.
+* ``invalid_path``: the planner reported an exact solution, but the
+  independent re-validation of :mod:`hyperplan.validation` (asked for by
+  ``validate_paths``) found a state on it in collision or outside the joint
+  limits. Unsolved, d unknown (the path is not a valid path to anywhere);
+  ``time``, ``length`` and ``duration`` stay as the planner reported them.
+  In ``speed`` mode re-planning goes on after such a run, so it may sit
+  anywhere in the record list, not only last.
 
 :meth:`RunRecord.from_dict` validates data coming from a worker or a file; a
 missing or unknown field, an unknown status or a bad value is a
@@ -53,7 +61,7 @@ the same rules, so a ``RunRecord`` is always valid.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from numbers import Integral, Real
 from typing import Any, Mapping
 
@@ -65,9 +73,10 @@ TIMEOUT = "timeout"
 CRASH = "crash"
 INVALID_START = "invalid_start"
 INVALID_GOAL = "invalid_goal"
+INVALID_PATH = "invalid_path"
 
-#: Every status a run record may carry, in DESIGN.md order.
-STATUSES = (EXACT, APPROXIMATE, TIMEOUT, CRASH, INVALID_START, INVALID_GOAL)
+#: Every status a run record may carry, in DESIGN.md order (then ``invalid_path``).
+STATUSES = (EXACT, APPROXIMATE, TIMEOUT, CRASH, INVALID_START, INVALID_GOAL, INVALID_PATH)
 #: Statuses of a run cut off by the time limit (possibly with an approximate path).
 CUT_OFF_STATUSES = frozenset({APPROXIMATE, TIMEOUT})
 
@@ -89,6 +98,12 @@ class RunRecord:
 
     def __post_init__(self) -> None:
         _check(self)
+
+    def invalidated(self) -> "RunRecord":
+        """This exact run as ``invalid_path`` (re-validation rejected its path)."""
+        if self.status != EXACT:
+            raise ValueError(f"only an exact run can have an invalid path, not a {self.status!r} one")
+        return replace(self, status=INVALID_PATH, goal_distance=None)
 
     @property
     def solved(self) -> bool:

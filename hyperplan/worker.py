@@ -9,6 +9,11 @@ per line:
   (the caller's planning deadline starts here), one ``{"type": "record",
   "id": ..., "record": {...}}`` per planning run as it finishes, then
   ``{"type": "done", "id": ..., "timings": {"load": s, "plan": s}}``;
+  A job with ``paths`` adds ``"path": {"raw": [[...], ...], "simplified": ...}``
+  to the record message of every exact run; a job with ``validate_paths``
+  adds ``"validation": [verdict, ...]`` (see :mod:`hyperplan.validation`;
+  ``seconds`` in each verdict extend the caller's deadline) and sends an
+  invalid solution's record with status ``invalid_path``;
 - ``{"type": "error", "id": ..., "message": ..., "kind": "user"|"memout"|"bug"}``
   when a job cannot run (a bad problem file, an unknown parameter).
 
@@ -58,6 +63,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         out.flush()
         os._exit(2)
     send({"type": "ready", "pid": os.getpid(), "engine": engine.name})
+    validators: dict = {}
     for line in sys.stdin:
         line = line.strip()
         if not line:
@@ -68,12 +74,17 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
             job_id = data.get("id")
             job = Job.from_dict(data)
             t0 = time.perf_counter()
+            files = {}
             for path in job.problems:
-                engine.prepare(path, job.representation, job.octomap_resolution)
+                files[engine.prepare(path, job.representation, job.octomap_resolution).problem.id] = path
             t1 = time.perf_counter()
             send({"type": "started", "id": job_id})
             for record in engine.run(job):
-                send({"type": "record", "id": job_id, "record": record.to_dict()})
+                msg = {"type": "record", "id": job_id}
+                if job.paths or job.validate_paths:
+                    record = _with_path(msg, record, engine, job, files, validators)
+                msg["record"] = record.to_dict()
+                send(msg)
             t2 = time.perf_counter()
             send({"type": "done", "id": job_id, "timings": {"load": t1 - t0, "plan": t2 - t1}})
         except UserError as exc:
@@ -88,6 +99,28 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
     out.flush()
     # nanobind reports "leaked instances" at interpreter exit; nothing is left to clean up
     os._exit(0)
+
+
+def _with_path(msg: dict, record, engine, job, files: dict[str, str], validators: dict):
+    """Add the run's path to ``msg`` (when asked) and re-validate it (when asked); returns the record."""
+    kept = engine.take_path(record.problem, record.run)
+    if kept is None:
+        return record
+    paths = {k: v for k, v in kept.items() if v is not None}
+    if job.paths:
+        msg["path"] = {k: [[float(x) for x in row] for row in v] for k, v in paths.items()}
+    if job.validate_paths and record.status == "exact":
+        from .validation import PathValidator, other_checker
+        key = (job.validation_factor, job.segment_fraction)
+        if key not in validators:
+            validators[key] = PathValidator(other_checker(engine.name), *key)
+        verdicts = [validators[key].check(files[record.problem], states, representation=job.representation,
+                                          resolution=job.octomap_resolution, path=kind)
+                    for kind, states in paths.items()]
+        msg["validation"] = [v.to_dict() for v in verdicts]
+        if not all(v.valid for v in verdicts):
+            return record.invalidated()
+    return record
 
 
 def main(argv: list[str] | None = None) -> int:

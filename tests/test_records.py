@@ -19,7 +19,17 @@ def rec_dict(**over):
 def test_fields_are_the_design_record():
     assert FIELD_NAMES == ("problem", "run", "status", "time", "length", "simplified_length",
                            "duration", "goal_distance", "cost_over_time", "checks")
-    assert STATUSES == ("exact", "approximate", "timeout", "crash", "invalid_start", "invalid_goal")
+    assert STATUSES == ("exact", "approximate", "timeout", "crash", "invalid_start", "invalid_goal",
+                        "invalid_path")
+
+
+def test_invalidated_run_is_unsolved_with_unknown_distance():
+    r = RunRecord.from_dict(rec_dict()).invalidated()
+    assert r.status == "invalid_path" and not r.solved and r.goal_distance is None
+    assert r.length == 3.5 and r.time == 0.25
+    assert RunRecord.from_dict(r.to_dict()) == r
+    with pytest.raises(ValueError):
+        r.invalidated()
 
 
 def test_round_trip_through_json():

@@ -28,7 +28,29 @@ def register(sub) -> None:
     p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
     p.add_argument("--representation", default="mesh", choices=["mesh", "octomap"])
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    add_path_arguments(p)
     p.set_defaults(func=run)
+
+
+def add_path_arguments(p) -> None:
+    g = p.add_argument_group("solution paths and their re-validation")
+    g.add_argument("--path", default=None, metavar="OUT",
+                   help="write the best run's path (the shortest valid solution) to OUT (.yaml or .json)")
+    g.add_argument("--path-all", default=None, metavar="DIR",
+                   help="write every solved run's path to DIR/<problem>-run<k>.yaml")
+    g.add_argument("--format", default="hyperplan", choices=["hyperplan", "moveit"],
+                   help="hyperplan: joint waypoints with joint names; moveit: a RobotTrajectory YAML, "
+                        "timed under the velocity limits (as the D_q duration)")
+    g.add_argument("--path-kind", default=None, choices=["raw", "simplified"],
+                   help="the planner's path or the simplified one (default: simplified with --simplify, "
+                        "else raw; simplified turns on --simplify)")
+    g.add_argument("--with-path", action="store_true",
+                   help="with --json: put each problem's best path in the JSON output")
+    g.add_argument("--validate", action="store_true",
+                   help="re-validate every solution with the other engine's checker at a finer resolution; "
+                        "an invalid one counts as unsolved (status invalid_path)")
+    g.add_argument("--validation-factor", type=float, default=10.0,
+                   help="how many times finer than the motion validator to re-check (default 10)")
 
 
 def parse_params(items: list[str]) -> dict[str, str]:
@@ -60,6 +82,77 @@ def check_problems(paths: list[str]):
     return loaded
 
 
+def path_kind(args, problems) -> str:
+    """raw or simplified; checks the path options before any planning."""
+    kind = args.path_kind or ("simplified" if args.simplify else "raw")
+    if args.path and len(problems) > 1:
+        raise UserError("takes one problem (the best run's path); use --path-all DIR for several",
+                        field="--path")
+    if args.with_path and not args.json:
+        raise UserError("goes with --json", field="--with-path")
+    if args.path and args.format == "moveit" and Path(args.path).suffix.lower() == ".json":
+        raise UserError("a MoveIt trajectory is written as YAML; use a .yaml file name", field="--path")
+    return kind
+
+
+def _engine_of(requested: str) -> str:
+    from ..engines import native_available
+    return ("native" if native_available() else "python") if requested == "auto" else requested
+
+
+def _checker_of(requested: str) -> str:
+    from ..validation import other_checker
+    return other_checker(_engine_of(requested))
+
+
+def _robot(problems, pid: str):
+    return next(p.robot for p in problems if p.id == pid)
+
+
+def _solution_paths(outcome, problems, planner: str, engine: str, kind: str) -> dict[str, list]:
+    """Per problem, the solutions' paths of ``kind``: valid ones first, shortest first.
+
+    Runs that failed re-validation come last, with ``status: invalid_path``
+    and the verdicts in the file (for ``--path-all``; never the best path).
+    """
+    from ..paths import SolutionPath
+    out: dict[str, list] = {}
+    for rec in outcome.records:
+        got = outcome.paths.get((rec.problem, rec.run))
+        if rec.status not in ("exact", "invalid_path") or not got or got.get(kind) is None:
+            continue
+        robot = _robot(problems, rec.problem)
+        extra = {"status": rec.status}
+        if (rec.problem, rec.run) in outcome.validations:
+            extra["validation"] = outcome.validations[(rec.problem, rec.run)]
+        out.setdefault(rec.problem, []).append(SolutionPath(robot.name, list(robot.joints), got[kind], kind=kind,
+                                                            problem=rec.problem, planner=planner, engine=engine,
+                                                            run=rec.run, extra=extra))
+    for paths in out.values():
+        paths.sort(key=lambda p: (p.extra["status"] != "exact", p.length(), p.run))
+    return out
+
+
+def _write_paths(args, problems, best_paths: dict[str, list]) -> list[str]:
+    from ..paths import write_path
+    lines = []
+    if args.path:
+        pid = problems[0].id
+        if best_paths.get(pid) and best_paths[pid][0].extra["status"] == "exact":
+            write_path(best_paths[pid][0], args.path, _robot(problems, pid), args.format)
+            lines.append(f"wrote {args.path} (run {best_paths[pid][0].run}, {best_paths[pid][0].kind})")
+        else:
+            lines.append(f"no path written to {args.path}: {pid} has no valid solution")
+    if args.path_all:
+        n = 0
+        for pid, paths in best_paths.items():
+            for p in sorted(paths, key=lambda p: p.run):
+                write_path(p, Path(args.path_all) / f"{pid}-run{p.run}.yaml", _robot(problems, pid), args.format)
+                n += 1
+        lines.append(f"wrote {n} path(s) to {args.path_all}")
+    return lines
+
+
 def run(args) -> int:
     from ..executors.process import WorkerProcess
     from ..job import Job
@@ -73,9 +166,12 @@ def run(args) -> int:
     params.update(parse_params(args.param))
     planner = planner or "RRTConnect"
     problems = check_problems(args.problems)
+    kind = path_kind(args, problems)
+    want_paths = bool(args.path or args.path_all or args.with_path)
     job = Job(problems=[str(p) for p in args.problems], planner=planner, params=params, budget=args.time,
               mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000, engine=args.engine,
-              representation=args.representation, simplify=args.simplify)
+              representation=args.representation, simplify=args.simplify or kind == "simplified",
+              paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor)
     worker = WorkerProcess(engine=args.engine)
     try:
         outcome = worker.run(job)
@@ -86,6 +182,8 @@ def run(args) -> int:
         by_problem.setdefault(r.problem, []).append(r)
     summary = {"planner": planner, "params": params, "time_budget": args.time, "status": outcome.status.value,
                "message": outcome.message, "problems": {}}
+    engine_name = _engine_of(args.engine)
+    best_paths = _solution_paths(outcome, problems, planner, engine_name, kind) if want_paths else {}
     for pid, recs in by_problem.items():
         solved = [r for r in recs if r.status == "exact"]
         summary["problems"][pid] = {
@@ -96,6 +194,15 @@ def run(args) -> int:
                                   if solved and solved[0].simplified_length is not None else None),
             "records": [r.to_dict() for r in recs],
         }
+        if args.validate:
+            summary["problems"][pid]["invalid_paths"] = sum(r.status == "invalid_path" for r in recs)
+            summary["problems"][pid]["invalid"] = [
+                v for r in recs for v in outcome.validations.get((pid, r.run), []) if not v["valid"]]
+    written = _write_paths(args, problems, best_paths)
+    if args.with_path:
+        for pid, s in summary["problems"].items():
+            best = [p for p in best_paths.get(pid, []) if p.extra["status"] == "exact"]
+            s["path"] = best[0].to_dict(_robot(problems, pid).velocity_limits) if best else None
     first = next(iter(summary["problems"].values()))
     summary.update(solved=first["solved"] > 0, time=first["time"], length=first["length"])
     if args.json:
@@ -112,4 +219,12 @@ def run(args) -> int:
                 last = s["records"][-1] if s["records"] else None
                 why = f"{last['status']}, goal distance {last['goal_distance']}" if last else "no runs"
                 print(f"  {pid}: not solved ({why})")
+            if args.validate:
+                print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "
+                      f"({args.validation_factor:g}x finer, {_checker_of(args.engine)} checker)")
+                for v in s["invalid"]:
+                    print(f"    {planner} on {pid}: {v['path']} path, segment {v['segment']} at "
+                          f"{v['fraction']:.3f}: {v['contact']}")
+        for line in written:
+            print(line)
     return 0 if outcome.status == Status.SUCCESS else 1

@@ -28,6 +28,17 @@ class Engine(ABC):
 
     name: str = ""
 
+    def __init__(self):
+        self._kept_paths: dict[tuple[str, int], dict] = {}
+
+    def keep_path(self, problem: str, run: int, raw, simplified=None) -> None:
+        """Hold a run's waypoints ((N, dof) arrays) until :meth:`take_path` (jobs with paths)."""
+        self._kept_paths[(problem, run)] = {"raw": raw, "simplified": simplified}
+
+    def take_path(self, problem: str, run: int) -> dict | None:
+        """``{"raw": states, "simplified": states or None}`` of a run kept by :meth:`keep_path`, once."""
+        return self._kept_paths.pop((problem, run), None)
+
     @abstractmethod
     def registry(self) -> Registry:
         """The planners and parameters this engine offers."""

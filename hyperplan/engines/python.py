@@ -51,6 +51,7 @@ class PythonEngine(Engine):
     name = "python"
 
     def __init__(self):
+        super().__init__()
         from ompl import base as ob, geometric as og, util as ou
         self._ob, self._og, self._ou = ob, og, ou
         ou.setLogLevel(ou.LogLevel.LOG_WARN)
@@ -180,6 +181,10 @@ class PythonEngine(Engine):
             slice_len = min(slice_len * 2, max(limit / 20, 0.005))
         return status, improvements
 
+    @staticmethod
+    def _states(path, dof: int) -> np.ndarray:
+        return np.array([[s[i] for i in range(dof)] for s in path.getStates()])
+
     def _one_run(self, ss, pdef, prep: Prepared, job: Job, run: int, limit: float,
                  counter, *, anytime: bool) -> RunRecord:
         ob = self._ob
@@ -211,12 +216,16 @@ class PythonEngine(Engine):
             path = ss.getSolutionPath()
             length = float(path.length())
             goal_distance = 0.0 if kind == EXACT else float(pdef.getSolutionDifference())
+            keep = kind == EXACT and (job.paths or job.validate_paths)
+            raw_states = self._states(path, robot.dof) if keep else None
             if kind == EXACT and job.simplify:
                 simplifier = self._og.PathSimplifier(ss.getSpaceInformation())
                 simplifier.simplify(path, job.simplify_time)
                 simplified = float(path.length())
-            states = np.array([[s[i] for i in range(robot.dof)] for s in path.getStates()])
+            states = self._states(path, robot.dof)
             duration = path_duration(states, robot.velocity_limits)
+            if keep:
+                self.keep_path(prep.problem.id, run, raw_states, states if job.simplify else None)
         cost_over_time = tuple(improvements)
         if kind == EXACT and job.mode == "convergence" and not cost_over_time:
             cost_over_time = ((elapsed, length),)

@@ -41,6 +41,10 @@ class Outcome:
     wall_time: float = 0.0
     worker: str = ""
     timings: dict[str, float] = field(default_factory=dict)
+    #: (problem, run) -> {"raw": states, "simplified": states}, for jobs with ``paths``
+    paths: dict[tuple[str, int], dict] = field(default_factory=dict)
+    #: (problem, run) -> the re-validation verdicts (dicts), for jobs with ``validate_paths``
+    validations: dict[tuple[str, int], list[dict]] = field(default_factory=dict)
 
 
 class WorkerProcess:
@@ -153,8 +157,12 @@ class WorkerProcess:
         self.jobs_run += 1
         label = f"{self.name}:{self.pid}"
 
+        paths: dict[tuple[str, int], dict] = {}
+        validations: dict[tuple[str, int], list[dict]] = {}
+
         def end(status: Status, message: str = "") -> Outcome:
-            return Outcome(status, records, message, time.monotonic() - started, label, timings)
+            return Outcome(status, records, message, time.monotonic() - started, label, timings,
+                           paths, validations)
 
         try:
             self._proc.stdin.write((json.dumps(job.to_dict()) + "\n").encode())
@@ -175,6 +183,13 @@ class WorkerProcess:
                 deadline = time.monotonic() + job.wall_limit(grace)
             elif kind == "record":
                 records.append(RunRecord.from_dict(msg["record"]))
+                key = (records[-1].problem, records[-1].run)
+                if "path" in msg:
+                    paths[key] = msg["path"]
+                if "validation" in msg:
+                    validations[key] = msg["validation"]
+                    # re-validation is not planning: it does not eat into the job's wall limit
+                    deadline += sum(v["seconds"] for v in msg["validation"])
             elif kind == "done":
                 timings.update(msg.get("timings", {}))
                 return end(Status.SUCCESS)

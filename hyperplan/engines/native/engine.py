@@ -158,6 +158,7 @@ class NativeEngine(Engine):
     name = "native"
 
     def __init__(self):
+        super().__init__()
         _native.set_log_level(LOG_WARN)
         self._registry = native_registry()
         self._robots: dict[tuple, Any] = {}
@@ -215,7 +216,10 @@ class NativeEngine(Engine):
             planning, pid, job, run, limit, record_costs=convergence))
 
     def _one_run(self, planning, pid: str, job: Job, run: int, limit: float, *, record_costs: bool) -> RunRecord:
-        r = planning.run(limit, job.simplify, job.simplify_time, record_costs)
+        keep = job.paths or job.validate_paths
+        r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
+        if keep and r["raw_path"] is not None and r["status"] == "exact":
+            self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:
             print(f"hyperplan: {job.planner} crashed on {pid}: {r['message']}", file=sys.stderr)
         goal_distance = r["goal_distance"]

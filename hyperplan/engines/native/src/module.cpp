@@ -108,6 +108,16 @@ py::dict toDict(const hp::RunResult& r) {
     d["cost_over_time"] = cot;
     d["checks"] = r.checks;
     d["message"] = r.message;
+    auto rows = [](const std::vector<std::vector<double>>& path) -> py::object {
+        if (path.empty()) return py::none();
+        py::array_t<double> a({static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(path[0].size())});
+        auto o = a.mutable_unchecked<2>();
+        for (std::size_t i = 0; i < path.size(); ++i)
+            for (std::size_t j = 0; j < path[i].size(); ++j) o(i, j) = path[i][j];
+        return std::move(a);
+    };
+    d["raw_path"] = rows(r.raw_path);
+    d["simplified_path"] = rows(r.simplified_path);
     return d;
 }
 
@@ -245,16 +255,19 @@ PYBIND11_MODULE(_native, m) {
              py::arg("velocity"), py::arg("segment_fraction"), py::arg("projection_joints"), py::arg("planner"),
              py::arg("params"), py::arg("projection"), py::arg("speed"))
         .def("run",
-             [](hp::Planning& p, double limit, bool simplify, double simplify_time, bool record_costs) {
+             [](hp::Planning& p, double limit, bool simplify, double simplify_time, bool record_costs,
+                bool keep_path) {
                  hp::RunResult r;
                  {
                      py::gil_scoped_release release;
-                     r = p.run(limit, simplify, simplify_time, record_costs);
+                     r = p.run(limit, simplify, simplify_time, record_costs, keep_path);
                  }
                  return toDict(r);
              },
              py::arg("limit"), py::arg("simplify") = false, py::arg("simplify_time") = 1.0,
-             py::arg("record_costs") = false, "One planning run of at most limit seconds (the GIL is released)")
+             py::arg("record_costs") = false, py::arg("keep_path") = false,
+             "One planning run of at most limit seconds (the GIL is released); keep_path adds the "
+             "waypoints as raw_path / simplified_path ((N, dof) arrays, or None)")
         .def_property_readonly("progress_properties", &hp::Planning::progressProperties)
         .def("param_values", &hp::Planning::paramValues, "The planner's parameters as OMPL reports them");
 }

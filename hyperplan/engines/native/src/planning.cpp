@@ -81,6 +81,15 @@ double pathDuration(og::PathGeometric& path, const std::vector<double>& velocity
     return total;
 }
 
+std::vector<std::vector<double>> waypoints(og::PathGeometric& path, std::size_t dof) {
+    std::vector<std::vector<double>> out;
+    for (const ob::State* s : path.getStates()) {
+        const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        out.emplace_back(v, v + dof);
+    }
+    return out;
+}
+
 }  // namespace
 
 Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& name,
@@ -174,7 +183,7 @@ std::map<std::string, std::string> Planning::paramValues() const {
     return out;
 }
 
-RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs) {
+RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path) {
     RunResult r;
     ss_->clear();
     checks_->store(0);
@@ -264,10 +273,12 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
             const double d = pdef->getSolutionDifference();
             if (std::isfinite(d) && d >= 0) r.goal_distance = d;
         }
+        if (keep_path) r.raw_path = waypoints(path, problem_.lower.size());
         if (r.status == "exact" && simplify) {
             og::PathSimplifier simplifier(ss_->getSpaceInformation());
             simplifier.simplify(path, simplify_time);
             r.simplified_length = path.length();
+            if (keep_path) r.simplified_path = waypoints(path, problem_.lower.size());
         }
         r.duration = pathDuration(path, problem_.velocity);
     }

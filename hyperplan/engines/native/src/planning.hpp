@@ -51,6 +51,9 @@ struct RunResult {
     std::vector<std::pair<double, double>> cost_over_time;
     std::uint64_t checks = 0;
     std::string message;  // what a crash said
+    // waypoints (one row of dof values each), only when run(keep_path=true):
+    // the planner's path, and the simplified one when it was simplified
+    std::vector<std::vector<double>> raw_path, simplified_path;
 };
 
 struct ProblemSpec {
@@ -69,7 +72,8 @@ public:
 
     // record_costs: keep the best cost over time (intermediate-solution
     // callback, and OMPL's "best cost" progress property polled meanwhile)
-    RunResult run(double limit, bool simplify, double simplify_time, bool record_costs);
+    // keep_path: copy the solution's waypoints into the result (raw and simplified)
+    RunResult run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path = false);
 
     std::vector<std::string> progressProperties() const;
     // the planner's parameters as OMPL reports them now
