@@ -14,6 +14,12 @@
     representation: mesh               # mesh | octomap
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
+    validate_paths: true               # re-validate every solution (default false), or
+                                       # {factor: 10}: that many times finer than the motion validator
+
+With ``validate_paths`` every exact solution is re-checked by the other
+engine's collision checker at a finer resolution (:mod:`hyperplan.validation`);
+one found invalid becomes status ``invalid_path`` and counts as unsolved.
 
 Paths are relative to the config file. Every field is checked; unknown keys
 are errors that list the known ones.
@@ -34,7 +40,7 @@ from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor"}
+              "simplify_time", "segment_fraction", "executor", "validate_paths"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
@@ -43,7 +49,7 @@ CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
-                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution"]
+                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths"]
 
 
 @dataclass
@@ -72,6 +78,8 @@ class RunConfig:
     robot: str | None = None
     executor: str = "local"
     scheduler: str | None = None
+    #: re-validation factor (times finer than the motion validator), None when off
+    validate_paths: float | None = None
     raw: dict[str, Any] = field(default_factory=dict)
 
     def fingerprint_dict(self) -> dict[str, Any]:
@@ -90,6 +98,8 @@ class RunConfig:
             "segment_fraction": self.segment_fraction,
             "octomap_resolution": self.octomap_resolution,
             "workers": self.workers,
+            # only when on, so that stores made before this option resume unchanged
+            **({"validate_paths": self.validate_paths} if self.validate_paths else {}),
         }
 
 
@@ -179,6 +189,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise ef.error("scheduler", "missing: the Dask scheduler's address, e.g. tcp://host:8786")
     if executor == "local" and scheduler:
         raise ef.error("scheduler", "is for kind: dask")
+    validate = _validate_paths(f)
     robot = f.str("robot", default=None)
     if robot is not None:
         robot = str((base / robot).resolve())
@@ -191,4 +202,16 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data))
+        robot=robot, executor=executor, scheduler=scheduler, validate_paths=validate, raw=dict(f.data))
+
+
+def _validate_paths(f: Fields) -> float | None:
+    from .validation import DEFAULT_FACTOR
+    value = f.get("validate_paths", False)
+    if isinstance(value, bool):
+        return DEFAULT_FACTOR if value else None
+    if not isinstance(value, dict):
+        raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {value!r}")
+    vf = f.sub("validate_paths")
+    vf.reject_unknown({"factor"})
+    return float(vf.number("factor", default=DEFAULT_FACTOR, low=1))

@@ -69,7 +69,9 @@ def planning_job(cfg: RunConfig, config: dict, budget: float, job_id: str, probl
                        budget=float(budget), mode=cfg.loss.mode, runs=cfg.loss.m or 10,
                        max_runs=cfg.max_runs, engine=cfg.engine, representation=cfg.representation,
                        octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
-                       simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id)
+                       simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id,
+                       validate_paths=cfg.validate_paths is not None,
+                       validation_factor=cfg.validate_paths or 10.0)
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float, problem_ids: list[str]):
@@ -178,8 +180,18 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
             executor.close()
     summary = write_outputs(cfg, store)
     summary["finished"] = opt.finished
+    if cfg.validate_paths is not None:
+        summary["validation"] = validation_counts(store)
     store.close()
     return summary
+
+
+def validation_counts(store) -> dict[str, int]:
+    """Over every stored run: solutions re-validated (exact + invalid_path) and how many were invalid."""
+    from .records import EXACT, INVALID_PATH
+    statuses = [r["status"] for res in store.results() for r in (res.get("records") or [])]
+    invalid = statuses.count(INVALID_PATH)
+    return {"solutions": statuses.count(EXACT) + invalid, "invalid_paths": invalid}
 
 
 def write_outputs(cfg: RunConfig, store) -> dict:

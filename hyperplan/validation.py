@@ -160,20 +160,23 @@ class NativeChecker(StateChecker):
 
 
 def _can_load_here(checker: str) -> bool:
+    """python-fcl anywhere; the native checker only where the native extension is loaded already
+    (loading it elsewhere would keep that process from ever loading the ``ompl`` wheel)."""
     if checker == "fcl":
         return True
     from .engines import loaded_engine
-    return loaded_engine() != "python"
+    return loaded_engine() == "native"
 
 
 class PathValidator:
     """Re-validates paths with one checker kind, in this process when it may load it, else in a child.
 
-    Problems and their checkers are loaded once and kept.
+    Problems and their checkers are loaded once and kept. Call :meth:`close`
+    to end the child process, if one was started.
     """
 
     def __init__(self, checker: str, factor: float = DEFAULT_FACTOR,
-                 segment_fraction: float = DEFAULT_SEGMENT_FRACTION):
+                 segment_fraction: float = DEFAULT_SEGMENT_FRACTION, *, in_process: bool | None = None):
         if checker not in CHECKERS:
             raise ValueError(f"checker: expected one of {CHECKERS}, got {checker!r}")
         if not factor >= 1:
@@ -183,7 +186,8 @@ class PathValidator:
         self.segment_fraction = float(segment_fraction)
         self._checkers: dict[tuple, tuple[Any, StateChecker]] = {}
         self._child: subprocess.Popen | None = None
-        self._local = _can_load_here(checker)
+        # None: decide by what this process has loaded; the child itself passes True
+        self._local = _can_load_here(checker) if in_process is None else in_process
 
     def check(self, problem_file: str, states: np.ndarray, *, representation: str = "mesh",
               resolution: float = 0.02, path: str = "raw") -> Verdict:
@@ -254,7 +258,7 @@ def serve(checker: str, factor: float, segment_fraction: float) -> int:
     """Answer validation requests on stdin (the child side of :class:`PathValidator`)."""
     out = os.fdopen(os.dup(1), "w", buffering=1)
     os.dup2(2, 1)  # whatever the libraries print goes to stderr, not into the replies
-    validator = PathValidator(checker, factor, segment_fraction)
+    validator = PathValidator(checker, factor, segment_fraction, in_process=True)
     for line in sys.stdin:
         if not line.strip():
             continue

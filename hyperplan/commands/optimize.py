@@ -46,6 +46,10 @@ def run(args) -> int:
         return 1
     print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
+    if "validation" in summary:
+        v = summary["validation"]
+        print(f"re-validation ({cfg.validate_paths:g}x finer, the other engine's checker): "
+              f"{v['invalid_paths']} of {v['solutions']} solutions invalid (counted as unsolved)")
     if not args.no_baseline:
         from ..baseline import compare_with_baseline
         cmp = compare_with_baseline(cfg, best["config"])

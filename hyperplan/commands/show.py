@@ -1,4 +1,9 @@
-"""``hyperplan show PROBLEM.yaml --out view.png``: picture of a problem (offscreen, no display)."""
+"""``hyperplan show PROBLEM.yaml --out view.png``: picture of a problem (offscreen, no display).
+
+With ``--path PATH.yaml`` (written by ``hyperplan plan --path``, or a MoveIt
+trajectory) it draws that motion instead: ``.png`` for the end effector's
+trace with ghosted poses, ``.gif`` for an animation.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +11,12 @@ from __future__ import annotations
 def register(sub) -> None:
     p = sub.add_parser("show", help="render a problem's scene with the robot at start and goal to a PNG")
     p.add_argument("problem", metavar="PROBLEM.yaml")
-    p.add_argument("--out", required=True, help="PNG file to write")
+    p.add_argument("--out", required=True, help="PNG file to write (or .gif for an animation of --path)")
+    p.add_argument("--path", default=None, metavar="PATH.yaml",
+                   help="draw this solution path: end-effector trace and ghosted poses (.png) or an animation (.gif)")
+    p.add_argument("--poses", type=int, default=5, help="robot poses drawn along --path in a .png (default 5)")
+    p.add_argument("--frames", type=int, default=48, help="frames of a .gif (default 48)")
+    p.add_argument("--fps", type=int, default=12, help="frames per second of a .gif (default 12)")
     p.add_argument("--width", type=int, default=800, help="pixels (default 800)")
     p.add_argument("--height", type=int, default=600, help="pixels (default 600)")
     p.add_argument("--elev", type=float, default=22.0, help="camera elevation in degrees (default 22)")
@@ -23,6 +33,13 @@ def run(args) -> int:
     from ..problems.render import render_problem
     if args.width < 50 or args.height < 50:
         raise UserError(f"image too small: {args.width}x{args.height}", field="--width/--height")
+    if args.path:
+        from ..problems.motion import render_motion
+        out = render_motion(args.problem, args.path, args.out, width=args.width, height=args.height,
+                            elev=args.elev, azim=args.azim, title=args.title, highlight=tuple(args.highlight),
+                            poses=args.poses, frames=args.frames, fps=args.fps)
+        print(f"wrote {out}")
+        return 0
     out = render_problem(args.problem, args.out, width=args.width, height=args.height, elev=args.elev,
                          azim=args.azim, title=args.title,
                          highlight=tuple(args.highlight))

@@ -44,6 +44,25 @@ def _shade(tris: np.ndarray, rgba) -> np.ndarray:
     return colors
 
 
+def frame_axes(ax, points: np.ndarray, prob, *, elev: float, azim: float | None, title: str | None) -> None:
+    """Cube limits around ``points``, the camera (default: behind the robot's shoulder), labels, title."""
+    pts = points if len(points) else np.zeros((1, 3))
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    centre, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 0.1)
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+        setter(c - half, c + half)
+    ax.set_box_aspect((1, 1, 1))
+    if azim is None:
+        c = np.mean([o.pose[:3, 3] for o in prob.scene.obstacles], axis=0) if prob.scene.obstacles else [1, 0, 0]
+        azim = math.degrees(math.atan2(c[1], c[0])) + 180.0 + 55.0
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.tick_params(labelsize=7)
+    ax.set_title(title or f"{prob.id} ({prob.robot.name})", fontsize=10)
+
+
 def render_problem(path: str | Path, out: str | Path, *, width: int = 800, height: int = 600,
                    elev: float = 22.0, azim: float | None = None, title: str | None = None,
                    highlight: tuple[str, ...] = ()) -> Path:
@@ -97,22 +116,7 @@ def render_problem(path: str | Path, out: str | Path, *, width: int = 800, heigh
     fig = Figure(figsize=(width / dpi, height / dpi), dpi=dpi)
     ax = fig.add_subplot(projection="3d")
     ax.add_collection3d(Poly3DCollection(all_tris, facecolors=all_colors, edgecolors="none"))
-    pts = all_tris.reshape(-1, 3) if len(all_tris) else np.zeros((1, 3))
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    centre, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 0.1)
-    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
-        setter(c - half, c + half)
-    ax.set_box_aspect((1, 1, 1))
-    if azim is None:
-        # look at the scene from behind the robot's shoulder
-        c = np.mean([o.pose[:3, 3] for o in prob.scene.obstacles], axis=0) if prob.scene.obstacles else [1, 0, 0]
-        azim = math.degrees(math.atan2(c[1], c[0])) + 180.0 + 55.0
-    ax.view_init(elev=elev, azim=azim)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_zlabel("z [m]")
-    ax.tick_params(labelsize=7)
-    ax.set_title(title or f"{prob.id} ({prob.robot.name})", fontsize=10)
+    frame_axes(ax, all_tris.reshape(-1, 3), prob, elev=elev, azim=azim, title=title)
     fig.legend(handles=[Patch(color=START_RGBA[:3], label="start"), Patch(color=GOAL_RGBA[:3], label="goal"),
                         Patch(color=SCENE_RGBA[:3], label="scene")], loc="lower center", ncol=3, fontsize=8,
                frameon=False)
