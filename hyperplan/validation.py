@@ -135,10 +135,7 @@ class FclChecker(StateChecker):
         self._checker = RobotModel(problem.robot, problem.other_joints).checker(obstacles, octree)
 
     def first_contact(self, states):
-        for m, q in enumerate(states):
-            if not self._checker.is_valid(q):
-                return m, self._checker.contact(q)
-        return None
+        return self._checker.first_contact_many(states)
 
 
 class NativeChecker(StateChecker):
