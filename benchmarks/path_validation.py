@@ -22,7 +22,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from collections import defaultdict
+from collections import Counter, defaultdict
 from pathlib import Path
 
 import numpy as np
@@ -70,6 +70,7 @@ def main() -> int:
     # counts[(fraction, kind, factor)] = [failed, total]; per class too
     counts: dict[tuple, list[int]] = defaultdict(lambda: [0, 0])
     examples: list[str] = []
+    contacts: dict[tuple, Counter] = defaultdict(Counter)  # (fraction, kind) -> colliding pairs at 10x
     started = time.monotonic()
     try:
         for fraction in fractions:
@@ -88,8 +89,10 @@ def main() -> int:
                                 for key in ((fraction, kind, factor), (fraction, kind, factor, robot, cls)):
                                     counts[key][1] += 1
                                     counts[key][0] += not verdict.valid
-                                if not verdict.valid and factor == 10 and len(examples) < 8:
-                                    examples.append(verdict.describe(planner, pid))
+                                if not verdict.valid and factor == 10:
+                                    contacts[(fraction, kind)][f"{robot}: {verdict.contact}"] += 1
+                                    if len(examples) < 8:
+                                        examples.append(verdict.describe(planner, pid))
                 print(f"  [{time.monotonic() - started:5.0f}s] fraction {fraction:g} {pid}: "
                       f"{counts[(fraction, 'raw', 10)][1]} raw paths so far", flush=True)
     finally:
@@ -113,6 +116,11 @@ def main() -> int:
                 s = counts[(fraction, "simplified", 10, robot, cls)]
                 row.append(f"{cls} {r[0]}/{r[1]} / {s[0]}/{s[1]}")
             print(f"  {fraction:g} {robot}: " + ", ".join(row))
+    print()
+    print("colliding pairs at 10x finer (most frequent):")
+    for (fraction, kind), tally in sorted(contacts.items()):
+        top = ", ".join(f"{pair} ({n})" for pair, n in tally.most_common(8))
+        print(f"  {fraction:g} {kind}: {top}")
     if examples:
         print()
         print("examples:")

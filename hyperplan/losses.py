@@ -24,7 +24,8 @@ so a solution may be reported slightly after the limit; it still counts, and
 clipping keeps the paper's guarantee that a solved problem never has a larger
 loss than ``t`` (``L_q``). Every other status is unsolved. In particular a
 ``crash`` run (the planner failed inside an otherwise working job) is treated
-as *unsolved with unknown d*; ``invalid_start``/``invalid_goal`` likewise.
+as *unsolved with unknown d*; ``invalid_start``/``invalid_goal`` likewise, and
+``invalid_path`` (a solution that failed re-validation, see :mod:`hyperplan.records`).
 Failures of the evaluation itself (the worker died, timed out, ran out of
 memory) are not this module's business: the executor reports them as
 ``CRASHED``/``TIMEOUT``/``MEMOUT`` with loss +inf for the optimizer, and the

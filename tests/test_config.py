@@ -55,3 +55,27 @@ def test_bad_budgets_and_problems(tmp_path):
     p.write_text(BASE.replace("loss: L_q", "loss: {name: L_q, q: 1.5}"))
     with pytest.raises(UserError, match=r"loss.q"):
         load_config(p)
+
+
+def test_validate_paths_reaches_the_planning_jobs(tmp_path):
+    from hyperplan.optimize import planning_job
+    c = load_config(cfg(tmp_path))
+    assert c.validate_paths is None and "validate_paths" not in c.fingerprint_dict()
+    job = planning_job(c, {"planner": "RRTConnect"}, 0.9, "j0")
+    assert not job.validate_paths and not job.paths
+    c = load_config(cfg(tmp_path, "validate_paths: true\n"))
+    job = planning_job(c, {"planner": "RRTConnect"}, 0.9, "j0")
+    assert job.validate_paths and job.validation_factor == 10 and not job.paths  # paths stay in the worker
+    assert c.fingerprint_dict()["validate_paths"] == 10
+    c = load_config(cfg(tmp_path, "validate_paths: {factor: 5}\n"))
+    assert planning_job(c, {"planner": "RRTConnect"}, 0.9, "j0").validation_factor == 5
+
+
+@pytest.mark.parametrize("extra, message", [
+    ("validate_paths: yes please\n", r"c.yaml: validate_paths: expected true, false or \{factor: N\}"),
+    ("validate_paths: {factor: 0.5}\n", r"c.yaml: validate_paths.factor: expected a number >= 1"),
+    ("validate_paths: {step: 2}\n", r"c.yaml: validate_paths: unknown field\(s\) step"),
+])
+def test_bad_validate_paths(tmp_path, extra, message):
+    with pytest.raises(UserError, match=message):
+        load_config(cfg(tmp_path, extra))
