@@ -95,16 +95,6 @@ def path_kind(args, problems) -> str:
     return kind
 
 
-def _engine_of(requested: str) -> str:
-    from ..engines import native_available
-    return ("native" if native_available() else "python") if requested == "auto" else requested
-
-
-def _checker_of(requested: str) -> str:
-    from ..validation import other_checker
-    return other_checker(_engine_of(requested))
-
-
 def _robot(problems, pid: str):
     return next(p.robot for p in problems if p.id == pid)
 
@@ -155,6 +145,7 @@ def _write_paths(args, problems, best_paths: dict[str, list]) -> list[str]:
 
 def run(args) -> int:
     from ..executors.process import WorkerProcess
+    from ..validation import other_checker
     from ..job import Job
     from ..optimizers.base import Status
 
@@ -182,7 +173,7 @@ def run(args) -> int:
         by_problem.setdefault(r.problem, []).append(r)
     summary = {"planner": planner, "params": params, "time_budget": args.time, "status": outcome.status.value,
                "message": outcome.message, "problems": {}}
-    engine_name = _engine_of(args.engine)
+    engine_name = worker.engine_loaded or args.engine
     best_paths = _solution_paths(outcome, problems, planner, engine_name, kind) if want_paths else {}
     for pid, recs in by_problem.items():
         solved = [r for r in recs if r.status == "exact"]
@@ -221,7 +212,7 @@ def run(args) -> int:
                 print(f"  {pid}: not solved ({why})")
             if args.validate:
                 print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "
-                      f"({args.validation_factor:g}x finer, {_checker_of(args.engine)} checker)")
+                      f"({args.validation_factor:g}x finer, {other_checker(engine_name)} checker)")
                 for v in s["invalid"]:
                     print(f"    {planner} on {pid}: {v['path']} path, segment {v['segment']} at "
                           f"{v['fraction']:.3f}: {v['contact']}")

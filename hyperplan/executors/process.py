@@ -62,6 +62,7 @@ class WorkerProcess:
         self._buffer = b""
         self.jobs_run = 0
         self.restarts = 0
+        self.engine_loaded = ""
 
     # -- process lifetime --------------------------------------------------
     def _start(self) -> None:
@@ -83,6 +84,7 @@ class WorkerProcess:
             tail = self.stderr_tail()
             self.kill()
             raise RuntimeError(f"worker {self.name} did not start: {tail or msg}")
+        self.engine_loaded = msg.get("engine", "")  # what "auto" became
 
     def _drain_stderr(self, proc: subprocess.Popen) -> None:
         for line in iter(proc.stderr.readline, b""):
