@@ -217,3 +217,36 @@ def test_batched_fcl_checks_agree_with_one_at_a_time():
     first = next(m for m, q in enumerate(dense) if not checker.is_valid(q))
     assert checker.first_contact_many(dense, chunk=7) == (first, checker.contact(dense[first]))
     assert checker.first_contact_many(dense[:first]) is None
+
+
+def _validating_worker(seconds: float) -> list[str]:
+    """A stand-in worker whose one run took ``seconds`` of re-validation, then 1.5 s more."""
+    import textwrap
+    script = textwrap.dedent(f"""
+        import json, os, sys, time
+        print(json.dumps({{"type": "ready", "pid": os.getpid(), "engine": "fake"}}), flush=True)
+        for line in sys.stdin:
+            job = json.loads(line)
+            print(json.dumps({{"type": "started", "id": job["id"]}}), flush=True)
+            rec = {{"problem": "p", "run": 0, "status": "exact", "time": 0.01, "length": 1.0,
+                   "simplified_length": None, "duration": 1.0, "goal_distance": 0.0,
+                   "cost_over_time": [], "checks": 3}}
+            v = {{"valid": True, "states": 10, "seconds": {seconds!r}, "checker": "fcl", "factor": 10.0,
+                 "segment": None, "fraction": None, "contact": None, "path": "raw"}}
+            print(json.dumps({{"type": "record", "id": job["id"], "record": rec, "validation": [v],
+                              "path": {{"raw": [[0.0], [1.0]]}}}}), flush=True)
+            time.sleep(1.5)
+            print(json.dumps({{"type": "done", "id": job["id"], "timings": {{}}}}), flush=True)
+    """)
+    return [sys.executable, "-c", script]
+
+
+@pytest.mark.parametrize("seconds, status", [(3.0, Status.SUCCESS), (0.0, Status.TIMEOUT)])
+def test_validation_time_extends_the_wall_limit(seconds, status):
+    w = WorkerProcess(command=_validating_worker(seconds))
+    try:
+        out = w.run(Job(problems=["p.yaml"], planner="RRTConnect", budget=0.2, id="j"), grace=0.5)
+    finally:
+        w.close()
+    assert out.status == status  # the wall limit is 0.74 s; the job needs 1.5 s after its record
+    assert out.paths[("p", 0)] == {"raw": [[0.0], [1.0]]} and out.validations[("p", 0)][0]["seconds"] == seconds
