@@ -99,6 +99,7 @@ class Verdict:
     fraction: float | None = None
     contact: str | None = None
     path: str = "raw"
+    state: list[float] | None = None  # the first bad state (joint values), for reproducing it
 
     def describe(self, planner: str, problem: str) -> str:
         if self.valid:
@@ -210,7 +211,8 @@ class PathValidator:
             bad = m is not None
             return Verdict(not bad, len(dense) if not bad else m + 1, time.perf_counter() - started,
                            self.checker, self.factor, int(segment[m]) if bad else None,
-                           float(fraction[m]) if bad else None, contact, path)
+                           float(fraction[m]) if bad else None, contact, path,
+                           [float(v) for v in dense[m]] if bad else None)
 
         out = (dense < robot.lower - LIMIT_TOLERANCE) | (dense > robot.upper + LIMIT_TOLERANCE)
         if out.any():
