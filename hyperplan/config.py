@@ -14,6 +14,12 @@
     representation: mesh               # mesh | octomap
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
+    validate_paths: true               # re-validate every solution (default false), or
+                                       # {factor: 10}: that many times finer than the motion validator
+
+With ``validate_paths`` every exact solution is re-checked by the other
+engine's collision checker at a finer resolution (:mod:`hyperplan.validation`);
+one found invalid becomes status ``invalid_path`` and counts as unsolved.
 
 Paths are relative to the config file. Every field is checked; unknown keys
 are errors that list the known ones. ``run.yaml`` in a run's output directory
@@ -37,11 +43,12 @@ from .errors import UserError
 from .job import DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .space import SearchSpace
+from .validation import DEFAULT_FACTOR
 from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor"}
+              "simplify_time", "segment_fraction", "executor", "validate_paths"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
@@ -52,7 +59,7 @@ RUN_CONFIG = "run.yaml"
 
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
-                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution"]
+                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths"]
 
 
 @dataclass(frozen=True)
@@ -83,6 +90,8 @@ class RunConfig:
     robot: str | None = None
     executor: str = "local"
     scheduler: str | None = None
+    #: re-validation factor (times finer than the motion validator), None when off
+    validate_paths: float | None = None
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -100,6 +109,8 @@ class RunConfig:
             "segment_fraction": self.segment_fraction,
             "octomap_resolution": self.octomap_resolution,
             "workers": self.workers,
+            # only when on, so that stores made before this option resume unchanged
+            **({"validate_paths": self.validate_paths} if self.validate_paths else {}),
         }
 
 
@@ -190,6 +201,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise ef.error("scheduler", "missing: the Dask scheduler's address, e.g. tcp://host:8786")
     if executor == "local" and scheduler:
         raise ef.error("scheduler", "is for kind: dask")
+    validate = _validate_paths(f)
     robot = f.str("robot", default=None)
     if robot is not None:
         robot = str((base / robot).resolve())
@@ -203,7 +215,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler)
+        robot=robot, executor=executor, scheduler=scheduler, validate_paths=validate)
 
 
 def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
@@ -231,6 +243,8 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         out["memory_limit_mb"] = cfg.memory_limit_mb
     if cfg.robot:
         out["robot"] = str(cfg.robot)
+    if cfg.validate_paths is not None:
+        out["validate_paths"] = {"factor": cfg.validate_paths}
     out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
     return out
 
@@ -266,3 +280,14 @@ def load_run(run_dir: str | Path | None, run_config: str | Path | None = None,
         raise UserError(f"no {RUN_CONFIG} (runs from before it was written): pass --run-config "
                         "CONFIG.yaml, the config the run was made with", file=str(run_dir))
     return load_config(path, overrides=overrides)
+
+
+def _validate_paths(f: Fields) -> float | None:
+    value = f.get("validate_paths", False)
+    if isinstance(value, bool):
+        return DEFAULT_FACTOR if value else None
+    if not isinstance(value, dict):
+        raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {value!r}")
+    vf = f.sub("validate_paths")
+    vf.reject_unknown({"factor"})
+    return float(vf.number("factor", default=DEFAULT_FACTOR, low=1))

@@ -22,6 +22,7 @@ from .executors.base import Executor
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
 from .planners import Registry
 from .progress import LiveProgress
+from .records import EXACT, INVALID_PATH
 from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
 from .status import Status
 from .store import open_study
@@ -132,10 +133,19 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
         with progress.live, executor_for(cfg, executor) as ex:
             run_jobs(cfg, ex, next_ask, on_result, store=store, limit=max_evaluations)
         summary = write_outputs(cfg, store)
+        if cfg.validate_paths is not None:
+            summary["validation"] = validation_counts(store)
     finally:
         store.close()
     summary["finished"] = opt.finished
     return summary
+
+
+def validation_counts(store) -> dict[str, int]:
+    """Over every stored run: solutions re-validated (exact + invalid_path) and how many were invalid."""
+    statuses = [r["status"] for res in store.results() for r in (res.get("records") or [])]
+    invalid = statuses.count(INVALID_PATH)
+    return {"solutions": statuses.count(EXACT) + invalid, "invalid_paths": invalid}
 
 
 def write_outputs(cfg: RunConfig, store) -> dict:

@@ -33,7 +33,9 @@ def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_i
                        max_runs=cfg.max_runs if max_runs is None else max_runs,
                        representation=representation or cfg.representation,
                        octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
-                       simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id)
+                       simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id,
+                       validate_paths=cfg.validate_paths is not None,
+                       validation_factor=cfg.validate_paths or 10.0)
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float,

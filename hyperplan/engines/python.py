@@ -155,6 +155,10 @@ class PythonEngine(Engine):
             slice_len = min(slice_len * 2, max(limit / 20, 0.005))
         return status, improvements
 
+    @staticmethod
+    def _states(path, dof: int) -> np.ndarray:
+        return np.array([[s[i] for i in range(dof)] for s in path.getStates()])
+
     def _one_run(self, ss, pdef, prep: Prepared, job: PlanningJob, run: int, limit: float,
                  counter, *, anytime: bool) -> RunRecord:
         ob = self._ob
@@ -186,11 +190,15 @@ class PythonEngine(Engine):
             path = ss.getSolutionPath()
             length = float(path.length())
             goal_distance = 0.0 if kind == EXACT else float(pdef.getSolutionDifference())
+            keep = kind == EXACT and (job.paths or job.validate_paths)
+            raw_states = self._states(path, robot.dof) if keep else None
             if kind == EXACT and job.simplify:
                 simplifier = self._og.PathSimplifier(ss.getSpaceInformation())
                 simplifier.simplify(path, job.simplify_time)
                 simplified = float(path.length())
-            states = np.array([[s[i] for i in range(robot.dof)] for s in path.getStates()])
+            states = self._states(path, robot.dof)
             duration = path_duration(states, robot.velocity_limits)
+            if keep:
+                self.keep_path(prep.problem.id, run, raw_states, states if job.simplify else None)
         return RunRecord(prep.problem.id, run, kind, float(elapsed), length,
                          simplified, duration, goal_distance, tuple(improvements), int(counter[0]))

@@ -44,6 +44,10 @@ class Outcome:
     wall_time: float = 0.0
     worker: str = ""
     timings: dict[str, float] = field(default_factory=dict)
+    #: (problem, run) -> {"raw": states, "simplified": states}, for jobs with ``paths``
+    paths: dict[tuple[str, int], dict] = field(default_factory=dict)
+    #: (problem, run) -> the re-validation verdicts (dicts), for jobs with ``validate_paths``
+    validations: dict[tuple[str, int], list[dict]] = field(default_factory=dict)
 
 
 class Executor(ABC):

@@ -45,6 +45,7 @@ class WorkerProcess:
         self._buffer = b""
         self.jobs_run = 0
         self.restarts = 0
+        self.engine_loaded = ""
 
     # -- process lifetime --------------------------------------------------
     def _start(self) -> None:
@@ -66,6 +67,7 @@ class WorkerProcess:
             tail = self.stderr_tail()
             self.kill()
             raise RuntimeError(f"worker {self.name} did not start: {tail or msg}")
+        self.engine_loaded = msg.get("engine", "")  # what "auto" became
 
     def _drain_stderr(self, proc: subprocess.Popen) -> None:
         for line in iter(proc.stderr.readline, b""):
@@ -149,8 +151,12 @@ class WorkerProcess:
         self.jobs_run += 1
         label = f"{self.name}:{self.pid}"
 
+        paths: dict[tuple[str, int], dict] = {}
+        validations: dict[tuple[str, int], list[dict]] = {}
+
         def end(status: Status, message: str = "") -> Outcome:
-            return Outcome(status, records, message, time.monotonic() - started, label, timings)
+            return Outcome(status, records, message, time.monotonic() - started, label, timings,
+                           paths, validations)
 
         try:
             self._proc.stdin.write((json.dumps(job.to_dict()) + "\n").encode())
@@ -171,6 +177,13 @@ class WorkerProcess:
                 deadline = time.monotonic() + job.wall_limit(grace)
             elif kind == "record":
                 records.append(RunRecord.from_dict(msg["record"]))
+                key = (records[-1].problem, records[-1].run)
+                if "path" in msg:
+                    paths[key] = msg["path"]
+                if "validation" in msg:
+                    validations[key] = msg["validation"]
+                    # re-validation is not planning: it does not eat into the job's wall limit
+                    deadline += sum(v["seconds"] for v in msg["validation"])
             elif kind == "done":
                 timings.update(msg.get("timings", {}))
                 return end(Status.SUCCESS)

@@ -167,7 +167,10 @@ class NativeEngine(Engine):
             planning, prep.problem.id, job, run, limit, record_costs=record_costs), job))
 
     def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *, record_costs: bool) -> RunRecord:
-        r = planning.run(limit, job.simplify, job.simplify_time, record_costs)
+        keep = job.paths or job.validate_paths
+        r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
+        if keep and r["raw_path"] is not None and r["status"] == "exact":
+            self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:
             print(f"hyperplan: {job.planner} crashed on {pid}: {r['message']}", file=sys.stderr)
         goal_distance = r["goal_distance"]
