@@ -1,6 +1,6 @@
 """Default RRTConnect on MotionBenchMaker's Fetch problems: the robot as spheres against the robot as meshes.
 
-    python benchmarks/planning_spheres.py MBM_DIR [--every 5] [--time 10] [--seed 0]
+    python benchmarks/planning_spheres.py MBM_DIR [--every 5] [--time 10]
 
 MBM_DIR holds the sets imported by ``hyperplan problems import-mbm --robot
 fetch --out MBM_DIR`` (one folder per set). Every ``--every``-th problem of
@@ -33,12 +33,11 @@ def main() -> None:
     parser.add_argument("mbm_dir")
     parser.add_argument("--every", type=int, default=5)
     parser.add_argument("--time", type=float, default=10.0)
-    parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
     args = parser.parse_args()
 
     from hyperplan.engines.native import NativeEngine
-    from hyperplan.job import Job
+    from hyperplan.job import PlanningJob
 
     engine = NativeEngine()
     root = Path(args.mbm_dir)
@@ -52,8 +51,8 @@ def main() -> None:
         for k, path in enumerate(files):
             order = models if k % 2 == 0 else models[::-1]
             for m in order:
-                job = Job(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
-                          engine="native", collision=m, seed=args.seed)
+                job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
+                                  collision=m)
                 rec = next(iter(engine.run(job)))
                 per[m].append(rec)
         line = [f"{name:17s} {len(files):3d} problems"]

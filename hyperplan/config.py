@@ -1,4 +1,4 @@
-"""The run config of ``hyperplan optimize``: load, validate, defaults.
+"""The run config of ``hyperplan optimize``: load, validate, defaults, and ``run.yaml``.
 
 ::
 
@@ -15,40 +15,58 @@
     collision: mesh                    # the robot: mesh (exact) | spheres (native engine)
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
+    validate_paths: true               # re-validate every solution (default false), or
+                                       # {factor: 10}: that many times finer than the motion validator
+
+With ``validate_paths`` every exact solution is re-checked by the other
+engine's collision checker at a finer resolution (:mod:`hyperplan.validation`);
+one found invalid becomes status ``invalid_path`` and counts as unsolved.
 
 Paths are relative to the config file. Every field is checked; unknown keys
-are errors that list the known ones.
+are errors that list the known ones. ``run.yaml`` in a run's output directory
+(:func:`write_run_config`) is the same config made self-contained: absolute
+paths, the space inline; evaluate, report and portfolio read it back with
+:func:`load_run`.
 """
 
 from __future__ import annotations
 
 import glob
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import yaml
+
+from .engines import ENGINES
 from .errors import UserError
+from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .space import SearchSpace
+from .validation import DEFAULT_FACTOR
 from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "collision", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor"}
+              "simplify_time", "segment_fraction", "executor", "validate_paths"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
                "bandwidth_factor", "min_bandwidth"}
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
+RUN_CONFIG = "run.yaml"
+
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
-                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution"]
+                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class RunConfig:
+    """A validated run config; change it with ``load_config(path, overrides=...)``."""
+
     file: str
     problems: list[str]
     loss: Loss
@@ -74,7 +92,8 @@ class RunConfig:
     collision: str = "mesh"
     executor: str = "local"
     scheduler: str | None = None
-    raw: dict[str, Any] = field(default_factory=dict)
+    #: re-validation factor (times finer than the motion validator), None when off
+    validate_paths: float | None = None
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -94,6 +113,8 @@ class RunConfig:
             "segment_fraction": self.segment_fraction,
             "octomap_resolution": self.octomap_resolution,
             "workers": self.workers,
+            # only when on, so that stores made before this option resume unchanged
+            **({"validate_paths": self.validate_paths} if self.validate_paths else {}),
         }
 
 
@@ -127,6 +148,7 @@ def _space(value, f: Fields, base: Path) -> SearchSpace:
 
 
 def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
+    """The config file at ``path``; ``overrides`` replace its top-level fields (None values are ignored)."""
     path = Path(path)
     data = load_yaml(path)
     f = Fields(data, path)
@@ -170,11 +192,11 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
     space = _space(f.get("space", "speed.yaml"), f, base)
-    engine = f.str("engine", default="auto", choices=["auto", "python", "native"])
+    engine = f.str("engine", default="auto", choices=list(ENGINES))
     workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
     output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
-    representation = f.str("representation", default="mesh", choices=["mesh", "octomap"])
-    collision = f.str("collision", default="mesh", choices=["mesh", "spheres"])
+    representation = f.str("representation", default="mesh", choices=list(REPRESENTATIONS))
+    collision = f.str("collision", default="mesh", choices=list(COLLISION_MODELS))
     memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
     ef = f.sub("executor", default={})
     ef.reject_unknown({"kind", "scheduler"})
@@ -184,6 +206,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise ef.error("scheduler", "missing: the Dask scheduler's address, e.g. tcp://host:8786")
     if executor == "local" and scheduler:
         raise ef.error("scheduler", "is for kind: dask")
+    validate = _validate_paths(f)
     robot = f.str("robot", default=None)
     if robot is not None:
         robot = str((base / robot).resolve())
@@ -192,8 +215,85 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         eta=int(eta), optimizer=optimizer, seed=int(seed), brackets=brackets, n_configs=n_configs,
         bohb=bohb, space=space, engine=engine, workers=int(workers), output=output,
         representation=representation, memory_limit_mb=memory,
-        octomap_resolution=float(f.number("octomap_resolution", default=0.02, low=0, strict_low=True)),
+        octomap_resolution=float(f.number("octomap_resolution", default=DEFAULT_OCTOMAP_RESOLUTION, low=0,
+                                          strict_low=True)),
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, collision=collision, executor=executor, scheduler=scheduler, raw=dict(f.data))
+        robot=robot, collision=collision, executor=executor, scheduler=scheduler, validate_paths=validate)
+
+
+def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
+    """The run config as a self-contained config file: absolute paths, the space inline."""
+    out: dict[str, Any] = {
+        "problems": [str(Path(p).resolve()) for p in cfg.problems],
+        "loss": dict(cfg.loss.params()),
+        "budgets": {"min": cfg.min_budget, "max": cfg.max_budget, "eta": cfg.eta},
+        "optimizer": {"name": cfg.optimizer, "seed": cfg.seed, **cfg.bohb},
+        "space": cfg.space.to_dict(),
+        "engine": cfg.engine,
+        "workers": cfg.workers,
+        "output": str(Path(cfg.output).resolve()),
+        "representation": cfg.representation,
+        "collision": cfg.collision,
+        "octomap_resolution": cfg.octomap_resolution,
+        "max_runs": cfg.max_runs,
+        "simplify_time": cfg.simplify_time,
+        "segment_fraction": cfg.segment_fraction,
+    }
+    if cfg.brackets is not None:
+        out["optimizer"]["brackets"] = cfg.brackets
+    if cfg.n_configs is not None:
+        out["optimizer"]["n_configs"] = cfg.n_configs
+    if cfg.memory_limit_mb is not None:
+        out["memory_limit_mb"] = cfg.memory_limit_mb
+    if cfg.robot:
+        out["robot"] = str(cfg.robot)
+    if cfg.validate_paths is not None:
+        out["validate_paths"] = {"factor": cfg.validate_paths}
+    out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
+    return out
+
+
+def write_run_config(cfg: RunConfig) -> Path:
+    """Write ``run.yaml`` into the run's output directory, atomically."""
+    out = Path(cfg.output)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / RUN_CONFIG
+    text = (f"# The run config of {cfg.file}, paths made absolute (written by hyperplan optimize).\n"
+            + yaml.safe_dump(run_config_dict(cfg), sort_keys=False))
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+    return path
+
+
+def load_run(run_dir: str | Path | None, run_config: str | Path | None = None,
+             overrides: dict[str, Any] | None = None) -> RunConfig:
+    """The RunConfig of a run directory (its ``run.yaml``, or ``run_config`` when given), with ``overrides``."""
+    overrides = dict(overrides or {})
+    if run_dir is not None:
+        overrides["output"] = str(Path(run_dir).resolve())
+    if run_config is not None:
+        return load_config(run_config, overrides=overrides)
+    if run_dir is None:
+        raise UserError("give a run directory or --run-config")
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise UserError("no such run directory", file=str(run_dir))
+    path = run_dir / RUN_CONFIG
+    if not path.is_file():
+        raise UserError(f"no {RUN_CONFIG} (runs from before it was written): pass --run-config "
+                        "CONFIG.yaml, the config the run was made with", file=str(run_dir))
+    return load_config(path, overrides=overrides)
+
+
+def _validate_paths(f: Fields) -> float | None:
+    value = f.get("validate_paths", False)
+    if isinstance(value, bool):
+        return DEFAULT_FACTOR if value else None
+    if not isinstance(value, dict):
+        raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {value!r}")
+    vf = f.sub("validate_paths")
+    vf.reject_unknown({"factor"})
+    return float(vf.number("factor", default=DEFAULT_FACTOR, low=1))

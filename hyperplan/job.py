@@ -1,4 +1,4 @@
-"""A job: what a worker is asked to do (one planner configuration on some problems)."""
+"""A planning job: what a worker is asked to do (one planner configuration on some problems)."""
 
 from __future__ import annotations
 
@@ -11,10 +11,12 @@ MODES = ("speed", "convergence")
 REPRESENTATIONS = ("mesh", "octomap")
 #: the robot's collision model: its meshes (exact) or spheres covering them (native engine)
 COLLISION_MODELS = ("mesh", "spheres")
+#: voxel size (m) of a scene turned into an OctoMap
+DEFAULT_OCTOMAP_RESOLUTION = 0.02
 
 
 @dataclass
-class Job:
+class PlanningJob:
     """One configuration, one budget, some problems.
 
     ``budget`` is the time t (seconds) per problem. In mode ``speed`` the
@@ -23,6 +25,15 @@ class Job:
     runs of t/runs seconds. ``max_runs`` bounds re-planning on trivial
     problems. ``simplify`` turns on path simplification (needed for D_q);
     its time counts against the budget, as a robot would wait for it.
+    Unknown fields in :meth:`from_dict` are errors.
+
+    ``paths`` asks the worker to send each solved run's waypoints along with
+    its record (they are large, so only when a caller uses them);
+    ``validate_paths`` re-validates every exact solution with the other
+    engine's checker at ``validation_factor`` times the motion validator's
+    resolution (:mod:`hyperplan.validation`) and turns an invalid one into
+    status ``invalid_path``. Validation time is not planning time: it does
+    not count against the budget, and extends the job's wall limit.
     """
 
     problems: list[str]
@@ -32,14 +43,15 @@ class Job:
     mode: str = "speed"
     runs: int = 10
     max_runs: int = 1000
-    seed: int = 0
-    engine: str = "python"
     representation: str = "mesh"
-    octomap_resolution: float = 0.02
+    octomap_resolution: float = DEFAULT_OCTOMAP_RESOLUTION
     collision: str = "mesh"
     simplify: bool = False
     simplify_time: float = 1.0
     segment_fraction: float = 0.005
+    paths: bool = False
+    validate_paths: bool = False
+    validation_factor: float = 10.0
     id: str = ""
 
     def __post_init__(self):
@@ -56,12 +68,14 @@ class Job:
             raise UserError("runs and max_runs must be at least 1")
         if not self.problems:
             raise UserError("a job needs at least one problem")
+        if not (self.validation_factor >= 1):
+            raise UserError(f"validation_factor: expected a number >= 1, got {self.validation_factor!r}")
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "Job":
+    def from_dict(cls, data: dict[str, Any]) -> "PlanningJob":
         known = set(cls.__dataclass_fields__)
         unknown = sorted(set(data) - known)
         if unknown:

@@ -9,11 +9,16 @@ per line:
   (the caller's planning deadline starts here), one ``{"type": "record",
   "id": ..., "record": {...}}`` per planning run as it finishes, then
   ``{"type": "done", "id": ..., "timings": {"load": s, "plan": s}}``;
+  A job with ``paths`` adds ``"path": {"raw": [[...], ...], "simplified": ...}``
+  to the record message of every exact run; a job with ``validate_paths``
+  adds ``"validation": [verdict, ...]`` (see :mod:`hyperplan.validation`;
+  ``seconds`` in each verdict extend the caller's deadline) and sends an
+  invalid solution's record with status ``invalid_path``;
 - ``{"type": "error", "id": ..., "message": ..., "kind": "user"|"memout"|"bug"}``
   when a job cannot run (a bad problem file, an unknown parameter).
 
 The process's file descriptor 1 is pointed at stderr before any engine
-loads, so whatever OMPL prints cannot corrupt the message stream. Loaded
+loads (importing :mod:`hyperplan.engines` loads none; :func:`get_engine` does), so whatever OMPL prints cannot corrupt the message stream. Loaded
 problems stay in memory between jobs: a persistent worker pays for robots,
 meshes and scenes once.
 """
@@ -27,6 +32,11 @@ import resource
 import sys
 import time
 import traceback
+
+from .engines import ENGINES, get_engine
+from .errors import UserError
+from .job import PlanningJob
+from .validation import PathValidator, other_checker
 
 
 def _protocol_stream():
@@ -47,9 +57,6 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         limit = memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
-    from .engines import get_engine
-    from .errors import UserError
-    from .job import Job
 
     try:
         engine = get_engine(engine_name)
@@ -58,6 +65,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         out.flush()
         os._exit(2)
     send({"type": "ready", "pid": os.getpid(), "engine": engine.name})
+    validators: dict = {}
     for line in sys.stdin:
         line = line.strip()
         if not line:
@@ -66,14 +74,20 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         try:
             data = json.loads(line)
             job_id = data.get("id")
-            job = Job.from_dict(data)
+            job = PlanningJob.from_dict(data)
             t0 = time.perf_counter()
+            files = {}
             for path in job.problems:
-                engine.prepare(path, job.representation, job.octomap_resolution, job.collision)
+                prep = engine.prepare(path, job.representation, job.octomap_resolution, job.collision)
+                files[prep.problem.id] = path
             t1 = time.perf_counter()
             send({"type": "started", "id": job_id})
             for record in engine.run(job):
-                send({"type": "record", "id": job_id, "record": record.to_dict()})
+                msg = {"type": "record", "id": job_id}
+                if job.paths or job.validate_paths:
+                    record = _with_path(msg, record, engine, job, files, validators)
+                msg["record"] = record.to_dict()
+                send(msg)
             t2 = time.perf_counter()
             send({"type": "done", "id": job_id, "timings": {"load": t1 - t0, "plan": t2 - t1}})
         except UserError as exc:
@@ -90,9 +104,30 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
     os._exit(0)
 
 
+def _with_path(msg: dict, record, engine, job, files: dict[str, str], validators: dict):
+    """Add the run's path to ``msg`` (when asked) and re-validate it (when asked); returns the record."""
+    kept = engine.take_path(record.problem, record.run)
+    if kept is None:
+        return record
+    paths = {k: v for k, v in kept.items() if v is not None}
+    if job.paths:
+        msg["path"] = {k: [[float(x) for x in row] for row in v] for k, v in paths.items()}
+    if job.validate_paths and record.status == "exact":
+        key = (job.validation_factor, job.segment_fraction)
+        if key not in validators:
+            validators[key] = PathValidator(other_checker(engine.name), *key)
+        verdicts = [validators[key].check(files[record.problem], states, representation=job.representation,
+                                          resolution=job.octomap_resolution, path=kind)
+                    for kind, states in paths.items()]
+        msg["validation"] = [v.to_dict() for v in verdicts]
+        if not all(v.valid for v in verdicts):
+            return record.invalidated()
+    return record
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m hyperplan.worker")
-    parser.add_argument("--engine", default="auto", help="python, native or auto")
+    parser.add_argument("--engine", default="auto", choices=list(ENGINES))
     parser.add_argument("--memory-limit", type=int, default=None, metavar="MB",
                         help="address-space limit of this process")
     args = parser.parse_args(argv)

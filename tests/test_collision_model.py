@@ -2,11 +2,13 @@
 
 import pytest
 
+from hyperplan.benchmark import BenchConfig, bench_run_config
+from hyperplan.cli import main
 from hyperplan.config import load_config
 from hyperplan.errors import UserError
-from hyperplan.evaluate import _job_id
-from hyperplan.job import Job
-from hyperplan.optimize import planning_job
+from hyperplan.evaluate import _job_id, job_representation
+from hyperplan.job import PlanningJob
+from hyperplan.runner import planning_job
 from tests.conftest import ROOT
 from tests.test_config import cfg as config_file
 
@@ -19,7 +21,7 @@ def test_config_carries_the_collision_model_into_jobs(tmp_path):
     assert c.collision == "spheres"
     assert c.fingerprint_dict()["collision"] == "spheres"
     job = planning_job(c, {"planner": "RRTConnect"}, 1.0, "j")
-    assert job.collision == "spheres" and Job.from_dict(job.to_dict()).collision == "spheres"
+    assert job.collision == "spheres" and PlanningJob.from_dict(job.to_dict()).collision == "spheres"
     # the default leaves fingerprints (and so resumable stores) as they were
     assert "collision" not in cfg(tmp_path).fingerprint_dict()
 
@@ -27,10 +29,10 @@ def test_bad_collision_model_is_a_one_line_error(tmp_path):
     with pytest.raises(UserError, match=r"c.yaml: collision: 'voxels' is not one of mesh, spheres"):
         cfg(tmp_path, "collision: voxels\n")
     with pytest.raises(UserError, match="collision: expected one of mesh, spheres"):
-        Job(problems=["p"], planner="RRTConnect", collision="capsules")
+        PlanningJob(problems=["p"], planner="RRTConnect", collision="capsules")
 
 def test_python_engine_refuses_spheres():
-    from hyperplan.engines.python import PythonEngine
+    from hyperplan.engines.python import PythonEngine  # here, so OMPL's wheel loads only when this test runs
     with pytest.raises(UserError, match="needs the native engine"):
         PythonEngine().prepare(str(ROOT / "scenes" / "problems" / "fetch_box.yaml"), collision="spheres")
 
@@ -40,3 +42,20 @@ def test_evaluation_job_ids_name_the_collision_model():
     assert mesh != spheres and "octomap@0.02+spheres" in spheres
     assert _job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml", "mesh") == \
         _job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml")
+    # OMPL log exports name a sphere job's problem after its variant; mesh jobs keep the bare name
+    assert job_representation(spheres) == "octomap@0.02+spheres"
+    assert job_representation(_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml",
+                                      "spheres")) == "mesh+spheres"
+    assert job_representation(mesh) == "octomap@0.02" and job_representation(
+        _job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml")) == ""
+
+def test_benchmark_plans_with_the_collision_model(tmp_path, capsys):
+    rrt = [BenchConfig("RRTConnect", "RRTConnect", {})]
+    bench = bench_run_config(rrt, [str(ROOT / "scenes" / "problems" / "fetch_box.yaml")], time=1.0,
+                             output=tmp_path, engine="native", workers=1, collision="spheres")
+    assert planning_job(bench, {"planner": "RRTConnect"}, 1.0, "j").collision == "spheres"
+    assert bench_run_config(rrt, ["p.yaml"], time=1.0, output=tmp_path, engine="native", workers=1).collision == "mesh"
+    assert main(["benchmark", str(ROOT / "scenes" / "problems" / "fetch_box.yaml"), "--collision", "spheres",
+                 "--engine", "python", "--output", str(tmp_path / "b")]) == 2
+    assert capsys.readouterr().err.strip() == ("hyperplan: error: --collision spheres: needs the native engine "
+                                              "(--engine native), not python")

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
-import math
+from pathlib import Path
+
+from ..baseline import compare_with_baseline, explain_comparison
+from ..config import load_config
+from ..errors import UserError
+from ..optimize import run_optimization
 
 
 def register(sub) -> None:
@@ -20,21 +25,12 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from pathlib import Path
-
-    from ..config import load_config
-    from ..optimize import run_optimization
-    cfg = load_config(args.config)
-    if args.workers is not None:
-        if args.workers < 1:
-            from ..errors import UserError
-            raise UserError(f"--workers: expected at least 1, got {args.workers}")
-        cfg.workers = args.workers
-    if args.output:
-        cfg.output = Path(args.output)
-    if args.dask_scheduler:
-        cfg.executor = "dask"
-        cfg.scheduler = args.dask_scheduler
+    if args.workers is not None and args.workers < 1:
+        raise UserError(f"--workers: expected at least 1, got {args.workers}")
+    cfg = load_config(args.config, overrides={
+        "workers": args.workers,
+        "output": str(Path(args.output).resolve()) if args.output else None,
+        "executor": {"kind": "dask", "scheduler": args.dask_scheduler} if args.dask_scheduler else None})
     print(f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
           f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), "
           f"{'Dask at ' + cfg.scheduler if cfg.executor == 'dask' else f'{cfg.workers} worker(s)'}, "
@@ -46,12 +42,16 @@ def run(args) -> int:
         return 1
     print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
+    if "validation" in summary:
+        v = summary["validation"]
+        print(f"re-validation ({cfg.validate_paths:g}x finer, the other engine's checker): "
+              f"{v['invalid_paths']} of {v['solutions']} solutions invalid (counted as unsolved)")
     if not args.no_baseline:
-        from ..baseline import compare_with_baseline
         cmp = compare_with_baseline(cfg, best["config"])
         print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
         print(f"  best configuration: {cmp['best']:.4g}")
         print(f"  default RRTConnect: {cmp['baseline']:.4g}")
-        if math.isfinite(cmp["best"]) and math.isfinite(cmp["baseline"]) and cmp["best"] > 0:
-            print(f"  baseline / best = {cmp['baseline'] / cmp['best']:.2f}")
+        for line in explain_comparison(cmp["best"], cmp["baseline"], loss_name=cfg.loss.name,
+                                       min_budget=cfg.min_budget, max_budget=cfg.max_budget):
+            print(f"  {line}")
     return 0

@@ -1,7 +1,6 @@
 """One worker subprocess seen from the caller: send a job, collect its outcome, never hang.
 
-A job ends in one of four ways (SMAC-style statuses, each with a documented
-cost in :mod:`hyperplan.executors`): SUCCESS (the worker said ``done``),
+A job ends in one of four ways (the statuses of :mod:`hyperplan.status`): SUCCESS (the worker said ``done``),
 TIMEOUT (still running at the job's wall limit: the worker is killed),
 CRASHED (the worker died, or reported a bug), MEMOUT (the worker ran out of
 its memory limit). Records that arrived before the end are kept either way.
@@ -20,27 +19,15 @@ import subprocess
 import sys
 import threading
 import time
-from dataclasses import dataclass, field
-from typing import Any
-
 from ..errors import UserError
-from ..job import Job
-from ..optimizers.base import Status
+from ..job import PlanningJob
 from ..records import RunRecord
+from ..status import Status
+from .base import Outcome
 
 STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
 _EOF = {"type": "eof"}
 _MEMOUT_MARKERS = ("MemoryError", "std::bad_alloc", "out of memory", "Cannot allocate memory")
-
-
-@dataclass
-class Outcome:
-    status: Status
-    records: list[RunRecord] = field(default_factory=list)
-    message: str = ""
-    wall_time: float = 0.0
-    worker: str = ""
-    timings: dict[str, float] = field(default_factory=dict)
 
 
 class WorkerProcess:
@@ -58,6 +45,7 @@ class WorkerProcess:
         self._buffer = b""
         self.jobs_run = 0
         self.restarts = 0
+        self.engine_loaded = ""
 
     # -- process lifetime --------------------------------------------------
     def _start(self) -> None:
@@ -79,6 +67,7 @@ class WorkerProcess:
             tail = self.stderr_tail()
             self.kill()
             raise RuntimeError(f"worker {self.name} did not start: {tail or msg}")
+        self.engine_loaded = msg.get("engine", "")  # what "auto" became
 
     def _drain_stderr(self, proc: subprocess.Popen) -> None:
         for line in iter(proc.stderr.readline, b""):
@@ -93,6 +82,15 @@ class WorkerProcess:
 
     def alive(self) -> bool:
         return self._proc is not None and self._proc.poll() is None
+
+    def interrupt(self) -> None:
+        """Kill the process group now, from any thread: a job running in :meth:`run` ends CRASHED."""
+        proc = self._proc
+        if proc is not None and proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
 
     def kill(self) -> None:
         if self._proc is None:
@@ -140,7 +138,7 @@ class WorkerProcess:
         return json.loads(line)
 
     # -- jobs -------------------------------------------------------------------
-    def run(self, job: Job, *, grace: float = 5.0) -> Outcome:
+    def run(self, job: PlanningJob, *, grace: float = 5.0) -> Outcome:
         started = time.monotonic()
         if not self.alive():
             if self._proc is not None:
@@ -153,8 +151,12 @@ class WorkerProcess:
         self.jobs_run += 1
         label = f"{self.name}:{self.pid}"
 
+        paths: dict[tuple[str, int], dict] = {}
+        validations: dict[tuple[str, int], list[dict]] = {}
+
         def end(status: Status, message: str = "") -> Outcome:
-            return Outcome(status, records, message, time.monotonic() - started, label, timings)
+            return Outcome(status, records, message, time.monotonic() - started, label, timings,
+                           paths, validations)
 
         try:
             self._proc.stdin.write((json.dumps(job.to_dict()) + "\n").encode())
@@ -175,6 +177,13 @@ class WorkerProcess:
                 deadline = time.monotonic() + job.wall_limit(grace)
             elif kind == "record":
                 records.append(RunRecord.from_dict(msg["record"]))
+                key = (records[-1].problem, records[-1].run)
+                if "path" in msg:
+                    paths[key] = msg["path"]
+                if "validation" in msg:
+                    validations[key] = msg["validation"]
+                    # re-validation is not planning: it does not eat into the job's wall limit
+                    deadline += sum(v["seconds"] for v in msg["validation"])
             elif kind == "done":
                 timings.update(msg.get("timings", {}))
                 return end(Status.SUCCESS)

@@ -79,14 +79,14 @@ def octree(args):
 
 def plan(args):
     from hyperplan.engines.native import NativeEngine
-    from hyperplan.job import Job
+    from hyperplan.job import PlanningJob
 
     engine = NativeEngine()
     out = []
     for job in args["jobs"]:
         job = dict(job)
         job["problems"] = [str(ROOT / p) for p in job["problems"]]
-        out.append([r.to_dict() for r in engine.run(Job(**job))])
+        out.append([r.to_dict() for r in engine.run(PlanningJob(**job))])
     return {"jobs": out}
 
 

@@ -80,7 +80,7 @@ def test_sphere_robot_against_an_octree():
 
 
 def test_planning_on_spheres_box_and_octomap():
-    base = {"planner": "RRTConnect", "budget": 10.0, "max_runs": 1, "engine": "native", "collision": "spheres"}
+    base = {"planner": "RRTConnect", "budget": 10.0, "max_runs": 1, "collision": "spheres"}
     r = probe("plan", {"jobs": [dict(base, problems=["scenes/problems/fetch_box.yaml"]),
                                 dict(base, problems=["scenes/problems/fetch_box.yaml"], representation="octomap")]})
     for records in r["jobs"]:

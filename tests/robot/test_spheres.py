@@ -7,6 +7,7 @@ import pytest
 import trimesh
 
 from hyperplan.errors import UserError
+from hyperplan.geometry import _MESH_CACHE
 from hyperplan.robot import spheres as S
 from hyperplan.robot.description import load_robot
 from hyperplan.robot.links import link_geometries
@@ -118,7 +119,6 @@ def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path):
     assert sorted(cache.glob("*.npz")) == files  # nothing refitted
     # a changed mesh gets a new entry; the others stay
     trimesh.creation.capsule(height=0.25, radius=0.03, count=[12, 12]).export(tmp_path / "lower.stl")
-    from hyperplan.geometry import _MESH_CACHE
     _MESH_CACHE.clear()
     changed = S.robot_spheres(load_robot(tmp_path / "stick.yaml"))
     assert len(list(cache.glob("*.npz"))) == 5

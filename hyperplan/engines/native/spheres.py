@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from ...robot.collision import self_collision_pairs
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.spheres import SphereModel
@@ -22,8 +23,6 @@ def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict
     without it a sphere hit is a collision (faster on colliding states,
     with false collisions).
     """
-    from .engine import self_pairs
-
     values = dict(desc.other_joints)
     values.update(other_joints or {})
     kin = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, values)
@@ -34,7 +33,8 @@ def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict
         centres = s.centres @ const[:3, :3].T + const[:3, 3]
         groups.append({"link": s.link, "anchor": int(anchor), "centres": np.ascontiguousarray(centres, dtype=float),
                        "radii": np.ascontiguousarray(s.radii, dtype=float)})
-    pairs = self_pairs([SimpleNamespace(link=s.link) for s in model.links], desc.allowed_pairs, tree["frame_anchor"])
+    pairs, _ = self_collision_pairs([SimpleNamespace(link=s.link) for s in model.links], desc.allowed_pairs,
+                                    tree["frame_anchor"])
     return {"groups": groups, "self_pairs": pairs, "confirm": bool(confirm)}
 
 
