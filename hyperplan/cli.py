@@ -3,7 +3,9 @@
 Each command lives in its own module under :mod:`hyperplan.commands` with
 ``register(subparsers)`` (adds its parser and sets ``func``) so commands can
 be added without touching this file. A :class:`~hyperplan.errors.UserError`
-prints as one line and exits 2; ``--debug`` shows its traceback too.
+prints as one line and exits 2; a file-system write that failed mid-run
+(:class:`~hyperplan.fsio.StorageError`, or any ``OSError``) prints as one
+line naming the path and exits 4; ``--debug`` shows the traceback too.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import sys
 
 from . import __version__, commands
 from .errors import UserError
+from .fsio import EXIT_STORAGE, StorageError, describe_os_error
 
 
 class _Version(argparse.Action):
@@ -63,6 +66,12 @@ def main(argv: list[str] | None = None) -> int:
             raise
         print(f"hyperplan: error: {exc}", file=sys.stderr)
         return 2
+    except (StorageError, OSError) as exc:
+        if args.debug:
+            raise
+        text = str(exc) if isinstance(exc, StorageError) else describe_os_error(exc)
+        print(f"hyperplan: error: {text}", file=sys.stderr)
+        return EXIT_STORAGE
     except KeyboardInterrupt:
         print("hyperplan: interrupted", file=sys.stderr)
         return 130

@@ -29,6 +29,7 @@ from typing import Any
 
 from .errors import UserError
 from .losses import Loss, get_loss
+from .planner_names import check_planner_names
 from .space import SearchSpace
 from .yamlio import Fields, load_yaml
 
@@ -73,6 +74,7 @@ class RunConfig:
     executor: str = "local"
     scheduler: str | None = None
     raw: dict[str, Any] = field(default_factory=dict)
+    space_file: str | None = None  # where the space came from (None: inline in the config)
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -111,15 +113,23 @@ def _resolve_problems(value, f: Fields, base: Path) -> list[str]:
     return out
 
 
-def _space(value, f: Fields, base: Path) -> SearchSpace:
+def _space(value, f: Fields, base: Path) -> tuple[SearchSpace, str | None]:
+    """The search space and the file it came from (None when inline), its planner names checked."""
     if isinstance(value, dict):
-        return SearchSpace.from_dict(value, file=f.file)
-    if not isinstance(value, str):
+        space, file, field = SearchSpace.from_dict(value, file=f.file), None, "space.parameters.planner.choices"
+    elif not isinstance(value, str):
         raise f.error("space", "expected a space file or an inline mapping")
-    for candidate in (base / value, CONFIGS_DIR / value, CONFIGS_DIR / "spaces" / value):
-        if candidate.is_file():
-            return SearchSpace.load(candidate)
-    raise f.error("space", f"space file {value!r} not found (looked next to the config and in configs/)")
+    else:
+        for candidate in (base / value, CONFIGS_DIR / value, CONFIGS_DIR / "spaces" / value):
+            if candidate.is_file():
+                space, file, field = SearchSpace.load(candidate), str(candidate), "parameters.planner.choices"
+                break
+        else:
+            raise f.error("space", f"space file {value!r} not found (looked next to the config and in configs/)")
+    if "planner" in space.names:
+        check_planner_names(space.parameters[space.names.index("planner")].choices,
+                            file=file or str(f.file), field=field)
+    return space, file
 
 
 def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
@@ -165,7 +175,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
-    space = _space(f.get("space", "speed.yaml"), f, base)
+    space, space_file = _space(f.get("space", "speed.yaml"), f, base)
     engine = f.str("engine", default="auto", choices=["auto", "python", "native"])
     workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
     output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
@@ -191,4 +201,4 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data))
+        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data), space_file=space_file)

@@ -59,6 +59,7 @@ from .baseline import BASELINE
 from .config import CONFIGS_DIR, RunConfig, load_config
 from .config_file import read_planner_config, split_config
 from .errors import UserError
+from .fsio import writable_dir
 from .engines.describe import resolve_engine  # noqa: F401 - re-exported for portfolio
 
 RUN_CONFIG = "run.yaml"
@@ -333,9 +334,11 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
     jobs = plan_jobs(cfg, configs, columns, budget)
 
     store_dir = Path(store_dir) if store_dir is not None else Path(cfg.output) / EVAL_DIR
+    writable_dir(store_dir, "evaluation directory")
     fp = {k: v for k, v in cfg.fingerprint_dict().items() if k in EVAL_FINGERPRINT}
     fp["kind"] = "evaluate"
-    store = open_study(store_dir, fp, None, config_file=str(store_dir), force_new=force_new)
+    store = open_study(store_dir, fp, None, config_file=str(store_dir), force_new=force_new,
+                       holder="evaluate")
     started = time.monotonic()
     try:
         done = {r["job_id"] for r in store.results(include_records=False)}
@@ -387,8 +390,7 @@ def _run_jobs(cfg, store, todo: list[EvalJob], budget: float, executor, say, pla
                 status, loss, per_problem = score(cfg, outcome, budget, [pid])
                 store.log_result(job.job_id, status.value, loss, per_problem,
                                  [r.to_dict() for r in outcome.records], outcome.wall_time, outcome.worker,
-                                 {**outcome.timings, "message": outcome.message} if outcome.message
-                                 else outcome.timings)
+                                 outcome.details())
                 n += 1
                 value = f"{loss:.4g}" if loss is not None else status.value
                 say(f"[{n:4d}/{len(todo)}] {time.monotonic() - t0:6.0f}s  {job.config_name:9s} "

@@ -23,8 +23,11 @@ from .executors.process import Outcome
 from .job import Job as PlanningJob
 from .optimizers import BOHB, Hyperband, RandomSearch, Status
 from .optimizers.base import Job as OptJob
-from .engines.describe import engine_registry
+from .engines.describe import engine_info, engine_registry
+from .executors.process import check_worker_starts
 from .planners import Registry
+from .fsio import writable_dir
+from .problem_check import require_valid
 from .store import open_study
 
 
@@ -32,7 +35,12 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
     space = cfg.space
     if "planner" not in space.names:
         raise UserError("the search space has no 'planner' parameter", file=cfg.file, field="space")
-    space, removed = space.restrict("planner", registry.names())
+    try:
+        space, removed = space.restrict("planner", registry.names())
+    except UserError as exc:
+        raise UserError(f"the {registry.engine} engine has none of this space's planners: {exc.detail}",
+                        file=cfg.space_file or cfg.file,
+                        field="parameters.planner" if cfg.space_file else "space.parameters.planner") from None
     if removed:
         say(f"note: the {registry.engine} engine lacks {', '.join(map(str, removed))}; searching over the rest")
     # every parameter the space can activate must exist for its planner
@@ -69,7 +77,8 @@ def planning_job(cfg: RunConfig, config: dict, budget: float, job_id: str, probl
                        budget=float(budget), mode=cfg.loss.mode, runs=cfg.loss.m or 10,
                        max_runs=cfg.max_runs, engine=cfg.engine, representation=cfg.representation,
                        octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
-                       simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id)
+                       simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id,
+                       seed=cfg.seed)
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float, problem_ids: list[str]):
@@ -130,9 +139,20 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
     registry = engine_registry(cfg.engine)
     space = restricted_space(cfg, registry, say)
     ids = problem_ids(cfg)
-    cfg.output.mkdir(parents=True, exist_ok=True)
-    store = open_study(cfg.output, cfg.fingerprint_dict(), FINGERPRINT_KEYS, config_file=cfg.file,
-                       force_new=force_new)
+    require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written
+    if executor is None and cfg.executor == "local":
+        check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
+    writable_dir(cfg.output)
+    engine = engine_info(cfg.engine)
+    store = open_study(cfg.output, {**cfg.fingerprint_dict(), **engine}, FINGERPRINT_KEYS, config_file=cfg.file,
+                       force_new=force_new, holder="optimize")
+    stored = {k: store.config.get(k) for k in engine}
+    if stored.get("engine_resolved") and stored != engine:
+        store.close()
+        raise UserError(f"the run in {cfg.output} was made with the {stored['engine_resolved']} engine "
+                        f"(OMPL {stored['ompl_version']}), engine {cfg.engine} is now the {engine['engine_resolved']} "
+                        f"engine (OMPL {engine['ompl_version']}): results would mix engines; use a new output "
+                        "directory or --force-new", file=cfg.file, field="engine")
     from .evaluate import write_run_config
     write_run_config(cfg)  # run.yaml (paths absolute): what evaluate, report and portfolio read back
     opt = make_optimizer(cfg, space)
@@ -169,7 +189,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
                 status, loss, per_problem = score(cfg, outcome, job.budget, ids)
                 store.log_result(job.id, status.value, loss, per_problem,
                                  [r.to_dict() for r in outcome.records], outcome.wall_time, outcome.worker,
-                                 {**outcome.timings, "message": outcome.message} if outcome.message else outcome.timings)
+                                 outcome.details())
                 opt.tell(job.id, loss, status)
                 evaluations += 1
                 progress.line(job, status, loss, opt.incumbent())

@@ -28,6 +28,7 @@ from typing import Any
 
 from .config_file import split_config
 from .errors import UserError
+from .fsio import writable_dir
 
 GREY = "#9a9a9a"
 #: planners past this rank in the legend are grey
@@ -63,6 +64,18 @@ def load_results(run_dir: str | Path) -> list[dict[str, Any]]:
         r["time"] = at.get(r["tell_seq"], t0) - t0
         r["planner"] = str(r["config"].get("planner", "?"))
     return rows
+
+
+def engines_used(rows) -> str:
+    """``the native engine (OMPL 1.5.2)``: the engines the evaluations say they ran on."""
+    seen = Counter((r["timings"] or {}).get("engine") and
+                   f"the {r['timings']['engine']} engine (OMPL {r['timings'].get('ompl_version') or '?'})"
+                   for r in rows)
+    named = [k for k in seen if k]
+    if not named:
+        return "an engine not recorded (a store from before engines were recorded)"
+    unknown = seen.get(None, 0) + seen.get("", 0)
+    return " and ".join(named) + (f" ({unknown} evaluations without an engine: no worker started)" if unknown else "")
 
 
 def planner_order(rows) -> list[tuple[str, int]]:
@@ -262,6 +275,7 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     if not rows:
         raise UserError("the run has no finished evaluation yet", file=str(run_dir))
     name = title or run_dir.name
+    writable_dir(out, "report directory")
     fig2 = plot_search(rows, out / "fig2.png", title=f"{name}: sampled configurations", top=top)
     inc = plot_incumbent(rows, out / "incumbent.png", title=f"{name}: incumbent over time")
 
@@ -284,7 +298,7 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
             pass
     md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
            f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
-           "of wall-clock time.", ""]
+           f"of wall-clock time; planned with {engines_used(rows)}.", ""]
     ok = [r for r in rows if r["loss"] is not None]
     if ok:
         largest = max(r["budget"] for r in ok)

@@ -43,6 +43,7 @@ import json
 import math
 import os
 import sqlite3
+import sys
 import threading
 import time
 from numbers import Integral, Real
@@ -50,7 +51,10 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from hyperplan.errors import UserError
+from hyperplan.fsio import StorageError
+from hyperplan.lock import RunLock, lock_path
 from hyperplan.records import RunRecord
+from hyperplan.store_integrity import check_empty_file, check_existing
 
 DB_NAME = "hyperplan.sqlite"
 SCHEMA_VERSION = 1
@@ -238,7 +242,8 @@ def _loads(text: str | None) -> Any:
 # ----------------------------------------------------------------------------- opening
 def open_study(path: str | os.PathLike, config: Mapping[str, Any],
                fingerprint_keys: Sequence[str] | None = None, *,
-               config_file: str | None = None, force_new: bool = False) -> "Store":
+               config_file: str | None = None, force_new: bool = False,
+               holder: str = "run") -> "Store":
     """Create the store at ``path`` (the output directory, or a file: see :func:`db_path`)
     for ``config``,
     or reopen it to resume.
@@ -254,11 +259,30 @@ def open_study(path: str | os.PathLike, config: Mapping[str, Any],
     ``force_new`` moves an existing store aside (to
     ``hyperplan.sqlite.replaced-<timestamp>``, with its -wal/-shm files) and
     starts a new one.
+
+    The returned store holds the directory's :class:`~hyperplan.lock.RunLock`
+    (``holder`` names the command in it) until it is closed: a second writer
+    gets a :class:`UserError` naming the first one's pid and host. An existing
+    store is checked first (:mod:`hyperplan.store_integrity`): an empty,
+    damaged or header-less file is refused, never taken for a new run.
     """
     if not isinstance(config, Mapping):
         raise TypeError("config must be a mapping")
     p = db_path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
+    lock = RunLock(lock_path(p), what=holder).acquire()  # held until Store.close()
+    try:
+        conn = _open_checked(p, config, fingerprint_keys, config_file, force_new)
+    except BaseException:
+        lock.release()
+        raise
+    if lock.stale:
+        print(f"note: {p.parent}: took over the lock of a run that ended without releasing it "
+              f"({lock.stale})", file=sys.stderr)
+    return Store(p, conn, readonly=False, lock=lock)
+
+
+def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> sqlite3.Connection:
     if force_new and p.exists():
         stamp = time.strftime("%Y%m%d-%H%M%S")
         target = p.with_name(f"{p.name}.replaced-{stamp}")
@@ -274,13 +298,17 @@ def open_study(path: str | os.PathLike, config: Mapping[str, Any],
     keys = None if fingerprint_keys is None else [str(k) for k in fingerprint_keys]
     now_cfg = _normalise(config)
     fp = fingerprint_of(now_cfg, keys)
-    if not p.exists():
+    check_empty_file(p)
+    fresh = not p.exists()
+    if fresh:
         _create_empty(p)
     try:
         conn = _connect(p, readonly=False)
     except sqlite3.DatabaseError as err:
         raise UserError(f"cannot open the results store: {err}", file=str(p)) from None
     try:
+        if not fresh:
+            check_existing(conn, p)
         conn.execute("BEGIN IMMEDIATE")
         # executescript() would COMMIT first: run the statements one by one in this transaction
         for stmt in _SCHEMA.split(";"):
@@ -318,7 +346,7 @@ def open_study(path: str | os.PathLike, config: Mapping[str, Any],
             conn.execute("ROLLBACK")
         conn.close()
         raise
-    return Store(p, conn, readonly=False)
+    return conn
 
 
 def _create_empty(p: Path) -> None:
@@ -344,11 +372,16 @@ def open_store(path: str | os.PathLike, *, readonly: bool = True) -> "Store":
     p = db_path(path)
     if not p.is_file():
         raise UserError("no HyperPlan results store here", file=str(p))
+    check_empty_file(p)
     try:
         conn = _connect(p, readonly=readonly)
-        conn.execute("SELECT value FROM meta WHERE key = 'config'").fetchone()
     except sqlite3.DatabaseError as err:
         raise UserError(f"not a HyperPlan results store ({err})", file=str(p)) from None
+    try:
+        check_existing(conn, p)
+    except BaseException:
+        conn.close()
+        raise
     return Store(p, conn, readonly=readonly)
 
 
@@ -356,11 +389,12 @@ def open_store(path: str | os.PathLike, *, readonly: bool = True) -> "Store":
 class Store:
     """An open results store. Use :func:`open_study` or :func:`open_store`."""
 
-    def __init__(self, path: Path, conn: sqlite3.Connection, readonly: bool):
+    def __init__(self, path: Path, conn: sqlite3.Connection, readonly: bool, lock: RunLock | None = None):
         self.path = path
         self.readonly = readonly
         self._conn = conn
         self._lock = threading.RLock()
+        self._run_lock = lock
 
     # -- lifetime ------------------------------------------------------------------
     def close(self) -> None:
@@ -368,6 +402,9 @@ class Store:
             if self._conn is not None:
                 self._conn.close()
                 self._conn = None
+            if self._run_lock is not None:
+                self._run_lock.release()
+                self._run_lock = None
 
     def __enter__(self) -> "Store":
         return self
@@ -386,13 +423,25 @@ class Store:
             raise ValueError("the store is open read-only")
         with self._lock:
             conn = self._db()
-            conn.execute("BEGIN IMMEDIATE")
             try:
-                out = fn(conn)
-            except BaseException:
-                conn.execute("ROLLBACK")
-                raise
-            conn.execute("COMMIT")
+                conn.execute("BEGIN IMMEDIATE")
+                try:
+                    out = fn(conn)
+                except BaseException:
+                    if conn.in_transaction:
+                        conn.execute("ROLLBACK")
+                    raise
+                conn.execute("COMMIT")
+            except sqlite3.OperationalError as err:
+                # disk full, I/O error, read-only file: the transaction is rolled back, the
+                # store keeps everything committed before
+                if conn.in_transaction:
+                    try:
+                        conn.execute("ROLLBACK")
+                    except sqlite3.Error:
+                        pass
+                raise StorageError(self.path, f"cannot write the results store ({err}); everything "
+                                              "stored before is kept, rerun the command to resume") from None
             return out
 
     def _read(self, sql: str, args: Sequence[Any] = ()) -> list[dict[str, Any]]:

@@ -4,7 +4,7 @@ Run as ``python -m hyperplan.worker --engine python``. It reads one JSON job
 per line on stdin and answers on its own copy of stdout, one JSON message
 per line:
 
-- ``{"type": "ready", "pid": ..., "engine": ...}`` once, after start-up;
+- ``{"type": "ready", "pid": ..., "engine": ..., "ompl_version": ...}`` once, after start-up;
 - per job: ``{"type": "started", "id": ...}`` once its problems are loaded
   (the caller's planning deadline starts here), one ``{"type": "record",
   "id": ..., "record": {...}}`` per planning run as it finishes, then
@@ -13,7 +13,9 @@ per line:
   when a job cannot run (a bad problem file, an unknown parameter).
 
 The process's file descriptor 1 is pointed at stderr before any engine
-loads, so whatever OMPL prints cannot corrupt the message stream. Loaded
+loads, so whatever OMPL prints cannot corrupt the message stream. A worker
+started by :class:`~hyperplan.executors.process.WorkerProcess` exits within
+moments of its parent's death (:mod:`hyperplan.lifeline`). Loaded
 problems stay in memory between jobs: a persistent worker pays for robots,
 meshes and scenes once.
 """
@@ -37,6 +39,8 @@ def _protocol_stream():
 
 
 def serve(engine_name: str, memory_limit_mb: int | None) -> int:
+    from .lifeline import watch_parent
+    watch_parent()  # exit within moments of the parent's death
     out = _protocol_stream()
 
     def send(msg: dict) -> None:
@@ -44,6 +48,9 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         out.flush()
 
     if memory_limit_mb:
+        # OpenBLAS (under numpy/scipy) spins forever instead of failing when its per-thread
+        # buffers do not fit under an address-space limit; one thread fails cleanly (MemoryError)
+        os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
         limit = memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
@@ -57,7 +64,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         send({"type": "error", "id": None, "message": str(exc), "kind": "user"})
         out.flush()
         os._exit(2)
-    send({"type": "ready", "pid": os.getpid(), "engine": engine.name})
+    send({"type": "ready", "pid": os.getpid(), "engine": engine.name, "ompl_version": engine.ompl_version})
     for line in sys.stdin:
         line = line.strip()
         if not line:

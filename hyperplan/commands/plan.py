@@ -1,4 +1,11 @@
-"""``hyperplan plan``: run one planner configuration on problems, in a worker process."""
+"""``hyperplan plan``: run one planner configuration on problems, in a worker process.
+
+Exit status: 0 when every problem was planned (solved or not); 1 when the
+planning job itself failed (TIMEOUT, CRASHED, MEMOUT); 2 for bad input (a
+file, an option); 3 when some problems could not be planned because their
+start or goal state is in collision: each is reported with its status
+(``invalid_start``/``invalid_goal``) and reason, the others are planned.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +16,9 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
+
+#: exit status of ``plan`` when some problems were not planned (start or goal in collision)
+EXIT_INVALID_PROBLEMS = 3
 
 
 def register(sub) -> None:
@@ -27,6 +37,9 @@ def register(sub) -> None:
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
     p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
     p.add_argument("--representation", default="mesh", choices=["mesh", "octomap"])
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the planner's random numbers: the same seed plans the same paths "
+                        "(each run is seeded from it, the problem and the run index; default 0)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
@@ -42,26 +55,23 @@ def parse_params(items: list[str]) -> dict[str, str]:
 
 
 def check_problems(paths: list[str]):
-    """Load each problem here, so a bad file or a colliding start fails before any worker starts."""
+    """Load every problem (a bad file is a UserError) and split off those whose start or goal
+    is in collision: ``(plannable problems, invalid ones)``, each invalid one with its reason."""
     from ..problem import load_problem
-    from ..robot.model import RobotModel
-    loaded = []
+    from ..problem_check import ProblemChecker
+    checker = ProblemChecker()
+    valid, invalid = [], []
     for path in paths:
         problem = load_problem(path)
         for note in problem.notes:
             print(f"note: {note}", file=sys.stderr)
-        checker = RobotModel(problem.robot, problem.other_joints).checker(problem.scene.obstacles)
-        for field, q in (("start", problem.start), ("goal", problem.goal)):
-            contact = checker.contact(q)
-            if contact:
-                raise UserError(f"the {field} state is in collision ({contact})", file=path,
-                                field=field if not Path(path).read_text().count("request:") else "request")
-        loaded.append(problem)
-    return loaded
+        bad = checker.check(problem)
+        (invalid if bad else valid).append(bad or problem)
+    return valid, invalid
 
 
 def run(args) -> int:
-    from ..executors.process import WorkerProcess
+    from ..executors.process import Outcome, WorkerProcess
     from ..job import Job
     from ..optimizers.base import Status
 
@@ -72,20 +82,31 @@ def run(args) -> int:
         planner = planner or planner_cfg
     params.update(parse_params(args.param))
     planner = planner or "RRTConnect"
-    problems = check_problems(args.problems)
-    job = Job(problems=[str(p) for p in args.problems], planner=planner, params=params, budget=args.time,
-              mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000, engine=args.engine,
-              representation=args.representation, simplify=args.simplify)
-    worker = WorkerProcess(engine=args.engine)
-    try:
-        outcome = worker.run(job)
-    finally:
-        worker.close()
+    if not args.time > 0:
+        raise UserError(f"--time: expected a positive number of seconds per problem, got {args.time:g}")
+    if args.runs < 1:
+        raise UserError(f"--runs: expected at least 1, got {args.runs}")
+    problems, invalid = check_problems(args.problems)
+    for bad in invalid:
+        print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
+              file=sys.stderr)
+    if problems:
+        job = Job(problems=[p.file for p in problems], planner=planner, params=params, budget=args.time,
+                  mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000, engine=args.engine,
+                  representation=args.representation, simplify=args.simplify, seed=args.seed)
+        worker = WorkerProcess(engine=args.engine)
+        try:
+            outcome = worker.run(job)
+        finally:
+            worker.close()
+    else:
+        outcome = Outcome(Status.SUCCESS, message="no problem could be planned")
     by_problem: dict[str, list] = {p.id: [] for p in problems}
     for r in outcome.records:
         by_problem.setdefault(r.problem, []).append(r)
-    summary = {"planner": planner, "params": params, "time_budget": args.time, "status": outcome.status.value,
-               "message": outcome.message, "problems": {}}
+    summary = {"planner": planner, "params": params, "time_budget": args.time, "seed": args.seed,
+               "status": outcome.status.value, "message": outcome.message, "engine": outcome.engine,
+               "ompl_version": outcome.ompl_version, "problems": {}}
     for pid, recs in by_problem.items():
         solved = [r for r in recs if r.status == "exact"]
         summary["problems"][pid] = {
@@ -96,15 +117,22 @@ def run(args) -> int:
                                   if solved and solved[0].simplified_length is not None else None),
             "records": [r.to_dict() for r in recs],
         }
+    for bad in invalid:
+        summary["problems"][bad.problem.id] = {"status": bad.status, "reason": bad.reason, "file": bad.problem.file,
+                                               "runs": 0, "solved": 0, "time": None, "length": None,
+                                               "simplified_length": None, "records": []}
     first = next(iter(summary["problems"].values()))
     summary.update(solved=first["solved"] > 0, time=first["time"], length=first["length"])
     if args.json:
         print(json.dumps(summary))
     else:
-        print(f"{planner} {params or ''} on {len(problems)} problem(s), t = {args.time:g} s, {outcome.status.value}"
-              + (f": {outcome.message}" if outcome.message else ""))
+        engine = f"{outcome.engine} engine, OMPL {outcome.ompl_version}" if outcome.engine else "no engine started"
+        print(f"{planner} {params or ''} on {len(problems)} problem(s), t = {args.time:g} s, seed {args.seed}, "
+              f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
         for pid, s in summary["problems"].items():
-            if s["solved"]:
+            if "reason" in s:
+                print(f"  {pid}: {s['status']} ({s['reason']})")
+            elif s["solved"]:
                 extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
                 print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {s['time']:.3f} s, "
                       f"length {s['length']:.2f}{extra}")
@@ -112,4 +140,6 @@ def run(args) -> int:
                 last = s["records"][-1] if s["records"] else None
                 why = f"{last['status']}, goal distance {last['goal_distance']}" if last else "no runs"
                 print(f"  {pid}: not solved ({why})")
-    return 0 if outcome.status == Status.SUCCESS else 1
+    if outcome.status != Status.SUCCESS:
+        return 1
+    return EXIT_INVALID_PROBLEMS if invalid else 0

@@ -27,6 +27,8 @@ class Engine(ABC):
     """
 
     name: str = ""
+    #: the OMPL release this engine plans with (recorded with every result)
+    ompl_version: str = ""
 
     @abstractmethod
     def registry(self) -> Registry:

@@ -14,10 +14,9 @@ import sys
 
 
 @functools.lru_cache(maxsize=None)
-def engine_registry(engine: str):
-    """The planners ``engine`` offers, asked of a child process, so the caller loads no engine."""
+def _describe(engine: str) -> dict:
+    """What a child process says about ``engine``: its registry as JSON, and its OMPL version."""
     from ..errors import UserError
-    from ..planners import registry_from_dict
     proc = subprocess.run([sys.executable, "-m", "hyperplan.engines.describe", engine],
                           capture_output=True, text=True, timeout=300)
     lines = [line for line in proc.stdout.splitlines() if line.startswith("{")]
@@ -26,7 +25,19 @@ def engine_registry(engine: str):
     data = json.loads(lines[-1])
     if "error" in data:
         raise UserError(data["error"])
-    return registry_from_dict(data)
+    return data
+
+
+def engine_registry(engine: str):
+    """The planners ``engine`` offers, asked of a child process, so the caller loads no engine."""
+    from ..planners import registry_from_dict
+    return registry_from_dict(_describe(engine))
+
+
+def engine_info(engine: str) -> dict[str, str]:
+    """``{"engine_resolved": "native", "ompl_version": "1.5.2"}``: what ``engine`` plans with here."""
+    data = _describe(engine)
+    return {"engine_resolved": data["engine"], "ompl_version": data.get("ompl_version", "")}
 
 
 def resolve_engine(engine: str) -> str:
@@ -43,7 +54,8 @@ def main() -> None:
     from . import get_engine
     name = sys.argv[1] if len(sys.argv) > 1 else "auto"
     try:
-        data = registry_to_dict(get_engine(name).registry())
+        engine = get_engine(name)
+        data = {**registry_to_dict(engine.registry()), "ompl_version": engine.ompl_version}
     except UserError as exc:
         data = {"error": str(exc)}
     sys.stdout.write(json.dumps(data) + "\n")

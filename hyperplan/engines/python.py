@@ -20,6 +20,7 @@ from ..problem import Problem, load_problem
 from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
                        RunRecord)
 from ..robot.model import RobotModel
+from ..seeding import run_seed
 from .base import Engine, invalid_records, invalid_status, schedule_runs
 
 
@@ -51,7 +52,9 @@ class PythonEngine(Engine):
     name = "python"
 
     def __init__(self):
+        from importlib.metadata import version
         from ompl import base as ob, geometric as og, util as ou
+        self.ompl_version = version("ompl")  # the wheel is versioned as the OMPL release it binds
         self._ob, self._og, self._ou = ob, og, ou
         ou.setLogLevel(ou.LogLevel.LOG_WARN)
         self._registry = python_registry()
@@ -60,6 +63,15 @@ class PythonEngine(Engine):
 
     def registry(self) -> Registry:
         return self._registry
+
+    def _seed(self, seed: int) -> None:
+        """Reseed OMPL's seed generator, without its 'generation already started' error message."""
+        ou = self._ou
+        ou.setLogLevel(ou.LogLevel.LOG_NONE)
+        try:
+            ou.RNG.setSeed(seed)
+        finally:
+            ou.setLogLevel(ou.LogLevel.LOG_WARN)
 
     # -- problems -----------------------------------------------------------
     def prepare(self, path: str, representation: str = "mesh", resolution: float = 0.02) -> Prepared:
@@ -148,10 +160,15 @@ class PythonEngine(Engine):
         if invalid:
             yield from invalid_records(prep.problem.id, invalid, job)
             return
-        ss, _planner, counter, _keep = self._setup(prep, job, spec, params)
-        pdef = ss.getProblemDefinition()
-        yield from schedule_runs(job, lambda run, limit, convergence: self._one_run(
-            ss, pdef, prep, job, run, limit, counter, anytime=convergence and spec.optimizing))
+
+        def one_run(run: int, limit: float, convergence: bool) -> RunRecord:
+            # a fresh planner after reseeding OMPL: the run draws the same numbers whenever it is re-run
+            self._seed(run_seed(job.seed, job.id, prep.problem.id, run))
+            ss, _planner, counter, _keep = self._setup(prep, job, spec, params)
+            return self._one_run(ss, ss.getProblemDefinition(), prep, job, run, limit, counter,
+                                 anytime=convergence and spec.optimizing)
+
+        yield from schedule_runs(job, one_run)
 
     def _solve_anytime(self, ss, limit: float) -> tuple[object, list[tuple[float, float]]]:
         """Solve in growing slices, reading the best cost between them.

@@ -29,6 +29,7 @@ from ..optimizers.base import Status
 from ..records import RunRecord
 
 STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
+START_ATTEMPTS = 3     # a worker that fails to start is tried this often, then the job is CRASHED/MEMOUT
 _EOF = {"type": "eof"}
 _MEMOUT_MARKERS = ("MemoryError", "std::bad_alloc", "out of memory", "Cannot allocate memory")
 
@@ -41,6 +42,25 @@ class Outcome:
     wall_time: float = 0.0
     worker: str = ""
     timings: dict[str, float] = field(default_factory=dict)
+    engine: str = ""          # the engine the worker resolved (native or python); "" if none started
+    ompl_version: str = ""
+
+    def details(self) -> dict[str, Any]:
+        """What the store keeps beside the records: timings, message, engine and OMPL version."""
+        out: dict[str, Any] = dict(self.timings)
+        if self.message:
+            out["message"] = self.message
+        if self.engine:
+            out.update(engine=self.engine, ompl_version=self.ompl_version)
+        return out
+
+
+class StartFailure(Exception):
+    """A worker process did not get to ``ready``; ``memout`` when it ran out of memory doing so."""
+
+    def __init__(self, message: str, memout: bool):
+        super().__init__(message)
+        self.memout = memout
 
 
 class WorkerProcess:
@@ -58,16 +78,29 @@ class WorkerProcess:
         self._buffer = b""
         self.jobs_run = 0
         self.restarts = 0
+        self.engine_name = ""
+        self.ompl_version = ""
+        self._lifeline = None
 
     # -- process lifetime --------------------------------------------------
     def _start(self) -> None:
+        """Start the process and wait for ``ready``; StartFailure if it never gets there."""
+        from ..lifeline import Lifeline
         cmd = self._command or [sys.executable, "-m", "hyperplan.worker", "--engine", self.engine]
         if self.memory_limit_mb and not self._command:
             cmd += ["--memory-limit", str(self.memory_limit_mb)]
-        env = dict(os.environ, **(self._env or {}))
+        lifeline = Lifeline()
+        env = dict(os.environ, **(self._env or {}), **lifeline.env())
         env.setdefault("PYTHONUNBUFFERED", "1")
-        self._proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                      stderr=subprocess.PIPE, env=env, start_new_session=True)
+        try:
+            self._proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                          stderr=subprocess.PIPE, env=env, start_new_session=True,
+                                          pass_fds=(lifeline.child_fd,))
+        except OSError as exc:
+            lifeline.close()
+            raise StartFailure(f"worker {self.name} could not be started: {exc}", memout=exc.errno == 12) from None
+        lifeline.started()
+        self._lifeline = lifeline
         self._buffer = b""
         self._stderr_tail.clear()
         threading.Thread(target=self._drain_stderr, args=(self._proc,), daemon=True).start()
@@ -76,9 +109,34 @@ class WorkerProcess:
             self.kill()
             raise UserError(msg["message"])
         if msg is None or msg is _EOF or msg.get("type") != "ready":
+            try:
+                code = self._proc.wait(timeout=2) if msg is _EOF else self._proc.poll()
+            except subprocess.TimeoutExpired:
+                code = None
+            time.sleep(0.05)  # let the stderr thread catch the last lines
             tail = self.stderr_tail()
             self.kill()
-            raise RuntimeError(f"worker {self.name} did not start: {tail or msg}")
+            what = (f"no ready message within {STARTUP_LIMIT:g} s" if msg is None
+                    else "exited" + (f" by signal {-code}" if code is not None and code < 0
+                                     else f" with exit code {code}" if code is not None else ""))
+            memout = (isinstance(msg, dict) and msg.get("kind") == "memout") or \
+                any(marker in tail for marker in _MEMOUT_MARKERS)
+            raise StartFailure(f"worker {self.name} did not start ({what}){': ' + tail if tail else ''}", memout)
+        self.engine_name = str(msg.get("engine", ""))
+        self.ompl_version = str(msg.get("ompl_version", ""))
+
+    def _start_retrying(self) -> StartFailure | None:
+        """Start, retrying a failed start up to START_ATTEMPTS times; the last failure, or None."""
+        failure = None
+        for attempt in range(START_ATTEMPTS):
+            try:
+                self._start()
+                return None
+            except StartFailure as exc:
+                failure = exc
+                print(f"hyperplan: {exc} (attempt {attempt + 1} of {START_ATTEMPTS})", file=sys.stderr)
+                time.sleep(0.2 * (attempt + 1))
+        return failure
 
     def _drain_stderr(self, proc: subprocess.Popen) -> None:
         for line in iter(proc.stderr.readline, b""):
@@ -109,6 +167,9 @@ class WorkerProcess:
             except OSError:
                 pass
         self._proc = None
+        if self._lifeline is not None:
+            self._lifeline.close()
+            self._lifeline = None
 
     def close(self) -> None:
         if self.alive():
@@ -147,14 +208,20 @@ class WorkerProcess:
                 self.kill()
             if self.jobs_run:
                 self.restarts += 1
-            self._start()
+            failure = self._start_retrying()
+            if failure is not None:
+                self.jobs_run += 1
+                return Outcome(Status.MEMOUT if failure.memout else Status.CRASHED, [],
+                               f"{failure} (tried {START_ATTEMPTS} times)", time.monotonic() - started,
+                               f"{self.name}:-")
         records: list[RunRecord] = []
         timings: dict[str, float] = {}
         self.jobs_run += 1
         label = f"{self.name}:{self.pid}"
 
         def end(status: Status, message: str = "") -> Outcome:
-            return Outcome(status, records, message, time.monotonic() - started, label, timings)
+            return Outcome(status, records, message, time.monotonic() - started, label, timings,
+                           self.engine_name, self.ompl_version)
 
         try:
             self._proc.stdin.write((json.dumps(job.to_dict()) + "\n").encode())
@@ -196,3 +263,22 @@ class WorkerProcess:
             return end(Status.MEMOUT, f"{what} (out of memory): {tail}")
         sig = f" by signal {-code}" if code is not None and code < 0 else f" with exit code {code}"
         return end(Status.CRASHED, f"{what}{sig}: {tail}" if tail else f"{what}{sig}")
+
+
+def check_worker_starts(engine: str, memory_limit_mb: int | None, *, file: str | None = None) -> None:
+    """Start one worker with ``memory_limit_mb`` and stop it; a limit too small to start any
+    worker is a UserError naming the config's ``memory_limit_mb`` (before a run writes anything)."""
+    if not memory_limit_mb:
+        return
+    worker = WorkerProcess(engine, memory_limit_mb, name="probe")
+    try:
+        worker._start()
+    except StartFailure as exc:
+        if exc.memout:
+            raise UserError(f"{memory_limit_mb} MB is too small to start a worker of the {engine} engine "
+                            f"({exc}); raise it (a worker needs about 400-512 MB just to start, more to plan) "
+                            "or remove the limit", file=file, field="memory_limit_mb") from None
+        raise UserError(f"a worker does not start with this limit: {exc}", file=file,
+                        field="memory_limit_mb") from None
+    finally:
+        worker.close()

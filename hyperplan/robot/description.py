@@ -144,6 +144,10 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
     name = f.str("name")
     urdf_path = _expand(f.str("urdf"), base)
     srdf_path = _expand(f.str("srdf"), base) if f.has("srdf") else None
+    for key, p in (("urdf", urdf_path), ("srdf", srdf_path)):
+        if p is not None and not p.is_file():
+            raise f.error(key, f"file {p} not found" + (" (run `hyperplan fetch-models` for the model cache)"
+                                                      if "{models}" in f.str(key) else ""))
     urdf = load_urdf(urdf_path)
     joints = urdf_joints(urdf)
     by_name = {j.name: j for j in joints}
@@ -152,11 +156,14 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
 
     groups, srdf_pairs = read_srdf(srdf_path) if srdf_path else ({}, set())
     group = f.str("group", default=None)
+    if group is not None:
+        if srdf_path is None:
+            raise f.error("group", f"{group!r} names an SRDF group, but the robot has no srdf")
+        if group not in groups:
+            raise f.error("group", f"{group!r} is not a group of {srdf_path}; groups: {', '.join(groups) or 'none'}")
     if f.has("joints"):
         active = f.strings("joints")
     elif group:
-        if group not in groups:
-            raise f.error("group", f"{group!r} is not a group of {srdf_path}; groups: {', '.join(groups) or 'none'}")
         active = groups[group]
     else:
         raise f.error("joints", "missing: list the planned joints or name an SRDF group")
@@ -169,11 +176,12 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         raise f.error("joints", "a joint is listed twice")
 
     continuous_names = set(f.strings("continuous", default=[]) or [])
-    for jn in continuous_names:
+    urdf_by_name = {j.name: j for j in urdf.robot.joints}
+    for jn in sorted(continuous_names):
         if jn not in active:
             raise f.error("continuous", f"{jn!r} is not one of the planned joints")
+        _check_continuous(urdf_by_name[jn], f)
     lower, upper, cont, vel = [], [], [], []
-    urdf_by_name = {j.name: j for j in urdf.robot.joints}
     given_vel = f.get("velocity_limits") or {}
     if not isinstance(given_vel, dict):
         raise f.error("velocity_limits", "expected a mapping joint -> rad/s or m/s")
@@ -248,6 +256,28 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
         other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
         allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root)
+
+
+#: how far short of a full turn a revolute joint's limits may be and still be treated as continuous
+FULL_TURN_TOLERANCE = 1e-3
+
+
+def _check_continuous(joint, f: Fields) -> None:
+    """A joint listed under ``continuous`` must turn without limits: a URDF continuous joint, or a
+    revolute one whose limits span a full turn (URDFs often clip those at +-3.14159). Anything else
+    planned as continuous would give paths through its limits."""
+    if joint.type == "continuous":
+        return
+    if joint.type != "revolute":
+        raise f.error("continuous", f"{joint.name!r} is a {joint.type} joint; only revolute joints can be continuous")
+    lim = joint.limit
+    if lim is None or lim.lower is None or lim.upper is None:
+        return
+    span = float(lim.upper) - float(lim.lower)
+    if span < 2 * math.pi - FULL_TURN_TOLERANCE:
+        raise f.error("continuous", f"{joint.name!r} is limited to [{float(lim.lower):.6g}, {float(lim.upper):.6g}] "
+                                    f"in the URDF (less than a full turn); planning it as continuous would give "
+                                    "paths that break its limits")
 
 
 def _pairs_from_list(value, f: Fields, key: str) -> set[frozenset[str]]:

@@ -34,6 +34,7 @@ from ...records import RunRecord
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.links import LinkGeometry, link_geometries
+from ...seeding import run_seed
 from ..base import Engine, invalid_records, invalid_status, schedule_runs
 from . import _native
 
@@ -156,6 +157,7 @@ class NativePrepared:
 
 class NativeEngine(Engine):
     name = "native"
+    ompl_version = _native.OMPL_VERSION
 
     def __init__(self):
         _native.set_log_level(LOG_WARN)
@@ -210,9 +212,14 @@ class NativeEngine(Engine):
         if invalid:
             yield from invalid_records(pid, invalid, job)
             return
-        planning = self._planning(prep, job, spec, params)
-        yield from schedule_runs(job, lambda run, limit, convergence: self._one_run(
-            planning, pid, job, run, limit, record_costs=convergence))
+
+        def one_run(run: int, limit: float, convergence: bool) -> RunRecord:
+            # a fresh planner after reseeding OMPL: the run draws the same numbers whenever it is re-run
+            _native.set_seed(run_seed(job.seed, job.id, pid, run))
+            planning = self._planning(prep, job, spec, params)
+            return self._one_run(planning, pid, job, run, limit, record_costs=convergence)
+
+        yield from schedule_runs(job, one_run)
 
     def _one_run(self, planning, pid: str, job: Job, run: int, limit: float, *, record_costs: bool) -> RunRecord:
         r = planning.run(limit, job.simplify, job.simplify_time, record_costs)

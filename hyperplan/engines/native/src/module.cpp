@@ -5,6 +5,7 @@
 
 #include <ompl/config.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "planning.hpp"
 #include "world.hpp"
@@ -120,6 +121,15 @@ PYBIND11_MODULE(_native, m) {
 
     m.def("set_log_level", [](int level) { ompl::msg::setLogLevel(static_cast<ompl::msg::LogLevel>(level)); },
           "OMPL's console level: 0 dev2, 1 dev1, 2 debug, 3 info, 4 warn, 5 error, 6 none");
+    // RNG::setSeed reseeds the generator of the seeds that every RNG made afterwards takes (a
+    // planner's own RNG, its samplers, the path simplifier's). After the first RNG exists OMPL
+    // logs an error (RNGs made before keep their streams); callers make the planner anew after it.
+    m.def("set_seed", [](std::uint32_t seed) {
+        const auto level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(level);
+    }, "seed OMPL's seed generator (nonzero): RNGs made afterwards draw reproducible numbers");
     m.def("planner_names", &hp::plannerNames);
     m.def("planner_info", [](const std::string& name) {
         const auto info = hp::plannerInfo(name);

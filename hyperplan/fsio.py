@@ -1,0 +1,83 @@
+"""File-system faults as one-line errors: check a directory before a run writes into it.
+
+A run, an evaluation or a report checks its output directory up front with
+:func:`writable_dir` (it creates the directory and writes, syncs and removes
+a probe file), so a path that cannot be used (under ``/proc``, on a
+read-only file system, an existing file, no permission) is a
+:class:`~hyperplan.errors.UserError` naming the path before anything is
+computed: exit status 2.
+
+A write that fails later, mid-run (the disk fills up, an I/O error), is a
+:class:`StorageError`: the CLI prints it as one line naming the path and
+exits with :data:`EXIT_STORAGE`. Every result committed before it stays in
+the store (each is its own SQLite transaction), so the same command resumes
+once the cause is fixed.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from .errors import UserError
+
+#: exit status of a write that failed mid-run (disk full, I/O error)
+EXIT_STORAGE = 4
+
+
+class StorageError(Exception):
+    """A write to ``path`` failed after the run started (not the user's input)."""
+
+    def __init__(self, path: str | os.PathLike, what: str):
+        self.path = str(path)
+        super().__init__(f"{self.path}: {what}")
+
+
+def _reason(exc: OSError) -> str:
+    return exc.strerror or str(exc)
+
+
+def writable_dir(path: str | os.PathLike, what: str = "output directory", *,
+                 file: str | None = None, field: str | None = None) -> Path:
+    """``path`` created if needed and proven writable, or a UserError naming it.
+
+    ``file``/``field`` name where the path came from (a config file and its
+    field); without them the message names the path itself.
+    """
+    p = Path(path)
+
+    def fail(problem: str) -> UserError:
+        if file:
+            return UserError(f"{what} {p}: {problem}", file=file, field=field)
+        return UserError(f"{what}: {problem}", file=str(p))
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:
+        raise fail("cannot create the directory: a file is in the way") from None
+    except OSError as exc:
+        raise fail(f"cannot create the directory: {_reason(exc)}") from None
+    if not p.is_dir():
+        raise fail("not a directory")
+    probe = p / f".hyperplan-write-test-{os.getpid()}"
+    try:
+        fd = os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+        try:
+            os.write(fd, b"x")
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        try:
+            probe.unlink()
+        except OSError:
+            pass
+        raise fail(f"cannot write into it: {_reason(exc)}") from None
+    return p
+
+
+def describe_os_error(exc: OSError) -> str:
+    """``<path>: <what failed>`` for an OSError that escaped (the CLI's last resort)."""
+    paths = [x for x in (exc.filename, exc.filename2) if x]
+    reason = _reason(exc)
+    return f"{' -> '.join(map(str, paths))}: {reason}" if paths else reason

@@ -1,0 +1,78 @@
+"""Can a problem be planned at all? Start and goal checked before any planning job.
+
+One check for every command: ``plan`` reports each invalid problem and plans
+the rest, ``optimize`` refuses to start (a problem nobody can solve would
+spend the whole budget at the worst loss). Joint limits are checked when the
+problem file is read (:func:`hyperplan.problem.load_problem`); this adds the
+collision check of the start and goal states with the same checker the
+Python engine plans with (self-collision and the scene).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import UserError
+from .problem import Problem, load_problem
+from .records import INVALID_GOAL, INVALID_START
+
+
+@dataclass(frozen=True)
+class Invalid:
+    """Why a problem cannot be planned: ``status`` is ``invalid_start`` or ``invalid_goal``."""
+
+    problem: Problem
+    status: str
+    field: str
+    reason: str
+
+    def error(self) -> UserError:
+        return UserError(self.reason, file=self.problem.file, field=self.field)
+
+
+class ProblemChecker:
+    """Checks problems, building one collision model per robot (and held joints)."""
+
+    def __init__(self):
+        self._models: dict[tuple, object] = {}
+
+    def _checker(self, problem: Problem):
+        from .robot.model import RobotModel
+        key = (str(problem.robot.file), tuple(sorted(problem.other_joints.items())))
+        if key not in self._models:
+            self._models[key] = RobotModel(problem.robot, problem.other_joints)
+        return self._models[key].checker(problem.scene.obstacles)
+
+    def check(self, problem: Problem) -> Invalid | None:
+        """None when start and goal are collision-free, else the first problem found."""
+        checker = self._checker(problem)
+        is_request = "request" in _top_keys(problem.file)
+        for status, name, q in ((INVALID_START, "start", problem.start), (INVALID_GOAL, "goal", problem.goal)):
+            contact = checker.contact(q)
+            if contact:
+                return Invalid(problem, status, "request" if is_request else name,
+                               f"the {name} state is in collision ({contact})")
+        return None
+
+
+def _top_keys(path: str) -> set[str]:
+    import yaml
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError):
+        return set()
+    return set(data) if isinstance(data, dict) else set()
+
+
+def require_valid(paths: list[str]) -> list[Problem]:
+    """Load and check every problem; the first invalid one is a UserError naming its file."""
+    checker = ProblemChecker()
+    problems = []
+    for path in paths:
+        problem = load_problem(path)
+        invalid = checker.check(problem)
+        if invalid:
+            raise invalid.error()
+        problems.append(problem)
+    return problems
