@@ -67,7 +67,7 @@ EVAL_STATUSES = (SUCCESS, CRASHED, TIMEOUT, MEMOUT)
 
 #: Fixed CSV columns, before the parameters and the per-problem losses.
 CSV_FIXED = ("job_id", "iteration", "bracket", "rung", "budget", "status", "loss",
-             "wall_time", "worker")
+             "wall_time", "worker", "engine", "ompl_version")
 
 _SCHEMA = f"""
 CREATE TABLE IF NOT EXISTS meta (
@@ -629,7 +629,7 @@ class Store:
         """Write all finished evaluations to ``path``, one row each; returns the row count.
 
         Columns: job_id, iteration, bracket, rung, budget, status, loss,
-        wall_time, worker; then every configuration parameter (the union over
+        wall_time, worker, engine, ompl_version (blank when no worker started); then every configuration parameter (the union over
         all configurations, in order of first appearance; nested dicts as
         dotted names; a parameter named like a fixed column becomes
         ``config.<name>``), blank where inactive; then ``loss[<problem>]`` for
@@ -640,6 +640,8 @@ class Store:
         problems: dict[str, None] = {}
         flat_rows = []
         for r in rows:
+            for key in ("engine", "ompl_version"):  # what the worker said it planned with
+                r[key] = (r["timings"] or {}).get(key)
             flat = _flatten(r["config"])
             flat_rows.append(flat)
             for k in flat:

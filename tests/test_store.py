@@ -183,7 +183,7 @@ def test_csv_columns_for_conditional_parameters(store, tmp_path):
         header = reader.fieldnames
         rows = list(reader)
     assert header == ["job_id", "iteration", "bracket", "rung", "budget", "status", "loss",
-                      "wall_time", "worker", "planner", "max_nearest_neighbors", "range",
+                      "wall_time", "worker", "engine", "ompl_version", "planner", "max_nearest_neighbors", "range",
                       "goal_bias", "intermediate_states", "projection", "loss[p1]", "loss[p2]"]
     assert rows[0]["max_nearest_neighbors"] == "5" and rows[0]["range"] == ""
     assert rows[1]["range"] == "10.5" and rows[1]["intermediate_states"] == "true"
