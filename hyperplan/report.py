@@ -21,7 +21,6 @@ made one, and the portfolio if ``hyperplan portfolio`` has).
 from __future__ import annotations
 
 import html
-import sqlite3
 from collections import Counter
 from pathlib import Path
 from typing import Any
@@ -47,18 +46,11 @@ def _matplotlib():
 
 def load_results(run_dir: str | Path) -> list[dict[str, Any]]:
     """The run's evaluations (without run records), each with ``time``: seconds since the run's first ask."""
-    from .store import db_path, open_store
+    from .store import open_store
     run_dir = Path(run_dir)
     with open_store(run_dir) as store:
         rows = store.results(include_records=False)
-    # the event times are not part of Store's API; read them from the same file, read-only
-    path = db_path(run_dir)
-    uri = "file:" + str(path.resolve()).replace("?", "%3f").replace("#", "%23") + "?mode=ro"
-    conn = sqlite3.connect(uri, uri=True)
-    try:
-        at = dict(conn.execute("SELECT seq, at FROM events").fetchall())
-    finally:
-        conn.close()
+        at = store.event_times()
     t0 = min(at.values()) if at else 0.0
     for r in rows:
         r["time"] = at.get(r["tell_seq"], t0) - t0
@@ -271,11 +263,11 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     from .evaluate import EVAL_DIR, describe_config
     run_dir = Path(run_dir)
     out = Path(out_dir) if out_dir is not None else run_dir / "report"
+    writable_dir(out, "report directory")
     rows = load_results(run_dir)
     if not rows:
         raise UserError("the run has no finished evaluation yet", file=str(run_dir))
     name = title or run_dir.name
-    writable_dir(out, "report directory")
     fig2 = plot_search(rows, out / "fig2.png", title=f"{name}: sampled configurations", top=top)
     inc = plot_incumbent(rows, out / "incumbent.png", title=f"{name}: incumbent over time")
 

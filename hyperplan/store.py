@@ -196,6 +196,8 @@ def diff_configs(stored: Any, now: Any, prefix: str = "") -> list[str]:
 def _connect(path: Path, readonly: bool) -> sqlite3.Connection:
     if readonly:
         uri = "file:" + str(path.resolve()).replace("?", "%3f").replace("#", "%23") + "?mode=ro"
+        if _read_only_fs(path):
+            uri += "&immutable=1"  # nobody can write there, and WAL readers could not make their -shm file
         conn = sqlite3.connect(uri, uri=True, isolation_level=None, check_same_thread=False,
                                timeout=30.0)
         conn.execute("PRAGMA query_only = ON")
@@ -211,6 +213,13 @@ def _connect(path: Path, readonly: bool) -> sqlite3.Connection:
     conn.execute("PRAGMA foreign_keys = ON")
     conn.execute("PRAGMA busy_timeout = 30000")
     return conn
+
+
+def _read_only_fs(path: Path) -> bool:
+    try:
+        return bool(os.statvfs(path.parent).f_flag & os.ST_RDONLY)
+    except OSError:
+        return False
 
 
 def _check_job_id(job_id: Any) -> str:
@@ -566,6 +575,10 @@ class Store:
                 loss = math.inf if r["loss"] is None else float(r["loss"])
                 out.append(("tell", r["job_id"], loss, r["status"]))
         return out
+
+    def event_times(self) -> dict[int, float]:
+        """When each event was logged: ``{seq: unix time}``."""
+        return {r["seq"]: r["at"] for r in self._read("SELECT seq, at FROM events")}
 
     def pending(self) -> list[dict[str, Any]]:
         """Asked jobs without a result, in ask order: dicts with job_id, config,

@@ -36,6 +36,8 @@ def check_existing(conn: sqlite3.Connection, path: Path) -> None:
     """Refuse a store whose pages are damaged or whose run header is missing."""
     try:
         rows = conn.execute("PRAGMA quick_check").fetchall()
+    except sqlite3.OperationalError as err:   # not damage: the file cannot be read (permissions, I/O)
+        raise UserError(f"cannot read the results store ({err})", file=str(path)) from None
     except sqlite3.DatabaseError as err:
         raise UserError(f"the results store is damaged ({err})" + _HINT, file=str(path)) from None
     problems = [r[0] for r in rows if r[0] != "ok"]
@@ -50,7 +52,5 @@ def check_existing(conn: sqlite3.Connection, path: Path) -> None:
     if not has_meta:
         raise UserError("not a HyperPlan results store (no meta table)" + _HINT, file=str(path))
     if not header:
-        wal = path.with_name(path.name + "-wal")
-        why = "its -wal file is missing" if not wal.exists() else "its header was never committed"
-        raise UserError(f"the results store has no run header ({why}: the run's writes were lost)" + _HINT,
-                        file=str(path))
+        raise UserError("the results store has no run header: the run's writes were lost (was its -wal file "
+                        "deleted, or the store copied without it?)" + _HINT, file=str(path))
