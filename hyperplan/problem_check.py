@@ -10,7 +10,7 @@ Python engine plans with (self-collision and the scene).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import UserError
@@ -22,7 +22,7 @@ from .records import INVALID_GOAL, INVALID_START
 class Invalid:
     """Why a problem cannot be planned: ``status`` is ``invalid_start`` or ``invalid_goal``."""
 
-    problem: Problem
+    problem: Problem = field(repr=False)
     status: str
     field: str
     reason: str
