@@ -159,11 +159,6 @@ def import_mbm(robot: str, out: Path, *, class_name: str | None = None, robot_fi
 
 def _count_valid(problem_files: list[Path]) -> int:
     from ..problem import load_problem
-    from ..robot.model import RobotModel
-    valid = 0
-    for p in problem_files:
-        prob = load_problem(p)
-        checker = RobotModel(prob.robot, prob.other_joints).checker(prob.scene.obstacles)
-        if checker.is_valid(prob.start) and checker.is_valid(prob.goal):
-            valid += 1
-    return valid
+    from ..problem_check import ProblemChecker
+    checker = ProblemChecker()
+    return sum(1 for p in problem_files if checker.check(load_problem(p)) is None)

@@ -27,7 +27,7 @@ from .kinematics import URDFJoint
 ROBOT_FIELDS = {
     "name", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
     "end_effector", "home", "velocity_limits", "allowed_collisions",
-    "extra_allowed_collisions", "projection_joints", "base_link",
+    "extra_allowed_collisions", "projection_joints", "base_link", "collision_meshes",
 }
 
 
@@ -51,6 +51,8 @@ class RobotDescription:
     urdf_joints: list[URDFJoint] = field(repr=False)
     urdf: yourdfpy.URDF = field(repr=False)
     root_link: str = ""
+    #: link -> mesh that replaces the URDF's collision elements of that link (None: no collision geometry)
+    collision_meshes: dict[str, Path | None] = field(default_factory=dict)
 
     @property
     def dof(self) -> int:
@@ -251,11 +253,33 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
                 raise f.error("projection_joints", f"{jn!r} is not one of the planned joints")
         proj = [active.index(jn) for jn in proj_names]
 
+    collision_meshes = _collision_meshes(f, base, link_names)
     return RobotDescription(
-        name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
+        collision_meshes=collision_meshes, name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
         joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
         other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
         allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root)
+
+
+def _collision_meshes(f: Fields, base: Path, link_names: list[str]) -> dict[str, Path | None]:
+    """``collision_meshes: {link: mesh file or null}``: replace a link's collision geometry."""
+    value = f.get("collision_meshes") or {}
+    if not isinstance(value, dict):
+        raise f.error("collision_meshes", "expected a mapping link -> mesh file (or null for none)")
+    out: dict[str, Path | None] = {}
+    for link, mesh in value.items():
+        if link not in link_names:
+            raise f.error("collision_meshes", f"{link!r} is not a link of the URDF")
+        if mesh is None:
+            out[link] = None
+            continue
+        if not isinstance(mesh, str):
+            raise f.error("collision_meshes", f"{link}: expected a mesh file or null, got {mesh!r}")
+        path = _expand(mesh, base)
+        if not path.is_file():
+            raise f.error("collision_meshes", f"{link}: mesh file {path} not found")
+        out[link] = path
+    return out
 
 
 #: how far short of a full turn a revolute joint's limits may be and still be treated as continuous

@@ -23,6 +23,11 @@ def link_geometries(desc: RobotDescription) -> list[LinkGeometry]:
     resolve = mesh_resolver(Path(desc.urdf_path).parent)
     out = []
     for link in desc.urdf.robot.links:
+        if link.name in desc.collision_meshes:   # the robot file replaces this link's geometry
+            mesh = desc.collision_meshes[link.name]
+            if mesh is not None:
+                out.append(LinkGeometry(link.name, np.eye(4), load_mesh(mesh, (1.0, 1.0, 1.0))))
+            continue
         for col in link.collisions:
             g = col.geometry
             origin = np.eye(4) if col.origin is None else np.asarray(col.origin, dtype=float)

@@ -40,3 +40,33 @@ def test_unknown_set_is_a_user_error(tmp_path, capsys):
     assert main(["problems", "import-mbm", "--robot", "fetch", "--class", "kitchen", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert "no published set 'kitchen'" in err and "box" in err
+
+
+#: the published Fetch problems whose start or goal collides with the cached (VAMP) collision model
+VAMP_INVALID = {"shelf": [38, 81, 84, 88], "table": [56, 70], "table_under_pick": [5, 8, 18],
+                "tall": [3, 24, 29, 75, 82]}
+
+
+def test_fetch_mbm_robot_file_matches_mbm_validity(tmp_path):
+    from hyperplan.problem_check import ProblemChecker
+    from hyperplan.problems.mbm_import import import_mbm
+    from tests.conftest import ROOT
+    vamp, mbm = ProblemChecker(), ProblemChecker()
+    for name, bad in VAMP_INVALID.items():
+        import_mbm("fetch", tmp_path, class_name=name)
+        for i in [*bad, bad[0] + 1]:   # the known ones and a valid neighbour
+            path = tmp_path / name / f"problem{i:04d}.yaml"
+            invalid = vamp.check(load_problem(path))
+            assert (invalid is not None) == (i in bad), (path, invalid)
+            if invalid:
+                assert "head_pan_link" in invalid.reason or "torso_lift_link_collision_2" in invalid.reason
+            assert mbm.check(load_problem(path, robot_override=ROOT / "robots" / "fetch_mbm.yaml")) is None, path
+
+
+@pytest.mark.slow
+def test_all_700_published_fetch_problems_are_valid_for_fetch_mbm(tmp_path):
+    from hyperplan.problems.mbm_import import import_mbm
+    from tests.conftest import ROOT
+    summary = import_mbm("fetch", tmp_path, robot_file=str(ROOT / "robots" / "fetch_mbm.yaml"), check=True)
+    assert sum(v["count"] for v in summary.values()) == 700
+    assert {k: v["valid"] for k, v in summary.items()} == {k: v["count"] for k, v in summary.items()}
