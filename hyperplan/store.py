@@ -310,43 +310,38 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
     check_empty_file(p)
     fresh = not p.exists()
     if fresh:
-        _create_empty(p)
+        _create_empty(p, [("schema_version", str(SCHEMA_VERSION)), ("created_at", repr(time.time())),
+                          ("config", _dumps(now_cfg)), ("fingerprint_keys", _dumps(keys)), ("fingerprint", fp)])
     try:
         conn = _connect(p, readonly=False)
     except sqlite3.DatabaseError as err:
         raise UserError(f"cannot open the results store: {err}", file=str(p)) from None
     try:
         if not fresh:
-            check_existing(conn, p)
+            check_existing(conn, p, resuming=True)
         conn.execute("BEGIN IMMEDIATE")
         # executescript() would COMMIT first: run the statements one by one in this transaction
         for stmt in _SCHEMA.split(";"):
             if stmt.strip():
                 conn.execute(stmt)
         meta = dict(conn.execute("SELECT key, value FROM meta").fetchall())
-        if "config" not in meta:
-            for k, v in (("schema_version", str(SCHEMA_VERSION)), ("created_at", repr(time.time())),
-                         ("config", _dumps(now_cfg)), ("fingerprint_keys", _dumps(keys)),
-                         ("fingerprint", fp)):
-                conn.execute("INSERT INTO meta (key, value) VALUES (?, ?)", (k, v))
+        if int(meta.get("schema_version", "0")) != SCHEMA_VERSION:
+            raise UserError(f"results store has schema version {meta.get('schema_version')}, "
+                            f"this HyperPlan writes {SCHEMA_VERSION}; use a new output "
+                            "directory or --force-new", file=str(p))
+        stored_cfg = json.loads(meta["config"])
+        # the key-by-key comparison decides (so 1 and 1.0 match); the
+        # fingerprint hash is kept in the header for reference
+        if keys is None:
+            lines = diff_configs(stored_cfg, now_cfg)
         else:
-            if int(meta.get("schema_version", "0")) != SCHEMA_VERSION:
-                raise UserError(f"results store has schema version {meta.get('schema_version')}, "
-                                f"this HyperPlan writes {SCHEMA_VERSION}; use a new output "
-                                "directory or --force-new", file=str(p))
-            stored_cfg = json.loads(meta["config"])
-            # the key-by-key comparison decides (so 1 and 1.0 match); the
-            # fingerprint hash is kept in the header for reference
-            if keys is None:
-                lines = diff_configs(stored_cfg, now_cfg)
-            else:
-                lines = [line for k in keys
-                         for line in diff_configs(_lookup(stored_cfg, k), _lookup(now_cfg, k), k)]
-            if lines:
-                raise UserError(f"config differs from the stored run in {p.parent}: "
-                                + "; ".join(lines)
-                                + "; use a new output directory or --force-new",
-                                file=config_file)
+            lines = [line for k in keys
+                     for line in diff_configs(_lookup(stored_cfg, k), _lookup(now_cfg, k), k)]
+        if lines:
+            raise UserError(f"config differs from the stored run in {p.parent}: "
+                            + "; ".join(lines)
+                            + "; use a new output directory or --force-new",
+                            file=config_file)
         conn.execute("INSERT INTO sessions (opened_at, pid, config) VALUES (?, ?, ?)",
                      (time.time(), os.getpid(), _dumps(now_cfg)))
         conn.execute("COMMIT")
@@ -358,15 +353,20 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
     return conn
 
 
-def _create_empty(p: Path) -> None:
-    """Create the file with its tables under a temporary name and rename it into place,
-    so a reader that finds the file always finds the tables too."""
+def _create_empty(p: Path, header: Sequence[tuple[str, str]]) -> None:
+    """Create the file with its tables and run header under a temporary name and rename it
+    into place, so a reader that finds the file always finds the tables and the header too.
+    (The first session is committed later, through the WAL: a store with a header but no
+    session lost its WAL writes, see :mod:`hyperplan.store_integrity`.)"""
     tmp = p.with_name(f".{p.name}.init-{os.getpid()}")
     conn = sqlite3.connect(str(tmp), isolation_level=None)
     try:
+        conn.execute("BEGIN")
         for stmt in _SCHEMA.split(";"):
             if stmt.strip():
                 conn.execute(stmt)
+        conn.executemany("INSERT INTO meta (key, value) VALUES (?, ?)", header)
+        conn.execute("COMMIT")
     finally:
         conn.close()
     os.replace(tmp, p)

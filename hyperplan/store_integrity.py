@@ -6,10 +6,13 @@ results). :func:`check_existing` refuses, with one line naming the file:
 
 * a file of 0 bytes (truncated, or never written: there is nothing to resume);
 * a file SQLite cannot read, or whose pages fail ``PRAGMA quick_check``;
-* a file with the store's tables but no run header: the header is the first
-  thing a run commits, so its absence means the writes after the file was
-  created were lost, typically because the ``-wal`` file beside it was
-  deleted or not copied along.
+* a file with the store's tables but no run header, or (for a writer
+  reopening it) a header but no session: the header is written with the
+  file, the first session is the first thing committed through the WAL, so
+  their absence means the writes were lost, typically because the ``-wal``
+  file beside it was deleted or not copied along. (A run killed in the
+  moment between creating the file and committing its first session looks
+  the same; ``--force-new`` loses nothing then.)
 
 The message says how to go on: ``--force-new`` moves the damaged file aside
 (nothing is deleted) and starts over.
@@ -32,8 +35,9 @@ def check_empty_file(path: Path) -> None:
                         "so there is no run to resume" + _HINT, file=str(path))
 
 
-def check_existing(conn: sqlite3.Connection, path: Path) -> None:
-    """Refuse a store whose pages are damaged or whose run header is missing."""
+def check_existing(conn: sqlite3.Connection, path: Path, *, resuming: bool = False) -> None:
+    """Refuse a store whose pages are damaged or whose run header is missing; when ``resuming``
+    (a writer reopening it), also one that has no session: its WAL writes were lost."""
     try:
         rows = conn.execute("PRAGMA quick_check").fetchall()
     except sqlite3.OperationalError as err:   # not damage: the file cannot be read (permissions, I/O)
@@ -54,3 +58,6 @@ def check_existing(conn: sqlite3.Connection, path: Path) -> None:
     if not header:
         raise UserError("the results store has no run header: the run's writes were lost (was its -wal file "
                         "deleted, or the store copied without it?)" + _HINT, file=str(path))
+    if resuming and not conn.execute("SELECT 1 FROM sessions LIMIT 1").fetchone():
+        raise UserError("the results store has a run header but no session: the run's writes were lost "
+                        "(was its -wal file deleted, or the store copied without it?)" + _HINT, file=str(path))

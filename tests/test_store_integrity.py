@@ -49,11 +49,11 @@ def test_store_whose_wal_was_lost_is_refused(tmp_path):
     wal = tmp_path / "hyperplan.sqlite-wal"
     assert wal.stat().st_size > 0
     os.unlink(wal)
-    with pytest.raises(UserError, match=r"hyperplan.sqlite: the results store has no run header: the run's "
-                                         r"writes were lost \(was its -wal file deleted"):
+    with pytest.raises(UserError, match=r"hyperplan.sqlite: the results store has a run header but no session: "
+                                         r"the run's writes were lost \(was its -wal file deleted"):
         open_study(tmp_path, CONFIG, KEYS)
-    with pytest.raises(UserError, match="no run header"):
-        open_store(tmp_path)
+    with open_store(tmp_path) as reader:   # a reader (report) sees what is left: nothing
+        assert reader.results() == []
 
 
 def test_store_with_a_damaged_page_is_refused(tmp_path):
