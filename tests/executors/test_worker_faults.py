@@ -11,7 +11,9 @@ from hyperplan.store import open_store
 from tests.faults import (FETCH_BOX, TINY_TOTAL, alive, children, cli, killpg, one_error_line, start_cli,
                           tiny_config, wait_for)
 
-DIES_AT_START = [sys.executable, "-c", "import os, sys; sys.stderr.write('dying on purpose\\n'); os._exit(9)"]
+# killed while starting (as by the OOM killer or a user's kill -9)
+DIES_AT_START = [sys.executable, "-c", "import os, sys; sys.stderr.write('dying on purpose\\n'); sys.stderr.flush(); "
+                                       "os.kill(os.getpid(), 9)"]
 MEMOUT_AT_START = [sys.executable, "-c", "import sys; sys.stderr.write('MemoryError\\n'); sys.exit(1)"]
 
 
@@ -20,11 +22,12 @@ def job():
 
 
 def test_a_worker_that_dies_while_starting_is_retried_then_the_job_is_crashed():
-    for command, status in ((DIES_AT_START, Status.CRASHED), (MEMOUT_AT_START, Status.MEMOUT)):
+    for command, status, how in ((DIES_AT_START, Status.CRASHED, "by signal 9"),
+                                 (MEMOUT_AT_START, Status.MEMOUT, "with exit code 1")):
         worker = WorkerProcess(command=command)
         outcome = worker.run(job())
         assert outcome.status == status
-        assert "did not start (exited with exit code" in outcome.message
+        assert f"did not start (exited {how})" in outcome.message
         assert f"tried {START_ATTEMPTS} times" in outcome.message
         worker.close()
 
