@@ -7,8 +7,8 @@ status        when                                                    cost (loss
 ============  ======================================================  =================
 SUCCESS       the worker finished the job                             the loss function
 TIMEOUT       the job ran past its wall limit; the worker was killed  +inf (worst)
-CRASHED       the worker died (signal, exit) or hit a bug             +inf (worst)
-MEMOUT        the worker ran out of its memory limit                  +inf (worst)
+CRASHED       the worker died, hit a bug, or never started (3 tries)  +inf (worst)
+MEMOUT        the worker ran out of its memory limit (also at start)  +inf (worst)
 ============  ======================================================  =================
 
 The store keeps non-SUCCESS evaluations with a NULL loss and the records

@@ -6,12 +6,15 @@ TIMEOUT (still running at the job's wall limit: the worker is killed),
 CRASHED (the worker died, or reported a bug), MEMOUT (the worker ran out of
 its memory limit). Records that arrived before the end are kept either way.
 After anything but SUCCESS the process is gone and the next job starts a
-fresh one.
+fresh one. A worker that dies before it is ready is started again, up to
+``START_ATTEMPTS`` times; then the job ends CRASHED (MEMOUT when it ran out
+of memory) with the worker's last stderr lines, and the run goes on.
 """
 
 from __future__ import annotations
 
 import collections
+import errno
 import json
 import os
 import selectors
@@ -98,7 +101,7 @@ class WorkerProcess:
                                           pass_fds=(lifeline.child_fd,))
         except OSError as exc:
             lifeline.close()
-            raise StartFailure(f"worker {self.name} could not be started: {exc}", memout=exc.errno == 12) from None
+            raise StartFailure(f"worker {self.name} could not be started: {exc}", memout=exc.errno == errno.ENOMEM) from None
         lifeline.started()
         self._lifeline = lifeline
         self._buffer = b""
