@@ -127,7 +127,8 @@ def run(args) -> int:
         print(json.dumps(summary))
     else:
         engine = f"{outcome.engine} engine, OMPL {outcome.ompl_version}" if outcome.engine else "no engine started"
-        print(f"{planner} {params or ''} on {len(problems)} problem(s), t = {args.time:g} s, seed {args.seed}, "
+        count = f"{len(problems)} of {len(args.problems)}" if invalid else f"{len(problems)}"
+        print(f"{planner} {params or ''} on {count} problem(s), t = {args.time:g} s, seed {args.seed}, "
               f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
         for pid, s in summary["problems"].items():
             if "reason" in s:
