@@ -33,11 +33,14 @@ def test_plan_with_the_same_seed_plans_the_same_path_twice(engine):
     assert first_run("--seed", "9", "--engine", engine) != a
 
 
-def test_a_rerun_job_draws_the_same_samples_in_a_persistent_worker():
+@pytest.mark.parametrize("engine", ["auto", "python"])
+def test_a_rerun_job_draws_the_same_samples_in_a_persistent_worker(engine):
+    # OMPL's RNGs exist by the second job: reseeding must work after that, in both builds
     def job(jid, seed=0):
-        return Job(problems=[str(FETCH_BOX)], planner="KPIECE1", budget=20, max_runs=1, seed=seed, id=jid)
+        return Job(problems=[str(FETCH_BOX)], planner="RRTConnect", budget=20, max_runs=1, seed=seed, id=jid,
+                   engine=engine)
 
-    worker = WorkerProcess(engine="auto")
+    worker = WorkerProcess(engine=engine)
     try:
         first = worker.run(job("j1")).records
         worker.run(job("other", seed=5))          # whatever ran in between does not matter
