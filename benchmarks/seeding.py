@@ -28,7 +28,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from hyperplan.engines import get_engine
-    from hyperplan.job import Job
+    from hyperplan.job import PlanningJob as Job
     engine = get_engine(args.engine)
     job = Job(problems=[BOX], planner=args.planner, budget=10.0, max_runs=1)
     spec = engine.registry().get(job.planner)

@@ -13,9 +13,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import yaml
+
 from .errors import UserError
 from .problem import Problem, load_problem
 from .records import INVALID_GOAL, INVALID_START
+from .robot.model import RobotModel
 
 
 @dataclass(frozen=True)
@@ -38,7 +41,6 @@ class ProblemChecker:
         self._models: dict[tuple, object] = {}
 
     def _checker(self, problem: Problem):
-        from .robot.model import RobotModel
         key = (str(problem.robot.file), tuple(sorted(problem.other_joints.items())))
         if key not in self._models:
             self._models[key] = RobotModel(problem.robot, problem.other_joints)
@@ -57,7 +59,6 @@ class ProblemChecker:
 
 
 def _top_keys(path: str) -> set[str]:
-    import yaml
     try:
         data = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError):

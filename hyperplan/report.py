@@ -25,9 +25,12 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from .config_file import split_config
+from .config import RUN_CONFIG, load_run
+from .config_file import describe_config, split_config
 from .errors import UserError
 from .fsio import writable_dir
+from .evaluate import EVAL_DIR
+from .store import open_store
 
 GREY = "#9a9a9a"
 #: planners past this rank in the legend are grey
@@ -46,9 +49,7 @@ def _matplotlib():
 
 def load_results(run_dir: str | Path) -> list[dict[str, Any]]:
     """The run's evaluations (without run records), each with ``time``: seconds since the run's first ask."""
-    from .store import open_store
-    run_dir = Path(run_dir)
-    with open_store(run_dir) as store:
+    with open_store(Path(run_dir)) as store:
         rows = store.results(include_records=False)
         at = store.event_times()
     t0 = min(at.values()) if at else 0.0
@@ -260,7 +261,6 @@ def _md_to_html(md: str) -> str:
 def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top: int = TOP_PLANNERS,
                  title: str | None = None) -> dict[str, Path]:
     """Write fig2.png, incumbent.png, report.md and report.html for a run (default: into RUN_DIR/report)."""
-    from .evaluate import EVAL_DIR, describe_config
     run_dir = Path(run_dir)
     out = Path(out_dir) if out_dir is not None else run_dir / "report"
     writable_dir(out, "report directory")
@@ -274,10 +274,9 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     statuses = Counter(r["status"] for r in rows)
     budgets = sorted({r["budget"] for r in rows})
     md = [f"# HyperPlan report: {name}", ""]
-    run_yaml = run_dir / "run.yaml"
+    run_yaml = run_dir / RUN_CONFIG
     loss_name = ""
     if run_yaml.is_file():
-        from .evaluate import load_run
         try:
             cfg = load_run(run_dir)
             loss_name = cfg.loss.name

@@ -13,7 +13,7 @@ per line:
   when a job cannot run (a bad problem file, an unknown parameter).
 
 The process's file descriptor 1 is pointed at stderr before any engine
-loads, so whatever OMPL prints cannot corrupt the message stream. A worker
+loads (importing :mod:`hyperplan.engines` loads none; :func:`get_engine` does), so whatever OMPL prints cannot corrupt the message stream. A worker
 started by :class:`~hyperplan.executors.process.WorkerProcess` exits within
 moments of its parent's death (:mod:`hyperplan.lifeline`). Loaded
 problems stay in memory between jobs: a persistent worker pays for robots,
@@ -30,6 +30,11 @@ import sys
 import time
 import traceback
 
+from .engines import ENGINES, get_engine
+from .errors import UserError
+from .job import PlanningJob
+from .lifeline import watch_parent
+
 
 def _protocol_stream():
     out = os.fdopen(os.dup(1), "w", buffering=1)
@@ -39,7 +44,6 @@ def _protocol_stream():
 
 
 def serve(engine_name: str, memory_limit_mb: int | None) -> int:
-    from .lifeline import watch_parent
     watch_parent()  # exit within moments of the parent's death
     out = _protocol_stream()
 
@@ -48,15 +52,9 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         out.flush()
 
     if memory_limit_mb:
-        # OpenBLAS (under numpy/scipy) spins forever instead of failing when its per-thread
-        # buffers do not fit under an address-space limit; one thread fails cleanly (MemoryError)
-        os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
         limit = memory_limit_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
-    from .engines import get_engine
-    from .errors import UserError
-    from .job import Job
 
     try:
         engine = get_engine(engine_name)
@@ -73,7 +71,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         try:
             data = json.loads(line)
             job_id = data.get("id")
-            job = Job.from_dict(data)
+            job = PlanningJob.from_dict(data)
             t0 = time.perf_counter()
             for path in job.problems:
                 engine.prepare(path, job.representation, job.octomap_resolution)
@@ -99,7 +97,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m hyperplan.worker")
-    parser.add_argument("--engine", default="auto", help="python, native or auto")
+    parser.add_argument("--engine", default="auto", choices=list(ENGINES))
     parser.add_argument("--memory-limit", type=int, default=None, metavar="MB",
                         help="address-space limit of this process")
     args = parser.parse_args(argv)

@@ -5,7 +5,7 @@ import json
 import pytest
 
 from hyperplan.executors.process import WorkerProcess
-from hyperplan.job import Job
+from hyperplan.job import PlanningJob as Job
 from hyperplan.seeding import run_seed
 from tests.faults import FETCH_BOX, cli
 
@@ -37,8 +37,7 @@ def test_plan_with_the_same_seed_plans_the_same_path_twice(engine):
 def test_a_rerun_job_draws_the_same_samples_in_a_persistent_worker(engine):
     # OMPL's RNGs exist by the second job: reseeding must work after that, in both builds
     def job(jid, seed=0):
-        return Job(problems=[str(FETCH_BOX)], planner="RRTConnect", budget=20, max_runs=1, seed=seed, id=jid,
-                   engine=engine)
+        return Job(problems=[str(FETCH_BOX)], planner="RRTConnect", budget=20, max_runs=1, seed=seed, id=jid)
 
     worker = WorkerProcess(engine=engine)
     try:

@@ -15,7 +15,15 @@ from pathlib import Path
 
 import numpy as np
 
+from ..config_file import read_planner_config
+from ..engines import ENGINES
 from ..errors import UserError
+from ..executors.base import Outcome
+from ..executors.process import WorkerProcess
+from ..job import REPRESENTATIONS, MODES, PlanningJob
+from ..problem import load_problem
+from ..problem_check import ProblemChecker
+from ..status import Status
 
 #: exit status of ``plan`` when some problems were not planned (start or goal in collision)
 EXIT_INVALID_PROBLEMS = 3
@@ -30,13 +38,13 @@ def register(sub) -> None:
     p.add_argument("--config", default=None, metavar="BEST.yaml",
                    help="take planner and parameters from a configuration file (as written by optimize)")
     p.add_argument("--time", type=float, default=10.0, help="time budget t per problem, seconds")
-    p.add_argument("--mode", choices=["speed", "convergence"], default="speed",
+    p.add_argument("--mode", choices=list(MODES), default="speed",
                    help="speed: re-plan until t is used; convergence: --runs runs of t/runs")
     p.add_argument("--runs", type=int, default=10, help="runs in convergence mode")
     p.add_argument("--once", action="store_true", help="plan once per problem instead of re-planning")
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
-    p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
-    p.add_argument("--representation", default="mesh", choices=["mesh", "octomap"])
+    p.add_argument("--engine", default="auto", choices=list(ENGINES))
+    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS))
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the planner's random numbers: the same seed plans the same paths "
                         "(each run is seeded from it, the problem and the run index; default 0)")
@@ -57,8 +65,6 @@ def parse_params(items: list[str]) -> dict[str, str]:
 def check_problems(paths: list[str]):
     """Load every problem (a bad file is a UserError) and split off those whose start or goal
     is in collision: ``(plannable problems, invalid ones)``, each invalid one with its reason."""
-    from ..problem import load_problem
-    from ..problem_check import ProblemChecker
     checker = ProblemChecker()
     valid, invalid = [], []
     for path in paths:
@@ -71,13 +77,8 @@ def check_problems(paths: list[str]):
 
 
 def run(args) -> int:
-    from ..executors.process import Outcome, WorkerProcess
-    from ..job import Job
-    from ..optimizers.base import Status
-
     planner, params = args.planner, {}
     if args.config:
-        from ..config_file import read_planner_config
         planner_cfg, params = read_planner_config(args.config)
         planner = planner or planner_cfg
     params.update(parse_params(args.param))
@@ -91,9 +92,9 @@ def run(args) -> int:
         print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
               file=sys.stderr)
     if problems:
-        job = Job(problems=[p.file for p in problems], planner=planner, params=params, budget=args.time,
-                  mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000, engine=args.engine,
-                  representation=args.representation, simplify=args.simplify, seed=args.seed)
+        job = PlanningJob(problems=[p.file for p in problems], planner=planner, params=params,
+                          budget=args.time, mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000,
+                          representation=args.representation, simplify=args.simplify, seed=args.seed)
         worker = WorkerProcess(engine=args.engine)
         try:
             outcome = worker.run(job)

@@ -11,12 +11,15 @@ import json
 import os
 import subprocess
 import sys
+from ..errors import UserError
+from ..planners import registry_from_dict
+from ..planners import registry_to_dict
+from . import get_engine
 
 
 @functools.lru_cache(maxsize=None)
 def _describe(engine: str) -> dict:
     """What a child process says about ``engine``: its registry as JSON, and its OMPL version."""
-    from ..errors import UserError
     proc = subprocess.run([sys.executable, "-m", "hyperplan.engines.describe", engine],
                           capture_output=True, text=True, timeout=300)
     lines = [line for line in proc.stdout.splitlines() if line.startswith("{")]
@@ -30,7 +33,6 @@ def _describe(engine: str) -> dict:
 
 def engine_registry(engine: str):
     """The planners ``engine`` offers, asked of a child process, so the caller loads no engine."""
-    from ..planners import registry_from_dict
     return registry_from_dict(_describe(engine))
 
 
@@ -49,9 +51,6 @@ def resolve_engine(engine: str) -> str:
 
 
 def main() -> None:
-    from ..errors import UserError
-    from ..planners import registry_to_dict
-    from . import get_engine
     name = sys.argv[1] if len(sys.argv) > 1 else "auto"
     try:
         engine = get_engine(name)

@@ -1,7 +1,6 @@
 """One worker subprocess seen from the caller: send a job, collect its outcome, never hang.
 
-A job ends in one of four ways (SMAC-style statuses, each with a documented
-cost in :mod:`hyperplan.executors`): SUCCESS (the worker said ``done``),
+A job ends in one of four ways (the statuses of :mod:`hyperplan.status`): SUCCESS (the worker said ``done``),
 TIMEOUT (still running at the job's wall limit: the worker is killed),
 CRASHED (the worker died, or reported a bug), MEMOUT (the worker ran out of
 its memory limit). Records that arrived before the end are kept either way.
@@ -23,39 +22,17 @@ import subprocess
 import sys
 import threading
 import time
-from dataclasses import dataclass, field
-from typing import Any
-
 from ..errors import UserError
-from ..job import Job
-from ..optimizers.base import Status
+from ..job import PlanningJob
+from ..lifeline import Lifeline
 from ..records import RunRecord
+from ..status import Status
+from .base import Outcome
 
 STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
 START_ATTEMPTS = 3     # a worker that fails to start is tried this often, then the job is CRASHED/MEMOUT
 _EOF = {"type": "eof"}
 _MEMOUT_MARKERS = ("MemoryError", "std::bad_alloc", "out of memory", "Cannot allocate memory")
-
-
-@dataclass
-class Outcome:
-    status: Status
-    records: list[RunRecord] = field(default_factory=list)
-    message: str = ""
-    wall_time: float = 0.0
-    worker: str = ""
-    timings: dict[str, float] = field(default_factory=dict)
-    engine: str = ""          # the engine the worker resolved (native or python); "" if none started
-    ompl_version: str = ""
-
-    def details(self) -> dict[str, Any]:
-        """What the store keeps beside the records: timings, message, engine and OMPL version."""
-        out: dict[str, Any] = dict(self.timings)
-        if self.message:
-            out["message"] = self.message
-        if self.engine:
-            out.update(engine=self.engine, ompl_version=self.ompl_version)
-        return out
 
 
 class StartFailure(Exception):
@@ -84,17 +61,21 @@ class WorkerProcess:
         self.engine_name = ""
         self.ompl_version = ""
         self._lifeline = None
+        self._drainer: threading.Thread | None = None
 
     # -- process lifetime --------------------------------------------------
     def _start(self) -> None:
         """Start the process and wait for ``ready``; StartFailure if it never gets there."""
-        from ..lifeline import Lifeline
         cmd = self._command or [sys.executable, "-m", "hyperplan.worker", "--engine", self.engine]
         if self.memory_limit_mb and not self._command:
             cmd += ["--memory-limit", str(self.memory_limit_mb)]
         lifeline = Lifeline()
         env = dict(os.environ, **(self._env or {}), **lifeline.env())
         env.setdefault("PYTHONUNBUFFERED", "1")
+        if self.memory_limit_mb:
+            # OpenBLAS (under numpy/scipy) spins forever instead of failing when its per-thread
+            # buffers do not fit under an address-space limit; with one thread it fails cleanly
+            env.setdefault("OPENBLAS_NUM_THREADS", "1")
         try:
             self._proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                           stderr=subprocess.PIPE, env=env, start_new_session=True,
@@ -106,7 +87,8 @@ class WorkerProcess:
         self._lifeline = lifeline
         self._buffer = b""
         self._stderr_tail.clear()
-        threading.Thread(target=self._drain_stderr, args=(self._proc,), daemon=True).start()
+        self._drainer = threading.Thread(target=self._drain_stderr, args=(self._proc,), daemon=True)
+        self._drainer.start()
         msg = self._read_message(time.monotonic() + STARTUP_LIMIT)
         if isinstance(msg, dict) and msg.get("type") == "error" and msg.get("kind") == "user":
             self.kill()
@@ -116,7 +98,7 @@ class WorkerProcess:
                 code = self._proc.wait(timeout=2) if msg is _EOF else self._proc.poll()
             except subprocess.TimeoutExpired:
                 code = None
-            time.sleep(0.05)  # let the stderr thread catch the last lines
+            self._last_stderr()
             tail = self.stderr_tail()
             self.kill()
             what = (f"no ready message within {STARTUP_LIMIT:g} s" if msg is None
@@ -141,6 +123,13 @@ class WorkerProcess:
                 time.sleep(0.2 * (attempt + 1))
         return failure
 
+    def _last_stderr(self) -> None:
+        """Let the stderr thread read what a process that is gone wrote last (it ends at EOF)."""
+        if self._drainer is not None and self._proc is not None and self._proc.poll() is not None:
+            self._drainer.join(timeout=2.0)
+        else:
+            time.sleep(0.05)
+
     def _drain_stderr(self, proc: subprocess.Popen) -> None:
         for line in iter(proc.stderr.readline, b""):
             self._stderr_tail.append(line.decode(errors="replace").rstrip())
@@ -154,6 +143,15 @@ class WorkerProcess:
 
     def alive(self) -> bool:
         return self._proc is not None and self._proc.poll() is None
+
+    def interrupt(self) -> None:
+        """Kill the process group now, from any thread: a job running in :meth:`run` ends CRASHED."""
+        proc = self._proc
+        if proc is not None and proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
 
     def kill(self) -> None:
         if self._proc is None:
@@ -204,7 +202,7 @@ class WorkerProcess:
         return json.loads(line)
 
     # -- jobs -------------------------------------------------------------------
-    def run(self, job: Job, *, grace: float = 5.0) -> Outcome:
+    def run(self, job: PlanningJob, *, grace: float = 5.0) -> Outcome:
         started = time.monotonic()
         if not self.alive():
             if self._proc is not None:
@@ -259,7 +257,7 @@ class WorkerProcess:
 
     def _died(self, end, what: str) -> Outcome:
         code = self._proc.wait() if self._proc else None
-        time.sleep(0.05)  # let the stderr thread catch the last lines
+        self._last_stderr()
         tail = self.stderr_tail()
         self.kill()
         if any(marker in tail for marker in _MEMOUT_MARKERS):

@@ -5,8 +5,8 @@ import time
 
 from hyperplan.executors.local import LocalExecutor
 from hyperplan.executors.process import START_ATTEMPTS, WorkerProcess
-from hyperplan.job import Job
-from hyperplan.optimizers.base import Status
+from hyperplan.job import PlanningJob as Job
+from hyperplan.status import Status
 from hyperplan.store import open_store
 from tests.faults import (FETCH_BOX, TINY_TOTAL, alive, children, cli, killpg, one_error_line, start_cli,
                           tiny_config, wait_for)
