@@ -26,6 +26,7 @@ from .executors.base import Executor
 from .fsio import writable_dir
 from .problem import load_problem
 from .problem_sets import across_class_problems, within_class_problems
+from .progress import LiveProgress
 from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
 from .status import Status
 from .store import open_study
@@ -50,6 +51,12 @@ def _job_id(name: str, config: dict, representation: str, resolution: float, bud
             problem: str) -> str:
     rep = representation if representation == "mesh" else f"octomap@{resolution:g}"
     return f"{name}:{config_hash(config)}|{rep}|t={budget:g}|{problem}"
+
+
+def job_representation(job_id: str) -> str:
+    """``octomap@<resolution>`` for an evaluate job on the octomap version of its problem, else ``""``."""
+    parts = job_id.split("|")
+    return parts[1] if len(parts) == 4 and parts[1].startswith("octomap@") else ""
 
 
 def plan_jobs(cfg: RunConfig, configs: dict[str, dict], columns: list[Column], budget: float) -> list[EvalJob]:
@@ -134,6 +141,7 @@ def _run_jobs(cfg: RunConfig, store, todo: list[EvalJob], budget: float, executo
     pending = list(todo)
     t0 = time.monotonic()
     n = [0]
+    live = LiveProgress("evaluate", total=len(todo) * budget, jobs=len(todo))
 
     def next_ask() -> Ask | None:
         if not pending:
@@ -141,6 +149,7 @@ def _run_jobs(cfg: RunConfig, store, todo: list[EvalJob], budget: float, executo
         job = pending.pop(0)
         pj = planning_job(cfg, job.config, budget, job.job_id, problems=[job.problem],
                           representation=job.representation)
+        live.submitted()
         return Ask(job.job_id, job.config, budget, pj, [load_problem(job.problem).id], tag=job)
 
     def on_result(done: Scored) -> None:
@@ -149,8 +158,9 @@ def _run_jobs(cfg: RunConfig, store, todo: list[EvalJob], budget: float, executo
         value = f"{done.loss:.4g}" if done.loss is not None else done.status.value
         say(f"[{n[0]:4d}/{len(todo)}] {time.monotonic() - t0:6.0f}s  {job.config_name:9s} "
             f"{job.representation:7s} {done.ask.problem_ids[0]}: {value}")
+        live.finished(budget)
 
-    with executor_for(cfg, executor, workers=min(cfg.workers, len(todo))) as ex:
+    with live, executor_for(cfg, executor, workers=min(cfg.workers, len(todo))) as ex:
         return run_jobs(cfg, ex, next_ask, on_result, store=store)
 
 

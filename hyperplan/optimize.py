@@ -24,6 +24,7 @@ from .fsio import writable_dir
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
 from .planners import Registry
 from .problem_check import require_valid
+from .progress import LiveProgress
 from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
 from .status import Status
 from .store import open_study
@@ -71,11 +72,16 @@ def make_optimizer(cfg: RunConfig, space):
 
 
 class Progress:
-    def __init__(self, total_hint: int | None, stream=sys.stdout):
-        self.done = 0
+    """One line per evaluation, and a live bar on a terminal (:class:`~hyperplan.progress.LiveProgress`)."""
+
+    def __init__(self, total_hint: int | None, stream=None, work: float | None = None, work_done: float = 0.0,
+                 done: int = 0):
+        self.done = done
         self.total = total_hint
-        self.stream = stream
+        self.stream = stream if stream is not None else sys.stdout
         self.started = time.monotonic()
+        self.live = LiveProgress("optimize", total=work, done=work_done, jobs=total_hint, jobs_done=done,
+                                 stream=self.stream)
 
     def line(self, job: Job, status: Status, loss, incumbent) -> None:
         self.done += 1
@@ -85,9 +91,11 @@ class Progress:
         inc = (f" | best {incumbent.loss:.4g} @ {incumbent.job.budget:g}s "
                f"{split_config(dict(incumbent.job.config))[0]}") if incumbent else ""
         value = f"{loss:.4g}" if loss is not None and math.isfinite(loss) else status.value
-        print(f"[{self.done:4d}{total}] {time.monotonic() - self.started:6.0f}s  it {job.iteration} "
-              f"bracket {job.bracket} rung {job.rung}  t={job.budget:g}s  {planner}({short})  "
-              f"loss {value}{inc}", file=self.stream, flush=True)
+        best = (f"{incumbent.loss:.4g} {split_config(dict(incumbent.job.config))[0]} @ {incumbent.job.budget:g}s"
+                if incumbent else None)
+        self.live.finished(job.budget, f"[{self.done:4d}{total}] {time.monotonic() - self.started:6.0f}s  "
+                           f"it {job.iteration} bracket {job.bracket} rung {job.rung}  t={job.budget:g}s  "
+                           f"{planner}({short})  loss {value}{inc}", best)
 
 
 def _fmt(v):
@@ -122,13 +130,16 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
     rerun = list(opt.pending_jobs())
     if events:
         say(f"resuming {cfg.output}: {finished_before} evaluations done, {len(rerun)} to run again")
-    progress = Progress(opt.total_jobs)
-    progress.done = finished_before
+    schedule = getattr(opt, "schedule", None)
+    work = sum(b.cost for b in schedule) if schedule and hasattr(schedule[0], "cost") else None
+    progress = Progress(opt.total_jobs, done=finished_before, work=work,
+                        work_done=sum(r["budget"] for r in store.results(include_records=False)))
 
     def next_ask() -> Ask | None:
         job = rerun.pop(0) if rerun else opt.ask()
         if job is None:
             return None
+        progress.live.submitted()
         return Ask(job.id, job.config, job.budget, planning_job(cfg, job.config, job.budget, job.id), ids,
                    job.iteration, job.bracket, job.rung, tag=job)
 
@@ -137,7 +148,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
         progress.line(done.ask.tag, done.status, done.loss, opt.incumbent())
 
     try:
-        with executor_for(cfg, executor) as ex:
+        with progress.live, executor_for(cfg, executor) as ex:
             run_jobs(cfg, ex, next_ask, on_result, store=store, limit=max_evaluations)
         summary = write_outputs(cfg, store)
     finally:

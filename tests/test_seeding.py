@@ -18,7 +18,7 @@ def test_run_seed_depends_on_every_part():
 
 
 def first_run(*args):
-    proc = cli("plan", FETCH_BOX, "--planner", "RRTConnect", "--once", "--time", "20", "--json", *args)
+    proc = cli("plan", FETCH_BOX, "--planner", "RRTConnect", "--once", "--time", "20", "--json", "--records", *args)
     assert proc.returncode == 0, proc.stderr
     summary = json.loads(proc.stdout)
     (rec,) = summary["problems"]["fetch-box-nominal"]["records"]

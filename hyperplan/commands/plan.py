@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import sys
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -48,7 +49,9 @@ def register(sub) -> None:
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the planner's random numbers: the same seed plans the same paths "
                         "(each run is seeded from it, the problem and the run index; default 0)")
-    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--json", action="store_true",
+                   help="print one JSON object: the summary per problem (add --records for every run record)")
+    p.add_argument("--records", action="store_true", help="with --json: include every run record")
     p.set_defaults(func=run)
 
 
@@ -87,6 +90,8 @@ def run(args) -> int:
         raise UserError(f"--time: expected a positive number of seconds per problem, got {args.time:g}")
     if args.runs < 1:
         raise UserError(f"--runs: expected at least 1, got {args.runs}")
+    if args.records and not args.json:
+        raise UserError("--records: only with --json")
     problems, invalid = check_problems(args.problems)
     for bad in invalid:
         print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
@@ -116,6 +121,7 @@ def run(args) -> int:
             "length": float(np.median([r.length for r in solved])) if solved else None,
             "simplified_length": (float(np.median([r.simplified_length for r in solved]))
                                   if solved and solved[0].simplified_length is not None else None),
+            "statuses": dict(Counter(r.status for r in recs)),
             "records": [r.to_dict() for r in recs],
         }
     for bad in invalid:
@@ -125,6 +131,9 @@ def run(args) -> int:
     first = next(iter(summary["problems"].values()))
     summary.update(solved=first["solved"] > 0, time=first["time"], length=first["length"])
     if args.json:
+        if not args.records:
+            for s in summary["problems"].values():
+                del s["records"]
         print(json.dumps(summary))
     else:
         engine = f"{outcome.engine} engine, OMPL {outcome.ompl_version}" if outcome.engine else "no engine started"

@@ -1,9 +1,12 @@
 """Bundles: every file some problems need, packed to travel to machines without a shared file system.
 
 A bundle holds the problem files, the robot YAML, its URDF, SRDF,
-allowed-collision list and the URDF's collision meshes, the scene files (with
-includes, meshes and OctoMaps) and MoveIt request files, keeping their layout
-relative to one common folder so every relative reference still holds. The
+allowed-collision list and the URDF's collision meshes (a package a mesh was
+found in through ROS_PACKAGE_PATH or AMENT_PREFIX_PATH is added to the
+bundled robot file's ``packages:``, as the nodes lack that environment), the
+scene files (with includes, meshes and OctoMaps) and MoveIt request files,
+keeping their layout relative to one common folder so every relative
+reference still holds. The
 robot models cache (``{models}`` in a robot YAML) is shipped too: only the
 collision meshes a URDF names are packed, and on unpacking ``{models}`` is
 replaced by the unpacked copy. A bundle is named by the SHA-256 of its
@@ -21,6 +24,8 @@ import warnings
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import yaml
 
 from ..errors import UserError
 from ..robot.description import mesh_resolver
@@ -104,6 +109,8 @@ class _Collector:
         self.expand: set[Path] = set()
         self.absolute: set[str] = set()
         self.uses_models = False
+        # robot file -> {package: folder} for packages found through the ROS environment
+        self.env_packages: dict[Path, dict[str, Path]] = {}
         self._seen: set[tuple[str, Path]] = set()
 
     def _once(self, kind: str, path: Path) -> bool:
@@ -161,15 +168,17 @@ class _Collector:
         if data is None:
             return
         base = path.parent
+        packages = data.get("packages") if isinstance(data.get("packages"), dict) else {}
+        packages = {k: self.ref(v, base, path, models_ok=True) for k, v in packages.items() if isinstance(v, str)}
         if isinstance(data.get("urdf"), str):
-            self.urdf(self.ref(data["urdf"], base, path, models_ok=True))
+            self.urdf(self.ref(data["urdf"], base, path, models_ok=True), packages, owner=lexical(path))
         if isinstance(data.get("srdf"), str):
             self.add(self.ref(data["srdf"], base, path, models_ok=True), "SRDF")
         allowed = data.get("allowed_collisions")
         if isinstance(allowed, str) and allowed != "srdf":
             self.add(self.ref(allowed, base, path, models_ok=True), "allowed-collisions file")
 
-    def urdf(self, path: Path) -> None:
+    def urdf(self, path: Path, packages: dict[str, Path] | None = None, owner: Path | None = None) -> None:
         if not self._once("urdf", lexical(path)):
             return
         self.add(path, "URDF")
@@ -177,7 +186,7 @@ class _Collector:
             root = ET.parse(path).getroot()
         except ET.ParseError as exc:
             raise UserError(f"not valid XML: {exc}", file=str(path)) from None
-        resolve = mesh_resolver(path.parent)
+        resolve = mesh_resolver(path.parent, packages)
         # only collision meshes: planning never reads the visual ones
         for collision in root.iter("collision"):
             for mesh in collision.iter("mesh"):
@@ -185,7 +194,10 @@ class _Collector:
                 if name:
                     if name.startswith("file://") or Path(name).is_absolute():
                         self.absolute.add(f"{path}: {name}")
-                    self.add(Path(resolve(name)), "collision mesh")
+                    self.add(resolve.resolve(name, what="collision mesh", file=str(path)), "collision mesh")
+                    found = resolve.environment_package(name)
+                    if found and owner is not None:
+                        self.env_packages.setdefault(owner, {})[found[0]] = lexical(found[1])
 
     def scene(self, path: Path) -> None:
         data = self._yaml("scene", path)
@@ -195,8 +207,11 @@ class _Collector:
         if isinstance(data.get("include"), str):
             self.scene(self.ref(data["include"], base, path))
         for obj in data.get("objects") or []:
-            if isinstance(obj, dict) and isinstance(obj.get("mesh"), str):
-                self.add(self.ref(obj["mesh"], base, path), "scene mesh")
+            mesh = obj.get("mesh") if isinstance(obj, dict) else None
+            if isinstance(mesh, dict):   # mesh: {file: ..., scale: [...]}
+                mesh = mesh.get("file")
+            if isinstance(mesh, str):
+                self.add(self.ref(mesh, base, path), "scene mesh")
         if isinstance(data.get("octomap"), str):
             self.add(self.ref(data["octomap"], base, path), "OctoMap file")
 
@@ -217,6 +232,13 @@ def make_bundle(problems: list[str]) -> Bundle:
         return Path(os.path.relpath(p, root)).as_posix()
 
     files = {rel(lex): src.read_bytes() for lex, src in c.files.items()}
+    for robot, found in c.env_packages.items():
+        # the nodes lack this machine's ROS environment: the bundled robot file names those packages
+        data = yaml.safe_load(files[rel(robot)])
+        given = data.get("packages") if isinstance(data.get("packages"), dict) else {}
+        data["packages"] = {**{pkg: os.path.relpath(folder, robot.parent) for pkg, folder in found.items()},
+                            **given}
+        files[rel(robot)] = yaml.safe_dump(data, sort_keys=False).encode()
     bundle = Bundle(files=files, problems=[rel(lexical(p)) for p in problems],
                     expand_models=sorted(rel(p) for p in c.expand),
                     models=rel(models_lex) if models_lex is not None else None,
