@@ -259,8 +259,8 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
 
     collision_meshes = _collision_meshes(f, base, link_names)
     return RobotDescription(
-        collision_meshes=collision_meshes, name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
-        joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
+        name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
+        collision_meshes=collision_meshes, joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
         other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
         allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root,
         packages=packages)
