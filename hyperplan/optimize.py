@@ -16,11 +16,14 @@ from typing import Callable
 
 from .config import FINGERPRINT_KEYS, RunConfig, write_run_config
 from .config_file import split_config, write_planner_config
-from .engines.describe import engine_registry
+from .engines.describe import engine_info, engine_registry
 from .errors import UserError
 from .executors.base import Executor
+from .executors.process import check_worker_starts
+from .fsio import writable_dir
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
 from .planners import Registry
+from .problem_check import require_valid
 from .progress import LiveProgress
 from .records import EXACT, INVALID_PATH
 from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
@@ -33,7 +36,12 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
     space = cfg.space
     if "planner" not in space.names:
         raise UserError("the search space has no 'planner' parameter", file=cfg.file, field="space")
-    space, removed = space.restrict("planner", registry.names())
+    try:
+        space, removed = space.restrict("planner", registry.names())
+    except UserError as exc:
+        raise UserError(f"the {registry.engine} engine has none of this space's planners: {exc.detail}",
+                        file=cfg.space_file or cfg.file,
+                        field="parameters.planner" if cfg.space_file else "space.parameters.planner") from None
     if removed:
         say(f"note: the {registry.engine} engine lacks {', '.join(map(str, removed))}; searching over the rest")
     # every parameter the space can activate must exist for its planner
@@ -101,9 +109,20 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
     registry = engine_registry(cfg.engine)
     space = restricted_space(cfg, registry, say)
     ids = problem_ids(cfg)
-    cfg.output.mkdir(parents=True, exist_ok=True)
-    store = open_study(cfg.output, cfg.fingerprint_dict(), FINGERPRINT_KEYS, config_file=cfg.file,
-                       force_new=force_new)
+    require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written
+    if executor is None and cfg.executor == "local":
+        check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
+    writable_dir(cfg.output)
+    engine = engine_info(cfg.engine)
+    store = open_study(cfg.output, {**cfg.fingerprint_dict(), **engine}, FINGERPRINT_KEYS, config_file=cfg.file,
+                       force_new=force_new, holder="optimize")
+    stored = {k: store.config.get(k) for k in engine}
+    if stored.get("engine_resolved") and stored != engine:
+        store.close()
+        raise UserError(f"the run in {cfg.output} was made with the {stored['engine_resolved']} engine "
+                        f"(OMPL {stored['ompl_version']}), engine {cfg.engine} is now the {engine['engine_resolved']} "
+                        f"engine (OMPL {engine['ompl_version']}): results would mix engines; use a new output "
+                        "directory or --force-new", file=cfg.file, field="engine")
     write_run_config(cfg)  # what evaluate, report and portfolio read back
     opt = make_optimizer(cfg, space)
     events = store.events()

@@ -28,6 +28,7 @@ from typing import Any
 from .config import RUN_CONFIG, load_run
 from .config_file import describe_config, split_config
 from .errors import UserError
+from .fsio import writable_dir
 from .evaluate import EVAL_DIR
 from .store import open_store
 
@@ -56,6 +57,18 @@ def load_results(run_dir: str | Path) -> list[dict[str, Any]]:
         r["time"] = at.get(r["tell_seq"], t0) - t0
         r["planner"] = str(r["config"].get("planner", "?"))
     return rows
+
+
+def engines_used(rows) -> str:
+    """``the native engine (OMPL 1.5.2)``: the engines the evaluations say they ran on."""
+    seen = Counter((r["timings"] or {}).get("engine") and
+                   f"the {r['timings']['engine']} engine (OMPL {r['timings'].get('ompl_version') or '?'})"
+                   for r in rows)
+    named = [k for k in seen if k]
+    if not named:
+        return "an engine not recorded (a store from before engines were recorded)"
+    unknown = seen.get(None, 0) + seen.get("", 0)
+    return " and ".join(named) + (f" ({unknown} evaluations without an engine: no worker started)" if unknown else "")
 
 
 def planner_order(rows) -> list[tuple[str, int]]:
@@ -250,6 +263,7 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     """Write fig2.png, incumbent.png, report.md and report.html for a run (default: into RUN_DIR/report)."""
     run_dir = Path(run_dir)
     out = Path(out_dir) if out_dir is not None else run_dir / "report"
+    writable_dir(out, "report directory")
     rows = load_results(run_dir)
     if not rows:
         raise UserError("the run has no finished evaluation yet", file=str(run_dir))
@@ -275,7 +289,7 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
             pass
     md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
            f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
-           "of wall-clock time.", ""]
+           f"of wall-clock time; planned with {engines_used(rows)}.", ""]
     ok = [r for r in rows if r["loss"] is not None]
     if ok:
         largest = max(r["budget"] for r in ok)

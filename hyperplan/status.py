@@ -17,9 +17,9 @@ Two vocabularies, on two levels:
   ============  ======================================================  ============
   SUCCESS       the worker finished the job                             the loss function
   TIMEOUT       the job ran past its wall limit; the worker was killed  +inf (worst)
-  CRASHED       the worker died (signal, exit), hit a bug, or a         +inf (worst)
-                problem got no record
-  MEMOUT        the worker ran out of its memory limit                  +inf (worst)
+  CRASHED       the worker died (signal, exit), hit a bug, a problem    +inf (worst)
+                got no record, or it never started (3 tries)
+  MEMOUT        the worker ran out of its memory limit (also at start)  +inf (worst)
   ============  ======================================================  ============
 
 So a run that ``timeout``-ed is part of a ``SUCCESS`` evaluation; a

@@ -13,14 +13,15 @@ from hyperplan.store import Store
 
 #: Fixed CSV columns, before the parameters and the per-problem losses.
 CSV_FIXED = ("job_id", "iteration", "bracket", "rung", "budget", "status", "loss",
-             "wall_time", "worker")
+             "wall_time", "worker", "engine", "ompl_version")
 
 
 def write_csv(store: Store, path: str | os.PathLike) -> int:
     """Write all finished evaluations of ``store`` to ``path``, one row each; returns the row count.
 
     Columns: job_id, iteration, bracket, rung, budget, status, loss,
-    wall_time, worker; then every configuration parameter (the union over
+    wall_time, worker, engine, ompl_version (what the worker said it planned
+    with; blank when no worker started); then every configuration parameter (the union over
     all configurations, in order of first appearance; nested dicts as
     dotted names; a parameter named like a fixed column becomes
     ``config.<name>``), blank where inactive; then ``loss[<problem>]`` for
@@ -31,6 +32,8 @@ def write_csv(store: Store, path: str | os.PathLike) -> int:
     problems: dict[str, None] = {}
     flat_rows = []
     for r in rows:
+        for key in ("engine", "ompl_version"):
+            r[key] = (r["timings"] or {}).get(key)
         flat = _flatten(r["config"])
         flat_rows.append(flat)
         for k in flat:

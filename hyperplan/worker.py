@@ -4,7 +4,7 @@ Run as ``python -m hyperplan.worker --engine python``. It reads one JSON job
 per line on stdin and answers on its own copy of stdout, one JSON message
 per line:
 
-- ``{"type": "ready", "pid": ..., "engine": ...}`` once, after start-up;
+- ``{"type": "ready", "pid": ..., "engine": ..., "ompl_version": ...}`` once, after start-up;
 - per job: ``{"type": "started", "id": ...}`` once its problems are loaded
   (the caller's planning deadline starts here), one ``{"type": "record",
   "id": ..., "record": {...}}`` per planning run as it finishes, then
@@ -18,7 +18,9 @@ per line:
   when a job cannot run (a bad problem file, an unknown parameter).
 
 The process's file descriptor 1 is pointed at stderr before any engine
-loads (importing :mod:`hyperplan.engines` loads none; :func:`get_engine` does), so whatever OMPL prints cannot corrupt the message stream. Loaded
+loads (importing :mod:`hyperplan.engines` loads none; :func:`get_engine` does), so whatever OMPL prints cannot corrupt the message stream. A worker
+started by :class:`~hyperplan.executors.process.WorkerProcess` exits within
+moments of its parent's death (:mod:`hyperplan.lifeline`). Loaded
 problems stay in memory between jobs: a persistent worker pays for robots,
 meshes and scenes once.
 """
@@ -37,6 +39,7 @@ from .engines import ENGINES, get_engine
 from .errors import UserError
 from .job import PlanningJob
 from .validation import PathValidator, other_checker
+from .lifeline import watch_parent
 
 
 def _protocol_stream():
@@ -47,6 +50,7 @@ def _protocol_stream():
 
 
 def serve(engine_name: str, memory_limit_mb: int | None) -> int:
+    watch_parent()  # exit within moments of the parent's death
     out = _protocol_stream()
 
     def send(msg: dict) -> None:
@@ -64,7 +68,7 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
         send({"type": "error", "id": None, "message": str(exc), "kind": "user"})
         out.flush()
         os._exit(2)
-    send({"type": "ready", "pid": os.getpid(), "engine": engine.name})
+    send({"type": "ready", "pid": os.getpid(), "engine": engine.name, "ompl_version": engine.ompl_version})
     validators: dict = {}
     for line in sys.stdin:
         line = line.strip()

@@ -48,6 +48,8 @@ class Engine(ABC):
     """
 
     name: str = ""
+    #: the OMPL release this engine plans with (recorded with every result)
+    ompl_version: str = ""
 
     def __init__(self):
         self._prepared: dict[tuple, Prepared] = {}

@@ -33,7 +33,7 @@ from .classes import repo_root
 from .export import dump_yaml, path_ref
 from ..robot.models import models_dir
 from ..problem import load_problem
-from ..robot.model import RobotModel
+from ..problem_check import ProblemChecker
 
 # our class name -> MBM's set name
 CLASS_TO_MBM = {"box": "box", "shelf": "bookshelf_small", "table": "table_pick",
@@ -160,10 +160,5 @@ def import_mbm(robot: str, out: Path, *, class_name: str | None = None, robot_fi
 
 
 def _count_valid(problem_files: list[Path]) -> int:
-    valid = 0
-    for p in problem_files:
-        prob = load_problem(p)
-        checker = RobotModel(prob.robot, prob.other_joints).checker(prob.scene.obstacles)
-        if checker.is_valid(prob.start) and checker.is_valid(prob.goal):
-            valid += 1
-    return valid
+    checker = ProblemChecker()
+    return sum(1 for p in problem_files if checker.check(load_problem(p)) is None)
