@@ -1,0 +1,3 @@
+"""Peers (placeholder replaced below)."""
+RUNNERS = {}
+def available(name): return False

@@ -1,0 +1,166 @@
+"""The tabular benchmark: optimizer queries answered from recorded real planning.
+
+The data (``benchmarks/data/tabular_speed.json.gz``, made by
+``benchmarks/record_tabular.py``) holds, per table of three problems, the
+speed-mode run records of every sampled configuration of
+``configs/spaces/speed.yaml`` planned once at the largest budget ``B``.
+
+A query (configuration x, budget b <= B) is answered in two steps:
+
+1. **Nearest recorded configuration**: among the recorded configurations
+   with x's planner, the one nearest to x in the unit encoding (Euclidean
+   over the active dimensions; a category mismatch counts 1).
+2. **Resample**: per problem, a speed-mode session of b seconds is
+   simulated by drawing that configuration's recorded runs with
+   replacement: a drawn solved run whose time fits in the time left is a
+   solved run, otherwise it is the cut-off (unsolved) run and the session
+   ends. The L_q loss (q = 0.7, HyperPlan's :mod:`hyperplan.losses`) of the
+   simulated records is the answer. A cut-off run recorded as unsolved keeps
+   its goal distance; a derived cut-off of a run that solved later has no
+   distance of its own and gets ``d_cut`` (the median goal distance of the
+   unsolved runs of the directly planned check jobs; see ``check()``).
+
+Regret uses the noise-free loss: L_q at B of the configuration's recorded
+runs in their recorded order (no resampling), minus the best such value in
+the table. An evaluation costs ``b x problems`` planner-seconds (speed mode
+uses the whole budget).
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from hyperplan.losses import get_loss
+from hyperplan.records import EXACT, TIMEOUT, RunRecord
+from hyperplan.space import SearchSpace
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "tabular_speed.json.gz"
+
+
+@lru_cache(maxsize=None)
+def load(path: str = str(DATA)) -> dict:
+    with gzip.open(path, "rt") as fh:
+        return json.load(fh)
+
+
+def _records(problem: str, runs, d_cut: float) -> list[RunRecord]:
+    out = []
+    for j, (status, t, d) in enumerate(runs):
+        if status != EXACT and d is None and status == "derived-cut":
+            status, d = TIMEOUT, d_cut
+        out.append(RunRecord(problem, j, status, float(t), None, None, None, d, (), 0))
+    return out
+
+
+def derive(runs: list, budget: float) -> list:
+    """The recorded runs (in order) as a speed-mode session of ``budget`` seconds."""
+    out, used = [], 0.0
+    for status, t, d in runs:
+        left = budget - used
+        if left <= 1e-3:
+            break
+        if status == EXACT and t <= left:
+            out.append([status, t, d])
+            used += t
+            continue
+        out.append([status if status != EXACT else "derived-cut", min(t, left), d])
+        break
+    return out
+
+
+def resample(runs: list, budget: float, rng: np.random.Generator, max_runs: int = 1000) -> list:
+    """A speed-mode session of ``budget`` seconds drawn from ``runs`` with replacement."""
+    out, used = [], 0.0
+    idx = rng.integers(len(runs), size=max_runs)
+    for k in idx:
+        status, t, d = runs[k]
+        left = budget - used
+        if left <= 1e-3:
+            break
+        if status == EXACT and t <= left:
+            out.append([status, t, d])
+            used += t
+            continue
+        out.append([status if status != EXACT else "derived-cut", left, d])
+        break
+    return out
+
+
+class Tabular:
+    """One table as an optimizer benchmark problem (see the module docstring)."""
+
+    def __init__(self, table: str, path: str = str(DATA), d_cut: float | None = None,
+                 shuffle_seed: int | None = None):
+        data = load(path)
+        self.name = f"tab-{table}"
+        self.table = table
+        self.space = SearchSpace.from_dict(data["space"])
+        self.max_budget = float(data["max_budget"])
+        self.eta = int(data["eta"])
+        self.min_budget = self.max_budget / self.eta ** 2
+        self.loss = get_loss("L_q", q=data["loss"]["q"], l_max=data["loss"]["l_max"])
+        self.configs = data["configs"]
+        self.runs = data["records"][table]              # per config: {problem: [[status, t, d], ...]}
+        if shuffle_seed is not None:
+            # an unrelated table: the same configurations with their records shuffled
+            perm = np.random.default_rng(shuffle_seed).permutation(len(self.runs))
+            self.runs = [self.runs[i] for i in perm]
+        self.n_problems = len(self.runs[0])
+        self.d_cut = d_cut if d_cut is not None else default_d_cut(data)
+        self._vectors = np.array([self.space.encode(c) for c in self.configs])
+        self._planner = np.array([c["planner"] for c in self.configs])
+        self.card = self.space.cardinalities
+        self.true = np.array([self._loss_of({p: derive(r, self.max_budget) for p, r in runs.items()},
+                                            self.max_budget) for runs in self.runs])
+        self.optimum = float(self.true.min())
+
+    def _loss_of(self, runs_by_problem: dict, budget: float) -> float:
+        recs = {p: _records(p, r, self.d_cut) for p, r in runs_by_problem.items()}
+        return self.loss.evaluate(recs, budget)[0]
+
+    def nearest(self, config: dict) -> int:
+        v = self.space.encode(config)
+        same = np.flatnonzero(self._planner == config["planner"])
+        cand = self._vectors[same]
+        known = np.isfinite(v)
+        diff = cand[:, known] - v[known]
+        cat = self.card[known] > 0
+        diff[:, cat] = (np.abs(diff[:, cat]) > 0.5).astype(float)
+        diff = np.nan_to_num(diff, nan=1.0)
+        return int(same[np.argmin(np.sum(diff * diff, axis=1))])
+
+    def loss_at(self, index: int, budget: float) -> float:
+        """The noise-free (recorded-order) loss of recorded configuration ``index`` at ``budget``."""
+        return self._loss_of({p: derive(r, budget) for p, r in self.runs[index].items()}, budget)
+
+    def true_loss(self, config: dict) -> float:
+        return float(self.true[self.nearest(config)])
+
+    def evaluate(self, config: dict, budget: float, rng: np.random.Generator):
+        i = self.nearest(config)
+        sessions = {p: resample(r, budget, rng) for p, r in self.runs[i].items()}
+        return "SUCCESS", self._loss_of(sessions, budget), budget * self.n_problems
+
+
+def default_d_cut(data: dict) -> float:
+    """Median goal distance of the unsolved runs of the directly planned check jobs (1.0 if none)."""
+    ds = [d for job in data.get("direct", []) for runs in job["runs"].values()
+          for status, _, d in runs if status != EXACT and d is not None]
+    return float(np.median(ds)) if ds else 1.0
+
+
+def check(path: str = str(DATA)) -> list[tuple[int, float, float, float]]:
+    """(config index, budget, derived loss, directly planned loss) for every check job."""
+    data = load(path)
+    table = next(iter(data["records"]))
+    tab = Tabular(table, path)
+    out = []
+    for job in data["direct"]:
+        direct = tab._loss_of(job["runs"], job["budget"])
+        out.append((job["index"], job["budget"], tab.loss_at(job["index"], job["budget"]), direct))
+    return out
