@@ -44,7 +44,7 @@ from optsuite.problems import SYNTHETIC, make_synthetic  # noqa: E402
 
 TABLES = ["fetch-shelf", "fetch-box", "baxter-box"]
 PROBLEMS = list(SYNTHETIC) + [f"tab-{t}" for t in TABLES]
-OURS = ("bohb", "hyperband", "random")
+OURS = ("bohb", "bohb-old", "hyperband", "random")
 PEERS = ("hpbandster", "optuna", "smac")
 DEFAULT_OPTIMIZERS = ["bohb", "hyperband", "random", "hpbandster", "optuna", "smac"]
 GRID = np.linspace(0.0, 1.0, 41)[1:]

@@ -20,6 +20,11 @@ def schedule_cost(min_budget: float, max_budget: float, eta: int, iterations: in
                      seed=0).total_budget
 
 
+#: BOHB as HpBandSter 0.7.4 does it (HyperPlan's defaults before the lock-in fix)
+HPBANDSTER_LIKE = dict(category_floor=False, ratio_dims="active", min_bandwidth=1e-3, pool_budgets=False,
+                       prior_weight=0.0)
+
+
 def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | None = None,
              warm_start=None) -> list:
     space = problem.space
@@ -30,7 +35,7 @@ def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | 
         opt = Hyperband(space, seed=seed, n_iterations=settings["iterations"],
                         **{k: settings[k] for k in ("min_budget", "max_budget", "eta")})
     else:
-        kw = dict(bohb_kwargs or {})
+        kw = {**(HPBANDSTER_LIKE if name == "bohb-old" else {}), **(bohb_kwargs or {})}
         if warm_start is not None:
             kw["warm_start"] = warm_start
         opt = BOHB(space, seed=seed, n_iterations=settings["iterations"],

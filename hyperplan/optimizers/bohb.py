@@ -38,7 +38,8 @@ from hyperplan.errors import UserError
 from hyperplan.optimizers.base import Result
 from hyperplan.optimizers.hyperband import Hyperband
 from hyperplan.optimizers.kde import KDE, impute
-from hyperplan.space import SearchSpace
+from hyperplan.optimizers.warm_start import WarmStart
+from hyperplan.space import Int, SearchSpace
 
 __all__ = ["BOHB"]
 
@@ -49,7 +50,9 @@ class BOHB(Hyperband):
     def __init__(self, space: SearchSpace, *, min_budget: float, max_budget: float, eta: int = 3,
                  n_iterations: int | None = None, seed: int, min_points_in_model: int | None = None,
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
-                 bandwidth_factor: float = 3.0, min_bandwidth: float = 1e-3):
+                 bandwidth_factor: float = 3.0, min_bandwidth: float = 1e-3, category_floor: bool = False,
+                 ratio_dims: str = "active", pool_budgets: bool = False, prior_weight: float = 0.0,
+                 warm_start: WarmStart | None = None):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
                          n_iterations=n_iterations, seed=seed)
         if min_points_in_model is None:
@@ -68,9 +71,25 @@ class BOHB(Hyperband):
         self.random_fraction = float(random_fraction)
         self.bandwidth_factor = float(bandwidth_factor)
         self.min_bandwidth = float(min_bandwidth)
+        if ratio_dims not in ("active", "all"):
+            raise UserError(f"ratio_dims must be 'active' or 'all', got {ratio_dims!r}", field="ratio_dims")
+        self.category_floor = bool(category_floor)
+        self.ratio_dims = ratio_dims
+        self.pool_budgets = bool(pool_budgets)
+        _number_in("prior_weight", prior_weight, 0.0, math.inf)
+        self.prior_weight = float(prior_weight)
         self._cardinalities = space.cardinalities
+        self._canonical = _Canonical(space)
         self._vectors: dict[float, list[np.ndarray]] = {}
         self._losses: dict[float, list[float]] = {}
+        self._warm: dict[tuple[int, float], tuple[list[np.ndarray], list[float]]] = {}
+        self._first: list[dict] = []
+        if warm_start is not None:
+            for source, config, b, loss in warm_start.observations:
+                vecs, losses = self._warm.setdefault((source, float(b)), ([], []))
+                vecs.append(space.encode(config))
+                losses.append(float(loss))
+            self._first = [space.validate(c) for c in warm_start.first]
 
     def _on_result(self, result: Result) -> None:
         super()._on_result(result)
@@ -78,27 +97,75 @@ class BOHB(Hyperband):
         self._vectors.setdefault(b, []).append(self.space.encode(result.job.config))
         self._losses.setdefault(b, []).append(result.model_loss)
 
-    def _split(self, budget: float) -> tuple[np.ndarray, np.ndarray] | None:
-        """(good, bad) vectors of ``budget`` if it has enough for a model."""
-        losses = np.asarray(self._losses.get(budget, []))
-        n = losses.size
+    def _groups(self, budget: float | str) -> list[tuple[list[np.ndarray], list[float]]]:
+        """The (vectors, losses) groups a model of ``budget`` is fitted on.
+
+        A number: this run's results on that budget. ``"pooled"``: this run's
+        results on every budget, one group each. ``("warm", b)``: this run's
+        results on ``b`` and, one group per earlier run, the warm-start
+        observations mapped to ``b``.
+        """
+        if budget == "pooled":
+            return [(self._vectors[b], self._losses[b]) for b in sorted(self._losses, reverse=True)]
+        if isinstance(budget, tuple):
+            b = budget[1]
+            own = [(self._vectors.get(b, []), self._losses.get(b, []))]
+            return own + [self._warm[key] for key in sorted(self._warm) if key[1] == b]
+        return [(self._vectors.get(budget, []), self._losses.get(budget, []))]
+
+    def _ranked(self, budget: float | str) -> tuple[np.ndarray, int]:
+        """(vectors best first, their count) of the model of ``budget`` (see :meth:`_groups`).
+
+        One group: by loss (ties to the earlier told). Several: by the loss
+        quantile within the point's own group (losses of different budgets or
+        runs are not comparable), ties to the earlier group, then the earlier told.
+        """
+        groups = [g for g in self._groups(budget) if len(g[1])]
+        if len(groups) == 1:
+            losses = np.asarray(groups[0][1])
+            order = np.argsort(losses, kind="stable")
+            return np.asarray(groups[0][0])[order], losses.size
+        keys, vectors = [], []
+        for gi, (vecs, losses) in enumerate(groups):
+            losses = np.asarray(losses)
+            rank = np.empty(losses.size)
+            rank[np.argsort(losses, kind="stable")] = np.arange(losses.size)
+            for i in range(losses.size):
+                keys.append(((rank[i] + 0.5) / losses.size, gi, i))
+                vectors.append(vecs[i])
+        if not keys:
+            return np.empty((0, self.space.dims)), 0
+        order = sorted(range(len(keys)), key=keys.__getitem__)
+        return np.asarray(vectors)[order], len(keys)
+
+    def _split(self, budget: float | str | tuple) -> tuple[np.ndarray, np.ndarray] | None:
+        """(good, bad) vectors of the model of ``budget`` if it has enough points."""
+        vectors, n = self._ranked(budget)
         if n < self.min_points_in_model:
             return None
         n_good = max(self.min_points_in_model, (self.top_n_percent * n) // 100)
         n_bad = max(self.min_points_in_model, ((100 - self.top_n_percent) * n) // 100)
-        order = np.argsort(losses, kind="stable")
-        vectors = np.asarray(self._vectors[budget])
-        good, bad = vectors[order[:n_good]], vectors[order[n_good:n_good + n_bad]]
+        good, bad = vectors[:n_good], vectors[n_good:n_good + n_bad]
         d = self.space.dims
         if good.shape[0] <= d or bad.shape[0] <= d:
             return None
         return good, bad
 
-    def model_budget(self) -> float | None:
-        """The budget whose model would be used now (None: no model yet)."""
+    def model_budget(self) -> float | str | tuple | None:
+        """The model that would be used now (None: no model yet), the first of:
+
+        the largest budget with enough results of this run; ``("warm", b)``,
+        the largest budget with enough results and warm-start observations;
+        ``"pooled"``, all budgets of this run together (``pool_budgets``).
+        """
         for b in sorted(self._losses, reverse=True):
             if self._split(b) is not None:
                 return b
+        for b in sorted({key[1] for key in self._warm}, reverse=True):
+            if self._split(("warm", b)) is not None:
+                return ("warm", b)
+        if self.pool_budgets and len(self._losses) > 1 and self._split("pooled") is not None:
+            return "pooled"
         return None
 
     def models(self) -> tuple[KDE, KDE] | None:
@@ -107,23 +174,75 @@ class BOHB(Hyperband):
         if b is None:
             return None
         good, bad = self._split(b)
-        kw = {"min_bandwidth": self.min_bandwidth}
+        kw = {"min_bandwidth": self.min_bandwidth, "category_floor": self.category_floor,
+              "prior_weight": self.prior_weight}
         return (KDE(impute(good, self._cardinalities, self.rng), self._cardinalities, **kw),
                 KDE(impute(bad, self._cardinalities, self.rng), self._cardinalities, **kw))
 
     def _sample(self, budget: float) -> tuple[dict[str, Any], bool]:
+        if self._first:
+            return self._first.pop(0), True
         b = self.model_budget()
         if b is None or self.rng.random() < self.random_fraction:
             return self.space.sample(self.rng), False
         good, bad = self.models()
         rows = self.rng.integers(good.n, size=self.num_samples)
         raw = good.sample_around(rows, self.rng, self.bandwidth_factor)
-        candidates = np.array([self.space.canonical(v) for v in raw])
-        score = bad.log_pdf(candidates) - good.log_pdf(candidates)
+        candidates = self._canonical(raw)
+        scored = candidates
+        if self.ratio_dims == "all":
+            # every candidate is scored on every dimension; inactive ones keep the
+            # (rounded) values of the datum it was drawn around
+            scored = np.where(np.isnan(candidates), np.where(self._cardinalities > 0, np.rint(raw), raw),
+                              candidates)
+        score = bad.log_pdf(scored) - good.log_pdf(scored)
         best = int(np.argmin(score))
         config = self.space.decode(candidates[best])
         self.space.validate(config)
         return config, True
+
+
+class _Canonical:
+    """``SearchSpace.canonical`` for many vectors at once (rows of a matrix).
+
+    Numbers are clipped to [0, 1] (integers rounded to their grid), category
+    indices rounded, and the dimensions of inactive parameters set to NaN,
+    evaluating the conditions in the space's dependency order.
+    """
+
+    def __init__(self, space: SearchSpace):
+        self.space = space
+        params = space.parameters
+        index = {p.name: i for i, p in enumerate(params)}
+        self.card = space.cardinalities
+        self.order: list[tuple[int, list[tuple[int, np.ndarray]]]] = []
+        done: set[int] = set()
+        while len(done) < len(params):
+            for i, p in enumerate(params):
+                parents = [index[name] for name in p.active_when]
+                if i in done or any(j not in done for j in parents):
+                    continue
+                conds = [(index[name], np.array([params[index[name]].index(v) for v in allowed], dtype=float))
+                         for name, allowed in p.active_when.items()]
+                self.order.append((i, conds))
+                done.add(i)
+        self.ints = [i for i, p in enumerate(params) if isinstance(p, Int)]
+
+    def __call__(self, raw: np.ndarray) -> np.ndarray:
+        x = np.array(raw, dtype=float)
+        cat = self.card > 0
+        x[:, cat] = np.clip(np.rint(x[:, cat]), 0, self.card[cat] - 1)
+        x[:, ~cat] = np.clip(x[:, ~cat], 0.0, 1.0)
+        params = self.space.parameters
+        for i in self.ints:
+            p = params[i]
+            x[:, i] = [p.to_unit(p.from_unit(u)) for u in x[:, i]]
+        for i, conds in self.order:
+            active = np.ones(x.shape[0], dtype=bool)
+            for j, allowed in conds:
+                active &= np.isin(x[:, j], allowed)     # NaN (inactive parent) is in no set
+            x[~active, i] = np.nan
+        return x
 
 
 def _positive_int(key: str, v: Any) -> None:

@@ -65,8 +65,13 @@ def impute(data: np.ndarray, cardinalities: np.ndarray, rng: np.random.Generator
 
 
 def normal_reference_bandwidth(data: np.ndarray, cardinalities: np.ndarray,
-                               min_bandwidth: float = 1e-3) -> np.ndarray:
-    """Per-dimension bandwidths by the rule in the module docstring."""
+                               min_bandwidth: float = 1e-3, category_floor: bool = False) -> np.ndarray:
+    """Per-dimension bandwidths by the rule in the module docstring.
+
+    ``category_floor``: a category's bandwidth is at least ``(c - 1) / (n + c)``,
+    so each category the data lacks keeps the probability ``1 / (n + c)`` that
+    Laplace's rule (one pseudo-count per category) gives it.
+    """
     data = np.asarray(data, dtype=float)
     n, d = data.shape
     card = np.asarray(cardinalities)
@@ -78,6 +83,8 @@ def normal_reference_bandwidth(data: np.ndarray, cardinalities: np.ndarray,
         sigma[j] = np.sqrt(max(0.0, 1.0 - float(np.sum(p * p))))
     bw = np.maximum(factor * sigma, min_bandwidth)
     cat = card > 0
+    if category_floor:
+        bw[cat] = np.maximum(bw[cat], (card[cat] - 1) / (n + card[cat]))
     bw[cat] = np.minimum(bw[cat], (card[cat] - 1) / card[cat])
     return bw
 
@@ -86,7 +93,8 @@ class KDE:
     """A density over complete data (no NaN); see the module docstring."""
 
     def __init__(self, data: np.ndarray, cardinalities: np.ndarray, *, min_bandwidth: float = 1e-3,
-                 bandwidth: np.ndarray | None = None):
+                 bandwidth: np.ndarray | None = None, category_floor: bool = False,
+                 prior_weight: float = 0.0):
         data = np.asarray(data, dtype=float)
         if data.ndim != 2 or data.shape[0] == 0:
             raise ValueError(f"expected a non-empty (n, d) array, got shape {data.shape}")
@@ -98,8 +106,12 @@ class KDE:
             raise ValueError(f"expected {data.shape[1]} cardinalities, got {self.cardinalities.shape}")
         self.min_bandwidth = float(min_bandwidth)
         if bandwidth is None:
-            bandwidth = normal_reference_bandwidth(data, self.cardinalities, self.min_bandwidth)
+            bandwidth = normal_reference_bandwidth(data, self.cardinalities, self.min_bandwidth,
+                                                   category_floor)
         self.bandwidth = np.asarray(bandwidth, dtype=float)
+        if not prior_weight >= 0:
+            raise ValueError(f"prior_weight must be >= 0, got {prior_weight!r}")
+        self.prior_weight = float(prior_weight)
         self._num = self.cardinalities == 0
         self._cat = ~self._num
 
@@ -131,6 +143,13 @@ class KDE:
                 same = np.rint(xj[known, None]) == m[None, :]
                 term = np.where(same, np.log1p(-h), np.log(h / (c - 1)))
             total[known] += term
+        if self.prior_weight > 0:
+            # the uniform density on the query's known dimensions, as one more kernel of that weight
+            known = np.isfinite(x)
+            cat = self.cardinalities > 0
+            log_prior = -(known[:, cat] * np.log(self.cardinalities[cat])[None, :]).sum(axis=1)
+            total = np.column_stack([total, np.log(self.prior_weight) + log_prior])
+            return logsumexp(total, axis=1) - np.log(self.n + self.prior_weight)
         return logsumexp(total, axis=1) - np.log(self.n)
 
     def pdf(self, points: np.ndarray) -> np.ndarray:

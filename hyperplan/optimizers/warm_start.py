@@ -1,0 +1,153 @@
+"""Warm start: seed a BOHB run with the results of earlier runs.
+
+``optimizer: {warm_start: [RUN_DIR, ...]}`` in a run config. Each earlier
+run's store is read through :class:`hyperplan.store.Store`:
+
+* **Observations** (every finished evaluation; failures count +inf) feed
+  BOHB's model, ranked only against the observations of their own run and
+  budget (losses of other problems are not comparable in value). They are
+  used for a budget while the new run has too few points of its own there
+  (see :class:`~hyperplan.optimizers.bohb.BOHB`), so an unrelated earlier
+  run can steer only the first configurations.
+* **Budgets** map by position from the top: the old run's largest budget is
+  the new run's largest, its next smaller one the new next smaller, and so
+  on; old budgets below the new ladder map to its smallest budget.
+* **Best configurations first**: the best ``first`` (default 3)
+  configurations of each earlier run at its largest budget are the new
+  run's first configurations, in that order.
+* Configurations whose planner is not in the new space (or that are not
+  valid there) are skipped with one note per run; a missing run directory,
+  a directory without a store, or a run with another loss is a
+  :class:`~hyperplan.errors.UserError` naming ``optimizer.warm_start``.
+
+Determinism: :func:`snapshot` writes what was read to the new run's output
+directory (``warm_start.json``) before the first job; a resumed run reads
+that file back instead of the old stores (which may have changed since), so
+the optimizer replays identically.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping, Sequence
+
+from hyperplan.errors import UserError
+from hyperplan.space import SearchSpace
+
+__all__ = ["WarmStart", "load_runs", "map_budget", "snapshot"]
+
+FIELD = "optimizer.warm_start"
+SNAPSHOT = "warm_start.json"
+
+
+@dataclass(frozen=True)
+class WarmStart:
+    """Earlier results for a new run.
+
+    ``observations``: ``(source, config, budget, loss)`` with ``budget`` on
+    the new run's ladder and ``loss`` +inf for failures; ``source`` tells
+    which earlier run (observations are ranked within source and budget).
+    ``first``: configurations to try before any other.
+    """
+
+    observations: tuple[tuple[int, dict, float, float], ...] = ()
+    first: tuple[dict, ...] = ()
+    notes: tuple[str, ...] = field(default=(), compare=False)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"observations": [[s, c, b, None if math.isinf(v) else v] for s, c, b, v in self.observations],
+                "first": list(self.first)}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> "WarmStart":
+        obs = tuple((int(s), dict(c), float(b), math.inf if v is None else float(v))
+                    for s, c, b, v in data["observations"])
+        return cls(obs, tuple(dict(c) for c in data["first"]))
+
+
+def map_budget(budget: float, old_ladder: Sequence[float], new_ladder: Sequence[float]) -> float:
+    """``budget`` (a rung of ``old_ladder``) at the same position from the top of ``new_ladder``."""
+    old = sorted(old_ladder, reverse=True)
+    new = sorted(new_ladder, reverse=True)
+    k = min(range(len(old)), key=lambda i: abs(math.log(old[i] / budget)))
+    return new[min(k, len(new) - 1)]
+
+
+def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: Mapping[str, Any],
+              new_ladder: Sequence[float], *, first: int = 3,
+              say: Callable[[str], None] = print) -> WarmStart:
+    """Read the stores of ``run_dirs`` into a :class:`WarmStart` for a run over ``space``."""
+    from hyperplan.store import db_path, open_store
+    observations: list = []
+    firsts: list[dict] = []
+    notes: list[str] = []
+    planners = set(space["planner"].choices) if "planner" in space else None
+    for source, run_dir in enumerate(run_dirs):
+        path = Path(run_dir)
+        if not path.is_dir():
+            raise UserError(f"{path}: no such run directory", field=FIELD)
+        if not db_path(path).is_file():
+            raise UserError(f"{path}: not a run directory (no results store in it)", field=FIELD)
+        with open_store(path) as store:
+            old_loss = store.config().get("loss")
+            if old_loss != dict(loss):
+                raise UserError(f"{path}: that run used loss {_loss_text(old_loss)}, this one uses "
+                                f"{_loss_text(loss)}; losses must match to warm start", field=FIELD)
+            rows = store.results(include_records=False)
+        ladder = sorted({float(r["budget"]) for r in rows})
+        skipped: dict[str, int] = {}
+        ok = []
+        for r in rows:
+            config = r["config"]
+            planner = config.get("planner")
+            if planners is not None and planner not in planners:
+                skipped[str(planner)] = skipped.get(str(planner), 0) + 1
+                continue
+            try:
+                config = space.validate(config)
+            except UserError:
+                skipped["(not valid in this space)"] = skipped.get("(not valid in this space)", 0) + 1
+                continue
+            value = float(r["loss"]) if r["status"] == "SUCCESS" else math.inf
+            ok.append((config, float(r["budget"]), value))
+            observations.append((source, config, map_budget(float(r["budget"]), ladder, new_ladder), value))
+        if skipped:
+            what = ", ".join(f"{k} ({v})" for k, v in sorted(skipped.items()))
+            notes.append(f"note: warm start from {path}: skipped configurations of {what}, not in this space")
+            say(notes[-1])
+        if ok:
+            top = max(b for _, b, _ in ok)
+            taken = 0
+            for _, i in sorted((v, i) for i, (_, b, v) in enumerate(ok) if b == top and math.isfinite(v)):
+                if taken == first:
+                    break
+                if ok[i][0] not in firsts:
+                    firsts.append(ok[i][0])
+                    taken += 1
+    return WarmStart(tuple(observations), tuple(firsts), tuple(notes))
+
+
+def snapshot(output: Path, fresh: bool, load: Callable[[], WarmStart]) -> WarmStart:
+    """The warm start of the run in ``output``: read anew (``fresh``) and saved, or read back."""
+    path = Path(output) / SNAPSHOT
+    if not fresh:
+        if not path.is_file():
+            raise UserError(f"resume: {path} is missing; it holds the warm-start data this run began "
+                            f"with (start over with --force-new)", field=FIELD)
+        return WarmStart.from_dict(json.loads(path.read_text()))
+    warm = load()
+    tmp = path.with_name(f".{SNAPSHOT}.tmp-{os.getpid()}")
+    tmp.write_text(json.dumps(warm.to_dict()))
+    os.replace(tmp, path)
+    return warm
+
+
+def _loss_text(loss: Any) -> str:
+    if not isinstance(loss, Mapping):
+        return repr(loss)
+    params = ", ".join(f"{k}={v}" for k, v in loss.items() if k != "name")
+    return f"{loss.get('name')}({params})"
