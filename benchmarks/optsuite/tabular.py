@@ -17,8 +17,13 @@ A query (configuration x, budget b <= B) is answered in two steps:
    ends. The L_q loss (q = 0.7, HyperPlan's :mod:`hyperplan.losses`) of the
    simulated records is the answer. A cut-off run recorded as unsolved keeps
    its goal distance; a derived cut-off of a run that solved later has no
-   distance of its own and gets ``d_cut`` (the median goal distance of the
-   unsolved runs of the directly planned check jobs; see ``check()``).
+   distance of its own: it ends as that configuration's recorded cut-off
+   run ended (its status and goal distance: a planner that reports
+   approximate paths keeps doing so, one that times out without a path
+   too), or, when every recorded run solved, as a timeout at distance
+   ``d_cut`` (the median goal distance of the unsolved runs of the directly
+   planned check jobs). ``check()`` compares derived with directly planned
+   losses.
 
 Regret uses the noise-free loss: L_q at B of the configuration's recorded
 runs in their recorded order (no resampling), minus the best such value in
@@ -48,11 +53,12 @@ def load(path: str = str(DATA)) -> dict:
         return json.load(fh)
 
 
-def _records(problem: str, runs, d_cut: float) -> list[RunRecord]:
+def _records(problem: str, runs, d_cut: float, cut=None) -> list[RunRecord]:
+    """RunRecords of compact runs; a derived cut-off ends like ``cut`` (status, d), else timeout at d_cut."""
     out = []
     for j, (status, t, d) in enumerate(runs):
-        if status != EXACT and d is None and status == "derived-cut":
-            status, d = TIMEOUT, d_cut
+        if status == "derived-cut":
+            status, d = cut if cut is not None else (TIMEOUT, d_cut)
         out.append(RunRecord(problem, j, status, float(t), None, None, None, d, (), 0))
     return out
 
@@ -115,12 +121,17 @@ class Tabular:
         self._vectors = np.array([self.space.encode(c) for c in self.configs])
         self._planner = np.array([c["planner"] for c in self.configs])
         self.card = self.space.cardinalities
+        # how each configuration's recorded session ended when it did not solve: its derived
+        # cut-offs end the same way (a planner that reports approximate paths keeps doing so)
+        self._cuts = [{p: next(((s, d) for s, _, d in r[::-1] if s != EXACT), None) for p, r in runs.items()}
+                      for runs in self.runs]
         self.true = np.array([self._loss_of({p: derive(r, self.max_budget) for p, r in runs.items()},
-                                            self.max_budget) for runs in self.runs])
+                                            self.max_budget, i) for i, runs in enumerate(self.runs)])
         self.optimum = float(self.true.min())
 
-    def _loss_of(self, runs_by_problem: dict, budget: float) -> float:
-        recs = {p: _records(p, r, self.d_cut) for p, r in runs_by_problem.items()}
+    def _loss_of(self, runs_by_problem: dict, budget: float, index: int | None = None) -> float:
+        cuts = self._cuts[index] if index is not None else {}
+        recs = {p: _records(p, r, self.d_cut, cuts.get(p)) for p, r in runs_by_problem.items()}
         return self.loss.evaluate(recs, budget)[0]
 
     def nearest(self, config: dict) -> int:
@@ -136,7 +147,7 @@ class Tabular:
 
     def loss_at(self, index: int, budget: float) -> float:
         """The noise-free (recorded-order) loss of recorded configuration ``index`` at ``budget``."""
-        return self._loss_of({p: derive(r, budget) for p, r in self.runs[index].items()}, budget)
+        return self._loss_of({p: derive(r, budget) for p, r in self.runs[index].items()}, budget, index)
 
     def true_loss(self, config: dict) -> float:
         return float(self.true[self.nearest(config)])
@@ -144,7 +155,7 @@ class Tabular:
     def evaluate(self, config: dict, budget: float, rng: np.random.Generator):
         i = self.nearest(config)
         sessions = {p: resample(r, budget, rng) for p, r in self.runs[i].items()}
-        return "SUCCESS", self._loss_of(sessions, budget), budget * self.n_problems
+        return "SUCCESS", self._loss_of(sessions, budget, i), budget * self.n_problems
 
 
 def default_d_cut(data: dict) -> float:
