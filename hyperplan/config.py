@@ -7,6 +7,7 @@
     loss: {name: L_q, q: 0.7, l_max: 100}        # or just: L_q | D_q | C_q
     budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}
     optimizer: {name: bohb, seed: 0, brackets: 6}  # bohb | hyperband | random; BOHB settings too
+                                       # warm_start: [../runs/box]  earlier runs seed BOHB's model
     space: spaces/speed.yaml           # a file (relative to this one or to configs/) or inline mapping
     engine: auto                       # auto | python | native
     workers: 2                         # default: one per core
@@ -70,6 +71,7 @@ class RunConfig:
     simplify_time: float
     segment_fraction: float
     robot: str | None = None
+    warm_start: list[str] = field(default_factory=list)
     executor: str = "local"
     scheduler: str | None = None
     raw: dict[str, Any] = field(default_factory=dict)
@@ -81,7 +83,10 @@ class RunConfig:
             "loss": {"name": self.loss.name, **self.loss.params()},
             "budgets": {"min": self.min_budget, "max": self.max_budget, "eta": self.eta},
             "optimizer": {"name": self.optimizer, "seed": self.seed, "brackets": self.brackets,
-                          "n_configs": self.n_configs, **self.bohb},
+                          "n_configs": self.n_configs, **self.bohb,
+                          # only when set, so runs made before warm starts existed keep their fingerprint
+                          **({"warm_start": [os.path.relpath(d, Path(self.file).parent) for d in self.warm_start]}
+                             if self.warm_start else {})},
             "space": self.space.to_dict(),
             "engine": self.engine,
             "representation": self.representation,
@@ -154,7 +159,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
     of = f.sub("optimizer", default={})
-    of.reject_unknown({"name", "seed", "brackets", "n_configs", *BOHB_FIELDS})
+    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", *BOHB_FIELDS})
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
     brackets = of.number("brackets", default=None, integer=True, low=1)
@@ -162,6 +167,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
     if bohb and optimizer != "bohb":
         raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")
+    warm_start = _warm_start(of, base, optimizer)
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
@@ -191,4 +197,21 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data))
+        robot=robot, warm_start=warm_start, executor=executor, scheduler=scheduler, raw=dict(f.data))
+
+
+def _warm_start(of: Fields, base: Path, optimizer: str) -> list[str]:
+    """``optimizer.warm_start``: earlier run directories (relative to the config file)."""
+    if not of.has("warm_start"):
+        return []
+    value = of.get("warm_start")
+    dirs = of.strings("warm_start") if not isinstance(value, str) else [value]
+    if optimizer != "bohb":
+        raise of.error("warm_start", f"is for the bohb optimizer, not {optimizer}")
+    out = []
+    for d in dirs:
+        path = Path(os.path.normpath(base / d))
+        if not path.is_dir():
+            raise of.error("warm_start", f"run directory {d!r} not found ({path})")
+        out.append(str(path))
+    return out

@@ -55,12 +55,14 @@ def _can_be_active(space, param, planner: str) -> bool:
     return True
 
 
-def make_optimizer(cfg: RunConfig, space):
+def make_optimizer(cfg: RunConfig, space, warm_start=None):
     if cfg.optimizer == "random":
         return RandomSearch(space, max_budget=cfg.max_budget, n_configs=cfg.n_configs, seed=cfg.seed)
-    cls = BOHB if cfg.optimizer == "bohb" else Hyperband
-    return cls(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
-               n_iterations=cfg.brackets, seed=cfg.seed, **cfg.bohb)
+    if cfg.optimizer == "bohb":
+        return BOHB(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
+                    n_iterations=cfg.brackets, seed=cfg.seed, warm_start=warm_start, **cfg.bohb)
+    return Hyperband(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
+                     n_iterations=cfg.brackets, seed=cfg.seed)
 
 
 def planning_job(cfg: RunConfig, config: dict, budget: float, job_id: str, problems=None) -> PlanningJob:
@@ -135,8 +137,12 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor=None,
                        force_new=force_new)
     from .evaluate import write_run_config
     write_run_config(cfg)  # run.yaml (paths absolute): what evaluate, report and portfolio read back
-    opt = make_optimizer(cfg, space)
     events = store.events()
+    warm = None
+    if cfg.warm_start:
+        from .optimizers.warm_start import warm_start_of_run
+        warm = warm_start_of_run(cfg, space, fresh=not events, say=say)
+    opt = make_optimizer(cfg, space, warm)
     opt.replay(events)
     finished_before = sum(1 for e in events if e[0] == "tell")
     rerun = list(opt.pending_jobs())

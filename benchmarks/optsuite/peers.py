@@ -8,7 +8,10 @@
   ``get_config(budget)``; every result goes to ``new_result``. No name
   server or Pyro4 is involved: the model and the sampling are HpBandSter's
   code, only the bookkeeping around them is ours. Its global NumPy RNG
-  and the ConfigSpace are seeded per run.
+  and the ConfigSpace are seeded per run. One speed patch: SciPy's
+  ``truncnorm.rvs``, two thirds of its run time, is replaced in its module
+  by an inverse-CDF draw of the same truncated normal from the same global
+  NumPy RNG (same distribution, another random stream).
 * ``optuna``: Optuna's ``TPESampler(seed)`` with a ``HyperbandPruner``
   (min 1 x, max 27 x, reduction factor 3 in budget steps). A trial is
   evaluated at each rung budget in turn until it is pruned or reaches the
@@ -124,8 +127,24 @@ class _HpBandSterHyperband(Hyperband):
         self.cg.new_result(_Job(raw, result.job.budget, loss))
 
 
+class _FastTruncnorm:
+    """``scipy.stats.truncnorm.rvs(a, b, loc, scale)`` by the inverse CDF, from NumPy's global RNG."""
+
+    @staticmethod
+    def rvs(a, b, loc=0.0, scale=1.0):
+        from scipy.special import ndtr, ndtri
+        lo, hi = ndtr(a), ndtr(b)
+        return float(loc + scale * ndtri(lo + np.random.random() * (hi - lo)))
+
+
+class _Sps:
+    truncnorm = _FastTruncnorm
+
+
 def run_hpbandster(problem, seed, settings):
+    from hpbandster.optimizers.config_generators import bohb as hpb_bohb
     from hpbandster.optimizers.config_generators.bohb import BOHB as CG
+    hpb_bohb.sps = _Sps
     logging.getLogger("hpbandster").setLevel(logging.ERROR)
     np.random.seed(seed)                       # HpBandSter samples with NumPy's global RNG
     cs = config_space(problem.space, seed)

@@ -38,7 +38,7 @@ from typing import Any, Callable, Mapping, Sequence
 from hyperplan.errors import UserError
 from hyperplan.space import SearchSpace
 
-__all__ = ["WarmStart", "load_runs", "map_budget", "snapshot"]
+__all__ = ["WarmStart", "load_runs", "map_budget", "snapshot", "warm_start_of_run"]
 
 FIELD = "optimizer.warm_start"
 SNAPSHOT = "warm_start.json"
@@ -78,8 +78,8 @@ def map_budget(budget: float, old_ladder: Sequence[float], new_ladder: Sequence[
 
 
 def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: Mapping[str, Any],
-              new_ladder: Sequence[float], *, first: int = 3,
-              say: Callable[[str], None] = print) -> WarmStart:
+              new_ladder: Sequence[float], *, first: int = 3, say: Callable[[str], None] = print,
+              file: str | None = None) -> WarmStart:
     """Read the stores of ``run_dirs`` into a :class:`WarmStart` for a run over ``space``."""
     from hyperplan.store import db_path, open_store
     observations: list = []
@@ -89,14 +89,15 @@ def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: M
     for source, run_dir in enumerate(run_dirs):
         path = Path(run_dir)
         if not path.is_dir():
-            raise UserError(f"{path}: no such run directory", field=FIELD)
+            raise UserError(f"{path}: no such run directory", file=file, field=FIELD)
         if not db_path(path).is_file():
-            raise UserError(f"{path}: not a run directory (no results store in it)", field=FIELD)
+            raise UserError(f"{path}: not a run directory (no results store in it)", file=file, field=FIELD)
         with open_store(path) as store:
-            old_loss = store.config().get("loss")
+            old_loss = store.config.get("loss")
             if old_loss != dict(loss):
                 raise UserError(f"{path}: that run used loss {_loss_text(old_loss)}, this one uses "
-                                f"{_loss_text(loss)}; losses must match to warm start", field=FIELD)
+                                f"{_loss_text(loss)}; losses must match to warm start", file=file,
+                                field=FIELD)
             rows = store.results(include_records=False)
         ladder = sorted({float(r["budget"]) for r in rows})
         skipped: dict[str, int] = {}
@@ -144,6 +145,19 @@ def snapshot(output: Path, fresh: bool, load: Callable[[], WarmStart]) -> WarmSt
     tmp.write_text(json.dumps(warm.to_dict()))
     os.replace(tmp, path)
     return warm
+
+
+def warm_start_of_run(cfg, space: SearchSpace, *, fresh: bool, say: Callable[[str], None] = print) -> WarmStart:
+    """The warm start of the run ``cfg`` (a :class:`hyperplan.config.RunConfig`) over ``space``.
+
+    ``fresh``: the run has no events yet, so the earlier runs are read (and
+    snapshotted); otherwise the snapshot of its first session is read back.
+    """
+    from hyperplan.optimizers.hyperband import hyperband_schedule
+    ladder = hyperband_schedule(cfg.min_budget, cfg.max_budget, cfg.eta, 1)[0].budgets
+    loss = cfg.fingerprint_dict()["loss"]
+    return snapshot(cfg.output, fresh, lambda: load_runs(cfg.warm_start, space, loss, ladder, say=say,
+                                                         file=cfg.file))
 
 
 def _loss_text(loss: Any) -> str:

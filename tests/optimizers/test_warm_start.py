@@ -1,0 +1,175 @@
+"""Warm start: reading earlier stores, budget mapping, best-first, bad input, replay."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from hyperplan.config import load_config
+from hyperplan.errors import UserError
+from hyperplan.optimizers import BOHB
+from hyperplan.optimizers.warm_start import WarmStart, load_runs, map_budget, snapshot
+from hyperplan.space import load
+from hyperplan.store import open_study, open_store
+from tests.conftest import ROOT
+
+SPEED = ROOT / "configs" / "spaces" / "speed.yaml"
+LOSS = {"name": "L_q", "q": 0.7, "l_max": 100.0}
+
+
+def old_run(path, rows, loss=LOSS):
+    """A real store with the given (config, budget, status, loss) results."""
+    store = open_study(path, {"loss": loss, "space": {}}, ["loss"])
+    for i, (config, budget, status, value) in enumerate(rows):
+        store.log_ask(f"0-{i}-0", config, budget)
+        store.log_result(f"0-{i}-0", status, value)
+    store.close()
+    return path
+
+
+def rows(seed=0, n=40, budgets=(1.0, 3.0, 9.0)):
+    """Results of random speed-space configurations: LBKPIECE1 with range near e is best."""
+    space = load(SPEED)
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(n):
+        c = space.sample(rng)
+        b = budgets[i % len(budgets)]
+        value = (0.0 if c["planner"] == "LBKPIECE1" else 2.0) + (math.log(c.get("range", 20)) - 1) ** 2
+        out.append((c, b, "SUCCESS" if i % 7 else "CRASHED", value / b if i % 7 else None))
+    return out
+
+
+def test_budget_mapping_by_position_from_the_top():
+    assert map_budget(9.0, [1, 3, 9], [0.5, 1.5, 4.5]) == 4.5
+    assert map_budget(3.0, [1, 3, 9], [0.5, 1.5, 4.5]) == 1.5
+    assert map_budget(1.0, [1, 3, 9, 27], [0.5, 1.5]) == 0.5   # below the new ladder: its smallest
+    assert map_budget(27.0, [1, 3, 9, 27], [0.5, 1.5]) == 1.5
+
+
+def test_observations_and_best_first(tmp_path):
+    data = rows()
+    run = old_run(tmp_path / "old", data)
+    warm = load_runs([run], load(SPEED), LOSS, [0.5, 1.5, 4.5], say=lambda s: None)
+    assert len(warm.observations) == len(data)
+    assert {b for _, _, b, _ in warm.observations} == {0.5, 1.5, 4.5}
+    assert sum(math.isinf(v) for *_, v in warm.observations) == sum(r[2] != "SUCCESS" for r in data)
+    top = sorted((r[3], i) for i, r in enumerate(data) if r[1] == 9.0 and r[2] == "SUCCESS")[:3]
+    assert list(warm.first) == [data[i][0] for _, i in top]
+    # the BOHB run tries them first, and has a model from its first ask
+    opt = BOHB(load(SPEED), min_budget=0.5, max_budget=4.5, n_iterations=3, seed=0, warm_start=warm)
+    assert opt.model_budget() is not None
+    jobs = [opt.ask() for _ in range(3)]
+    assert [j.config for j in jobs] == list(warm.first)
+
+
+def test_planners_not_in_the_new_space_are_skipped_with_a_note(tmp_path):
+    data = rows()
+    run = old_run(tmp_path / "old", data)
+    space, removed = load(SPEED).restrict("planner", ["RRT", "RRTConnect", "LBKPIECE1"])
+    notes = []
+    warm = load_runs([run], space, LOSS, [1.0, 3.0, 9.0], say=notes.append)
+    assert all(c["planner"] in ("RRT", "RRTConnect", "LBKPIECE1") for _, c, _, _ in warm.observations)
+    assert len(notes) == 1 and "skipped" in notes[0] and "PRM" in notes[0]
+
+
+def test_bad_input_is_one_line_naming_the_field(tmp_path):
+    with pytest.raises(UserError, match=r"optimizer\.warm_start: .*no such run directory") as err:
+        load_runs([tmp_path / "missing"], load(SPEED), LOSS, [1.0])
+    assert "\n" not in str(err.value)
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(UserError, match=r"optimizer\.warm_start: .*no results store"):
+        load_runs([tmp_path / "empty"], load(SPEED), LOSS, [1.0])
+    run = old_run(tmp_path / "dq", rows(), loss={"name": "D_q", "q": 0.7, "l_max": 100.0})
+    with pytest.raises(UserError, match=r"optimizer\.warm_start: .*used loss D_q\(q=0\.7, l_max=100\.0\), "
+                                        r"this one uses L_q"):
+        load_runs([run], load(SPEED), LOSS, [1.0])
+
+
+def test_run_config_field(tmp_path):
+    cfg = tmp_path / "c.yaml"
+    body = (f"problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]\nloss: L_q\n"
+            "budgets: {min: 1, max: 9}\n")
+    cfg.write_text(body + "optimizer: {warm_start: [nowhere]}\n")
+    with pytest.raises(UserError, match=r"c\.yaml: optimizer\.warm_start: run directory 'nowhere' not found"):
+        load_config(cfg)
+    cfg.write_text(body + "optimizer: {name: hyperband, warm_start: [nowhere]}\n")
+    with pytest.raises(UserError, match=r"optimizer\.warm_start: is for the bohb optimizer"):
+        load_config(cfg)
+    old_run(tmp_path / "old", rows())
+    cfg.write_text(body + "optimizer: {warm_start: old}\n")
+    rc = load_config(cfg)
+    assert rc.warm_start == [str(tmp_path / "old")]
+    assert rc.fingerprint_dict()["optimizer"]["warm_start"] == ["old"]
+    cfg.write_text(body)
+    assert "warm_start" not in load_config(cfg).fingerprint_dict()["optimizer"]   # old fingerprints unchanged
+
+
+def events_of(opt, n, loss):
+    out = []
+    for _ in range(n):
+        job = opt.ask()
+        value = loss(job)
+        opt.tell(job.id, value)
+        out += [("ask", job.id, dict(job.config)), ("tell", job.id, value, "SUCCESS")]
+    return out
+
+
+def toy(job):
+    c = job.config
+    return (0.0 if c["planner"] == "LBKPIECE1" else 1.0) + (math.log(c.get("range", 20)) - 1) ** 2 + 1 / job.budget
+
+
+def test_snapshot_makes_a_resumed_warm_run_replay_identically(tmp_path):
+    old = old_run(tmp_path / "old", rows())
+    out = tmp_path / "new"
+    out.mkdir()
+    space = load(SPEED)
+    warm = snapshot(out, True, lambda: load_runs([old], space, LOSS, [1.0, 3.0, 9.0], say=lambda s: None))
+    opt = BOHB(space, min_budget=1, max_budget=9, n_iterations=6, seed=4, warm_start=warm)
+    events = events_of(opt, 20, toy)
+    # the earlier run goes on after the new one started: the resumed run must not see that
+    with open_study(old, {"loss": LOSS, "space": {}}, ["loss"]) as s:
+        s.log_ask("9-9-9", {"planner": "RRT", "range": 3.0, "intermediate_states": True, "goal_bias": 0.5}, 9.0)
+        s.log_result("9-9-9", "SUCCESS", -5.0)
+    again = snapshot(out, False, lambda: pytest.fail("a resumed run must not re-read the earlier runs"))
+    assert again == warm
+    resumed = BOHB(space, min_budget=1, max_budget=9, n_iterations=6, seed=4, warm_start=again)
+    resumed.replay(events)
+    fresh = BOHB(space, min_budget=1, max_budget=9, n_iterations=6, seed=4, warm_start=warm)
+    fresh.replay(events)
+    assert [resumed.ask().config for _ in range(5)] == [fresh.ask().config for _ in range(5)]
+    with pytest.raises(UserError, match="warm_start.json is missing"):
+        snapshot(tmp_path / "elsewhere", False, lambda: warm)
+
+
+def test_warm_start_round_trips_through_json():
+    warm = WarmStart(((0, {"planner": "RRT"}, 1.0, math.inf), (1, {"planner": "PRM"}, 3.0, 0.5)),
+                     ({"planner": "PRM"},))
+    assert WarmStart.from_dict(json.loads(json.dumps(warm.to_dict()))) == warm
+
+
+def test_related_warm_start_finds_the_good_planner_sooner(tmp_path):
+    """Warm from a run on the same toy problem: the first bracket is better than cold, over 10 seeds."""
+    space = load(SPEED)
+    data = []
+    rng = np.random.default_rng(5)
+    for i in range(60):
+        c = space.sample(rng)
+        data.append((c, 9.0, "SUCCESS", toy(type("J", (), {"config": c, "budget": 9.0}))))
+    warm = load_runs([old_run(tmp_path / "old", data)], space, LOSS, [1.0, 3.0, 9.0], say=lambda s: None)
+
+    def first_bracket_best(w, seed):
+        opt = BOHB(space, min_budget=1, max_budget=9, n_iterations=1, seed=seed, warm_start=w)
+        return min(v for *_, v, _ in events_of(opt, 9, toy)[1::2])
+
+    cold = [first_bracket_best(None, s) for s in range(10)]
+    hot = [first_bracket_best(warm, s) for s in range(10)]
+    assert np.mean(hot) < np.mean(cold) and np.median(hot) < np.median(cold)
+
+
+def test_resume_reads_the_store_as_left(tmp_path):
+    run = old_run(tmp_path / "old", rows(n=5))
+    with open_store(run) as s:
+        assert len(s.results()) == 5
