@@ -111,9 +111,11 @@ def load_cache(path: Path) -> dict[int, dict]:
     out = {}
     if path.exists():
         for line in path.read_text().splitlines():
-            if line.strip():
+            try:
                 r = json.loads(line)
-                out[r["seed"]] = r
+            except json.JSONDecodeError:
+                continue        # a line cut by a kill: that seed is run again
+            out[r["seed"]] = r
     return out
 
 
@@ -134,7 +136,8 @@ def compute(args) -> None:
             path = cache_file(args.cache, problem, spec, args.iterations)
             path.parent.mkdir(parents=True, exist_ok=True)
             done = load_cache(path)
-            todo = [s for s in range(args.seeds) if s not in done]
+            k, n = args.shard
+            todo = [s for s in range(args.seeds) if s not in done and s % n == k]
             if not todo:
                 continue
             t0 = time.time()
@@ -234,6 +237,8 @@ def main(argv=None) -> int:
     ap.add_argument("--iterations", type=int, default=12)
     ap.add_argument("--cache", type=Path, default=ROOT / "benchmarks" / ".cache" / "suite")
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")
+    ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
+                    help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--png", type=Path, default=None)
     args = ap.parse_args(argv)
     if not args.report:

@@ -33,6 +33,7 @@ import math
 from typing import Any
 
 import numpy as np
+from scipy.stats import rankdata, spearmanr
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers.base import Result
@@ -42,6 +43,9 @@ from hyperplan.optimizers.warm_start import WarmStart
 from hyperplan.space import Int, SearchSpace
 
 __all__ = ["BOHB"]
+
+#: own results after which a warm start must agree with them to keep steering (see BOHB._warm_agrees)
+WARM_CHECK = 6
 
 
 class BOHB(Hyperband):
@@ -84,6 +88,7 @@ class BOHB(Hyperband):
         self._losses: dict[float, list[float]] = {}
         self._warm: dict[tuple[int, float], tuple[list[np.ndarray], list[float]]] = {}
         self._first: list[dict] = []
+        self._warm_verdicts: dict[tuple[float, int], bool] = {}
         if warm_start is not None:
             for source, config, b, loss in warm_start.observations:
                 vecs, losses = self._warm.setdefault((source, float(b)), ([], []))
@@ -108,8 +113,8 @@ class BOHB(Hyperband):
         if budget == "pooled":
             return [(self._vectors[b], self._losses[b]) for b in sorted(self._losses, reverse=True)]
         if isinstance(budget, tuple):
-            b = budget[1]
-            own = [(self._vectors.get(b, []), self._losses.get(b, []))]
+            kind, b = budget
+            own = [(self._vectors.get(b, []), self._losses.get(b, []))] if kind == "warm" else []
             return own + [self._warm[key] for key in sorted(self._warm) if key[1] == b]
         return [(self._vectors.get(budget, []), self._losses.get(budget, []))]
 
@@ -162,15 +167,15 @@ class BOHB(Hyperband):
             if self._split(b) is not None:
                 return b
         for b in sorted({key[1] for key in self._warm}, reverse=True):
-            if self._split(("warm", b)) is not None:
+            if self._split(("warm", b)) is not None and self._warm_agrees(b):
                 return ("warm", b)
         if self.pool_budgets and len(self._losses) > 1 and self._split("pooled") is not None:
             return "pooled"
         return None
 
-    def models(self) -> tuple[KDE, KDE] | None:
-        """Fit (good, bad) KDEs on the model budget; uses the optimizer's RNG."""
-        b = self.model_budget()
+    def models(self, budget: float | str | tuple | None = None) -> tuple[KDE, KDE] | None:
+        """Fit (good, bad) KDEs on ``budget`` (default: the model budget); uses the optimizer's RNG."""
+        b = self.model_budget() if budget is None else budget
         if b is None:
             return None
         good, bad = self._split(b)
@@ -178,6 +183,32 @@ class BOHB(Hyperband):
               "prior_weight": self.prior_weight}
         return (KDE(impute(good, self._cardinalities, self.rng), self._cardinalities, **kw),
                 KDE(impute(bad, self._cardinalities, self.rng), self._cardinalities, **kw))
+
+    def _warm_agrees(self, budget: float) -> bool:
+        """Whether the warm-start model of ``budget`` ranks this run's own results right so far.
+
+        With fewer than ``WARM_CHECK`` results of its own the run trusts the
+        earlier runs. After that, the warm-only model's density ratio must
+        correlate positively (Spearman) with the loss quantiles of the
+        run's own results (each within its budget; all tied counts as no);
+        an earlier run whose good region is bad here stops steering the
+        sampling.
+        """
+        if sum(len(v) for v in self._losses.values()) < WARM_CHECK or self._split(("warm-only", budget)) is None:
+            return True
+        key = (budget, sum(len(v) for v in self._losses.values()))
+        if key not in self._warm_verdicts:
+            good, bad = self.models(("warm-only", budget))
+            vectors, quantiles = [], []
+            for b in sorted(self._losses):
+                losses = np.asarray(self._losses[b])
+                quantiles += list((rankdata(losses) - 0.5) / losses.size)      # ties share a rank
+                vectors += self._vectors[b]
+            x = np.asarray(vectors)
+            score = bad.log_pdf(x) - good.log_pdf(x)          # small = predicted good
+            rho = spearmanr(score, quantiles).correlation if np.ptp(quantiles) > 0 and np.ptp(score) > 0 else math.nan
+            self._warm_verdicts[key] = bool(np.isfinite(rho) and rho > 0)   # all tied: no evidence for it
+        return self._warm_verdicts[key]
 
     def _sample(self, budget: float) -> tuple[dict[str, Any], bool]:
         if self._first:

@@ -38,7 +38,7 @@ from typing import Any, Callable, Mapping, Sequence
 from hyperplan.errors import UserError
 from hyperplan.space import SearchSpace
 
-__all__ = ["WarmStart", "load_runs", "map_budget", "snapshot", "warm_start_of_run"]
+__all__ = ["WarmStart", "from_results", "load_runs", "map_budget", "snapshot", "warm_start_of_run"]
 
 FIELD = "optimizer.warm_start"
 SNAPSHOT = "warm_start.json"
@@ -82,11 +82,8 @@ def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: M
               file: str | None = None) -> WarmStart:
     """Read the stores of ``run_dirs`` into a :class:`WarmStart` for a run over ``space``."""
     from hyperplan.store import db_path, open_store
-    observations: list = []
-    firsts: list[dict] = []
-    notes: list[str] = []
-    planners = set(space["planner"].choices) if "planner" in space else None
-    for source, run_dir in enumerate(run_dirs):
+    runs = []
+    for run_dir in run_dirs:
         path = Path(run_dir)
         if not path.is_dir():
             raise UserError(f"{path}: no such run directory", file=file, field=FIELD)
@@ -99,11 +96,23 @@ def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: M
                                 f"{_loss_text(loss)}; losses must match to warm start", file=file,
                                 field=FIELD)
             rows = store.results(include_records=False)
-        ladder = sorted({float(r["budget"]) for r in rows})
+        runs.append((str(path), [(r["config"], float(r["budget"]), r["status"], r["loss"]) for r in rows]))
+    return from_results(runs, space, new_ladder, first=first, say=say)
+
+
+def from_results(runs: Sequence[tuple[str, Sequence[tuple[Mapping, float, str, float | None]]]],
+                 space: SearchSpace, new_ladder: Sequence[float], *, first: int = 3,
+                 say: Callable[[str], None] = print) -> WarmStart:
+    """A :class:`WarmStart` from ``(name, [(config, budget, status, loss), ...])`` per earlier run."""
+    observations: list = []
+    firsts: list[dict] = []
+    notes: list[str] = []
+    planners = set(space["planner"].choices) if "planner" in space else None
+    for source, (name, rows) in enumerate(runs):
+        ladder = sorted({float(r[1]) for r in rows})
         skipped: dict[str, int] = {}
         ok = []
-        for r in rows:
-            config = r["config"]
+        for config, budget, status, loss in rows:
             planner = config.get("planner")
             if planners is not None and planner not in planners:
                 skipped[str(planner)] = skipped.get(str(planner), 0) + 1
@@ -113,12 +122,12 @@ def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: M
             except UserError:
                 skipped["(not valid in this space)"] = skipped.get("(not valid in this space)", 0) + 1
                 continue
-            value = float(r["loss"]) if r["status"] == "SUCCESS" else math.inf
-            ok.append((config, float(r["budget"]), value))
-            observations.append((source, config, map_budget(float(r["budget"]), ladder, new_ladder), value))
+            value = float(loss) if status == "SUCCESS" else math.inf
+            ok.append((config, float(budget), value))
+            observations.append((source, config, map_budget(float(budget), ladder, new_ladder), value))
         if skipped:
             what = ", ".join(f"{k} ({v})" for k, v in sorted(skipped.items()))
-            notes.append(f"note: warm start from {path}: skipped configurations of {what}, not in this space")
+            notes.append(f"note: warm start from {name}: skipped configurations of {what}, not in this space")
             say(notes[-1])
         if ok:
             top = max(b for _, b, _ in ok)
