@@ -197,9 +197,48 @@ def report(args) -> int:
         print("  targets: " + "; ".join(checks))
         rows.append(problem)
     print("\nmissed targets:" if missed else "\nall targets met", *missed, sep="\n  ")
+    if args.markdown:
+        markdown(args, ours)
     if args.png and curves:
         plot(curves, args.png, args.seeds)
     return 0
+
+
+def markdown(args, ours: str) -> None:
+    """The README table: mean regret (s.e.) per problem and optimizer, ratios and p of ours."""
+    specs = args.optimizers
+    head = ["problem", *specs, f"{ours}/hyperband", f"{ours}/random", f"{ours}/hpbandster", "p vs hyperband"]
+    print("\n| " + " | ".join(head) + " |")
+    print("| --- | " + " | ".join("---:" for _ in head[1:]) + " |")
+    for problem in args.problems:
+        final, n = {}, {}
+        for spec in specs:
+            done = load_cache(cache_file(args.cache, problem, spec, args.iterations))
+            seeds = [s for s in range(args.seeds) if s in done]
+            if seeds:
+                final[spec] = np.array([done[s]["final"] for s in seeds])
+                n[spec] = len(seeds)
+        if ours not in final or n[ours] < args.seeds:
+            continue
+        cells = []
+        for spec in specs:
+            if spec not in final:
+                cells.append("–")
+                continue
+            r = final[spec]
+            note = "" if n[spec] == args.seeds else f" [{n[spec]} seeds]"
+            cells.append(f"{r.mean():.3f} ({r.std(ddof=1) / math.sqrt(r.size):.3f}){note}")
+        a = final[ours]
+
+        def ratio(peer):
+            if peer not in final:
+                return "–"
+            k = min(a.size, final[peer].size)
+            return f"{a[:k].mean() / final[peer][:k].mean():.2f}"
+
+        p = f"{wilcoxon(a, final['hyperband']):.2g}" if "hyperband" in final and n["hyperband"] == a.size else "–"
+        print(f"| {problem} | " + " | ".join(cells) + f" | {ratio('hyperband')} | {ratio('random')} | "
+              f"{ratio('hpbandster')} | {p} |")
 
 
 def plot(curves: dict, png: Path, seeds: int) -> None:
@@ -240,6 +279,7 @@ def main(argv=None) -> int:
     ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
                     help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--png", type=Path, default=None)
+    ap.add_argument("--markdown", action="store_true", help="also print the README table")
     args = ap.parse_args(argv)
     if not args.report:
         compute(args)

@@ -39,7 +39,8 @@ TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "eng
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
-               "bandwidth_factor", "min_bandwidth"}
+               "bandwidth_factor", "min_bandwidth", "category_floor", "ratio_dims", "pool_budgets",
+               "prior_weight"}
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 #: the parts of a config that must not change when a run is resumed

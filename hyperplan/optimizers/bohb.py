@@ -54,8 +54,8 @@ class BOHB(Hyperband):
     def __init__(self, space: SearchSpace, *, min_budget: float, max_budget: float, eta: int = 3,
                  n_iterations: int | None = None, seed: int, min_points_in_model: int | None = None,
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
-                 bandwidth_factor: float = 3.0, min_bandwidth: float = 1e-3, category_floor: bool = False,
-                 ratio_dims: str = "active", pool_budgets: bool = False, prior_weight: float = 0.0,
+                 bandwidth_factor: float = 3.0, min_bandwidth: float = 0.03, category_floor: bool = True,
+                 ratio_dims: str = "all", pool_budgets: bool = False, prior_weight: float = 0.0,
                  warm_start: WarmStart | None = None):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
                          n_iterations=n_iterations, seed=seed)
@@ -77,6 +77,9 @@ class BOHB(Hyperband):
         self.min_bandwidth = float(min_bandwidth)
         if ratio_dims not in ("active", "all"):
             raise UserError(f"ratio_dims must be 'active' or 'all', got {ratio_dims!r}", field="ratio_dims")
+        for key, v in (("category_floor", category_floor), ("pool_budgets", pool_budgets)):
+            if not isinstance(v, (bool, np.bool_)):
+                raise UserError(f"{key} must be true or false, got {v!r}", field=key)
         self.category_floor = bool(category_floor)
         self.ratio_dims = ratio_dims
         self.pool_budgets = bool(pool_budgets)

@@ -1,0 +1,71 @@
+"""Short runs: does BOHB's model take part in the quickstart's 40 evaluations?
+
+The quickstart runs 6 Hyperband iterations over 3 budgets (40 evaluations,
+of which 28 are new configurations). This script runs BOHB variants on the
+tabular benchmark's tables (the Fetch Shelf table is the quickstart's three
+problems) with that schedule and prints, over ``--seeds`` seeds, how many
+new configurations the model proposed, when it proposed its first one, and
+the final regret (mean, s.e.), next to Hyperband's.
+
+Run: ``nice -n 10 python benchmarks/short_runs.py --seeds 50``
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from hyperplan.optimizers import BOHB, Hyperband  # noqa: E402
+from optsuite.drivers import HPBANDSTER_LIKE, trace  # noqa: E402
+from optsuite.tabular import Tabular  # noqa: E402
+
+VARIANTS = {"bohb (as HpBandSter)": HPBANDSTER_LIKE, "bohb": {"pool_budgets": False},
+            "bohb, pooled budgets": {"pool_budgets": True}, "hyperband": None}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=50)
+    ap.add_argument("--iterations", type=int, default=6)
+    args = ap.parse_args(argv)
+    print(f"{'table':<12} {'optimizer':<22} {'evals':>5} {'model picks':>11} {'first at':>8} "
+          f"{'regret':>8} {'s.e.':>7}")
+    for table in ("fetch-shelf", "fetch-box", "baxter-box"):
+        problem = Tabular(table)
+        for name, kw in VARIANTS.items():
+            picks, first, regrets, n = [], [], [], 0
+            for seed in range(args.seeds):
+                common = dict(min_budget=problem.min_budget, max_budget=problem.max_budget, eta=3,
+                              n_iterations=args.iterations, seed=seed)
+                opt = Hyperband(problem.space, **common) if kw is None else BOHB(problem.space, **common, **kw)
+                rng = np.random.default_rng([seed, 99])
+                evals, model = [], []
+                while not opt.finished:
+                    job = opt.ask()
+                    status, loss, cost = problem.evaluate(job.config, job.budget, rng)
+                    opt.tell(job.id, loss, status)
+                    evals.append((dict(job.config), job.budget, status, loss, cost))
+                    if job.rung == 0:
+                        model.append(job.model_based)
+                n = len(evals)
+                picks.append(sum(model))
+                first.append(model.index(True) + 1 if any(model) else math.nan)
+                regrets.append(trace(evals, problem)[-1][1])
+            r = np.array(regrets)
+            print(f"{table:<12} {name:<22} {n:5d} {np.mean(picks):11.1f} {np.nanmean(first):8.1f} "
+                  f"{r.mean():8.3f} {r.std(ddof=1) / math.sqrt(r.size):7.3f}", flush=True)
+    print("(model picks: new configurations the model proposed; first at: which new configuration was "
+          "the model's first)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
