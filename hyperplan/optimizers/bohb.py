@@ -1,8 +1,9 @@
 """BOHB (Falkner et al. 2018): Hyperband with a KDE model proposing configurations.
 
 Same schedule and asynchronous issue as :class:`~hyperplan.optimizers.hyperband.Hyperband`;
-only the sampling of new configurations differs. HpBandSter 0.7.4's
-defaults and rules, with its faults removed:
+only the sampling of new configurations differs. HpBandSter 0.7.4's rules,
+with its faults removed and three departures that fix its lock-in on
+planner-like (conditional) spaces:
 
 * One model per budget. A budget ``b`` with ``n`` results has a model when
   ``n >= min_points_in_model`` and, with
@@ -11,20 +12,39 @@ defaults and rules, with its faults removed:
   the best ``n_good`` results (failures count as +inf; ties go to the
   earlier told) and the next ``n_bad`` ones (fewer if there are not
   enough) each number more than ``dims``. The largest budget with a model
-  is used, whatever budget the new configuration is for.
+  is used, whatever budget the new configuration is for. Without one:
+  warm-start data (below), then, with ``pool_budgets``, all budgets of the
+  run pooled (each result ranked by its loss quantile within its budget).
 * Without a model, or with probability ``random_fraction`` (drawn only when
   a model exists), the configuration is drawn uniformly.
 * Otherwise ``num_samples`` candidates are drawn around uniformly chosen
   good points (:meth:`KDE.sample_around`, numbers with bandwidth x
-  ``bandwidth_factor``), each is made a valid configuration (decoded and
-  encoded again, which rounds integers and categories and sets the inactive
-  dimensions to NaN), and the candidate with the smallest ``l_bad / l_good``
-  is taken (the first one on ties). The ratio is computed in log space, so
-  no density underflows to zero and no 1e-32 floor is needed.
-* Inactive dimensions of the training data are imputed (:func:`impute`);
-  a candidate's own inactive dimensions are left out of both densities.
+  ``bandwidth_factor``), each is made a valid configuration (rounded
+  integers and categories, NaN for inactive dimensions), and the candidate
+  with the smallest ``l_bad / l_good`` is taken (the first one on ties),
+  computed in log space (no density underflows; no 1e-32 floor).
+* Inactive dimensions of the training data are imputed (:func:`impute`).
 * Randomness comes only from the optimizer's generator; nothing falls back
   silently: an error while modelling is a bug and propagates.
+
+The departures (defaults; ``benchmarks/optimizer_suite.py`` and
+``benchmarks/bohb_lockin.py`` print the figures, docs/optimizers.md has them):
+
+* ``ratio_dims="all"``: every candidate is scored on every dimension, its
+  inactive ones keeping the values of the datum it was drawn around (as
+  HpBandSter does; ``"active"``, HyperPlan's earlier rule, leaves them
+  out). Left out, they make the ratio of a planner with more parameters
+  a product of more factors, each > 1 near good points: with two equally
+  good planners of 1 and 4 parameters, every late pick went to the one
+  with 4 (tests/optimizers/test_bohb_model.py).
+* ``category_floor=True``: a category's bandwidth is at least
+  ``(c - 1) / (n + c)`` (Laplace's one pseudo-count per category). With
+  the normal-reference rule, a category on which all good points agree (a
+  planner, a bool) gets ``min_bandwidth``: 99.9% of the candidates keep it
+  and the ratio rules out every other value for good.
+* ``min_bandwidth=0.03`` (HpBandSter: 1e-3) on the unit scale: when the
+  good points of a planner collapse onto one point, candidates drawn with
+  3 x 1e-3 cannot leave it; the model re-proposes what it has.
 """
 
 from __future__ import annotations
