@@ -50,8 +50,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=50)
     ap.add_argument("--iterations", type=int, default=12)
-    ap.add_argument("--target", type=float, default=0.5, help="regret to reach, seconds of L_q (default 0.5)")
+    ap.add_argument("--targets", type=float, nargs="*", default=[1.4, 0.5],
+                    help="regrets to reach, seconds of L_q (default 1.4 0.5)")
     ap.add_argument("--cache", type=Path, default=ROOT / "benchmarks" / ".cache" / "warm_start.jsonl")
+    ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
+                    help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
+    ap.add_argument("--report", action="store_true", help="only print the table from the cache")
     args = ap.parse_args(argv)
     target = Tabular("fetch-shelf")
     sources = {"fetch-box": Tabular("fetch-box"), "baxter-box": Tabular("baxter-box"),
@@ -66,7 +70,9 @@ def main(argv=None) -> int:
             done[(r["source"], r["seed"])] = r
     args.cache.parent.mkdir(parents=True, exist_ok=True)
     with open(args.cache, "a") as fh:
-        for seed in range(args.seeds):
+        if args.report:
+            args.shard = (args.seeds, 1)        # nothing to compute
+        for seed in range(args.shard[0], args.seeds, args.shard[1]):
             for name, source in [("cold", None), *sources.items()]:
                 if (name, seed) in done:
                     continue
@@ -77,35 +83,34 @@ def main(argv=None) -> int:
                                         ladder, say=lambda s: None)
                 evals = run_ours("bohb", target, seed, settings, warm_start=warm)
                 tr = trace(evals, target)
-                hit = reach(tr, args.target)
                 r = {"source": name, "seed": seed, "final": tr[-1][1], "first_bracket": tr[12][1],
-                     "evals_to_target": hit[0] if hit else None, "cost_to_target": hit[1] if hit else None,
-                     "evals": len(tr), "cost": tr[-1][0]}
+                     "trace": tr, "evals": len(tr), "cost": tr[-1][0]}
                 done[(name, seed)] = r
                 fh.write(json.dumps(r) + "\n")
                 fh.flush()
         from scipy.stats import wilcoxon
-    print(f"target Fetch Shelf (tabular), BOHB, {args.seeds} seeds, {args.iterations} iterations; "
-          f"regret target {args.target:g}")
-    print(f"{'start':<11} {'evals to target':>16} {'planner-s to target':>20} {'misses':>7} "
-          f"{'regret @13':>11} {'final regret':>13} {'p (evals)':>10} {'p (@13)':>8}")
-    rows = {name: [done[(name, s)] for s in range(args.seeds)] for name in ["cold", *sources]}
-
-    def to_target(rs, key, full):
-        return np.array([r[key] if r[key] is not None else r[full] for r in rs], dtype=float)
-
-    base_e = to_target(rows["cold"], "evals_to_target", "evals")
+    seeds = [s for s in range(args.seeds) if all((name, s) in done for name in ["cold", *sources])]
+    if len(seeds) < args.seeds:
+        print(f"only {len(seeds)} of {args.seeds} seeds are complete")
+    print(f"target Fetch Shelf (tabular), BOHB, {len(seeds)} seeds, {args.iterations} iterations")
+    rows = {name: [done[(name, s)] for s in seeds] for name in ["cold", *sources]}
     base_13 = np.array([r["first_bracket"] for r in rows["cold"]])
-    for name, rs in rows.items():
-        e = to_target(rs, "evals_to_target", "evals")
-        c = to_target(rs, "cost_to_target", "cost")
-        misses = sum(r["evals_to_target"] is None for r in rs)
-        r13 = np.array([r["first_bracket"] for r in rs])
-        fin = np.array([r["final"] for r in rs])
-        p1 = "" if name == "cold" else f"{wilcoxon(e, base_e, zero_method='zsplit').pvalue:10.3g}"
-        p2 = "" if name == "cold" else f"{wilcoxon(r13, base_13, zero_method='zsplit').pvalue:8.3g}"
-        print(f"{name:<11} {np.mean(e):8.1f} (med {np.median(e):4.0f}) {np.mean(c):11.1f} (med {np.median(c):5.0f}) "
-              f"{misses:7d} {np.mean(r13):11.3f} {np.mean(fin):13.3f} {p1:>10} {p2:>8}")
+    for target_regret in args.targets:
+        print(f"\nregret target {target_regret:g}")
+        print(f"{'start':<11} {'evals to target':>16} {'planner-s to target':>20} {'misses':>7} "
+              f"{'regret @13':>11} {'final regret':>13} {'p (evals)':>10} {'p (@13)':>8}")
+        hits = {name: [reach(r["trace"], target_regret) for r in rs] for name, rs in rows.items()}
+        base_e = np.array([h[0] if h else r["evals"] for h, r in zip(hits["cold"], rows["cold"])], dtype=float)
+        for name, rs in rows.items():
+            e = np.array([h[0] if h else r["evals"] for h, r in zip(hits[name], rs)], dtype=float)
+            c = np.array([h[1] if h else r["cost"] for h, r in zip(hits[name], rs)], dtype=float)
+            misses = sum(h is None for h in hits[name])
+            r13 = np.array([r["first_bracket"] for r in rs])
+            fin = np.array([r["final"] for r in rs])
+            p1 = "" if name == "cold" else f"{wilcoxon(e, base_e, zero_method='zsplit').pvalue:10.3g}"
+            p2 = "" if name == "cold" else f"{wilcoxon(r13, base_13, zero_method='zsplit').pvalue:8.3g}"
+            print(f"{name:<11} {np.mean(e):8.1f} (med {np.median(e):4.0f}) {np.mean(c):11.1f} (med {np.median(c):5.0f}) "
+                  f"{misses:7d} {np.mean(r13):11.3f} {np.mean(fin):13.3f} {p1:>10} {p2:>8}")
     print("(evals/planner-s to target: mean (median); a miss counts the whole run)")
     return 0
 

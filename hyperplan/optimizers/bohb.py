@@ -75,7 +75,7 @@ class BOHB(Hyperband):
                  n_iterations: int | None = None, seed: int, min_points_in_model: int | None = None,
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
                  bandwidth_factor: float = 3.0, min_bandwidth: float = 0.03, category_floor: bool = True,
-                 ratio_dims: str = "all", pool_budgets: bool = False, prior_weight: float = 0.0,
+                 ratio_dims: str = "all", pool_budgets: bool = True, prior_weight: float = 0.0,
                  warm_start: WarmStart | None = None):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
                          n_iterations=n_iterations, seed=seed)
