@@ -61,7 +61,7 @@ class Probe(BOHB):
             self.fits.append((len(planners) == 1, float(kde.bandwidth[0])))
             good_dims = np.mean(np.sum(np.isfinite(good), axis=1))
             v = self.space.encode(config)
-            seen = np.array([self.space.encode(r.job.config) for r in self.results])
+            seen = np.array([v for vs in self._vectors.values() for v in vs])
             same = np.all((np.abs(seen - v) <= 0.01) | (np.isnan(seen) & np.isnan(v)), axis=1)
             self.picks.append((int(v[0]) not in planners, np.isfinite(v).sum() - good_dims, bool(same.any())))
             for j in np.flatnonzero(self._cardinalities > 0)[1:]:

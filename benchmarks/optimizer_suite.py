@@ -164,33 +164,44 @@ def report(args) -> int:
         res = {}
         for spec in args.optimizers:
             done = load_cache(cache_file(args.cache, problem, spec, args.iterations))
-            if all(s in done for s in range(args.seeds)):
-                res[spec] = [done[s] for s in range(args.seeds)]
-        if ours not in res:
+            seeds = [s for s in range(args.seeds) if s in done]
+            if len(seeds) >= min(10, args.seeds):      # a peer still running is shown with its seeds so far
+                res[spec] = {s: done[s] for s in seeds}
+        if ours not in res or len(res[ours]) < args.seeds:
             continue
-        curves[problem] = {spec: np.nanmean([r["grid"] for r in rs], axis=0) for spec, rs in res.items()}
-        final = {spec: np.array([r["final"] for r in rs]) for spec, rs in res.items()}
-        print(f"\n{problem}  ({args.seeds} seeds; regret of the incumbent; p = paired Wilcoxon vs {ours})")
+        curves[problem] = {spec: np.nanmean([r["grid"] for r in rs.values()], axis=0) for spec, rs in res.items()}
+        final = {spec: np.array([r["final"] for r in rs.values()]) for spec, rs in res.items()}
+        print(f"\n{problem}  ({args.seeds} seeds unless noted; regret of the incumbent; p = paired Wilcoxon vs "
+              f"{ours} on the common seeds)")
         print(f"  {'optimizer':<30} {'mean':>9} {'s.e.':>8} {'median':>9} {'evals':>6} {'cpu/run':>8} "
-              f"{'ours/it':>8} {'p':>8}")
-        a = final[ours]
+              f"{'ours/it':>8} {'p':>8} {'seeds':>6}")
+
+        def paired(spec):
+            common = sorted(set(res[ours]) & set(res[spec]))
+            return (np.array([res[ours][s]["final"] for s in common]),
+                    np.array([res[spec][s]["final"] for s in common]))
+
         for spec, r in final.items():
-            p = "" if spec == ours else f"{wilcoxon(a, r):8.3g}"
-            ratio = a.mean() / r.mean() if r.mean() > 0 else math.inf
-            ev = np.mean([x["evaluations"] for x in res[spec]])
-            cpu = np.mean([x["cpu"] for x in res[spec]])
+            a, b = paired(spec)
+            p = "" if spec == ours else f"{wilcoxon(a, b):8.3g}"
+            ratio = a.mean() / b.mean() if b.mean() > 0 else math.inf
+            ev = np.mean([x["evaluations"] for x in res[spec].values()])
+            cpu = np.mean([x["cpu"] for x in res[spec].values()])
             print(f"  {spec:<30} {r.mean():9.4f} {r.std(ddof=1) / math.sqrt(r.size):8.4f} "
-                  f"{np.median(r):9.4f} {ev:6.0f} {cpu:7.2f}s {ratio:8.3f} {p:>8}")
+                  f"{np.median(r):9.4f} {ev:6.0f} {cpu:7.2f}s {ratio:8.3f} {p:>8} {r.size:6d}")
         checks = []
         for peer, factor in (("hyperband", 1.0), ("random", 0.8), ("hpbandster", 1.0)):
             if peer in final:
-                ok = a.mean() <= factor * final[peer].mean()
-                checks.append(f"mean <= {factor:g} x {peer}: {'yes' if ok else 'NO'}")
+                a, b = paired(peer)
+                ok = a.mean() <= factor * b.mean()
+                note = "" if b.size == args.seeds else f" ({b.size} common seeds)"
+                checks.append(f"mean <= {factor:g} x {peer}: {'yes' if ok else 'NO'}{note}")
                 if not ok:
                     missed.append(f"{problem}: {ours} mean {a.mean():.4f} > {factor:g} x {peer} "
-                                  f"{final[peer].mean():.4f}")
+                                  f"{b.mean():.4f}{note}")
         if "hyperband" in final:
-            worse = a.mean() > final["hyperband"].mean() and wilcoxon(a, final["hyperband"]) < 0.05
+            a, b = paired("hyperband")
+            worse = a.mean() > b.mean() and wilcoxon(a, b) < 0.05
             checks.append(f"significantly worse than hyperband: {'YES' if worse else 'no'}")
             if worse:
                 missed.append(f"{problem}: significantly worse than hyperband")
@@ -211,13 +222,15 @@ def markdown(args, ours: str) -> None:
     print("\n| " + " | ".join(head) + " |")
     print("| --- | " + " | ".join("---:" for _ in head[1:]) + " |")
     for problem in args.problems:
-        final, n = {}, {}
+        final, n, seeds_of, by_seed = {}, {}, {}, {}
         for spec in specs:
             done = load_cache(cache_file(args.cache, problem, spec, args.iterations))
             seeds = [s for s in range(args.seeds) if s in done]
-            if seeds:
+            if len(seeds) >= min(10, args.seeds):
                 final[spec] = np.array([done[s]["final"] for s in seeds])
                 n[spec] = len(seeds)
+                seeds_of[spec] = set(seeds)
+                by_seed[spec] = {s: done[s]["final"] for s in seeds}
         if ours not in final or n[ours] < args.seeds:
             continue
         cells = []
@@ -233,8 +246,10 @@ def markdown(args, ours: str) -> None:
         def ratio(peer):
             if peer not in final:
                 return "–"
-            k = min(a.size, final[peer].size)
-            return f"{a[:k].mean() / final[peer][:k].mean():.2f}"
+            common = [s for s in range(args.seeds) if s in seeds_of[ours] and s in seeds_of[peer]]
+            x = np.mean([by_seed[ours][s] for s in common])
+            y = np.mean([by_seed[peer][s] for s in common])
+            return f"{x / y:.2f}"
 
         p = f"{wilcoxon(a, final['hyperband']):.2g}" if "hyperband" in final and n["hyperband"] == a.size else "–"
         print(f"| {problem} | " + " | ".join(cells) + f" | {ratio('hyperband')} | {ratio('random')} | "

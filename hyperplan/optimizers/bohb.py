@@ -2,8 +2,9 @@
 
 Same schedule and asynchronous issue as :class:`~hyperplan.optimizers.hyperband.Hyperband`;
 only the sampling of new configurations differs. HpBandSter 0.7.4's rules,
-with its faults removed and three departures that fix its lock-in on
-planner-like (conditional) spaces:
+with its faults removed, three departures that fix its lock-in on
+planner-like (conditional) spaces and one that lets the model help in short
+runs:
 
 * One model per budget. A budget ``b`` with ``n`` results has a model when
   ``n >= min_points_in_model`` and, with
@@ -13,8 +14,9 @@ planner-like (conditional) spaces:
   earlier told) and the next ``n_bad`` ones (fewer if there are not
   enough) each number more than ``dims``. The largest budget with a model
   is used, whatever budget the new configuration is for. Without one:
-  warm-start data (below), then, with ``pool_budgets``, all budgets of the
-  run pooled (each result ranked by its loss quantile within its budget).
+  warm-start data (:mod:`~hyperplan.optimizers.warm_start`), then, with
+  ``pool_budgets``, all budgets of the run pooled (each result ranked by its
+  loss quantile within its budget).
 * Without a model, or with probability ``random_fraction`` (drawn only when
   a model exists), the configuration is drawn uniformly.
 * Otherwise ``num_samples`` candidates are drawn around uniformly chosen
@@ -45,6 +47,10 @@ The departures (defaults; ``benchmarks/optimizer_suite.py`` and
 * ``min_bandwidth=0.03`` (HpBandSter: 1e-3) on the unit scale: when the
   good points of a planner collapse onto one point, candidates drawn with
   3 x 1e-3 cannot leave it; the model re-proposes what it has.
+* ``pool_budgets=True``: before any single budget has enough results, one
+  model is fitted on all budgets pooled. In the quickstart's schedule (40
+  evaluations, 28 new configurations) the model then proposes twice as many
+  of them, the first one 11th instead of 21st.
 """
 
 from __future__ import annotations

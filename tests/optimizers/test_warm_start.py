@@ -173,3 +173,33 @@ def test_resume_reads_the_store_as_left(tmp_path):
     run = old_run(tmp_path / "old", rows(n=5))
     with open_store(run) as s:
         assert len(s.results()) == 5
+
+
+def test_a_warm_run_end_to_end_resumes_identically(tmp_path):
+    """Real planning: a tiny earlier run, then a warm BOHB run stopped after 3 evaluations and resumed."""
+    from hyperplan.optimize import run_optimization
+    from tests.tiny_run import make_tiny_run
+    old = make_tiny_run(tmp_path / "old")
+    cfg = tmp_path / "warm.yaml"
+    cfg.write_text(f"""
+problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]
+loss: L_q
+budgets: {{min: 0.1, max: 0.3, eta: 3}}
+optimizer: {{name: bohb, seed: 1, brackets: 2, warm_start: [{old}]}}
+space: speed.yaml
+engine: python
+workers: 1
+output: new
+""")
+    run_optimization(load_config(cfg), say=lambda s: None, max_evaluations=3)
+    snap = json.loads((tmp_path / "new" / "warm_start.json").read_text())
+    with open_store(old) as s:
+        best = s.best()
+    assert snap["first"][0] == best["config"]
+    with open_store(tmp_path / "new") as s:
+        first = s.results(include_records=False)[0]["config"]
+    assert first == best["config"]                      # the earlier run's best is tried first
+    summary = run_optimization(load_config(cfg), say=lambda s: None)   # resume: replays, then finishes
+    assert summary["finished"]
+    with open_store(tmp_path / "new") as s:
+        assert len(s.results(include_records=False)) == 6
