@@ -27,7 +27,7 @@ from hyperplan.optimizers import BOHB, Hyperband  # noqa: E402
 from optsuite.drivers import HPBANDSTER_LIKE, trace  # noqa: E402
 from optsuite.tabular import Tabular  # noqa: E402
 
-VARIANTS = {"bohb (as HpBandSter)": HPBANDSTER_LIKE, "bohb": {"pool_budgets": False},
+VARIANTS = {"bohb (as HpBandSter)": HPBANDSTER_LIKE, "bohb": {},
             "bohb, pooled budgets": {"pool_budgets": True}, "hyperband": None}
 
 

@@ -2,9 +2,8 @@
 
 Same schedule and asynchronous issue as :class:`~hyperplan.optimizers.hyperband.Hyperband`;
 only the sampling of new configurations differs. HpBandSter 0.7.4's rules,
-with its faults removed, three departures that fix its lock-in on
-planner-like (conditional) spaces and one that lets the model help in short
-runs:
+with its faults removed and three departures that fix its lock-in on
+planner-like (conditional) spaces:
 
 * One model per budget. A budget ``b`` with ``n`` results has a model when
   ``n >= min_points_in_model`` and, with
@@ -47,10 +46,15 @@ The departures (defaults; ``benchmarks/optimizer_suite.py`` and
 * ``min_bandwidth=0.03`` (HpBandSter: 1e-3) on the unit scale: when the
   good points of a planner collapse onto one point, candidates drawn with
   3 x 1e-3 cannot leave it; the model re-proposes what it has.
-* ``pool_budgets=True``: before any single budget has enough results, one
-  model is fitted on all budgets pooled. In the quickstart's schedule (40
-  evaluations, 28 new configurations) the model then proposes twice as many
-  of them, the first one 11th instead of 21st.
+
+``pool_budgets`` (off by default): before any single budget has enough
+results, fit one model on all budgets pooled. In the quickstart's schedule
+(40 evaluations, 28 new configurations) the model then proposes twice as
+many of them (13 instead of 6.6, the first 11th instead of 21st), but the
+final regret on the tabular benchmark was not better (Fetch Shelf 1.49
+against 1.51, Fetch Box 1.07 against 0.91, Baxter Box 0.61 against 0.46;
+50 seeds, s.e. about 0.06-0.15; ``benchmarks/short_runs.py``), so it is
+not adopted.
 """
 
 from __future__ import annotations
@@ -81,7 +85,7 @@ class BOHB(Hyperband):
                  n_iterations: int | None = None, seed: int, min_points_in_model: int | None = None,
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
                  bandwidth_factor: float = 3.0, min_bandwidth: float = 0.03, category_floor: bool = True,
-                 ratio_dims: str = "all", pool_budgets: bool = True, prior_weight: float = 0.0,
+                 ratio_dims: str = "all", pool_budgets: bool = False, prior_weight: float = 0.0,
                  warm_start: WarmStart | None = None):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
                          n_iterations=n_iterations, seed=seed)
