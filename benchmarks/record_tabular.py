@@ -12,9 +12,10 @@ counts as the cut-off (unsolved) run.
 directly at the two smaller Hyperband budgets, to compare the derived losses
 with directly planned ones (stored in the same file, key ``direct``).
 
-Run (about 25 CPU-minutes on the shared 2-core machine)::
+The stored data was made by (332 jobs, 785 s with 2 workers, about 26
+CPU-minutes on the shared 2-core machine)::
 
-    nice -n 10 python benchmarks/record_tabular.py --configs 150 --check 16 \
+    nice -n 10 python benchmarks/record_tabular.py --configs 100 --max-budget 1.5 --check 16 \
         --out benchmarks/data/tabular_speed.json.gz
 
 Each (table, configuration) is written to a JSON-lines cache next to the

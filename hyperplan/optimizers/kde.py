@@ -17,7 +17,11 @@ nothing, ``sigma = sqrt(1 - sum_k p_k^2)`` with ``p_k`` the category
 frequencies (the standard deviation of the one-hot encoding, summed over
 categories: 0 when all points agree). All bandwidths are at least
 ``min_bandwidth``; category bandwidths are at most ``(c - 1) / c``, where
-the kernel becomes uniform.
+the kernel becomes uniform. With ``category_floor`` a category's bandwidth is
+at least ``(c - 1) / (n + c)`` (each category the data lacks keeps Laplace's
+``1 / (n + c)``). ``prior_weight`` w > 0 adds the uniform density as one more
+kernel of weight w (the density is then bounded below by ``w / (n + w)``
+times the uniform one).
 
 Inactive dimensions
     The data must be complete: :func:`impute` fills NaN (inactive) entries
