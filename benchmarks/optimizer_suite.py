@@ -46,7 +46,7 @@ TABLES = ["fetch-shelf", "fetch-box", "baxter-box"]
 PROBLEMS = list(SYNTHETIC) + [f"tab-{t}" for t in TABLES]
 OURS = ("bohb", "bohb-old", "hyperband", "random")
 PEERS = ("hpbandster", "optuna", "smac")
-DEFAULT_OPTIMIZERS = ["bohb", "hyperband", "random", "hpbandster", "optuna", "smac"]
+DEFAULT_OPTIMIZERS = ["bohb", "hyperband", "random", "hpbandster", "optuna", "smac", "bohb-old"]
 GRID = np.linspace(0.0, 1.0, 41)[1:]
 
 
