@@ -7,6 +7,7 @@
     loss: {name: L_q, q: 0.7, l_max: 100}        # or just: L_q | D_q | C_q
     budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}
     optimizer: {name: bohb, seed: 0, brackets: 6}  # bohb | hyperband | random; BOHB settings too
+                                       # warm_start: [../runs/box]  earlier runs seed BOHB's model
     space: spaces/speed.yaml           # a file (relative to this one or to configs/) or inline mapping
     engine: auto                       # auto | python | native
     workers: 2                         # default: one per core
@@ -32,7 +33,7 @@ from __future__ import annotations
 
 import glob
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -53,7 +54,8 @@ TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "eng
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
-               "bandwidth_factor", "min_bandwidth"}
+               "bandwidth_factor", "min_bandwidth", "category_floor", "ratio_dims", "pool_budgets",
+               "prior_weight"}
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 RUN_CONFIG = "run.yaml"
@@ -89,6 +91,7 @@ class RunConfig:
     simplify_time: float
     segment_fraction: float
     robot: str | None = None
+    warm_start: list[str] = field(default_factory=list)
     executor: str = "local"
     scheduler: str | None = None
     #: re-validation factor (times finer than the motion validator), None when off
@@ -102,7 +105,10 @@ class RunConfig:
             "loss": {"name": self.loss.name, **self.loss.params()},
             "budgets": {"min": self.min_budget, "max": self.max_budget, "eta": self.eta},
             "optimizer": {"name": self.optimizer, "seed": self.seed, "brackets": self.brackets,
-                          "n_configs": self.n_configs, **self.bohb},
+                          "n_configs": self.n_configs, **self.bohb,
+                          # only when set, so runs made before warm starts existed keep their fingerprint
+                          **({"warm_start": [os.path.relpath(d, Path(self.file).parent) for d in self.warm_start]}
+                             if self.warm_start else {})},
             "space": self.space.to_dict(),
             "engine": self.engine,
             "representation": self.representation,
@@ -186,7 +192,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
     of = f.sub("optimizer", default={})
-    of.reject_unknown({"name", "seed", "brackets", "n_configs", *BOHB_FIELDS})
+    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", *BOHB_FIELDS})
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
     brackets = of.number("brackets", default=None, integer=True, low=1)
@@ -194,6 +200,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
     if bohb and optimizer != "bohb":
         raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")
+    warm_start = _warm_start(of, base, optimizer)
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
@@ -225,7 +232,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler, validate_paths=validate,
+        robot=robot, warm_start=warm_start, executor=executor, scheduler=scheduler, validate_paths=validate,
         space_file=space_file)
 
 
@@ -302,3 +309,20 @@ def _validate_paths(f: Fields) -> float | None:
     vf = f.sub("validate_paths")
     vf.reject_unknown({"factor"})
     return float(vf.number("factor", default=DEFAULT_FACTOR, low=1))
+
+
+def _warm_start(of: Fields, base: Path, optimizer: str) -> list[str]:
+    """``optimizer.warm_start``: earlier run directories (relative to the config file)."""
+    if not of.has("warm_start"):
+        return []
+    value = of.get("warm_start")
+    dirs = of.strings("warm_start") if not isinstance(value, str) else [value]
+    if optimizer != "bohb":
+        raise of.error("warm_start", f"is for the bohb optimizer, not {optimizer}")
+    out = []
+    for d in dirs:
+        path = Path(os.path.normpath(base / d))
+        if not path.is_dir():
+            raise of.error("warm_start", f"run directory {d!r} not found ({path})")
+        out.append(str(path))
+    return out

@@ -22,6 +22,7 @@ from .executors.base import Executor
 from .executors.process import check_worker_starts
 from .fsio import writable_dir
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
+from .optimizers.warm_start import warm_start_of_run
 from .planners import Registry
 from .problem_check import require_valid
 from .progress import LiveProgress
@@ -64,12 +65,14 @@ def _can_be_active(space, param, planner: str) -> bool:
     return True
 
 
-def make_optimizer(cfg: RunConfig, space):
+def make_optimizer(cfg: RunConfig, space, warm_start=None):
     if cfg.optimizer == "random":
         return RandomSearch(space, max_budget=cfg.max_budget, n_configs=cfg.n_configs, seed=cfg.seed)
-    cls = BOHB if cfg.optimizer == "bohb" else Hyperband
-    return cls(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
-               n_iterations=cfg.brackets, seed=cfg.seed, **cfg.bohb)
+    if cfg.optimizer == "bohb":
+        return BOHB(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
+                    n_iterations=cfg.brackets, seed=cfg.seed, warm_start=warm_start, **cfg.bohb)
+    return Hyperband(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
+                     n_iterations=cfg.brackets, seed=cfg.seed)
 
 
 class Progress:
@@ -124,8 +127,11 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
                         f"engine (OMPL {engine['ompl_version']}): results would mix engines; use a new output "
                         "directory or --force-new", file=cfg.file, field="engine")
     write_run_config(cfg)  # what evaluate, report and portfolio read back
-    opt = make_optimizer(cfg, space)
     events = store.events()
+    warm = None
+    if cfg.warm_start:
+        warm = warm_start_of_run(cfg, space, fresh=not events, say=say)
+    opt = make_optimizer(cfg, space, warm)
     opt.replay(events)
     finished_before = sum(1 for e in events if e[0] == "tell")
     rerun = list(opt.pending_jobs())
