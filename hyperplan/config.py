@@ -7,6 +7,7 @@
     loss: {name: L_q, q: 0.7, l_max: 100}        # or just: L_q | D_q | C_q
     budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}
     optimizer: {name: bohb, seed: 0, brackets: 6}  # bohb | hyperband | random; BOHB settings too
+                                       # warm_start: [../runs/box]  earlier runs seed BOHB's model
     space: spaces/speed.yaml           # a file (relative to this one or to configs/) or inline mapping
     engine: auto                       # auto | python | native
     workers: 2                         # default: one per core
@@ -33,7 +34,7 @@ from __future__ import annotations
 
 import glob
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +44,7 @@ from .engines import ENGINES
 from .errors import UserError
 from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
+from .planner_names import check_planner_names
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR
 from .yamlio import Fields, load_yaml
@@ -53,7 +55,8 @@ TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "eng
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
-               "bandwidth_factor", "min_bandwidth"}
+               "bandwidth_factor", "min_bandwidth", "category_floor", "ratio_dims", "pool_budgets",
+               "prior_weight"}
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 RUN_CONFIG = "run.yaml"
@@ -90,10 +93,12 @@ class RunConfig:
     segment_fraction: float
     robot: str | None = None
     collision: str = "mesh"
+    warm_start: list[str] = field(default_factory=list)
     executor: str = "local"
     scheduler: str | None = None
     #: re-validation factor (times finer than the motion validator), None when off
     validate_paths: float | None = None
+    space_file: str | None = None  # where the space came from (None: inline in the config)
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -102,7 +107,10 @@ class RunConfig:
             "loss": {"name": self.loss.name, **self.loss.params()},
             "budgets": {"min": self.min_budget, "max": self.max_budget, "eta": self.eta},
             "optimizer": {"name": self.optimizer, "seed": self.seed, "brackets": self.brackets,
-                          "n_configs": self.n_configs, **self.bohb},
+                          "n_configs": self.n_configs, **self.bohb,
+                          # only when set, so runs made before warm starts existed keep their fingerprint
+                          **({"warm_start": [os.path.relpath(d, Path(self.file).parent) for d in self.warm_start]}
+                             if self.warm_start else {})},
             "space": self.space.to_dict(),
             "engine": self.engine,
             "representation": self.representation,
@@ -136,15 +144,23 @@ def _resolve_problems(value, f: Fields, base: Path) -> list[str]:
     return out
 
 
-def _space(value, f: Fields, base: Path) -> SearchSpace:
+def _space(value, f: Fields, base: Path) -> tuple[SearchSpace, str | None]:
+    """The search space and the file it came from (None when inline), its planner names checked."""
     if isinstance(value, dict):
-        return SearchSpace.from_dict(value, file=f.file)
-    if not isinstance(value, str):
+        space, file, field = SearchSpace.from_dict(value, file=f.file), None, "space.parameters.planner.choices"
+    elif not isinstance(value, str):
         raise f.error("space", "expected a space file or an inline mapping")
-    for candidate in (base / value, CONFIGS_DIR / value, CONFIGS_DIR / "spaces" / value):
-        if candidate.is_file():
-            return SearchSpace.load(candidate)
-    raise f.error("space", f"space file {value!r} not found (looked next to the config and in configs/)")
+    else:
+        for candidate in (base / value, CONFIGS_DIR / value, CONFIGS_DIR / "spaces" / value):
+            if candidate.is_file():
+                space, file, field = SearchSpace.load(candidate), str(candidate), "parameters.planner.choices"
+                break
+        else:
+            raise f.error("space", f"space file {value!r} not found (looked next to the config and in configs/)")
+    if "planner" in space.names:
+        check_planner_names(space.parameters[space.names.index("planner")].choices,
+                            file=file or str(f.file), field=field)
+    return space, file
 
 
 def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
@@ -180,7 +196,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
     of = f.sub("optimizer", default={})
-    of.reject_unknown({"name", "seed", "brackets", "n_configs", *BOHB_FIELDS})
+    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", *BOHB_FIELDS})
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
     brackets = of.number("brackets", default=None, integer=True, low=1)
@@ -188,10 +204,11 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
     if bohb and optimizer != "bohb":
         raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")
+    warm_start = _warm_start(of, base, optimizer)
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
-    space = _space(f.get("space", "speed.yaml"), f, base)
+    space, space_file = _space(f.get("space", "speed.yaml"), f, base)
     engine = f.str("engine", default="auto", choices=list(ENGINES))
     workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
     output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
@@ -220,7 +237,8 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, collision=collision, executor=executor, scheduler=scheduler, validate_paths=validate)
+        robot=robot, collision=collision, warm_start=warm_start, executor=executor, scheduler=scheduler,
+        validate_paths=validate, space_file=space_file)
 
 
 def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
@@ -297,3 +315,20 @@ def _validate_paths(f: Fields) -> float | None:
     vf = f.sub("validate_paths")
     vf.reject_unknown({"factor"})
     return float(vf.number("factor", default=DEFAULT_FACTOR, low=1))
+
+
+def _warm_start(of: Fields, base: Path, optimizer: str) -> list[str]:
+    """``optimizer.warm_start``: earlier run directories (relative to the config file)."""
+    if not of.has("warm_start"):
+        return []
+    value = of.get("warm_start")
+    dirs = of.strings("warm_start") if not isinstance(value, str) else [value]
+    if optimizer != "bohb":
+        raise of.error("warm_start", f"is for the bohb optimizer, not {optimizer}")
+    out = []
+    for d in dirs:
+        path = Path(os.path.normpath(base / d))
+        if not path.is_dir():
+            raise of.error("warm_start", f"run directory {d!r} not found ({path})")
+        out.append(str(path))
+    return out

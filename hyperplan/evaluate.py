@@ -23,6 +23,7 @@ from .config_file import config_hash
 from .engines.describe import resolve_engine
 from .errors import UserError
 from .executors.base import Executor
+from .fsio import writable_dir
 from .problem import load_problem
 from .problem_sets import across_class_problems, within_class_problems
 from .progress import LiveProgress
@@ -110,9 +111,11 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
     jobs = plan_jobs(cfg, configs, columns, budget)
 
     store_dir = Path(store_dir) if store_dir is not None else Path(cfg.output) / EVAL_DIR
+    writable_dir(store_dir, "evaluation directory")
     fp = {k: v for k, v in cfg.fingerprint_dict().items() if k in EVAL_FINGERPRINT}
     fp["kind"] = "evaluate"
-    store = open_study(store_dir, fp, None, config_file=str(store_dir), force_new=force_new)
+    store = open_study(store_dir, fp, None, config_file=str(store_dir), force_new=force_new,
+                       holder="evaluate")
     started = time.monotonic()
     try:
         done = {r["job_id"] for r in store.results(include_records=False)}

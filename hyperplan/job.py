@@ -25,6 +25,8 @@ class PlanningJob:
     runs of t/runs seconds. ``max_runs`` bounds re-planning on trivial
     problems. ``simplify`` turns on path simplification (needed for D_q);
     its time counts against the budget, as a robot would wait for it.
+    ``seed`` is the run's seed: every planning run is seeded from (seed, id,
+    problem, run index), see :mod:`hyperplan.seeding`.
     Unknown fields in :meth:`from_dict` are errors.
 
     ``paths`` asks the worker to send each solved run's waypoints along with
@@ -53,6 +55,7 @@ class PlanningJob:
     validate_paths: bool = False
     validation_factor: float = 10.0
     id: str = ""
+    seed: int = 0
 
     def __post_init__(self):
         if self.mode not in MODES:

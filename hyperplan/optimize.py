@@ -16,11 +16,15 @@ from typing import Callable
 
 from .config import FINGERPRINT_KEYS, RunConfig, write_run_config
 from .config_file import split_config, write_planner_config
-from .engines.describe import engine_registry
+from .engines.describe import engine_info, engine_registry
 from .errors import UserError
 from .executors.base import Executor
+from .executors.process import check_worker_starts
+from .fsio import writable_dir
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
+from .optimizers.warm_start import warm_start_of_run
 from .planners import Registry
+from .problem_check import require_valid
 from .progress import LiveProgress
 from .records import EXACT, INVALID_PATH
 from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
@@ -33,7 +37,12 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
     space = cfg.space
     if "planner" not in space.names:
         raise UserError("the search space has no 'planner' parameter", file=cfg.file, field="space")
-    space, removed = space.restrict("planner", registry.names())
+    try:
+        space, removed = space.restrict("planner", registry.names())
+    except UserError as exc:
+        raise UserError(f"the {registry.engine} engine has none of this space's planners: {exc.detail}",
+                        file=cfg.space_file or cfg.file,
+                        field="parameters.planner" if cfg.space_file else "space.parameters.planner") from None
     if removed:
         say(f"note: the {registry.engine} engine lacks {', '.join(map(str, removed))}; searching over the rest")
     # every parameter the space can activate must exist for its planner
@@ -56,12 +65,14 @@ def _can_be_active(space, param, planner: str) -> bool:
     return True
 
 
-def make_optimizer(cfg: RunConfig, space):
+def make_optimizer(cfg: RunConfig, space, warm_start=None):
     if cfg.optimizer == "random":
         return RandomSearch(space, max_budget=cfg.max_budget, n_configs=cfg.n_configs, seed=cfg.seed)
-    cls = BOHB if cfg.optimizer == "bohb" else Hyperband
-    return cls(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
-               n_iterations=cfg.brackets, seed=cfg.seed, **cfg.bohb)
+    if cfg.optimizer == "bohb":
+        return BOHB(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
+                    n_iterations=cfg.brackets, seed=cfg.seed, warm_start=warm_start, **cfg.bohb)
+    return Hyperband(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
+                     n_iterations=cfg.brackets, seed=cfg.seed)
 
 
 class Progress:
@@ -101,12 +112,26 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
     registry = engine_registry(cfg.engine)
     space = restricted_space(cfg, registry, say)
     ids = problem_ids(cfg)
-    cfg.output.mkdir(parents=True, exist_ok=True)
-    store = open_study(cfg.output, cfg.fingerprint_dict(), FINGERPRINT_KEYS, config_file=cfg.file,
-                       force_new=force_new)
+    require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written
+    if executor is None and cfg.executor == "local":
+        check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
+    writable_dir(cfg.output)
+    engine = engine_info(cfg.engine)
+    store = open_study(cfg.output, {**cfg.fingerprint_dict(), **engine}, FINGERPRINT_KEYS, config_file=cfg.file,
+                       force_new=force_new, holder="optimize")
+    stored = {k: store.config.get(k) for k in engine}
+    if stored.get("engine_resolved") and stored != engine:
+        store.close()
+        raise UserError(f"the run in {cfg.output} was made with the {stored['engine_resolved']} engine "
+                        f"(OMPL {stored['ompl_version']}), engine {cfg.engine} is now the {engine['engine_resolved']} "
+                        f"engine (OMPL {engine['ompl_version']}): results would mix engines; use a new output "
+                        "directory or --force-new", file=cfg.file, field="engine")
     write_run_config(cfg)  # what evaluate, report and portfolio read back
-    opt = make_optimizer(cfg, space)
     events = store.events()
+    warm = None
+    if cfg.warm_start:
+        warm = warm_start_of_run(cfg, space, fresh=not events, say=say)
+    opt = make_optimizer(cfg, space, warm)
     opt.replay(events)
     finished_before = sum(1 for e in events if e[0] == "tell")
     rerun = list(opt.pending_jobs())

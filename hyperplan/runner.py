@@ -35,7 +35,7 @@ def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_i
                        octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
                        simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id,
                        validate_paths=cfg.validate_paths is not None,
-                       validation_factor=cfg.validate_paths or 10.0)
+                       validation_factor=cfg.validate_paths or 10.0, seed=cfg.seed)
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float,
@@ -119,10 +119,9 @@ def run_jobs(cfg: RunConfig, executor: Executor, next_ask: Callable[[], Ask | No
             outcome: Outcome = future.result()
             status, loss, per_problem = score(cfg, outcome, ask.budget, ask.problem_ids)
             if store is not None:
-                timings = {**outcome.timings, "message": outcome.message} if outcome.message else outcome.timings
                 store.log_result(ask.job_id, status.value, loss, per_problem,
                                  [r.to_dict() for r in outcome.records], outcome.wall_time, outcome.worker,
-                                 timings)
+                                 outcome.details())
             finished += 1
             on_result(Scored(ask, status, loss, per_problem, outcome))
 

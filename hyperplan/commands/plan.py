@@ -1,4 +1,11 @@
-"""``hyperplan plan``: run one planner configuration on problems, in a worker process."""
+"""``hyperplan plan``: run one planner configuration on problems, in a worker process.
+
+Exit status: 0 when every problem was planned (solved or not); 1 when the
+planning job itself failed (TIMEOUT, CRASHED, MEMOUT); 2 for bad input (a
+file, an option); 3 when some problems could not be planned because their
+start or goal state is in collision: each is reported with its status
+(``invalid_start``/``invalid_goal``) and reason, the others are planned.
+"""
 
 from __future__ import annotations
 
@@ -12,13 +19,17 @@ import numpy as np
 from ..config_file import read_planner_config
 from ..engines import ENGINES
 from ..errors import UserError
+from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
 from ..job import COLLISION_MODELS, MODES, REPRESENTATIONS, PlanningJob
 from ..paths import SolutionPath, write_path
 from ..problem import load_problem
-from ..robot.model import RobotModel
+from ..problem_check import ProblemChecker
 from ..status import Status
 from ..validation import other_checker
+
+#: exit status of ``plan`` when some problems were not planned (start or goal in collision)
+EXIT_INVALID_PROBLEMS = 3
 
 
 def register(sub) -> None:
@@ -39,6 +50,9 @@ def register(sub) -> None:
     p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS))
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
                    help="the robot's collision model: mesh (exact) or spheres (native engine)")
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the planner's random numbers: the same seed plans the same paths "
+                        "(each run is seeded from it, the problem and the run index; default 0)")
     p.add_argument("--json", action="store_true",
                    help="print one JSON object: the summary per problem (add --records for every run record)")
     p.add_argument("--records", action="store_true", help="with --json: include every run record")
@@ -78,20 +92,17 @@ def parse_params(items: list[str]) -> dict[str, str]:
 
 
 def check_problems(paths: list[str]):
-    """Load each problem here, so a bad file or a colliding start fails before any worker starts."""
-    loaded = []
+    """Load every problem (a bad file is a UserError) and split off those whose start or goal
+    is in collision: ``(plannable problems, invalid ones)``, each invalid one with its reason."""
+    checker = ProblemChecker()
+    valid, invalid = [], []
     for path in paths:
         problem = load_problem(path)
         for note in problem.notes:
             print(f"note: {note}", file=sys.stderr)
-        checker = RobotModel(problem.robot, problem.other_joints).checker(problem.scene.obstacles)
-        for field, q in (("start", problem.start), ("goal", problem.goal)):
-            contact = checker.contact(q)
-            if contact:
-                raise UserError(f"the {field} state is in collision ({contact})", file=path,
-                                field=field if not Path(path).read_text().count("request:") else "request")
-        loaded.append(problem)
-    return loaded
+        bad = checker.check(problem)
+        (invalid if bad else valid).append(bad or problem)
+    return valid, invalid
 
 
 def path_kind(args, problems) -> str:
@@ -160,28 +171,41 @@ def run(args) -> int:
         planner = planner or planner_cfg
     params.update(parse_params(args.param))
     planner = planner or "RRTConnect"
+    if not args.time > 0:
+        raise UserError(f"--time: expected a positive number of seconds per problem, got {args.time:g}")
+    if args.runs < 1:
+        raise UserError(f"--runs: expected at least 1, got {args.runs}")
     if args.records and not args.json:
         raise UserError("--records: only with --json")
-    problems = check_problems(args.problems)
-    kind = path_kind(args, problems)
+    problems, invalid = check_problems(args.problems)
+    for bad in invalid:
+        print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
+              file=sys.stderr)
+    kind = path_kind(args, args.problems)
     want_paths = bool(args.path or args.path_all or args.with_path)
-    job = PlanningJob(problems=[str(p) for p in args.problems], planner=planner, params=params,
-                      budget=args.time, mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000,
-                      representation=args.representation, collision=args.collision,
-                      simplify=args.simplify or kind == "simplified",
-                      paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor)
-    worker = WorkerProcess(engine=args.engine)
-    try:
-        outcome = worker.run(job)
-    finally:
-        worker.close()
+    engine_name = args.engine
+    if problems:
+        job = PlanningJob(problems=[p.file for p in problems], planner=planner, params=params,
+                          budget=args.time, mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000,
+                          representation=args.representation, collision=args.collision,
+                          simplify=args.simplify or kind == "simplified",
+                          paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor,
+                          seed=args.seed)
+        worker = WorkerProcess(engine=args.engine)
+        try:
+            outcome = worker.run(job)
+        finally:
+            worker.close()
+        engine_name = worker.engine_name or args.engine
+    else:
+        outcome = Outcome(Status.SUCCESS, message="no problem could be planned")
     by_problem: dict[str, list] = {p.id: [] for p in problems}
     for r in outcome.records:
         by_problem.setdefault(r.problem, []).append(r)
-    summary = {"planner": planner, "params": params, "time_budget": args.time, "status": outcome.status.value,
-               "message": outcome.message, "representation": args.representation, "collision": args.collision,
-               "problems": {}}
-    engine_name = worker.engine_loaded or args.engine
+    summary = {"planner": planner, "params": params, "time_budget": args.time, "seed": args.seed,
+               "status": outcome.status.value, "message": outcome.message, "engine": outcome.engine,
+               "ompl_version": outcome.ompl_version, "representation": args.representation,
+               "collision": args.collision, "problems": {}}
     best_paths = _solution_paths(outcome, problems, planner, engine_name, kind) if want_paths else {}
     for pid, recs in by_problem.items():
         solved = [r for r in recs if r.status == "exact"]
@@ -198,6 +222,10 @@ def run(args) -> int:
             summary["problems"][pid]["invalid_paths"] = sum(r.status == "invalid_path" for r in recs)
             summary["problems"][pid]["invalid"] = [
                 v for r in recs for v in outcome.validations.get((pid, r.run), []) if not v["valid"]]
+    for bad in invalid:
+        summary["problems"][bad.problem.id] = {"status": bad.status, "reason": bad.reason, "file": bad.problem.file,
+                                               "runs": 0, "solved": 0, "time": None, "length": None,
+                                               "simplified_length": None, "records": []}
     written = _write_paths(args, problems, best_paths)
     if args.with_path:
         for pid, s in summary["problems"].items():
@@ -211,10 +239,14 @@ def run(args) -> int:
                 del s["records"]
         print(json.dumps(summary))
     else:
-        print(f"{planner} {params or ''} on {len(problems)} problem(s), t = {args.time:g} s, {outcome.status.value}"
-              + (f": {outcome.message}" if outcome.message else ""))
+        engine = f"{outcome.engine} engine, OMPL {outcome.ompl_version}" if outcome.engine else "no engine started"
+        count = f"{len(problems)} of {len(args.problems)}" if invalid else f"{len(problems)}"
+        print(f"{planner} {params or ''} on {count} problem(s), t = {args.time:g} s, seed {args.seed}, "
+              f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
         for pid, s in summary["problems"].items():
-            if s["solved"]:
+            if "reason" in s:
+                print(f"  {pid}: {s['status']} ({s['reason']})")
+            elif s["solved"]:
                 extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
                 print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {s['time']:.3f} s, "
                       f"length {s['length']:.2f}{extra}")
@@ -222,7 +254,7 @@ def run(args) -> int:
                 last = s["records"][-1] if s["records"] else None
                 why = f"{last['status']}, goal distance {last['goal_distance']}" if last else "no runs"
                 print(f"  {pid}: not solved ({why})")
-            if args.validate:
+            if args.validate and "invalid_paths" in s:
                 print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "
                       f"({args.validation_factor:g}x finer, {other_checker(engine_name)} checker)")
                 for v in s["invalid"]:
@@ -230,4 +262,6 @@ def run(args) -> int:
                           f"{v['fraction']:.3f}: {v['contact']}")
         for line in written:
             print(line)
-    return 0 if outcome.status == Status.SUCCESS else 1
+    if outcome.status != Status.SUCCESS:
+        return 1
+    return EXIT_INVALID_PROBLEMS if invalid else 0

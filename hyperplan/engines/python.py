@@ -21,6 +21,7 @@ from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, T
                        RunRecord)
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
+from ..seeding import run_seed
 from .base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
 
 
@@ -42,7 +43,9 @@ class PythonEngine(Engine):
 
     def __init__(self):
         super().__init__()
+        from importlib.metadata import version
         from ompl import base as ob, geometric as og, util as ou  # this engine's OMPL: only in its worker
+        self.ompl_version = version("ompl")  # the wheel is versioned as the OMPL release it binds
         self._ob, self._og, self._ou = ob, og, ou
         ou.setLogLevel(ou.LogLevel.LOG_WARN)
         self._registry = python_registry()
@@ -50,6 +53,15 @@ class PythonEngine(Engine):
 
     def registry(self) -> Registry:
         return self._registry
+
+    def _seed(self, seed: int) -> None:
+        """Reseed OMPL's seed generator, without its 'generation already started' error message."""
+        ou = self._ou
+        ou.setLogLevel(ou.LogLevel.LOG_NONE)
+        try:
+            ou.RNG.setSeed(seed)
+        finally:
+            ou.setLogLevel(ou.LogLevel.LOG_WARN)
 
     # -- problems -----------------------------------------------------------
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
@@ -126,11 +138,16 @@ class PythonEngine(Engine):
         return EndEffectorProjection(space)
 
     def _run_problem(self, prep: Prepared, job: PlanningJob, spec, params) -> Iterator[RunRecord]:
-        ss, _planner, counter, _keep = self._setup(prep, job, spec, params)
-        pdef = ss.getProblemDefinition()
         anytime = records_costs(job, spec)
-        yield from schedule_runs(job, lambda run, limit, _convergence: finish_record(self._one_run(
-            ss, pdef, prep, job, run, limit, counter, anytime=anytime), job))
+
+        def one_run(run: int, limit: float, _convergence: bool) -> RunRecord:
+            # a fresh planner after reseeding OMPL: the run draws the same numbers whenever it is re-run
+            self._seed(run_seed(job.seed, job.id, prep.problem.id, run))
+            ss, _planner, counter, _keep = self._setup(prep, job, spec, params)
+            return finish_record(self._one_run(ss, ss.getProblemDefinition(), prep, job, run, limit, counter,
+                                               anytime=anytime), job)
+
+        yield from schedule_runs(job, one_run)
 
     def _solve_anytime(self, ss, limit: float) -> tuple[object, list[tuple[float, float]]]:
         """Solve in growing slices, reading the best cost between them.

@@ -1,5 +1,16 @@
 """Where evaluations run: a pool of local worker processes, or a Dask cluster.
 
+status        when                                                    cost (loss)
+============  ======================================================  =================
+SUCCESS       the worker finished the job                             the loss function
+TIMEOUT       the job ran past its wall limit; the worker was killed  +inf (worst)
+CRASHED       the worker died, hit a bug, or never started (3 tries)  +inf (worst)
+MEMOUT        the worker ran out of its memory limit (also at start)  +inf (worst)
+============  ======================================================  =================
+
+The store keeps non-SUCCESS evaluations with a NULL loss and the records
+that arrived before the end.
+=======
 The contract is :class:`~hyperplan.executors.base.Executor`; how an
 evaluation can end, and what each ending costs, is in :mod:`hyperplan.status`.
 """

@@ -28,6 +28,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
+from typing import Any
 
 from ..job import PlanningJob
 from ..records import RunRecord
@@ -48,6 +49,17 @@ class Outcome:
     paths: dict[tuple[str, int], dict] = field(default_factory=dict)
     #: (problem, run) -> the re-validation verdicts (dicts), for jobs with ``validate_paths``
     validations: dict[tuple[str, int], list[dict]] = field(default_factory=dict)
+    engine: str = ""          # the engine the worker resolved (native or python); "" if none started
+    ompl_version: str = ""
+
+    def details(self) -> dict[str, Any]:
+        """What the store keeps beside the records: timings, message, engine and OMPL version."""
+        out: dict[str, Any] = dict(self.timings)
+        if self.message:
+            out["message"] = self.message
+        if self.engine:
+            out.update(engine=self.engine, ompl_version=self.ompl_version)
+        return out
 
 
 class Executor(ABC):

@@ -1,8 +1,9 @@
 """BOHB (Falkner et al. 2018): Hyperband with a KDE model proposing configurations.
 
 Same schedule and asynchronous issue as :class:`~hyperplan.optimizers.hyperband.Hyperband`;
-only the sampling of new configurations differs. HpBandSter 0.7.4's
-defaults and rules, with its faults removed:
+only the sampling of new configurations differs. HpBandSter 0.7.4's rules,
+with its faults removed and three departures that fix its lock-in on
+planner-like (conditional) spaces:
 
 * One model per budget. A budget ``b`` with ``n`` results has a model when
   ``n >= min_points_in_model`` and, with
@@ -11,20 +12,49 @@ defaults and rules, with its faults removed:
   the best ``n_good`` results (failures count as +inf; ties go to the
   earlier told) and the next ``n_bad`` ones (fewer if there are not
   enough) each number more than ``dims``. The largest budget with a model
-  is used, whatever budget the new configuration is for.
+  is used, whatever budget the new configuration is for. Without one:
+  warm-start data (:mod:`~hyperplan.optimizers.warm_start`), then, with
+  ``pool_budgets``, all budgets of the run pooled (each result ranked by its
+  loss quantile within its budget).
 * Without a model, or with probability ``random_fraction`` (drawn only when
   a model exists), the configuration is drawn uniformly.
 * Otherwise ``num_samples`` candidates are drawn around uniformly chosen
   good points (:meth:`KDE.sample_around`, numbers with bandwidth x
-  ``bandwidth_factor``), each is made a valid configuration (decoded and
-  encoded again, which rounds integers and categories and sets the inactive
-  dimensions to NaN), and the candidate with the smallest ``l_bad / l_good``
-  is taken (the first one on ties). The ratio is computed in log space, so
-  no density underflows to zero and no 1e-32 floor is needed.
-* Inactive dimensions of the training data are imputed (:func:`impute`);
-  a candidate's own inactive dimensions are left out of both densities.
+  ``bandwidth_factor``), each is made a valid configuration (rounded
+  integers and categories, NaN for inactive dimensions), and the candidate
+  with the smallest ``l_bad / l_good`` is taken (the first one on ties),
+  computed in log space (no density underflows; no 1e-32 floor).
+* Inactive dimensions of the training data are imputed (:func:`impute`).
 * Randomness comes only from the optimizer's generator; nothing falls back
   silently: an error while modelling is a bug and propagates.
+
+The departures (defaults; ``benchmarks/optimizer_suite.py`` and
+``benchmarks/bohb_lockin.py`` print the figures, docs/optimizers.md has them):
+
+* ``ratio_dims="all"``: every candidate is scored on every dimension, its
+  inactive ones keeping the values of the datum it was drawn around (as
+  HpBandSter does; ``"active"``, HyperPlan's earlier rule, leaves them
+  out). Left out, they make the ratio of a planner with more parameters
+  a product of more factors, each > 1 near good points: with two equally
+  good planners of 1 and 4 parameters, every late pick went to the one
+  with 4 (tests/optimizers/test_bohb_model.py).
+* ``category_floor=True``: a category's bandwidth is at least
+  ``(c - 1) / (n + c)`` (Laplace's one pseudo-count per category). With
+  the normal-reference rule, a category on which all good points agree (a
+  planner, a bool) gets ``min_bandwidth``: 99.9% of the candidates keep it
+  and the ratio rules out every other value for good.
+* ``min_bandwidth=0.03`` (HpBandSter: 1e-3) on the unit scale: when the
+  good points of a planner collapse onto one point, candidates drawn with
+  3 x 1e-3 cannot leave it; the model re-proposes what it has.
+
+``pool_budgets`` (off by default): before any single budget has enough
+results, fit one model on all budgets pooled. In the quickstart's schedule
+(40 evaluations, 28 new configurations) the model then proposes twice as
+many of them (13 instead of 6.6, the first 11th instead of 21st), but the
+final regret on the tabular benchmark was not better (Fetch Shelf 1.49
+against 1.51, Fetch Box 1.07 against 0.91, Baxter Box 0.61 against 0.46;
+50 seeds, s.e. about 0.06-0.15; ``benchmarks/short_runs.py``), so it is
+not adopted.
 """
 
 from __future__ import annotations
@@ -33,14 +63,19 @@ import math
 from typing import Any
 
 import numpy as np
+from scipy.stats import rankdata, spearmanr
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers.base import Result
 from hyperplan.optimizers.hyperband import Hyperband
 from hyperplan.optimizers.kde import KDE, impute
-from hyperplan.space import SearchSpace
+from hyperplan.optimizers.warm_start import WarmStart
+from hyperplan.space import Int, SearchSpace
 
 __all__ = ["BOHB"]
+
+#: own results after which a warm start must agree with them to keep steering (see BOHB._warm_agrees)
+WARM_CHECK = 6
 
 
 class BOHB(Hyperband):
@@ -49,7 +84,9 @@ class BOHB(Hyperband):
     def __init__(self, space: SearchSpace, *, min_budget: float, max_budget: float, eta: int = 3,
                  n_iterations: int | None = None, seed: int, min_points_in_model: int | None = None,
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
-                 bandwidth_factor: float = 3.0, min_bandwidth: float = 1e-3):
+                 bandwidth_factor: float = 3.0, min_bandwidth: float = 0.03, category_floor: bool = True,
+                 ratio_dims: str = "all", pool_budgets: bool = False, prior_weight: float = 0.0,
+                 warm_start: WarmStart | None = None):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
                          n_iterations=n_iterations, seed=seed)
         if min_points_in_model is None:
@@ -68,9 +105,29 @@ class BOHB(Hyperband):
         self.random_fraction = float(random_fraction)
         self.bandwidth_factor = float(bandwidth_factor)
         self.min_bandwidth = float(min_bandwidth)
+        if ratio_dims not in ("active", "all"):
+            raise UserError(f"ratio_dims must be 'active' or 'all', got {ratio_dims!r}", field="ratio_dims")
+        for key, v in (("category_floor", category_floor), ("pool_budgets", pool_budgets)):
+            if not isinstance(v, (bool, np.bool_)):
+                raise UserError(f"{key} must be true or false, got {v!r}", field=key)
+        self.category_floor = bool(category_floor)
+        self.ratio_dims = ratio_dims
+        self.pool_budgets = bool(pool_budgets)
+        _number_in("prior_weight", prior_weight, 0.0, math.inf)
+        self.prior_weight = float(prior_weight)
         self._cardinalities = space.cardinalities
+        self._canonical = _Canonical(space)
         self._vectors: dict[float, list[np.ndarray]] = {}
         self._losses: dict[float, list[float]] = {}
+        self._warm: dict[tuple[int, float], tuple[list[np.ndarray], list[float]]] = {}
+        self._first: list[dict] = []
+        self._warm_verdicts: dict[tuple[float, int], bool] = {}
+        if warm_start is not None:
+            for source, config, b, loss in warm_start.observations:
+                vecs, losses = self._warm.setdefault((source, float(b)), ([], []))
+                vecs.append(space.encode(config))
+                losses.append(float(loss))
+            self._first = [space.validate(c) for c in warm_start.first]
 
     def _on_result(self, result: Result) -> None:
         super()._on_result(result)
@@ -78,52 +135,178 @@ class BOHB(Hyperband):
         self._vectors.setdefault(b, []).append(self.space.encode(result.job.config))
         self._losses.setdefault(b, []).append(result.model_loss)
 
-    def _split(self, budget: float) -> tuple[np.ndarray, np.ndarray] | None:
-        """(good, bad) vectors of ``budget`` if it has enough for a model."""
-        losses = np.asarray(self._losses.get(budget, []))
-        n = losses.size
+    def _groups(self, budget: float | str) -> list[tuple[list[np.ndarray], list[float]]]:
+        """The (vectors, losses) groups a model of ``budget`` is fitted on.
+
+        A number: this run's results on that budget. ``"pooled"``: this run's
+        results on every budget, one group each. ``("warm", b)``: this run's
+        results on ``b`` and, one group per earlier run, the warm-start
+        observations mapped to ``b``.
+        """
+        if budget == "pooled":
+            return [(self._vectors[b], self._losses[b]) for b in sorted(self._losses, reverse=True)]
+        if isinstance(budget, tuple):
+            kind, b = budget
+            own = [(self._vectors.get(b, []), self._losses.get(b, []))] if kind == "warm" else []
+            return own + [self._warm[key] for key in sorted(self._warm) if key[1] == b]
+        return [(self._vectors.get(budget, []), self._losses.get(budget, []))]
+
+    def _ranked(self, budget: float | str) -> tuple[np.ndarray, int]:
+        """(vectors best first, their count) of the model of ``budget`` (see :meth:`_groups`).
+
+        One group: by loss (ties to the earlier told). Several: by the loss
+        quantile within the point's own group (losses of different budgets or
+        runs are not comparable), ties to the earlier group, then the earlier told.
+        """
+        groups = [g for g in self._groups(budget) if len(g[1])]
+        if len(groups) == 1:
+            losses = np.asarray(groups[0][1])
+            order = np.argsort(losses, kind="stable")
+            return np.asarray(groups[0][0])[order], losses.size
+        keys, vectors = [], []
+        for gi, (vecs, losses) in enumerate(groups):
+            losses = np.asarray(losses)
+            rank = np.empty(losses.size)
+            rank[np.argsort(losses, kind="stable")] = np.arange(losses.size)
+            for i in range(losses.size):
+                keys.append(((rank[i] + 0.5) / losses.size, gi, i))
+                vectors.append(vecs[i])
+        if not keys:
+            return np.empty((0, self.space.dims)), 0
+        order = sorted(range(len(keys)), key=keys.__getitem__)
+        return np.asarray(vectors)[order], len(keys)
+
+    def _split(self, budget: float | str | tuple) -> tuple[np.ndarray, np.ndarray] | None:
+        """(good, bad) vectors of the model of ``budget`` if it has enough points."""
+        vectors, n = self._ranked(budget)
         if n < self.min_points_in_model:
             return None
         n_good = max(self.min_points_in_model, (self.top_n_percent * n) // 100)
         n_bad = max(self.min_points_in_model, ((100 - self.top_n_percent) * n) // 100)
-        order = np.argsort(losses, kind="stable")
-        vectors = np.asarray(self._vectors[budget])
-        good, bad = vectors[order[:n_good]], vectors[order[n_good:n_good + n_bad]]
+        good, bad = vectors[:n_good], vectors[n_good:n_good + n_bad]
         d = self.space.dims
         if good.shape[0] <= d or bad.shape[0] <= d:
             return None
         return good, bad
 
-    def model_budget(self) -> float | None:
-        """The budget whose model would be used now (None: no model yet)."""
+    def model_budget(self) -> float | str | tuple | None:
+        """The model that would be used now (None: no model yet), the first of:
+
+        the largest budget with enough results of this run; ``("warm", b)``,
+        the largest budget with enough results and warm-start observations;
+        ``"pooled"``, all budgets of this run together (``pool_budgets``).
+        """
         for b in sorted(self._losses, reverse=True):
             if self._split(b) is not None:
                 return b
+        for b in sorted({key[1] for key in self._warm}, reverse=True):
+            if self._split(("warm", b)) is not None and self._warm_agrees(b):
+                return ("warm", b)
+        if self.pool_budgets and len(self._losses) > 1 and self._split("pooled") is not None:
+            return "pooled"
         return None
 
-    def models(self) -> tuple[KDE, KDE] | None:
-        """Fit (good, bad) KDEs on the model budget; uses the optimizer's RNG."""
-        b = self.model_budget()
+    def models(self, budget: float | str | tuple | None = None) -> tuple[KDE, KDE] | None:
+        """Fit (good, bad) KDEs on ``budget`` (default: the model budget); uses the optimizer's RNG."""
+        b = self.model_budget() if budget is None else budget
         if b is None:
             return None
         good, bad = self._split(b)
-        kw = {"min_bandwidth": self.min_bandwidth}
+        kw = {"min_bandwidth": self.min_bandwidth, "category_floor": self.category_floor,
+              "prior_weight": self.prior_weight}
         return (KDE(impute(good, self._cardinalities, self.rng), self._cardinalities, **kw),
                 KDE(impute(bad, self._cardinalities, self.rng), self._cardinalities, **kw))
 
+    def _warm_agrees(self, budget: float) -> bool:
+        """Whether the warm-start model of ``budget`` ranks this run's own results right so far.
+
+        With fewer than ``WARM_CHECK`` results of its own the run trusts the
+        earlier runs. After that, the warm-only model's density ratio must
+        correlate positively (Spearman) with the loss quantiles of the
+        run's own results (each within its budget; all tied counts as no);
+        an earlier run whose good region is bad here stops steering the
+        sampling.
+        """
+        if sum(len(v) for v in self._losses.values()) < WARM_CHECK or self._split(("warm-only", budget)) is None:
+            return True
+        key = (budget, sum(len(v) for v in self._losses.values()))
+        if key not in self._warm_verdicts:
+            good, bad = self.models(("warm-only", budget))
+            vectors, quantiles = [], []
+            for b in sorted(self._losses):
+                losses = np.asarray(self._losses[b])
+                quantiles += list((rankdata(losses) - 0.5) / losses.size)      # ties share a rank
+                vectors += self._vectors[b]
+            x = np.asarray(vectors)
+            score = bad.log_pdf(x) - good.log_pdf(x)          # small = predicted good
+            rho = spearmanr(score, quantiles).correlation if np.ptp(quantiles) > 0 and np.ptp(score) > 0 else math.nan
+            self._warm_verdicts[key] = bool(np.isfinite(rho) and rho > 0)   # all tied: no evidence for it
+        return self._warm_verdicts[key]
+
     def _sample(self, budget: float) -> tuple[dict[str, Any], bool]:
+        if self._first:
+            return self._first.pop(0), True
         b = self.model_budget()
         if b is None or self.rng.random() < self.random_fraction:
             return self.space.sample(self.rng), False
         good, bad = self.models()
         rows = self.rng.integers(good.n, size=self.num_samples)
         raw = good.sample_around(rows, self.rng, self.bandwidth_factor)
-        candidates = np.array([self.space.canonical(v) for v in raw])
-        score = bad.log_pdf(candidates) - good.log_pdf(candidates)
+        candidates = self._canonical(raw)
+        scored = candidates
+        if self.ratio_dims == "all":
+            # every candidate is scored on every dimension; inactive ones keep the
+            # (rounded) values of the datum it was drawn around
+            scored = np.where(np.isnan(candidates), np.where(self._cardinalities > 0, np.rint(raw), raw),
+                              candidates)
+        score = bad.log_pdf(scored) - good.log_pdf(scored)
         best = int(np.argmin(score))
         config = self.space.decode(candidates[best])
         self.space.validate(config)
         return config, True
+
+
+class _Canonical:
+    """``SearchSpace.canonical`` for many vectors at once (rows of a matrix).
+
+    Numbers are clipped to [0, 1] (integers rounded to their grid), category
+    indices rounded, and the dimensions of inactive parameters set to NaN,
+    evaluating the conditions in the space's dependency order.
+    """
+
+    def __init__(self, space: SearchSpace):
+        self.space = space
+        params = space.parameters
+        index = {p.name: i for i, p in enumerate(params)}
+        self.card = space.cardinalities
+        self.order: list[tuple[int, list[tuple[int, np.ndarray]]]] = []
+        done: set[int] = set()
+        while len(done) < len(params):
+            for i, p in enumerate(params):
+                parents = [index[name] for name in p.active_when]
+                if i in done or any(j not in done for j in parents):
+                    continue
+                conds = [(index[name], np.array([params[index[name]].index(v) for v in allowed], dtype=float))
+                         for name, allowed in p.active_when.items()]
+                self.order.append((i, conds))
+                done.add(i)
+        self.ints = [i for i, p in enumerate(params) if isinstance(p, Int)]
+
+    def __call__(self, raw: np.ndarray) -> np.ndarray:
+        x = np.array(raw, dtype=float)
+        cat = self.card > 0
+        x[:, cat] = np.clip(np.rint(x[:, cat]), 0, self.card[cat] - 1)
+        x[:, ~cat] = np.clip(x[:, ~cat], 0.0, 1.0)
+        params = self.space.parameters
+        for i in self.ints:
+            p = params[i]
+            x[:, i] = [p.to_unit(p.from_unit(u)) for u in x[:, i]]
+        for i, conds in self.order:
+            active = np.ones(x.shape[0], dtype=bool)
+            for j, allowed in conds:
+                active &= np.isin(x[:, j], allowed)     # NaN (inactive parent) is in no set
+            x[~active, i] = np.nan
+        return x
 
 
 def _positive_int(key: str, v: Any) -> None:

@@ -31,7 +31,7 @@ from .uris import MeshResolver
 ROBOT_FIELDS = {
     "name", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
     "end_effector", "home", "velocity_limits", "allowed_collisions",
-    "extra_allowed_collisions", "projection_joints", "base_link", "packages", "spheres",
+    "extra_allowed_collisions", "projection_joints", "base_link", "packages", "collision_meshes", "spheres",
 }
 
 
@@ -56,6 +56,8 @@ class RobotDescription:
     urdf: yourdfpy.URDF = field(repr=False)
     root_link: str = ""
     packages: dict[str, Path] = field(default_factory=dict)
+    #: link -> mesh that replaces the URDF's collision elements of that link (None: no collision geometry)
+    collision_meshes: dict[str, Path | None] = field(default_factory=dict)
     spheres_path: Path | None = None  # a spherized URDF for collision: spheres
 
     @property
@@ -145,6 +147,10 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
     name = f.str("name")
     urdf_path = _expand(f.str("urdf"), base)
     srdf_path = _expand(f.str("srdf"), base) if f.has("srdf") else None
+    for key, p in (("urdf", urdf_path), ("srdf", srdf_path)):
+        if p is not None and not p.is_file():
+            raise f.error(key, f"file {p} not found" + (" (run `hyperplan fetch-models` for the model cache)"
+                                                      if "{models}" in f.str(key) else ""))
     packages = read_packages(f, base)
     urdf = load_urdf(urdf_path, packages)
     joints = urdf_joints(urdf)
@@ -154,11 +160,14 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
 
     groups, srdf_pairs = read_srdf(srdf_path) if srdf_path else ({}, set())
     group = f.str("group", default=None)
+    if group is not None:
+        if srdf_path is None:
+            raise f.error("group", f"{group!r} names an SRDF group, but the robot has no srdf")
+        if group not in groups:
+            raise f.error("group", f"{group!r} is not a group of {srdf_path}; groups: {', '.join(groups) or 'none'}")
     if f.has("joints"):
         active = f.strings("joints")
     elif group:
-        if group not in groups:
-            raise f.error("group", f"{group!r} is not a group of {srdf_path}; groups: {', '.join(groups) or 'none'}")
         active = groups[group]
     else:
         raise f.error("joints", "missing: list the planned joints or name an SRDF group")
@@ -171,11 +180,12 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         raise f.error("joints", "a joint is listed twice")
 
     continuous_names = set(f.strings("continuous", default=[]) or [])
-    for jn in continuous_names:
+    urdf_by_name = {j.name: j for j in urdf.robot.joints}
+    for jn in sorted(continuous_names):
         if jn not in active:
             raise f.error("continuous", f"{jn!r} is not one of the planned joints")
+        _check_continuous(urdf_by_name[jn], f)
     lower, upper, cont, vel = [], [], [], []
-    urdf_by_name = {j.name: j for j in urdf.robot.joints}
     given_vel = f.get("velocity_limits") or {}
     if not isinstance(given_vel, dict):
         raise f.error("velocity_limits", "expected a mapping joint -> rad/s or m/s")
@@ -248,16 +258,60 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
                 raise f.error("projection_joints", f"{jn!r} is not one of the planned joints")
         proj = [active.index(jn) for jn in proj_names]
 
+    collision_meshes = _collision_meshes(f, base, link_names)
     spheres_path = _expand(f.str("spheres"), base) if f.has("spheres") else None
     if spheres_path is not None and not spheres_path.exists():
         raise f.error("spheres", f"sphere file {spheres_path} not found")
 
     return RobotDescription(
         name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
-        joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
+        collision_meshes=collision_meshes, joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
         other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
         allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root,
         packages=packages, spheres_path=spheres_path)
+
+
+def _collision_meshes(f: Fields, base: Path, link_names: list[str]) -> dict[str, Path | None]:
+    """``collision_meshes: {link: mesh file or null}``: replace a link's collision geometry."""
+    value = f.get("collision_meshes") or {}
+    if not isinstance(value, dict):
+        raise f.error("collision_meshes", "expected a mapping link -> mesh file (or null for none)")
+    out: dict[str, Path | None] = {}
+    for link, mesh in value.items():
+        if link not in link_names:
+            raise f.error("collision_meshes", f"{link!r} is not a link of the URDF")
+        if mesh is None:
+            out[link] = None
+            continue
+        if not isinstance(mesh, str):
+            raise f.error("collision_meshes", f"{link}: expected a mesh file or null, got {mesh!r}")
+        path = _expand(mesh, base)
+        if not path.is_file():
+            raise f.error("collision_meshes", f"{link}: mesh file {path} not found")
+        out[link] = path
+    return out
+
+
+#: how far short of a full turn a revolute joint's limits may be and still be treated as continuous
+FULL_TURN_TOLERANCE = 1e-3
+
+
+def _check_continuous(joint, f: Fields) -> None:
+    """A joint listed under ``continuous`` must turn without limits: a URDF continuous joint, or a
+    revolute one whose limits span a full turn (URDFs often clip those at +-3.14159). Anything else
+    planned as continuous would give paths through its limits."""
+    if joint.type == "continuous":
+        return
+    if joint.type != "revolute":
+        raise f.error("continuous", f"{joint.name!r} is a {joint.type} joint; only revolute joints can be continuous")
+    lim = joint.limit
+    if lim is None or lim.lower is None or lim.upper is None:
+        return
+    span = float(lim.upper) - float(lim.lower)
+    if span < 2 * math.pi - FULL_TURN_TOLERANCE:
+        raise f.error("continuous", f"{joint.name!r} is limited to [{float(lim.lower):.6g}, {float(lim.upper):.6g}] "
+                                    f"in the URDF (less than a full turn); planning it as continuous would give "
+                                    "paths that break its limits")
 
 
 def _pairs_from_list(value, f: Fields, key: str) -> set[frozenset[str]]:

@@ -51,7 +51,8 @@ def test_spheres_alone_never_call_a_colliding_state_free(robot, scene):
     assert u["false_collision"] <= 0.3 * u["mesh_free"], u
 
 
-@pytest.mark.parametrize("robot,scene", CASES)
+# fetch_mbm.yaml replaces links' collision geometry (collision_meshes): the spheres follow the replacements
+@pytest.mark.parametrize("robot,scene", CASES + [("robots/fetch_mbm.yaml", "scenes/box.yaml")])
 def test_collision_spheres_agrees_with_meshes(robot, scene):
     """Spheres decide "free", meshes confirm a hit: the verdicts are the meshes'."""
     r = probe("agreement", {"robot": robot, "scene": scene, "n": 3000})

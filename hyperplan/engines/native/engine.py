@@ -35,6 +35,7 @@ from ...robot.kinematics import Kinematics
 from ...robot.collision import self_collision_pairs
 from ...robot.links import LinkGeometry, link_geometries
 from ...robot.spheres import robot_spheres
+from ...seeding import run_seed
 from ..base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
 from . import _native
 from ...scene.octomap import scene_octree_bytes
@@ -119,6 +120,7 @@ def obstacle_dicts(obstacles) -> list[dict]:
 
 class NativeEngine(Engine):
     name = "native"
+    ompl_version = _native.OMPL_VERSION
 
     def __init__(self):
         super().__init__()
@@ -171,10 +173,16 @@ class NativeEngine(Engine):
 
     def _run_problem(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec,
                      params: dict) -> Iterator[RunRecord]:
-        planning = self._planning(prep, job, spec, params)
+        pid = prep.problem.id
         record_costs = records_costs(job, spec)
-        yield from schedule_runs(job, lambda run, limit, _convergence: finish_record(self._one_run(
-            planning, prep.problem.id, job, run, limit, record_costs=record_costs), job))
+
+        def one_run(run: int, limit: float, _convergence: bool) -> RunRecord:
+            # a fresh planner after reseeding OMPL: the run draws the same numbers whenever it is re-run
+            _native.set_seed(run_seed(job.seed, job.id, pid, run))
+            planning = self._planning(prep, job, spec, params)
+            return finish_record(self._one_run(planning, pid, job, run, limit, record_costs=record_costs), job)
+
+        yield from schedule_runs(job, one_run)
 
     def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *, record_costs: bool) -> RunRecord:
         keep = job.paths or job.validate_paths
