@@ -1,4 +1,12 @@
-"""The paper's baseline: OMPL's RRTConnect with default parameters, as MoveIt configures it."""
+"""The baselines: what an optimized configuration is compared with, per loss.
+
+Speed losses (L_q, D_q): the paper's baseline, OMPL's RRTConnect with default
+parameters, as the Fetch's MoveIt configuration sets it. Convergence (C_q):
+RRTConnect is not asymptotically optimal, so it is no baseline for
+convergence; the paper names RRT* with default parameters as the natural
+choice (and prints N/A for it, as default RRT* left many problems unsolved
+in five minutes). ``evaluate --baseline`` picks another.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +15,13 @@ import math
 from .config import RunConfig
 
 BASELINE = {"planner": "RRTConnect"}
+#: the default baseline per loss name
+BASELINES = {"L_q": BASELINE, "D_q": BASELINE, "C_q": {"planner": "RRTstar"}}
+
+
+def default_baseline(loss_name: str) -> dict:
+    """The baseline configuration for a loss (a copy): RRTConnect for L_q/D_q, RRT* for C_q."""
+    return dict(BASELINES.get(loss_name, BASELINE))
 
 
 def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | None = None) -> dict[str, float]:
@@ -31,4 +46,4 @@ def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | N
 
 
 def compare_with_baseline(cfg: RunConfig, best_config: dict) -> dict[str, float]:
-    return evaluate_configs(cfg, {"best": dict(best_config), "baseline": dict(BASELINE)})
+    return evaluate_configs(cfg, {"best": dict(best_config), "baseline": default_baseline(cfg.loss.name)})

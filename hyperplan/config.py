@@ -5,12 +5,14 @@
     problems: [../scenes/problems/fetch_box.yaml, "../scenes/generated/fetch/box/*.yaml"]
     robot: ../robots/fetch.yaml        # optional: every problem must use this robot
     loss: {name: L_q, q: 0.7, l_max: 100}        # or just: L_q | D_q | C_q
-    budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}
+    budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}: HpBandSter's
+                                                 # n_iterations, min = max / eta^iterations (2021 code)
     optimizer: {name: bohb, seed: 0, brackets: 6}  # bohb | hyperband | random; BOHB settings too
     space: spaces/speed.yaml           # a file (relative to this one or to configs/) or inline mapping
     engine: auto                       # auto | python | native
     workers: 2                         # default: one per core
     output: ../runs/quickstart         # where the SQLite store and reports go
+    test_budget: 120                   # optional: evaluate's t per problem (default: the max budget)
     representation: mesh               # mesh | octomap
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
@@ -29,12 +31,13 @@ from typing import Any
 
 from .errors import UserError
 from .losses import Loss, get_loss
+from .optimizers.hyperband import from_iterations_budgets
 from .space import SearchSpace
 from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor"}
+              "simplify_time", "segment_fraction", "executor", "test_budget"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
@@ -70,6 +73,7 @@ class RunConfig:
     simplify_time: float
     segment_fraction: float
     robot: str | None = None
+    test_budget: float | None = None
     executor: str = "local"
     scheduler: str | None = None
     raw: dict[str, Any] = field(default_factory=dict)
@@ -143,11 +147,12 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     bf.reject_unknown({"min", "max", "eta", "iterations"})
     eta = bf.number("eta", default=3, integer=True, low=2)
     max_budget = float(bf.number("max", low=0, strict_low=True))
+    iterations = None
     if bf.has("iterations"):
         if bf.has("min"):
             raise bf.error("iterations", "give min or iterations, not both")
-        iterations = bf.number("iterations", integer=True, low=0)
-        min_budget = max_budget / eta ** iterations
+        min_budget, iterations = from_iterations_budgets(
+            max_budget, int(bf.number("iterations", integer=True, low=1)), int(eta))
     else:
         min_budget = float(bf.number("min", default=max_budget, low=0, strict_low=True))
     if min_budget > max_budget:
@@ -157,7 +162,8 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     of.reject_unknown({"name", "seed", "brackets", "n_configs", *BOHB_FIELDS})
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
-    brackets = of.number("brackets", default=None, integer=True, low=1)
+    # budgets.iterations is also the number of Hyperband iterations, unless brackets says otherwise
+    brackets = of.number("brackets", default=iterations, integer=True, low=1)
     n_configs = of.number("n_configs", default=None, integer=True, low=1)
     bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
     if bohb and optimizer != "bohb":
@@ -191,4 +197,9 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data))
+        robot=robot, executor=executor, scheduler=scheduler, raw=dict(f.data),
+        test_budget=_optional_float(f.number("test_budget", default=None, low=0, strict_low=True)))
+
+
+def _optional_float(value) -> float | None:
+    return None if value is None else float(value)

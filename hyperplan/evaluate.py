@@ -1,9 +1,11 @@
 """``hyperplan evaluate``: the paper's Table I row for an optimized configuration.
 
 For one run (its problems, loss and engine) the optimized configuration and
-the baseline (:data:`~hyperplan.baseline.BASELINE`, OMPL's default
-RRTConnect) are evaluated at the test budget (default: the run's largest
-budget) on these sets, one column each::
+the baseline (default :func:`~hyperplan.baseline.default_baseline`: OMPL's
+default RRTConnect for L_q and D_q, default RRT* for C_q) are evaluated at the
+test budget ``t`` (the time per problem of every test job; default: the run
+config's ``test_budget``, else its largest budget; the 2021 code tested at 120 s for speed, 300 s for
+convergence) on these sets, one column each::
 
     optimized          optimized config, the training problems
     baseline           baseline, the training problems
@@ -14,8 +16,8 @@ budget) on these sets, one column each::
                        generated root (default scenes/generated), training problems excluded
 
 (the last two only when asked: ``--within-class``, ``--across-classes``).
-"Same robot" means the problem's robot file is the training problems' one;
-a problem file is a YAML mapping with ``robot``, ``start``/``goal`` (or a
+"Same robot" means the same physical robot (:mod:`hyperplan.robot.identity`:
+Baxter's two arm files are one robot); a problem file is a YAML mapping with ``robot``, ``start``/``goal`` (or a
 ``request``) and a ``scene``.
 
 Every column's value is the run's loss over its set: the mean of per-problem
@@ -55,7 +57,7 @@ from typing import Any, Callable
 
 import yaml
 
-from .baseline import BASELINE
+from .baseline import default_baseline
 from .config import CONFIGS_DIR, RunConfig, load_config
 from .config_file import read_planner_config, split_config
 from .errors import UserError
@@ -106,6 +108,8 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         out["memory_limit_mb"] = cfg.memory_limit_mb
     if cfg.robot:
         out["robot"] = str(cfg.robot)
+    if cfg.test_budget is not None:
+        out["test_budget"] = cfg.test_budget
     out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
     return out
 
@@ -199,8 +203,15 @@ def problem_robot(path: str | Path) -> str | None:
     return str((robot if robot.is_absolute() else path.parent / robot).resolve())
 
 
+def problem_robot_identity(path: str | Path) -> str | None:
+    """The physical robot a problem file plans for, or None when it is no problem file."""
+    from .robot.identity import robot_identity
+    robot = problem_robot(path)
+    return None if robot is None else robot_identity(robot)
+
+
 def _robots(cfg: RunConfig) -> set[str]:
-    robots = {problem_robot(p) for p in cfg.problems}
+    robots = {problem_robot_identity(p) for p in cfg.problems}
     robots.discard(None)
     return robots
 
@@ -213,7 +224,7 @@ def within_class_problems(cfg: RunConfig) -> list[str]:
     for folder in dict.fromkeys(Path(p).resolve().parent for p in cfg.problems):
         for f in sorted(folder.glob("*.yaml")):
             s = str(f.resolve())
-            if s not in training and s not in out and problem_robot(f) in robots:
+            if s not in training and s not in out and problem_robot_identity(f) in robots:
                 out.append(s)
     return out
 
@@ -229,8 +240,21 @@ def across_class_problems(cfg: RunConfig, root: str | Path | None = None) -> lis
     out = []
     for f in sorted(root.rglob("*.yaml")):
         s = str(f.resolve())
-        if s not in training and problem_robot(f) in robots:
+        if s not in training and problem_robot_identity(f) in robots:
             out.append(s)
+    return out
+
+
+def first_per_class(paths: list[str], n: int) -> list[str]:
+    """The first ``n`` problems (in file order) of each class folder: a sample of a generated set,
+    whose instances are independent draws, so the first ``n`` are as random as any ``n``."""
+    kept: dict[Path, int] = {}
+    out = []
+    for p in paths:
+        folder = Path(p).parent
+        if kept.get(folder, 0) < n:
+            kept[folder] = kept.get(folder, 0) + 1
+            out.append(p)
     return out
 
 
@@ -271,6 +295,7 @@ class Evaluation:
     wall_time: float = 0.0
     jobs_run: int = 0
     jobs_reused: int = 0
+    baseline: dict[str, Any] = field(default_factory=dict)
 
     def values(self) -> dict[str, float | None]:
         return {c.title: c.loss for c in self.columns}
@@ -301,7 +326,8 @@ def _default_label(cfg: RunConfig) -> str:
 
 def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = None,
              within_class: bool = False, across_classes: bool = False,
-             generated_root: str | Path | None = None, octomap: bool = True,
+             generated_root: str | Path | None = None, across_per_class: int | None = None,
+             octomap: bool = True,
              baseline: dict[str, Any] | None = None, store_dir: str | Path | None = None,
              na_threshold: float = NA_THRESHOLD, label: str | None = None, force_new: bool = False,
              executor=None, say: Callable[[str], None] = print,
@@ -310,7 +336,9 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
     from .optimize import planning_job, problem_ids, score
     from .store import open_study
 
-    budget = float(budget if budget is not None else cfg.max_budget)
+    if budget is None:
+        budget = cfg.test_budget if cfg.test_budget is not None else cfg.max_budget
+    budget = float(budget)
     if not (budget > 0) or not math.isfinite(budget):
         raise UserError(f"--budget: expected a positive number of seconds, got {budget!r}")
     if not (na_threshold > 0):
@@ -321,6 +349,8 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
     sets = {"training": training}
     sets["within"] = within_class_problems(cfg) if within_class else []
     sets["across"] = across_class_problems(cfg, generated_root) if across_classes else []
+    if across_per_class is not None:
+        sets["across"] = first_per_class(sets["across"], across_per_class)
     wanted = {"within": within_class, "across": across_classes}
     columns = []
     for title, name, rep, pset in COLUMNS:
@@ -329,7 +359,7 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
         if pset in wanted and not wanted[pset]:
             continue
         columns.append(Column(title, name, rep, pset, list(sets[pset])))
-    configs = {"optimized": dict(config), "baseline": dict(baseline or BASELINE)}
+    configs = {"optimized": dict(config), "baseline": dict(baseline or default_baseline(cfg.loss.name))}
     jobs = plan_jobs(cfg, configs, columns, budget)
 
     store_dir = Path(store_dir) if store_dir is not None else Path(cfg.output) / EVAL_DIR
@@ -350,7 +380,7 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
         ran = _run_jobs(cfg, store, todo, budget, executor, say, planning_job, score)
         evaluation = Evaluation(label or _default_label(cfg), dict(config), budget, cfg.loss.name,
                                 columns, float(na_threshold), store_dir, cfg.engine, jobs_run=ran,
-                                jobs_reused=reused)
+                                jobs_reused=reused, baseline=dict(configs["baseline"]))
         _fill_columns(cfg, store, evaluation, configs)
     finally:
         store.close()
@@ -463,7 +493,9 @@ def markdown_table(evaluations: list[Evaluation]) -> str:
 
 def notes(ev: Evaluation) -> list[str]:
     out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem, {ev.engine} engine; losses over {ev.na_threshold:g} "
-           "(or with a failed job) print as N/A; – = not evaluated."]
+           "(or with a failed job) print as N/A; – = not evaluated; baseline: "
+           f"{describe_config(ev.baseline) if ev.baseline else '?'}"
+           f"{'' if len(ev.baseline) > 1 else ' (default parameters)'}."]
     for c in ev.columns:
         bits = [f"{len(c.problems)} problem(s)"]
         if c.invalid:
@@ -490,7 +522,7 @@ def write_tables(evaluations: list[Evaluation], out_dir: str | Path, stem: str =
         w.writerows(table_rows(evaluations))
     raw = out_dir / f"{stem}.json"
     raw.write_text(json.dumps([{
-        "label": ev.label, "config": ev.config, "budget": ev.budget, "loss": ev.loss_name, "engine": ev.engine,
+        "label": ev.label, "config": ev.config, "baseline": ev.baseline, "budget": ev.budget, "loss": ev.loss_name, "engine": ev.engine,
         "na_threshold": ev.na_threshold,
         "columns": {c.title: {"loss": c.loss if c.loss is None or math.isfinite(c.loss) else "inf",
                               "configuration": c.config_name, "representation": c.representation,

@@ -1,6 +1,7 @@
 # Baxter, planning for the left arm (7 DOF); the right arm holds its start pose.
 # Model: MotionBenchMaker's (robowflex_resources), fetched into the cache at setup.
 name: baxter_left
+identity: baxter          # one robot with baxter_right.yaml (its other arm)
 urdf: "{models}/baxter/baxter.urdf"
 srdf: "{models}/baxter/baxter.srdf"
 group: left_arm

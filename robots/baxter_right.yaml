@@ -1,6 +1,7 @@
 # Baxter, planning for the right arm (7 DOF); the left arm holds its start pose.
 # Model: MotionBenchMaker's (robowflex_resources), fetched into the cache at setup.
 name: baxter_right
+identity: baxter          # one robot with baxter_left.yaml (its other arm)
 urdf: "{models}/baxter/baxter.urdf"
 srdf: "{models}/baxter/baxter.srdf"
 group: right_arm

@@ -24,11 +24,27 @@ def test_defaults(tmp_path):
     assert "RRTConnect" in c.space.parameters[c.space.names.index("planner")].choices
 
 
-def test_iterations_form(tmp_path):
+@pytest.mark.parametrize("budgets, min_budget, brackets", [
+    ("{max: 729, iterations: 7}", 1 / 3, 7),          # the 2021 speed runs
+    ("{max: 2187, iterations: 4}", 27, 4),            # the 2021 convergence runs
+])
+def test_iterations_are_hpbandsters_n_iterations(tmp_path, budgets, min_budget, brackets):
+    from hyperplan.optimize import make_optimizer
     p = tmp_path / "c.yaml"
-    p.write_text(BASE.replace("{min: 0.1, max: 0.9, eta: 3}", "{max: 729, iterations: 7}"))
+    p.write_text(BASE.replace("{min: 0.1, max: 0.9, eta: 3}", budgets))
     c = load_config(p)
-    assert c.min_budget == pytest.approx(1 / 3)
+    assert c.min_budget == pytest.approx(min_budget) and c.brackets == brackets
+    for name in ("hyperband", "bohb"):
+        c.optimizer = name
+        opt = make_optimizer(c, c.space)
+        # HpBandSter: max_SH_iter = 8 (5) budgets, iterations 0..n-1 run brackets s = 7..1 (4..1);
+        # every rung of a bracket costs n_k * b_k = 729 (2187) when the bracket's s+1 divides 8 (5) ...
+        assert len(opt.schedule) == brackets and [b.s for b in opt.schedule] == list(range(brackets, 0, -1))
+        # ... 34,992 budget-seconds per problem for both, as the 2021 code's schedule (not 40,824)
+        assert opt.total_budget == pytest.approx(34992)
+    p.write_text(BASE.replace("{min: 0.1, max: 0.9, eta: 3}", budgets)
+                 + "optimizer: {name: hyperband, brackets: 2}\n")
+    assert load_config(p).brackets == 2       # an explicit brackets wins
 
 
 @pytest.mark.parametrize("extra, message", [

@@ -12,8 +12,15 @@ def register(sub) -> None:
                    help="the planner configuration to evaluate (default: the run's best.yaml)")
     p.add_argument("--run-config", metavar="CONFIG.yaml", default=None,
                    help="the run config (problems, loss, engine); default: RUN_DIR/run.yaml")
-    p.add_argument("--budget", type=float, default=None, help="test budget t in seconds per problem "
-                                                               "(default: the run's max budget)")
+    p.add_argument("--budget", type=float, default=None,
+                   help="the test budget: t in seconds per problem for every job of the table, optimized "
+                        "and baseline alike (default: the run config's test_budget, else its max "
+                        "budget; the paper's grid, configs/paper: 120 for L_q/D_q, 300 for C_q)")
+    p.add_argument("--baseline", metavar="PLANNER", default=None,
+                   help="the baseline planner (default per loss: RRTConnect for L_q and D_q, as in the "
+                        "paper; RRTstar for C_q, the paper's natural choice for convergence)")
+    p.add_argument("--baseline-param", action="append", default=[], metavar="NAME=VALUE",
+                   help="a parameter of the baseline planner, repeatable (default: OMPL's defaults)")
     p.add_argument("--within-class", action="store_true",
                    help="also the other problem files in the training problems' folders")
     p.add_argument("--across-classes", action="store_true",
@@ -34,6 +41,24 @@ def register(sub) -> None:
                    help="where the store and tables go (default: RUN_DIR/evaluate)")
     p.add_argument("--force-new", action="store_true", help="start the evaluation store over")
     p.set_defaults(func=run)
+
+
+def baseline_config(cfg, planner: str | None, params: list[str]) -> dict:
+    """The baseline as a flat configuration, checked against the engine's registry."""
+    from ..baseline import default_baseline
+    from ..engines.describe import engine_registry
+    from ..errors import UserError
+    from .plan import parse_params
+    if planner is None:
+        if params:
+            raise UserError("--baseline-param needs --baseline PLANNER")
+        return default_baseline(cfg.loss.name)
+    values = parse_params(params) if params else {}
+    try:
+        parsed = engine_registry(cfg.engine).get(planner).parse_params(values)
+    except UserError as exc:
+        raise UserError(f"--baseline: {exc}") from None
+    return {"planner": planner, **parsed}
 
 
 def run(args) -> int:
@@ -60,8 +85,9 @@ def run(args) -> int:
         config = {"planner": planner, **params}
     else:
         config = best_of_run(args.run_dir)
+    baseline = baseline_config(cfg, args.baseline, args.baseline_param)
     out = Path(args.output) if args.output else Path(cfg.output) / EVAL_DIR
-    ev = evaluate(cfg, config, budget=args.budget, within_class=args.within_class,
+    ev = evaluate(cfg, config, budget=args.budget, within_class=args.within_class, baseline=baseline,
                   across_classes=args.across_classes, generated_root=args.generated_root,
                   octomap=not args.no_octomap, store_dir=out, na_threshold=args.na_threshold,
                   label=args.label, force_new=args.force_new)

@@ -15,7 +15,8 @@ def register(sub) -> None:
                         "(overrides the config's executor)")
     p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
     p.add_argument("--no-baseline", action="store_true",
-                   help="skip re-evaluating the best configuration against default RRTConnect at the end")
+                   help="skip re-evaluating the best configuration against the baseline at the end "
+                        "(default RRTConnect; RRTstar for C_q)")
     p.set_defaults(func=run)
 
 
@@ -47,11 +48,12 @@ def run(args) -> int:
     print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
     if not args.no_baseline:
-        from ..baseline import compare_with_baseline
+        from ..baseline import compare_with_baseline, default_baseline
         cmp = compare_with_baseline(cfg, best["config"])
+        baseline = default_baseline(cfg.loss.name)["planner"]
         print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
         print(f"  best configuration: {cmp['best']:.4g}")
-        print(f"  default RRTConnect: {cmp['baseline']:.4g}")
+        print(f"  default {baseline}: {cmp['baseline']:.4g}")
         if math.isfinite(cmp["best"]) and math.isfinite(cmp["baseline"]) and cmp["best"] > 0:
             print(f"  baseline / best = {cmp['baseline'] / cmp['best']:.2f}")
     return 0

@@ -9,15 +9,19 @@ def register(sub) -> None:
     p = sub.add_parser("problems", help="generate problem sets from scene classes, or import MotionBenchMaker's")
     psub = p.add_subparsers(dest="problems_command", metavar="ACTION")
 
-    g = psub.add_parser("generate", help="sample instances of a scene class (start home, goal by IK, RRTConnect-checked)")
+    g = psub.add_parser("generate", help="sample instances of a scene class (start home, goal by IK; no planner decides)")
     g.add_argument("--robot", required=True, help="robot key of the class file's robots: (fetch, baxter)")
     g.add_argument("--class", dest="class_name", required=True,
                    help="class name (scenes/classes/NAME.yaml: box, shelf, table, tall, narrow) or a class file")
     g.add_argument("--count", type=int, default=20, help="instances to keep (default 20)")
     g.add_argument("--seed", type=int, default=0, help="random seed (default 0); same seed, same files")
     g.add_argument("--out", required=True, help="output folder (created; a previous generated set there is replaced)")
-    g.add_argument("--solve-time", type=float, default=10.0,
-                   help="seconds RRTConnect gets to solve an instance, else it is dropped (default 10)")
+    g.add_argument("--check-solvable", metavar="PLANNER[,PLANNER...]", default=None,
+                   help="optional solvability check (off by default): keep an instance only if one of "
+                        "these planners (Python engine; not the baseline RRTConnect) solves it within "
+                        "--check-time, e.g. BKPIECE1,LBKPIECE1,PRM")
+    g.add_argument("--check-time", type=float, default=10.0,
+                   help="seconds each --check-solvable planner gets (default 10)")
     g.add_argument("--ik-restarts", type=int, default=100, help="random IK restarts per attempt (default 100)")
     g.add_argument("--max-attempts", type=int, default=None,
                    help="give up after this many sampled scenes (default max(100, 25 x count))")
@@ -44,7 +48,9 @@ def register(sub) -> None:
 def run_generate(args) -> int:
     from ..problems.generate import Settings, generate
     s = Settings(robot=args.robot, class_name=args.class_name, count=args.count, seed=args.seed,
-                 out=Path(args.out), solve_time=args.solve_time, ik_restarts=args.ik_restarts,
+                 out=Path(args.out), ik_restarts=args.ik_restarts,
+                 check_planners=tuple(p.strip() for p in (args.check_solvable or "").split(",") if p.strip()),
+                 check_time=args.check_time,
                  max_attempts=args.max_attempts, moveit=args.moveit)
     m = generate(s)
     print(f"{len(m['instances'])} problems in {args.out} ({m['attempts']} attempts)")

@@ -30,7 +30,7 @@ from hyperplan.errors import UserError
 from hyperplan.optimizers.base import Job, Optimizer, Result
 from hyperplan.space import SearchSpace
 
-__all__ = ["Bracket", "Hyperband", "hyperband_schedule", "num_stages"]
+__all__ = ["Bracket", "Hyperband", "from_iterations_budgets", "hyperband_schedule", "num_stages"]
 
 
 @dataclass(frozen=True)
@@ -62,6 +62,21 @@ def num_stages(min_budget: float, max_budget: float, eta: int) -> int:
     _check_budgets(min_budget, max_budget, eta)
     k = math.log(max_budget / min_budget) / math.log(eta)
     return math.floor(k + 1e-9) + 1
+
+
+def from_iterations_budgets(max_budget: float, num_iterations: int, eta: int = 3) -> tuple[float, int]:
+    """The 2021 code's setup as ``(min_budget, n_iterations)``.
+
+    HpBandSter was given ``min_budget = max_budget / eta**num_iterations``
+    and run for ``n_iterations = num_iterations`` Hyperband iterations, so
+    the bracket of a single full-budget rung (s = 0) never runs: 729 s and 7
+    iterations are 7 brackets and 34,992 budget-seconds per problem.
+    """
+    if isinstance(num_iterations, bool) or not isinstance(num_iterations, int) or num_iterations < 1:
+        raise UserError(f"num_iterations must be a positive integer, got {num_iterations!r}",
+                        field="num_iterations")
+    _check_budgets(max_budget, max_budget, eta)
+    return max_budget / eta ** num_iterations, num_iterations
 
 
 def hyperband_schedule(min_budget: float, max_budget: float, eta: int = 3,
@@ -166,12 +181,9 @@ class Hyperband(Optimizer):
         ``n_iterations`` defaults to ``num_iterations`` as there (7 iterations
         of max 729 s cost 34,992 budget-seconds, the reference's "~35,000").
         """
-        if isinstance(num_iterations, bool) or not isinstance(num_iterations, int) or num_iterations < 0:
-            raise UserError(f"num_iterations must be a non-negative integer, got {num_iterations!r}",
-                            field="num_iterations")
-        _check_budgets(max_budget, max_budget, eta)
-        return cls(space, min_budget=max_budget / eta ** num_iterations, max_budget=max_budget, eta=eta,
-                   n_iterations=num_iterations if n_iterations is None else n_iterations, seed=seed, **kwargs)
+        min_budget, iterations = from_iterations_budgets(max_budget, num_iterations, eta)
+        return cls(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
+                   n_iterations=iterations if n_iterations is None else n_iterations, seed=seed, **kwargs)
 
     @property
     def total_budget(self) -> float:

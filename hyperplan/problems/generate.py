@@ -13,16 +13,23 @@ For attempt k = 0, 1, 2, ... (each with its own random stream seeded by
    checking and with loose tolerances (5 cm, 0.35 rad) comes first: when it
    finds nothing the target is taken as out of reach (a failed full search
    costs ~15 s); its answer seeds the full search;
-4. round the goal to 1e-6 rad and check it again (valid, within tolerance);
-5. keep the instance only if default RRTConnect (Python engine) solves it
-   within ``solve_time`` seconds.
+4. round the goal to 1e-6 rad and check it again (valid, within tolerance)
+   and keep the instance.
+
+No planner decides which instances are kept (as in MotionBenchMaker): a
+set holds hard instances as well as easy ones, so a baseline evaluated on it
+is not favoured by the selection. An optional solvability check
+(``check_planners``, off by default) keeps an instance only if at least one
+of the named planners (Python engine) solves it within ``check_time``
+seconds; the baseline planner (:data:`~hyperplan.baseline.BASELINE`) may not
+be one of them, since it would then pick the problems it is measured on.
 
 Kept instances are numbered 1, 2, ... in attempt order and written as
 ``sceneNNNN.yaml`` + ``problemNNNN.yaml`` (+ ``moveit/`` files on request),
 with ``manifest.yaml`` and ``README.md`` recording the command, seed,
-settings and what was rejected. Same seed, same settings → the same files
-(the solve check is the only timing-dependent step; an instance RRTConnect
-solves in a fraction of ``solve_time`` passes either way). After
+settings and what was rejected (counts by reason, and every rejected attempt
+with its reason and detail). Same seed, same settings → the same files (the
+optional solvability check is the only timing-dependent step). After
 ``max_attempts`` attempts without ``count`` instances the run stops with a
 :class:`~hyperplan.errors.UserError` saying why attempts were rejected.
 """
@@ -47,7 +54,7 @@ from .classes import grasp_target, load_class, repo_root
 from .export import dump_yaml, moveit_request, moveit_scene, path_ref, problem_dict
 
 TRIAGE_RESTARTS = 12
-REASONS = ("start_in_collision", "no_ik", "goal_after_rounding", "not_solved")
+REASONS = ("start_in_collision", "no_ik", "goal_after_rounding", "not_solvable")
 GENERATED = ("problem*.yaml", "scene*.yaml", "manifest.yaml", "README.md")
 
 
@@ -58,16 +65,22 @@ class Settings:
     count: int
     seed: int
     out: Path
-    solve_time: float = 10.0
     ik_restarts: int = 100
     max_attempts: int | None = None
     moveit: bool = False
+    check_planners: tuple[str, ...] = ()   # empty: no solvability check
+    check_time: float = 10.0
 
     def __post_init__(self):
+        from ..baseline import BASELINE
         if self.count < 1:
             raise UserError(f"expected at least 1, got {self.count}", field="--count")
-        if not self.solve_time > 0:
-            raise UserError(f"expected a positive number of seconds, got {self.solve_time}", field="--solve-time")
+        if not self.check_time > 0:
+            raise UserError(f"expected a positive number of seconds, got {self.check_time}", field="--check-time")
+        self.check_planners = tuple(self.check_planners)
+        if BASELINE["planner"] in self.check_planners:
+            raise UserError(f"{BASELINE['planner']} is the baseline planner: letting it pick the problems "
+                            "favours it in every comparison; name other planners", field="--check-solvable")
         if self.ik_restarts < 1:
             raise UserError(f"expected at least 1, got {self.ik_restarts}", field="--ik-restarts")
         if self.max_attempts is None:
@@ -77,8 +90,10 @@ class Settings:
 
     def command(self, out_text: str) -> str:
         cmd = (f"hyperplan problems generate --robot {self.robot} --class {self.class_name} "
-               f"--count {self.count} --seed {self.seed} --solve-time {self.solve_time:g} "
+               f"--count {self.count} --seed {self.seed} "
                f"--ik-restarts {self.ik_restarts} --max-attempts {self.max_attempts}")
+        if self.check_planners:
+            cmd += f" --check-solvable {','.join(self.check_planners)} --check-time {self.check_time:g}"
         if self.moveit:
             cmd += " --moveit"
         return f"{cmd} --out {out_text}"
@@ -125,6 +140,24 @@ def _seed_ompl(seed: int) -> None:
         pass
 
 
+def _solvable(engine, adir: Path, k: int, s: Settings, scene_data: dict, placement, desc, start, goal) -> str | None:
+    """The first of ``s.check_planners`` that solves the attempt within ``s.check_time`` (e.g. ``PRM 1.2 s``)."""
+    from ..job import Job
+    # the check reads the problem from files, as every engine does
+    adir.mkdir()
+    dump_yaml(adir / "scene.yaml", scene_data)
+    dump_yaml(adir / "problem.yaml",
+              problem_dict(f"attempt{k}", str(placement.robot), "scene.yaml", desc, start, goal))
+    for planner in s.check_planners:
+        job = Job(problems=[str(adir / "problem.yaml")], planner=planner, budget=s.check_time,
+                  max_runs=1, seed=s.seed)
+        t0 = time.time()
+        records = list(engine.run(job))
+        if records and records[0].status == "exact":
+            return f"{planner} {time.time() - t0:.2f} s"
+    return None
+
+
 def generate(s: Settings, log=None) -> dict:
     """Generate ``s.count`` instances into ``s.out``; returns the manifest written there."""
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
@@ -139,12 +172,22 @@ def generate(s: Settings, log=None) -> dict:
         (out / "moveit").mkdir()
     robot_ref = path_ref(placement.robot, out)
 
-    from ..engines.python import PythonEngine
-    from ..job import Job
-    _seed_ompl(s.seed)
-    engine = PythonEngine()
+    engine = None
+    if s.check_planners:
+        from ..engines.python import PythonEngine
+        _seed_ompl(s.seed)
+        engine = PythonEngine()
+        for name in s.check_planners:
+            engine.registry().get(name)   # an unknown name is an error listing the valid ones
 
     rejected = {r: 0 for r in REASONS}
+    rejections: list[dict] = []
+
+    def reject(k: int, reason: str, detail: str) -> None:
+        rejected[reason] += 1
+        rejections.append({"attempt": k, "reason": reason, "detail": detail})
+        log(f"attempt {k}: {reason.replace('_', ' ')}: {detail}")
+
     instances = []
     started = time.time()
     with tempfile.TemporaryDirectory(prefix="hyperplan-gen-") as tmp:
@@ -155,8 +198,9 @@ def generate(s: Settings, log=None) -> dict:
             scene_data = {"name": f"{cls.name}", "base_offset": sample.base_offset, "objects": sample.objects}
             scene = scene_from_dict(scene_data, out / "scene.yaml")
             checker = model.checker(scene.obstacles)
-            if checker.contact(start) is not None:
-                rejected["start_in_collision"] += 1
+            contact = checker.contact(start)
+            if contact is not None:
+                reject(k, "start_in_collision", contact)
                 continue
             obj = next(o for o in scene.obstacles if o.name == sample.target)
             target = grasp_target(obj.pose, cls.grasp_offset, placement.ee_offset)
@@ -168,30 +212,23 @@ def generate(s: Settings, log=None) -> dict:
                 model, target, rng, checker=checker, seed_q=near, restarts=s.ik_restarts,
                 position_tolerance=cls.position_tolerance, orientation_tolerance=cls.orientation_tolerance)
             if q is None:
-                rejected["no_ik"] += 1
-                log(f"attempt {k}: no IK for {sample.target}")
+                reject(k, "no_ik", f"{sample.target}: " + (
+                    "out of reach (triage)" if near is None else
+                    f"no collision-free pose within {cls.position_tolerance:g} m, "
+                    f"{cls.orientation_tolerance:g} rad in {s.ik_restarts} restarts"))
                 continue
             goal = _round_inside(q, desc.lower, desc.upper)
             dp, dr = pose_error(model.end_effector_pose(goal)[0], target)
             if dp > cls.position_tolerance or dr > cls.orientation_tolerance or not checker.is_valid(goal):
-                rejected["goal_after_rounding"] += 1
+                reject(k, "goal_after_rounding", f"{dp:.4g} m, {dr:.4g} rad off or in collision")
                 continue
-            # the solve check reads the problem from files, as every engine does
-            adir = tmp / f"a{k}"
-            adir.mkdir()
-            dump_yaml(adir / "scene.yaml", scene_data)
-            dump_yaml(adir / "problem.yaml",
-                      problem_dict(f"attempt{k}", str(placement.robot), "scene.yaml", desc, start, goal))
-            job = Job(problems=[str(adir / "problem.yaml")], planner="RRTConnect", budget=s.solve_time,
-                      max_runs=1, seed=s.seed)
-            t0 = time.time()
-            records = list(engine.run(job))
-            solve = time.time() - t0
-            status = records[0].status if records else "none"
-            if status != "exact":
-                rejected["not_solved"] += 1
-                log(f"attempt {k}: RRTConnect {status} within {s.solve_time:g} s")
-                continue
+            note = ""
+            if engine is not None:
+                solver = _solvable(engine, tmp / f"a{k}", k, s, scene_data, placement, desc, start, goal)
+                if solver is None:
+                    reject(k, "not_solvable", f"none of {', '.join(s.check_planners)} within {s.check_time:g} s")
+                    continue
+                note = f", {solver}"
             i = len(instances) + 1
             pid = f"{s.robot}-{cls.name}-{i:04d}"
             scene_file, problem_file = f"scene{i:04d}.yaml", f"problem{i:04d}.yaml"
@@ -205,14 +242,16 @@ def generate(s: Settings, log=None) -> dict:
             dump_yaml(out / problem_file, pdata, header)
             entry = {"id": pid, "problem": problem_file, "scene": scene_file, "target": sample.target,
                      "attempt": k}
+            if engine is not None:
+                entry["solved_by"] = note[2:]
             if s.moveit:
                 written = scene_from_dict(scene_data, out / scene_file)
                 dump_yaml(out / "moveit" / f"scene{i:04d}.yaml", moveit_scene(written, desc.root_link), header)
                 dump_yaml(out / "moveit" / f"request{i:04d}.yaml",
-                          moveit_request(desc, start, goal, s.solve_time), header)
+                          moveit_request(desc, start, goal, s.check_time), header)
                 entry["moveit"] = [f"moveit/scene{i:04d}.yaml", f"moveit/request{i:04d}.yaml"]
             instances.append(entry)
-            log(f"attempt {k}: kept as {pid} (target {sample.target}, RRTConnect {solve:.2f} s); "
+            log(f"attempt {k}: kept as {pid} (target {sample.target}{note}); "
                 f"{i}/{s.count} after {time.time() - started:.0f} s")
             if i == s.count:
                 break
@@ -225,12 +264,14 @@ def generate(s: Settings, log=None) -> dict:
         "class_file": path_ref(Path(cls.file), out),
         "seed": s.seed,
         "count": s.count,
-        "solve_time": float(s.solve_time),
+        "solvability_check": ({"planners": list(s.check_planners), "time": float(s.check_time)}
+                              if s.check_planners else "none"),
         "ik_restarts": s.ik_restarts,
         "max_attempts": s.max_attempts,
         "attempts": attempts,
         "rejected": rejected,
         "instances": instances,
+        "rejections": rejections,
     }
     dump_yaml(out / "manifest.yaml", manifest, "Written by `hyperplan problems generate`; see README.md.")
     (out / "README.md").write_text(_readme(manifest, cls, placement))
@@ -239,7 +280,8 @@ def generate(s: Settings, log=None) -> dict:
         raise UserError(
             f"class {cls.name!r}, robot {s.robot!r}: only {len(instances)} of {s.count} instances after "
             f"{s.max_attempts} attempts (rejected: {why or 'none'}); the target may be out of reach or "
-            f"the solve time too short; raise --max-attempts, --ik-restarts or --solve-time",
+            f"the check too strict; raise --max-attempts or --ik-restarts"
+            f"{' or --check-time' if s.check_planners else ''}",
             field="--max-attempts")
     return manifest
 
@@ -247,6 +289,10 @@ def generate(s: Settings, log=None) -> dict:
 def _readme(m: dict, cls, placement) -> str:
     rej = ", ".join(f"{n} {r.replace('_', ' ')}" for r, n in m["rejected"].items()) or "none"
     targets = sorted({e["target"] for e in m["instances"]})
+    sc = m["solvability_check"]
+    check = ("Kept when start and goal are valid and the goal meets the tolerances; no planner decided "
+             "(no solvability check)." if sc == "none" else
+             f"Kept only if one of {', '.join(sc['planners'])} (Python engine) solved it within {sc['time']:g} s.")
     return f"""# {m['class']} × {m['robot']}: {len(m['instances'])} generated problems
 
 Made with
@@ -257,12 +303,12 @@ Made with
 Start: the robot's home configuration. Goal: collision-aware IK of the grasp
 pose of {', '.join(targets)} (object · grasp offset · ee_offset⁻¹, position
 tolerance {cls.position_tolerance:g} m, orientation tolerance
-{cls.orientation_tolerance:g} rad, {m['ik_restarts']} random restarts). Kept only
-if default RRTConnect (Python engine) solved it within {m['solve_time']:g} s.
+{cls.orientation_tolerance:g} rad, {m['ik_restarts']} random restarts). {check}
 
 {m['attempts']} attempts; rejected: {rej}.
 
 Each `problemNNNN.yaml` references its `sceneNNNN.yaml`; `manifest.yaml`
-lists the target object and attempt of every instance. Regenerating with the
+lists the target object and attempt of every instance, and the reason for
+every rejected attempt. Regenerating with the
 command above rewrites this folder with the same files.
 """

@@ -25,7 +25,7 @@ from ..yamlio import Fields, load_yaml
 from .kinematics import URDFJoint
 
 ROBOT_FIELDS = {
-    "name", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
+    "name", "identity", "urdf", "srdf", "group", "joints", "continuous", "other_joints",
     "end_effector", "home", "velocity_limits", "allowed_collisions",
     "extra_allowed_collisions", "projection_joints", "base_link",
 }
@@ -142,6 +142,7 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
     f.reject_unknown(ROBOT_FIELDS)
     base = path.parent
     name = f.str("name")
+    f.str("identity", default=None)   # checked here, read by hyperplan.robot.identity
     urdf_path = _expand(f.str("urdf"), base)
     srdf_path = _expand(f.str("srdf"), base) if f.has("srdf") else None
     urdf = load_urdf(urdf_path)

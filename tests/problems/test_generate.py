@@ -42,7 +42,7 @@ def easy_class(tmp_path, root):
 
 
 def _generate(easy_class, out, **kw):
-    s = Settings(robot="fetch", class_name=str(easy_class), count=2, seed=7, out=out, solve_time=5.0,
+    s = Settings(robot="fetch", class_name=str(easy_class), count=2, seed=7, out=out,
                  ik_restarts=20, **kw)
     return generate(s, log=lambda msg: None)
 
@@ -59,7 +59,7 @@ def test_same_seed_same_files(easy_class, tmp_path):
     assert not mismatch and not errors
     # another seed gives other scenes
     c = tmp_path / "three" / "set"
-    s = Settings(robot="fetch", class_name=str(easy_class), count=1, seed=8, out=c, solve_time=5.0,
+    s = Settings(robot="fetch", class_name=str(easy_class), count=1, seed=8, out=c,
                  ik_restarts=20)
     generate(s, log=lambda msg: None)
     assert (c / "scene0001.yaml").read_text() != (a / "scene0001.yaml").read_text()
@@ -92,13 +92,38 @@ def test_goal_reaches_the_grasp_target_and_moveit_export_matches(easy_class, tmp
         mv.unlink()
 
 
+def test_no_planner_decides_by_default_and_the_check_never_uses_the_baseline(easy_class, tmp_path):
+    m = _generate(easy_class, tmp_path / "plain")
+    assert m["solvability_check"] == "none"
+    assert "not_solvable" in m["rejected"] and m["rejected"]["not_solvable"] == 0
+    assert "--check-solvable" not in m["command"] and "no planner decided" in (tmp_path / "plain" / "README.md").read_text()
+    with pytest.raises(UserError, match="RRTConnect is the baseline planner"):
+        Settings(robot="fetch", class_name=str(easy_class), count=1, seed=7, out=tmp_path / "x",
+                 check_planners=("PRM", "RRTConnect"))
+    with pytest.raises(UserError, match="has no planner 'Nope'"):
+        _generate(easy_class, tmp_path / "bad", check_planners=("Nope",))
+
+
+def test_the_optional_check_keeps_what_another_planner_solves(easy_class, tmp_path):
+    plain = _generate(easy_class, tmp_path / "plain")
+    checked = _generate(easy_class, tmp_path / "checked", check_planners=("BKPIECE1", "PRM"), check_time=5.0)
+    assert checked["solvability_check"] == {"planners": ["BKPIECE1", "PRM"], "time": 5.0}
+    assert "--check-solvable BKPIECE1,PRM --check-time 5" in checked["command"]
+    # the easy class is solvable: the same attempts are kept, each names its solver
+    assert [e["attempt"] for e in checked["instances"]] == [e["attempt"] for e in plain["instances"]]
+    assert all(e["solved_by"].split()[0] in ("BKPIECE1", "PRM") for e in checked["instances"])
+
+
 def test_unreachable_target_ends_with_a_clear_error(tmp_path, root):
     far = tmp_path / "far.yaml"
     far.write_text(EASY.format(robot=root / "robots" / "fetch.yaml").replace("[0.8, 0, 0.68]", "[4.0, 0, 0.68]"))
     with pytest.raises(UserError, match=r"only 0 of 1 instances after 2 attempts \(rejected: 2 no ik\)"):
         generate(Settings(robot="fetch", class_name=str(far), count=1, seed=0, out=tmp_path / "o",
                           max_attempts=2, ik_restarts=2), log=lambda msg: None)
-    assert load_yaml(tmp_path / "o" / "manifest.yaml")["rejected"]["no_ik"] == 2
+    m = load_yaml(tmp_path / "o" / "manifest.yaml")
+    assert m["rejected"]["no_ik"] == 2
+    assert [(r["attempt"], r["reason"]) for r in m["rejections"]] == [(0, "no_ik"), (1, "no_ik")]
+    assert all(r["detail"].startswith("Can1: ") for r in m["rejections"])
 
 
 def test_cli_errors_are_user_errors(tmp_path, capsys):
