@@ -25,6 +25,8 @@ def register(sub) -> None:
                    help="also the other problem files in the training problems' folders")
     p.add_argument("--across-classes", action="store_true",
                    help="also every other problem of the same robot under --generated-root")
+    p.add_argument("--across-per-class", type=int, default=None, metavar="N",
+                   help="across classes: only the first N problems of each class folder (default: all)")
     p.add_argument("--generated-root", default=None,
                    help="where --across-classes looks for problems (default: scenes/generated)")
     p.add_argument("--no-octomap", action="store_true", help="skip the octomap columns")
@@ -85,10 +87,13 @@ def run(args) -> int:
         config = {"planner": planner, **params}
     else:
         config = best_of_run(args.run_dir)
+    if args.across_per_class is not None and args.across_per_class < 1:
+        raise UserError(f"--across-per-class: expected at least 1, got {args.across_per_class}")
     baseline = baseline_config(cfg, args.baseline, args.baseline_param)
     out = Path(args.output) if args.output else Path(cfg.output) / EVAL_DIR
     ev = evaluate(cfg, config, budget=args.budget, within_class=args.within_class, baseline=baseline,
                   across_classes=args.across_classes, generated_root=args.generated_root,
+                  across_per_class=args.across_per_class,
                   octomap=not args.no_octomap, store_dir=out, na_threshold=args.na_threshold,
                   label=args.label, force_new=args.force_new)
     files = write_tables([ev], out)

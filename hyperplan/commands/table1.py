@@ -1,0 +1,62 @@
+"""``hyperplan table1 GRID_DIR``: every Table I row (optimize + evaluate), one merged table, resumable."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+
+
+def register(sub) -> None:
+    p = sub.add_parser("table1", help="the paper's Table I: optimize + evaluate every row of a grid folder "
+                                      "(configs/paper), merged beside the published numbers; resumable")
+    p.add_argument("grid", metavar="GRID_DIR",
+                   help="a folder with published.yaml and one run config per row (configs/paper)")
+    p.add_argument("--rows", nargs="+", default=None, metavar="KEY",
+                   help="only these rows (keys or globs, e.g. fetch-L_q-box 'baxter-*-shelf'); default: all")
+    p.add_argument("--scale", type=float, default=1.0,
+                   help="multiply every budget (training max/min and the test budget) by this factor "
+                        "(default 1: the paper's budgets); the tables say so")
+    p.add_argument("--iterations", type=int, default=None,
+                   help="Hyperband iterations instead of the configs' (min budget = max / 3^N): fewer "
+                        "budgets and jobs; a departure from the paper's schedule, the tables say so")
+    p.add_argument("--across-per-class", type=int, default=None, metavar="N",
+                   help="across classes: only the first N problems of each class (default: all)")
+    p.add_argument("--no-octomap", action="store_true", help="skip the octomap columns")
+    p.add_argument("--out", default=None,
+                   help="where rows and the merged table go (default: runs/table1/scale-S)")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: the configs')")
+    p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
+                   help="plan every job on this Dask scheduler's workers, e.g. tcp://host:8786")
+    p.add_argument("--estimate", action="store_true",
+                   help="only print the grid's planning budget and job counts, and the wall time this "
+                        "implies for --workers (see --overhead); runs nothing")
+    p.add_argument("--overhead", type=float, default=None, metavar="SECONDS",
+                   help="with --estimate: wall seconds a job costs beyond its planning budget "
+                        "(default: measured from the finished rows under --out, else 0.3)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from ..table1 import GridSettings, load_grid, run_grid, select_rows
+    rows = select_rows(load_grid(args.grid), args.rows)
+    out = Path(args.out) if args.out else Path("runs") / "table1" / f"scale-{args.scale:g}"
+    s = GridSettings(out=out, scale=args.scale, iterations=args.iterations,
+                     across_per_class=args.across_per_class, workers=args.workers,
+                     dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap)
+    if args.estimate:
+        from ..table1_estimate import print_estimate
+        print_estimate(rows, s, args.overhead)
+        return 0
+    if s.scale != 1:
+        print(f"SCALED RUN: every budget is the paper's times {s.scale:g} (training and test)")
+    if s.iterations is not None:
+        print(f"schedule changed: {s.iterations} Hyperband iterations instead of the configs'")
+    command = "hyperplan " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] == ["table1"] else ""
+    grid = run_grid(rows, s, command=command)
+    from ..table1 import write_merged
+    files = write_merged(grid)
+    print(files["markdown"].read_text())
+    print(f"written: {files['markdown']}, {files['csv']}")
+    return 0

@@ -1,0 +1,109 @@
+"""How long a Table I grid takes: planning budget and job counts per row, and the wall time they imply.
+
+Every job plans for its whole budget (speed losses replan until the budget
+is spent; convergence makes m runs of t/m), so a row costs
+
+    optimize:  sum over the schedule's jobs of budget x (training problems)
+    evaluate:  test budget x (evaluation jobs: 4 x training problems with
+               octomaps, 2 x without, + within class + across classes)
+
+planner-seconds, plus a per-job overhead (worker hand-off, problem loading,
+octomap building, the optimizer's model, the store's commits). Wall time ≈
+(planner-seconds + jobs x overhead) / workers. The overhead is measured from
+rows already finished under the grid's output folder when there are any.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from .table1 import ROW_FILE, GridSettings, Row, scaled_overrides
+
+DEFAULT_OVERHEAD = 0.3
+
+
+@dataclass
+class RowCost:
+    key: str
+    optimize_jobs: int
+    optimize_seconds: float      # planner-seconds
+    evaluate_jobs: int
+    evaluate_seconds: float
+
+    @property
+    def jobs(self) -> int:
+        return self.optimize_jobs + self.evaluate_jobs
+
+    @property
+    def seconds(self) -> float:
+        return self.optimize_seconds + self.evaluate_seconds
+
+    def wall(self, overhead: float, workers: int) -> float:
+        return (self.seconds + self.jobs * overhead) / workers
+
+
+def row_cost(row: Row, s: GridSettings) -> RowCost:
+    from .config import load_config
+    from .evaluate import across_class_problems, first_per_class, within_class_problems
+    from .optimizers.hyperband import hyperband_schedule
+    cfg = load_config(row.config, scaled_overrides(row.config, s, s.out / row.key / "optimize"))
+    n = len(cfg.problems)
+    if cfg.optimizer == "random":
+        schedule_jobs, per_problem = cfg.n_configs or 0, (cfg.n_configs or 0) * cfg.max_budget
+    else:
+        schedule = hyperband_schedule(cfg.min_budget, cfg.max_budget, cfg.eta, cfg.brackets)
+        schedule_jobs, per_problem = sum(sum(b.n) for b in schedule), sum(b.cost for b in schedule)
+    across = across_class_problems(cfg)
+    if s.across_per_class is not None:
+        across = first_per_class(across, s.across_per_class)
+    evaluate_jobs = n * (4 if s.octomap else 2) + len(within_class_problems(cfg)) + len(across)
+    test = cfg.test_budget if cfg.test_budget is not None else cfg.max_budget
+    return RowCost(row.key, schedule_jobs, per_problem * n, evaluate_jobs, evaluate_jobs * test)
+
+
+def measured_overhead(rows: list[Row], s: GridSettings) -> tuple[float, int] | None:
+    """(seconds of overhead per job, rows measured) from finished rows' wall times, or None."""
+    extra, jobs, measured = 0.0, 0, 0
+    for row in rows:
+        path = s.out / row.key / ROW_FILE
+        if not path.is_file():
+            continue
+        data = json.loads(path.read_text())
+        if data.get("settings") != s.key():
+            continue
+        cost = row_cost(row, s)
+        workers = _workers(row, s)
+        extra += data["wall_seconds"] * workers - cost.seconds
+        jobs += cost.jobs
+        measured += 1
+    if not measured or jobs == 0:
+        return None
+    return max(extra / jobs, 0.0), measured
+
+
+def _workers(row: Row, s: GridSettings) -> int:
+    from .config import load_config
+    return load_config(row.config, scaled_overrides(row.config, s, Path(os.devnull))).workers
+
+
+def print_estimate(rows: list[Row], s: GridSettings, overhead: float | None = None) -> None:
+    measured = None if overhead is not None else measured_overhead(rows, s)
+    if overhead is None:
+        overhead = measured[0] if measured else DEFAULT_OVERHEAD
+    source = (f"given" if measured is None and overhead != DEFAULT_OVERHEAD else
+              f"measured on {measured[1]} finished row(s) under {s.out}" if measured else "a guess: no finished rows")
+    print(f"scale {s.scale:g}{'' if s.iterations is None else f', {s.iterations} iterations'}"
+          f"{'' if s.across_per_class is None else f', {s.across_per_class} across per class'}; "
+          f"overhead {overhead:.3f} s per job ({source})")
+    print(f"{'row':22s} {'opt jobs':>8s} {'opt plan-s':>11s} {'eval jobs':>9s} {'eval plan-s':>11s} {'wall h':>7s}")
+    total = 0.0
+    for row in rows:
+        c = row_cost(row, s)
+        wall = c.wall(overhead, _workers(row, s))
+        total += wall
+        print(f"{row.key:22s} {c.optimize_jobs:8d} {c.optimize_seconds:11.0f} {c.evaluate_jobs:9d} "
+              f"{c.evaluate_seconds:11.0f} {wall / 3600:7.2f}")
+    print(f"total: {total / 3600:.2f} h wall ({total:.0f} s)")

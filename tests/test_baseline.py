@@ -1,0 +1,48 @@
+"""The baseline per loss, and evaluate --baseline PLANNER --baseline-param k=v."""
+
+import pytest
+
+from hyperplan.baseline import default_baseline
+from hyperplan.cli import main
+from hyperplan.evaluate import best_of_run, evaluate, load_run
+from hyperplan.store import open_store
+from tests.tiny_run import make_tiny_run
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    return make_tiny_run(tmp_path_factory.mktemp("baseline"))
+
+
+def test_default_per_loss():
+    assert default_baseline("L_q") == default_baseline("D_q") == {"planner": "RRTConnect"}
+    assert default_baseline("C_q") == {"planner": "RRTstar"}
+    default_baseline("C_q")["planner"] = "changed"      # a copy each time
+    assert default_baseline("C_q") == {"planner": "RRTstar"}
+
+
+def test_evaluate_runs_the_given_baseline(run_dir, tmp_path):
+    cfg = load_run(run_dir)
+    baseline = {"planner": "PRM", "max_nearest_neighbors": 4}
+    ev = evaluate(cfg, best_of_run(run_dir), octomap=False, baseline=baseline, store_dir=tmp_path / "ev",
+                  say=lambda s: None)
+    assert ev.baseline == baseline
+    with open_store(tmp_path / "ev") as store:
+        configs = [r["config"] for r in store.results(include_records=False)]
+    assert baseline in configs and len(configs) == 2
+
+
+def test_cli_baseline_flags(run_dir, tmp_path, capsys):
+    out = tmp_path / "cli"
+    assert main(["evaluate", str(run_dir), "--no-octomap", "--output", str(out),
+                 "--baseline", "RRTConnect", "--baseline-param", "range=3.5"]) == 0
+    assert "baseline: RRTConnect, range=3.5." in (out / "table1.md").read_text()
+    capsys.readouterr()
+    assert main(["evaluate", str(run_dir), "--output", str(out), "--baseline", "RRTConnect",
+                 "--baseline-param", "colour=red"]) == 2
+    err = capsys.readouterr().err
+    assert "--baseline: planner RRTConnect has no parameter 'colour'; valid:" in err
+    assert main(["evaluate", str(run_dir), "--output", str(out), "--baseline", "Nope"]) == 2
+    assert "has no planner 'Nope'" in capsys.readouterr().err
+    assert main(["evaluate", str(run_dir), "--output", str(out), "--baseline-param", "range=1"]) == 2
+    assert "--baseline-param needs --baseline" in capsys.readouterr().err
