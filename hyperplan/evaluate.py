@@ -45,6 +45,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 import csv
 import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -183,7 +184,7 @@ def config_hash(config: dict[str, Any]) -> str:
 def _problem_header(path: Path) -> dict | None:
     """The YAML mapping of a problem file, or None when the file is something else."""
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except (OSError, yaml.YAMLError, UnicodeDecodeError):
         return None
     if not isinstance(data, dict) or "robot" not in data:
@@ -205,6 +206,17 @@ def problem_robot(path: str | Path) -> str | None:
 
 def problem_robot_identity(path: str | Path) -> str | None:
     """The physical robot a problem file plans for, or None when it is no problem file."""
+    path = Path(path).resolve()
+    try:
+        mtime = path.stat().st_mtime_ns
+    except OSError:
+        return None
+    return _problem_robot_identity(str(path), mtime)
+
+
+@functools.lru_cache(maxsize=8192)
+def _problem_robot_identity(path: str, mtime: int) -> str | None:
+    # cached: a grid scans the same few hundred files for every row
     from .robot.identity import robot_identity
     robot = problem_robot(path)
     return None if robot is None else robot_identity(robot)

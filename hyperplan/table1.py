@@ -257,7 +257,7 @@ def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> di
     result = {
         "key": row.key, "settings": s.key(), "config_text": row.config.read_text(),
         "configuration": best, "description": describe_config(best), "baseline": ev.baseline,
-        "loss": cfg.loss.name, "engine": ev.engine,
+        "loss": cfg.loss.name, "engine": ev.engine, "training_problems": list(cfg.problems),
         "budgets": {"min": cfg.min_budget, "max": cfg.max_budget, "eta": cfg.eta,
                     "iterations": cfg.brackets, "test": ev.budget},
         "optimization_finished": bool(summary.get("finished")),
@@ -278,9 +278,10 @@ class GridRun:
     command: str = ""
 
 
-def run_grid(rows: list[Row], s: GridSettings, *, command: str = "",
+def run_grid(rows: list[Row], s: GridSettings, *, selected: list[Row] | None = None, command: str = "",
              say: Callable[[str], None] = print) -> GridRun:
-    """Run (or resume) every row; the merged table is rewritten after each row."""
+    """Run (or resume) the ``selected`` rows (default: all); the merged table, of every row of the
+    grid with whatever is finished under ``s.out``, is rewritten after each row."""
     s.out.mkdir(parents=True, exist_ok=True)
     grid = GridRun(rows, s, command=command)
     for row in rows:           # what earlier sittings finished shows in the table from the start
@@ -288,8 +289,9 @@ def run_grid(rows: list[Row], s: GridSettings, *, command: str = "",
         if done is not None:
             grid.results[row.key] = done
     write_merged(grid)
-    for i, row in enumerate(rows, 1):
-        say(f"== row {i}/{len(rows)}: {row.key}")
+    todo = rows if selected is None else selected
+    for i, row in enumerate(todo, 1):
+        say(f"== row {i}/{len(todo)}: {row.key}")
         grid.results[row.key] = run_row(row, s, say)
         write_merged(grid)
     return grid

@@ -7,10 +7,14 @@ is spent; convergence makes m runs of t/m), so a row costs
     evaluate:  test budget x (evaluation jobs: 4 x training problems with
                octomaps, 2 x without, + within class + across classes)
 
-planner-seconds, plus a per-job overhead (worker hand-off, problem loading,
-octomap building, the optimizer's model, the store's commits). Wall time ≈
-(planner-seconds + jobs x overhead) / workers. The overhead is measured from
-rows already finished under the grid's output folder when there are any.
+planner-seconds, plus a per-job overhead (worker hand-off, octomap building,
+the optimizer's model, the store's commits) and a per-row overhead (loading
+the engine, starting workers for optimize and for evaluate, scanning the
+problem sets). Wall time ≈ (planner-seconds + jobs x job overhead) / workers
++ row overhead. Both overheads are measured from the rows already finished
+under the grid's output folder when there are any (the job overhead from the
+stores' wall times per job, the row overhead from what remains of the row's
+wall time).
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ from pathlib import Path
 
 from .table1 import ROW_FILE, GridSettings, Row, scaled_overrides
 
-DEFAULT_OVERHEAD = 0.3
+DEFAULT_OVERHEAD = (0.5, 60.0)   # seconds per job, per row: a guess, used when nothing was measured
 
 
 @dataclass
@@ -41,8 +45,8 @@ class RowCost:
     def seconds(self) -> float:
         return self.optimize_seconds + self.evaluate_seconds
 
-    def wall(self, overhead: float, workers: int) -> float:
-        return (self.seconds + self.jobs * overhead) / workers
+    def wall(self, job_overhead: float, row_overhead: float, workers: int) -> float:
+        return (self.seconds + self.jobs * job_overhead) / workers + row_overhead
 
 
 def row_cost(row: Row, s: GridSettings) -> RowCost:
@@ -64,9 +68,10 @@ def row_cost(row: Row, s: GridSettings) -> RowCost:
     return RowCost(row.key, schedule_jobs, per_problem * n, evaluate_jobs, evaluate_jobs * test)
 
 
-def measured_overhead(rows: list[Row], s: GridSettings) -> tuple[float, int] | None:
-    """(seconds of overhead per job, rows measured) from finished rows' wall times, or None."""
-    extra, jobs, measured = 0.0, 0, 0
+def measured_overhead(rows: list[Row], s: GridSettings) -> tuple[float, float, int] | None:
+    """(overhead per job, overhead per row, rows measured) from finished rows, or None."""
+    from .store import open_store
+    job_extra, jobs, row_extra, measured = 0.0, 0, 0.0, 0
     for row in rows:
         path = s.out / row.key / ROW_FILE
         if not path.is_file():
@@ -74,14 +79,22 @@ def measured_overhead(rows: list[Row], s: GridSettings) -> tuple[float, int] | N
         data = json.loads(path.read_text())
         if data.get("settings") != s.key():
             continue
-        cost = row_cost(row, s)
-        workers = _workers(row, s)
-        extra += data["wall_seconds"] * workers - cost.seconds
-        jobs += cost.jobs
+        n_train = len(data.get("training_problems") or []) or 3
+        walls = 0.0
+        for store_dir, per_job_problems in ((s.out / row.key / "optimize", n_train),
+                                            (s.out / row.key / "evaluate", 1)):
+            with open_store(store_dir) as store:
+                for r in store.results(include_records=False):
+                    if r["wall_time"] is None:
+                        continue
+                    walls += r["wall_time"]
+                    job_extra += max(r["wall_time"] - r["budget"] * per_job_problems, 0.0)
+                    jobs += 1
+        row_extra += max(data["wall_seconds"] - walls / _workers(row, s), 0.0)
         measured += 1
     if not measured or jobs == 0:
         return None
-    return max(extra / jobs, 0.0), measured
+    return job_extra / jobs, row_extra / measured, measured
 
 
 def _workers(row: Row, s: GridSettings) -> int:
@@ -89,20 +102,23 @@ def _workers(row: Row, s: GridSettings) -> int:
     return load_config(row.config, scaled_overrides(row.config, s, Path(os.devnull))).workers
 
 
-def print_estimate(rows: list[Row], s: GridSettings, overhead: float | None = None) -> None:
-    measured = None if overhead is not None else measured_overhead(rows, s)
-    if overhead is None:
-        overhead = measured[0] if measured else DEFAULT_OVERHEAD
-    source = (f"given" if measured is None and overhead != DEFAULT_OVERHEAD else
-              f"measured on {measured[1]} finished row(s) under {s.out}" if measured else "a guess: no finished rows")
+def print_estimate(rows: list[Row], s: GridSettings, job_overhead: float | None = None,
+                   row_overhead: float | None = None) -> None:
+    measured = measured_overhead(rows, s)
+    source = (f"measured on {measured[2]} finished row(s) under {s.out}" if measured
+              else "a guess: no finished rows")
+    if job_overhead is not None and row_overhead is not None:
+        source = "given"
+    job_overhead = job_overhead if job_overhead is not None else (measured or DEFAULT_OVERHEAD)[0]
+    row_overhead = row_overhead if row_overhead is not None else (measured or DEFAULT_OVERHEAD)[1]
     print(f"scale {s.scale:g}{'' if s.iterations is None else f', {s.iterations} iterations'}"
           f"{'' if s.across_per_class is None else f', {s.across_per_class} across per class'}; "
-          f"overhead {overhead:.3f} s per job ({source})")
+          f"overhead {job_overhead:.2f} s per job, {row_overhead:.0f} s per row ({source})")
     print(f"{'row':22s} {'opt jobs':>8s} {'opt plan-s':>11s} {'eval jobs':>9s} {'eval plan-s':>11s} {'wall h':>7s}")
     total = 0.0
     for row in rows:
         c = row_cost(row, s)
-        wall = c.wall(overhead, _workers(row, s))
+        wall = c.wall(job_overhead, row_overhead, _workers(row, s))
         total += wall
         print(f"{row.key:22s} {c.optimize_jobs:8d} {c.optimize_seconds:11.0f} {c.evaluate_jobs:9d} "
               f"{c.evaluate_seconds:11.0f} {wall / 3600:7.2f}")

@@ -30,9 +30,12 @@ def register(sub) -> None:
     p.add_argument("--estimate", action="store_true",
                    help="only print the grid's planning budget and job counts, and the wall time this "
                         "implies for --workers (see --overhead); runs nothing")
-    p.add_argument("--overhead", type=float, default=None, metavar="SECONDS",
+    p.add_argument("--job-overhead", type=float, default=None, metavar="SECONDS",
                    help="with --estimate: wall seconds a job costs beyond its planning budget "
-                        "(default: measured from the finished rows under --out, else 0.3)")
+                        "(default: measured from the finished rows under --out, else 0.5)")
+    p.add_argument("--row-overhead", type=float, default=None, metavar="SECONDS",
+                   help="with --estimate: wall seconds a row costs besides its jobs (engine, worker "
+                        "start-up, problem scans; default: measured, else 60)")
     p.set_defaults(func=run)
 
 
@@ -40,21 +43,22 @@ def run(args) -> int:
     from pathlib import Path
 
     from ..table1 import GridSettings, load_grid, run_grid, select_rows
-    rows = select_rows(load_grid(args.grid), args.rows)
+    grid_rows = load_grid(args.grid)
+    rows = select_rows(grid_rows, args.rows)
     out = Path(args.out) if args.out else Path("runs") / "table1" / f"scale-{args.scale:g}"
     s = GridSettings(out=out, scale=args.scale, iterations=args.iterations,
                      across_per_class=args.across_per_class, workers=args.workers,
                      dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap)
     if args.estimate:
         from ..table1_estimate import print_estimate
-        print_estimate(rows, s, args.overhead)
+        print_estimate(rows, s, args.job_overhead, args.row_overhead)
         return 0
     if s.scale != 1:
         print(f"SCALED RUN: every budget is the paper's times {s.scale:g} (training and test)")
     if s.iterations is not None:
         print(f"schedule changed: {s.iterations} Hyperband iterations instead of the configs'")
     command = "hyperplan " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] == ["table1"] else ""
-    grid = run_grid(rows, s, command=command)
+    grid = run_grid(grid_rows, s, selected=rows, command=command)
     from ..table1 import write_merged
     files = write_merged(grid)
     print(files["markdown"].read_text())
