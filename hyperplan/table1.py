@@ -231,7 +231,15 @@ def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> di
     timing_path = row_dir / "timing.json"
     timing = json.loads(timing_path.read_text()) if timing_path.is_file() else {"sittings": []}
     started = time.time()
-    phase = "optimize"
+    sitting = {"phase_reached": "optimize", "seconds": 0.0}
+    timing["sittings"].append(sitting)
+
+    def mark(phase: str) -> None:
+        # written at every phase change too, so a sitting killed by SIGKILL keeps a lower bound
+        sitting.update(phase_reached=phase, seconds=round(time.time() - started, 1))
+        _write_json(timing_path, timing)
+
+    mark("optimize")
     try:
         cfg = load_config(row.config, scaled_overrides(row.config, s, row_dir / "optimize"))
         say(f"{row.key}: optimize {len(cfg.problems)} problem(s), {cfg.loss.name}, budgets "
@@ -240,14 +248,14 @@ def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> di
         summary = run_optimization(cfg, say=say)
         if summary["best"] is None:
             raise UserError(f"{row.key}: no configuration finished at any budget", file=str(cfg.output))
-        phase = "evaluate"
+        mark("evaluate")
         best = best_of_run(cfg.output)
         ev = evaluate(cfg, best, within_class=True, across_classes=True, across_per_class=s.across_per_class,
                       octomap=s.octomap, label=row.title, store_dir=row_dir / "evaluate", say=say)
         write_tables([ev], row_dir / "evaluate")
+        sitting["finished"] = True
     finally:
-        timing["sittings"].append({"phase_reached": phase, "seconds": round(time.time() - started, 1)})
-        _write_json(timing_path, timing)
+        mark(sitting["phase_reached"])
     columns = {}
     for c in ev.columns:
         columns[{"baseline, octomap": "baseline_octomap", "within class": "within_class",

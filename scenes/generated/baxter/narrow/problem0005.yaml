@@ -1,4 +1,4 @@
-# narrow class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
+# narrow class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
 id: baxter-narrow-0005
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0005.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.064093
-  left_s1: 0.690673
-  left_e0: -0.593291
-  left_e1: 0.860808
-  left_w0: -2.182431
-  left_w1: 1.234398
-  left_w2: -2.834842
-description: 'narrow: grasp Can2 (start: home; goal: IK of the grasp pose)'
+  left_s0: -1.697027
+  left_s1: 0.385208
+  left_e0: 2.648332
+  left_e1: 1.171943
+  left_w0: -1.896434
+  left_w1: 0.767837
+  left_w2: -0.509824
+description: 'narrow: grasp Can8 (start: home; goal: IK of the grasp pose)'

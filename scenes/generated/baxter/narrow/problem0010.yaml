@@ -1,4 +1,4 @@
-# narrow class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 60); see manifest.yaml
+# narrow class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
 id: baxter-narrow-0010
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0010.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.382154
-  left_s1: -0.937066
-  left_e0: 0.185114
-  left_e1: 1.242107
-  left_w0: -1.177851
-  left_w1: -0.559124
-  left_w2: 0.99066
-description: 'narrow: grasp Can8 (start: home; goal: IK of the grasp pose)'
+  left_s0: -1.700471
+  left_s1: 0.36056
+  left_e0: 0.941634
+  left_e1: 1.618823
+  left_w0: 1.871799
+  left_w1: 0.71802
+  left_w2: 2.51537
+description: 'narrow: grasp Can4 (start: home; goal: IK of the grasp pose)'

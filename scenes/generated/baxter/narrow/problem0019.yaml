@@ -1,4 +1,4 @@
-# narrow class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 131); see manifest.yaml
+# narrow class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 37); see manifest.yaml
 id: baxter-narrow-0019
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0019.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.858983
-  left_s1: -0.082596
-  left_e0: -1.161725
-  left_e1: 0.985465
-  left_w0: 0.382175
-  left_w1: -0.438102
-  left_w2: 0.834671
-description: 'narrow: grasp Can6 (start: home; goal: IK of the grasp pose)'
+  left_s0: -1.274094
+  left_s1: 0.294395
+  left_e0: -0.788089
+  left_e1: 0.43646
+  left_w0: -0.325029
+  left_w1: -1.148013
+  left_w2: 0.925819
+description: 'narrow: grasp Can4 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
+# shelf class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
 id: baxter-shelf-0009
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0009.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.073206
-  left_s1: 1.046184
-  left_e0: -1.652689
-  left_e1: 1.697326
-  left_w0: -2.159918
-  left_w1: 1.194922
-  left_w2: -1.408977
+  left_s0: 1.256546
+  left_s1: -1.047748
+  left_e0: -1.851524
+  left_e1: 1.956842
+  left_w0: -1.040625
+  left_w1: -1.479606
+  left_w2: 1.37066
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 11 for baxter: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
+# shelf class, instance 11 for baxter: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
 id: baxter-shelf-0011
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0011.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.808891
-  left_s1: 0.452638
-  left_e0: 2.750893
-  left_e1: 1.778864
-  left_w0: 0.73303
-  left_w1: -1.136281
-  left_w2: -3.058368
+  left_s0: 0.073206
+  left_s1: 1.046184
+  left_e0: -1.652689
+  left_e1: 1.697326
+  left_w0: -2.159918
+  left_w1: 1.194922
+  left_w2: -1.408977
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

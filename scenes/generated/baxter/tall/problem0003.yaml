@@ -1,4 +1,4 @@
-# tall class, instance 3 for baxter: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+# tall class, instance 3 for baxter: made by `hyperplan problems generate` (seed 0, attempt 5); see manifest.yaml
 id: baxter-tall-0003
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0003.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.304216
-  left_s1: 1.046395
-  left_e0: 2.676774
-  left_e1: 1.129226
-  left_w0: 1.636447
-  left_w1: -0.213536
-  left_w2: 1.735327
+  left_s0: -1.215091
+  left_s1: -0.195507
+  left_e0: 0.022952
+  left_e1: 0.997259
+  left_w0: -0.950034
+  left_w1: -1.038888
+  left_w2: 0.585354
 description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
+# tall class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
 id: baxter-tall-0004
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0004.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.571894
-  left_s1: -1.159647
-  left_e0: -0.711464
-  left_e1: 2.161639
-  left_w0: 2.312543
-  left_w1: 1.304368
-  left_w2: -2.481436
+  left_s0: 0.441603
+  left_s1: -0.585583
+  left_e0: 1.247825
+  left_e1: 1.857931
+  left_w0: -2.662871
+  left_w1: 1.473748
+  left_w2: 1.995598
 description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 20); see manifest.yaml
+# tall class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
 id: baxter-tall-0005
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0005.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.872038
-  left_s1: -0.226427
-  left_e0: -0.598181
-  left_e1: 2.178764
-  left_w0: -2.811892
-  left_w1: 1.675809
-  left_w2: -2.487462
+  left_s0: -1.304216
+  left_s1: 1.046395
+  left_e0: 2.676774
+  left_e1: 1.129226
+  left_w0: 1.636447
+  left_w1: -0.213536
+  left_w2: 1.735327
 description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

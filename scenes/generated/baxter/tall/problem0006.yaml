@@ -1,4 +1,4 @@
-# tall class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 24); see manifest.yaml
+# tall class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 14); see manifest.yaml
 id: baxter-tall-0006
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0006.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.573583
-  left_s1: -2.14656
-  left_e0: 1.950864
-  left_e1: 2.30924
-  left_w0: -2.867859
-  left_w1: 0.868577
-  left_w2: -2.777358
-description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'
+  left_s0: -0.356096
+  left_s1: 0.607044
+  left_e0: -0.36681
+  left_e1: 0.372642
+  left_w0: 0.511388
+  left_w1: -0.944942
+  left_w2: 0.009056
+description: 'tall: grasp Can6 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 15 for baxter: made by `hyperplan problems generate` (seed 0, attempt 41); see manifest.yaml
+# tall class, instance 15 for baxter: made by `hyperplan problems generate` (seed 0, attempt 34); see manifest.yaml
 id: baxter-tall-0015
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0015.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.421337
-  left_s1: -0.67908
-  left_e0: -0.280251
-  left_e1: 1.085996
-  left_w0: 0.076199
-  left_w1: -0.382135
-  left_w2: 0.146298
+  left_s0: -1.104284
+  left_s1: -0.729941
+  left_e0: 1.119398
+  left_e1: 1.832053
+  left_w0: -1.089263
+  left_w1: -0.517742
+  left_w2: 0.187046
 description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

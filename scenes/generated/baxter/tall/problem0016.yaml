@@ -1,4 +1,4 @@
-# tall class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 42); see manifest.yaml
+# tall class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 35); see manifest.yaml
 id: baxter-tall-0016
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0016.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.630545
-  left_s1: 0.59312
-  left_e0: 1.630664
-  left_e1: 1.097093
-  left_w0: 1.352452
-  left_w1: 0.225111
-  left_w2: 2.806991
-description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'
+  left_s0: -1.683831
+  left_s1: 0.587045
+  left_e0: 3.042427
+  left_e1: 1.090033
+  left_w0: -1.995711
+  left_w1: 0.832324
+  left_w2: -0.867209
+description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

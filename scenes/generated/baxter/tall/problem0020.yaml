@@ -1,4 +1,4 @@
-# tall class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 50); see manifest.yaml
+# tall class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 41); see manifest.yaml
 id: baxter-tall-0020
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0020.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.989701
-  left_s1: 0.620884
-  left_e0: -2.887771
-  left_e1: 1.188329
-  left_w0: -2.352315
-  left_w1: 0.859741
-  left_w2: -0.826478
+  left_s0: -1.421337
+  left_s1: -0.67908
+  left_e0: -0.280251
+  left_e1: 1.085996
+  left_w0: 0.076199
+  left_w1: -0.382135
+  left_w2: 0.146298
 description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,12 +1,12 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot fetch --class box --count 20 --seed 0 --solve-time 10 --ik-restarts 30 --max-attempts 500 --out scenes/generated/fetch/box
+command: hyperplan problems generate --robot fetch --class box --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --out scenes/generated/fetch/box
 robot: fetch
 robot_file: ../../../../robots/fetch.yaml
 class: box
 class_file: ../../../classes/box.yaml
 seed: 0
 count: 20
-solve_time: 10.0
+solvability_check: none
 ik_restarts: 30
 max_attempts: 500
 attempts: 38
@@ -14,7 +14,7 @@ rejected:
   start_in_collision: 0
   no_ik: 18
   goal_after_rounding: 0
-  not_solved: 0
+  not_solvable: 0
 instances:
   - {id: fetch-box-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 0}
   - {id: fetch-box-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 2}
@@ -36,3 +36,22 @@ instances:
   - {id: fetch-box-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 34}
   - {id: fetch-box-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 35}
   - {id: fetch-box-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 37}
+rejections:
+  - {attempt: 1, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 3, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 4, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 7, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 8, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 10, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 12, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 13, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 16, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 18, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 22, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 23, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 26, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 27, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 28, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 31, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 33, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 36, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}

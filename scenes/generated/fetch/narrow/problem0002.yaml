@@ -1,4 +1,4 @@
-# narrow class, instance 2 for fetch: made by `hyperplan problems generate` (seed 0, attempt 3); see manifest.yaml
+# narrow class, instance 2 for fetch: made by `hyperplan problems generate` (seed 0, attempt 2); see manifest.yaml
 id: fetch-narrow-0002
 robot: ../../../../robots/fetch.yaml
 scene: scene0002.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.058097
-  shoulder_pan_joint: 0.030673
-  shoulder_lift_joint: 0.503441
-  upperarm_roll_joint: 2.496008
-  elbow_flex_joint: 0.846565
-  forearm_roll_joint: 0.954086
-  wrist_flex_joint: -0.221643
-  wrist_roll_joint: 2.764576
-description: 'narrow: grasp Can3 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.158455
+  shoulder_pan_joint: 0.230187
+  shoulder_lift_joint: 0.574635
+  upperarm_roll_joint: 0.622004
+  elbow_flex_joint: -1.678644
+  forearm_roll_joint: -0.468219
+  wrist_flex_joint: 0.857548
+  wrist_roll_joint: -0.227678
+description: 'narrow: grasp Can5 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 5 for fetch: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
+# narrow class, instance 5 for fetch: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
 id: fetch-narrow-0005
 robot: ../../../../robots/fetch.yaml
 scene: scene0005.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.34177
-  shoulder_pan_joint: 0.690374
-  shoulder_lift_joint: -0.690669
-  upperarm_roll_joint: 1.402504
-  elbow_flex_joint: -1.049604
-  forearm_roll_joint: 1.751985
-  wrist_flex_joint: -0.576886
-  wrist_roll_joint: 2.476504
-description: 'narrow: grasp Can9 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.224431
+  shoulder_pan_joint: -0.4745
+  shoulder_lift_joint: -0.081226
+  upperarm_roll_joint: -0.233959
+  elbow_flex_joint: -0.614373
+  forearm_roll_joint: 0.91047
+  wrist_flex_joint: 0.773887
+  wrist_roll_joint: -0.46346
+description: 'narrow: grasp Can7 (start: home; goal: IK of the grasp pose)'

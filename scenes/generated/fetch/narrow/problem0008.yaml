@@ -1,4 +1,4 @@
-# narrow class, instance 8 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+# narrow class, instance 8 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
 id: fetch-narrow-0008
 robot: ../../../../robots/fetch.yaml
 scene: scene0008.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.016799
-  shoulder_pan_joint: 1.604874
-  shoulder_lift_joint: 0.883921
-  upperarm_roll_joint: 2.521182
-  elbow_flex_joint: 0.846002
-  forearm_roll_joint: 1.827173
-  wrist_flex_joint: 0.798617
-  wrist_roll_joint: 1.748138
-description: 'narrow: grasp Can1 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.26429
+  shoulder_pan_joint: 1.563294
+  shoulder_lift_joint: -0.660824
+  upperarm_roll_joint: -1.135464
+  elbow_flex_joint: -0.583283
+  forearm_roll_joint: 0.664088
+  wrist_flex_joint: 1.055648
+  wrist_roll_joint: 0.644494
+description: 'narrow: grasp Can9 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 48); see manifest.yaml
+# narrow class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
 id: fetch-narrow-0012
 robot: ../../../../robots/fetch.yaml
 scene: scene0012.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.006415
-  shoulder_pan_joint: 1.073812
-  shoulder_lift_joint: 0.101433
-  upperarm_roll_joint: 0.384754
-  elbow_flex_joint: 0.997946
-  forearm_roll_joint: -0.002194
-  wrist_flex_joint: -1.10653
-  wrist_roll_joint: -0.381692
+  torso_lift_joint: 0.016799
+  shoulder_pan_joint: 1.604874
+  shoulder_lift_joint: 0.883921
+  upperarm_roll_joint: 2.521182
+  elbow_flex_joint: 0.846002
+  forearm_roll_joint: 1.827173
+  wrist_flex_joint: 0.798617
+  wrist_roll_joint: 1.748138
 description: 'narrow: grasp Can1 (start: home; goal: IK of the grasp pose)'

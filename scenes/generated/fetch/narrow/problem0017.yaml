@@ -1,4 +1,4 @@
-# narrow class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 58); see manifest.yaml
+# narrow class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 39); see manifest.yaml
 id: fetch-narrow-0017
 robot: ../../../../robots/fetch.yaml
 scene: scene0017.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.382371
-  shoulder_pan_joint: 0.687383
-  shoulder_lift_joint: -0.290946
-  upperarm_roll_joint: -0.643676
-  elbow_flex_joint: -0.636832
-  forearm_roll_joint: 3.016421
-  wrist_flex_joint: -1.076078
-  wrist_roll_joint: -2.465131
-description: 'narrow: grasp Can9 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.000227
+  shoulder_pan_joint: -0.095869
+  shoulder_lift_joint: 0.100367
+  upperarm_roll_joint: 1.625873
+  elbow_flex_joint: 0.767188
+  forearm_roll_joint: 0.054227
+  wrist_flex_joint: 0.206713
+  wrist_roll_joint: -1.737773
+description: 'narrow: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 66); see manifest.yaml
+# narrow class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 50); see manifest.yaml
 id: fetch-narrow-0020
 robot: ../../../../robots/fetch.yaml
 scene: scene0020.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.232284
-  shoulder_pan_joint: -1.605515
-  shoulder_lift_joint: -0.427284
-  upperarm_roll_joint: 1.872294
-  elbow_flex_joint: -0.495907
-  forearm_roll_joint: -0.589279
-  wrist_flex_joint: 1.09534
-  wrist_roll_joint: -1.302267
+  torso_lift_joint: 0.258926
+  shoulder_pan_joint: 0.001376
+  shoulder_lift_joint: -0.374111
+  upperarm_roll_joint: -1.419884
+  elbow_flex_joint: 0.648855
+  forearm_roll_joint: -0.514719
+  wrist_flex_joint: -0.900593
+  wrist_roll_joint: 1.837592
 description: 'narrow: grasp Can7 (start: home; goal: IK of the grasp pose)'

@@ -1,38 +1,49 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot fetch --class shelf --count 20 --seed 0 --solve-time 10 --ik-restarts 30 --max-attempts 500 --out scenes/generated/fetch/shelf
+command: hyperplan problems generate --robot fetch --class shelf --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --out scenes/generated/fetch/shelf
 robot: fetch
 robot_file: ../../../../robots/fetch.yaml
 class: shelf
 class_file: ../../../classes/shelf.yaml
 seed: 0
 count: 20
-solve_time: 10.0
+solvability_check: none
 ik_restarts: 30
 max_attempts: 500
-attempts: 79
+attempts: 30
 rejected:
   start_in_collision: 0
-  no_ik: 30
+  no_ik: 10
   goal_after_rounding: 0
-  not_solved: 29
+  not_solvable: 0
 instances:
   - {id: fetch-shelf-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 0}
-  - {id: fetch-shelf-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 3}
-  - {id: fetch-shelf-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 4}
-  - {id: fetch-shelf-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 8}
-  - {id: fetch-shelf-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 11}
-  - {id: fetch-shelf-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 15}
-  - {id: fetch-shelf-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 20}
-  - {id: fetch-shelf-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 23}
-  - {id: fetch-shelf-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 25}
-  - {id: fetch-shelf-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 26}
-  - {id: fetch-shelf-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 37}
-  - {id: fetch-shelf-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 39}
-  - {id: fetch-shelf-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 40}
-  - {id: fetch-shelf-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 48}
-  - {id: fetch-shelf-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 50}
-  - {id: fetch-shelf-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 52}
-  - {id: fetch-shelf-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 69}
-  - {id: fetch-shelf-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 74}
-  - {id: fetch-shelf-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 75}
-  - {id: fetch-shelf-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 78}
+  - {id: fetch-shelf-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 2}
+  - {id: fetch-shelf-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 3}
+  - {id: fetch-shelf-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 4}
+  - {id: fetch-shelf-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 5}
+  - {id: fetch-shelf-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 7}
+  - {id: fetch-shelf-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 8}
+  - {id: fetch-shelf-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 11}
+  - {id: fetch-shelf-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 12}
+  - {id: fetch-shelf-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 15}
+  - {id: fetch-shelf-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 16}
+  - {id: fetch-shelf-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 17}
+  - {id: fetch-shelf-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 20}
+  - {id: fetch-shelf-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 23}
+  - {id: fetch-shelf-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 24}
+  - {id: fetch-shelf-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 25}
+  - {id: fetch-shelf-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 26}
+  - {id: fetch-shelf-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 27}
+  - {id: fetch-shelf-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 28}
+  - {id: fetch-shelf-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 29}
+rejections:
+  - {attempt: 1, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 6, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 9, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 10, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 13, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 14, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 18, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 19, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 21, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 22, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}

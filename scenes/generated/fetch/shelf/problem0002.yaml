@@ -1,4 +1,4 @@
-# shelf class, instance 2 for fetch: made by `hyperplan problems generate` (seed 0, attempt 3); see manifest.yaml
+# shelf class, instance 2 for fetch: made by `hyperplan problems generate` (seed 0, attempt 2); see manifest.yaml
 id: fetch-shelf-0002
 robot: ../../../../robots/fetch.yaml
 scene: scene0002.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.027414
-  shoulder_pan_joint: 0.426843
-  shoulder_lift_joint: -0.756937
-  upperarm_roll_joint: -1.847559
-  elbow_flex_joint: -1.589792
-  forearm_roll_joint: 0.697853
-  wrist_flex_joint: 1.235106
-  wrist_roll_joint: 1.796868
+  torso_lift_joint: 0.32348
+  shoulder_pan_joint: -0.297697
+  shoulder_lift_joint: -0.400213
+  upperarm_roll_joint: -1.731129
+  elbow_flex_joint: 2.200812
+  forearm_roll_joint: -0.461739
+  wrist_flex_joint: -1.9617
+  wrist_roll_joint: 1.450732
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

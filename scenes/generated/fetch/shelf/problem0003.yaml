@@ -1,4 +1,4 @@
-# shelf class, instance 3 for fetch: made by `hyperplan problems generate` (seed 0, attempt 4); see manifest.yaml
+# shelf class, instance 3 for fetch: made by `hyperplan problems generate` (seed 0, attempt 3); see manifest.yaml
 id: fetch-shelf-0003
 robot: ../../../../robots/fetch.yaml
 scene: scene0003.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.368135
-  shoulder_pan_joint: 0.10912
-  shoulder_lift_joint: 0.851657
-  upperarm_roll_joint: 0.790248
-  elbow_flex_joint: -1.656601
-  forearm_roll_joint: 2.547412
-  wrist_flex_joint: -0.554278
-  wrist_roll_joint: -3.13201
+  torso_lift_joint: 0.027414
+  shoulder_pan_joint: 0.426843
+  shoulder_lift_joint: -0.756937
+  upperarm_roll_joint: -1.847559
+  elbow_flex_joint: -1.589792
+  forearm_roll_joint: 0.697853
+  wrist_flex_joint: 1.235106
+  wrist_roll_joint: 1.796868
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+# shelf class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 4); see manifest.yaml
 id: fetch-shelf-0004
 robot: ../../../../robots/fetch.yaml
 scene: scene0004.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.38427
-  shoulder_pan_joint: -0.371259
-  shoulder_lift_joint: 1.02643
-  upperarm_roll_joint: -1.58133
-  elbow_flex_joint: -1.50936
-  forearm_roll_joint: 2.084223
-  wrist_flex_joint: -1.068164
-  wrist_roll_joint: -1.504598
+  torso_lift_joint: 0.368135
+  shoulder_pan_joint: 0.10912
+  shoulder_lift_joint: 0.851657
+  upperarm_roll_joint: 0.790248
+  elbow_flex_joint: -1.656601
+  forearm_roll_joint: 2.547412
+  wrist_flex_joint: -0.554278
+  wrist_roll_joint: -3.13201
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

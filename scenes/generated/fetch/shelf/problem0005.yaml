@@ -1,4 +1,4 @@
-# shelf class, instance 5 for fetch: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
+# shelf class, instance 5 for fetch: made by `hyperplan problems generate` (seed 0, attempt 5); see manifest.yaml
 id: fetch-shelf-0005
 robot: ../../../../robots/fetch.yaml
 scene: scene0005.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.000408
-  shoulder_pan_joint: -0.87623
-  shoulder_lift_joint: -0.826566
-  upperarm_roll_joint: 1.289965
-  elbow_flex_joint: 1.391559
-  forearm_roll_joint: -2.082637
-  wrist_flex_joint: -0.266212
-  wrist_roll_joint: 1.365639
+  torso_lift_joint: 0.017216
+  shoulder_pan_joint: 1.596668
+  shoulder_lift_joint: -0.612525
+  upperarm_roll_joint: 1.13301
+  elbow_flex_joint: -1.862978
+  forearm_roll_joint: 2.267551
+  wrist_flex_joint: -0.834715
+  wrist_roll_joint: 1.797474
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
+# shelf class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
 id: fetch-shelf-0006
 robot: ../../../../robots/fetch.yaml
 scene: scene0006.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.323691
-  shoulder_pan_joint: 0.647964
-  shoulder_lift_joint: -0.882915
-  upperarm_roll_joint: -1.282477
-  elbow_flex_joint: -1.921041
-  forearm_roll_joint: 0.86922
-  wrist_flex_joint: 1.144205
-  wrist_roll_joint: 1.675923
+  torso_lift_joint: 0.207941
+  shoulder_pan_joint: 1.031609
+  shoulder_lift_joint: -1.075635
+  upperarm_roll_joint: -1.626532
+  elbow_flex_joint: -1.306579
+  forearm_roll_joint: 1.190023
+  wrist_flex_joint: 1.031487
+  wrist_roll_joint: 1.330471
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

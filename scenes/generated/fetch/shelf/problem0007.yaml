@@ -1,4 +1,4 @@
-# shelf class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 20); see manifest.yaml
+# shelf class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
 id: fetch-shelf-0007
 robot: ../../../../robots/fetch.yaml
 scene: scene0007.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.287923
-  shoulder_pan_joint: 0.586059
-  shoulder_lift_joint: 0.565059
-  upperarm_roll_joint: 1.129922
-  elbow_flex_joint: 1.97187
-  forearm_roll_joint: 2.455336
-  wrist_flex_joint: 1.621648
-  wrist_roll_joint: 1.694014
+  torso_lift_joint: 0.38427
+  shoulder_pan_joint: -0.371259
+  shoulder_lift_joint: 1.02643
+  upperarm_roll_joint: -1.58133
+  elbow_flex_joint: -1.50936
+  forearm_roll_joint: 2.084223
+  wrist_flex_joint: -1.068164
+  wrist_roll_joint: -1.504598
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+# shelf class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 12); see manifest.yaml
 id: fetch-shelf-0009
 robot: ../../../../robots/fetch.yaml
 scene: scene0009.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.311512
-  shoulder_pan_joint: 0.668961
-  shoulder_lift_joint: -1.022539
-  upperarm_roll_joint: -1.257663
-  elbow_flex_joint: -1.609373
-  forearm_roll_joint: -2.05346
-  wrist_flex_joint: -1.263142
-  wrist_roll_joint: -1.704998
+  torso_lift_joint: 0.000131
+  shoulder_pan_joint: 0.168433
+  shoulder_lift_joint: -0.217102
+  upperarm_roll_joint: 1.897917
+  elbow_flex_joint: 1.589837
+  forearm_roll_joint: -2.249962
+  wrist_flex_joint: 0.489975
+  wrist_roll_joint: 0.852749
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 39); see manifest.yaml
+# shelf class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
 id: fetch-shelf-0012
 robot: ../../../../robots/fetch.yaml
 scene: scene0012.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.33614
-  shoulder_pan_joint: -0.476322
-  shoulder_lift_joint: -0.68422
-  upperarm_roll_joint: 1.423913
-  elbow_flex_joint: 1.820481
-  forearm_roll_joint: -0.01543
-  wrist_flex_joint: -0.419764
-  wrist_roll_joint: -0.859413
+  torso_lift_joint: 0.108151
+  shoulder_pan_joint: 1.054976
+  shoulder_lift_joint: -0.685179
+  upperarm_roll_joint: -2.297941
+  elbow_flex_joint: 0.844195
+  forearm_roll_joint: -1.791473
+  wrist_flex_joint: -0.935865
+  wrist_roll_joint: 3.140344
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

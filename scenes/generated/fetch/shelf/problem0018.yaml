@@ -1,4 +1,4 @@
-# shelf class, instance 18 for fetch: made by `hyperplan problems generate` (seed 0, attempt 74); see manifest.yaml
+# shelf class, instance 18 for fetch: made by `hyperplan problems generate` (seed 0, attempt 27); see manifest.yaml
 id: fetch-shelf-0018
 robot: ../../../../robots/fetch.yaml
 scene: scene0018.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.335344
-  shoulder_pan_joint: -0.59727
-  shoulder_lift_joint: -0.384272
-  upperarm_roll_joint: -1.298142
-  elbow_flex_joint: 1.796296
-  forearm_roll_joint: -0.184855
-  wrist_flex_joint: -1.16594
-  wrist_roll_joint: 1.206893
+  torso_lift_joint: 0.332099
+  shoulder_pan_joint: 1.603545
+  shoulder_lift_joint: 0.599928
+  upperarm_roll_joint: 1.528162
+  elbow_flex_joint: -1.351278
+  forearm_roll_joint: -1.370332
+  wrist_flex_joint: -0.096083
+  wrist_roll_joint: 0.393371
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

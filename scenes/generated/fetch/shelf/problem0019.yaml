@@ -1,4 +1,4 @@
-# shelf class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 75); see manifest.yaml
+# shelf class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 28); see manifest.yaml
 id: fetch-shelf-0019
 robot: ../../../../robots/fetch.yaml
 scene: scene0019.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.269471
-  shoulder_pan_joint: -0.864942
-  shoulder_lift_joint: 1.479195
-  upperarm_roll_joint: -1.393299
-  elbow_flex_joint: -2.227534
-  forearm_roll_joint: -0.968129
-  wrist_flex_joint: 1.036529
-  wrist_roll_joint: 0.76514
+  torso_lift_joint: 0.256381
+  shoulder_pan_joint: -1.603553
+  shoulder_lift_joint: 1.035117
+  upperarm_roll_joint: 1.724505
+  elbow_flex_joint: 1.899045
+  forearm_roll_joint: 2.656821
+  wrist_flex_joint: 0.649075
+  wrist_roll_joint: 0.950805
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 78); see manifest.yaml
+# shelf class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 29); see manifest.yaml
 id: fetch-shelf-0020
 robot: ../../../../robots/fetch.yaml
 scene: scene0020.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.344625
-  shoulder_pan_joint: 0.239365
-  shoulder_lift_joint: -0.898433
-  upperarm_roll_joint: 0.853914
-  elbow_flex_joint: -1.734705
-  forearm_roll_joint: -1.149504
-  wrist_flex_joint: 1.270403
-  wrist_roll_joint: -1.27759
+  torso_lift_joint: 0.079592
+  shoulder_pan_joint: 1.045577
+  shoulder_lift_joint: -0.410365
+  upperarm_roll_joint: -1.297798
+  elbow_flex_joint: 2.073733
+  forearm_roll_joint: 0.485969
+  wrist_flex_joint: -0.585929
+  wrist_roll_joint: 0.738505
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

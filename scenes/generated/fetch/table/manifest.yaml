@@ -1,12 +1,12 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot fetch --class table --count 20 --seed 0 --solve-time 10 --ik-restarts 30 --max-attempts 500 --out scenes/generated/fetch/table
+command: hyperplan problems generate --robot fetch --class table --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --out scenes/generated/fetch/table
 robot: fetch
 robot_file: ../../../../robots/fetch.yaml
 class: table
 class_file: ../../../classes/table.yaml
 seed: 0
 count: 20
-solve_time: 10.0
+solvability_check: none
 ik_restarts: 30
 max_attempts: 500
 attempts: 34
@@ -14,7 +14,7 @@ rejected:
   start_in_collision: 0
   no_ik: 14
   goal_after_rounding: 0
-  not_solved: 0
+  not_solvable: 0
 instances:
   - {id: fetch-table-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 0}
   - {id: fetch-table-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 4}
@@ -36,3 +36,18 @@ instances:
   - {id: fetch-table-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 30}
   - {id: fetch-table-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 32}
   - {id: fetch-table-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 33}
+rejections:
+  - {attempt: 1, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 2, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 3, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 5, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 6, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 7, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 9, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 15, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 16, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 17, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 23, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 25, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 27, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 31, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}

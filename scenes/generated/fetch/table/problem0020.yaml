@@ -17,7 +17,7 @@ goal:
   shoulder_lift_joint: -0.256372
   upperarm_roll_joint: -2.101673
   elbow_flex_joint: -2.233486
-  forearm_roll_joint: 3.141593
+  forearm_roll_joint: 3.141592
   wrist_flex_joint: -1.755724
   wrist_roll_joint: -0.986641
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

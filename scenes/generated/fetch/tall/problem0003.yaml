@@ -1,4 +1,4 @@
-# tall class, instance 3 for fetch: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
+# tall class, instance 3 for fetch: made by `hyperplan problems generate` (seed 0, attempt 3); see manifest.yaml
 id: fetch-tall-0003
 robot: ../../../../robots/fetch.yaml
 scene: scene0003.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.205901
-  shoulder_pan_joint: 1.113394
-  shoulder_lift_joint: -0.962069
-  upperarm_roll_joint: 1.740777
-  elbow_flex_joint: 1.091083
-  forearm_roll_joint: -2.037651
-  wrist_flex_joint: 1.171806
-  wrist_roll_joint: 1.042542
-description: 'tall: grasp Can1 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.187872
+  shoulder_pan_joint: 1.057626
+  shoulder_lift_joint: -0.674024
+  upperarm_roll_joint: -1.452922
+  elbow_flex_joint: 1.743468
+  forearm_roll_joint: -0.57349
+  wrist_flex_joint: -1.176646
+  wrist_roll_joint: 1.354948
+description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 55); see manifest.yaml
+# tall class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
 id: fetch-tall-0011
 robot: ../../../../robots/fetch.yaml
 scene: scene0011.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.188598
-  shoulder_pan_joint: -1.211662
-  shoulder_lift_joint: -0.957241
-  upperarm_roll_joint: 1.57645
-  elbow_flex_joint: -0.87547
-  forearm_roll_joint: -1.246821
-  wrist_flex_joint: 0.985754
-  wrist_roll_joint: -0.895307
+  torso_lift_joint: 0.370675
+  shoulder_pan_joint: 0.637467
+  shoulder_lift_joint: -0.898052
+  upperarm_roll_joint: 1.915074
+  elbow_flex_joint: 1.841131
+  forearm_roll_joint: 0.941016
+  wrist_flex_joint: -1.125736
+  wrist_roll_joint: -1.563942
 description: 'tall: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 68); see manifest.yaml
+# tall class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 19); see manifest.yaml
 id: fetch-tall-0012
 robot: ../../../../robots/fetch.yaml
 scene: scene0012.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.037278
-  shoulder_pan_joint: 0.789207
-  shoulder_lift_joint: -0.603015
-  upperarm_roll_joint: 0.825288
-  elbow_flex_joint: -1.917057
-  forearm_roll_joint: -1.051141
-  wrist_flex_joint: 1.107955
-  wrist_roll_joint: -1.18938
-description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.286179
+  shoulder_pan_joint: -1.603076
+  shoulder_lift_joint: 0.731312
+  upperarm_roll_joint: -1.710618
+  elbow_flex_joint: 1.383992
+  forearm_roll_joint: -2.40061
+  wrist_flex_joint: 1.610292
+  wrist_roll_joint: -1.592922
+description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'
