@@ -219,7 +219,9 @@ def finished_row(row: Row, s: GridSettings) -> dict | None:
 def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> dict:
     """Optimize + evaluate one row (resuming whatever was stored); its result, also in ``row.json``."""
     from .config import load_config
-    from .evaluate import best_of_run, describe_config, evaluate, write_tables
+    from .config_file import best_of_run, describe_config
+    from .evaluate import evaluate
+    from .tables import write_tables
     from .optimize import run_optimization
 
     done = finished_row(row, s)
@@ -365,7 +367,7 @@ def agreement(row: Row, result: dict | None, threshold: float = 600.0) -> dict[s
 
 
 def _fmt(v: float | None, threshold: float = 600.0) -> str:
-    from .evaluate import format_loss
+    from .tables import format_loss
     if v is None:
         return "–"
     return format_loss(v, threshold)

@@ -51,7 +51,7 @@ class RowCost:
 
 def row_cost(row: Row, s: GridSettings) -> RowCost:
     from .config import load_config
-    from .evaluate import across_class_problems, first_per_class, within_class_problems
+    from .problem_sets import across_class_problems, first_per_class, within_class_problems
     from .optimizers.hyperband import hyperband_schedule
     cfg = load_config(row.config, scaled_overrides(row.config, s, s.out / row.key / "optimize"))
     n = len(cfg.problems)

@@ -4,7 +4,9 @@ import pytest
 
 from hyperplan.baseline import default_baseline
 from hyperplan.cli import main
-from hyperplan.evaluate import best_of_run, evaluate, load_run
+from hyperplan.config import load_run
+from hyperplan.config_file import best_of_run
+from hyperplan.evaluate import evaluate
 from hyperplan.store import open_store
 from tests.tiny_run import make_tiny_run
 

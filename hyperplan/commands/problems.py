@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from pathlib import Path
+from ..problems.generate import Settings, generate
+from ..problems.mbm_import import import_mbm
 
 
 def register(sub) -> None:
@@ -46,7 +48,6 @@ def register(sub) -> None:
 
 
 def run_generate(args) -> int:
-    from ..problems.generate import Settings, generate
     s = Settings(robot=args.robot, class_name=args.class_name, count=args.count, seed=args.seed,
                  out=Path(args.out), ik_restarts=args.ik_restarts,
                  check_planners=tuple(p.strip() for p in (args.check_solvable or "").split(",") if p.strip()),
@@ -58,7 +59,6 @@ def run_generate(args) -> int:
 
 
 def run_import(args) -> int:
-    from ..problems.mbm_import import import_mbm
     out = Path(args.out) if args.out else Path("mbm") / args.robot
     summary = import_mbm(args.robot, out, class_name=args.class_name, robot_file=args.robot_file,
                          limit=args.limit, check=args.check)

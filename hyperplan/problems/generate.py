@@ -47,6 +47,7 @@ import numpy as np
 
 from ..errors import UserError
 from ..ik import pose_error, solve_ik
+from ..job import PlanningJob
 from ..problem import cached_robot
 from ..robot.model import RobotModel
 from ..scene.scene import scene_from_dict
@@ -142,15 +143,14 @@ def _seed_ompl(seed: int) -> None:
 
 def _solvable(engine, adir: Path, k: int, s: Settings, scene_data: dict, placement, desc, start, goal) -> str | None:
     """The first of ``s.check_planners`` that solves the attempt within ``s.check_time`` (e.g. ``PRM 1.2 s``)."""
-    from ..job import Job
     # the check reads the problem from files, as every engine does
     adir.mkdir()
     dump_yaml(adir / "scene.yaml", scene_data)
     dump_yaml(adir / "problem.yaml",
               problem_dict(f"attempt{k}", str(placement.robot), "scene.yaml", desc, start, goal))
     for planner in s.check_planners:
-        job = Job(problems=[str(adir / "problem.yaml")], planner=planner, budget=s.check_time,
-                  max_runs=1, seed=s.seed)
+        job = PlanningJob(problems=[str(adir / "problem.yaml")], planner=planner, budget=s.check_time,
+                          max_runs=1)
         t0 = time.time()
         records = list(engine.run(job))
         if records and records[0].status == "exact":
@@ -174,6 +174,7 @@ def generate(s: Settings, log=None) -> dict:
 
     engine = None
     if s.check_planners:
+        # the ompl wheel is loaded only when a check asks for it, never on import
         from ..engines.python import PythonEngine
         _seed_ompl(s.seed)
         engine = PythonEngine()
