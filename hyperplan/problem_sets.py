@@ -13,6 +13,7 @@ import yaml
 
 from .config import CONFIGS_DIR, RunConfig
 from .errors import UserError
+from .robot.identity import robot_identity
 from .yamlio import parse_yaml
 
 #: where ``--across-classes`` looks by default
@@ -55,7 +56,6 @@ def problem_robot_identity(path: str | Path) -> str | None:
 @functools.lru_cache(maxsize=8192)
 def _problem_robot_identity(path: str, mtime: int) -> str | None:
     # cached: a grid scans the same few hundred files for every row
-    from .robot.identity import robot_identity
     robot = problem_robot(path)
     return None if robot is None else robot_identity(robot)
 

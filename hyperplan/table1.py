@@ -42,7 +42,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from .config import load_config
+from .config_file import best_of_run, describe_config
 from .errors import UserError
+from .evaluate import evaluate
+from .optimize import run_optimization
+from .tables import format_loss, write_tables
 from .yamlio import Fields, load_yaml
 
 PUBLISHED = "published.yaml"
@@ -218,12 +223,6 @@ def finished_row(row: Row, s: GridSettings) -> dict | None:
 
 def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> dict:
     """Optimize + evaluate one row (resuming whatever was stored); its result, also in ``row.json``."""
-    from .config import load_config
-    from .config_file import best_of_run, describe_config
-    from .evaluate import evaluate
-    from .tables import write_tables
-    from .optimize import run_optimization
-
     done = finished_row(row, s)
     if done is not None:
         say(f"{row.key}: done before, not redone ({s.out / row.key / ROW_FILE})")
@@ -367,7 +366,6 @@ def agreement(row: Row, result: dict | None, threshold: float = 600.0) -> dict[s
 
 
 def _fmt(v: float | None, threshold: float = 600.0) -> str:
-    from .tables import format_loss
     if v is None:
         return "–"
     return format_loss(v, threshold)

@@ -24,6 +24,10 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
+from .config import load_config
+from .optimizers.hyperband import hyperband_schedule
+from .problem_sets import across_class_problems, first_per_class, within_class_problems
+from .store import open_store
 from .table1 import ROW_FILE, GridSettings, Row, scaled_overrides
 
 DEFAULT_OVERHEAD = (0.5, 60.0)   # seconds per job, per row: a guess, used when nothing was measured
@@ -50,9 +54,6 @@ class RowCost:
 
 
 def row_cost(row: Row, s: GridSettings) -> RowCost:
-    from .config import load_config
-    from .problem_sets import across_class_problems, first_per_class, within_class_problems
-    from .optimizers.hyperband import hyperband_schedule
     cfg = load_config(row.config, scaled_overrides(row.config, s, s.out / row.key / "optimize"))
     n = len(cfg.problems)
     if cfg.optimizer == "random":
@@ -70,7 +71,6 @@ def row_cost(row: Row, s: GridSettings) -> RowCost:
 
 def measured_overhead(rows: list[Row], s: GridSettings) -> tuple[float, float, int] | None:
     """(overhead per job, overhead per row, rows measured) from finished rows, or None."""
-    from .store import open_store
     job_extra, jobs, row_extra, measured = 0.0, 0, 0.0, 0
     for row in rows:
         path = s.out / row.key / ROW_FILE
@@ -98,7 +98,6 @@ def measured_overhead(rows: list[Row], s: GridSettings) -> tuple[float, float, i
 
 
 def _workers(row: Row, s: GridSettings) -> int:
-    from .config import load_config
     return load_config(row.config, scaled_overrides(row.config, s, Path(os.devnull))).workers
 
 

@@ -37,8 +37,7 @@ def test_iterations_are_hpbandsters_n_iterations(tmp_path, budgets, min_budget, 
     c = load_config(p)
     assert c.min_budget == pytest.approx(min_budget) and c.brackets == brackets
     for name in ("hyperband", "bohb"):
-        c.optimizer = name
-        opt = make_optimizer(c, c.space)
+        opt = make_optimizer(dataclasses.replace(c, optimizer=name), c.space)
         # HpBandSter: max_SH_iter = 8 (5) budgets, iterations 0..n-1 run brackets s = 7..1 (4..1);
         # every rung of a bracket costs n_k * b_k = 729 (2187) when the bracket's s+1 divides 8 (5) ...
         assert len(opt.schedule) == brackets and [b.s for b in opt.schedule] == list(range(brackets, 0, -1))

@@ -4,13 +4,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..baseline import default_baseline
 from ..config import load_run
 from ..config_file import best_of_run, read_planner_config
 from ..engines import ENGINES
+from ..engines.describe import engine_registry
 from ..errors import UserError
 from ..evaluate import EVAL_DIR, evaluate
 from ..job import DEFAULT_OCTOMAP_RESOLUTION
 from ..tables import print_summary, write_tables
+from .plan import parse_params
 
 
 def register(sub) -> None:
@@ -58,9 +61,6 @@ def register(sub) -> None:
 
 def baseline_config(cfg, planner: str | None, params: list[str]) -> dict:
     """The baseline as a flat configuration, checked against the engine's registry."""
-    from ..baseline import default_baseline
-    from ..engines.describe import engine_registry
-    from .plan import parse_params
     if planner is None:
         if params:
             raise UserError("--baseline-param needs --baseline PLANNER")

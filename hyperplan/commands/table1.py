@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import shlex
 import sys
+from pathlib import Path
+
+from ..table1 import GridSettings, load_grid, run_grid, select_rows, write_merged
+from ..table1_estimate import print_estimate
 
 
 def register(sub) -> None:
@@ -40,9 +44,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from pathlib import Path
-
-    from ..table1 import GridSettings, load_grid, run_grid, select_rows
     grid_rows = load_grid(args.grid)
     rows = select_rows(grid_rows, args.rows)
     out = Path(args.out) if args.out else Path("runs") / "table1" / f"scale-{args.scale:g}"
@@ -50,7 +51,6 @@ def run(args) -> int:
                      across_per_class=args.across_per_class, workers=args.workers,
                      dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap)
     if args.estimate:
-        from ..table1_estimate import print_estimate
         print_estimate(rows, s, args.job_overhead, args.row_overhead)
         return 0
     if s.scale != 1:
@@ -59,7 +59,6 @@ def run(args) -> int:
         print(f"schedule changed: {s.iterations} Hyperband iterations instead of the configs'")
     command = "hyperplan " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] == ["table1"] else ""
     grid = run_grid(grid_rows, s, selected=rows, command=command)
-    from ..table1 import write_merged
     files = write_merged(grid)
     print(files["markdown"].read_text())
     print(f"written: {files['markdown']}, {files['csv']}")

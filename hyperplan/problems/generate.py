@@ -45,6 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..baseline import BASELINE
 from ..errors import UserError
 from ..ik import pose_error, solve_ik
 from ..job import PlanningJob
@@ -73,7 +74,6 @@ class Settings:
     check_time: float = 10.0
 
     def __post_init__(self):
-        from ..baseline import BASELINE
         if self.count < 1:
             raise UserError(f"expected at least 1, got {self.count}", field="--count")
         if not self.check_time > 0:
