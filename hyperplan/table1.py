@@ -245,7 +245,8 @@ def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> di
         cfg = load_config(row.config, scaled_overrides(row.config, s, row_dir / "optimize"))
         say(f"{row.key}: optimize {len(cfg.problems)} problem(s), {cfg.loss.name}, budgets "
             f"{cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}, {cfg.brackets} iterations), "
-            f"test budget {cfg.test_budget:g} s; scale {s.scale:g}")
+            f"test budget {cfg.test_budget if cfg.test_budget is not None else cfg.max_budget:g} s; "
+            f"scale {s.scale:g}")
         summary = run_optimization(cfg, say=say)
         if summary["best"] is None:
             raise UserError(f"{row.key}: no configuration finished at any budget", file=str(cfg.output))
