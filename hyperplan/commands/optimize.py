@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..baseline import compare_with_baseline, explain_comparison
+from ..baseline import compare_with_baseline, default_baseline, explain_comparison
 from ..config import load_config
 from ..errors import UserError
 from ..optimize import run_optimization
@@ -20,7 +20,8 @@ def register(sub) -> None:
                         "(overrides the config's executor)")
     p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
     p.add_argument("--no-baseline", action="store_true",
-                   help="skip re-evaluating the best configuration against default RRTConnect at the end")
+                   help="skip re-evaluating the best configuration against the baseline at the end "
+                        "(default RRTConnect; RRTstar for C_q)")
     p.set_defaults(func=run)
 
 
@@ -48,10 +49,12 @@ def run(args) -> int:
               f"{v['invalid_paths']} of {v['solutions']} solutions invalid (counted as unsolved)")
     if not args.no_baseline:
         cmp = compare_with_baseline(cfg, best["config"])
+        baseline = default_baseline(cfg.loss.name)["planner"]
         print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
         print(f"  best configuration: {cmp['best']:.4g}")
-        print(f"  default RRTConnect: {cmp['baseline']:.4g}")
+        print(f"  default {baseline}: {cmp['baseline']:.4g}")
         for line in explain_comparison(cmp["best"], cmp["baseline"], loss_name=cfg.loss.name,
-                                       min_budget=cfg.min_budget, max_budget=cfg.max_budget):
+                                       min_budget=cfg.min_budget, max_budget=cfg.max_budget,
+                                       baseline_name=baseline):
             print(f"  {line}")
     return 0
