@@ -1,4 +1,12 @@
-"""The paper's baseline: OMPL's RRTConnect with default parameters, as MoveIt configures it."""
+"""The baselines: what an optimized configuration is compared with, per loss.
+
+Speed losses (L_q, D_q): the paper's baseline, OMPL's RRTConnect with default
+parameters, as the Fetch's MoveIt configuration sets it. Convergence (C_q):
+RRTConnect is not asymptotically optimal, so it is no baseline for
+convergence; the paper names RRT* with default parameters as the natural
+choice (and prints N/A for it, as default RRT* left many problems unsolved
+in five minutes). ``evaluate --baseline`` picks another.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +17,13 @@ from .executors.local import LocalExecutor
 from .runner import Ask, Scored, planning_job, problem_ids, run_jobs
 
 BASELINE = {"planner": "RRTConnect"}
+#: the default baseline per loss name
+BASELINES = {"L_q": BASELINE, "D_q": BASELINE, "C_q": {"planner": "RRTstar"}}
+
+
+def default_baseline(loss_name: str) -> dict:
+    """The baseline configuration for a loss (a copy): RRTConnect for L_q/D_q, RRT* for C_q."""
+    return dict(BASELINES.get(loss_name, BASELINE))
 
 
 def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | None = None) -> dict[str, float]:
@@ -34,11 +49,11 @@ def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | N
 
 
 def compare_with_baseline(cfg: RunConfig, best_config: dict) -> dict[str, float]:
-    return evaluate_configs(cfg, {"best": dict(best_config), "baseline": dict(BASELINE)})
+    return evaluate_configs(cfg, {"best": dict(best_config), "baseline": default_baseline(cfg.loss.name)})
 
 
 def explain_comparison(best: float, baseline: float, *, loss_name: str, min_budget: float,
-                       max_budget: float) -> list[str]:
+                       max_budget: float, baseline_name: str = "RRTConnect") -> list[str]:
     """What the final re-evaluation means, in words: who won, and when the tuned one lost, why it may have.
 
     Losses are lower-is-better; ``inf`` means nothing finished. L_q and D_q are
@@ -47,16 +62,16 @@ def explain_comparison(best: float, baseline: float, *, loss_name: str, min_budg
     if not math.isfinite(best) and not math.isfinite(baseline):
         return ["neither configuration finished the re-evaluation"]
     if not math.isfinite(best):
-        return ["the tuned configuration LOSES: it did not finish the re-evaluation, default RRTConnect did"]
+        return [f"the tuned configuration LOSES: it did not finish the re-evaluation, default {baseline_name} did"]
     if best <= baseline:
         if best > 0 and math.isfinite(baseline):
             return [f"baseline / best = {baseline / best:.2f}: the tuned configuration wins"]
         return ["the tuned configuration wins"]
-    lines = [f"the tuned configuration LOSES to default RRTConnect: baseline / best = {baseline / best:.2f} "
+    lines = [f"the tuned configuration LOSES to default {baseline_name}: baseline / best = {baseline / best:.2f} "
              f"({best:.4g} against {baseline:.4g}, lower is better)"]
     why = []
     if loss_name in ("L_q", "D_q") and baseline < 0.1 * max_budget:
-        why.append(f"the problems may be too easy: default RRTConnect needs {baseline:.3g} s of the {max_budget:g} s "
+        why.append(f"the problems may be too easy: default {baseline_name} needs {baseline:.3g} s of the {max_budget:g} s "
                    f"budget, so planners barely differ and one re-evaluation is mostly noise; tune on harder problems")
     why.append(f"the budgets ({min_budget:g}..{max_budget:g} s) may be too small to separate planners: at the "
                f"small rungs every planner fails or every planner succeeds, and the optimizer learns little; "

@@ -5,13 +5,15 @@
     problems: [../scenes/problems/fetch_box.yaml, "../scenes/generated/fetch/box/*.yaml"]
     robot: ../robots/fetch.yaml        # optional: every problem must use this robot
     loss: {name: L_q, q: 0.7, l_max: 100}        # or just: L_q | D_q | C_q
-    budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}
+    budgets: {min: 0.5, max: 4.5, eta: 3}        # or {max: 729, iterations: 7, eta: 3}: HpBandSter's
+                                                 # n_iterations, min = max / eta^iterations (2021 code)
     optimizer: {name: bohb, seed: 0, brackets: 6}  # bohb | hyperband | random; BOHB settings too
                                        # warm_start: [../runs/box]  earlier runs seed BOHB's model
     space: spaces/speed.yaml           # a file (relative to this one or to configs/) or inline mapping
     engine: auto                       # auto | python | native
     workers: 2                         # default: one per core
     output: ../runs/quickstart         # where the SQLite store and reports go
+    test_budget: 120                   # optional: evaluate's t per problem (default: the max budget)
     representation: mesh               # mesh | octomap
     collision: mesh                    # the robot: mesh (exact) | spheres (native engine)
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
@@ -45,13 +47,14 @@ from .errors import UserError
 from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .planner_names import check_planner_names
+from .optimizers.hyperband import from_iterations_budgets
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR
 from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "collision", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor", "validate_paths"}
+              "simplify_time", "segment_fraction", "executor", "validate_paths", "test_budget"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
@@ -94,6 +97,7 @@ class RunConfig:
     robot: str | None = None
     collision: str = "mesh"
     warm_start: list[str] = field(default_factory=list)
+    test_budget: float | None = None
     executor: str = "local"
     scheduler: str | None = None
     #: re-validation factor (times finer than the motion validator), None when off
@@ -185,11 +189,12 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     bf.reject_unknown({"min", "max", "eta", "iterations"})
     eta = bf.number("eta", default=3, integer=True, low=2)
     max_budget = float(bf.number("max", low=0, strict_low=True))
+    iterations = None
     if bf.has("iterations"):
         if bf.has("min"):
             raise bf.error("iterations", "give min or iterations, not both")
-        iterations = bf.number("iterations", integer=True, low=0)
-        min_budget = max_budget / eta ** iterations
+        min_budget, iterations = from_iterations_budgets(
+            max_budget, int(bf.number("iterations", integer=True, low=1)), int(eta))
     else:
         min_budget = float(bf.number("min", default=max_budget, low=0, strict_low=True))
     if min_budget > max_budget:
@@ -199,7 +204,8 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", *BOHB_FIELDS})
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
-    brackets = of.number("brackets", default=None, integer=True, low=1)
+    # budgets.iterations is also the number of Hyperband iterations, unless brackets says otherwise
+    brackets = of.number("brackets", default=iterations, integer=True, low=1)
     n_configs = of.number("n_configs", default=None, integer=True, low=1)
     bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
     if bohb and optimizer != "bohb":
@@ -238,7 +244,12 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
         robot=robot, collision=collision, warm_start=warm_start, executor=executor, scheduler=scheduler,
-        validate_paths=validate, space_file=space_file)
+        validate_paths=validate, space_file=space_file,
+        test_budget=_optional_float(f.number("test_budget", default=None, low=0, strict_low=True)))
+
+
+def _optional_float(value) -> float | None:
+    return None if value is None else float(value)
 
 
 def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
@@ -269,6 +280,8 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         out["robot"] = str(cfg.robot)
     if cfg.validate_paths is not None:
         out["validate_paths"] = {"factor": cfg.validate_paths}
+    if cfg.test_budget is not None:
+        out["test_budget"] = cfg.test_budget
     out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
     return out
 

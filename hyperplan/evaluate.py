@@ -1,7 +1,11 @@
 """``hyperplan evaluate``: the paper's Table I row for an optimized configuration.
 
-The optimized configuration and the baseline (OMPL's default RRTConnect) are
-evaluated at the test budget on the training problems, their octomap version,
+The optimized configuration and the baseline (default
+:func:`~hyperplan.baseline.default_baseline`: OMPL's default RRTConnect for
+L_q and D_q, default RRT* for C_q) are evaluated at the test budget ``t``
+(the time per problem of every test job; default: the run config's
+``test_budget``, else its largest budget; the 2021 code tested at 120 s for
+speed, 300 s for convergence) on the training problems, their octomap version,
 and optionally the rest of the class and the other classes (one column each,
 :data:`~hyperplan.tables.COLUMNS`). Each (configuration, representation,
 problem) is one job, committed to ``<run>/evaluate/hyperplan.sqlite`` as it
@@ -17,7 +21,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Callable
 
-from .baseline import BASELINE
+from .baseline import default_baseline
 from .config import RunConfig
 from .config_file import config_hash
 from .engines.describe import resolve_engine
@@ -25,7 +29,7 @@ from .errors import UserError
 from .executors.base import Executor
 from .fsio import writable_dir
 from .problem import load_problem
-from .problem_sets import across_class_problems, within_class_problems
+from .problem_sets import across_class_problems, first_per_class, within_class_problems
 from .progress import LiveProgress
 from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
 from .status import Status
@@ -82,13 +86,16 @@ def _default_label(cfg: RunConfig) -> str:
 
 def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = None,
              within_class: bool = False, across_classes: bool = False,
-             generated_root: str | Path | None = None, octomap: bool = True,
+             generated_root: str | Path | None = None, across_per_class: int | None = None,
+             octomap: bool = True,
              baseline: dict[str, Any] | None = None, store_dir: str | Path | None = None,
              na_threshold: float = NA_THRESHOLD, label: str | None = None, force_new: bool = False,
              executor: Executor | None = None, say: Callable[[str], None] = print,
              max_jobs: int | None = None) -> Evaluation:
     """Evaluate ``config`` and the baseline on the Table I sets; resumable (see the module doc)."""
-    budget = float(budget if budget is not None else cfg.max_budget)
+    if budget is None:
+        budget = cfg.test_budget if cfg.test_budget is not None else cfg.max_budget
+    budget = float(budget)
     if not (budget > 0) or not math.isfinite(budget):
         raise UserError(f"--budget: expected a positive number of seconds, got {budget!r}")
     if not (na_threshold > 0):
@@ -99,6 +106,8 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
     sets = {"training": training}
     sets["within"] = within_class_problems(cfg) if within_class else []
     sets["across"] = across_class_problems(cfg, generated_root) if across_classes else []
+    if across_per_class is not None:
+        sets["across"] = first_per_class(sets["across"], across_per_class)
     wanted = {"within": within_class, "across": across_classes}
     columns = []
     for title, name, rep, pset in COLUMNS:
@@ -107,7 +116,7 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
         if pset in wanted and not wanted[pset]:
             continue
         columns.append(Column(title, name, rep, pset, list(sets[pset])))
-    configs = {"optimized": dict(config), "baseline": dict(baseline or BASELINE)}
+    configs = {"optimized": dict(config), "baseline": dict(baseline or default_baseline(cfg.loss.name))}
     jobs = plan_jobs(cfg, configs, columns, budget)
 
     store_dir = Path(store_dir) if store_dir is not None else Path(cfg.output) / EVAL_DIR
@@ -130,7 +139,7 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
         ran = _run_jobs(cfg, store, todo, budget, executor, say)
         evaluation = Evaluation(label or _default_label(cfg), dict(config), budget, cfg.loss.name,
                                 columns, float(na_threshold), store_dir, cfg.engine, collision=cfg.collision,
-                                jobs_run=ran, jobs_reused=reused)
+                                jobs_run=ran, jobs_reused=reused, baseline=dict(configs["baseline"]))
         _fill_columns(cfg, store, evaluation, configs)
     finally:
         store.close()

@@ -54,6 +54,7 @@ class Evaluation:
     wall_time: float = 0.0
     jobs_run: int = 0
     jobs_reused: int = 0
+    baseline: dict[str, Any] = field(default_factory=dict)
 
     def values(self) -> dict[str, float | None]:
         return {c.title: c.loss for c in self.columns}
@@ -90,7 +91,9 @@ def markdown_table(evaluations: list[Evaluation]) -> str:
 def notes(ev: Evaluation) -> list[str]:
     out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem, {ev.engine} engine"
            f"{', robot as spheres' if ev.collision == 'spheres' else ''}; losses over {ev.na_threshold:g} "
-           "(or with a failed job) print as N/A; – = not evaluated."]
+           "(or with a failed job) print as N/A; – = not evaluated; baseline: "
+           f"{describe_config(ev.baseline) if ev.baseline else '?'}"
+           f"{'' if len(ev.baseline) > 1 else ' (default parameters)'}."]
     for c in ev.columns:
         bits = [f"{len(c.problems)} problem(s)"]
         if c.invalid:
@@ -117,7 +120,7 @@ def write_tables(evaluations: list[Evaluation], out_dir: str | Path, stem: str =
         w.writerows(table_rows(evaluations))
     raw = out_dir / f"{stem}.json"
     raw.write_text(json.dumps([{
-        "label": ev.label, "config": ev.config, "budget": ev.budget, "loss": ev.loss_name, "engine": ev.engine,
+        "label": ev.label, "config": ev.config, "baseline": ev.baseline, "budget": ev.budget, "loss": ev.loss_name, "engine": ev.engine,
         "na_threshold": ev.na_threshold,
         "columns": {c.title: {"loss": c.loss if c.loss is None or math.isfinite(c.loss) else "inf",
                               "configuration": c.config_name, "representation": c.representation,
