@@ -32,7 +32,8 @@ from .base import Outcome
 STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
 START_ATTEMPTS = 3     # a worker that fails to start is tried this often, then the job is CRASHED/MEMOUT
 _EOF = {"type": "eof"}
-_MEMOUT_MARKERS = ("MemoryError", "std::bad_alloc", "out of memory", "Cannot allocate memory")
+_MEMOUT_MARKERS = ("MemoryError", "std::bad_alloc", "out of memory", "Cannot allocate memory",
+                   "failed to map segment")  # the last: a shared library that no longer fits the address-space limit
 
 
 class StartFailure(Exception):

@@ -100,7 +100,7 @@ def _planner_processes() -> list:
 
 def test_a_planner_process_killed_mid_job_is_a_crashed_outcome(make):
     ex = make()
-    future = ex.submit(job("long", budget=30.0))   # re-plans until the 30 s are used
+    future = ex.submit(job("long", budget=30.0, max_runs=10**6))   # re-plans until the 30 s are used
     time.sleep(12.0)   # started (a few seconds at most) and planning
     assert not future.done()
     for p in _planner_processes():   # the one running the job among them
