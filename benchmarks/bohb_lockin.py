@@ -34,7 +34,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from hyperplan.optimizers import BOHB  # noqa: E402
-from optsuite.drivers import HPBANDSTER_LIKE, trace  # noqa: E402
+from optsuite.drivers import HPBANDSTER_LIKE, drive, trace  # noqa: E402
 from optsuite.problems import make_synthetic  # noqa: E402
 
 VARIANTS = {
@@ -90,13 +90,7 @@ def main(argv=None) -> int:
             for seed in range(args.seeds):
                 problem = make_synthetic(problem_name, seed)
                 opt = Probe(problem.space, min_budget=1, max_budget=27, eta=3, n_iterations=12, seed=seed, **kw)
-                rng = np.random.default_rng([seed, 99])
-                evals = []
-                while not opt.finished:
-                    job = opt.ask()
-                    status, loss, cost = problem.evaluate(job.config, job.budget, rng)
-                    opt.tell(job.id, loss, status)
-                    evals.append((dict(job.config), job.budget, status, loss, cost))
+                evals = drive(opt, problem, seed)
                 regrets.append(trace(evals, problem)[-1][1])
                 locked.append(opt.incumbent().job.config["planner"] != problem.planners[problem.best])
                 fits += opt.fits

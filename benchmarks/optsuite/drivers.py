@@ -40,6 +40,13 @@ def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | 
             kw["warm_start"] = warm_start
         opt = BOHB(space, seed=seed, n_iterations=settings["iterations"],
                    **{k: settings[k] for k in ("min_budget", "max_budget", "eta")}, **kw)
+    return drive(opt, problem, seed)
+
+
+def drive(opt, problem, seed: int) -> list[tuple]:
+    """Ask/tell ``opt`` on ``problem`` until it is finished: (config, budget, status, loss, cost) per evaluation.
+
+    The problem's noise comes from a generator of its own per seed, the same for every optimizer."""
     rng = np.random.default_rng([seed, 99])
     out = []
     while not opt.finished:

@@ -31,6 +31,8 @@ import warnings
 import numpy as np
 
 from hyperplan.optimizers import Hyperband
+
+from .drivers import drive
 from hyperplan.space import Bool, Categorical, Float, Int
 
 _MODULES = {"hpbandster": "hpbandster", "optuna": "optuna", "smac": "smac"}
@@ -153,14 +155,7 @@ def run_hpbandster(problem, seed, settings):
         cg = CG(cs)
         opt = _HpBandSterHyperband(problem.space, cg, seed=seed, n_iterations=settings["iterations"],
                                    **{k: settings[k] for k in ("min_budget", "max_budget", "eta")})
-        rng = np.random.default_rng([seed, 99])
-        out = []
-        while not opt.finished:
-            job = opt.ask()
-            status, loss, cost = problem.evaluate(job.config, job.budget, rng)
-            opt.tell(job.id, loss, status)
-            out.append((dict(job.config), job.budget, status, loss, cost))
-    return out
+        return drive(opt, problem, seed)
 
 
 # ----------------------------------------------------------------------------- Optuna
