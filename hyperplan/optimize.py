@@ -137,9 +137,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
     rerun = list(opt.pending_jobs())
     if events:
         say(f"resuming {cfg.output}: {finished_before} evaluations done, {len(rerun)} to run again")
-    schedule = getattr(opt, "schedule", None)
-    work = sum(b.cost for b in schedule) if schedule and hasattr(schedule[0], "cost") else None
-    progress = Progress(opt.total_jobs, done=finished_before, work=work,
+    progress = Progress(opt.total_jobs, done=finished_before, work=opt.total_budget,
                         work_done=sum(r["budget"] for r in store.results(include_records=False)))
 
     def next_ask() -> Ask | None:

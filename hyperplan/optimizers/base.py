@@ -171,6 +171,11 @@ class Optimizer(ABC):
         """How many jobs this optimizer issues in all (None: not fixed in advance)."""
         return None
 
+    @property
+    def total_budget(self) -> float | None:
+        """The budget of every job it issues, summed (None: not known in advance)."""
+        return None
+
     def pending_jobs(self) -> list[Job]:
         """Jobs asked and not yet told, in the order they were asked."""
         return list(self._state.pending.values())
