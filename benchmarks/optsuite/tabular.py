@@ -63,8 +63,9 @@ def _records(problem: str, runs, d_cut: float, cut=None) -> list[RunRecord]:
     return out
 
 
-def derive(runs: list, budget: float) -> list:
-    """The recorded runs (in order) as a speed-mode session of ``budget`` seconds."""
+def _session(runs, budget: float, cut_time) -> list:
+    """Runs taken in order until ``budget`` seconds are used; the run that does not fit (or fails)
+    ends the session, charged ``cut_time(t, left)`` seconds."""
     out, used = [], 0.0
     for status, t, d in runs:
         left = budget - used
@@ -74,27 +75,20 @@ def derive(runs: list, budget: float) -> list:
             out.append([status, t, d])
             used += t
             continue
-        out.append([status if status != EXACT else "derived-cut", min(t, left), d])
+        out.append([status if status != EXACT else "derived-cut", cut_time(t, left), d])
         break
     return out
+
+
+def derive(runs: list, budget: float) -> list:
+    """The recorded runs (in order) as a speed-mode session of ``budget`` seconds."""
+    return _session(runs, budget, min)
 
 
 def resample(runs: list, budget: float, rng: np.random.Generator, max_runs: int = 1000) -> list:
     """A speed-mode session of ``budget`` seconds drawn from ``runs`` with replacement."""
-    out, used = [], 0.0
     idx = rng.integers(len(runs), size=max_runs)
-    for k in idx:
-        status, t, d = runs[k]
-        left = budget - used
-        if left <= 1e-3:
-            break
-        if status == EXACT and t <= left:
-            out.append([status, t, d])
-            used += t
-            continue
-        out.append([status if status != EXACT else "derived-cut", left, d])
-        break
-    return out
+    return _session((runs[k] for k in idx), budget, lambda t, left: left)
 
 
 class Tabular:
