@@ -50,14 +50,19 @@ def _fake_python(tmp_path: Path, version: tuple[int, int, int]) -> Path:
     return fake
 
 
-def test_old_python_is_one_clear_line(tmp_path, clone):
-    fake = _fake_python(tmp_path, (3, 9, 18))
+def _refusal(clone: Path, python: Path) -> str:
+    """setup.sh run with ``PYTHON=python``: it must exit 1 with exactly one line, which is returned."""
     proc = subprocess.run(["bash", str(clone / "setup.sh")], cwd=clone, capture_output=True, text=True,
-                          env={**os.environ, "PYTHON": str(fake)}, timeout=60)
+                          env={**os.environ, "PYTHON": str(python)}, timeout=60)
     assert proc.returncode == 1
     lines = _lines(proc)
     assert len(lines) == 1, proc.stderr
-    assert "Python 3.11 or newer is needed" in lines[0] and "3.9.18" in lines[0]
+    return lines[0]
+
+
+def test_old_python_is_one_clear_line(tmp_path, clone):
+    line = _refusal(clone, _fake_python(tmp_path, (3, 9, 18)))
+    assert "Python 3.11 or newer is needed" in line and "3.9.18" in line
     assert not (clone / ".venv").exists()
 
 
@@ -65,12 +70,8 @@ def test_externally_managed_python_is_refused(clone):
     system = Path("/usr/bin/python3")
     if not system.exists() or not glob.glob("/usr/lib/python3*/EXTERNALLY-MANAGED"):
         pytest.skip("no externally managed system python here (/usr/bin/python3 with EXTERNALLY-MANAGED)")
-    proc = subprocess.run(["bash", str(clone / "setup.sh")], cwd=clone, capture_output=True, text=True,
-                          env={**os.environ, "PYTHON": str(system)}, timeout=60)
-    assert proc.returncode == 1
-    lines = _lines(proc)
-    assert len(lines) == 1, proc.stderr
-    assert "externally managed (PEP 668)" in lines[0] and "unset PYTHON" in lines[0]
+    line = _refusal(clone, system)
+    assert "externally managed (PEP 668)" in line and "unset PYTHON" in line
 
 
 def test_native_libraries_without_a_compiler_is_one_clear_line(tmp_path, clone):
