@@ -263,7 +263,7 @@ def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> di
         columns[{"baseline, octomap": "baseline_octomap", "within class": "within_class",
                  "across classes": "across_classes"}.get(c.title, c.title)] = {
             "loss": c.loss if c.loss is None or math.isfinite(c.loss) else "inf",
-            "problems": len(c.problems), "failed": c.failed, "missing": c.missing}
+            "problems": len(c.problems), "failed": c.failed, "missing": c.missing, "invalid": list(c.invalid)}
     result = {
         "key": row.key, "settings": s.key(), "config_text": row.config.read_text(),
         "configuration": best, "description": describe_config(best), "baseline": ev.baseline,
@@ -313,6 +313,26 @@ def _ours(result: dict | None, column: str) -> float | None:
         return None
     v = result["columns"].get(column, {}).get("loss")
     return math.inf if v == "inf" else v
+
+
+def _invalid(result: dict | None, column: str, out: Path) -> list[str]:
+    """Problems of a column whose start or goal is in collision in its representation.
+
+    Rows written before ``row.json`` kept this are read from the row's own
+    evaluation table (``<out>/<key>/evaluate/table1.json``)."""
+    if result is None:
+        return []
+    col = result["columns"].get(column, {})
+    if "invalid" in col:
+        return list(col["invalid"])
+    path = out / result["key"] / "evaluate" / "table1.json"
+    if not path.is_file():
+        return []
+    title = TITLES[column]
+    for ev in json.loads(path.read_text()):
+        if title in ev.get("columns", {}):
+            return list(ev["columns"][title].get("invalid_start_or_goal", []))
+    return []
 
 
 def _paper(row: Row, column: str) -> float | None:
@@ -401,7 +421,9 @@ def merged_rows(grid: GridRun) -> list[dict]:
         threshold = r["na_threshold"] if r else 600.0
         ours = {c: _ours(r, c) for c in COLUMNS}
         paper = {c: _paper(row, c) for c in COLUMNS}
+        invalid = {c: _invalid(r, c, grid.settings.out) for c in COLUMNS}
         out.append({"row": row, "result": r, "ours": ours, "paper": paper, "threshold": threshold,
+                    "invalid": invalid,
                     "ratio": (_ratio(ours["baseline"], ours["optimized"], threshold),
                               _ratio(paper["baseline"], paper["optimized"])),
                     "agreement": agreement(row, r, threshold)})
@@ -418,7 +440,9 @@ def markdown(grid: GridRun) -> str:
                  f"{r['description'] if r else '(not run)'}; *{row.paper_configuration}*"]
         group = row.group
         for c in COLUMNS:
-            cells.append(f"{_fmt(m['ours'][c], t)} ({'n.r.' if c in row.not_reported else _fmt(m['paper'][c])})")
+            mark = f"†{len(m['invalid'][c])}" if m["invalid"][c] else ""
+            cells.append(f"{_fmt(m['ours'][c], t)}{mark} "
+                         f"({'n.r.' if c in row.not_reported else _fmt(m['paper'][c])})")
         cells.append(f"{m['ratio'][0]} ({m['ratio'][1]})")
         cells += [_agree_cell(*m["agreement"][k]) for k in
                   ("optimized < baseline", "planner family", "octomap", "other classes")]
@@ -432,6 +456,11 @@ def notes(grid: GridRun) -> list[str]:
     out = ["Each cell: ours (the paper's). N/A: a loss over 600 or a failed/timed-out test job, as in "
            "the paper; n.r.: not reported by the paper; –: not run or cannot tell. Agreement columns: "
            "verdict (ours / paper); see `hyperplan.table1.agreement` for the four questions."]
+    marked = [(m["row"].key, c, v) for m in merged_rows(grid) for c, v in m["invalid"].items() if v]
+    if marked:
+        out.append("†k: k of the column's problems have a start or goal in collision in that representation "
+                   "(no run of any planner can succeed there; they count as unsolved, for both configurations "
+                   "alike): " + "; ".join(f"{key} {TITLES[c]}: {', '.join(v)}" for key, c, v in marked) + ".")
     if s.scale != 1:
         out.append(f"SCALED RUN: every budget (training and test) is the paper's times {s.scale:g}; "
                    "these are not the paper's budgets and the values are not comparable in absolute terms.")
@@ -462,7 +491,7 @@ CSV_HEADER = (["key", "robot", "loss", "problem class", "configuration", "paper 
               + ["baseline/optimized", "paper baseline/optimized"]
               + [f"{k} {w}" for k in ("optimized<baseline", "planner family", "octomap", "other classes")
                  for w in ("ours", "paper", "agrees")]
-              + ["scale", "test budget", "wall seconds"])
+              + ["scale", "test budget", "wall seconds", "start or goal in collision"])
 
 
 def csv_rows(grid: GridRun) -> list[list[Any]]:
@@ -476,7 +505,8 @@ def csv_rows(grid: GridRun) -> list[list[Any]]:
         vals += list(m["ratio"])
         for k in ("optimized < baseline", "planner family", "octomap", "other classes"):
             vals += [_yes(x) for x in m["agreement"][k]]
-        vals += [grid.settings.scale, r["budgets"]["test"] if r else "", r["wall_seconds"] if r else ""]
+        vals += [grid.settings.scale, r["budgets"]["test"] if r else "", r["wall_seconds"] if r else "",
+                 "; ".join(f"{c}: {' '.join(v)}" for c, v in m["invalid"].items() if v)]
         rows.append(vals)
     return rows
 

@@ -14,7 +14,7 @@ import pytest
 from hyperplan.cli import main
 from hyperplan.config import load_config
 from hyperplan.errors import UserError
-from hyperplan.table1 import (GridRun, GridSettings, agreement, load_grid, markdown, planner_family,
+from hyperplan.table1 import (GridRun, GridSettings, agreement, load_grid, markdown, notes, planner_family,
                               run_grid, scaled_overrides, select_rows)
 from tests.conftest import ROOT
 
@@ -116,6 +116,26 @@ def test_merged_markdown_layout(tmp_path):
     assert "(not run)" in md[3] and md[3].startswith("|  | Shelf")
     assert any(line.startswith("| **BAXTER, L_q**") for line in md)
     assert "n.r." in md[-1]                                 # the convergence row's across classes
+
+
+def test_problems_with_a_start_or_goal_in_collision_are_marked(tmp_path):
+    rows = load_grid(PAPER)
+    stored = _result("BKPIECE1", [0.1, 0.25, 33.8, 33.9, 0.1, 5.0])
+    stored["columns"]["octomap"]["invalid"] = ["fetch-box-0001"]
+    # a row written before row.json kept the list: read from the row's own evaluation table
+    older = _result("RRTConnect", [0.1, 0.2, 0.3, 0.4, 0.1, 0.2], key="fetch-L_q-shelf")
+    (tmp_path / "fetch-L_q-shelf" / "evaluate").mkdir(parents=True)
+    (tmp_path / "fetch-L_q-shelf" / "evaluate" / "table1.json").write_text(json.dumps(
+        [{"columns": {"baseline, octomap": {"invalid_start_or_goal": ["fetch-shelf-0002"]}}}]))
+    grid = GridRun(rows, GridSettings(out=tmp_path, scale=0.5),
+                   results={"fetch-L_q-box": stored, "fetch-L_q-shelf": older})
+    md = markdown(grid).splitlines()
+    box = [c.strip() for c in md[2].split("|")]
+    assert box[6:8] == ["33.80†1 (0.30)", "33.90 (1.51)"]
+    shelf = [c.strip() for c in md[3].split("|")]
+    assert shelf[6:8] == ["0.30 (43.03)", "0.40†1 (282.70)"]
+    note = next(n for n in notes(grid) if n.startswith("†k"))
+    assert "fetch-L_q-box octomap: fetch-box-0001" in note and "fetch-L_q-shelf baseline, octomap: fetch-shelf-0002" in note
 
 
 TINY = """
