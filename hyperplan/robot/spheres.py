@@ -29,6 +29,19 @@ not only its vertices, is inside the spheres by at least :data:`MARGIN`.
 FCL's mesh tests are surface tests, so this is what conservativeness against
 them needs. A sphere geometry is taken as it is (plus the margin).
 
+How tight (:func:`fit_bounded`): where a geometry is a closed solid (every
+collision mesh of the shipped robots is), each fitted sphere is centred
+inside it with radius ``depth + REACH``, ``depth`` being the centre's
+distance to the surface. Any point of such a ball lies within
+:data:`REACH` of the solid (the segment from the centre to a point outside
+crosses the surface at least ``depth`` from the centre), so the model is
+never more than :data:`REACH` fatter than the meshes. The spheres are
+picked greedily from candidates (points moved inward from faces and
+vertices by doubling depths, and an interior grid) by how many still
+uncovered triangles they hold. What no candidate can hold (and geometry
+that is not a closed solid) goes to :func:`fit_spheres`, which encloses
+triangle clusters and bounds only its count of spheres.
+
 Fitted spheres are cached in ``$HYPERPLAN_CACHE/spheres`` (default
 ``~/.cache/hyperplan/spheres``), keyed by a hash of the link's geometry
 (mesh vertices and faces, primitive sizes, origins), the spheres it
@@ -38,20 +51,26 @@ augments and the fitting parameters.
 from __future__ import annotations
 
 import hashlib
+import heapq
 import os
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ..errors import UserError
 from .links import LinkGeometry, link_geometries
 
 #: how far (m) inside a sphere every surface point of a link lies
 MARGIN = 0.001
-#: triangles longer than this (m) are split before fitting
-EDGE = 0.02
+#: triangles longer than this (m) are split before fitting (small enough for spheres of REACH near a face)
+EDGE = 0.01
+#: the most (m) any fitted sphere reaches past a closed solid's surface, MARGIN included
+REACH = 0.006
+#: interior grid of candidate centres, points per axis of the solid's box
+GRID = 10
 #: sides of the prism that stands in for a cylinder
 CYLINDER_SECTIONS = 64
 #: fitting stops splitting once no sphere sticks out more than this (m) past its points ...
@@ -59,7 +78,7 @@ TOLERANCE = 0.008
 #: ... or the link has this many spheres
 MAX_SPHERES = 32
 SOURCES = ("auto", "shipped", "fitted", "augmented")
-_FIT_VERSION = 5
+_FIT_VERSION = 6
 
 
 @dataclass(frozen=True, eq=False)
@@ -273,6 +292,124 @@ def fit_spheres(tri: np.ndarray, inset: float, tolerance: float = TOLERANCE,
     return centres, radii
 
 
+def solid_of(geometry: LinkGeometry):
+    """The geometry as a trimesh in the link frame (a cylinder as the prism :func:`link_triangles` uses)."""
+    import trimesh
+    shape = geometry.shape
+    if shape.kind == "mesh":
+        mesh = trimesh.Trimesh(np.asarray(shape.vertices, dtype=float), np.asarray(shape.faces, dtype=np.int64))
+    elif shape.kind == "cylinder":
+        r, length = shape.size
+        mesh = trimesh.creation.cylinder(radius=r, height=length, sections=CYLINDER_SECTIONS)
+    else:
+        mesh = shape.to_trimesh()
+    mesh.apply_transform(geometry.origin)
+    return mesh
+
+
+def _candidates(solid, tri: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate centres inside the solid and their distances to its surface.
+
+    Surface points (the triangles' centroids thinned to one per ``reach``
+    cell, and the solid's vertices) moved inward along their normals by
+    doubling depths from ``reach / 2``, and an interior grid."""
+    import trimesh
+    normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+    cells = np.floor(tri.mean(axis=1) / reach).astype(np.int64)
+    _, first = np.unique(cells, axis=0, return_index=True)
+    points = np.vstack([tri.mean(axis=1)[first], solid.vertices])
+    normals = np.vstack([normals[first], solid.vertex_normals])
+    half = 0.5 * float(solid.extents.max())
+    depths = reach * 2.0 ** np.arange(-1, 16)
+    depths = depths[depths < half]
+    centres = [(points[None] - depths[:, None, None] * normals[None]).reshape(-1, 3)]
+    lo, hi = solid.bounds
+    axes = [np.linspace(lo[i], hi[i], GRID + 2)[1:-1] for i in range(3)]
+    centres.append(np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3))
+    centres = np.vstack(centres)
+    centres = centres[solid.contains(centres)]
+    if len(centres) == 0:
+        return centres, np.zeros(0)
+    _, depth, _ = trimesh.proximity.closest_point(solid, centres)
+    return centres, np.asarray(depth, dtype=float)
+
+
+def _greedy_cover(tri: np.ndarray, centres: np.ndarray, radii: np.ndarray, inset: float,
+                  left: np.ndarray) -> list[int]:
+    """Indices of balls that hold the ``left`` triangles, most newly held first (lazy greedy set cover);
+    clears ``left`` for every triangle held."""
+    idx = np.flatnonzero(left)
+    sub = tri[idx]
+    mid = sub.mean(axis=1)
+    spread = float(np.linalg.norm(sub - mid[:, None], axis=2).max()) if len(sub) else 0.0
+    near = cKDTree(mid).query_ball_point(centres, np.maximum(radii - inset, 0.0) + spread)
+    holds = []
+    for c, r, cand in zip(centres, radii, near):
+        cand = np.asarray(cand, dtype=np.int64)
+        if len(cand):
+            far = np.linalg.norm(sub[cand] - c, axis=2).max(axis=1)
+            cand = cand[far <= r - inset]
+        holds.append(idx[cand])
+    heap = [(-len(h), k) for k, h in enumerate(holds) if len(h)]
+    heapq.heapify(heap)
+    chosen = []
+    while heap and left.any():
+        _, k = heapq.heappop(heap)
+        gain = int(left[holds[k]].sum())
+        if gain == 0:
+            continue
+        if heap and gain < -heap[0][0]:
+            heapq.heappush(heap, (-gain, k))   # a stale gain: re-rank it
+            continue
+        chosen.append(k)
+        left[holds[k]] = False
+    return chosen
+
+
+def fit_bounded(tri: np.ndarray, solid, inset: float, reach: float = REACH,
+                rounds: int = 4) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Spheres centred inside the closed ``solid`` that hold the triangles ``tri`` (F, 3, 3), corners at
+    least ``inset`` inside; and the mask of triangles none holds.
+
+    Radius = depth + ``reach`` (so no ball reaches more than ``reach`` past
+    the solid), candidates from :func:`_candidates`, picked by
+    :func:`_greedy_cover`. Triangles no such ball holds (at sharp corners
+    finer than ``reach``) are tried again with the reach doubled, up to
+    ``rounds`` times.
+    """
+    tri = np.asarray(tri, dtype=float).reshape(-1, 3, 3)
+    left = np.ones(len(tri), dtype=bool)
+    if len(tri) == 0:
+        return np.zeros((0, 3)), np.zeros(0), left
+    centres, depth = _candidates(solid, tri, reach)
+    out_c, out_r = [np.zeros((0, 3))], [np.zeros(0)]
+    for k in range(rounds):
+        if not left.any() or len(centres) == 0:
+            break
+        radii = depth + reach * 2 ** k
+        chosen = _greedy_cover(tri, centres, radii, inset, left)
+        out_c.append(centres[chosen])
+        out_r.append(radii[chosen])
+    return np.vstack(out_c), np.concatenate(out_r), left
+
+
+def fit_geometry(tri: np.ndarray, geometry: LinkGeometry, inset: float,
+                 reach: float = REACH) -> tuple[np.ndarray, np.ndarray]:
+    """Spheres holding the triangles ``tri`` of one collision geometry: :func:`fit_bounded` where the
+    geometry is a closed solid, :func:`fit_spheres` for what that leaves (or for an open mesh)."""
+    if len(tri) == 0:
+        return np.zeros((0, 3)), np.zeros(0)
+    solid = solid_of(geometry)
+    if not solid.is_watertight:
+        return fit_spheres(tri, inset)
+    centres, radii, left = fit_bounded(tri, solid, inset, reach)
+    if left.any():
+        c, r = fit_spheres(tri[left], inset)
+        centres, radii = np.vstack([centres, c]), np.concatenate([radii, r])
+    return centres, radii
+
+
 # ---------------------------------------------------------------- the model
 def _cache_dir() -> Path:
     env = os.environ.get("HYPERPLAN_CACHE")
@@ -282,7 +419,7 @@ def _cache_dir() -> Path:
 
 def _geometry_key(geoms: list[LinkGeometry], base: LinkSpheres | None, margin: float) -> str:
     h = hashlib.sha256()
-    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES)).encode())
+    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES, REACH, GRID)).encode())
     for g in geoms:
         s = g.shape
         h.update(s.kind.encode())
@@ -313,19 +450,15 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
             pass  # a damaged cache entry is refitted and rewritten
     centres = [np.zeros((0, 3))] if base is None else [base.centres]
     radii = [np.zeros(0)] if base is None else [base.radii]
-    tris, inset = [], margin
+    given_c, given_r = np.vstack(centres), np.concatenate(radii)
     for g in geoms:
         if g.shape.kind == "sphere":
             centres.append(g.origin[:3, 3][None])
             radii.append(np.array([g.shape.size[0] + margin]))
-        else:
-            t, slack = link_triangles(g)
-            tris.append(t)
-            inset = max(inset, margin + slack)
-    if tris:
-        tri = np.concatenate(tris)
-        missing = tri[uncovered(tri, np.vstack(centres), np.concatenate(radii), inset)]
-        c, r = fit_spheres(missing, inset)
+            continue
+        tri, slack = link_triangles(g)
+        inset = margin + slack
+        c, r = fit_geometry(tri[uncovered(tri, given_c, given_r, inset)], g, inset, max(REACH, 2 * inset))
         centres.append(c)
         radii.append(r)
     out = LinkSpheres(link, np.vstack(centres), np.concatenate(radii))
