@@ -71,6 +71,8 @@ EDGE = 0.01
 REACH = 0.006
 #: interior grid of candidate centres, points per axis of the solid's box
 GRID = 10
+#: times a triangle no candidate holds is quartered and tried again
+ROUNDS = 3
 #: sides of the prism that stands in for a cylinder
 CYLINDER_SECTIONS = 64
 #: fitting stops splitting once no sphere sticks out more than this (m) past its points ...
@@ -163,6 +165,14 @@ def _subdivided(tri: np.ndarray, edge: float) -> np.ndarray:
         w = np.array([[(1 - (a + b) / n, a / n, b / n) for a, b in corners] for corners in ups + downs])
         out.append(np.einsum("skc,fcd->fskd", w, t).reshape(-1, 3, 3))
     return np.concatenate(out)
+
+
+def _quartered(tri: np.ndarray) -> np.ndarray:
+    """Each triangle (F, 3, 3) as its four similar quarters (cut at the edge midpoints)."""
+    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+    ab, bc, ca = (a + b) / 2, (b + c) / 2, (c + a) / 2
+    return np.stack([np.stack(q, axis=1) for q in ((a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca))],
+                    axis=1).reshape(-1, 3, 3)
 
 
 def link_triangles(geometry: LinkGeometry, edge: float = EDGE) -> tuple[np.ndarray, float]:
@@ -368,30 +378,50 @@ def _greedy_cover(tri: np.ndarray, centres: np.ndarray, radii: np.ndarray, inset
 
 
 def fit_bounded(tri: np.ndarray, solid, inset: float, reach: float = REACH,
-                rounds: int = 4) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Spheres centred inside the closed ``solid`` that hold the triangles ``tri`` (F, 3, 3), corners at
-    least ``inset`` inside; and the mask of triangles none holds.
+                rounds: int = ROUNDS) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Spheres centred inside the closed ``solid``, radius = depth + ``reach`` (so none reaches more
+    than ``reach`` past it), that hold the surface of the triangles ``tri`` (F, 3, 3) with
+    ``inset``; and the triangles they leave (finest subdivision).
 
-    Radius = depth + ``reach`` (so no ball reaches more than ``reach`` past
-    the solid), candidates from :func:`_candidates`, picked by
-    :func:`_greedy_cover`. Triangles no such ball holds (at sharp corners
-    finer than ``reach``) are tried again with the reach doubled, up to
-    ``rounds`` times.
+    Candidates come from :func:`_candidates` and are picked by
+    :func:`_greedy_cover`. A triangle no candidate holds (at a corner
+    sharper than ``reach`` allows for its size) is split in four and its
+    quarters tried again, up to ``rounds`` times: the surface is then held
+    piecewise (see :func:`uncovered_surface`).
     """
     tri = np.asarray(tri, dtype=float).reshape(-1, 3, 3)
-    left = np.ones(len(tri), dtype=bool)
-    if len(tri) == 0:
-        return np.zeros((0, 3)), np.zeros(0), left
-    centres, depth = _candidates(solid, tri, reach)
     out_c, out_r = [np.zeros((0, 3))], [np.zeros(0)]
-    for k in range(rounds):
-        if not left.any() or len(centres) == 0:
+    for k in range(rounds + 1):
+        if len(tri) == 0:
             break
-        radii = depth + reach * 2 ** k
+        if k > 0:
+            tri = _quartered(tri)
+            tri = tri[uncovered(tri, np.vstack(out_c), np.concatenate(out_r), inset)]
+            if len(tri) == 0:
+                break
+        centres, depth = _candidates(solid, tri, reach)
+        radii = depth + reach
+        left = np.ones(len(tri), dtype=bool)
         chosen = _greedy_cover(tri, centres, radii, inset, left)
         out_c.append(centres[chosen])
         out_r.append(radii[chosen])
-    return np.vstack(out_c), np.concatenate(out_r), left
+        tri = tri[left]
+    return np.vstack(out_c), np.concatenate(out_r), tri
+
+
+def uncovered_surface(tri: np.ndarray, centres: np.ndarray, radii: np.ndarray, inset: float,
+                      rounds: int = ROUNDS) -> np.ndarray:
+    """Mask of the triangles (F, 3, 3) whose surface the spheres do not hold ``inset`` inside:
+    a triangle is held when one sphere holds its corners, or, up to ``rounds`` levels down, when
+    each of its four quarters is held."""
+    tri = np.asarray(tri, dtype=float).reshape(-1, 3, 3)
+    out = uncovered(tri, centres, radii, inset)
+    if rounds == 0 or not out.any():
+        return out
+    idx = np.flatnonzero(out)
+    for i in idx:
+        out[i] = uncovered_surface(_quartered(tri[i:i + 1]), centres, radii, inset, rounds - 1).any()
+    return out
 
 
 def fit_geometry(tri: np.ndarray, geometry: LinkGeometry, inset: float,
@@ -404,8 +434,8 @@ def fit_geometry(tri: np.ndarray, geometry: LinkGeometry, inset: float,
     if not solid.is_watertight:
         return fit_spheres(tri, inset)
     centres, radii, left = fit_bounded(tri, solid, inset, reach)
-    if left.any():
-        c, r = fit_spheres(tri[left], inset)
+    if len(left):
+        c, r = fit_spheres(left, inset)
         centres, radii = np.vstack([centres, c]), np.concatenate([radii, r])
     return centres, radii
 
@@ -419,7 +449,7 @@ def _cache_dir() -> Path:
 
 def _geometry_key(geoms: list[LinkGeometry], base: LinkSpheres | None, margin: float) -> str:
     h = hashlib.sha256()
-    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES, REACH, GRID)).encode())
+    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES, REACH, GRID, ROUNDS)).encode())
     for g in geoms:
         s = g.shape
         h.update(s.kind.encode())

@@ -65,7 +65,7 @@ def all_triangles_covered(model: S.SphereModel, desc) -> int:
             missing += int(not (d <= 0).any())
             continue
         tri, slack = S.link_triangles(g)
-        missing += int(S.uncovered(tri, s.centres, s.radii, S.MARGIN + slack).sum())
+        missing += int(S.uncovered_surface(tri, s.centres, s.radii, S.MARGIN + slack).sum())
     return missing
 
 
@@ -78,6 +78,24 @@ def test_fit_covers_every_triangle_with_the_inset():
     assert not S.uncovered(tri, centres, radii, 0.002).any()
     # tight, not merely big: 5 mm smaller and some triangle is left out
     assert S.uncovered(tri, centres, radii - 0.005, 0.0).any()
+
+
+def test_bounded_fit_reaches_no_further_than_reach_past_a_closed_solid():
+    solid = trimesh.creation.box(extents=[0.3, 0.08, 0.05])          # sharp corners, flat faces
+    tri = S._subdivided(solid.triangles, S.EDGE)
+    centres, radii, left = S.fit_bounded(tri, solid, S.MARGIN, S.REACH)
+    assert len(left) == 0 and not S.uncovered_surface(tri, centres, radii, S.MARGIN).any()
+    # points on the union's surface: none farther than REACH from the box
+    rng = np.random.default_rng(0)
+    d = rng.normal(size=(len(radii), 200, 3))
+    pts = (centres[:, None] + radii[:, None, None] * d / np.linalg.norm(d, axis=2, keepdims=True)).reshape(-1, 3)
+    outside = np.maximum(np.abs(pts) - [0.15, 0.04, 0.025], 0.0)
+    assert np.linalg.norm(outside, axis=1).max() <= S.REACH + 1e-9
+    # and tight: the old cluster fit of the same triangles sticks out several times as far
+    c_old, r_old = S.fit_spheres(tri, S.MARGIN)
+    p_old = (c_old[:, None] + r_old[:, None, None] * d[: len(r_old)] /
+             np.linalg.norm(d[: len(r_old)], axis=2, keepdims=True)).reshape(-1, 3)
+    assert np.linalg.norm(np.maximum(np.abs(p_old) - [0.15, 0.04, 0.025], 0.0), axis=1).max() > 2 * S.REACH
 
 
 def test_subdivision_keeps_the_surface():
@@ -104,9 +122,14 @@ def test_unseen_robot_gets_fitted_conservative_spheres(stick, cache):
     pts = np.array([[0.04 * np.cos(t), 0.04 * np.sin(t), h] for t in a for h in z])
     d = (np.linalg.norm(pts[:, None] - upper.centres[None], axis=2) - upper.radii[None]).min(axis=1)
     assert d.max() <= -S.MARGIN + 1e-9
-    # few spheres, not far outside: the cylinder's spheres stay within a few cm of it
-    assert len(upper.radii) < S.MAX_SPHERES
-    assert upper.radii.max() < 0.1
+    # not far outside: no point of the cylinder's spheres is more than REACH from it
+    rng = np.random.default_rng(1)
+    u = rng.normal(size=(len(upper.radii), 100, 3))
+    p = (upper.centres[:, None] + upper.radii[:, None, None] * u / np.linalg.norm(u, axis=2, keepdims=True))
+    p = p.reshape(-1, 3) - [0.0, 0.0, 0.2]                                # the cylinder's frame
+    radial = np.maximum(np.linalg.norm(p[:, :2], axis=1) - 0.04, 0.0)
+    axial = np.maximum(np.abs(p[:, 2]) - 0.2, 0.0)
+    assert np.hypot(radial, axial).max() <= S.REACH + 1e-6
 
 
 def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path):
