@@ -68,7 +68,7 @@ MARGIN = 0.001
 #: triangles longer than this (m) are split before fitting (small enough for spheres of REACH near a face)
 EDGE = 0.01
 #: the most (m) any fitted sphere reaches past a closed solid's surface, MARGIN included
-REACH = 0.006
+REACH = 0.012
 #: interior grid of candidate centres, points per axis of the solid's box
 GRID = 10
 #: times a triangle no candidate holds is quartered and tried again
