@@ -1,10 +1,11 @@
-"""Helpers of the fault tests: the real CLI in a subprocess, a tiny real run, mounts."""
+"""Helpers of the fault tests: the real CLI in a subprocess, a tiny real run, mounts, a stand-in worker."""
 
 from __future__ import annotations
 
 import os
 import subprocess
 import sys
+import textwrap
 import time
 from pathlib import Path
 
@@ -124,3 +125,26 @@ def killpg(proc: subprocess.Popen) -> None:
     except ProcessLookupError:
         pass
     proc.wait()
+
+
+def fake_worker(after_record: str = "", record_extra: str = "{}") -> list[str]:
+    """The command of a stand-in worker process speaking the worker protocol.
+
+    It says ``ready``, then for each job: ``started``, one exact record
+    (its message also carrying the fields of the dict expression
+    ``record_extra``), runs the statements ``after_record`` (``job`` is the
+    job), and says ``done``."""
+    after = textwrap.indent(textwrap.dedent(after_record).strip(), " " * 4)
+    script = f"""import json, os, signal, sys, time
+print(json.dumps({{"type": "ready", "pid": os.getpid(), "engine": "fake"}}), flush=True)
+for line in sys.stdin:
+    job = json.loads(line)
+    print(json.dumps({{"type": "started", "id": job["id"]}}), flush=True)
+    rec = {{"problem": "p", "run": 0, "status": "exact", "time": 0.01, "length": 1.0,
+           "simplified_length": None, "duration": 1.0, "goal_distance": 0.0,
+           "cost_over_time": [], "checks": 3}}
+    print(json.dumps({{"type": "record", "id": job["id"], "record": rec, **({record_extra})}}), flush=True)
+{after}
+    print(json.dumps({{"type": "done", "id": job["id"], "timings": {{}}}}), flush=True)
+"""
+    return [sys.executable, "-c", script]

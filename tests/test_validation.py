@@ -21,6 +21,7 @@ from hyperplan.paths import SolutionPath, segment_durations
 from hyperplan.problem import load_problem
 from hyperplan.records import EXACT, INVALID_PATH
 from hyperplan.validation import PathValidator, densify, motion_resolution, other_checker
+from tests import faults
 
 ROOT = Path(__file__).resolve().parent.parent
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
@@ -223,24 +224,10 @@ def test_batched_fcl_checks_agree_with_one_at_a_time():
 
 def _validating_worker(seconds: float) -> list[str]:
     """A stand-in worker whose one run took ``seconds`` of re-validation, then 1.5 s more."""
-    import textwrap
-    script = textwrap.dedent(f"""
-        import json, os, sys, time
-        print(json.dumps({{"type": "ready", "pid": os.getpid(), "engine": "fake"}}), flush=True)
-        for line in sys.stdin:
-            job = json.loads(line)
-            print(json.dumps({{"type": "started", "id": job["id"]}}), flush=True)
-            rec = {{"problem": "p", "run": 0, "status": "exact", "time": 0.01, "length": 1.0,
-                   "simplified_length": None, "duration": 1.0, "goal_distance": 0.0,
-                   "cost_over_time": [], "checks": 3}}
-            v = {{"valid": True, "states": 10, "seconds": {seconds!r}, "checker": "fcl", "factor": 10.0,
-                 "segment": None, "fraction": None, "contact": None, "path": "raw"}}
-            print(json.dumps({{"type": "record", "id": job["id"], "record": rec, "validation": [v],
-                              "path": {{"raw": [[0.0], [1.0]]}}}}), flush=True)
-            time.sleep(1.5)
-            print(json.dumps({{"type": "done", "id": job["id"], "timings": {{}}}}), flush=True)
-    """)
-    return [sys.executable, "-c", script]
+    validation = {"valid": True, "states": 10, "seconds": seconds, "checker": "fcl", "factor": 10.0,
+                  "segment": None, "fraction": None, "contact": None, "path": "raw"}
+    return faults.fake_worker("time.sleep(1.5)",
+                              record_extra=repr({"validation": [validation], "path": {"raw": [[0.0], [1.0]]}}))
 
 
 @pytest.mark.parametrize("seconds, status", [(3.0, Status.SUCCESS), (0.0, Status.TIMEOUT)])

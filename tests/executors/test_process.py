@@ -1,42 +1,28 @@
 """Worker processes: real jobs, and injected hangs, crashes and memory exhaustion."""
 
-import json
-import sys
-import textwrap
 import time
 
-import pytest
 
 from hyperplan.executors.process import WorkerProcess
 from hyperplan.job import PlanningJob
 from hyperplan.status import Status
+from tests import faults
 from tests.conftest import ROOT
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
 
 
 def fake_worker(behaviour: str) -> list[str]:
-    """A stand-in worker speaking the protocol, that misbehaves on its first job."""
-    script = textwrap.dedent(f"""
-        import json, os, signal, sys, time
-        print(json.dumps({{"type": "ready", "pid": os.getpid(), "engine": "fake"}}), flush=True)
-        for line in sys.stdin:
-            job = json.loads(line)
-            print(json.dumps({{"type": "started", "id": job["id"]}}), flush=True)
-            rec = {{"problem": "p", "run": 0, "status": "exact", "time": 0.01, "length": 1.0,
-                   "simplified_length": None, "duration": 1.0, "goal_distance": 0.0,
-                   "cost_over_time": [], "checks": 3}}
-            print(json.dumps({{"type": "record", "id": job["id"], "record": rec}}), flush=True)
-            if {behaviour!r} == "hang":
-                time.sleep(3600)
-            elif {behaviour!r} == "segfault":
-                os.kill(os.getpid(), signal.SIGSEGV)
-            elif {behaviour!r} == "memout":
-                sys.stderr.write("MemoryError\\n"); sys.stderr.flush()
-                os._exit(1)
-            print(json.dumps({{"type": "done", "id": job["id"], "timings": {{}}}}), flush=True)
+    """A stand-in worker that misbehaves on its first job, after its first record."""
+    return faults.fake_worker(f"""
+        if {behaviour!r} == "hang":
+            time.sleep(3600)
+        elif {behaviour!r} == "segfault":
+            os.kill(os.getpid(), signal.SIGSEGV)
+        elif {behaviour!r} == "memout":
+            sys.stderr.write("MemoryError\\n"); sys.stderr.flush()
+            os._exit(1)
     """)
-    return [sys.executable, "-c", script]
 
 
 def job(budget=0.2):
