@@ -55,6 +55,9 @@ def test_iterations_are_hpbandsters_n_iterations(tmp_path, budgets, min_budget, 
     ("optimizer: {name: smac}\n", r"c.yaml: optimizer.name: 'smac' is not one of bohb, hyperband, random"),
     ("optimizer: {name: random, top_n_percent: 10}\n", r"optimizer.top_n_percent: is a BOHB setting"),
     ("space: nowhere.yaml\n", r"c.yaml: space: space file 'nowhere.yaml' not found"),
+    ("validate_paths: yes please\n", r"c.yaml: validate_paths: expected true, false or \{factor: N\}"),
+    ("validate_paths: {factor: 0.5}\n", r"c.yaml: validate_paths.factor: expected a number >= 1"),
+    ("validate_paths: {step: 2}\n", r"c.yaml: validate_paths: unknown field\(s\) step"),
 ])
 def test_errors_name_file_and_field(tmp_path, extra, message):
     with pytest.raises(UserError, match=message):
@@ -112,13 +115,3 @@ def test_validate_paths_reaches_the_planning_jobs(tmp_path):
     assert c.fingerprint_dict()["validate_paths"] == 10
     c = load_config(cfg(tmp_path, "validate_paths: {factor: 5}\n"))
     assert planning_job(c, {"planner": "RRTConnect"}, 0.9, "j0").validation_factor == 5
-
-
-@pytest.mark.parametrize("extra, message", [
-    ("validate_paths: yes please\n", r"c.yaml: validate_paths: expected true, false or \{factor: N\}"),
-    ("validate_paths: {factor: 0.5}\n", r"c.yaml: validate_paths.factor: expected a number >= 1"),
-    ("validate_paths: {step: 2}\n", r"c.yaml: validate_paths: unknown field\(s\) step"),
-])
-def test_bad_validate_paths(tmp_path, extra, message):
-    with pytest.raises(UserError, match=message):
-        load_config(cfg(tmp_path, extra))
