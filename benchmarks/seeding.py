@@ -35,39 +35,29 @@ def main() -> None:
     params = spec.parse_params({})
     prep = engine.prepare(BOX)
 
-    def reused() -> list[float]:
-        if args.engine == "native":
-            planning = engine._planning(prep, job, spec, params)
-            one = lambda: planning.run(10.0, False, 1.0, False)  # noqa: E731
-        else:
-            ss, _p, counter, _k = engine._setup(prep, job, spec, params)
-            one = lambda: engine._one_run(ss, ss.getProblemDefinition(), prep, job, 0, 10.0, counter,  # noqa: E731
-                                          anytime=False)
-        out = []
-        for _ in range(args.runs):
-            t0 = time.perf_counter()
-            one()
-            out.append(time.perf_counter() - t0)
-        return out
-
-    def seeded() -> list[float]:
+    def timed(call) -> list[float]:
+        """Wall seconds of ``call(i)`` for each of the runs."""
         out = []
         for i in range(args.runs):
             t0 = time.perf_counter()
-            list(engine._run_problem(prep, Job(**{**job.to_dict(), "seed": i}), spec, params))
+            call(i)
             out.append(time.perf_counter() - t0)
         return out
 
+    def reused() -> list[float]:
+        if args.engine == "native":
+            planning = engine._planning(prep, job, spec, params)
+            return timed(lambda _: planning.run(10.0, False, 1.0, False))
+        ss, _p, counter, _k = engine._setup(prep, job, spec, params)
+        return timed(lambda _: engine._one_run(ss, ss.getProblemDefinition(), prep, job, 0, 10.0, counter,
+                                               anytime=False))
+
+    def seeded() -> list[float]:
+        return timed(lambda i: list(engine._run_problem(prep, Job(**{**job.to_dict(), "seed": i}), spec, params)))
+
     def setup_only() -> list[float]:
-        out = []
-        for _ in range(args.runs):
-            t0 = time.perf_counter()
-            if args.engine == "native":
-                engine._planning(prep, job, spec, params)
-            else:
-                engine._setup(prep, job, spec, params)
-            out.append(time.perf_counter() - t0)
-        return out
+        setup = engine._planning if args.engine == "native" else engine._setup
+        return timed(lambda _: setup(prep, job, spec, params))
 
     a, b, c = reused(), seeded(), setup_only()
     print(f"{args.engine} engine, {args.planner} on fetch_box, {args.runs} single runs each")
