@@ -29,8 +29,8 @@ not only its vertices, is inside the spheres by at least :data:`MARGIN`.
 FCL's mesh tests are surface tests, so this is what conservativeness against
 them needs. A sphere geometry is taken as it is (plus the margin).
 
-How tight (:func:`fit_bounded`): where a geometry is a closed solid (every
-collision mesh of the shipped robots is), each fitted sphere is centred
+How tight (:func:`fit_bounded`): where a geometry is a closed solid (boxes,
+cylinders, all of Fetch's collision meshes, 5 of Baxter's 7), each fitted sphere is centred
 inside it with radius ``depth + REACH``, ``depth`` being the centre's
 distance to the surface. Any point of such a ball lies within
 :data:`REACH` of the solid (the segment from the centre to a point outside
@@ -38,9 +38,11 @@ crosses the surface at least ``depth`` from the centre), so the model is
 never more than :data:`REACH` fatter than the meshes. The spheres are
 picked greedily from candidates (points moved inward from faces and
 vertices by doubling depths, and an interior grid) by how many still
-uncovered triangles they hold. What no candidate can hold (and geometry
-that is not a closed solid) goes to :func:`fit_spheres`, which encloses
-triangle clusters and bounds only its count of spheres.
+uncovered triangles they hold; a triangle no candidate holds is quartered
+and its quarters tried again (:data:`ROUNDS` times), so the surface is then
+held piecewise (:func:`uncovered_surface` checks it so). What is still left
+(and geometry that is not a closed solid) goes to :func:`fit_spheres`,
+which encloses triangle clusters and bounds only its count of spheres.
 
 Fitted spheres are cached in ``$HYPERPLAN_CACHE/spheres`` (default
 ``~/.cache/hyperplan/spheres``), keyed by a hash of the link's geometry
@@ -392,13 +394,11 @@ def fit_bounded(tri: np.ndarray, solid, inset: float, reach: float = REACH,
     tri = np.asarray(tri, dtype=float).reshape(-1, 3, 3)
     out_c, out_r = [np.zeros((0, 3))], [np.zeros(0)]
     for k in range(rounds + 1):
-        if len(tri) == 0:
-            break
         if k > 0:
             tri = _quartered(tri)
             tri = tri[uncovered(tri, np.vstack(out_c), np.concatenate(out_r), inset)]
-            if len(tri) == 0:
-                break
+        if len(tri) == 0:
+            break
         centres, depth = _candidates(solid, tri, reach)
         radii = depth + reach
         left = np.ones(len(tri), dtype=bool)
