@@ -69,6 +69,12 @@ def all_triangles_covered(model: S.SphereModel, desc) -> int:
     return missing
 
 
+def surface_points(centres: np.ndarray, radii: np.ndarray, per_sphere: int, seed: int) -> np.ndarray:
+    """Random points on the surface of every sphere, (N * per_sphere, 3)."""
+    u = np.random.default_rng(seed).normal(size=(len(radii), per_sphere, 3))
+    return (centres[:, None] + radii[:, None, None] * u / np.linalg.norm(u, axis=2, keepdims=True)).reshape(-1, 3)
+
+
 def test_fit_covers_every_triangle_with_the_inset():
     rng = np.random.default_rng(3)
     corners = rng.normal(size=(400, 1, 3)) * [0.2, 0.05, 0.05]
@@ -85,17 +91,13 @@ def test_bounded_fit_reaches_no_further_than_reach_past_a_closed_solid():
     tri = S._subdivided(solid.triangles, S.EDGE)
     centres, radii, left = S.fit_bounded(tri, solid, S.MARGIN, S.REACH)
     assert len(left) == 0 and not S.uncovered_surface(tri, centres, radii, S.MARGIN).any()
-    # points on the union's surface: none farther than REACH from the box
-    rng = np.random.default_rng(0)
-    d = rng.normal(size=(len(radii), 200, 3))
-    pts = (centres[:, None] + radii[:, None, None] * d / np.linalg.norm(d, axis=2, keepdims=True)).reshape(-1, 3)
-    outside = np.maximum(np.abs(pts) - [0.15, 0.04, 0.025], 0.0)
-    assert np.linalg.norm(outside, axis=1).max() <= S.REACH + 1e-9
+    def past_box(points):
+        return np.linalg.norm(np.maximum(np.abs(points) - [0.15, 0.04, 0.025], 0.0), axis=1).max()
+
+    # points on the spheres' surfaces: none farther than REACH from the box
+    assert past_box(surface_points(centres, radii, 200, seed=0)) <= S.REACH + 1e-9
     # and tight: the old cluster fit of the same triangles sticks out several times as far
-    c_old, r_old = S.fit_spheres(tri, S.MARGIN)
-    p_old = (c_old[:, None] + r_old[:, None, None] * d[: len(r_old)] /
-             np.linalg.norm(d[: len(r_old)], axis=2, keepdims=True)).reshape(-1, 3)
-    assert np.linalg.norm(np.maximum(np.abs(p_old) - [0.15, 0.04, 0.025], 0.0), axis=1).max() > 2 * S.REACH
+    assert past_box(surface_points(*S.fit_spheres(tri, S.MARGIN), 200, seed=0)) > 2 * S.REACH
 
 
 def test_subdivision_keeps_the_surface():
@@ -123,10 +125,7 @@ def test_unseen_robot_gets_fitted_conservative_spheres(stick, cache):
     d = (np.linalg.norm(pts[:, None] - upper.centres[None], axis=2) - upper.radii[None]).min(axis=1)
     assert d.max() <= -S.MARGIN + 1e-9
     # not far outside: no point of the cylinder's spheres is more than REACH from it
-    rng = np.random.default_rng(1)
-    u = rng.normal(size=(len(upper.radii), 100, 3))
-    p = (upper.centres[:, None] + upper.radii[:, None, None] * u / np.linalg.norm(u, axis=2, keepdims=True))
-    p = p.reshape(-1, 3) - [0.0, 0.0, 0.2]                                # the cylinder's frame
+    p = surface_points(upper.centres, upper.radii, 100, seed=1) - [0.0, 0.0, 0.2]   # the cylinder's frame
     radial = np.maximum(np.linalg.norm(p[:, :2], axis=1) - 0.04, 0.0)
     axial = np.maximum(np.abs(p[:, 2]) - 0.2, 0.0)
     assert np.hypot(radial, axial).max() <= S.REACH + 1e-6
