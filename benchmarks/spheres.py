@@ -1,6 +1,7 @@
 """Is the sphere model conservative? Spheres against meshes on the same states, per robot and scene.
 
     python benchmarks/spheres.py [--states 100000] [--robots fetch,baxter_left] [--seed 0]
+                                 [--source auto|fitted|augmented] [--reach METRES]
 
 For each robot and scene, half the states are uniform in the joint limits and
 half lie near obstacles: on segments from a mesh-free to a mesh-colliding
@@ -43,20 +44,27 @@ def main() -> None:
     parser.add_argument("--robots", default="fetch,baxter_left")
     parser.add_argument("--scenes", default=None, help="comma-separated scene names (default: the robot's three)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--source", default="auto", choices=["auto", "fitted", "augmented"],
+                        help="where our spheres come from (hyperplan.robot.spheres.robot_spheres)")
+    parser.add_argument("--reach", type=float, default=None,
+                        help="the fit's REACH in metres (default: hyperplan.robot.spheres.REACH)")
     args = parser.parse_args()
 
     from hyperplan.engines.native import _native, robot_arrays
     from hyperplan.engines.native.engine import obstacle_dicts
     from hyperplan.engines.native.spheres import near_states, sphere_arrays
     from hyperplan.robot.description import load_robot
+    from hyperplan.robot import spheres as sphere_fit
     from hyperplan.robot.spheres import robot_spheres, shipped_file
     from hyperplan.scene.scene import load_scene
 
+    if args.reach is not None:
+        sphere_fit.REACH = args.reach   # read at fitting time, and part of the cache key
     total_ff = 0
     for name in args.robots.split(","):
         desc = load_robot(ROOT / "robots" / f"{name}.yaml")
         robot = _native.Robot(**robot_arrays(desc))
-        ours = robot_spheres(desc)
+        ours = robot_spheres(desc, args.source)
         models = {}
         if shipped_file(desc) is not None:
             models["shipped"] = (robot_spheres(desc, "shipped"), False)
