@@ -6,6 +6,9 @@ prints one JSON object on its last line of stdout. Commands:
 - ``agreement``: spheres against meshes on uniform and near-boundary states
   of one robot and scene: false free, false collision, the home state;
 - ``octree``: the same against an octree (sphere robot vs mesh robot, same octree);
+- ``oracle``: pure-sphere verdicts (hits not confirmed) against the same
+  spheres tested one by one in NumPy, so the engine's culling (link bounds,
+  clusters, bounding boxes) is checked to drop no touching pair;
 - ``plan``: jobs with ``collision: spheres`` through the native engine.
 """
 
@@ -77,6 +80,64 @@ def octree(args):
             "octomap_contact": contact}
 
 
+def _sphere_verdicts(arrays: dict, kin, obstacles, states: np.ndarray) -> np.ndarray:
+    """Free (True) or not per state: every sphere against every box/cylinder/sphere, every self pair."""
+    anchors = kin.anchors(states)                       # (N, J + 1, 4, 4), the last the root
+    world = []
+    for g in arrays["groups"]:
+        m = anchors[:, g["anchor"]]                     # anchor -1: the root (the last entry)
+        world.append(np.einsum("nij,sj->nsi", m[:, :3, :3], g["centres"]) + m[:, None, :3, 3])
+    hit = np.zeros(len(states), dtype=bool)
+    for o in obstacles:
+        inv = np.linalg.inv(o.pose)
+        size = np.asarray(o.shape.size, dtype=float)
+        for g, c in zip(arrays["groups"], world):
+            p = c @ inv[:3, :3].T + inv[:3, 3]          # obstacle frame
+            if o.shape.kind == "box":
+                d = np.linalg.norm(np.maximum(np.abs(p) - size / 2, 0.0), axis=-1)
+            elif o.shape.kind == "cylinder":
+                dr = np.maximum(np.linalg.norm(p[..., :2], axis=-1) - size[0], 0.0)
+                dz = np.maximum(np.abs(p[..., 2]) - size[1] / 2, 0.0)
+                d = np.hypot(dr, dz)
+            elif o.shape.kind == "sphere":
+                d = np.maximum(np.linalg.norm(p, axis=-1) - size[0], 0.0)
+            else:
+                raise ValueError(f"oracle: no closed form for {o.shape.kind}")
+            hit |= np.any(d <= g["radii"], axis=1)
+    for a, b in arrays["self_pairs"]:
+        ra, rb = arrays["groups"][a]["radii"], arrays["groups"][b]["radii"]
+        d = np.linalg.norm(world[a][:, :, None, :] - world[b][:, None, :, :], axis=-1)
+        hit |= np.any(d <= ra[:, None] + rb[None, :], axis=(1, 2))
+    return ~hit
+
+
+def oracle(args):
+    from hyperplan.engines.native import _native, robot_arrays
+    from hyperplan.engines.native.engine import obstacle_dicts
+    from hyperplan.engines.native.spheres import near_states, sphere_arrays
+    from hyperplan.robot.description import load_robot
+    from hyperplan.robot.kinematics import Kinematics
+    from hyperplan.robot.spheres import robot_spheres
+    from hyperplan.scene.scene import load_scene
+
+    desc = load_robot(ROOT / args["robot"])
+    robot = _native.Robot(**robot_arrays(desc))
+    obstacles = load_scene(ROOT / args["scene"]).obstacles
+    arrays = sphere_arrays(desc, robot_spheres(desc), confirm=False)
+    spheres = _native.World(robot, obstacle_dicts(obstacles), spheres=arrays)
+    kin = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, dict(desc.other_joints))
+    rng = np.random.default_rng(args.get("seed", 0))
+    uniform = rng.uniform(desc.lower, desc.upper, size=(args["n"], desc.dof))
+    near = near_states(spheres, desc.lower, desc.upper, args["n"], rng)  # the spheres' own boundary
+    out = {}
+    for kind, states in (("uniform", uniform), ("near", near)):
+        mine = spheres.is_valid_many(states)
+        ref = np.concatenate([_sphere_verdicts(arrays, kin, obstacles, states[i:i + 200])
+                              for i in range(0, len(states), 200)])
+        out[kind] = {"n": int(len(states)), "free": int(ref.sum()), "disagree": int((mine != ref).sum())}
+    return out
+
+
 def plan(args):
     from hyperplan.engines.native import NativeEngine
     from hyperplan.job import PlanningJob
@@ -90,7 +151,7 @@ def plan(args):
     return {"jobs": out}
 
 
-COMMANDS = {"agreement": agreement, "octree": octree, "plan": plan}
+COMMANDS = {"agreement": agreement, "octree": octree, "oracle": oracle, "plan": plan}
 
 if __name__ == "__main__":
     result = COMMANDS[sys.argv[1]](json.loads(sys.argv[2]) if len(sys.argv) > 2 else {})

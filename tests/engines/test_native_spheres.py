@@ -62,6 +62,15 @@ def test_collision_spheres_agrees_with_meshes(robot, scene):
     assert r["static"] == []
 
 
+@pytest.mark.parametrize("robot,scene", CASES)
+def test_sphere_culling_drops_no_touching_pair(robot, scene):
+    """The engine tests link bounds, then clusters, then spheres; NumPy tests every sphere: same verdicts."""
+    r = probe("oracle", {"robot": robot, "scene": scene, "n": 2000})
+    for kind in ("uniform", "near"):
+        assert r[kind]["disagree"] == 0, (kind, r[kind])
+        assert 0 < r[kind]["free"] < r[kind]["n"], (kind, r[kind])
+
+
 def test_shipped_spheres_are_measured_not_trusted():
     """The spherized URDF the model cache ships is thinner than Fetch's meshes: it calls colliding states free."""
     r = probe("agreement", {"robot": "robots/fetch.yaml", "scene": "scenes/box.yaml", "n": 3000,

@@ -97,13 +97,27 @@ HP_SIMD void transformPoints(const double* m, const double* lx, const double* ly
     }
 }
 
+// gap[k] = squared distance from bounding sphere centre k to the box [lo, hi] minus its squared
+// radius (with slack): <= 0 where they meet. Arithmetic only, so the loop vectorizes.
+HP_SIMD void boundGaps(const double* lo, const double* hi, const double* __restrict x, const double* __restrict y,
+                       const double* __restrict z, const double* __restrict r, int n, double* __restrict gap) {
+    const double l0 = lo[0], l1 = lo[1], l2 = lo[2], h0 = hi[0], h1 = hi[1], h2 = hi[2];
+    for (int k = 0; k < n; ++k) {
+        const double ex = std::max(std::max(l0 - x[k], x[k] - h0), 0.0);
+        const double ey = std::max(std::max(l1 - y[k], y[k] - h1), 0.0);
+        const double ez = std::max(std::max(l2 - z[k], z[k] - h2), 0.0);
+        const double rr = r[k] + kSlack;
+        gap[k] = ex * ex + ey * ey + ez * ez - rr * rr;
+    }
+}
+
 // Per-thread scratch space, looked up once per check (thread_local access in a
 // shared library is a function call).
 struct Scratch {
     std::vector<Affine> anchors, frames;
-    std::vector<double> buf;
-    std::vector<int> na, nb;
+    std::vector<double> bounds, buf;
     std::vector<char> placed;
+    std::vector<int> na, nb;
     fcl::CollisionResultd result;
 };
 
@@ -149,6 +163,57 @@ void distance1d(float* f, int n, std::size_t s, std::vector<double>& g, std::vec
         while (z[k + 1] < q) ++k;
         const int p = v[k];
         f[q * s] = static_cast<float>(double(q - p) * (q - p) + g[p]);
+    }
+}
+
+
+// A link's spheres are grouped into clusters of at most kLeaf nearby spheres,
+// each with a bounding sphere: a check places and tests a cluster's spheres
+// only when its bound meets something. 8 spheres are two AVX2 steps.
+constexpr int kLeaf = 8;
+
+// Splits the spheres order[lo, hi) (indices into centres, 3 per sphere) into
+// leaves of at most kLeaf, halving at the median of the widest axis of their
+// centres; appends the leaves' ranges of order (which it permutes) to leaves.
+void splitLeaves(const std::vector<double>& centres, std::vector<int>& order, int lo, int hi,
+                 std::vector<std::pair<int, int>>& leaves) {
+    if (hi - lo <= kLeaf) {
+        leaves.emplace_back(lo, hi);
+        return;
+    }
+    double mn[3], mx[3];
+    for (int a = 0; a < 3; ++a) mn[a] = mx[a] = centres[3 * order[lo] + a];
+    for (int i = lo + 1; i < hi; ++i)
+        for (int a = 0; a < 3; ++a) {
+            mn[a] = std::min(mn[a], centres[3 * order[i] + a]);
+            mx[a] = std::max(mx[a], centres[3 * order[i] + a]);
+        }
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+        if (mx[a] - mn[a] > mx[axis] - mn[axis]) axis = a;
+    const int mid = lo + (hi - lo) / 2;
+    std::nth_element(order.begin() + lo, order.begin() + mid, order.begin() + hi,
+                     [&](int u, int v) { return centres[3 * u + axis] < centres[3 * v + axis]; });
+    splitLeaves(centres, order, lo, mid, leaves);
+    splitLeaves(centres, order, mid, hi, leaves);
+}
+
+// A sphere around the spheres `members`: centred in their box, radius over every sphere.
+void bound(const std::vector<double>& centres, const std::vector<double>& radii, const std::vector<int>& members,
+           double* c, double& radius) {
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = centres[3 * members[0] + a];
+    for (int s : members)
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], centres[3 * s + a] - radii[s]);
+            hi[a] = std::max(hi[a], centres[3 * s + a] + radii[s]);
+        }
+    for (int a = 0; a < 3; ++a) c[a] = 0.5 * (lo[a] + hi[a]);
+    radius = 0.0;
+    for (int s : members) {
+        double d2 = 0.0;
+        for (int a = 0; a < 3; ++a) d2 += (centres[3 * s + a] - c[a]) * (centres[3 * s + a] - c[a]);
+        radius = std::max(radius, std::sqrt(d2) + radii[s]);
     }
 }
 
@@ -256,36 +321,46 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
         if (g.anchor < -1 || g.anchor >= nj) throw std::invalid_argument("sphere group " + g.link + ": anchor out of range");
         if (g.centres.size() != 3 * g.radii.size()) throw std::invalid_argument("sphere group " + g.link + ": 3 numbers per centre");
         if (g.radii.empty()) throw std::invalid_argument("sphere group " + g.link + ": no spheres");
+        for (double r : g.radii)
+            if (!(r >= 0)) throw std::invalid_argument("sphere group " + g.link + ": negative radius");
         Group G;
         G.link = g.link;
         G.anchor = g.anchor;
         G.first = static_cast<int>(r_.size());
         G.count = static_cast<int>(g.radii.size());
-        // bounding sphere: centre of the spheres' box, radius over every sphere
-        double lo[3], hi[3];
-        for (int a = 0; a < 3; ++a) lo[a] = hi[a] = g.centres[a];
-        for (std::size_t s = 0; s < g.radii.size(); ++s) {
-            if (!(g.radii[s] >= 0)) throw std::invalid_argument("sphere group " + g.link + ": negative radius");
-            for (int a = 0; a < 3; ++a) {
-                lo[a] = std::min(lo[a], g.centres[3 * s + a] - g.radii[s]);
-                hi[a] = std::max(hi[a], g.centres[3 * s + a] + g.radii[s]);
+        G.cfirst = static_cast<int>(cr_.size());
+        std::vector<int> order(g.radii.size());
+        for (std::size_t s = 0; s < order.size(); ++s) order[s] = static_cast<int>(s);
+        std::vector<std::pair<int, int>> leaves;
+        splitLeaves(g.centres, order, 0, G.count, leaves);
+        for (const auto& leaf : leaves) {
+            cl_first_.push_back(static_cast<int>(r_.size()));
+            cl_count_.push_back(leaf.second - leaf.first);
+            cl_group_.push_back(static_cast<int>(groups_.size()));
+            std::vector<int> members(order.begin() + leaf.first, order.begin() + leaf.second);
+            double c[3], radius;
+            bound(g.centres, g.radii, members, c, radius);
+            clx_.push_back(c[0]);
+            cly_.push_back(c[1]);
+            clz_.push_back(c[2]);
+            cr_.push_back(radius);
+            for (int s : members) {
+                lx_.push_back(g.centres[3 * s]);
+                ly_.push_back(g.centres[3 * s + 1]);
+                lz_.push_back(g.centres[3 * s + 2]);
+                r_.push_back(g.radii[s]);
+                sphere_anchor_.push_back(g.anchor);
+                orig_.push_back(s);
             }
-            lx_.push_back(g.centres[3 * s]);
-            ly_.push_back(g.centres[3 * s + 1]);
-            lz_.push_back(g.centres[3 * s + 2]);
-            r_.push_back(g.radii[s]);
-            sphere_anchor_.push_back(g.anchor);
         }
-        for (int a = 0; a < 3; ++a) G.centre[a] = 0.5 * (lo[a] + hi[a]);
-        G.radius = 0.0;
-        for (std::size_t s = 0; s < g.radii.size(); ++s) {
-            double d2 = 0.0;
-            for (int a = 0; a < 3; ++a) d2 += std::pow(g.centres[3 * s + a] - G.centre[a], 2);
-            G.radius = std::max(G.radius, std::sqrt(d2) + g.radii[s]);
-        }
+        G.ccount = static_cast<int>(cr_.size()) - G.cfirst;
+        bound(g.centres, g.radii, order, G.centre, G.radius);
         for (std::size_t k = 0; k < robot_->names_.size(); ++k)
             if (robot_->names_[k] == g.link) G.meshes.push_back(static_cast<int>(k));
-        if (g.anchor >= 0) moving_.push_back(static_cast<int>(groups_.size()));
+        if (g.anchor >= 0) {
+            moving_.push_back(static_cast<int>(groups_.size()));
+            moving_r_.push_back(G.radius);
+        }
         groups_.push_back(G);
     }
     for (const auto& p : self_pairs_)
@@ -339,33 +414,26 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
     }
 
     // spheres on the root's rigid body never move: decide them once
-    const std::size_t ns = r_.size(), ng = groups_.size();
-    std::vector<double> x(ns), y(ns), z(ns), bx(ng), by(ng), bz(ng);
+    const std::size_t ng = groups_.size();
+    std::vector<double> bx(ng), by(ng), bz(ng);
     std::vector<double> q0(robot_->dof(), 0.0);
     place(q0.data(), bx.data(), by.data(), bz.data());
-    for (std::size_t g = 0; g < ng; ++g) placeGroup(static_cast<int>(g), x.data(), y.data(), z.data());
+    Placement pl = placement();
     for (std::size_t g = 0; g < ng; ++g) {
         if (groups_[g].anchor >= 0) continue;
         int s;
         std::vector<Affine> frames;
         bool placed = false;
         for (const auto& o : obstacles_)
-            if (groupHitsObstacle(static_cast<int>(g), o, x.data(), y.data(), z.data(), &s) &&
+            if (groupHitsObstacle(static_cast<int>(g), o, pl, &s) &&
                 (!confirm_ || meshTouches(groups_[g], o.geom.get(), o.tf, q0.data(), frames, placed)))
-                static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(s - groups_[g].first) +
+                static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(orig_[s]) +
                                              ") touches " + o.name);
-        if (voxels_)
-            for (int i = groups_[g].first; i < groups_[g].first + groups_[g].count; ++i) {
-                const double c[3] = {x[i], y[i], z[i]};
-                if (voxels_->touches(c, r_[i])) {
-                    if (confirm_ && !meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(),
-                                                 q0.data(), frames, placed))
-                        break;
-                    static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(i - groups_[g].first) +
-                                                 ") touches the octomap");
-                    break;
-                }
-            }
+        if (voxels_ && groupHitsVoxels(static_cast<int>(g), pl, &s) &&
+            (!confirm_ ||
+             meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(), q0.data(), frames, placed)))
+            static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(orig_[s]) +
+                                         ") touches the octomap");
     }
 }
 
@@ -383,46 +451,134 @@ void SphereChecker::place(const double* q, double* bx, double* by, double* bz) c
     }
 }
 
-void SphereChecker::placeGroup(int g, double* x, double* y, double* z) const {
+SphereChecker::Placement SphereChecker::placement() const {
+    Scratch& scr = scratch();
+    const std::size_t ns = r_.size(), nc = cr_.size();
+    scr.buf.resize(3 * ns + 3 * nc);
+    scr.placed.assign(groups_.size() + nc, 0);
+    double* x = scr.buf.data();
+    double* cx = x + 3 * ns;
+    return Placement{x, x + ns, x + 2 * ns, cx, cx + nc, cx + 2 * nc, scr.placed.data(),
+                     scr.placed.data() + groups_.size()};
+}
+
+void SphereChecker::placeClusters(int g, Placement& p) const {
+    if (p.group_placed[g]) return;
+    p.group_placed[g] = 1;
     const int nj = static_cast<int>(robot_->tree.parent.size());
     const Group& G = groups_[g];
     const double* m = scratch().anchors[G.anchor < 0 ? nj : G.anchor].m;
-    const int a = G.first;
-    transformPoints(m, lx_.data() + a, ly_.data() + a, lz_.data() + a, x + a, y + a, z + a, G.count);
+    const int a = G.cfirst;
+    transformPoints(m, clx_.data() + a, cly_.data() + a, clz_.data() + a, p.cx + a, p.cy + a, p.cz + a, G.ccount);
 }
 
-bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, const double* x, const double* y, const double* z,
-                                      int* sphere) const {
+void SphereChecker::placeSpheres(int c, Placement& p) const {
+    if (p.cluster_placed[c]) return;
+    p.cluster_placed[c] = 1;
+    const int nj = static_cast<int>(robot_->tree.parent.size());
+    const int a = cl_first_[c];
+    const double* m = scratch().anchors[sphere_anchor_[a] < 0 ? nj : sphere_anchor_[a]].m;
+    transformPoints(m, lx_.data() + a, ly_.data() + a, lz_.data() + a, p.x + a, p.y + a, p.z + a, cl_count_[c]);
+}
+
+bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, Placement& p, int* sphere) const {
     const Group& G = groups_[g];
-    const int a = G.first, n = G.count;
-    if (o.kind != kMesh) {
-        if (!anyTouches(o.kind, o.size, o.inv.m, x + a, y + a, z + a, r_.data() + a, n)) return false;
-        for (int i = a; i < a + n; ++i)  // which one (rare: only on a hit)
-            if (touches(o.kind, o.size, o.inv.m, x + i, y + i, z + i, r_.data() + i, 1)) {
+    placeClusters(g, p);
+    static const fcl::CollisionRequestd request;
+    for (int c = G.cfirst; c < G.cfirst + G.ccount; ++c) {
+        const double cc[3] = {p.cx[c], p.cy[c], p.cz[c]};
+        if (o.kind != kMesh) {
+            if (!touches(o.kind, o.size, o.inv.m, cc, cc + 1, cc + 2, &cr_[c], 1)) continue;
+        } else {
+            double local[3];
+            o.inv.apply(cc, local);
+            const double rr = cr_[c] + kSlack;
+            if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
+        }
+        placeSpheres(c, p);
+        const int a = cl_first_[c], n = cl_count_[c];
+        if (o.kind != kMesh) {
+            if (!anyTouches(o.kind, o.size, o.inv.m, p.x + a, p.y + a, p.z + a, r_.data() + a, n)) continue;
+            for (int i = a; i < a + n; ++i)  // which one (rare: only on a hit)
+                if (touches(o.kind, o.size, o.inv.m, p.x + i, p.y + i, p.z + i, r_.data() + i, 1)) {
+                    *sphere = i;
+                    return true;
+                }
+            continue;
+        }
+        fcl::CollisionResultd& result = scratch().result;
+        for (int i = a; i < a + n; ++i) {
+            // the mesh's bounding box first
+            const double q[3] = {p.x[i], p.y[i], p.z[i]};
+            double local[3];
+            o.inv.apply(q, local);
+            const double rr = r_[i] + kSlack;
+            if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
+            fcl::Sphered ball(r_[i] + kSlack);
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.translation() = fcl::Vector3d(q[0], q[1], q[2]);
+            result.clear();
+            if (fcl::collide(&ball, tf, o.geom.get(), o.tf, request, result) > 0) {
                 *sphere = i;
                 return true;
             }
-        return false;
-    }
-    static const fcl::CollisionRequestd request;
-    fcl::CollisionResultd& result = scratch().result;
-    const fcl::Transform3d otf = o.pose.toFcl();
-    for (int i = a; i < a + n; ++i) {
-        // the mesh's bounding box first
-        const double p[3] = {x[i], y[i], z[i]};
-        double local[3];
-        o.inv.apply(p, local);
-        const double rr = r_[i] + kSlack;
-        if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
-        fcl::Sphered ball(r_[i] + kSlack);
-        fcl::Transform3d tf = fcl::Transform3d::Identity();
-        tf.translation() = fcl::Vector3d(p[0], p[1], p[2]);
-        result.clear();
-        if (fcl::collide(&ball, tf, o.geom.get(), otf, request, result) > 0) {
-            *sphere = i;
-            return true;
         }
     }
+    return false;
+}
+
+bool SphereChecker::groupHitsVoxels(int g, Placement& p, int* sphere) const {
+    const Group& G = groups_[g];
+    placeClusters(g, p);
+    for (int c = G.cfirst; c < G.cfirst + G.ccount; ++c) {
+        const double cc[3] = {p.cx[c], p.cy[c], p.cz[c]};
+        if (!voxels_->touches(cc, cr_[c])) continue;
+        placeSpheres(c, p);
+        for (int i = cl_first_[c]; i < cl_first_[c] + cl_count_[c]; ++i) {
+            const double sc[3] = {p.x[i], p.y[i], p.z[i]};
+            if (voxels_->touches(sc, r_[i])) {
+                *sphere = i;
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+bool SphereChecker::groupsTouch(int ga, int gb, const double* bx, const double* by, const double* bz,
+                                Placement& p) const {
+    const Group& A = groups_[ga];
+    const Group& B = groups_[gb];
+    placeClusters(ga, p);
+    placeClusters(gb, p);
+    // each link's clusters that reach the other link's bound, then those against each other, then their spheres
+    std::vector<int>& na = scratch().na;
+    std::vector<int>& nb = scratch().nb;
+    auto near = [&](const Group& G, const Group& other, int go, std::vector<int>& out) {
+        out.clear();
+        for (int u = G.cfirst; u < G.cfirst + G.ccount; ++u) {
+            const double dx = p.cx[u] - bx[go], dy = p.cy[u] - by[go], dz = p.cz[u] - bz[go];
+            const double rr = cr_[u] + other.radius + kSlack;
+            if (dx * dx + dy * dy + dz * dz <= rr * rr) out.push_back(u);
+        }
+    };
+    near(A, B, gb, na);
+    if (na.empty()) return false;
+    near(B, A, ga, nb);
+    for (int u : na)
+        for (int v : nb) {
+            const double dx = p.cx[u] - p.cx[v], dy = p.cy[u] - p.cy[v], dz = p.cz[u] - p.cz[v];
+            const double rr = cr_[u] + cr_[v] + kSlack;
+            if (dx * dx + dy * dy + dz * dz > rr * rr) continue;
+            placeSpheres(u, p);
+            placeSpheres(v, p);
+            for (int i = cl_first_[u]; i < cl_first_[u] + cl_count_[u]; ++i)
+                for (int j = cl_first_[v]; j < cl_first_[v] + cl_count_[v]; ++j) {
+                    const double ex = p.x[i] - p.x[j], ey = p.y[i] - p.y[j], ez = p.z[i] - p.z[j];
+                    const double er = r_[i] + r_[j] + kSlack;
+                    if (ex * ex + ey * ey + ez * ez <= er * er) return true;
+                }
+        }
     return false;
 }
 
@@ -465,42 +621,35 @@ bool SphereChecker::meshTouches(const Group& a, const fcl::CollisionGeometryd* g
 
 template <bool Describe>
 bool SphereChecker::collides(const double* q, std::string* what) const {
-    const std::size_t ns = r_.size(), ng = groups_.size();
+    const std::size_t ng = groups_.size();
     Scratch& scr = scratch();
-    std::vector<double>& buf = scr.buf;
-    buf.resize(3 * ns + 3 * ng);
-    double* x = buf.data();
-    double* y = x + ns;
-    double* z = y + ns;
-    double* bx = z + ns;
+    // link bounds first: they are placed before the placement takes the buffer
+    std::vector<double>& lb = scr.bounds;
+    lb.resize(3 * ng + 4 * moving_.size());
+    double* bx = lb.data();
     double* by = bx + ng;
     double* bz = by + ng;
     place(q, bx, by, bz);
-    const double* r = r_.data();
+    Placement pl = placement();
     bool frames_placed = false;  // the meshes' frames, for confirming a sphere hit
-    // a link's spheres are placed when its bounding sphere first meets something
-    std::vector<char>& placed = scr.placed;
-    placed.assign(ng, 0);
-    auto ensure = [&](int g) {
-        if (!placed[g]) {
-            placeGroup(g, x, y, z);
-            placed[g] = 1;
-        }
-    };
 
+    // the links' bounding spheres against each obstacle's world box, all links at once
+    const int nm = static_cast<int>(moving_.size());
+    double* mx = bz + ng;
+    double* my = mx + nm;
+    double* mz = my + nm;
+    for (int k = 0; k < nm; ++k) {
+        mx[k] = bx[moving_[k]];
+        my[k] = by[moving_[k]];
+        mz[k] = bz[moving_[k]];
+    }
+    double* gap = mz + nm;
     for (const auto& o : obstacles_) {
-        for (int g : moving_) {
+        boundGaps(o.lo, o.hi, mx, my, mz, moving_r_.data(), nm, gap);
+        for (int k = 0; k < nm; ++k) {
+            if (gap[k] > 0.0) continue;
+            const int g = moving_[k];
             const Group& G = groups_[g];
-            // the link's bounding sphere first: against the obstacle's world box, then its own shape
-            {
-                const double c[3] = {bx[g], by[g], bz[g]};
-                double d2 = 0.0;
-                for (int a = 0; a < 3; ++a) {
-                    const double e = std::max({o.lo[a] - c[a], c[a] - o.hi[a], 0.0});
-                    d2 += e * e;
-                }
-                if (d2 > (G.radius + kSlack) * (G.radius + kSlack)) continue;
-            }
             if (o.kind != kMesh) {
                 if (!touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &G.radius, 1)) continue;
             } else {
@@ -511,10 +660,9 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
                 if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
             }
             int s;
-            ensure(g);
-            if (groupHitsObstacle(g, o, x, y, z, &s) &&
+            if (groupHitsObstacle(g, o, pl, &s) &&
                 (!confirm_ || meshTouches(G, o.geom.get(), o.tf, q, scr.frames, frames_placed))) {
-                if (Describe) *what = G.link + " (sphere " + std::to_string(s - G.first) + ") touches " + o.name;
+                if (Describe) *what = G.link + " (sphere " + std::to_string(orig_[s]) + ") touches " + o.name;
                 return true;
             }
         }
@@ -524,57 +672,27 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
             const Group& G = groups_[g];
             const double bc[3] = {bx[g], by[g], bz[g]};
             if (!voxels_->touches(bc, G.radius)) continue;
-            ensure(g);
-            for (int i = G.first; i < G.first + G.count; ++i) {
-                const double c[3] = {x[i], y[i], z[i]};
-                if (voxels_->touches(c, r[i])) {
-                    if (confirm_ && !meshTouches(G, octree_geom_.get(), fcl::Transform3d::Identity(), q, scr.frames,
-                                                 frames_placed))
-                        break;  // this link's meshes are clear of the octree
-                    if (Describe) *what = G.link + " (sphere " + std::to_string(i - G.first) + ") touches the octomap";
-                    return true;
-                }
-            }
+            int s;
+            if (!groupHitsVoxels(g, pl, &s)) continue;
+            if (confirm_ &&
+                !meshTouches(G, octree_geom_.get(), fcl::Transform3d::Identity(), q, scr.frames, frames_placed))
+                continue;  // this link's meshes are clear of the octree
+            if (Describe) *what = G.link + " (sphere " + std::to_string(orig_[s]) + ") touches the octomap";
+            return true;
         }
     }
     // Self-collision: links of one robot sit closer to each other (adjacent
     // links, a tucked arm) than the spheres' outward slack, so a sphere hit
     // between two links is confirmed on their meshes. A miss needs no
     // confirmation: the spheres cover the meshes.
-    std::vector<Affine>& frames = scr.frames;
     for (const auto& p : self_pairs_) {
         const Group& A = groups_[p.first];
         const Group& B = groups_[p.second];
         const double dx = bx[p.first] - bx[p.second], dy = by[p.first] - by[p.second], dz = bz[p.first] - bz[p.second];
         const double rr = A.radius + B.radius + kSlack;
         if (dx * dx + dy * dy + dz * dz > rr * rr) continue;
-        ensure(p.first);
-        ensure(p.second);
-        // each link's spheres that reach the other's bounding sphere, then those against each other
-        std::vector<int>& na = scr.na;
-        std::vector<int>& nb = scr.nb;
-        na.clear();
-        nb.clear();
-        for (int i = A.first; i < A.first + A.count; ++i) {
-            const double ex = x[i] - bx[p.second], ey = y[i] - by[p.second], ez = z[i] - bz[p.second];
-            const double er = r[i] + B.radius + kSlack;
-            if (ex * ex + ey * ey + ez * ez <= er * er) na.push_back(i);
-        }
-        if (na.empty()) continue;
-        for (int j = B.first; j < B.first + B.count; ++j) {
-            const double ex = x[j] - bx[p.first], ey = y[j] - by[p.first], ez = z[j] - bz[p.first];
-            const double er = r[j] + A.radius + kSlack;
-            if (ex * ex + ey * ey + ez * ez <= er * er) nb.push_back(j);
-        }
-        bool hit = false;
-        for (std::size_t u = 0; !hit && u < na.size(); ++u)
-            for (std::size_t v = 0; !hit && v < nb.size(); ++v) {
-                const int i = na[u], j = nb[v];
-                const double ex = x[i] - x[j], ey = y[i] - y[j], ez = z[i] - z[j];
-                const double er = r[i] + r[j] + kSlack;
-                hit = ex * ex + ey * ey + ez * ez <= er * er;
-            }
-        if (!hit || (confirm_ && !meshesTouch(A, B, q, frames, frames_placed))) continue;
+        if (!groupsTouch(p.first, p.second, bx, by, bz, pl) || (confirm_ && !meshesTouch(A, B, q, scr.frames, frames_placed)))
+            continue;
         if (Describe) *what = A.link + " touches " + B.link;
         return true;
     }

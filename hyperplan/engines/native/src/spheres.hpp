@@ -79,8 +79,9 @@ private:
     struct Group {
         std::string link;
         int anchor;
-        int first, count;  // range in the sphere arrays
-        double centre[3];  // bounding sphere, anchor frame
+        int first, count;    // range in the sphere arrays
+        int cfirst, ccount;  // range in the cluster arrays
+        double centre[3];    // bounding sphere, anchor frame
         double radius;
         std::vector<int> meshes;  // the robot's geometries of this link (to confirm self-collisions)
     };
@@ -97,10 +98,22 @@ private:
         fcl::Transform3d tf;
     };
 
+    // Sphere and cluster centres in the world at one state, each placed on first use
+    // (most links never come near anything, so most spheres are never placed).
+    struct Placement {
+        double *x, *y, *z;     // spheres
+        double *cx, *cy, *cz;  // cluster bounds
+        char* group_placed;    // the group's cluster bounds are placed
+        char* cluster_placed;  // the cluster's spheres are placed
+    };
+
     // the joint frames at q (kept in thread-local scratch) and every link's bounding sphere centre
     void place(const double* q, double* bx, double* by, double* bz) const;
-    // the centres of link g's spheres, from the frames of the last place()
-    void placeGroup(int g, double* x, double* y, double* z) const;
+    // a placement with nothing placed yet, in thread-local scratch
+    Placement placement() const;
+    // the cluster bounds of link g / the spheres of cluster c, from the frames of the last place()
+    void placeClusters(int g, Placement& p) const;
+    void placeSpheres(int c, Placement& p) const;
     template <bool Describe>
     bool collides(const double* q, std::string* what) const;
     // do the meshes of two links touch at q? (frames: the robot's geometry frames, placed on first use)
@@ -109,18 +122,26 @@ private:
     // does a link's mesh touch a scene geometry at q?
     bool meshTouches(const Group& a, const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf,
                      const double* q, std::vector<Affine>& frames, bool& placed) const;
-    bool groupHitsObstacle(int g, const Obstacle& o, const double* x, const double* y, const double* z,
-                           int* sphere) const;
+    // the first sphere of link g that touches obstacle o (its index in *sphere), descending through the clusters
+    bool groupHitsObstacle(int g, const Obstacle& o, Placement& p, int* sphere) const;
+    bool groupHitsVoxels(int g, Placement& p, int* sphere) const;
+    // do links a and b touch? (bx, by, bz: the links' bounding sphere centres of the last place())
+    bool groupsTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p) const;
 
     std::shared_ptr<const Robot> robot_;
     std::vector<Group> groups_;
-    std::vector<int> moving_;  // groups not on the root's rigid body
+    std::vector<int> moving_;       // groups not on the root's rigid body
+    std::vector<double> moving_r_;  // their bounding radii
     std::vector<std::pair<int, int>> self_pairs_;
     bool confirm_;
     std::shared_ptr<const fcl::CollisionGeometryd> octree_geom_;
-    // sphere arrays, structure of arrays; local centres in the anchor frame
+    // sphere arrays, structure of arrays; local centres in the anchor frame. A link's
+    // spheres are stored cluster by cluster; orig_ is a sphere's index in the link's spec.
     std::vector<double> lx_, ly_, lz_, r_;
-    std::vector<int> sphere_anchor_;
+    std::vector<int> sphere_anchor_, orig_;
+    // clusters of at most kLeaf nearby spheres of one link: bounding sphere (anchor frame), sphere range
+    std::vector<double> clx_, cly_, clz_, cr_;
+    std::vector<int> cl_first_, cl_count_, cl_group_;
     std::vector<Obstacle> obstacles_;
     std::unique_ptr<VoxelField> voxels_;
     std::vector<std::string> static_collisions_;
