@@ -240,7 +240,8 @@ def markdown(args, ours: str) -> None:
                 continue
             r = final[spec]
             note = "" if n[spec] == args.seeds else f" [{n[spec]} seeds]"
-            cells.append(f"{r.mean():.3f} ({r.std(ddof=1) / math.sqrt(r.size):.3f}){note}")
+            # three significant digits: the tables' regrets are a few milliseconds
+            cells.append(f"{r.mean():.3g} ({r.std(ddof=1) / math.sqrt(r.size):.2g}){note}")
         a = final[ours]
 
         def ratio(peer):

@@ -12,10 +12,11 @@ counts as the cut-off (unsolved) run.
 directly at the two smaller Hyperband budgets, to compare the derived losses
 with directly planned ones (stored in the same file, key ``direct``).
 
-The stored data was made by (332 jobs, 785 s with 2 workers, about 26
-CPU-minutes on the shared 2-core machine)::
+The stored data was made by (932 jobs, about 35 minutes with 2 workers,
+69 planner-minutes on the shared 2-core machine; written under another
+``--out`` name, then moved)::
 
-    nice -n 10 python benchmarks/record_tabular.py --configs 100 --max-budget 1.5 --check 16 \
+    nice -n 10 python benchmarks/record_tabular.py --configs 300 --max-budget 1.5 --check 16 \
         --out benchmarks/data/tabular_speed.json.gz
 
 Each (table, configuration) is written to a JSON-lines cache next to the
