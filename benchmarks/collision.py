@@ -9,7 +9,8 @@ prints where the Python engine's time goes, then the native engine's rate on
 the same states (when it is built) and the ratio, and the native engine's
 sphere model of the robot (``collision: spheres``) on the same states:
 checks per CPU-second, the ratio to the native mesh checks of this run, and
-how many states the spheres call free that collide on meshes (false free).
+how many states the spheres call free that collide on meshes (false free),
+and how many colliding states the inner spheres settle without a mesh test.
 """
 
 from __future__ import annotations
@@ -117,7 +118,7 @@ def sphere_rate(model, scene, robot, states, mesh_verdicts, mesh_cpu: float) -> 
     from hyperplan.engines.native import _native
     from hyperplan.engines.native.engine import obstacle_dicts
     from hyperplan.engines.native.spheres import sphere_arrays
-    from hyperplan.robot.spheres import robot_spheres
+    from hyperplan.robot.spheres import LinkSpheres, SphereModel, robot_spheres
 
     spheres = robot_spheres(model.desc, geometries=model.geometries)
     for label, confirm in (("sphere model", True), ("  spheres alone (hits not confirmed)", False)):
@@ -133,6 +134,15 @@ def sphere_rate(model, scene, robot, states, mesh_verdicts, mesh_cpu: float) -> 
         print(f"{label} ({spheres.source}, {spheres.count} spheres): {cpu:,.0f} checks per CPU second, "
               f"{cpu / mesh_cpu:.1f}x native mesh; false free {false_free}, false collision {false_collision} "
               f"({false_collision / max(1, int(mesh_verdicts.sum())):.1%} of mesh-free states)")
+    # the inner spheres alone, as a model of their own: a collision there needs no mesh test
+    inner = SphereModel([LinkSpheres(s.link, s.inner_centres, s.inner_radii) for s in spheres.links
+                         if len(s.inner_radii)], "inner")
+    world = _native.World(robot, obstacle_dicts(scene.obstacles), spheres=sphere_arrays(model.desc, inner,
+                                                                                          confirm=False))
+    hit = ~world.is_valid_many(states)
+    print(f"  inner spheres ({inner.count}): touch something in {int((hit & ~mesh_verdicts).sum())} of the "
+          f"{int((~mesh_verdicts).sum())} mesh-colliding states (settled without a mesh test), "
+          f"in {int((hit & mesh_verdicts).sum())} mesh-free ones")
 
 
 if __name__ == "__main__":

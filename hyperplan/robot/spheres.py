@@ -44,6 +44,12 @@ held piecewise (:func:`uncovered_surface` checks it so). What is still left
 (and geometry that is not a closed solid) goes to :func:`fit_spheres`,
 which encloses triangle clusters and bounds only its count of spheres.
 
+Inner spheres (:func:`inner_spheres`): a few balls *inside* each closed
+solid (radius = the centre's distance to the surface, less
+:data:`INNER_MARGIN`). One touching an obstacle means the link's solid
+overlaps it: a collision, with no need to ask the meshes. The native engine
+uses them to confirm most collisions without FCL.
+
 Fitted spheres are cached in ``$HYPERPLAN_CACHE/spheres`` (default
 ``~/.cache/hyperplan/spheres``), keyed by a hash of the link's geometry
 (mesh vertices and faces, primitive sizes, origins), the spheres it
@@ -56,7 +62,7 @@ import hashlib
 import heapq
 import os
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -81,17 +87,25 @@ CYLINDER_SECTIONS = 64
 TOLERANCE = 0.008
 #: ... or the link has this many spheres
 MAX_SPHERES = 32
+#: inner spheres per closed geometry, at most, and the least depth (m) one may have
+INNER_PER_GEOMETRY = 8
+INNER_MIN_DEPTH = 0.005
+#: how far (m) inside its solid an inner sphere stays
+INNER_MARGIN = 1e-4
 SOURCES = ("auto", "shipped", "fitted", "augmented")
-_FIT_VERSION = 6
+_FIT_VERSION = 7
 
 
 @dataclass(frozen=True, eq=False)
 class LinkSpheres:
-    """The spheres of one link; centres (N, 3) in the link frame, radii (N,)."""
+    """The spheres of one link; centres (N, 3) in the link frame, radii (N,); and its inner spheres
+    (inside its closed solids; none for shipped spheres or open meshes)."""
 
     link: str
     centres: np.ndarray
     radii: np.ndarray
+    inner_centres: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    inner_radii: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 @dataclass(frozen=True, eq=False)
@@ -440,6 +454,35 @@ def fit_geometry(tri: np.ndarray, geometry: LinkGeometry, inset: float,
     return centres, radii
 
 
+def inner_spheres(geometry: LinkGeometry, count: int = INNER_PER_GEOMETRY,
+                  min_depth: float = INNER_MIN_DEPTH) -> tuple[np.ndarray, np.ndarray]:
+    """Up to ``count`` balls inside the closed solid of ``geometry`` (none if it is not closed).
+
+    The candidates of :func:`_candidates`, deepest first; a candidate is
+    skipped if its centre lies within ``0.7 r + 0.3 r'`` of a ball already
+    taken (r that ball's radius, r' its own), which spreads the balls over
+    the solid instead of stacking them in its thickest part. A ball's radius
+    is its centre's distance to the surface less :data:`INNER_MARGIN`, so it
+    lies inside the solid.
+    """
+    if geometry.shape.kind == "sphere":
+        r = geometry.shape.size[0] - INNER_MARGIN
+        return (geometry.origin[:3, 3][None].copy(), np.array([r])) if r > 0 else (np.zeros((0, 3)), np.zeros(0))
+    solid = solid_of(geometry)
+    if not solid.is_watertight:
+        return np.zeros((0, 3)), np.zeros(0)
+    tri, _ = link_triangles(geometry)
+    centres, depth = _candidates(solid, tri, REACH)
+    taken: list[int] = []
+    for i in np.argsort(-depth, kind="stable"):
+        if len(taken) >= count or depth[i] < min_depth:
+            break
+        if any(np.linalg.norm(centres[i] - centres[j]) < 0.7 * depth[j] + 0.3 * depth[i] for j in taken):
+            continue
+        taken.append(int(i))
+    return centres[taken].reshape(-1, 3), depth[taken] - INNER_MARGIN
+
+
 # ---------------------------------------------------------------- the model
 def _cache_dir() -> Path:
     env = os.environ.get("HYPERPLAN_CACHE")
@@ -449,7 +492,8 @@ def _cache_dir() -> Path:
 
 def _geometry_key(geoms: list[LinkGeometry], base: LinkSpheres | None, margin: float) -> str:
     h = hashlib.sha256()
-    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES, REACH, GRID, ROUNDS)).encode())
+    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES, REACH, GRID, ROUNDS,
+                   INNER_PER_GEOMETRY, INNER_MIN_DEPTH, INNER_MARGIN)).encode())
     for g in geoms:
         s = g.shape
         h.update(s.kind.encode())
@@ -475,7 +519,7 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
     if cache and path.exists():
         try:
             with np.load(path) as data:
-                return LinkSpheres(link, data["centres"], data["radii"])
+                return LinkSpheres(link, data["centres"], data["radii"], data["inner_centres"], data["inner_radii"])
         except (OSError, ValueError, KeyError):
             pass  # a damaged cache entry is refitted and rewritten
     centres = [np.zeros((0, 3))] if base is None else [base.centres]
@@ -491,11 +535,15 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
         c, r = fit_geometry(tri[uncovered(tri, given_c, given_r, inset)], g, inset, max(REACH, 2 * inset))
         centres.append(c)
         radii.append(r)
-    out = LinkSpheres(link, np.vstack(centres), np.concatenate(radii))
+    inner = [inner_spheres(g) for g in geoms]
+    out = LinkSpheres(link, np.vstack(centres), np.concatenate(radii),
+                      np.vstack([np.zeros((0, 3))] + [c for c, _ in inner]),
+                      np.concatenate([np.zeros(0)] + [r for _, r in inner]))
     if cache:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
-        np.savez(tmp, centres=out.centres, radii=out.radii)
+        np.savez(tmp, centres=out.centres, radii=out.radii, inner_centres=out.inner_centres,
+                 inner_radii=out.inner_radii)
         os.replace(tmp, path)
     return out
 

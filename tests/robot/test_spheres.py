@@ -131,6 +131,30 @@ def test_unseen_robot_gets_fitted_conservative_spheres(stick, cache):
     assert np.hypot(radial, axial).max() <= S.REACH + 1e-6
 
 
+def test_inner_spheres_lie_inside_each_solid(stick, cache):
+    """Inner spheres confirm collisions without the meshes, so every point of them must be in the solid."""
+    model = S.robot_spheres(stick)
+    geoms = {g.link: g for g in link_geometries(stick)}
+    counts = {}
+    for s in model.links:
+        counts[s.link] = len(s.inner_radii)
+        if geoms[s.link].shape.kind == "sphere":
+            continue   # (its triangulation is inscribed in it; checked exactly below)
+        solid = S.solid_of(geoms[s.link])
+        pts = surface_points(s.inner_centres, s.inner_radii, 200, seed=2)
+        # inside (or on) the solid: positive signed distance means inside for trimesh
+        assert trimesh.proximity.signed_distance(solid, pts).min() >= S.INNER_MARGIN - 1e-6, s.link
+        # spread out, not stacked: no centre inside another ball's inner 70 %
+        d = np.linalg.norm(s.inner_centres[:, None] - s.inner_centres[None], axis=2)
+        np.fill_diagonal(d, np.inf)
+        assert (d >= 0.7 * (s.inner_radii[None, :] + S.INNER_MARGIN) - 1e-9).all(), s.link
+    # box, cylinder and capsule are closed solids thick enough for the most balls; the sphere is its own ball
+    assert counts == {"base": S.INNER_PER_GEOMETRY, "upper": S.INNER_PER_GEOMETRY,
+                      "lower": S.INNER_PER_GEOMETRY, "tip": 1}
+    tip = next(s for s in model.links if s.link == "tip")
+    assert tip.inner_radii[0] == pytest.approx(0.05 - S.INNER_MARGIN)
+
+
 def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path):
     first = S.robot_spheres(stick)
     files = sorted(cache.glob("*.npz"))

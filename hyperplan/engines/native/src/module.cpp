@@ -123,7 +123,8 @@ py::dict toDict(const hp::RunResult& r) {
     return d;
 }
 
-// {groups: [{link, anchor, centres (N, 3), radii (N,)}], self_pairs: (P, 2) group indices,
+// {groups: [{link, anchor, centres (N, 3), radii (N,), optional inner_centres (M, 3), inner_radii (M,)}],
+//  self_pairs: (P, 2) group indices,
 //  confirm: bool (optional, default true: a sphere hit is confirmed on the meshes)}
 hp::SphereModelSpec sphereModel(const py::dict& d) {
     hp::SphereModelSpec m;
@@ -138,6 +139,15 @@ hp::SphereModelSpec sphereModel(const py::dict& d) {
             throw std::invalid_argument("sphere group " + s.link + ": expected centres (N, 3) and radii (N,)");
         s.centres.assign(c.data(), c.data() + c.size());
         s.radii.assign(r.data(), r.data() + r.size());
+        if (g.contains("inner_centres")) {
+            DArray ic = g["inner_centres"].cast<DArray>();
+            DArray ir = g["inner_radii"].cast<DArray>();
+            if (ic.ndim() != 2 || ic.shape(1) != 3 || ir.ndim() != 1 || ir.shape(0) != ic.shape(0))
+                throw std::invalid_argument("sphere group " + s.link +
+                                            ": expected inner_centres (M, 3) and inner_radii (M,)");
+            s.inner_centres.assign(ic.data(), ic.data() + ic.size());
+            s.inner_radii.assign(ir.data(), ir.data() + ir.size());
+        }
         m.groups.push_back(std::move(s));
     }
     auto flat = ints(d["self_pairs"].cast<IArray>());

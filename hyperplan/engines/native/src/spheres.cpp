@@ -115,7 +115,7 @@ HP_SIMD void boundGaps(const double* lo, const double* hi, const double* __restr
 // shared library is a function call).
 struct Scratch {
     std::vector<Affine> anchors, frames;
-    std::vector<double> bounds, buf;
+    std::vector<double> bounds, buf, inner;
     std::vector<char> placed;
     std::vector<int> na, nb;
     fcl::CollisionResultd result;
@@ -354,6 +354,15 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
             }
         }
         G.ccount = static_cast<int>(cr_.size()) - G.cfirst;
+        if (g.inner_centres.size() != 3 * g.inner_radii.size())
+            throw std::invalid_argument("sphere group " + g.link + ": 3 numbers per inner centre");
+        for (double r : g.inner_radii)
+            if (!(r >= 0)) throw std::invalid_argument("sphere group " + g.link + ": negative inner radius");
+        G.ifirst = static_cast<int>(inner_r_.size());
+        G.icount = static_cast<int>(g.inner_radii.size());
+        inner_c_.insert(inner_c_.end(), g.inner_centres.begin(), g.inner_centres.end());
+        inner_r_.insert(inner_r_.end(), g.inner_radii.begin(), g.inner_radii.end());
+        has_inner_ = has_inner_ || !g.inner_radii.empty();
         bound(g.centres, g.radii, order, G.centre, G.radius);
         for (std::size_t k = 0; k < robot_->names_.size(); ++k)
             if (robot_->names_[k] == g.link) G.meshes.push_back(static_cast<int>(k));
@@ -582,6 +591,62 @@ bool SphereChecker::groupsTouch(int ga, int gb, const double* bx, const double* 
     return false;
 }
 
+const double* SphereChecker::innerPlaced(int g) const {
+    const Group& G = groups_[g];
+    std::vector<double>& buf = scratch().inner;
+    buf.resize(3 * inner_r_.size());
+    const int nj = static_cast<int>(robot_->tree.parent.size());
+    const double* m = scratch().anchors[G.anchor < 0 ? nj : G.anchor].m;
+    // structure of arrays over this link's inner spheres: x[0..n), y[0..n), z[0..n)
+    double* x = buf.data() + 3 * G.ifirst;
+    for (int i = 0; i < G.icount; ++i) {
+        const double* c = &inner_c_[3 * (G.ifirst + i)];
+        x[i] = m[0] * c[0] + m[1] * c[1] + m[2] * c[2] + m[3];
+        x[G.icount + i] = m[4] * c[0] + m[5] * c[1] + m[6] * c[2] + m[7];
+        x[2 * G.icount + i] = m[8] * c[0] + m[9] * c[1] + m[10] * c[2] + m[11];
+    }
+    return x;
+}
+
+bool SphereChecker::innerHitsObstacle(int g, const Obstacle& o) const {
+    const Group& G = groups_[g];
+    if (G.icount == 0) return false;
+    const double* x = innerPlaced(g);
+    const double* r = inner_r_.data() + G.ifirst;
+    const int n = G.icount;
+    if (o.kind != kMesh) return touches(o.kind, o.size, o.inv.m, x, x + n, x + 2 * n, r, n) != 0;
+    static const fcl::CollisionRequestd request;
+    fcl::CollisionResultd& result = scratch().result;
+    for (int i = 0; i < n; ++i) {
+        const double p[3] = {x[i], x[n + i], x[2 * n + i]};
+        double local[3];
+        o.inv.apply(p, local);
+        if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > r[i] * r[i]) continue;
+        fcl::Sphered ball(r[i]);
+        fcl::Transform3d tf = fcl::Transform3d::Identity();
+        tf.translation() = fcl::Vector3d(p[0], p[1], p[2]);
+        result.clear();
+        if (fcl::collide(&ball, tf, o.geom.get(), o.tf, request, result) > 0) return true;
+    }
+    return false;
+}
+
+bool SphereChecker::innersTouch(int g, int h) const {
+    const Group& A = groups_[g];
+    const Group& B = groups_[h];
+    if (A.icount == 0 || B.icount == 0) return false;
+    const double* a = innerPlaced(g);
+    const double* b = innerPlaced(h);
+    const int na = A.icount, nb = B.icount;
+    for (int i = 0; i < na; ++i)
+        for (int j = 0; j < nb; ++j) {
+            const double dx = a[i] - b[j], dy = a[na + i] - b[nb + j], dz = a[2 * na + i] - b[2 * nb + j];
+            const double rr = inner_r_[A.ifirst + i] + inner_r_[B.ifirst + j];
+            if (dx * dx + dy * dy + dz * dz <= rr * rr) return true;
+        }
+    return false;
+}
+
 bool SphereChecker::meshesTouch(const Group& a, const Group& b, const double* q, std::vector<Affine>& frames,
                                 bool& placed) const {
     if (a.meshes.empty() || b.meshes.empty()) return true;  // nothing finer to ask: the spheres decide
@@ -625,7 +690,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     Scratch& scr = scratch();
     // link bounds first: they are placed before the placement takes the buffer
     std::vector<double>& lb = scr.bounds;
-    lb.resize(3 * ng + 4 * moving_.size());
+    lb.resize(3 * ng + (3 + obstacles_.size()) * moving_.size());
     double* bx = lb.data();
     double* by = bx + ng;
     double* bz = by + ng;
@@ -643,9 +708,36 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         my[k] = by[moving_[k]];
         mz[k] = bz[moving_[k]];
     }
-    double* gap = mz + nm;
-    for (const auto& o : obstacles_) {
-        boundGaps(o.lo, o.hi, mx, my, mz, moving_r_.data(), nm, gap);
+    // gaps[o * nm + k]: link k's bound against obstacle o's world box (<= 0: they meet)
+    double* gaps = mz + nm;
+    for (std::size_t oi = 0; oi < obstacles_.size(); ++oi)
+        boundGaps(obstacles_[oi].lo, obstacles_[oi].hi, mx, my, mz, moving_r_.data(), nm, gaps + oi * nm);
+    // With confirmation, the inner spheres first: one touching an obstacle or another link's inner
+    // sphere is a sure collision (the solids overlap), so a state that penetrates anywhere asks no
+    // mesh test. FCL tests surfaces, so it calls an obstacle wholly inside a link free; the inner
+    // spheres call that a collision (it is one): the only case where the verdicts differ.
+    if (confirm_ && has_inner_) {
+        for (std::size_t oi = 0; oi < obstacles_.size(); ++oi)
+            for (int k = 0; k < nm; ++k)
+                if (gaps[oi * nm + k] <= 0.0 && innerHitsObstacle(moving_[k], obstacles_[oi])) {
+                    if (Describe) *what = groups_[moving_[k]].link + " touches " + obstacles_[oi].name;
+                    return true;
+                }
+        // (not against an octree: its cells are small enough to lie wholly inside a link, where
+        // FCL's surface test calls them free; the verdicts are to stay exactly the meshes')
+        for (const auto& p : self_pairs_) {
+            const double dx = bx[p.first] - bx[p.second], dy = by[p.first] - by[p.second],
+                         dz = bz[p.first] - bz[p.second];
+            const double rr = groups_[p.first].radius + groups_[p.second].radius + kSlack;
+            if (dx * dx + dy * dy + dz * dz <= rr * rr && innersTouch(p.first, p.second)) {
+                if (Describe) *what = groups_[p.first].link + " touches " + groups_[p.second].link;
+                return true;
+            }
+        }
+    }
+    for (std::size_t oi = 0; oi < obstacles_.size(); ++oi) {
+        const Obstacle& o = obstacles_[oi];
+        const double* gap = gaps + oi * nm;
         for (int k = 0; k < nm; ++k) {
             if (gap[k] > 0.0) continue;
             const int g = moving_[k];
@@ -683,15 +775,17 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     }
     // Self-collision: links of one robot sit closer to each other (adjacent
     // links, a tucked arm) than the spheres' outward slack, so a sphere hit
-    // between two links is confirmed on their meshes. A miss needs no
-    // confirmation: the spheres cover the meshes.
+    // between two links is confirmed on their meshes (their inner spheres,
+    // tested above, did not touch). A miss needs no confirmation: the
+    // spheres cover the meshes.
     for (const auto& p : self_pairs_) {
         const Group& A = groups_[p.first];
         const Group& B = groups_[p.second];
         const double dx = bx[p.first] - bx[p.second], dy = by[p.first] - by[p.second], dz = bz[p.first] - bz[p.second];
         const double rr = A.radius + B.radius + kSlack;
         if (dx * dx + dy * dy + dz * dz > rr * rr) continue;
-        if (!groupsTouch(p.first, p.second, bx, by, bz, pl) || (confirm_ && !meshesTouch(A, B, q, scr.frames, frames_placed)))
+        if (!groupsTouch(p.first, p.second, bx, by, bz, pl) ||
+            (confirm_ && !meshesTouch(A, B, q, scr.frames, frames_placed)))
             continue;
         if (Describe) *what = A.link + " touches " + B.link;
         return true;

@@ -29,6 +29,9 @@ struct SphereGroupSpec {
     int anchor = -1;
     std::vector<double> centres;  // 3 per sphere
     std::vector<double> radii;
+    // spheres inside the link's solid: one touching something is a collision (no mesh test needed)
+    std::vector<double> inner_centres;
+    std::vector<double> inner_radii;
 };
 
 struct SphereModelSpec {
@@ -81,6 +84,7 @@ private:
         int anchor;
         int first, count;    // range in the sphere arrays
         int cfirst, ccount;  // range in the cluster arrays
+        int ifirst, icount;  // range in the inner sphere arrays
         double centre[3];    // bounding sphere, anchor frame
         double radius;
         std::vector<int> meshes;  // the robot's geometries of this link (to confirm self-collisions)
@@ -125,6 +129,11 @@ private:
     // the first sphere of link g that touches obstacle o (its index in *sphere), descending through the clusters
     bool groupHitsObstacle(int g, const Obstacle& o, Placement& p, int* sphere) const;
     bool groupHitsVoxels(int g, Placement& p, int* sphere) const;
+    // do link g's inner spheres touch obstacle o / link h's inner spheres? (a sure collision)
+    bool innerHitsObstacle(int g, const Obstacle& o) const;
+    bool innersTouch(int g, int h) const;
+    // world centres of link g's inner spheres (thread-local scratch, from the frames of the last place())
+    const double* innerPlaced(int g) const;
     // do links a and b touch? (bx, by, bz: the links' bounding sphere centres of the last place())
     bool groupsTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p) const;
 
@@ -142,6 +151,9 @@ private:
     // clusters of at most kLeaf nearby spheres of one link: bounding sphere (anchor frame), sphere range
     std::vector<double> clx_, cly_, clz_, cr_;
     std::vector<int> cl_first_, cl_count_, cl_group_;
+    // inner spheres, anchor frame (3 per sphere), and their radii
+    std::vector<double> inner_c_, inner_r_;
+    bool has_inner_ = false;
     std::vector<Obstacle> obstacles_;
     std::unique_ptr<VoxelField> voxels_;
     std::vector<std::string> static_collisions_;
