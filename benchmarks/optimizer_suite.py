@@ -104,7 +104,13 @@ def problem_cost_unit(problem) -> float:
 
 
 def cache_file(cache: Path, problem: str, spec: str, iterations: int) -> Path:
-    return cache / f"it{iterations}" / problem / f"{spec}.jsonl"
+    """A tabular problem's results are kept per recorded table (its data's digest): re-recording it
+    must not mix old results with new ones."""
+    folder = problem
+    if problem.startswith("tab-"):
+        from optsuite.tabular import data_digest
+        folder = f"{problem}@{data_digest()}"
+    return cache / f"it{iterations}" / folder / f"{spec}.jsonl"
 
 
 def load_cache(path: Path) -> dict[int, dict]:
@@ -137,7 +143,7 @@ def compute(args) -> None:
             path.parent.mkdir(parents=True, exist_ok=True)
             done = load_cache(path)
             k, n = args.shard
-            todo = [s for s in range(args.seeds) if s not in done and s % n == k]
+            todo = [s for s in seed_range(args) if s not in done and s % n == k]
             if not todo:
                 continue
             t0 = time.time()
@@ -146,6 +152,10 @@ def compute(args) -> None:
                     fh.write(json.dumps(run_one(problem, spec, s, args.iterations)) + "\n")
                     fh.flush()
             print(f"{problem:<16} {spec:<28} {len(todo)} seeds in {time.time() - t0:.0f}s", flush=True)
+
+
+def seed_range(args) -> range:
+    return range(args.first_seed, args.first_seed + args.seeds)
 
 
 def wilcoxon(a: np.ndarray, b: np.ndarray) -> float:
@@ -164,7 +174,7 @@ def report(args) -> int:
         res = {}
         for spec in args.optimizers:
             done = load_cache(cache_file(args.cache, problem, spec, args.iterations))
-            seeds = [s for s in range(args.seeds) if s in done]
+            seeds = [s for s in seed_range(args) if s in done]
             if len(seeds) >= min(10, args.seeds):      # a peer still running is shown with its seeds so far
                 res[spec] = {s: done[s] for s in seeds}
         if ours not in res or len(res[ours]) < args.seeds:
@@ -225,7 +235,7 @@ def markdown(args, ours: str) -> None:
         final, n, seeds_of, by_seed = {}, {}, {}, {}
         for spec in specs:
             done = load_cache(cache_file(args.cache, problem, spec, args.iterations))
-            seeds = [s for s in range(args.seeds) if s in done]
+            seeds = [s for s in seed_range(args) if s in done]
             if len(seeds) >= min(10, args.seeds):
                 final[spec] = np.array([done[s]["final"] for s in seeds])
                 n[spec] = len(seeds)
@@ -247,7 +257,7 @@ def markdown(args, ours: str) -> None:
         def ratio(peer):
             if peer not in final:
                 return "–"
-            common = [s for s in range(args.seeds) if s in seeds_of[ours] and s in seeds_of[peer]]
+            common = [s for s in seed_range(args) if s in seeds_of[ours] and s in seeds_of[peer]]
             x = np.mean([by_seed[ours][s] for s in common])
             y = np.mean([by_seed[peer][s] for s in common])
             return f"{x / y:.2f}"
@@ -289,6 +299,8 @@ def main(argv=None) -> int:
     ap.add_argument("--optimizers", nargs="*", default=DEFAULT_OPTIMIZERS,
                     help="the first one is compared with the others")
     ap.add_argument("--seeds", type=int, default=50)
+    ap.add_argument("--first-seed", type=int, default=0,
+                    help="seeds first..first+seeds-1 (e.g. 100: development seeds apart from the reported 0-49)")
     ap.add_argument("--iterations", type=int, default=12)
     ap.add_argument("--cache", type=Path, default=ROOT / "benchmarks" / ".cache" / "suite")
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")

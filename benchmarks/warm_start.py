@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 
@@ -35,7 +34,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from hyperplan.optimizers.warm_start import from_results  # noqa: E402
 from optsuite.drivers import run_ours, trace  # noqa: E402
-from optsuite.tabular import Tabular  # noqa: E402
+from optsuite.tabular import Tabular, data_digest  # noqa: E402
 
 
 def reach(tr, target):
@@ -52,11 +51,14 @@ def main(argv=None) -> int:
     ap.add_argument("--iterations", type=int, default=12)
     ap.add_argument("--targets", type=float, nargs="*", default=[1.4, 0.5],
                     help="regrets to reach, seconds of L_q (default 1.4 0.5)")
-    ap.add_argument("--cache", type=Path, default=ROOT / "benchmarks" / ".cache" / "warm_start.jsonl")
+    ap.add_argument("--cache", type=Path, default=None,
+                    help="default: benchmarks/.cache/warm_start@<digest of the recorded table>.jsonl")
     ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
                     help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")
     args = ap.parse_args(argv)
+    if args.cache is None:
+        args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start@{data_digest()}.jsonl"
     target = Tabular("fetch-shelf")
     sources = {"fetch-box": Tabular("fetch-box"), "baxter-box": Tabular("baxter-box"),
                "unrelated": Tabular("fetch-shelf", shuffle_seed=1)}

@@ -34,6 +34,7 @@ uses the whole budget).
 from __future__ import annotations
 
 import gzip
+import hashlib
 import json
 from functools import lru_cache
 from pathlib import Path
@@ -45,6 +46,11 @@ from hyperplan.records import EXACT, TIMEOUT, RunRecord
 from hyperplan.space import SearchSpace
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "tabular_speed.json.gz"
+
+
+def data_digest(path: str = str(DATA)) -> str:
+    """A short digest of a recorded table, for caches of results computed on it."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:10]
 
 
 @lru_cache(maxsize=None)
