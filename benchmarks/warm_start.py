@@ -56,9 +56,12 @@ def main(argv=None) -> int:
     ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
                     help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")
+    ap.add_argument("--bohb", default="", help="BOHB settings of the target runs, e.g. 'warm_strict=true'")
     args = ap.parse_args(argv)
+    kwargs = {k: json.loads(v) for k, v in (item.split("=") for item in args.bohb.split(";") if item)}
     if args.cache is None:
-        args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start@{data_digest()}.jsonl"
+        tag = f"[{args.bohb}]" if args.bohb else ""
+        args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start{tag}@{data_digest()}.jsonl"
     target = Tabular("fetch-shelf")
     sources = {"fetch-box": Tabular("fetch-box"), "baxter-box": Tabular("baxter-box"),
                "unrelated": Tabular("fetch-shelf", shuffle_seed=1)}
@@ -83,7 +86,7 @@ def main(argv=None) -> int:
                     earlier = run_ours("bohb", source, seed + 1000, settings)
                     warm = from_results([(name, [(c, b, s, v) for c, b, s, v, _ in earlier])], target.space,
                                         ladder, say=lambda s: None)
-                evals = run_ours("bohb", target, seed, settings, warm_start=warm)
+                evals = run_ours("bohb", target, seed, settings, kwargs, warm_start=warm)
                 tr = trace(evals, target)
                 r = {"source": name, "seed": seed, "final": tr[-1][1], "first_bracket": tr[12][1],
                      "trace": tr, "evals": len(tr), "cost": tr[-1][0]}

@@ -76,6 +76,8 @@ __all__ = ["BOHB"]
 
 #: own results after which a warm start must agree with them to keep steering (see BOHB._warm_agrees)
 WARM_CHECK = 6
+#: one-sided 5 % normal quantile: how far above chance the warm model's rank correlation must be
+WARM_Z = 1.645
 
 
 class BOHB(Hyperband):
@@ -223,9 +225,13 @@ class BOHB(Hyperband):
         With fewer than ``WARM_CHECK`` results of its own the run trusts the
         earlier runs. After that, the warm-only model's density ratio must
         correlate positively (Spearman) with the loss quantiles of the
-        run's own results (each within its budget; all tied counts as no);
-        an earlier run whose good region is bad here stops steering the
-        sampling.
+        run's own results (each within its budget; all tied counts as no),
+        by more than chance: rho > ``WARM_Z`` / sqrt(n - 1), a one-sided 5 %
+        test of no relation for n results. With "rho > 0" alone an unrelated
+        run passed about half the checks and kept steering (it needed 45.8
+        evaluations to the target against 33.2 cold, p = 0.04;
+        benchmarks/warm_start.py). An earlier run whose good region is bad
+        here stops steering the sampling.
         """
         if sum(len(v) for v in self._losses.values()) < WARM_CHECK or self._split(("warm-only", budget)) is None:
             return True
@@ -240,7 +246,10 @@ class BOHB(Hyperband):
             x = np.asarray(vectors)
             score = bad.log_pdf(x) - good.log_pdf(x)          # small = predicted good
             rho = spearmanr(score, quantiles).correlation if np.ptp(quantiles) > 0 and np.ptp(score) > 0 else math.nan
-            self._warm_verdicts[key] = bool(np.isfinite(rho) and rho > 0)   # all tied: no evidence for it
+            # positive beyond chance: under no relation rho has a standard error of about
+            # 1 / sqrt(n - 1), so "rho > 0" alone lets an unrelated run steer half the time
+            need = WARM_Z / math.sqrt(max(1, len(quantiles) - 1))
+            self._warm_verdicts[key] = bool(np.isfinite(rho) and rho > need)   # all tied: no evidence for it
         return self._warm_verdicts[key]
 
     def _sample(self, budget: float) -> tuple[dict[str, Any], bool]:
