@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import csv
 import fnmatch
+import io
 import json
 import math
 import os
@@ -201,10 +202,15 @@ def scaled_overrides(config: Path, s: GridSettings, output: Path) -> dict[str, A
     return out
 
 
-def _write_json(path: Path, data: Any) -> None:
+def _write_text(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` atomically (a killed grid never leaves half a file), line ends as given."""
     tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(json.dumps(data, indent=1, default=str))
+    tmp.write_text(text, newline="")
     os.replace(tmp, path)
+
+
+def _write_json(path: Path, data: Any) -> None:
+    _write_text(path, json.dumps(data, indent=1, default=str))
 
 
 def finished_row(row: Row, s: GridSettings) -> dict | None:
@@ -430,11 +436,12 @@ def merged_rows(grid: GridRun) -> list[dict]:
     return out
 
 
-def markdown(grid: GridRun) -> str:
+def markdown(grid: GridRun, merged: list[dict] | None = None) -> str:
+    """The merged table; ``merged`` is :func:`merged_rows` of ``grid`` if already computed."""
     lines = ["| " + " | ".join(MD_HEADER) + " |",
              "| " + " | ".join(["---"] * 3 + ["---:"] * (len(COLUMNS) + 1) + ["---"] * 4) + " |"]
     group = None
-    for m in merged_rows(grid):
+    for m in merged if merged is not None else merged_rows(grid):
         row, r, t = m["row"], m["result"], m["threshold"]
         cells = [f"**{row.group}**" if row.group != group else "", row.title,
                  f"{r['description'] if r else '(not run)'}; *{row.paper_configuration}*"]
@@ -450,13 +457,14 @@ def markdown(grid: GridRun) -> str:
     return "\n".join(lines) + "\n"
 
 
-def notes(grid: GridRun) -> list[str]:
+def notes(grid: GridRun, merged: list[dict] | None = None) -> list[str]:
     s = grid.settings
+    merged = merged if merged is not None else merged_rows(grid)
     done = [grid.results[r.key] for r in grid.rows if r.key in grid.results]
     out = ["Each cell: ours (the paper's). N/A: a loss over 600 or a failed/timed-out test job, as in "
            "the paper; n.r.: not reported by the paper; –: not run or cannot tell. Agreement columns: "
            "verdict (ours / paper); see `hyperplan.table1.agreement` for the four questions."]
-    marked = [(m["row"].key, c, v) for m in merged_rows(grid) for c, v in m["invalid"].items() if v]
+    marked = [(m["row"].key, c, v) for m in merged for c, v in m["invalid"].items() if v]
     if marked:
         out.append("†k: k of the column's problems have a start or goal in collision in that representation "
                    "(no run of any planner can succeed there; they count as unsolved, for both configurations "
@@ -494,9 +502,9 @@ CSV_HEADER = (["key", "robot", "loss", "problem class", "configuration", "paper 
               + ["scale", "test budget", "wall seconds", "start or goal in collision"])
 
 
-def csv_rows(grid: GridRun) -> list[list[Any]]:
+def csv_rows(grid: GridRun, merged: list[dict] | None = None) -> list[list[Any]]:
     rows = []
-    for m in merged_rows(grid):
+    for m in merged if merged is not None else merged_rows(grid):
         row, r, t = m["row"], m["result"], m["threshold"]
         vals = [row.key, row.robot, row.loss, row.title, r["description"] if r else "",
                 row.paper_configuration]
@@ -513,17 +521,14 @@ def csv_rows(grid: GridRun) -> list[list[Any]]:
 
 def write_merged(grid: GridRun) -> dict[str, Path]:
     out = grid.settings.out
+    merged = merged_rows(grid)      # once: it reads older rows' evaluation tables from disk
     md = out / "table1.md"
-    text = ("# Table I: ours beside the paper's\n\n" + markdown(grid) + "\n"
-            + "".join(f"- {n}\n" for n in notes(grid)))
-    tmp = md.with_name(f".{md.name}.tmp-{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, md)
+    _write_text(md, "# Table I: ours beside the paper's\n\n" + markdown(grid, merged) + "\n"
+                + "".join(f"- {n}\n" for n in notes(grid, merged)))
     path = out / "table1.csv"
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    with open(tmp, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(CSV_HEADER)
-        w.writerows(csv_rows(grid))
-    os.replace(tmp, path)
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)
+    w.writerow(CSV_HEADER)
+    w.writerows(csv_rows(grid, merged))
+    _write_text(path, buf.getvalue())
     return {"markdown": md, "csv": path}
