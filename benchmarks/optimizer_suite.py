@@ -39,7 +39,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from optsuite.drivers import run_ours, schedule_cost, trace  # noqa: E402
+from optsuite.drivers import parse_spec, run_ours, schedule_cost, trace  # noqa: E402
 from optsuite.problems import SYNTHETIC, make_synthetic  # noqa: E402
 
 TABLES = ["fetch-shelf", "fetch-box", "baxter-box"]
@@ -60,18 +60,6 @@ def make_problem(name: str, seed: int):
 def settings_for(problem, iterations: int) -> dict:
     return {"min_budget": problem.min_budget, "max_budget": problem.max_budget, "eta": 3,
             "iterations": iterations}
-
-
-def parse_spec(spec: str) -> tuple[str, dict]:
-    if "[" not in spec:
-        return spec, {}
-    name, rest = spec.split("[", 1)
-    kw = {}
-    for item in rest.rstrip("]").split(";"):
-        if item:
-            k, v = item.split("=")
-            kw[k] = json.loads(v)
-    return name, kw
 
 
 def run_one(problem_name: str, spec: str, seed: int, iterations: int) -> dict:

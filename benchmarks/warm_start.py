@@ -33,7 +33,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from hyperplan.optimizers.warm_start import from_results  # noqa: E402
-from optsuite.drivers import run_ours, trace  # noqa: E402
+from optsuite.drivers import parse_spec, run_ours, trace  # noqa: E402
 from optsuite.tabular import Tabular, data_digest  # noqa: E402
 
 
@@ -56,9 +56,9 @@ def main(argv=None) -> int:
     ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
                     help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")
-    ap.add_argument("--bohb", default="", help="BOHB settings of the target runs, e.g. 'warm_strict=true'")
+    ap.add_argument("--bohb", default="", help="BOHB settings of the target runs, e.g. 'random_fraction=0.5'")
     args = ap.parse_args(argv)
-    kwargs = {k: json.loads(v) for k, v in (item.split("=") for item in args.bohb.split(";") if item)}
+    _, kwargs = parse_spec(f"bohb[{args.bohb}]")
     if args.cache is None:
         tag = f"[{args.bohb}]" if args.bohb else ""
         args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start{tag}@{data_digest()}.jsonl"

@@ -8,6 +8,7 @@ live in :mod:`benchmarks.optsuite.peers` and are imported only when run.
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -23,6 +24,20 @@ def schedule_cost(min_budget: float, max_budget: float, eta: int, iterations: in
 #: BOHB as HpBandSter 0.7.4 does it (HyperPlan's defaults before the lock-in fix)
 HPBANDSTER_LIKE = dict(category_floor=False, ratio_dims="active", min_bandwidth=1e-3, pool_budgets=False,
                        prior_weight=0.0)
+
+
+def parse_spec(spec: str) -> tuple[str, dict]:
+    """``name[key=json;key=json]`` (an optimizer with settings, e.g. ``bohb[min_bandwidth=0.001]``) as
+    (name, settings)."""
+    if "[" not in spec:
+        return spec, {}
+    name, rest = spec.split("[", 1)
+    kw = {}
+    for item in rest.rstrip("]").split(";"):
+        if item:
+            k, v = item.split("=")
+            kw[k] = json.loads(v)
+    return name, kw
 
 
 def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | None = None,
