@@ -115,7 +115,7 @@ HP_SIMD void boundGaps(const double* lo, const double* hi, const double* __restr
 // shared library is a function call).
 struct Scratch {
     std::vector<Affine> anchors, frames;
-    std::vector<double> bounds, buf, inner;
+    std::vector<double> bounds, buf;
     std::vector<char> placed;
     std::vector<int> na, nb;
     fcl::CollisionResultd result;
@@ -124,6 +124,22 @@ struct Scratch {
 Scratch& scratch() {
     thread_local Scratch s;
     return s;
+}
+
+// Does the ball (centre p in the world, radius r) touch the mesh obstacle? Its bounding box
+// (obstacle frame: inv maps the world there; centre aabb_c, half extents aabb_h) first, then FCL.
+bool ballTouchesMesh(const double* p, double r, const Affine& inv, const double* aabb_c, const double* aabb_h,
+                     const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf) {
+    double local[3];
+    inv.apply(p, local);
+    if (boxDist2(local[0], local[1], local[2], aabb_c, aabb_h) > r * r) return false;
+    static const fcl::CollisionRequestd request;
+    fcl::CollisionResultd& result = scratch().result;
+    fcl::Sphered ball(r);
+    fcl::Transform3d at = fcl::Transform3d::Identity();
+    at.translation() = fcl::Vector3d(p[0], p[1], p[2]);
+    result.clear();
+    return fcl::collide(&ball, at, geom, tf, request, result) > 0;
 }
 
 // Felzenszwalb and Huttenlocher's 1-D squared distance transform of n values
@@ -349,7 +365,6 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
                 ly_.push_back(g.centres[3 * s + 1]);
                 lz_.push_back(g.centres[3 * s + 2]);
                 r_.push_back(g.radii[s]);
-                sphere_anchor_.push_back(g.anchor);
                 orig_.push_back(s);
             }
         }
@@ -360,8 +375,12 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
             if (!(r >= 0)) throw std::invalid_argument("sphere group " + g.link + ": negative inner radius");
         G.ifirst = static_cast<int>(inner_r_.size());
         G.icount = static_cast<int>(g.inner_radii.size());
-        inner_c_.insert(inner_c_.end(), g.inner_centres.begin(), g.inner_centres.end());
-        inner_r_.insert(inner_r_.end(), g.inner_radii.begin(), g.inner_radii.end());
+        for (std::size_t s = 0; s < g.inner_radii.size(); ++s) {
+            ilx_.push_back(g.inner_centres[3 * s]);
+            ily_.push_back(g.inner_centres[3 * s + 1]);
+            ilz_.push_back(g.inner_centres[3 * s + 2]);
+            inner_r_.push_back(g.inner_radii[s]);
+        }
         has_inner_ = has_inner_ || !g.inner_radii.empty();
         bound(g.centres, g.radii, order, G.centre, G.radius);
         for (std::size_t k = 0; k < robot_->names_.size(); ++k)
@@ -462,21 +481,27 @@ void SphereChecker::place(const double* q, double* bx, double* by, double* bz) c
 
 SphereChecker::Placement SphereChecker::placement() const {
     Scratch& scr = scratch();
-    const std::size_t ns = r_.size(), nc = cr_.size();
-    scr.buf.resize(3 * ns + 3 * nc);
-    scr.placed.assign(groups_.size() + nc, 0);
+    const std::size_t ns = r_.size(), nc = cr_.size(), ni = inner_r_.size(), ng = groups_.size();
+    scr.buf.resize(3 * (ns + nc + ni));
+    scr.placed.assign(2 * ng + nc, 0);
     double* x = scr.buf.data();
     double* cx = x + 3 * ns;
-    return Placement{x, x + ns, x + 2 * ns, cx, cx + nc, cx + 2 * nc, scr.placed.data(),
-                     scr.placed.data() + groups_.size()};
+    double* ix = cx + 3 * nc;
+    char* flags = scr.placed.data();
+    return Placement{x, x + ns, x + 2 * ns, cx, cx + nc, cx + 2 * nc, ix, ix + ni, ix + 2 * ni,
+                     flags, flags + ng, flags + ng + nc};
+}
+
+const double* SphereChecker::anchorFrame(int anchor) const {
+    const int nj = static_cast<int>(robot_->tree.parent.size());
+    return scratch().anchors[anchor < 0 ? nj : anchor].m;
 }
 
 void SphereChecker::placeClusters(int g, Placement& p) const {
     if (p.group_placed[g]) return;
     p.group_placed[g] = 1;
-    const int nj = static_cast<int>(robot_->tree.parent.size());
     const Group& G = groups_[g];
-    const double* m = scratch().anchors[G.anchor < 0 ? nj : G.anchor].m;
+    const double* m = anchorFrame(G.anchor);
     const int a = G.cfirst;
     transformPoints(m, clx_.data() + a, cly_.data() + a, clz_.data() + a, p.cx + a, p.cy + a, p.cz + a, G.ccount);
 }
@@ -484,16 +509,29 @@ void SphereChecker::placeClusters(int g, Placement& p) const {
 void SphereChecker::placeSpheres(int c, Placement& p) const {
     if (p.cluster_placed[c]) return;
     p.cluster_placed[c] = 1;
-    const int nj = static_cast<int>(robot_->tree.parent.size());
     const int a = cl_first_[c];
-    const double* m = scratch().anchors[sphere_anchor_[a] < 0 ? nj : sphere_anchor_[a]].m;
+    const double* m = anchorFrame(groups_[cl_group_[c]].anchor);
     transformPoints(m, lx_.data() + a, ly_.data() + a, lz_.data() + a, p.x + a, p.y + a, p.z + a, cl_count_[c]);
+}
+
+void SphereChecker::placeInner(int g, Placement& p) const {
+    if (p.inner_placed[g]) return;
+    p.inner_placed[g] = 1;
+    const Group& G = groups_[g];
+    const int a = G.ifirst;
+    transformPoints(anchorFrame(G.anchor), ilx_.data() + a, ily_.data() + a, ilz_.data() + a, p.ix + a, p.iy + a,
+                    p.iz + a, G.icount);
+}
+
+bool SphereChecker::boundsMeet(int a, int b, const double* bx, const double* by, const double* bz) const {
+    const double dx = bx[a] - bx[b], dy = by[a] - by[b], dz = bz[a] - bz[b];
+    const double rr = groups_[a].radius + groups_[b].radius + kSlack;
+    return dx * dx + dy * dy + dz * dz <= rr * rr;
 }
 
 bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, Placement& p, int* sphere) const {
     const Group& G = groups_[g];
     placeClusters(g, p);
-    static const fcl::CollisionRequestd request;
     for (int c = G.cfirst; c < G.cfirst + G.ccount; ++c) {
         const double cc[3] = {p.cx[c], p.cy[c], p.cz[c]};
         if (o.kind != kMesh) {
@@ -515,19 +553,9 @@ bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, Placement& p, in
                 }
             continue;
         }
-        fcl::CollisionResultd& result = scratch().result;
         for (int i = a; i < a + n; ++i) {
-            // the mesh's bounding box first
             const double q[3] = {p.x[i], p.y[i], p.z[i]};
-            double local[3];
-            o.inv.apply(q, local);
-            const double rr = r_[i] + kSlack;
-            if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
-            fcl::Sphered ball(r_[i] + kSlack);
-            fcl::Transform3d tf = fcl::Transform3d::Identity();
-            tf.translation() = fcl::Vector3d(q[0], q[1], q[2]);
-            result.clear();
-            if (fcl::collide(&ball, tf, o.geom.get(), o.tf, request, result) > 0) {
+            if (ballTouchesMesh(q, r_[i] + kSlack, o.inv, o.aabb_c, o.aabb_h, o.geom.get(), o.tf)) {
                 *sphere = i;
                 return true;
             }
@@ -591,57 +619,30 @@ bool SphereChecker::groupsTouch(int ga, int gb, const double* bx, const double* 
     return false;
 }
 
-const double* SphereChecker::innerPlaced(int g) const {
-    const Group& G = groups_[g];
-    std::vector<double>& buf = scratch().inner;
-    buf.resize(3 * inner_r_.size());
-    const int nj = static_cast<int>(robot_->tree.parent.size());
-    const double* m = scratch().anchors[G.anchor < 0 ? nj : G.anchor].m;
-    // structure of arrays over this link's inner spheres: x[0..n), y[0..n), z[0..n)
-    double* x = buf.data() + 3 * G.ifirst;
-    for (int i = 0; i < G.icount; ++i) {
-        const double* c = &inner_c_[3 * (G.ifirst + i)];
-        x[i] = m[0] * c[0] + m[1] * c[1] + m[2] * c[2] + m[3];
-        x[G.icount + i] = m[4] * c[0] + m[5] * c[1] + m[6] * c[2] + m[7];
-        x[2 * G.icount + i] = m[8] * c[0] + m[9] * c[1] + m[10] * c[2] + m[11];
-    }
-    return x;
-}
-
-bool SphereChecker::innerHitsObstacle(int g, const Obstacle& o) const {
+bool SphereChecker::innerHitsObstacle(int g, const Obstacle& o, Placement& p) const {
     const Group& G = groups_[g];
     if (G.icount == 0) return false;
-    const double* x = innerPlaced(g);
-    const double* r = inner_r_.data() + G.ifirst;
-    const int n = G.icount;
-    if (o.kind != kMesh) return touches(o.kind, o.size, o.inv.m, x, x + n, x + 2 * n, r, n) != 0;
-    static const fcl::CollisionRequestd request;
-    fcl::CollisionResultd& result = scratch().result;
-    for (int i = 0; i < n; ++i) {
-        const double p[3] = {x[i], x[n + i], x[2 * n + i]};
-        double local[3];
-        o.inv.apply(p, local);
-        if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > r[i] * r[i]) continue;
-        fcl::Sphered ball(r[i]);
-        fcl::Transform3d tf = fcl::Transform3d::Identity();
-        tf.translation() = fcl::Vector3d(p[0], p[1], p[2]);
-        result.clear();
-        if (fcl::collide(&ball, tf, o.geom.get(), o.tf, request, result) > 0) return true;
+    placeInner(g, p);
+    const int a = G.ifirst, n = G.icount;
+    const double* r = inner_r_.data() + a;
+    if (o.kind != kMesh) return touches(o.kind, o.size, o.inv.m, p.ix + a, p.iy + a, p.iz + a, r, n) != 0;
+    for (int i = a; i < a + n; ++i) {
+        const double c[3] = {p.ix[i], p.iy[i], p.iz[i]};
+        if (ballTouchesMesh(c, inner_r_[i], o.inv, o.aabb_c, o.aabb_h, o.geom.get(), o.tf)) return true;
     }
     return false;
 }
 
-bool SphereChecker::innersTouch(int g, int h) const {
+bool SphereChecker::innersTouch(int g, int h, Placement& p) const {
     const Group& A = groups_[g];
     const Group& B = groups_[h];
     if (A.icount == 0 || B.icount == 0) return false;
-    const double* a = innerPlaced(g);
-    const double* b = innerPlaced(h);
-    const int na = A.icount, nb = B.icount;
-    for (int i = 0; i < na; ++i)
-        for (int j = 0; j < nb; ++j) {
-            const double dx = a[i] - b[j], dy = a[na + i] - b[nb + j], dz = a[2 * na + i] - b[2 * nb + j];
-            const double rr = inner_r_[A.ifirst + i] + inner_r_[B.ifirst + j];
+    placeInner(g, p);
+    placeInner(h, p);
+    for (int i = A.ifirst; i < A.ifirst + A.icount; ++i)
+        for (int j = B.ifirst; j < B.ifirst + B.icount; ++j) {
+            const double dx = p.ix[i] - p.ix[j], dy = p.iy[i] - p.iy[j], dz = p.iz[i] - p.iz[j];
+            const double rr = inner_r_[i] + inner_r_[j];
             if (dx * dx + dy * dy + dz * dz <= rr * rr) return true;
         }
     return false;
@@ -719,17 +720,14 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     if (confirm_ && has_inner_) {
         for (std::size_t oi = 0; oi < obstacles_.size(); ++oi)
             for (int k = 0; k < nm; ++k)
-                if (gaps[oi * nm + k] <= 0.0 && innerHitsObstacle(moving_[k], obstacles_[oi])) {
+                if (gaps[oi * nm + k] <= 0.0 && innerHitsObstacle(moving_[k], obstacles_[oi], pl)) {
                     if (Describe) *what = groups_[moving_[k]].link + " touches " + obstacles_[oi].name;
                     return true;
                 }
         // (not against an octree: its cells are small enough to lie wholly inside a link, where
         // FCL's surface test calls them free; the verdicts are to stay exactly the meshes')
         for (const auto& p : self_pairs_) {
-            const double dx = bx[p.first] - bx[p.second], dy = by[p.first] - by[p.second],
-                         dz = bz[p.first] - bz[p.second];
-            const double rr = groups_[p.first].radius + groups_[p.second].radius + kSlack;
-            if (dx * dx + dy * dy + dz * dz <= rr * rr && innersTouch(p.first, p.second)) {
+            if (boundsMeet(p.first, p.second, bx, by, bz) && innersTouch(p.first, p.second, pl)) {
                 if (Describe) *what = groups_[p.first].link + " touches " + groups_[p.second].link;
                 return true;
             }
@@ -781,9 +779,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     for (const auto& p : self_pairs_) {
         const Group& A = groups_[p.first];
         const Group& B = groups_[p.second];
-        const double dx = bx[p.first] - bx[p.second], dy = by[p.first] - by[p.second], dz = bz[p.first] - bz[p.second];
-        const double rr = A.radius + B.radius + kSlack;
-        if (dx * dx + dy * dy + dz * dz > rr * rr) continue;
+        if (!boundsMeet(p.first, p.second, bx, by, bz)) continue;
         if (!groupsTouch(p.first, p.second, bx, by, bz, pl) ||
             (confirm_ && !meshesTouch(A, B, q, scr.frames, frames_placed)))
             continue;

@@ -107,8 +107,10 @@ private:
     struct Placement {
         double *x, *y, *z;     // spheres
         double *cx, *cy, *cz;  // cluster bounds
+        double *ix, *iy, *iz;  // inner spheres
         char* group_placed;    // the group's cluster bounds are placed
         char* cluster_placed;  // the cluster's spheres are placed
+        char* inner_placed;    // the group's inner spheres are placed
     };
 
     // the joint frames at q (kept in thread-local scratch) and every link's bounding sphere centre
@@ -118,6 +120,9 @@ private:
     // the cluster bounds of link g / the spheres of cluster c, from the frames of the last place()
     void placeClusters(int g, Placement& p) const;
     void placeSpheres(int c, Placement& p) const;
+    void placeInner(int g, Placement& p) const;
+    // the world frame of an anchor (-1: the root) from the last place()
+    const double* anchorFrame(int anchor) const;
     template <bool Describe>
     bool collides(const double* q, std::string* what) const;
     // do the meshes of two links touch at q? (frames: the robot's geometry frames, placed on first use)
@@ -130,10 +135,10 @@ private:
     bool groupHitsObstacle(int g, const Obstacle& o, Placement& p, int* sphere) const;
     bool groupHitsVoxels(int g, Placement& p, int* sphere) const;
     // do link g's inner spheres touch obstacle o / link h's inner spheres? (a sure collision)
-    bool innerHitsObstacle(int g, const Obstacle& o) const;
-    bool innersTouch(int g, int h) const;
-    // world centres of link g's inner spheres (thread-local scratch, from the frames of the last place())
-    const double* innerPlaced(int g) const;
+    bool innerHitsObstacle(int g, const Obstacle& o, Placement& p) const;
+    bool innersTouch(int g, int h, Placement& p) const;
+    // do the bounding spheres of links a and b meet? (bx, by, bz: from the last place())
+    bool boundsMeet(int a, int b, const double* bx, const double* by, const double* bz) const;
     // do links a and b touch? (bx, by, bz: the links' bounding sphere centres of the last place())
     bool groupsTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p) const;
 
@@ -147,12 +152,12 @@ private:
     // sphere arrays, structure of arrays; local centres in the anchor frame. A link's
     // spheres are stored cluster by cluster; orig_ is a sphere's index in the link's spec.
     std::vector<double> lx_, ly_, lz_, r_;
-    std::vector<int> sphere_anchor_, orig_;
+    std::vector<int> orig_;
     // clusters of at most kLeaf nearby spheres of one link: bounding sphere (anchor frame), sphere range
     std::vector<double> clx_, cly_, clz_, cr_;
-    std::vector<int> cl_first_, cl_count_, cl_group_;
-    // inner spheres, anchor frame (3 per sphere), and their radii
-    std::vector<double> inner_c_, inner_r_;
+    std::vector<int> cl_first_, cl_count_, cl_group_;  // cl_group_: the link a cluster belongs to
+    // inner spheres: centres in the anchor frame (structure of arrays) and radii
+    std::vector<double> ilx_, ily_, ilz_, inner_r_;
     bool has_inner_ = false;
     std::vector<Obstacle> obstacles_;
     std::unique_ptr<VoxelField> voxels_;
