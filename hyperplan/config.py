@@ -44,6 +44,7 @@ import yaml
 
 from .engines import ENGINES
 from .errors import UserError
+from .fsio import atomic_write_text
 from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .planner_names import check_planner_names
@@ -293,9 +294,7 @@ def write_run_config(cfg: RunConfig) -> Path:
     path = out / RUN_CONFIG
     text = (f"# The run config of {cfg.file}, paths made absolute (written by hyperplan optimize).\n"
             + yaml.safe_dump(run_config_dict(cfg), sort_keys=False))
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    atomic_write_text(path, text)
     return path
 
 

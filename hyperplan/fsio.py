@@ -12,6 +12,10 @@ A write that fails later, mid-run (the disk fills up, an I/O error), is a
 exits with :data:`EXIT_STORAGE`. Every result committed before it stays in
 the store (each is its own SQLite transaction), so the same command resumes
 once the cause is fixed.
+
+A file that others read whole (a run's ``run.yaml``, a cache entry, a
+grid's rows) is written with :func:`atomic_write_text` or
+:func:`atomic_write_bytes`.
 """
 
 from __future__ import annotations
@@ -74,6 +78,37 @@ def writable_dir(path: str | os.PathLike, what: str = "output directory", *,
             pass
         raise fail(f"cannot write into it: {_reason(exc)}") from None
     return p
+
+
+def _temp_beside(path: Path) -> Path:
+    # the same directory, so os.replace is a rename within one file system; the
+    # dot keeps it out of listings, the pid apart from another process's
+    return path.with_name(f".{path.name}.tmp-{os.getpid()}")
+
+
+def atomic_write_text(path: str | os.PathLike, text: str, *,
+                      encoding: str | None = None, newline: str | None = None) -> None:
+    """Write ``text`` to ``path`` through a temporary file renamed over it.
+
+    Why: a reader, or the next run after this one is killed, finds the old
+    file or the whole new one, never half of it; a write that fails raises
+    and leaves ``path`` as it was. ``encoding`` and ``newline`` are
+    :func:`open`'s: by default the locale's encoding, which is what
+    :meth:`~pathlib.Path.read_text` reads back. There is no fsync: that is
+    for a machine that loses power, not a process that dies.
+    """
+    p = Path(path)
+    tmp = _temp_beside(p)
+    tmp.write_text(text, encoding=encoding, newline=newline)
+    os.replace(tmp, p)
+
+
+def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``path`` as :func:`atomic_write_text` writes text."""
+    p = Path(path)
+    tmp = _temp_beside(p)
+    tmp.write_bytes(data)
+    os.replace(tmp, p)
 
 
 def describe_os_error(exc: OSError) -> str:

@@ -47,6 +47,7 @@ from .config import load_config
 from .config_file import best_of_run, describe_config
 from .errors import UserError
 from .evaluate import evaluate
+from .fsio import atomic_write_text
 from .optimize import run_optimization
 from .tables import format_loss, write_tables
 from .yamlio import Fields, load_yaml
@@ -204,9 +205,7 @@ def scaled_overrides(config: Path, s: GridSettings, output: Path) -> dict[str, A
 
 def _write_text(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` atomically (a killed grid never leaves half a file), line ends as given."""
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(text, newline="")
-    os.replace(tmp, path)
+    atomic_write_text(path, text, newline="")
 
 
 def _write_json(path: Path, data: Any) -> None:

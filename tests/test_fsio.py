@@ -1,13 +1,68 @@
-"""File-system faults: one line naming the path, exit 2 for a path the user gave, exit 4 mid-run; the store intact."""
+"""File-system faults: one line naming the path, exit 2 for a path the user gave, exit 4 mid-run; the store intact.
 
+Also the atomic writes: the whole new file or the old one, never part of it.
+"""
+
+import errno
 import os
 import shutil
+import subprocess
+import sys
 
 import pytest
 
+from hyperplan.fsio import atomic_write_bytes, atomic_write_text
 from hyperplan.store import open_store
+from tests.conftest import ROOT
 from tests.faults import (TINY_TOTAL, cli, killpg, mount, one_error_line, start_cli, tiny_config, umount,
                           wait_for)
+
+
+def test_atomic_write_text_replaces_the_file_and_leaves_no_temp(tmp_path):
+    target = tmp_path / "run.yaml"
+    target.write_text("old\n")
+    text = "".join(f"line {i}\n" for i in range(100_000))
+    atomic_write_text(target, text)
+    assert target.read_text() == text
+    assert os.listdir(tmp_path) == ["run.yaml"]
+
+
+def test_atomic_write_text_passes_encoding_and_newline(tmp_path):
+    target = tmp_path / "t.csv"
+    atomic_write_text(target, "a,é\r\nb\n", encoding="utf-8", newline="")
+    assert target.read_bytes() == "a,é\r\nb\n".encode("utf-8")   # line ends as given
+
+
+def test_atomic_write_bytes_replaces_the_file_and_leaves_no_temp(tmp_path):
+    target = tmp_path / "k.npz"
+    target.write_bytes(b"old")
+    data = bytes(range(256)) * 4096
+    atomic_write_bytes(str(target), data)
+    assert target.read_bytes() == data
+    assert os.listdir(tmp_path) == ["k.npz"]
+
+
+# the file-size limit makes the write fail part way (EFBIG once 64 KiB are written)
+FAILS_MID_WRITE = """
+import resource, signal, sys
+from hyperplan.fsio import atomic_write_text
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)   # EFBIG instead of being killed
+resource.setrlimit(resource.RLIMIT_FSIZE, (65536, resource.getrlimit(resource.RLIMIT_FSIZE)[1]))
+try:
+    atomic_write_text(sys.argv[1], "new\\n" * 250_000)
+except OSError as exc:
+    print(exc.errno)
+"""
+
+
+def test_atomic_write_that_fails_mid_write_leaves_the_old_file(tmp_path):
+    target = tmp_path / "run.yaml"
+    target.write_text("old\n")
+    proc = subprocess.run([sys.executable, "-c", FAILS_MID_WRITE, str(target)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == str(errno.EFBIG)
+    assert target.read_text() == "old\n"
 
 
 @pytest.mark.parametrize("where, reason", [

@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 from hyperplan.errors import UserError
+from hyperplan.fsio import atomic_write_text
 from hyperplan.optimizers.hyperband import hyperband_schedule
 from hyperplan.space import SearchSpace
 from hyperplan.store import db_path, open_store
@@ -151,9 +152,7 @@ def snapshot(output: Path, fresh: bool, load: Callable[[], WarmStart]) -> WarmSt
                             f"with (start over with --force-new)", field=FIELD)
         return WarmStart.from_dict(json.loads(path.read_text()))
     warm = load()
-    tmp = path.with_name(f".{SNAPSHOT}.tmp-{os.getpid()}")
-    tmp.write_text(json.dumps(warm.to_dict()))
-    os.replace(tmp, path)
+    atomic_write_text(path, json.dumps(warm.to_dict()))
     return warm
 
 

@@ -60,6 +60,7 @@ from __future__ import annotations
 
 import hashlib
 import heapq
+import io
 import os
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -69,6 +70,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import UserError
+from ..fsio import atomic_write_bytes
 from .links import LinkGeometry, link_geometries
 
 #: how far (m) inside a sphere every surface point of a link lies
@@ -541,10 +543,10 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
                       np.concatenate([np.zeros(0)] + [r for _, r in inner]))
     if cache:
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
-        np.savez(tmp, centres=out.centres, radii=out.radii, inner_centres=out.inner_centres,
+        buf = io.BytesIO()     # the same bytes np.savez writes to a file
+        np.savez(buf, centres=out.centres, radii=out.radii, inner_centres=out.inner_centres,
                  inner_radii=out.inner_radii)
-        os.replace(tmp, path)
+        atomic_write_bytes(path, buf.getvalue())
     return out
 
 
