@@ -45,8 +45,7 @@ class LiveProgress:
     def __enter__(self) -> "LiveProgress":
         if self.live:
             from rich.console import Console
-            from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
-                                       TimeRemainingColumn)
+            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
             console = Console(file=self.stream, force_terminal=True)
             self._progress = Progress(
                 TextColumn("[bold]{task.description}"), BarColumn(),

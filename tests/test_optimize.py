@@ -1,6 +1,5 @@
 """The optimize loop end to end: real workers, a kill mid-run, injected crashes and hangs."""
 
-import json
 import os
 import signal
 import sqlite3

@@ -155,7 +155,7 @@ def test_dask_bundle_names_environment_packages(tmp_path, monkeypatch):
     from hyperplan.executors.dask import make_bundle
     write_package(tmp_path / "ws" / "src" / "desc_folder", "tiny_description", 0.2)
     monkeypatch.setenv("ROS_PACKAGE_PATH", str(tmp_path / "ws" / "src"))
-    robot = setup_robot(tmp_path, "package://tiny_description/meshes/arm.obj")
+    setup_robot(tmp_path, "package://tiny_description/meshes/arm.obj")   # tiny.yaml, named by p.yaml
     (tmp_path / "scene.yaml").write_text("objects: []\n")
     problem = tmp_path / "p.yaml"
     problem.write_text("robot: tiny.yaml\nscene: scene.yaml\nstart: [0.0]\ngoal: [0.5]\n")

@@ -10,7 +10,7 @@ from hyperplan.robot.collision import Obstacle
 from hyperplan.robot.description import load_robot
 from hyperplan.robot.model import RobotModel
 from hyperplan.scene import octomap as om
-from hyperplan.scene.scene import Scene, load_scene, scene_from_dict
+from hyperplan.scene.scene import Scene, scene_from_dict
 from tests.conftest import ROOT
 
 R = 0.02
