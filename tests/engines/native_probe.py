@@ -237,7 +237,35 @@ def gil(_args):
             "checks": result.get("checks")}
 
 
-COMMANDS = {"gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
+def nearest(args):
+    """The planners' k-d tree against a brute-force search, on ``n`` points in ``dim`` dimensions.
+
+    A seventh of the points sit on a coarse grid, so that splits meet equal coordinates."""
+    import numpy as np
+
+    from hyperplan.engines.native import _native
+
+    rng = np.random.default_rng(args["seed"])
+    n, dim, k, radius, every = args["n"], args["dim"], args["k"], args["radius"], args["remove_every"]
+    points = rng.uniform(-3, 3, (n, dim))
+    points[::7] = np.round(points[::7])
+    queries = rng.uniform(-3, 3, (args["queries"], dim))
+    nearest_k, nearest_1, within, size = _native.kd_nearest(points, queries, k, radius, every)
+    alive = np.ones(n, bool)
+    if every:
+        alive[::every] = False
+    d2 = ((queries[:, None, :] - points[None, :, :]) ** 2).sum(-1)
+    d2[:, ~alive] = np.inf
+    order = np.argsort(d2, axis=1, kind="stable")
+    wrong_k = sum(not np.array_equal(d2[j, nearest_k[j]], d2[j, order[j, :k]]) for j in range(len(queries)))
+    wrong_1 = int(np.sum(d2[np.arange(len(queries)), nearest_1] != d2[np.arange(len(queries)), order[:, 0]]))
+    wrong_r = sum(sorted(within[j]) != sorted(np.flatnonzero(d2[j] <= radius * radius).tolist())
+                  or not np.all(np.diff(d2[j, within[j]]) >= 0) for j in range(len(queries)))
+    return {"size": int(size), "alive": int(alive.sum()), "wrong_k": int(wrong_k), "wrong_1": wrong_1, "wrong_r": int(wrong_r),
+            "mean_within": float(np.mean([len(w) for w in within]))}
+
+
+COMMANDS = {"nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
 
 if __name__ == "__main__":
     command = sys.argv[1]

@@ -288,6 +288,18 @@ def test_solve_releases_the_gil():
     assert r["ticks"] > 100, r
 
 
+@pytest.mark.parametrize("dim,remove_every", [(8, 0), (3, 5)])
+def test_kd_tree_finds_what_brute_force_finds(dim, remove_every):
+    """RRTConnect's and RRT's nearest neighbours (nearest.hpp): the k nearest (nearest first) and
+    those within a radius, exactly as a brute-force search, also after removals (at equal distances
+    either point will do: duplicate points are among them)."""
+    out = probe("nearest", {"seed": 3, "n": 5000, "dim": dim, "queries": 300, "k": 5, "radius": 1.2 if dim == 3 else 2.5,
+                            "remove_every": remove_every})
+    assert out["size"] == out["alive"]
+    assert out["wrong_1"] == 0 and out["wrong_k"] == 0 and out["wrong_r"] == 0
+    assert out["mean_within"] > 2  # the radius queries are not all empty
+
+
 def test_octree_same_verdicts_as_python_fcl():
     r = probe("octree", {"robot": "robots/fetch.yaml", "resolution": 0.02, "n": 3000, "seed": 2})
     assert r["has_octree"]

@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "nearest.hpp"
 #include "planning.hpp"
 #include "spheres.hpp"
 #include "world.hpp"
@@ -157,6 +158,44 @@ hp::SphereModelSpec sphereModel(const py::dict& d) {
     return m;
 }
 
+// The k-d tree the tree planners search, over the rows of `points` (added in order, then every
+// `remove_every`-th one removed), asked for each row of `queries`: the indices of the k nearest
+// rows, nearest first (-1 pads), the nearest one alone, and those within `radius` (nearest first).
+// For the tests.
+py::tuple kdNearest(const DArray& points, const DArray& queries, int k, double radius, int remove_every) {
+    if (points.ndim() != 2 || queries.ndim() != 2 || points.shape(1) != queries.shape(1))
+        throw std::invalid_argument("points, queries: expected (N, D) and (M, D) arrays");
+    const unsigned int dim = static_cast<unsigned int>(points.shape(1));
+    struct Row {
+        const double* v;
+        long long index;
+        bool operator==(const Row& o) const { return index == o.index; }
+    };
+    struct Coords {
+        const double* operator()(const Row& r) const { return r.v; }
+    };
+    hp::KdNearest<Row, Coords> tree(dim);
+    for (py::ssize_t i = 0; i < points.shape(0); ++i) tree.add(Row{points.data(i, 0), i});
+    if (remove_every > 0)
+        for (py::ssize_t i = 0; i < points.shape(0); i += remove_every)
+            if (!tree.remove(Row{points.data(i, 0), i})) throw std::logic_error("k-d tree: a point added was not found");
+    IArray nearestk({static_cast<py::ssize_t>(queries.shape(0)), static_cast<py::ssize_t>(k)});
+    IArray nearest1({static_cast<py::ssize_t>(queries.shape(0))});
+    py::list within;
+    std::vector<Row> nbh;
+    for (py::ssize_t j = 0; j < queries.shape(0); ++j) {
+        const Row q{queries.data(j, 0), -1};
+        tree.nearestK(q, static_cast<std::size_t>(k), nbh);
+        for (int c = 0; c < k; ++c) nearestk.mutable_at(j, c) = c < static_cast<int>(nbh.size()) ? nbh[c].index : -1;
+        nearest1.mutable_at(j) = tree.size() > 0 ? tree.nearest(q).index : -1;
+        tree.nearestR(q, radius, nbh);
+        py::list r;
+        for (const auto& row : nbh) r.append(row.index);
+        within.append(r);
+    }
+    return py::make_tuple(nearestk, nearest1, within, tree.size());
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -175,6 +214,8 @@ PYBIND11_MODULE(_native, m) {
         ompl::RNG::setSeed(seed);
         ompl::msg::setLogLevel(level);
     }, "seed OMPL's seed generator (nonzero): RNGs made afterwards draw reproducible numbers");
+    m.def("kd_nearest", &kdNearest, py::arg("points"), py::arg("queries"), py::arg("k"), py::arg("radius"),
+          py::arg("remove_every") = 0, "the tree planners' k-d tree asked directly (for the tests)");
     m.def("planner_names", &hp::plannerNames);
     m.def("planner_info", [](const std::string& name) {
         const auto info = hp::plannerInfo(name);

@@ -52,6 +52,7 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
+#include "nearest.hpp"
 #include "planning.hpp"
 
 namespace ob = ompl::base;
@@ -61,6 +62,35 @@ namespace hp {
 namespace {
 
 using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+// RRTConnect and RRT with exact k-d tree nearest neighbours (nearest.hpp says
+// why) instead of GNAT: the same algorithms, parameters and answers, in less
+// time. Only in a real vector space, whose (Euclidean) distance is the one the
+// tree computes; elsewhere they keep OMPL's default.
+template <class Motion>
+struct MotionCoords {
+    const double* operator()(const Motion* m) const { return m->state->template as<ob::RealVectorStateSpace::StateType>()->values; }
+};
+
+template <class Motion>
+std::shared_ptr<ompl::NearestNeighbors<Motion*>> kdTree(const ob::SpaceInformationPtr& si) {
+    if (!dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get())) return nullptr;
+    return std::make_shared<KdNearest<Motion*, MotionCoords<Motion>>>(si->getStateDimension());
+}
+
+// (setup() keeps the trees it finds made)
+class KdRRTConnect : public og::RRTConnect {
+public:
+    explicit KdRRTConnect(const ob::SpaceInformationPtr& si) : og::RRTConnect(si) {
+        tStart_ = kdTree<Motion>(si);
+        tGoal_ = kdTree<Motion>(si);
+    }
+};
+
+class KdRRT : public og::RRT {
+public:
+    explicit KdRRT(const ob::SpaceInformationPtr& si) : og::RRT(si) { nn_ = kdTree<Motion>(si); }
+};
 
 template <class P>
 Factory make() {
@@ -93,8 +123,8 @@ const std::map<std::string, Factory>& factories() {
         {"PRMstar", make<og::PRMstar>()},
         {"ProjEST", make<og::ProjEST>()},
         {"RLRT", make<og::RLRT>()},
-        {"RRT", make<og::RRT>()},
-        {"RRTConnect", make<og::RRTConnect>()},
+        {"RRT", make<KdRRT>()},
+        {"RRTConnect", make<KdRRTConnect>()},
         {"RRTXstatic", make<og::RRTXstatic>()},
         {"RRTsharp", make<og::RRTsharp>()},
         {"RRTstar", make<og::RRTstar>()},
