@@ -23,6 +23,7 @@
 
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
 
 namespace hp {
 
@@ -233,6 +234,10 @@ private:
 
     unsigned int dim_;
     Coords coords_;
+    // Never drawn from. GNAT makes one RNG per tree, which takes the next seed of OMPL's seed
+    // sequence; this one takes it too, so a seeded plan is the same plan as with GNAT (the same
+    // samples, so the same path and check count), and runs stay comparable across the change.
+    ompl::RNG seed_taker_;
     std::vector<Node> nodes_;
     std::size_t size_ = 0;
 };

@@ -4,6 +4,7 @@
 // LPAstarOnGraph::removeEdge on the Fetch box problem), and the planners that
 // need more than a space and a goal (QRRT, TSRRT, VFRRT, XXL, the
 // experience-based Lightning/Thunder).
+#include <atomic>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -72,9 +73,11 @@ struct MotionCoords {
     const double* operator()(const Motion* m) const { return m->state->template as<ob::RealVectorStateSpace::StateType>()->values; }
 };
 
+std::atomic<bool> use_kd_trees{true};
+
 template <class Motion>
 std::shared_ptr<ompl::NearestNeighbors<Motion*>> kdTree(const ob::SpaceInformationPtr& si) {
-    if (!dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get())) return nullptr;
+    if (!use_kd_trees.load() || !dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get())) return nullptr;
     return std::make_shared<KdNearest<Motion*, MotionCoords<Motion>>>(si->getStateDimension());
 }
 
@@ -204,6 +207,8 @@ ob::PlannerPtr allocatePlanner(const std::string& name, const ob::SpaceInformati
     }
     return it->second(si);
 }
+
+void useKdTrees(bool on) { use_kd_trees.store(on); }
 
 bool usesProjection(const std::string& name) { return projectionSetters().count(name) > 0; }
 

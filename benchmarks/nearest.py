@@ -1,0 +1,80 @@
+"""RRTConnect's nearest neighbours: the native engine's k-d tree against OMPL's GNAT, on MotionBenchMaker's Fetch problems.
+
+    python benchmarks/nearest.py MBM_DIR [--every 10] [--time 10] [--collision spheres] [--sets box,cage]
+
+MBM_DIR holds the sets ``hyperplan problems import-mbm --robot fetch --out
+MBM_DIR`` wrote. Every ``--every``-th problem of each set is planned once
+with each tree in this one process, alternating which goes first. The seed
+is the same, and so are the plans: both trees are exact and take the same
+seed from OMPL's seed sequence, so the runs are paired (the script checks
+that they made the same number of collision checks, time-outs aside).
+Prints per set and overall: the median solve time with each tree
+(unsolved runs count as the time limit), the median of the per-problem
+ratios GNAT / k-d, and the ratio of the summed times.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("mbm_dir")
+    parser.add_argument("--every", type=int, default=10)
+    parser.add_argument("--time", type=float, default=10.0)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--collision", default="spheres", choices=("mesh", "spheres"))
+    parser.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
+    args = parser.parse_args()
+
+    from hyperplan.engines.native import NativeEngine, _native
+    from hyperplan.job import PlanningJob
+
+    engine = NativeEngine()
+    root = Path(args.mbm_dir)
+    sets = args.sets.split(",") if args.sets else sorted(p.name for p in root.iterdir() if p.is_dir())
+    trees = ("gnat", "kd")
+    everything = {t: [] for t in trees}
+    unpaired = 0
+    t_start = time.time()
+
+    def solve_time(rec) -> float:
+        return rec.time if rec.status == "exact" else args.time
+
+    def summary(name: str, times: dict) -> str:
+        g, k = np.array(times["gnat"]), np.array(times["kd"])
+        return (f"{name:17s} {len(g):3d} problems; median gnat {np.median(g) * 1e3:8.1f} ms, kd {np.median(k) * 1e3:8.1f} ms;"
+                f" per-problem ratio gnat/kd median {np.median(g / k):.2f}x; summed {g.sum() / k.sum():.2f}x")
+
+    for name in sets:
+        files = sorted((root / name).glob("problem*.yaml"))[:: args.every]
+        per = {t: [] for t in trees}
+        for i, path in enumerate(files):
+            recs = {}
+            for t in trees if i % 2 == 0 else trees[::-1]:
+                _native.use_kd_trees(t == "kd")
+                job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
+                                  collision=args.collision, seed=args.seed)
+                recs[t] = next(iter(engine.run(job)))
+            _native.use_kd_trees(True)
+            if recs["gnat"].status == recs["kd"].status == "exact" and recs["gnat"].checks != recs["kd"].checks:
+                unpaired += 1
+            for t in trees:
+                per[t].append(solve_time(recs[t]))
+                everything[t].append(solve_time(recs[t]))
+        print(summary(name, per), flush=True)
+    print(summary("all", everything) + f" (wall {time.time() - t_start:.0f} s)")
+    print(f"solved runs whose check counts differ between the trees: {unpaired}")
+
+
+if __name__ == "__main__":
+    main()
