@@ -240,7 +240,8 @@ def gil(_args):
 def nearest(args):
     """The planners' k-d tree against a brute-force search, on ``n`` points in ``dim`` dimensions.
 
-    A seventh of the points sit on a coarse grid, so that splits meet equal coordinates."""
+    A seventh of the points sit on a coarse grid, so that splits meet equal coordinates, and the
+    last hundred are one point (more than a leaf holds)."""
     import numpy as np
 
     from hyperplan.engines.native import _native
@@ -249,6 +250,7 @@ def nearest(args):
     n, dim, k, radius, every = args["n"], args["dim"], args["k"], args["radius"], args["remove_every"]
     points = rng.uniform(-3, 3, (n, dim))
     points[::7] = np.round(points[::7])
+    points[-100:] = points[1]
     queries = rng.uniform(-3, 3, (args["queries"], dim))
     nearest_k, nearest_1, within, size = _native.kd_nearest(points, queries, k, radius, every)
     alive = np.ones(n, bool)

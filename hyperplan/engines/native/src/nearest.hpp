@@ -1,12 +1,15 @@
 // Exact nearest neighbours in a real vector space (Euclidean distance) for
-// OMPL's tree planners: a bucket k-d tree that splits a leaf at its median
-// along its widest axis once it holds more than kBucket points.
+// OMPL's tree planners: a bucket k-d tree that splits a full leaf at its
+// median along its widest axis, searched with incremental distances (Arya
+// and Mount: the bound to a cell sums the squared offsets along every axis
+// cut on the way, not only the last one, which matters in 7-8 dimensions).
 //
 // Why not OMPL's default (GNAT): with the sphere model a check costs about a
 // microsecond, and GNAT's distance calls (a std::function, a virtual call
 // and a pointer chase to each state's values) became half of a planner's
 // time on MotionBenchMaker's Fetch problems. Here each leaf keeps its points'
-// coordinates side by side, so a query scans contiguous memory.
+// coordinates axis by axis in a fixed-size block, so a leaf's distances are
+// computed in one vectorized pass over contiguous memory.
 //
 // The answers are the same as GNAT's (both are exact); only exact distance
 // ties may be broken differently.
@@ -37,6 +40,8 @@ public:
 
     void clear() override {
         nodes_.assign(1, Node{});
+        pts_.clear();
+        newLeaf(0);
         size_ = 0;
     }
 
@@ -44,20 +49,26 @@ public:
 
     void add(const T& data) override {
         const double* p = coords_(data);
-        const int leaf = leafOf(p);
+        int leaf = leafOf(p);
+        if (full(leaf) && split(leaf)) leaf = leafOf(p);
+        if (full(leaf)) grow(leaf);  // a leaf of one repeated point (or a split's crowded side)
         Node& n = nodes_[leaf];
+        put(n, p, n.items.size());
         n.items.push_back(data);
-        n.pts.insert(n.pts.end(), p, p + dim_);
         ++size_;
-        if (n.items.size() > kBucket) split(leaf);
     }
 
     bool remove(const T& data) override {
         Node& n = nodes_[leafOf(coords_(data))];
         for (std::size_t i = 0; i < n.items.size(); ++i) {
             if (!(n.items[i] == data)) continue;
-            n.items.erase(n.items.begin() + i);
-            n.pts.erase(n.pts.begin() + i * dim_, n.pts.begin() + (i + 1) * dim_);
+            const std::size_t last = n.items.size() - 1;
+            for (unsigned int d = 0; d < dim_; ++d) {
+                column(n, d)[i] = column(n, d)[last];
+                column(n, d)[last] = kFar;
+            }
+            n.items[i] = n.items[last];
+            n.items.pop_back();
             --size_;
             return true;
         }
@@ -66,25 +77,52 @@ public:
 
     T nearest(const T& data) const override {
         if (size_ == 0) throw ompl::Exception("No elements found in nearest neighbors data structure");
-        const double* q = coords_(data);
+        Query query(*this, coords_(data));
         double best = std::numeric_limits<double>::infinity();
         const T* found = nullptr;
-        nearestIn(0, q, best, found);
+        query.visit(0, 0.0, [&](const Node& n, const double* d2) {
+            for (std::size_t i = 0; i < n.items.size(); ++i)
+                if (d2[i] < best) {
+                    best = d2[i];
+                    found = &n.items[i];
+                }
+            return best;
+        });
         return *found;
     }
 
     void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
         nbh.clear();
         if (k == 0 || size_ == 0) return;
+        Query query(*this, coords_(data));
         Heap heap;
-        nearestKIn(0, coords_(data), k, heap);
-        drain(heap, nbh);
+        query.visit(0, 0.0, [&](const Node& n, const double* d2) {
+            for (std::size_t i = 0; i < n.items.size(); ++i) {
+                if (heap.size() < k) {
+                    heap.emplace(d2[i], n.items[i]);
+                } else if (d2[i] < heap.top().first) {
+                    heap.pop();
+                    heap.emplace(d2[i], n.items[i]);
+                }
+            }
+            return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.top().first;
+        });
+        nbh.resize(heap.size());
+        for (std::size_t i = heap.size(); i-- > 0; heap.pop()) nbh[i] = heap.top().second;
     }
 
     void nearestR(const T& data, double radius, std::vector<T>& nbh) const override {
         nbh.clear();
         std::vector<std::pair<double, T>> hits;
-        withinIn(0, coords_(data), radius * radius, hits);
+        const double r2 = radius * radius;
+        Query query(*this, coords_(data));
+        // the bound passed back is just above r2, so cells at exactly the radius are visited
+        const double reach = std::nextafter(r2, std::numeric_limits<double>::infinity());
+        query.visit(0, 0.0, [&](const Node& n, const double* d2) {
+            for (std::size_t i = 0; i < n.items.size(); ++i)
+                if (d2[i] <= r2) hits.emplace_back(d2[i], n.items[i]);
+            return reach;
+        });
         std::stable_sort(hits.begin(), hits.end(),
                          [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; });
         for (auto& h : hits) nbh.push_back(h.second);
@@ -97,14 +135,18 @@ public:
     }
 
 private:
-    static constexpr std::size_t kBucket = 24;
+    // points per leaf block: four AVX2 steps per axis
+    static constexpr std::size_t kLeaf = 16;
+    // the coordinate of an empty slot: its distance is +inf, never a neighbour
+    static constexpr double kFar = std::numeric_limits<double>::infinity();
 
     struct Node {
         int axis = -1;  // -1: a leaf
         double cut = 0.0;
         int lo = -1, hi = -1;  // children: coordinate < cut / >= cut
+        std::size_t base = 0;  // a leaf's block in pts_: axis d of slot i at base + d * kLeaf * blocks + i
+        int blocks = 1;
         std::vector<T> items;
-        std::vector<double> pts;  // dim_ per item, in the items' order
         bool leaf() const { return axis < 0; }
     };
 
@@ -113,133 +155,158 @@ private:
     };
     using Heap = std::priority_queue<std::pair<double, T>, std::vector<std::pair<double, T>>, ByDistance>;
 
+    // A search from q: visit(cell, bound, scan) descends to q's leaf first, then to each other cell
+    // whose squared distance from q (the sum over the axes of the offsets to the cuts crossed) is
+    // below the bound scan returns; scan(leaf, squared distances of its slots) sees each leaf visited.
+    struct Query {
+        const KdNearest& tree;
+        const double* q;
+        std::vector<double>& offset;  // per axis: q's offset to the current cell
+        std::vector<double>& d2;
+        Query(const KdNearest& t, const double* point)
+            : tree(t), q(point), offset(scratch(0)), d2(scratch(1)) {
+            offset.assign(t.dim_, 0.0);
+        }
+        // (one query at a time per thread: buffers kept between queries, not allocated for each)
+        static std::vector<double>& scratch(int which) {
+            thread_local std::vector<double> buffers[2];
+            return buffers[which];
+        }
+
+        template <class Scan>
+        double visit(int i, double cell2, const Scan& scan) {
+            const Node& n = tree.nodes_[i];
+            if (n.leaf()) {
+                tree.distances(n, q, d2);
+                return scan(n, d2.data());
+            }
+            const double off = q[n.axis] - n.cut;
+            double bound = visit(off < 0 ? n.lo : n.hi, cell2, scan);
+            const double old = offset[n.axis];
+            const double far2 = cell2 - old * old + off * off;
+            if (far2 < bound) {
+                offset[n.axis] = off;
+                bound = visit(off < 0 ? n.hi : n.lo, far2, scan);
+                offset[n.axis] = old;
+            }
+            return bound;
+        }
+    };
+
+    std::size_t stride(const Node& n) const { return kLeaf * static_cast<std::size_t>(n.blocks); }
+    double* column(Node& n, unsigned int d) { return pts_.data() + n.base + d * stride(n); }
+    const double* column(const Node& n, unsigned int d) const { return pts_.data() + n.base + d * stride(n); }
+
+    void put(Node& n, const double* p, std::size_t slot) {
+        for (unsigned int d = 0; d < dim_; ++d) column(n, d)[slot] = p[d];
+    }
+
+    // squared distances from q to every slot of leaf n (+inf for the empty ones)
+    void distances(const Node& n, const double* q, std::vector<double>& out) const {
+        const std::size_t m = stride(n);
+        out.assign(m, 0.0);
+        double* o = out.data();
+        for (unsigned int d = 0; d < dim_; ++d) {
+            const double* c = column(n, d);
+            const double qd = q[d];
+            for (std::size_t i = 0; i < m; ++i) {
+                const double e = c[i] - qd;
+                o[i] += e * e;
+            }
+        }
+    }
+
+    void newLeaf(int i) {
+        nodes_[i].base = pts_.size();
+        nodes_[i].blocks = 1;
+        pts_.resize(pts_.size() + std::size_t(dim_) * kLeaf, kFar);
+    }
+
+    bool full(int i) const { return nodes_[i].items.size() == stride(nodes_[i]); }
+
+    // gives leaf i one more block's room: a new, larger area at the end of pts_ (the old one is
+    // left unused; this happens only to leaves of repeated points)
+    void grow(int i) {
+        Node& n = nodes_[i];
+        const std::size_t old_base = n.base, old_stride = stride(n);
+        ++n.blocks;
+        n.base = pts_.size();
+        pts_.resize(pts_.size() + std::size_t(dim_) * stride(n), kFar);
+        for (unsigned int d = 0; d < dim_; ++d)
+            for (std::size_t s = 0; s < n.items.size(); ++s) column(n, d)[s] = pts_[old_base + d * old_stride + s];
+    }
+
     int leafOf(const double* p) const {
         int i = 0;
         while (!nodes_[i].leaf()) i = p[nodes_[i].axis] < nodes_[i].cut ? nodes_[i].lo : nodes_[i].hi;
         return i;
     }
 
-    double dist2(const double* a, const double* b) const {
-        double s = 0.0;
-        for (unsigned int d = 0; d < dim_; ++d) {
-            const double e = a[d] - b[d];
-            s += e * e;
-        }
-        return s;
-    }
-
-    void split(int leaf) {
-        // widest axis of the leaf's points; a leaf of identical points stays a leaf
+    // splits a full leaf at the median of its widest axis; false if all its points are one point
+    bool split(int leaf) {
         const std::size_t n = nodes_[leaf].items.size();
-        const std::vector<double>& pts = nodes_[leaf].pts;
         int axis = -1;
         double widest = 0.0;
         for (unsigned int d = 0; d < dim_; ++d) {
-            double lo = pts[d], hi = pts[d];
-            for (std::size_t i = 1; i < n; ++i) {
-                lo = std::min(lo, pts[i * dim_ + d]);
-                hi = std::max(hi, pts[i * dim_ + d]);
-            }
-            if (hi - lo > widest) {
-                widest = hi - lo;
+            const double* c = column(nodes_[leaf], d);
+            const auto mm = std::minmax_element(c, c + n);
+            if (*mm.second - *mm.first > widest) {
+                widest = *mm.second - *mm.first;
                 axis = static_cast<int>(d);
             }
         }
-        if (axis < 0) return;
-        std::vector<double> vals(n);
-        for (std::size_t i = 0; i < n; ++i) vals[i] = pts[i * dim_ + axis];
+        if (axis < 0) return false;
+        std::vector<double> vals(column(nodes_[leaf], axis), column(nodes_[leaf], axis) + n);
         std::nth_element(vals.begin(), vals.begin() + n / 2, vals.end());
         double cut = vals[n / 2];
-        // all points at or above the median may share its value: cut between them and the lower ones
+        // the median may be the smallest value (repeats): cut above it so that neither side is empty
         if (cut == *std::min_element(vals.begin(), vals.end())) {
             double next = std::numeric_limits<double>::infinity();
             for (double v : vals)
                 if (v > cut) next = std::min(next, v);
             cut = next;
         }
-        Node lo, hi;
-        for (std::size_t i = 0; i < n; ++i) {
-            Node& side = pts[i * dim_ + axis] < cut ? lo : hi;
-            side.items.push_back(nodes_[leaf].items[i]);
-            side.pts.insert(side.pts.end(), pts.begin() + i * dim_, pts.begin() + (i + 1) * dim_);
+        // the parent's block is reused by the lower child; the upper child gets a new one
+        std::vector<double> p(dim_);
+        std::vector<std::pair<std::vector<double>, T>> moved;
+        Node& parent = nodes_[leaf];
+        for (std::size_t s = 0; s < n; ++s) {
+            for (unsigned int d = 0; d < dim_; ++d) p[d] = column(parent, d)[s];
+            moved.emplace_back(p, parent.items[s]);
         }
         const int a = static_cast<int>(nodes_.size());
-        nodes_.push_back(std::move(lo));
-        nodes_.push_back(std::move(hi));
-        Node& parent = nodes_[leaf];  // nodes_ may have moved
-        parent.axis = axis;
-        parent.cut = cut;
-        parent.lo = a;
-        parent.hi = a + 1;
-        parent.items.clear();
-        parent.items.shrink_to_fit();
-        parent.pts.clear();
-        parent.pts.shrink_to_fit();
-    }
-
-    void nearestIn(int i, const double* q, double& best, const T*& found) const {
-        const Node& n = nodes_[i];
-        if (n.leaf()) {
-            for (std::size_t k = 0; k < n.items.size(); ++k) {
-                const double d = dist2(q, &n.pts[k * dim_]);
-                if (d < best) {
-                    best = d;
-                    found = &n.items[k];
-                }
-            }
-            return;
+        nodes_.emplace_back();
+        nodes_.emplace_back();
+        Node& lo = nodes_[a];
+        lo.base = nodes_[leaf].base;
+        lo.blocks = nodes_[leaf].blocks;
+        for (unsigned int d = 0; d < dim_; ++d) std::fill(column(lo, d), column(lo, d) + stride(lo), kFar);
+        newLeaf(a + 1);
+        for (auto& m : moved) {
+            Node& side = m.first[axis] < cut ? nodes_[a] : nodes_[a + 1];
+            if (side.items.size() == stride(side)) grow(static_cast<int>(&side - nodes_.data()));
+            put(side, m.first.data(), side.items.size());
+            side.items.push_back(m.second);
         }
-        const double off = q[n.axis] - n.cut;
-        nearestIn(off < 0 ? n.lo : n.hi, q, best, found);
-        if (off * off < best) nearestIn(off < 0 ? n.hi : n.lo, q, best, found);
-    }
-
-    void nearestKIn(int i, const double* q, std::size_t k, Heap& heap) const {
-        const Node& n = nodes_[i];
-        if (n.leaf()) {
-            for (std::size_t j = 0; j < n.items.size(); ++j) {
-                const double d = dist2(q, &n.pts[j * dim_]);
-                if (heap.size() < k) {
-                    heap.emplace(d, n.items[j]);
-                } else if (d < heap.top().first) {
-                    heap.pop();
-                    heap.emplace(d, n.items[j]);
-                }
-            }
-            return;
-        }
-        const double off = q[n.axis] - n.cut;
-        nearestKIn(off < 0 ? n.lo : n.hi, q, k, heap);
-        if (heap.size() < k || off * off < heap.top().first) nearestKIn(off < 0 ? n.hi : n.lo, q, k, heap);
-    }
-
-    void withinIn(int i, const double* q, double r2, std::vector<std::pair<double, T>>& hits) const {
-        const Node& n = nodes_[i];
-        if (n.leaf()) {
-            for (std::size_t j = 0; j < n.items.size(); ++j) {
-                const double d = dist2(q, &n.pts[j * dim_]);
-                if (d <= r2) hits.emplace_back(d, n.items[j]);
-            }
-            return;
-        }
-        const double off = q[n.axis] - n.cut;
-        withinIn(off < 0 ? n.lo : n.hi, q, r2, hits);
-        if (off * off <= r2) withinIn(off < 0 ? n.hi : n.lo, q, r2, hits);
-    }
-
-    static void drain(Heap& heap, std::vector<T>& out) {
-        out.resize(heap.size());
-        for (std::size_t i = heap.size(); i-- > 0; heap.pop()) out[i] = heap.top().second;
+        Node& node = nodes_[leaf];
+        node.axis = axis;
+        node.cut = cut;
+        node.lo = a;
+        node.hi = a + 1;
+        node.items.clear();
+        node.items.shrink_to_fit();
+        return true;
     }
 
     unsigned int dim_;
     Coords coords_;
+    std::vector<Node> nodes_;
+    std::vector<double> pts_;  // the leaves' coordinate blocks
+    std::size_t size_ = 0;
     // Never drawn from. GNAT makes one RNG per tree, which takes the next seed of OMPL's seed
     // sequence; this one takes it too, so a seeded plan is the same plan as with GNAT (the same
     // samples, so the same path and check count), and runs stay comparable across the change.
     ompl::RNG seed_taker_;
-    std::vector<Node> nodes_;
-    std::size_t size_ = 0;
 };
 
 }  // namespace hp
