@@ -1,16 +1,21 @@
-"""RRTConnect's nearest neighbours: the native engine's k-d tree against OMPL's GNAT, on MotionBenchMaker's Fetch problems.
+"""Tree planners' nearest neighbours: the native engine's k-d tree against OMPL's GNAT, on MotionBenchMaker's Fetch problems.
 
-    python benchmarks/nearest.py MBM_DIR [--every 10] [--time 10] [--collision spheres] [--sets box,cage]
+    python benchmarks/nearest.py MBM_DIR [--planner RRTConnect] [--every 10] [--time 10] [--collision spheres] [--sets box,cage]
 
 MBM_DIR holds the sets ``hyperplan problems import-mbm --robot fetch --out
 MBM_DIR`` wrote. Every ``--every``-th problem of each set is planned once
 with each tree in this one process, alternating which goes first. The seed
 is the same, and so are the plans: both trees are exact and take the same
-seed from OMPL's seed sequence, so the runs are paired (the script checks
-that they made the same number of collision checks, time-outs aside).
+seed from OMPL's seed sequence, so the runs are paired (for a planner that
+stops at its first solution the script checks that solved runs made the
+same number of collision checks; an optimizing one uses all its time, and
+does more in it with the faster tree).
 Prints per set and overall: the median solve time with each tree
 (unsolved runs count as the time limit), the median of the per-problem
-ratios GNAT / k-d, and the ratio of the summed times.
+ratios GNAT / k-d, the ratio of the summed times, and the ratio of the
+summed check counts k-d / GNAT (for a planner that uses all its time, such
+as RRTstar, the time ratios are 1 and this is the one that says how much
+more the planner did with the k-d tree).
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ sys.path.insert(0, str(ROOT))
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("mbm_dir")
+    parser.add_argument("--planner", default="RRTConnect")
     parser.add_argument("--every", type=int, default=10)
     parser.add_argument("--time", type=float, default=10.0)
     parser.add_argument("--seed", type=int, default=0)
@@ -44,25 +50,29 @@ def main() -> None:
     sets = args.sets.split(",") if args.sets else sorted(p.name for p in root.iterdir() if p.is_dir())
     trees = ("gnat", "kd")
     everything = {t: [] for t in trees}
+    checks = {t: [] for t in trees}
     unpaired = 0
     t_start = time.time()
 
     def solve_time(rec) -> float:
         return rec.time if rec.status == "exact" else args.time
 
-    def summary(name: str, times: dict) -> str:
+    def summary(name: str, times: dict, counts: dict) -> str:
         g, k = np.array(times["gnat"]), np.array(times["kd"])
+        cg, ck = np.array(counts["gnat"], float), np.array(counts["kd"], float)
         return (f"{name:17s} {len(g):3d} problems; median gnat {np.median(g) * 1e3:8.1f} ms, kd {np.median(k) * 1e3:8.1f} ms;"
-                f" per-problem ratio gnat/kd median {np.median(g / k):.2f}x; summed {g.sum() / k.sum():.2f}x")
+                f" per-problem ratio gnat/kd median {np.median(g / k):.2f}x; summed {g.sum() / k.sum():.2f}x;"
+                f" checks kd/gnat {ck.sum() / max(cg.sum(), 1):.2f}x")
 
     for name in sets:
         files = sorted((root / name).glob("problem*.yaml"))[:: args.every]
         per = {t: [] for t in trees}
+        per_checks = {t: [] for t in trees}
         for i, path in enumerate(files):
             recs = {}
             for t in trees if i % 2 == 0 else trees[::-1]:
                 _native.use_kd_trees(t == "kd")
-                job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
+                job = PlanningJob(problems=[str(path)], planner=args.planner, budget=args.time, max_runs=1,
                                   collision=args.collision, seed=args.seed)
                 recs[t] = next(iter(engine.run(job)))
             _native.use_kd_trees(True)
@@ -71,8 +81,10 @@ def main() -> None:
             for t in trees:
                 per[t].append(solve_time(recs[t]))
                 everything[t].append(solve_time(recs[t]))
-        print(summary(name, per), flush=True)
-    print(summary("all", everything) + f" (wall {time.time() - t_start:.0f} s)")
+                per_checks[t].append(recs[t].checks)
+                checks[t].append(recs[t].checks)
+        print(summary(name, per, per_checks), flush=True)
+    print(summary("all", everything, checks) + f" (wall {time.time() - t_start:.0f} s)")
     print(f"solved runs whose check counts differ between the trees: {unpaired}")
 
 

@@ -290,7 +290,7 @@ def test_solve_releases_the_gil():
 
 @pytest.mark.parametrize("dim,remove_every", [(8, 0), (3, 5)])
 def test_kd_tree_finds_what_brute_force_finds(dim, remove_every):
-    """RRTConnect's and RRT's nearest neighbours (nearest.hpp): the k nearest (nearest first) and
+    """the tree planners' nearest neighbours (nearest.hpp): the k nearest (nearest first) and
     those within a radius, exactly as a brute-force search, also after removals (at equal distances
     either point will do: duplicate points are among them)."""
     out = probe("nearest", {"seed": 3, "n": 5000, "dim": dim, "queries": 300, "k": 5, "radius": 1.2 if dim == 3 else 2.5,

@@ -64,35 +64,61 @@ namespace {
 
 using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 
-// RRTConnect and RRT with exact k-d tree nearest neighbours (nearest.hpp says
+// The tree planners search exact k-d tree nearest neighbours (nearest.hpp says
 // why) instead of GNAT: the same algorithms, parameters and answers, in less
 // time. Only in a real vector space, whose (Euclidean) distance is the one the
-// tree computes; elsewhere they keep OMPL's default.
-template <class Motion>
-struct MotionCoords {
-    const double* operator()(const Motion* m) const { return m->state->template as<ob::RealVectorStateSpace::StateType>()->values; }
-};
-
+// tree computes; elsewhere they keep OMPL's default. (PRM and LazyPRM keep
+// theirs: they search graph vertices, not motions.)
 std::atomic<bool> use_kd_trees{true};
 
-template <class Motion>
-std::shared_ptr<ompl::NearestNeighbors<Motion*>> kdTree(const ob::SpaceInformationPtr& si) {
-    if (!use_kd_trees.load() || !dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get())) return nullptr;
-    return std::make_shared<KdNearest<Motion*, MotionCoords<Motion>>>(si->getStateDimension());
-}
-
-// (setup() keeps the trees it finds made)
-class KdRRTConnect : public og::RRTConnect {
-public:
-    explicit KdRRTConnect(const ob::SpaceInformationPtr& si) : og::RRTConnect(si) {
-        tStart_ = kdTree<Motion>(si);
-        tGoal_ = kdTree<Motion>(si);
+// a motion's coordinates: planners name its state `state` or `state_`
+struct State {
+    template <class Motion>
+    const double* operator()(const Motion* m) const {
+        return m->state->template as<ob::RealVectorStateSpace::StateType>()->values;
+    }
+};
+struct State_ {
+    template <class Motion>
+    const double* operator()(const Motion* m) const {
+        return m->state_->template as<ob::RealVectorStateSpace::StateType>()->values;
     }
 };
 
-class KdRRT : public og::RRT {
+template <class Motion, class Field = State>
+std::shared_ptr<ompl::NearestNeighbors<Motion*>> kdTree(const ob::SpaceInformationPtr& si) {
+    if (!use_kd_trees.load() || !dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get()))
+        return nullptr;  // setup() makes OMPL's default
+    return std::make_shared<KdNearest<Motion*, Field>>(si->getStateDimension());
+}
+
+// (setup() keeps the trees it finds made)
+template <class P, class Field = State>
+class KdTree : public P {  // planners with one tree, nn_
 public:
-    explicit KdRRT(const ob::SpaceInformationPtr& si) : og::RRT(si) { nn_ = kdTree<Motion>(si); }
+    explicit KdTree(const ob::SpaceInformationPtr& si) : P(si) { this->nn_ = kdTree<typename P::Motion, Field>(si); }
+};
+
+template <class P>
+class KdTrees : public P {  // bidirectional: tStart_, tGoal_
+public:
+    explicit KdTrees(const ob::SpaceInformationPtr& si) : P(si) {
+        this->tStart_ = kdTree<typename P::Motion>(si);
+        this->tGoal_ = kdTree<typename P::Motion>(si);
+    }
+};
+
+class KdTRRT : public og::TRRT {
+public:
+    explicit KdTRRT(const ob::SpaceInformationPtr& si) : og::TRRT(si) { nearestNeighbors_ = kdTree<Motion>(si); }
+};
+
+class KdSST : public og::SST {  // its motions and its witnesses
+public:
+    explicit KdSST(const ob::SpaceInformationPtr& si) : og::SST(si) {
+        nn_ = kdTree<Motion, State_>(si);
+        witnesses_ = kdTree<Motion, State_>(si);
+    }
 };
 
 template <class P>
@@ -110,34 +136,34 @@ const std::map<std::string, Factory>& factories() {
         {"BKPIECE1", make<og::BKPIECE1>()},
         {"BiEST", make<og::BiEST>()},
         {"BiRLRT", make<og::BiRLRT>()},
-        {"BiTRRT", make<og::BiTRRT>()},
+        {"BiTRRT", make<KdTrees<og::BiTRRT>>()},
         {"CForest", make<og::CForest>()},
         {"EST", make<og::EST>()},
         {"FMT", make<og::FMT>()},
-        {"InformedRRTstar", make<og::InformedRRTstar>()},
+        {"InformedRRTstar", make<KdTree<og::InformedRRTstar>>()},
         {"KPIECE1", make<og::KPIECE1>()},
         {"LBKPIECE1", make<og::LBKPIECE1>()},
-        {"LBTRRT", make<og::LBTRRT>()},
+        {"LBTRRT", make<KdTree<og::LBTRRT, State_>>()},
         {"LazyPRM", make<og::LazyPRM>()},
         {"LazyPRMstar", make<og::LazyPRMstar>()},
-        {"LazyRRT", make<og::LazyRRT>()},
+        {"LazyRRT", make<KdTree<og::LazyRRT>>()},
         {"PDST", make<og::PDST>()},
         {"PRM", make<og::PRM>()},
         {"PRMstar", make<og::PRMstar>()},
         {"ProjEST", make<og::ProjEST>()},
         {"RLRT", make<og::RLRT>()},
-        {"RRT", make<KdRRT>()},
-        {"RRTConnect", make<KdRRTConnect>()},
-        {"RRTXstatic", make<og::RRTXstatic>()},
-        {"RRTsharp", make<og::RRTsharp>()},
-        {"RRTstar", make<og::RRTstar>()},
+        {"RRT", make<KdTree<og::RRT>>()},
+        {"RRTConnect", make<KdTrees<og::RRTConnect>>()},
+        {"RRTXstatic", make<KdTree<og::RRTXstatic>>()},
+        {"RRTsharp", make<KdTree<og::RRTsharp>>()},
+        {"RRTstar", make<KdTree<og::RRTstar>>()},
         {"SBL", make<og::SBL>()},
-        {"SORRTstar", make<og::SORRTstar>()},
+        {"SORRTstar", make<KdTree<og::SORRTstar>>()},
         {"SPARS", make<og::SPARS>()},
         {"SPARStwo", make<og::SPARStwo>()},
-        {"SST", make<og::SST>()},
+        {"SST", make<KdSST>()},
         {"STRIDE", make<og::STRIDE>()},
-        {"TRRT", make<og::TRRT>()},
+        {"TRRT", make<KdTRRT>()},
         {"pRRT", make<og::pRRT>()},
         {"pSBL", make<og::pSBL>()},
     };
