@@ -67,8 +67,8 @@ using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 // The tree planners search exact k-d tree nearest neighbours (nearest.hpp says
 // why) instead of GNAT: the same algorithms, parameters and answers, in less
 // time. Only in a real vector space, whose (Euclidean) distance is the one the
-// tree computes; elsewhere they keep OMPL's default. (PRM and LazyPRM keep
-// theirs: they search graph vertices, not motions.)
+// tree computes; elsewhere they keep OMPL's default. PRM's roadmap too;
+// LazyPRM keeps GNAT (it also removes vertices from the tree; not tried).
 std::atomic<bool> use_kd_trees{true};
 
 // a motion's coordinates: planners name its state `state` or `state_`
@@ -113,6 +113,23 @@ public:
     explicit KdTRRT(const ob::SpaceInformationPtr& si) : og::TRRT(si) { nearestNeighbors_ = kdTree<Motion>(si); }
 };
 
+class KdPRM : public og::PRM {  // its roadmap's vertices: their states are in a property map
+public:
+    explicit KdPRM(const ob::SpaceInformationPtr& si) : og::PRM(si) {
+        if (!use_kd_trees.load() || !dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get()))
+            return;
+        nn_ = std::make_shared<KdNearest<Vertex, VertexState>>(si->getStateDimension(), VertexState{&stateProperty_});
+    }
+
+private:
+    struct VertexState {
+        const boost::property_map<Graph, vertex_state_t>::type* states;
+        const double* operator()(const Vertex v) const {
+            return (*states)[v]->as<ob::RealVectorStateSpace::StateType>()->values;
+        }
+    };
+};
+
 class KdSST : public og::SST {  // its motions and its witnesses
 public:
     explicit KdSST(const ob::SpaceInformationPtr& si) : og::SST(si) {
@@ -148,7 +165,7 @@ const std::map<std::string, Factory>& factories() {
         {"LazyPRMstar", make<og::LazyPRMstar>()},
         {"LazyRRT", make<KdTree<og::LazyRRT>>()},
         {"PDST", make<og::PDST>()},
-        {"PRM", make<og::PRM>()},
+        {"PRM", make<KdPRM>()},
         {"PRMstar", make<og::PRMstar>()},
         {"ProjEST", make<og::ProjEST>()},
         {"RLRT", make<og::RLRT>()},
