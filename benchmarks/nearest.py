@@ -29,25 +29,22 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from mbm_sets import add_arguments, problem_sets  # noqa: E402
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("mbm_dir")
+    add_arguments(parser, every=10)
     parser.add_argument("--planner", default="RRTConnect")
-    parser.add_argument("--every", type=int, default=10)
-    parser.add_argument("--time", type=float, default=10.0)
-    parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--collision", default="spheres", choices=("mesh", "spheres"))
-    parser.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
     args = parser.parse_args()
 
     from hyperplan.engines.native import NativeEngine, _native
     from hyperplan.job import PlanningJob
 
     engine = NativeEngine()
-    root = Path(args.mbm_dir)
-    sets = args.sets.split(",") if args.sets else sorted(p.name for p in root.iterdir() if p.is_dir())
     trees = ("gnat", "kd")
     everything = {t: [] for t in trees}
     checks = {t: [] for t in trees}
@@ -64,8 +61,7 @@ def main() -> None:
                 f" per-problem ratio gnat/kd median {np.median(g / k):.2f}x; summed {g.sum() / k.sum():.2f}x;"
                 f" checks kd/gnat {ck.sum() / max(cg.sum(), 1):.2f}x")
 
-    for name in sets:
-        files = sorted((root / name).glob("problem*.yaml"))[:: args.every]
+    for name, files in problem_sets(args):
         per = {t: [] for t in trees}
         per_checks = {t: [] for t in trees}
         for i, path in enumerate(files):

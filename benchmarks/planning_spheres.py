@@ -22,6 +22,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from mbm_sets import add_arguments, problem_sets  # noqa: E402
 
 
 def median_time(records, limit: float) -> float:
@@ -30,24 +33,17 @@ def median_time(records, limit: float) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("mbm_dir")
-    parser.add_argument("--every", type=int, default=5)
-    parser.add_argument("--time", type=float, default=10.0)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
+    add_arguments(parser, every=5)
     args = parser.parse_args()
 
     from hyperplan.engines.native import NativeEngine
     from hyperplan.job import PlanningJob
 
     engine = NativeEngine()
-    root = Path(args.mbm_dir)
-    sets = args.sets.split(",") if args.sets else sorted(p.name for p in root.iterdir() if p.is_dir())
     models = ("mesh", "spheres")
     overall = {m: [] for m in models}
     t_start = time.time()
-    for name in sets:
-        files = sorted((root / name).glob("problem*.yaml"))[:: args.every]
+    for name, files in problem_sets(args):
         per = {m: [] for m in models}
         for k, path in enumerate(files):
             order = models if k % 2 == 0 else models[::-1]
