@@ -200,6 +200,10 @@ def plan(args):
     from hyperplan.job import PlanningJob
 
     engine = get_engine(args["engine"])
+    if "kd_trees" in args:  # the native engine's nearest neighbours: its k-d tree or OMPL's GNAT
+        from hyperplan.engines.native import _native
+
+        _native.use_kd_trees(args["kd_trees"])
     loaded = {"ompl_wheel": "ompl" in sys.modules,
               "native": "hyperplan.engines.native._native" in sys.modules}
     records = []

@@ -300,6 +300,18 @@ def test_kd_tree_finds_what_brute_force_finds(dim, remove_every):
     assert out["mean_within"] > 2  # the radius queries are not all empty
 
 
+def test_kd_trees_plan_what_gnat_plans():
+    """A seeded plan with the k-d tree is the plan OMPL's GNAT makes: the same answers and the same
+    seeds taken from OMPL's seed sequence, so the same samples, checks and path (each tree in a
+    process of its own)."""
+    jobs = [_speed_job(p, 10.0, {}, seed=s) for p in ("RRTConnect", "BiTRRT") for s in (0, 1, 2)]
+    runs = {kd: probe("plan", {"engine": "native", "jobs": jobs, "kd_trees": kd})["jobs"] for kd in (True, False)}
+    for with_kd, with_gnat in zip(runs[True], runs[False]):
+        (a,), (b,) = with_kd["records"], with_gnat["records"]
+        assert a["status"] == b["status"] == "exact", (with_kd["planner"], a["status"], b["status"])
+        assert a["checks"] == b["checks"] and a["length"] == pytest.approx(b["length"], rel=1e-12), with_kd["planner"]
+
+
 def test_octree_same_verdicts_as_python_fcl():
     r = probe("octree", {"robot": "robots/fetch.yaml", "resolution": 0.02, "n": 3000, "seed": 2})
     assert r["has_octree"]
