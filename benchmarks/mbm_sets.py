@@ -24,3 +24,8 @@ def problem_sets(args: argparse.Namespace) -> list[tuple[str, list[Path]]]:
     root = Path(args.mbm_dir)
     sets = args.sets.split(",") if args.sets else sorted(p.name for p in root.iterdir() if p.is_dir())
     return [(name, sorted((root / name).glob("problem*.yaml"))[:: args.every]) for name in sets]
+
+
+def solve_time(record, limit: float) -> float:
+    """A run's solve time, the time limit for an unsolved one (as the medians count it)."""
+    return record.time if record.status == "exact" else limit

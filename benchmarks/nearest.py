@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from mbm_sets import add_arguments, problem_sets  # noqa: E402
+from mbm_sets import add_arguments, problem_sets, solve_time  # noqa: E402
 
 
 def main() -> None:
@@ -46,24 +46,19 @@ def main() -> None:
 
     engine = NativeEngine()
     trees = ("gnat", "kd")
-    everything = {t: [] for t in trees}
-    checks = {t: [] for t in trees}
+    everything = {t: [] for t in trees}  # records
     unpaired = 0
     t_start = time.time()
 
-    def solve_time(rec) -> float:
-        return rec.time if rec.status == "exact" else args.time
-
-    def summary(name: str, times: dict, counts: dict) -> str:
-        g, k = np.array(times["gnat"]), np.array(times["kd"])
-        cg, ck = np.array(counts["gnat"], float), np.array(counts["kd"], float)
+    def summary(name: str, records: dict) -> str:
+        g, k = (np.array([solve_time(r, args.time) for r in records[t]]) for t in trees)
+        cg, ck = (sum(r.checks for r in records[t]) for t in trees)
         return (f"{name:17s} {len(g):3d} problems; median gnat {np.median(g) * 1e3:8.1f} ms, kd {np.median(k) * 1e3:8.1f} ms;"
                 f" per-problem ratio gnat/kd median {np.median(g / k):.2f}x; summed {g.sum() / k.sum():.2f}x;"
-                f" checks kd/gnat {ck.sum() / max(cg.sum(), 1):.2f}x")
+                f" checks kd/gnat {ck / max(cg, 1):.2f}x")
 
     for name, files in problem_sets(args):
         per = {t: [] for t in trees}
-        per_checks = {t: [] for t in trees}
         for i, path in enumerate(files):
             recs = {}
             for t in trees if i % 2 == 0 else trees[::-1]:
@@ -75,12 +70,10 @@ def main() -> None:
             if recs["gnat"].status == recs["kd"].status == "exact" and recs["gnat"].checks != recs["kd"].checks:
                 unpaired += 1
             for t in trees:
-                per[t].append(solve_time(recs[t]))
-                everything[t].append(solve_time(recs[t]))
-                per_checks[t].append(recs[t].checks)
-                checks[t].append(recs[t].checks)
-        print(summary(name, per, per_checks), flush=True)
-    print(summary("all", everything, checks) + f" (wall {time.time() - t_start:.0f} s)")
+                per[t].append(recs[t])
+                everything[t].append(recs[t])
+        print(summary(name, per), flush=True)
+    print(summary("all", everything) + f" (wall {time.time() - t_start:.0f} s)")
     print(f"solved runs whose check counts differ between the trees: {unpaired}")
 
 

@@ -24,11 +24,11 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from mbm_sets import add_arguments, problem_sets  # noqa: E402
+from mbm_sets import add_arguments, problem_sets, solve_time  # noqa: E402
 
 
 def median_time(records, limit: float) -> float:
-    return float(np.median([r.time if r.status == "exact" else limit for r in records])) if records else math.nan
+    return float(np.median([solve_time(r, limit) for r in records])) if records else math.nan
 
 
 def main() -> None:

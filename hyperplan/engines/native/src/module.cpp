@@ -217,7 +217,7 @@ PYBIND11_MODULE(_native, m) {
     m.def("kd_nearest", &kdNearest, py::arg("points"), py::arg("queries"), py::arg("k"), py::arg("radius"),
           py::arg("remove_every") = 0, "the tree planners' k-d tree asked directly (for the tests)");
     m.def("use_kd_trees", &hp::useKdTrees, py::arg("on"),
-          "tree planners (the RRT family, SST) made afterwards search a k-d tree (True, the default) or OMPL's GNAT");
+          "tree planners (the RRT family, SST, PRM) made afterwards search a k-d tree (True, the default) or OMPL's GNAT");
     m.def("planner_names", &hp::plannerNames);
     m.def("planner_info", [](const std::string& name) {
         const auto info = hp::plannerInfo(name);

@@ -2,7 +2,7 @@
 // OMPL's tree planners: a bucket k-d tree that splits a full leaf at its
 // median along its widest axis, searched with incremental distances (Arya
 // and Mount: the bound to a cell sums the squared offsets along every axis
-// cut on the way, not only the last one, which matters in 7-8 dimensions).
+// cut on the way, not only the last one's).
 //
 // Why not OMPL's default (GNAT): with the sphere model a check costs about a
 // microsecond, and GNAT's distance calls (a std::function, a virtual call
@@ -123,8 +123,7 @@ public:
                 if (d2[i] <= r2) hits.emplace_back(d2[i], n.items[i]);
             return reach;
         });
-        std::stable_sort(hits.begin(), hits.end(),
-                         [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; });
+        std::stable_sort(hits.begin(), hits.end(), ByDistance());
         for (auto& h : hits) nbh.push_back(h.second);
     }
 
@@ -266,34 +265,33 @@ private:
                 if (v > cut) next = std::min(next, v);
             cut = next;
         }
-        // the parent's block is reused by the lower child; the upper child gets a new one
-        std::vector<double> p(dim_);
-        std::vector<std::pair<std::vector<double>, T>> moved;
-        Node& parent = nodes_[leaf];
-        for (std::size_t s = 0; s < n; ++s) {
-            for (unsigned int d = 0; d < dim_; ++d) p[d] = column(parent, d)[s];
-            moved.emplace_back(p, parent.items[s]);
-        }
+        // the parent's block is reused by the lower child, the upper child gets a new one: the
+        // points are taken out first
+        const std::size_t old_stride = stride(nodes_[leaf]);
+        const std::vector<double> block(pts_.begin() + nodes_[leaf].base,
+                                        pts_.begin() + nodes_[leaf].base + dim_ * old_stride);
+        const std::vector<T> items = std::move(nodes_[leaf].items);
         const int a = static_cast<int>(nodes_.size());
         nodes_.emplace_back();
         nodes_.emplace_back();
-        Node& lo = nodes_[a];
-        lo.base = nodes_[leaf].base;
-        lo.blocks = nodes_[leaf].blocks;
-        for (unsigned int d = 0; d < dim_; ++d) std::fill(column(lo, d), column(lo, d) + stride(lo), kFar);
+        nodes_[a].base = nodes_[leaf].base;
+        nodes_[a].blocks = nodes_[leaf].blocks;
+        std::fill(pts_.begin() + nodes_[a].base, pts_.begin() + nodes_[a].base + dim_ * old_stride, kFar);
         newLeaf(a + 1);
-        for (auto& m : moved) {
-            Node& side = m.first[axis] < cut ? nodes_[a] : nodes_[a + 1];
-            if (side.items.size() == stride(side)) grow(static_cast<int>(&side - nodes_.data()));
-            put(side, m.first.data(), side.items.size());
-            side.items.push_back(m.second);
+        std::vector<double> p(dim_);
+        for (std::size_t s = 0; s < n; ++s) {
+            for (unsigned int d = 0; d < dim_; ++d) p[d] = block[d * old_stride + s];
+            const int side = p[axis] < cut ? a : a + 1;
+            if (full(side)) grow(side);
+            put(nodes_[side], p.data(), nodes_[side].items.size());
+            nodes_[side].items.push_back(items[s]);
         }
         Node& node = nodes_[leaf];
         node.axis = axis;
         node.cut = cut;
         node.lo = a;
         node.hi = a + 1;
-        node.items.clear();
+        node.items.clear();  // (moved out above: a moved-from vector is only "valid")
         node.items.shrink_to_fit();
         return true;
     }

@@ -85,10 +85,13 @@ struct State_ {
     }
 };
 
+bool kdTreesFor(const ob::SpaceInformationPtr& si) {
+    return use_kd_trees.load() && dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get());
+}
+
 template <class Motion, class Field = State>
 std::shared_ptr<ompl::NearestNeighbors<Motion*>> kdTree(const ob::SpaceInformationPtr& si) {
-    if (!use_kd_trees.load() || !dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get()))
-        return nullptr;  // setup() makes OMPL's default
+    if (!kdTreesFor(si)) return nullptr;  // setup() makes OMPL's default
     return std::make_shared<KdNearest<Motion*, Field>>(si->getStateDimension());
 }
 
@@ -116,8 +119,7 @@ public:
 class KdPRM : public og::PRM {  // its roadmap's vertices: their states are in a property map
 public:
     explicit KdPRM(const ob::SpaceInformationPtr& si) : og::PRM(si) {
-        if (!use_kd_trees.load() || !dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get()))
-            return;
+        if (!kdTreesFor(si)) return;
         nn_ = std::make_shared<KdNearest<Vertex, VertexState>>(si->getStateDimension(), VertexState{&stateProperty_});
     }
 
