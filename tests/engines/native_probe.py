@@ -271,7 +271,32 @@ def nearest(args):
             "mean_within": float(np.mean([len(w) for w in within]))}
 
 
-COMMANDS = {"nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
+def nearest_growing(args):
+    """The k-d tree's nearest of one query after each point added (and some removed), as RRTConnect
+    asks it, against a brute-force search over the points present at each step."""
+    import numpy as np
+
+    from hyperplan.engines.native import _native
+
+    rng = np.random.default_rng(args["seed"])
+    n, dim, every = args["n"], args["dim"], args["remove_every"]
+    points = rng.uniform(-3, 3, (n, dim))
+    # points walk towards the query, as a tree grows towards its target
+    query = rng.uniform(-1, 1, dim)
+    points[n // 2:] = query + (points[n // 2:] - query) * np.linspace(1, 0.01, n - n // 2)[:, None]
+    found = _native.kd_nearest_growing(points, query, every)
+    alive = np.zeros(n, bool)
+    d2 = ((points - query) ** 2).sum(-1)
+    wrong = 0
+    for i in range(n):
+        alive[i] = True
+        if every and i > 0 and i % every == 0:
+            alive[i - 1] = False
+        wrong += d2[found[i]] != d2[alive].min() or not alive[found[i]]
+    return {"wrong": int(wrong), "changes": int(np.count_nonzero(np.diff(found)))}
+
+
+COMMANDS = {"nearest_growing": nearest_growing, "nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
 
 if __name__ == "__main__":
     command = sys.argv[1]

@@ -300,6 +300,16 @@ def test_kd_tree_finds_what_brute_force_finds(dim, remove_every):
     assert out["mean_within"] > 2  # the radius queries are not all empty
 
 
+@pytest.mark.parametrize("remove_every", [0, 7])
+def test_kd_tree_asked_again_after_additions(remove_every):
+    """nearest() of the same state after each addition (RRTConnect's connect step) answers from the
+    remembered nearest and the points added since: always the brute-force nearest, also when the
+    point removed was the remembered one."""
+    out = probe("nearest_growing", {"seed": 4, "n": 3000, "dim": 8, "remove_every": remove_every})
+    assert out["wrong"] == 0
+    assert out["changes"] > 20  # the nearest changes as the points come closer
+
+
 def test_kd_trees_plan_what_gnat_plans():
     """A seeded plan with the k-d tree is the plan OMPL's GNAT makes: the same answers and the same
     seeds taken from OMPL's seed sequence, so the same samples, checks and path (each tree in a

@@ -196,6 +196,32 @@ py::tuple kdNearest(const DArray& points, const DArray& queries, int k, double r
     return py::make_tuple(nearestk, nearest1, within, tree.size());
 }
 
+// The nearest of one query point after each step of growing a k-d tree by the points in order;
+// with remove_every > 0, every remove_every-th step also removes the point added the step
+// before. This is how RRTConnect asks (the same query between additions). For the tests.
+IArray kdNearestGrowing(const DArray& points, const DArray& query, int remove_every) {
+    if (points.ndim() != 2 || query.ndim() != 1 || points.shape(1) != query.shape(0))
+        throw std::invalid_argument("points, query: expected an (N, D) and a (D,) array");
+    struct Row {
+        const double* v;
+        long long index;
+        bool operator==(const Row& o) const { return index == o.index; }
+    };
+    struct Coords {
+        const double* operator()(const Row& r) const { return r.v; }
+    };
+    hp::KdNearest<Row, Coords> tree(static_cast<unsigned int>(points.shape(1)));
+    const Row q{query.data(0), -1};
+    IArray out({static_cast<py::ssize_t>(points.shape(0))});
+    for (py::ssize_t i = 0; i < points.shape(0); ++i) {
+        tree.add(Row{points.data(i, 0), i});
+        if (remove_every > 0 && i > 0 && i % remove_every == 0 && !tree.remove(Row{points.data(i - 1, 0), i - 1}))
+            throw std::logic_error("k-d tree: a point added was not found");
+        out.mutable_at(i) = tree.nearest(q).index;
+    }
+    return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -216,6 +242,8 @@ PYBIND11_MODULE(_native, m) {
     }, "seed OMPL's seed generator (nonzero): RNGs made afterwards draw reproducible numbers");
     m.def("kd_nearest", &kdNearest, py::arg("points"), py::arg("queries"), py::arg("k"), py::arg("radius"),
           py::arg("remove_every") = 0, "the tree planners' k-d tree asked directly (for the tests)");
+    m.def("kd_nearest_growing", &kdNearestGrowing, py::arg("points"), py::arg("query"), py::arg("remove_every") = 0,
+          "the nearest of one query after each point added to a k-d tree (for the tests)");
     m.def("use_kd_trees", &hp::useKdTrees, py::arg("on"),
           "tree planners (the RRT family, SST, PRM) made afterwards search a k-d tree (True, the default) or OMPL's GNAT");
     m.def("planner_names", &hp::plannerNames);

@@ -13,6 +13,11 @@
 //
 // The answers are the same as GNAT's (both are exact); only exact distance
 // ties may be broken differently.
+//
+// nearest() remembers its last query: RRTConnect's connect step asks for the
+// nearest of the same state again after each motion it adds, and the answer
+// is then the remembered one or a point added since, which add() compares
+// as it goes. A removal forgets it.
 #pragma once
 
 #include <algorithm>
@@ -39,6 +44,7 @@ public:
     bool reportsSortedResults() const override { return true; }
 
     void clear() override {
+        last_.valid = false;
         nodes_.assign(1, Node{});
         pts_.clear();
         newLeaf(0);
@@ -56,9 +62,22 @@ public:
         put(n, p, n.items.size());
         n.items.push_back(data);
         ++size_;
+        if (last_.valid) {
+            // the same sum in the same order as distances(), so ties compare as in a search
+            double d2 = 0.0;
+            for (unsigned int d = 0; d < dim_; ++d) {
+                const double e = p[d] - last_.q[d];
+                d2 += e * e;
+            }
+            if (d2 < last_.d2) {
+                last_.d2 = d2;
+                last_.found = data;
+            }
+        }
     }
 
     bool remove(const T& data) override {
+        last_.valid = false;
         Node& n = nodes_[leafOf(coords_(data))];
         for (std::size_t i = 0; i < n.items.size(); ++i) {
             if (!(n.items[i] == data)) continue;
@@ -77,7 +96,9 @@ public:
 
     T nearest(const T& data) const override {
         if (size_ == 0) throw ompl::Exception("No elements found in nearest neighbors data structure");
-        Query query(*this, coords_(data));
+        const double* q = coords_(data);
+        if (last_.valid && std::equal(q, q + dim_, last_.q.begin())) return last_.found;
+        Query query(*this, q);
         double best = std::numeric_limits<double>::infinity();
         const T* found = nullptr;
         query.visit(0, 0.0, [&](const Node& n, const double* d2) {
@@ -88,6 +109,10 @@ public:
                 }
             return best;
         });
+        last_.q.assign(q, q + dim_);
+        last_.d2 = best;
+        last_.found = *found;
+        last_.valid = true;
         return *found;
     }
 
@@ -301,6 +326,14 @@ private:
     std::vector<Node> nodes_;
     std::vector<double> pts_;  // the leaves' coordinate blocks
     std::size_t size_ = 0;
+    // nearest()'s last query and its answer, kept up to date by add() (so a query is not thread-safe; nor is GNAT's)
+    struct Last {
+        bool valid = false;
+        std::vector<double> q;
+        double d2 = 0.0;
+        T found{};
+    };
+    mutable Last last_;
     // Never drawn from. GNAT makes one RNG per tree, which takes the next seed of OMPL's seed
     // sequence; this one takes it too, so a seeded plan is the same plan as with GNAT (the same
     // samples, so the same path and check count), and runs stay comparable across the change.
