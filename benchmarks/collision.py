@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -121,8 +122,14 @@ def sphere_rate(model, scene, robot, states, mesh_verdicts, mesh_cpu: float) -> 
     from hyperplan.robot.spheres import LinkSpheres, SphereModel, robot_spheres
 
     spheres = robot_spheres(model.desc, geometries=model.geometries)
-    for label, confirm in (("sphere model", True), ("  spheres alone (hits not confirmed)", False)):
-        arrays = sphere_arrays(model.desc, spheres, confirm=confirm)
+    coarse = SphereModel([replace(s, fine_centres=np.zeros((0, 3)), fine_radii=np.zeros(0)) for s in spheres.links],
+                         spheres.source, spheres.file)
+    n_fine = sum(len(s.fine_radii) for s in spheres.links)
+    for label, confirm, model_ in (("sphere model", True, spheres),
+                                   ("  spheres alone (hits not confirmed)", False, spheres),
+                                   ("  without the fine spheres", True, coarse),
+                                   ("  without the fine spheres, alone", False, coarse)):
+        arrays = sphere_arrays(model.desc, model_, confirm=confirm)
         world = _native.World(robot, obstacle_dicts(scene.obstacles), spheres=arrays)
         world.is_valid_many(states[:200])  # warm up
         t0 = time.process_time()
@@ -131,7 +138,8 @@ def sphere_rate(model, scene, robot, states, mesh_verdicts, mesh_cpu: float) -> 
         cpu = 3 * len(states) / (time.process_time() - t0)
         false_free = int((verdicts & ~mesh_verdicts).sum())
         false_collision = int((~verdicts & mesh_verdicts).sum())
-        print(f"{label} ({spheres.source}, {spheres.count} spheres): {cpu:,.0f} checks per CPU second, "
+        fine = f" + {n_fine} fine" if model_ is spheres else ""
+        print(f"{label} ({spheres.source}, {spheres.count} spheres{fine}): {cpu:,.0f} checks per CPU second, "
               f"{cpu / mesh_cpu:.1f}x native mesh; false free {false_free}, false collision {false_collision} "
               f"({false_collision / max(1, int(mesh_verdicts.sum())):.1%} of mesh-free states)")
     # the inner spheres alone, as a model of their own: a collision there needs no mesh test

@@ -63,7 +63,7 @@ import heapq
 import io
 import os
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -79,6 +79,10 @@ MARGIN = 0.001
 EDGE = 0.01
 #: the most (m) any fitted sphere reaches past a closed solid's surface, MARGIN included
 REACH = 0.012
+#: the same for the fine covering (see :func:`fine_spheres`), and the cell its surface candidates are
+#: thinned to (twice its reach: a third of the fitting time for about 10 % more spheres)
+FINE_REACH = 0.004
+FINE_CELL = 0.008
 #: interior grid of candidate centres, points per axis of the solid's box
 GRID = 10
 #: times a triangle no candidate holds is quartered and tried again
@@ -100,14 +104,17 @@ _FIT_VERSION = 7
 
 @dataclass(frozen=True, eq=False)
 class LinkSpheres:
-    """The spheres of one link; centres (N, 3) in the link frame, radii (N,); and its inner spheres
-    (inside its closed solids; none for shipped spheres or open meshes)."""
+    """The spheres of one link; centres (N, 3) in the link frame, radii (N,); its inner spheres
+    (inside its closed solids; none for shipped spheres or open meshes); and its fine covering
+    (:func:`fine_spheres`; none if not fitted)."""
 
     link: str
     centres: np.ndarray
     radii: np.ndarray
     inner_centres: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     inner_radii: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    fine_centres: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    fine_radii: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 @dataclass(frozen=True, eq=False)
@@ -335,16 +342,16 @@ def solid_of(geometry: LinkGeometry):
     return mesh
 
 
-def _candidates(solid, tri: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray]:
+def _candidates(solid, tri: np.ndarray, reach: float, cell: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Candidate centres inside the solid and their distances to its surface.
 
-    Surface points (the triangles' centroids thinned to one per ``reach``
-    cell, and the solid's vertices) moved inward along their normals by
-    doubling depths from ``reach / 2``, and an interior grid."""
+    Surface points (the triangles' centroids thinned to one per ``cell``
+    (default ``reach``), and the solid's vertices) moved inward along their
+    normals by doubling depths from ``reach / 2``, and an interior grid."""
     import trimesh
     normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
-    cells = np.floor(tri.mean(axis=1) / reach).astype(np.int64)
+    cells = np.floor(tri.mean(axis=1) / (cell or reach)).astype(np.int64)
     _, first = np.unique(cells, axis=0, return_index=True)
     points = np.vstack([tri.mean(axis=1)[first], solid.vertices])
     normals = np.vstack([normals[first], solid.vertex_normals])
@@ -396,7 +403,7 @@ def _greedy_cover(tri: np.ndarray, centres: np.ndarray, radii: np.ndarray, inset
 
 
 def fit_bounded(tri: np.ndarray, solid, inset: float, reach: float = REACH,
-                rounds: int = ROUNDS) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                rounds: int = ROUNDS, cell: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Spheres centred inside the closed ``solid``, radius = depth + ``reach`` (so none reaches more
     than ``reach`` past it), that hold the surface of the triangles ``tri`` (F, 3, 3) with
     ``inset``; and the triangles they leave (finest subdivision).
@@ -415,7 +422,7 @@ def fit_bounded(tri: np.ndarray, solid, inset: float, reach: float = REACH,
             tri = tri[uncovered(tri, np.vstack(out_c), np.concatenate(out_r), inset)]
         if len(tri) == 0:
             break
-        centres, depth = _candidates(solid, tri, reach)
+        centres, depth = _candidates(solid, tri, reach, cell)
         radii = depth + reach
         left = np.ones(len(tri), dtype=bool)
         chosen = _greedy_cover(tri, centres, radii, inset, left)
@@ -441,7 +448,7 @@ def uncovered_surface(tri: np.ndarray, centres: np.ndarray, radii: np.ndarray, i
 
 
 def fit_geometry(tri: np.ndarray, geometry: LinkGeometry, inset: float,
-                 reach: float = REACH) -> tuple[np.ndarray, np.ndarray]:
+                 reach: float = REACH, cell: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Spheres holding the triangles ``tri`` of one collision geometry: :func:`fit_bounded` where the
     geometry is a closed solid, :func:`fit_spheres` for what that leaves (or for an open mesh)."""
     if len(tri) == 0:
@@ -449,7 +456,7 @@ def fit_geometry(tri: np.ndarray, geometry: LinkGeometry, inset: float,
     solid = solid_of(geometry)
     if not solid.is_watertight:
         return fit_spheres(tri, inset)
-    centres, radii, left = fit_bounded(tri, solid, inset, reach)
+    centres, radii, left = fit_bounded(tri, solid, inset, reach, cell=cell)
     if len(left):
         c, r = fit_spheres(left, inset)
         centres, radii = np.vstack([centres, c]), np.concatenate([radii, r])
@@ -492,10 +499,11 @@ def _cache_dir() -> Path:
     return base / "spheres"
 
 
-def _geometry_key(geoms: list[LinkGeometry], base: LinkSpheres | None, margin: float) -> str:
+def _geometry_key(geoms: list[LinkGeometry], base: LinkSpheres | None, margin: float, reach: float = REACH,
+                  cell: float | None = None) -> str:
     h = hashlib.sha256()
-    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES, REACH, GRID, ROUNDS,
-                   INNER_PER_GEOMETRY, INNER_MIN_DEPTH, INNER_MARGIN)).encode())
+    h.update(repr((_FIT_VERSION, EDGE, CYLINDER_SECTIONS, margin, TOLERANCE, MAX_SPHERES, reach, GRID, ROUNDS,
+                   INNER_PER_GEOMETRY, INNER_MIN_DEPTH, INNER_MARGIN) + ((cell,) if cell is not None else ())).encode())
     for g in geoms:
         s = g.shape
         h.update(s.kind.encode())
@@ -518,12 +526,9 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
     triangulated and fitted. The result is cached by the geometry's contents.
     """
     path = _cache_dir() / f"{_geometry_key(geoms, base, margin)}.npz"
-    if cache and path.exists():
-        try:
-            with np.load(path) as data:
-                return LinkSpheres(link, data["centres"], data["radii"], data["inner_centres"], data["inner_radii"])
-        except (OSError, ValueError, KeyError):
-            pass  # a damaged cache entry is refitted and rewritten
+    names = ("centres", "radii", "inner_centres", "inner_radii")
+    if cache and (hit := _load(path, names)) is not None:
+        return LinkSpheres(link, *hit)
     centres = [np.zeros((0, 3))] if base is None else [base.centres]
     radii = [np.zeros(0)] if base is None else [base.radii]
     given_c, given_r = np.vstack(centres), np.concatenate(radii)
@@ -542,17 +547,74 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
                       np.vstack([np.zeros((0, 3))] + [c for c, _ in inner]),
                       np.concatenate([np.zeros(0)] + [r for _, r in inner]))
     if cache:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        buf = io.BytesIO()     # the same bytes np.savez writes to a file
-        np.savez(buf, centres=out.centres, radii=out.radii, inner_centres=out.inner_centres,
-                 inner_radii=out.inner_radii)
-        atomic_write_bytes(path, buf.getvalue())
+        _store(path, **{n: getattr(out, n) for n in names})
     return out
 
 
+def _load(path: Path, names: tuple[str, ...]) -> tuple[np.ndarray, ...] | None:
+    """The arrays ``names`` of a cache entry, or None if it is missing or damaged (then refitted and rewritten)."""
+    if not path.exists():
+        return None
+    try:
+        with np.load(path) as data:
+            return tuple(data[n] for n in names)
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def _store(path: Path, **arrays: np.ndarray) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    buf = io.BytesIO()     # the same bytes np.savez writes to a file
+    np.savez(buf, **arrays)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def fine_spheres(geoms: list[LinkGeometry], margin: float = MARGIN, reach: float = FINE_REACH,
+                 cell: float = FINE_CELL, cache: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """A link's fine covering: fitted spheres alone (no shipped ones, which reach further past the
+    meshes), centred in the closed solids with radius = depth + ``reach``; sphere geometries as they
+    are (plus the margin). Empty when the link is spheres only (its covering is already exact).
+
+    The native engine asks it only where the link's spheres hit something: it covers the meshes
+    too, so a miss is a miss, and since it reaches a third as far past them it settles most of the
+    states that are within the spheres' reach of contact but clear of it, without a mesh test.
+    More spheres than the covering, and slower to fit (about 30 CPU-seconds for Fetch's moving links and
+    50 for Baxter's left arm here, once: cached like the rest)."""
+    if all(g.shape.kind == "sphere" for g in geoms):
+        return np.zeros((0, 3)), np.zeros(0)
+    path = _cache_dir() / f"fine-{_geometry_key(geoms, None, margin, reach, cell)}.npz"
+    if cache and (hit := _load(path, ("centres", "radii"))) is not None:
+        return hit
+    centres, radii = [np.zeros((0, 3))], [np.zeros(0)]
+    for g in geoms:
+        if g.shape.kind == "sphere":
+            centres.append(g.origin[:3, 3][None])
+            radii.append(np.array([g.shape.size[0] + margin]))
+            continue
+        tri, slack = link_triangles(g)
+        inset = margin + slack
+        c, r = fit_geometry(tri, g, inset, max(reach, 2 * inset), cell=cell)
+        centres.append(c)
+        radii.append(r)
+    out = np.vstack(centres), np.concatenate(radii)
+    if cache:
+        _store(path, centres=out[0], radii=out[1])
+    return out
+
+
+def moving_links(desc) -> set[str]:
+    """The links that move with the robot's joints (not rigidly on its root)."""
+    from .kinematics import Kinematics
+    kin = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, dict(desc.other_joints))
+    names = [link.name for link in desc.urdf.robot.links]
+    kin.set_frames([(name, np.eye(4)) for name in names])
+    return {name for name, anchor in zip(names, kin.frame_anchors) if anchor >= 0}
+
+
 def robot_spheres(desc, source: str = "auto", geometries: list[LinkGeometry] | None = None,
-                  cache: bool = True) -> SphereModel:
-    """The sphere model of a robot (see the module docstring for ``source``)."""
+                  cache: bool = True, fine: bool = True) -> SphereModel:
+    """The sphere model of a robot (see the module docstring for ``source``); with ``fine``, every
+    link that moves also gets its fine covering (:func:`fine_spheres`; not for ``shipped``)."""
     if source not in SOURCES:
         raise UserError(f"spheres: expected one of {', '.join(SOURCES)}, got {source!r}")
     geoms = geometries if geometries is not None else link_geometries(desc)
@@ -573,5 +635,9 @@ def robot_spheres(desc, source: str = "auto", geometries: list[LinkGeometry] | N
         for name in dict.fromkeys(list(by_link) + list(shipped)):
             if name in by_link:  # (a shipped link without collision geometry has nothing to cover)
                 links.append(link_spheres(name, by_link[name], shipped.get(name), cache=cache))
+        if fine:
+            moving = moving_links(desc)
+            links = [replace(s, **dict(zip(("fine_centres", "fine_radii"), fine_spheres(by_link[s.link], cache=cache))))
+                     if s.link in moving else s for s in links]
     links = [s for s in links if len(s.radii)]
     return SphereModel(links, source, str(file) if file is not None and source != "fitted" else "")

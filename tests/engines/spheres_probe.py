@@ -81,33 +81,75 @@ def octree(args):
 
 
 def _sphere_verdicts(arrays: dict, kin, obstacles, states: np.ndarray) -> np.ndarray:
-    """Free (True) or not per state: every sphere against every box/cylinder/sphere, every self pair."""
+    """Free (True) or not per state, as the engine decides without confirmation, every sphere tested:
+    a link touches an obstacle (or another link) when its spheres do and, if it has fine spheres,
+    those do too (each side of a pair its fine spheres where it has them, else its spheres); or,
+    when there are fine spheres, when its inner spheres touch (a sure collision)."""
+    from scipy.spatial.distance import cdist
+
     anchors = kin.anchors(states)                       # (N, J + 1, 4, 4), the last the root
-    world = []
-    for g in arrays["groups"]:
+    groups = arrays["groups"]
+
+    def world(g, key):
         m = anchors[:, g["anchor"]]                     # anchor -1: the root (the last entry)
-        world.append(np.einsum("nij,sj->nsi", m[:, :3, :3], g["centres"]) + m[:, None, :3, 3])
+        c = np.asarray(g.get(key, np.zeros((0, 3))), dtype=float).reshape(-1, 3)
+        return np.einsum("nij,sj->nsi", m[:, :3, :3], c) + m[:, None, :3, 3]
+
+    def radii(g, key):
+        return np.asarray(g.get(key, np.zeros(0)), dtype=float)
+
+    def has_fine(g):
+        return len(radii(g, "fine_radii")) > 0
+
+    inner = any(has_fine(g) for g in groups)
     hit = np.zeros(len(states), dtype=bool)
-    for o in obstacles:
+
+    def obstacle_hit(o, g, key, rkey):
         inv = np.linalg.inv(o.pose)
         size = np.asarray(o.shape.size, dtype=float)
-        for g, c in zip(arrays["groups"], world):
-            p = c @ inv[:3, :3].T + inv[:3, 3]          # obstacle frame
-            if o.shape.kind == "box":
-                d = np.linalg.norm(np.maximum(np.abs(p) - size / 2, 0.0), axis=-1)
-            elif o.shape.kind == "cylinder":
-                dr = np.maximum(np.linalg.norm(p[..., :2], axis=-1) - size[0], 0.0)
-                dz = np.maximum(np.abs(p[..., 2]) - size[1] / 2, 0.0)
-                d = np.hypot(dr, dz)
-            elif o.shape.kind == "sphere":
-                d = np.maximum(np.linalg.norm(p, axis=-1) - size[0], 0.0)
-            else:
-                raise ValueError(f"oracle: no closed form for {o.shape.kind}")
-            hit |= np.any(d <= g["radii"], axis=1)
+        p = world(g, key) @ inv[:3, :3].T + inv[:3, 3]  # obstacle frame
+        if o.shape.kind == "box":
+            d = np.linalg.norm(np.maximum(np.abs(p) - size / 2, 0.0), axis=-1)
+        elif o.shape.kind == "cylinder":
+            dr = np.maximum(np.linalg.norm(p[..., :2], axis=-1) - size[0], 0.0)
+            dz = np.maximum(np.abs(p[..., 2]) - size[1] / 2, 0.0)
+            d = np.hypot(dr, dz)
+        elif o.shape.kind == "sphere":
+            d = np.maximum(np.linalg.norm(p, axis=-1) - size[0], 0.0)
+        else:
+            raise ValueError(f"oracle: no closed form for {o.shape.kind}")
+        return np.any(d <= radii(g, rkey), axis=1)
+
+    def pair_hit(a, ka, b, kb, only=None):
+        """Do the spheres ka of link a touch the spheres kb of link b? In the states ``only`` (a mask;
+        the others False) one state at a time, as the fine sets are too big for one array."""
+        ra, rb = radii(a, ka.replace("centres", "radii")), radii(b, kb.replace("centres", "radii"))
+        wa, wb = world(a, ka), world(b, kb)
+        if only is None:
+            d = np.linalg.norm(wa[:, :, None, :] - wb[:, None, :, :], axis=-1)
+            return np.any(d <= ra[:, None] + rb[None, :], axis=(1, 2))
+        out = np.zeros(len(states), dtype=bool)
+        for i in np.flatnonzero(only):
+            out[i] = (cdist(wa[i], wb[i]) <= ra[:, None] + rb[None, :]).any()
+        return out
+
+    for o in obstacles:
+        for g in groups:
+            touch = obstacle_hit(o, g, "centres", "radii")
+            if has_fine(g):
+                touch &= obstacle_hit(o, g, "fine_centres", "fine_radii")
+            if inner and g["anchor"] >= 0:
+                touch |= obstacle_hit(o, g, "inner_centres", "inner_radii")
+            hit |= touch
     for a, b in arrays["self_pairs"]:
-        ra, rb = arrays["groups"][a]["radii"], arrays["groups"][b]["radii"]
-        d = np.linalg.norm(world[a][:, :, None, :] - world[b][:, None, :, :], axis=-1)
-        hit |= np.any(d <= ra[:, None] + rb[None, :], axis=(1, 2))
+        ga, gb = groups[a], groups[b]
+        touch = pair_hit(ga, "centres", gb, "centres")
+        if has_fine(ga) or has_fine(gb):
+            touch &= pair_hit(ga, "fine_centres" if has_fine(ga) else "centres",
+                              gb, "fine_centres" if has_fine(gb) else "centres", only=touch)
+        if inner:
+            touch |= pair_hit(ga, "inner_centres", gb, "inner_centres")
+        hit |= touch
     return ~hit
 
 

@@ -155,19 +155,48 @@ def test_inner_spheres_lie_inside_each_solid(stick, cache):
     assert tip.inner_radii[0] == pytest.approx(0.05 - S.INNER_MARGIN)
 
 
+def test_fine_spheres_cover_tighter_on_the_moving_links(stick, cache):
+    """The fine covering holds the surface too (a miss there is a miss), reaches no more than
+    FINE_REACH past a closed solid, and is fitted only for links that move and are not spheres."""
+    model = S.robot_spheres(stick)
+    fine = {s.link: len(s.fine_radii) for s in model.links}
+    assert fine["base"] == 0 and fine["tip"] == 0 and fine["upper"] > 0 and fine["lower"] > 0
+    as_fine = S.SphereModel([S.LinkSpheres(s.link, s.fine_centres, s.fine_radii) for s in model.links
+                             if s.link in ("upper", "lower")], "fine")
+    geoms = [g for g in link_geometries(stick) if g.link in ("upper", "lower")]
+    missing = 0
+    for g in geoms:
+        s = next(x for x in as_fine.links if x.link == g.link)
+        tri, slack = S.link_triangles(g)
+        missing += int(S.uncovered_surface(tri, s.centres, s.radii, S.MARGIN + slack).sum())
+    assert missing == 0
+    upper = next(s for s in model.links if s.link == "upper")
+    p = surface_points(upper.fine_centres, upper.fine_radii, 100, seed=1) - [0.0, 0.0, 0.2]  # the cylinder's frame
+    past = np.hypot(np.maximum(np.linalg.norm(p[:, :2], axis=1) - 0.04, 0.0), np.maximum(np.abs(p[:, 2]) - 0.2, 0.0))
+    assert past.max() <= S.FINE_REACH + 1e-6
+    # and tighter than the covering it refines, which reaches REACH past the cylinder
+    q = surface_points(upper.centres, upper.radii, 100, seed=1) - [0.0, 0.0, 0.2]
+    coarse_past = np.hypot(np.maximum(np.linalg.norm(q[:, :2], axis=1) - 0.04, 0.0), np.maximum(np.abs(q[:, 2]) - 0.2, 0.0))
+    assert coarse_past.max() > 2 * S.FINE_REACH
+    assert S.robot_spheres(stick, fine=False).links[1].fine_radii.size == 0
+
+
 def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path):
     first = S.robot_spheres(stick)
     files = sorted(cache.glob("*.npz"))
-    assert len(files) == 4  # one entry per link
+    # one entry per link, and one per fine covering (the moving links but the sphere)
+    assert len([f for f in files if not f.name.startswith("fine-")]) == 4
+    assert len([f for f in files if f.name.startswith("fine-")]) == 2
     again = S.robot_spheres(stick)
     for a, b in zip(first.links, again.links):
         assert np.array_equal(a.centres, b.centres) and np.array_equal(a.radii, b.radii)
+        assert np.array_equal(a.fine_centres, b.fine_centres) and np.array_equal(a.fine_radii, b.fine_radii)
     assert sorted(cache.glob("*.npz")) == files  # nothing refitted
-    # a changed mesh gets a new entry; the others stay
+    # a changed mesh gets new entries (its covering and its fine covering); the others stay
     trimesh.creation.capsule(height=0.25, radius=0.03, count=[12, 12]).export(tmp_path / "lower.stl")
     _MESH_CACHE.clear()
     changed = S.robot_spheres(load_robot(tmp_path / "stick.yaml"))
-    assert len(list(cache.glob("*.npz"))) == 5
+    assert len(list(cache.glob("*.npz"))) == 8
     lower = next(s for s in changed.links if s.link == "lower")
     assert not np.array_equal(lower.centres, next(s for s in first.links if s.link == "lower").centres)
 

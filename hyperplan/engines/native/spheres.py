@@ -22,7 +22,9 @@ def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict
     spheres only decide "free", which they may since they cover the meshes);
     without it a sphere hit is a collision (faster on colliding states,
     with false collisions). A link's inner spheres (inside its solid) confirm
-    a hit without the meshes when they touch too.
+    a hit without the meshes when they touch too; its fine spheres, where it
+    has them, are asked before the meshes (or, without confirmation, before
+    a hit is called a collision).
     """
     values = dict(desc.other_joints)
     values.update(other_joints or {})
@@ -33,10 +35,13 @@ def sphere_arrays(desc: RobotDescription, model: SphereModel, other_joints: dict
     for s, anchor, const in zip(model.links, tree["frame_anchor"], tree["frame_const"]):
         centres = s.centres @ const[:3, :3].T + const[:3, 3]
         inner = np.asarray(s.inner_centres, dtype=float).reshape(-1, 3) @ const[:3, :3].T + const[:3, 3]
+        fine = np.asarray(s.fine_centres, dtype=float).reshape(-1, 3) @ const[:3, :3].T + const[:3, 3]
         groups.append({"link": s.link, "anchor": int(anchor), "centres": np.ascontiguousarray(centres, dtype=float),
                        "radii": np.ascontiguousarray(s.radii, dtype=float),
                        "inner_centres": np.ascontiguousarray(inner, dtype=float),
-                       "inner_radii": np.ascontiguousarray(s.inner_radii, dtype=float)})
+                       "inner_radii": np.ascontiguousarray(s.inner_radii, dtype=float),
+                       "fine_centres": np.ascontiguousarray(fine, dtype=float),
+                       "fine_radii": np.ascontiguousarray(s.fine_radii, dtype=float)})
     pairs, _ = self_collision_pairs([SimpleNamespace(link=s.link) for s in model.links], desc.allowed_pairs,
                                     tree["frame_anchor"])
     return {"groups": groups, "self_pairs": pairs, "confirm": bool(confirm)}

@@ -124,7 +124,8 @@ py::dict toDict(const hp::RunResult& r) {
     return d;
 }
 
-// {groups: [{link, anchor, centres (N, 3), radii (N,), optional inner_centres (M, 3), inner_radii (M,)}],
+// {groups: [{link, anchor, centres (N, 3), radii (N,), optional inner_centres (M, 3), inner_radii (M,),
+//            optional fine_centres (K, 3), fine_radii (K,)}],
 //  self_pairs: (P, 2) group indices,
 //  confirm: bool (optional, default true: a sphere hit is confirmed on the meshes)}
 hp::SphereModelSpec sphereModel(const py::dict& d) {
@@ -140,15 +141,20 @@ hp::SphereModelSpec sphereModel(const py::dict& d) {
             throw std::invalid_argument("sphere group " + s.link + ": expected centres (N, 3) and radii (N,)");
         s.centres.assign(c.data(), c.data() + c.size());
         s.radii.assign(r.data(), r.data() + r.size());
-        if (g.contains("inner_centres")) {
-            DArray ic = g["inner_centres"].cast<DArray>();
-            DArray ir = g["inner_radii"].cast<DArray>();
-            if (ic.ndim() != 2 || ic.shape(1) != 3 || ir.ndim() != 1 || ir.shape(0) != ic.shape(0))
-                throw std::invalid_argument("sphere group " + s.link +
-                                            ": expected inner_centres (M, 3) and inner_radii (M,)");
-            s.inner_centres.assign(ic.data(), ic.data() + ic.size());
-            s.inner_radii.assign(ir.data(), ir.data() + ir.size());
-        }
+        // optional sphere sets: inner_centres (M, 3) and inner_radii (M,); fine_centres and fine_radii
+        auto optional = [&](const char* centres, const char* radii, std::vector<double>& c_out,
+                            std::vector<double>& r_out) {
+            if (!g.contains(centres)) return;
+            DArray oc = g[centres].cast<DArray>();
+            DArray orr = g[radii].cast<DArray>();
+            if (oc.ndim() != 2 || oc.shape(1) != 3 || orr.ndim() != 1 || orr.shape(0) != oc.shape(0))
+                throw std::invalid_argument("sphere group " + s.link + ": expected " + centres + " (M, 3) and " +
+                                            radii + " (M,)");
+            c_out.assign(oc.data(), oc.data() + oc.size());
+            r_out.assign(orr.data(), orr.data() + orr.size());
+        };
+        optional("inner_centres", "inner_radii", s.inner_centres, s.inner_radii);
+        optional("fine_centres", "fine_radii", s.fine_centres, s.fine_radii);
         m.groups.push_back(std::move(s));
     }
     auto flat = ints(d["self_pairs"].cast<IArray>());
@@ -330,6 +336,8 @@ PYBIND11_MODULE(_native, m) {
              "spheres: check the robot as this sphere model (hyperplan.robot.spheres) instead of its meshes")
         .def_property_readonly("n_spheres",
                                [](const hp::World& w) { return w.spheres() ? w.spheres()->nSpheres() : 0; })
+        .def_property_readonly("n_fine_spheres",
+                               [](const hp::World& w) { return w.spheres() ? w.spheres()->nFineSpheres() : 0; })
         .def_property_readonly("static_collisions", &hp::World::staticCollisions)
         .def_property_readonly("has_octree", &hp::World::hasOctree)
         .def("is_valid",

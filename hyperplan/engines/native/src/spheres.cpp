@@ -327,6 +327,53 @@ bool VoxelField::touches(const double* c, double r) const {
 }
 
 // ---------------------------------------------------------------- SphereChecker
+void SphereChecker::SphereSet::add(int anchor, const std::vector<double>& centres, const std::vector<double>& radii) {
+    const int n = static_cast<int>(radii.size());
+    cfirst.push_back(static_cast<int>(cr.size()));
+    double c[3] = {0, 0, 0}, radius = -1.0;
+    if (n > 0) {
+        std::vector<int> order(n);
+        for (int i = 0; i < n; ++i) order[i] = i;
+        std::vector<std::pair<int, int>> leaves;
+        splitLeaves(centres, order, 0, n, leaves);
+        for (const auto& leaf : leaves) {
+            cl_first.push_back(static_cast<int>(r.size()));
+            cl_count.push_back(leaf.second - leaf.first);
+            cl_anchor.push_back(anchor);
+            std::vector<int> members(order.begin() + leaf.first, order.begin() + leaf.second);
+            double lc[3], lr;
+            bound(centres, radii, members, lc, lr);
+            clx.push_back(lc[0]);
+            cly.push_back(lc[1]);
+            clz.push_back(lc[2]);
+            cr.push_back(lr);
+            for (int i : members) {
+                lx.push_back(centres[3 * i]);
+                ly.push_back(centres[3 * i + 1]);
+                lz.push_back(centres[3 * i + 2]);
+                r.push_back(radii[i]);
+                orig.push_back(i);
+            }
+        }
+        bound(centres, radii, order, c, radius);
+    }
+    ccount.push_back(static_cast<int>(cr.size()) - cfirst.back());
+    bc.insert(bc.end(), c, c + 3);
+    br.push_back(radius);
+}
+
+namespace {
+
+void checkSpheres(const std::string& link, const char* what, const std::vector<double>& centres,
+                  const std::vector<double>& radii) {
+    if (centres.size() != 3 * radii.size())
+        throw std::invalid_argument("sphere group " + link + ": 3 numbers per " + what + " centre");
+    for (double r : radii)
+        if (!(r >= 0)) throw std::invalid_argument("sphere group " + link + ": negative " + what + " radius");
+}
+
+}  // namespace
+
 SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereModelSpec& model,
                              const std::vector<ObstacleSpec>& obstacles, const octomap::OcTree* octree,
                              std::shared_ptr<const fcl::CollisionGeometryd> octree_geometry)
@@ -335,44 +382,16 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
     const int nj = static_cast<int>(robot_->tree.parent.size());
     for (const auto& g : model.groups) {
         if (g.anchor < -1 || g.anchor >= nj) throw std::invalid_argument("sphere group " + g.link + ": anchor out of range");
-        if (g.centres.size() != 3 * g.radii.size()) throw std::invalid_argument("sphere group " + g.link + ": 3 numbers per centre");
+        checkSpheres(g.link, "sphere", g.centres, g.radii);
         if (g.radii.empty()) throw std::invalid_argument("sphere group " + g.link + ": no spheres");
-        for (double r : g.radii)
-            if (!(r >= 0)) throw std::invalid_argument("sphere group " + g.link + ": negative radius");
+        checkSpheres(g.link, "inner", g.inner_centres, g.inner_radii);
+        checkSpheres(g.link, "fine", g.fine_centres, g.fine_radii);
         Group G;
         G.link = g.link;
         G.anchor = g.anchor;
-        G.first = static_cast<int>(r_.size());
-        G.count = static_cast<int>(g.radii.size());
-        G.cfirst = static_cast<int>(cr_.size());
-        std::vector<int> order(g.radii.size());
-        for (std::size_t s = 0; s < order.size(); ++s) order[s] = static_cast<int>(s);
-        std::vector<std::pair<int, int>> leaves;
-        splitLeaves(g.centres, order, 0, G.count, leaves);
-        for (const auto& leaf : leaves) {
-            cl_first_.push_back(static_cast<int>(r_.size()));
-            cl_count_.push_back(leaf.second - leaf.first);
-            cl_group_.push_back(static_cast<int>(groups_.size()));
-            std::vector<int> members(order.begin() + leaf.first, order.begin() + leaf.second);
-            double c[3], radius;
-            bound(g.centres, g.radii, members, c, radius);
-            clx_.push_back(c[0]);
-            cly_.push_back(c[1]);
-            clz_.push_back(c[2]);
-            cr_.push_back(radius);
-            for (int s : members) {
-                lx_.push_back(g.centres[3 * s]);
-                ly_.push_back(g.centres[3 * s + 1]);
-                lz_.push_back(g.centres[3 * s + 2]);
-                r_.push_back(g.radii[s]);
-                orig_.push_back(s);
-            }
-        }
-        G.ccount = static_cast<int>(cr_.size()) - G.cfirst;
-        if (g.inner_centres.size() != 3 * g.inner_radii.size())
-            throw std::invalid_argument("sphere group " + g.link + ": 3 numbers per inner centre");
-        for (double r : g.inner_radii)
-            if (!(r >= 0)) throw std::invalid_argument("sphere group " + g.link + ": negative inner radius");
+        coarse_.add(g.anchor, g.centres, g.radii);
+        fine_.add(g.anchor, g.fine_centres, g.fine_radii);
+        has_fine_ = has_fine_ || !g.fine_radii.empty();
         G.ifirst = static_cast<int>(inner_r_.size());
         G.icount = static_cast<int>(g.inner_radii.size());
         for (std::size_t s = 0; s < g.inner_radii.size(); ++s) {
@@ -382,12 +401,11 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
             inner_r_.push_back(g.inner_radii[s]);
         }
         has_inner_ = has_inner_ || !g.inner_radii.empty();
-        bound(g.centres, g.radii, order, G.centre, G.radius);
         for (std::size_t k = 0; k < robot_->names_.size(); ++k)
             if (robot_->names_[k] == g.link) G.meshes.push_back(static_cast<int>(k));
         if (g.anchor >= 0) {
             moving_.push_back(static_cast<int>(groups_.size()));
-            moving_r_.push_back(G.radius);
+            moving_r_.push_back(coarse_.br.back());
         }
         groups_.push_back(G);
     }
@@ -447,20 +465,17 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
     std::vector<double> q0(robot_->dof(), 0.0);
     place(q0.data(), bx.data(), by.data(), bz.data());
     Placement pl = placement();
+    std::vector<Affine> frames;
+    Confirm confirm{q0.data(), frames, false};
     for (std::size_t g = 0; g < ng; ++g) {
         if (groups_[g].anchor >= 0) continue;
         int s;
-        std::vector<Affine> frames;
-        bool placed = false;
         for (const auto& o : obstacles_)
-            if (groupHitsObstacle(static_cast<int>(g), o, pl, &s) &&
-                (!confirm_ || meshTouches(groups_[g], o.geom.get(), o.tf, q0.data(), frames, placed)))
-                static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(orig_[s]) +
+            if (linkHitsObstacle(static_cast<int>(g), o, pl, confirm, &s))
+                static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) +
                                              ") touches " + o.name);
-        if (voxels_ && groupHitsVoxels(static_cast<int>(g), pl, &s) &&
-            (!confirm_ ||
-             meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(), q0.data(), frames, placed)))
-            static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(orig_[s]) +
+        if (voxels_ && linkHitsVoxels(static_cast<int>(g), pl, confirm, &s))
+            static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) +
                                          ") touches the octomap");
     }
 }
@@ -472,7 +487,7 @@ void SphereChecker::place(const double* q, double* bx, double* by, double* bz) c
     robot_->anchors(q, anc.data());
     for (std::size_t g = 0; g < groups_.size(); ++g) {
         const double* m = anc[groups_[g].anchor < 0 ? nj : groups_[g].anchor].m;
-        const double* c = groups_[g].centre;
+        const double* c = &coarse_.bc[3 * g];
         bx[g] = m[0] * c[0] + m[1] * c[1] + m[2] * c[2] + m[3];
         by[g] = m[4] * c[0] + m[5] * c[1] + m[6] * c[2] + m[7];
         bz[g] = m[8] * c[0] + m[9] * c[1] + m[10] * c[2] + m[11];
@@ -481,15 +496,32 @@ void SphereChecker::place(const double* q, double* bx, double* by, double* bz) c
 
 SphereChecker::Placement SphereChecker::placement() const {
     Scratch& scr = scratch();
-    const std::size_t ns = r_.size(), nc = cr_.size(), ni = inner_r_.size(), ng = groups_.size();
-    scr.buf.resize(3 * (ns + nc + ni));
-    scr.placed.assign(2 * ng + nc, 0);
+    const std::size_t ng = groups_.size(), ni = inner_r_.size();
+    const std::size_t ns = coarse_.r.size(), nc = coarse_.cr.size(), fs = fine_.r.size(), fc = fine_.cr.size();
+    scr.buf.resize(3 * (ns + nc + fs + fc + ni));
+    scr.placed.assign(3 * ng + nc + fc, 0);
     double* x = scr.buf.data();
-    double* cx = x + 3 * ns;
-    double* ix = cx + 3 * nc;
     char* flags = scr.placed.data();
-    return Placement{x, x + ns, x + 2 * ns, cx, cx + nc, cx + 2 * nc, ix, ix + ni, ix + 2 * ni,
-                     flags, flags + ng, flags + ng + nc};
+    auto take = [&](std::size_t n) {
+        double* at = x;
+        x += 3 * n;
+        return at;
+    };
+    Placement p;
+    double* a = take(ns);
+    double* b = take(nc);
+    p.coarse = Placed{a, a + ns, a + 2 * ns, b, b + nc, b + 2 * nc, flags, flags + ng};
+    flags += ng + nc;
+    a = take(fs);
+    b = take(fc);
+    p.fine = Placed{a, a + fs, a + 2 * fs, b, b + fc, b + 2 * fc, flags, flags + ng};
+    flags += ng + fc;
+    a = take(ni);
+    p.ix = a;
+    p.iy = a + ni;
+    p.iz = a + 2 * ni;
+    p.inner_placed = flags;
+    return p;
 }
 
 const double* SphereChecker::anchorFrame(int anchor) const {
@@ -497,21 +529,21 @@ const double* SphereChecker::anchorFrame(int anchor) const {
     return scratch().anchors[anchor < 0 ? nj : anchor].m;
 }
 
-void SphereChecker::placeClusters(int g, Placement& p) const {
+void SphereChecker::placeClusters(const SphereSet& s, int g, Placed& p) const {
     if (p.group_placed[g]) return;
     p.group_placed[g] = 1;
-    const Group& G = groups_[g];
-    const double* m = anchorFrame(G.anchor);
-    const int a = G.cfirst;
-    transformPoints(m, clx_.data() + a, cly_.data() + a, clz_.data() + a, p.cx + a, p.cy + a, p.cz + a, G.ccount);
+    const double* m = anchorFrame(groups_[g].anchor);
+    const int a = s.cfirst[g];
+    transformPoints(m, s.clx.data() + a, s.cly.data() + a, s.clz.data() + a, p.cx + a, p.cy + a, p.cz + a,
+                    s.ccount[g]);
 }
 
-void SphereChecker::placeSpheres(int c, Placement& p) const {
+void SphereChecker::placeSpheres(const SphereSet& s, int c, Placed& p) const {
     if (p.cluster_placed[c]) return;
     p.cluster_placed[c] = 1;
-    const int a = cl_first_[c];
-    const double* m = anchorFrame(groups_[cl_group_[c]].anchor);
-    transformPoints(m, lx_.data() + a, ly_.data() + a, lz_.data() + a, p.x + a, p.y + a, p.z + a, cl_count_[c]);
+    const int a = s.cl_first[c];
+    transformPoints(anchorFrame(s.cl_anchor[c]), s.lx.data() + a, s.ly.data() + a, s.lz.data() + a, p.x + a, p.y + a,
+                    p.z + a, s.cl_count[c]);
 }
 
 void SphereChecker::placeInner(int g, Placement& p) const {
@@ -525,29 +557,28 @@ void SphereChecker::placeInner(int g, Placement& p) const {
 
 bool SphereChecker::boundsMeet(int a, int b, const double* bx, const double* by, const double* bz) const {
     const double dx = bx[a] - bx[b], dy = by[a] - by[b], dz = bz[a] - bz[b];
-    const double rr = groups_[a].radius + groups_[b].radius + kSlack;
+    const double rr = coarse_.br[a] + coarse_.br[b] + kSlack;
     return dx * dx + dy * dy + dz * dz <= rr * rr;
 }
 
-bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, Placement& p, int* sphere) const {
-    const Group& G = groups_[g];
-    placeClusters(g, p);
-    for (int c = G.cfirst; c < G.cfirst + G.ccount; ++c) {
+bool SphereChecker::setHitsObstacle(const SphereSet& s, int g, const Obstacle& o, Placed& p, int* sphere) const {
+    placeClusters(s, g, p);
+    for (int c = s.cfirst[g]; c < s.cfirst[g] + s.ccount[g]; ++c) {
         const double cc[3] = {p.cx[c], p.cy[c], p.cz[c]};
         if (o.kind != kMesh) {
-            if (!touches(o.kind, o.size, o.inv.m, cc, cc + 1, cc + 2, &cr_[c], 1)) continue;
+            if (!touches(o.kind, o.size, o.inv.m, cc, cc + 1, cc + 2, &s.cr[c], 1)) continue;
         } else {
             double local[3];
             o.inv.apply(cc, local);
-            const double rr = cr_[c] + kSlack;
+            const double rr = s.cr[c] + kSlack;
             if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
         }
-        placeSpheres(c, p);
-        const int a = cl_first_[c], n = cl_count_[c];
+        placeSpheres(s, c, p);
+        const int a = s.cl_first[c], n = s.cl_count[c];
         if (o.kind != kMesh) {
-            if (!anyTouches(o.kind, o.size, o.inv.m, p.x + a, p.y + a, p.z + a, r_.data() + a, n)) continue;
+            if (!anyTouches(o.kind, o.size, o.inv.m, p.x + a, p.y + a, p.z + a, s.r.data() + a, n)) continue;
             for (int i = a; i < a + n; ++i)  // which one (rare: only on a hit)
-                if (touches(o.kind, o.size, o.inv.m, p.x + i, p.y + i, p.z + i, r_.data() + i, 1)) {
+                if (touches(o.kind, o.size, o.inv.m, p.x + i, p.y + i, p.z + i, s.r.data() + i, 1)) {
                     *sphere = i;
                     return true;
                 }
@@ -555,7 +586,7 @@ bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, Placement& p, in
         }
         for (int i = a; i < a + n; ++i) {
             const double q[3] = {p.x[i], p.y[i], p.z[i]};
-            if (ballTouchesMesh(q, r_[i] + kSlack, o.inv, o.aabb_c, o.aabb_h, o.geom.get(), o.tf)) {
+            if (ballTouchesMesh(q, s.r[i] + kSlack, o.inv, o.aabb_c, o.aabb_h, o.geom.get(), o.tf)) {
                 *sphere = i;
                 return true;
             }
@@ -564,16 +595,15 @@ bool SphereChecker::groupHitsObstacle(int g, const Obstacle& o, Placement& p, in
     return false;
 }
 
-bool SphereChecker::groupHitsVoxels(int g, Placement& p, int* sphere) const {
-    const Group& G = groups_[g];
-    placeClusters(g, p);
-    for (int c = G.cfirst; c < G.cfirst + G.ccount; ++c) {
+bool SphereChecker::setHitsVoxels(const SphereSet& s, int g, Placed& p, int* sphere) const {
+    placeClusters(s, g, p);
+    for (int c = s.cfirst[g]; c < s.cfirst[g] + s.ccount[g]; ++c) {
         const double cc[3] = {p.cx[c], p.cy[c], p.cz[c]};
-        if (!voxels_->touches(cc, cr_[c])) continue;
-        placeSpheres(c, p);
-        for (int i = cl_first_[c]; i < cl_first_[c] + cl_count_[c]; ++i) {
+        if (!voxels_->touches(cc, s.cr[c])) continue;
+        placeSpheres(s, c, p);
+        for (int i = s.cl_first[c]; i < s.cl_first[c] + s.cl_count[c]; ++i) {
             const double sc[3] = {p.x[i], p.y[i], p.z[i]};
-            if (voxels_->touches(sc, r_[i])) {
+            if (voxels_->touches(sc, s.r[i])) {
                 *sphere = i;
                 return true;
             }
@@ -582,41 +612,78 @@ bool SphereChecker::groupHitsVoxels(int g, Placement& p, int* sphere) const {
     return false;
 }
 
-bool SphereChecker::groupsTouch(int ga, int gb, const double* bx, const double* by, const double* bz,
-                                Placement& p) const {
-    const Group& A = groups_[ga];
-    const Group& B = groups_[gb];
-    placeClusters(ga, p);
-    placeClusters(gb, p);
+bool SphereChecker::setsTouch(const SphereSet& sa, int ga, Placed& pa, const double* ca, const SphereSet& sb, int gb,
+                              Placed& pb, const double* cb) const {
+    placeClusters(sa, ga, pa);
+    placeClusters(sb, gb, pb);
     // each link's clusters that reach the other link's bound, then those against each other, then their spheres
     std::vector<int>& na = scratch().na;
     std::vector<int>& nb = scratch().nb;
-    auto near = [&](const Group& G, const Group& other, int go, std::vector<int>& out) {
+    auto near = [](const SphereSet& s, int g, const Placed& p, const double* other, double other_r,
+                   std::vector<int>& out) {
         out.clear();
-        for (int u = G.cfirst; u < G.cfirst + G.ccount; ++u) {
-            const double dx = p.cx[u] - bx[go], dy = p.cy[u] - by[go], dz = p.cz[u] - bz[go];
-            const double rr = cr_[u] + other.radius + kSlack;
+        for (int u = s.cfirst[g]; u < s.cfirst[g] + s.ccount[g]; ++u) {
+            const double dx = p.cx[u] - other[0], dy = p.cy[u] - other[1], dz = p.cz[u] - other[2];
+            const double rr = s.cr[u] + other_r + kSlack;
             if (dx * dx + dy * dy + dz * dz <= rr * rr) out.push_back(u);
         }
     };
-    near(A, B, gb, na);
+    near(sa, ga, pa, cb, sb.br[gb], na);
     if (na.empty()) return false;
-    near(B, A, ga, nb);
+    near(sb, gb, pb, ca, sa.br[ga], nb);
     for (int u : na)
         for (int v : nb) {
-            const double dx = p.cx[u] - p.cx[v], dy = p.cy[u] - p.cy[v], dz = p.cz[u] - p.cz[v];
-            const double rr = cr_[u] + cr_[v] + kSlack;
+            const double dx = pa.cx[u] - pb.cx[v], dy = pa.cy[u] - pb.cy[v], dz = pa.cz[u] - pb.cz[v];
+            const double rr = sa.cr[u] + sb.cr[v] + kSlack;
             if (dx * dx + dy * dy + dz * dz > rr * rr) continue;
-            placeSpheres(u, p);
-            placeSpheres(v, p);
-            for (int i = cl_first_[u]; i < cl_first_[u] + cl_count_[u]; ++i)
-                for (int j = cl_first_[v]; j < cl_first_[v] + cl_count_[v]; ++j) {
-                    const double ex = p.x[i] - p.x[j], ey = p.y[i] - p.y[j], ez = p.z[i] - p.z[j];
-                    const double er = r_[i] + r_[j] + kSlack;
+            placeSpheres(sa, u, pa);
+            placeSpheres(sb, v, pb);
+            for (int i = sa.cl_first[u]; i < sa.cl_first[u] + sa.cl_count[u]; ++i)
+                for (int j = sb.cl_first[v]; j < sb.cl_first[v] + sb.cl_count[v]; ++j) {
+                    const double ex = pa.x[i] - pb.x[j], ey = pa.y[i] - pb.y[j], ez = pa.z[i] - pb.z[j];
+                    const double er = sa.r[i] + sb.r[j] + kSlack;
                     if (ex * ex + ey * ey + ez * ez <= er * er) return true;
                 }
         }
     return false;
+}
+
+bool SphereChecker::linkHitsObstacle(int g, const Obstacle& o, Placement& p, Confirm& c, int* sphere) const {
+    if (!setHitsObstacle(coarse_, g, o, p.coarse, sphere)) return false;
+    int fine_sphere;
+    if (fine_.has(g) && !setHitsObstacle(fine_, g, o, p.fine, &fine_sphere)) return false;
+    return !confirm_ || meshTouches(groups_[g], o.geom.get(), o.tf, c);
+}
+
+bool SphereChecker::linkHitsVoxels(int g, Placement& p, Confirm& c, int* sphere) const {
+    if (!setHitsVoxels(coarse_, g, p.coarse, sphere)) return false;
+    int fine_sphere;
+    if (fine_.has(g) && !setHitsVoxels(fine_, g, p.fine, &fine_sphere)) return false;
+    return !confirm_ || meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(), c);
+}
+
+bool SphereChecker::linksTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p,
+                               Confirm& c) const {
+    const double ca[3] = {bx[a], by[a], bz[a]}, cb[3] = {bx[b], by[b], bz[b]};
+    if (!setsTouch(coarse_, a, p.coarse, ca, coarse_, b, p.coarse, cb)) return false;
+    if (fine_.has(a) || fine_.has(b)) {
+        // each side's fine spheres where it has them, else its spheres (both cover the meshes)
+        double fa[3], fb[3];
+        auto side = [&](int g, const double* coarse_centre, double* centre) -> std::pair<const SphereSet*, Placed*> {
+            if (!fine_.has(g)) {
+                std::copy(coarse_centre, coarse_centre + 3, centre);
+                return {&coarse_, &p.coarse};
+            }
+            const double* m = anchorFrame(groups_[g].anchor);
+            const double* l = &fine_.bc[3 * g];
+            for (int i = 0; i < 3; ++i) centre[i] = m[4 * i] * l[0] + m[4 * i + 1] * l[1] + m[4 * i + 2] * l[2] + m[4 * i + 3];
+            return {&fine_, &p.fine};
+        };
+        const auto sa = side(a, ca, fa);
+        const auto sb = side(b, cb, fb);
+        if (!setsTouch(*sa.first, a, *sa.second, fa, *sb.first, b, *sb.second, fb)) return false;
+    }
+    return !confirm_ || meshesTouch(groups_[a], groups_[b], c);
 }
 
 bool SphereChecker::innerHitsObstacle(int g, const Obstacle& o, Placement& p) const {
@@ -648,39 +715,38 @@ bool SphereChecker::innersTouch(int g, int h, Placement& p) const {
     return false;
 }
 
-bool SphereChecker::meshesTouch(const Group& a, const Group& b, const double* q, std::vector<Affine>& frames,
-                                bool& placed) const {
+bool SphereChecker::meshesTouch(const Group& a, const Group& b, Confirm& c) const {
     if (a.meshes.empty() || b.meshes.empty()) return true;  // nothing finer to ask: the spheres decide
-    if (!placed) {
-        frames.resize(robot_->nFrames());
-        robot_->frames(q, frames.data());
-        placed = true;
+    if (!c.placed) {
+        c.frames.resize(robot_->nFrames());
+        robot_->frames(c.q, c.frames.data());
+        c.placed = true;
     }
     static const fcl::CollisionRequestd request;
     fcl::CollisionResultd& result = scratch().result;
     for (int i : a.meshes)
         for (int j : b.meshes) {
             result.clear();
-            if (fcl::collide(robot_->geoms_[i].get(), frames[i].toFcl(), robot_->geoms_[j].get(), frames[j].toFcl(),
-                             request, result) > 0)
+            if (fcl::collide(robot_->geoms_[i].get(), c.frames[i].toFcl(), robot_->geoms_[j].get(),
+                             c.frames[j].toFcl(), request, result) > 0)
                 return true;
         }
     return false;
 }
 
 bool SphereChecker::meshTouches(const Group& a, const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf,
-                                const double* q, std::vector<Affine>& frames, bool& placed) const {
-    if (!placed) {
-        frames.resize(robot_->nFrames());
-        robot_->frames(q, frames.data());
-        placed = true;
-    }
+                                Confirm& c) const {
     if (a.meshes.empty()) return true;  // nothing finer to ask: the spheres decide
+    if (!c.placed) {
+        c.frames.resize(robot_->nFrames());
+        robot_->frames(c.q, c.frames.data());
+        c.placed = true;
+    }
     static const fcl::CollisionRequestd request;
     fcl::CollisionResultd& result = scratch().result;
     for (int i : a.meshes) {
         result.clear();
-        if (fcl::collide(robot_->geoms_[i].get(), frames[i].toFcl(), geom, tf, request, result) > 0) return true;
+        if (fcl::collide(robot_->geoms_[i].get(), c.frames[i].toFcl(), geom, tf, request, result) > 0) return true;
     }
     return false;
 }
@@ -697,7 +763,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     double* bz = by + ng;
     place(q, bx, by, bz);
     Placement pl = placement();
-    bool frames_placed = false;  // the meshes' frames, for confirming a sphere hit
+    Confirm confirm{q, scr.frames, false};  // the meshes' frames, for confirming a sphere hit
 
     // the links' bounding spheres against each obstacle's world box, all links at once
     const int nm = static_cast<int>(moving_.size());
@@ -713,11 +779,12 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     double* gaps = mz + nm;
     for (std::size_t oi = 0; oi < obstacles_.size(); ++oi)
         boundGaps(obstacles_[oi].lo, obstacles_[oi].hi, mx, my, mz, moving_r_.data(), nm, gaps + oi * nm);
-    // With confirmation, the inner spheres first: one touching an obstacle or another link's inner
-    // sphere is a sure collision (the solids overlap), so a state that penetrates anywhere asks no
-    // mesh test. FCL tests surfaces, so it calls an obstacle wholly inside a link free; the inner
-    // spheres call that a collision (it is one): the only case where the verdicts differ.
-    if (confirm_ && has_inner_) {
+    // With confirmation or fine spheres, the inner spheres first: one touching an obstacle or
+    // another link's inner sphere is a sure collision (the solids overlap), so a state that
+    // penetrates anywhere asks neither. FCL tests surfaces, so it calls an obstacle wholly inside a
+    // link free; the inner spheres call that a collision (it is one): the only case where the
+    // verdicts differ from the meshes'.
+    if ((confirm_ || has_fine_) && has_inner_) {
         for (std::size_t oi = 0; oi < obstacles_.size(); ++oi)
             for (int k = 0; k < nm; ++k)
                 if (gaps[oi * nm + k] <= 0.0 && innerHitsObstacle(moving_[k], obstacles_[oi], pl)) {
@@ -739,35 +806,30 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         for (int k = 0; k < nm; ++k) {
             if (gap[k] > 0.0) continue;
             const int g = moving_[k];
-            const Group& G = groups_[g];
+            const double radius = coarse_.br[g];
             if (o.kind != kMesh) {
-                if (!touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &G.radius, 1)) continue;
+                if (!touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &radius, 1)) continue;
             } else {
                 const double p[3] = {bx[g], by[g], bz[g]};
                 double local[3];
                 o.inv.apply(p, local);
-                const double rr = G.radius + kSlack;
+                const double rr = radius + kSlack;
                 if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
             }
             int s;
-            if (groupHitsObstacle(g, o, pl, &s) &&
-                (!confirm_ || meshTouches(G, o.geom.get(), o.tf, q, scr.frames, frames_placed))) {
-                if (Describe) *what = G.link + " (sphere " + std::to_string(orig_[s]) + ") touches " + o.name;
+            if (linkHitsObstacle(g, o, pl, confirm, &s)) {
+                if (Describe) *what = groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) + ") touches " + o.name;
                 return true;
             }
         }
     }
     if (voxels_) {
         for (int g : moving_) {
-            const Group& G = groups_[g];
             const double bc[3] = {bx[g], by[g], bz[g]};
-            if (!voxels_->touches(bc, G.radius)) continue;
+            if (!voxels_->touches(bc, coarse_.br[g])) continue;
             int s;
-            if (!groupHitsVoxels(g, pl, &s)) continue;
-            if (confirm_ &&
-                !meshTouches(G, octree_geom_.get(), fcl::Transform3d::Identity(), q, scr.frames, frames_placed))
-                continue;  // this link's meshes are clear of the octree
-            if (Describe) *what = G.link + " (sphere " + std::to_string(orig_[s]) + ") touches the octomap";
+            if (!linkHitsVoxels(g, pl, confirm, &s)) continue;
+            if (Describe) *what = groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) + ") touches the octomap";
             return true;
         }
     }
@@ -777,13 +839,9 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     // tested above, did not touch). A miss needs no confirmation: the
     // spheres cover the meshes.
     for (const auto& p : self_pairs_) {
-        const Group& A = groups_[p.first];
-        const Group& B = groups_[p.second];
-        if (!boundsMeet(p.first, p.second, bx, by, bz)) continue;
-        if (!groupsTouch(p.first, p.second, bx, by, bz, pl) ||
-            (confirm_ && !meshesTouch(A, B, q, scr.frames, frames_placed)))
+        if (!boundsMeet(p.first, p.second, bx, by, bz) || !linksTouch(p.first, p.second, bx, by, bz, pl, confirm))
             continue;
-        if (Describe) *what = A.link + " touches " + B.link;
+        if (Describe) *what = groups_[p.first].link + " touches " + groups_[p.second].link;
         return true;
     }
     return false;

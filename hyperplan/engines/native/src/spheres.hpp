@@ -32,6 +32,11 @@ struct SphereGroupSpec {
     // spheres inside the link's solid: one touching something is a collision (no mesh test needed)
     std::vector<double> inner_centres;
     std::vector<double> inner_radii;
+    // A second, tighter covering of the link (none: the spheres' hit stands), asked only where
+    // the spheres hit: it too covers the meshes, so a miss there is a miss, and a hit is
+    // confirmed on the meshes (or taken as a collision without confirmation).
+    std::vector<double> fine_centres;
+    std::vector<double> fine_radii;
 };
 
 struct SphereModelSpec {
@@ -75,19 +80,31 @@ public:
     // counts how many it checked in *checked
     int firstInvalid(const double* qs, int k, int* checked) const;
 
-    std::size_t nSpheres() const { return r_.size(); }
+    std::size_t nSpheres() const { return coarse_.r.size(); }
+    std::size_t nFineSpheres() const { return fine_.r.size(); }
     const std::vector<std::string>& staticCollisions() const { return static_collisions_; }
 
 private:
     struct Group {
         std::string link;
         int anchor;
-        int first, count;    // range in the sphere arrays
-        int cfirst, ccount;  // range in the cluster arrays
-        int ifirst, icount;  // range in the inner sphere arrays
-        double centre[3];    // bounding sphere, anchor frame
-        double radius;
+        int ifirst, icount;       // range in the inner sphere arrays
         std::vector<int> meshes;  // the robot's geometries of this link (to confirm self-collisions)
+    };
+    // One covering of the links: each link's spheres grouped into clusters of at most kLeaf
+    // nearby ones, each with a bounding sphere, stored cluster by cluster (structure of arrays,
+    // centres in the anchor frame). A check places and tests a cluster's spheres only when its
+    // bound meets something.
+    struct SphereSet {
+        std::vector<double> lx, ly, lz, r;
+        std::vector<int> orig;  // a sphere's index in its link's spec
+        std::vector<double> clx, cly, clz, cr;
+        std::vector<int> cl_first, cl_count, cl_anchor;
+        std::vector<int> cfirst, ccount;  // per link: its clusters (none: the link has no spheres here)
+        std::vector<double> bc, br;       // per link: bounding sphere, centre (3 each, anchor frame) and radius
+        // appends the next link's spheres (centres: 3 per sphere)
+        void add(int anchor, const std::vector<double>& centres, const std::vector<double>& radii);
+        bool has(int g) const { return ccount[g] > 0; }
     };
     struct Obstacle {
         std::string name;
@@ -102,45 +119,61 @@ private:
         fcl::Transform3d tf;
     };
 
-    // Sphere and cluster centres in the world at one state, each placed on first use
+    // A SphereSet in the world at one state, each cluster bound and sphere placed on first use
     // (most links never come near anything, so most spheres are never placed).
-    struct Placement {
+    struct Placed {
         double *x, *y, *z;     // spheres
         double *cx, *cy, *cz;  // cluster bounds
-        double *ix, *iy, *iz;  // inner spheres
-        char* group_placed;    // the group's cluster bounds are placed
+        char* group_placed;    // the link's cluster bounds are placed
         char* cluster_placed;  // the cluster's spheres are placed
-        char* inner_placed;    // the group's inner spheres are placed
+    };
+    struct Placement {
+        Placed coarse, fine;
+        double *ix, *iy, *iz;  // inner spheres
+        char* inner_placed;    // the link's inner spheres are placed
+    };
+    // What a check needs to confirm a hit on the meshes: the state, and the geometry frames
+    // (placed on first use).
+    struct Confirm {
+        const double* q;
+        std::vector<Affine>& frames;
+        bool placed;
     };
 
     // the joint frames at q (kept in thread-local scratch) and every link's bounding sphere centre
     void place(const double* q, double* bx, double* by, double* bz) const;
     // a placement with nothing placed yet, in thread-local scratch
     Placement placement() const;
-    // the cluster bounds of link g / the spheres of cluster c, from the frames of the last place()
-    void placeClusters(int g, Placement& p) const;
-    void placeSpheres(int c, Placement& p) const;
+    // the cluster bounds of link g / the spheres of cluster c of a set, from the frames of the last place()
+    void placeClusters(const SphereSet& s, int g, Placed& p) const;
+    void placeSpheres(const SphereSet& s, int c, Placed& p) const;
     void placeInner(int g, Placement& p) const;
     // the world frame of an anchor (-1: the root) from the last place()
     const double* anchorFrame(int anchor) const;
     template <bool Describe>
     bool collides(const double* q, std::string* what) const;
-    // do the meshes of two links touch at q? (frames: the robot's geometry frames, placed on first use)
-    bool meshesTouch(const Group& a, const Group& b, const double* q, std::vector<Affine>& frames,
-                     bool& placed) const;
-    // does a link's mesh touch a scene geometry at q?
+    // do the meshes of two links touch? / does a link's mesh touch a scene geometry?
+    bool meshesTouch(const Group& a, const Group& b, Confirm& c) const;
     bool meshTouches(const Group& a, const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf,
-                     const double* q, std::vector<Affine>& frames, bool& placed) const;
-    // the first sphere of link g that touches obstacle o (its index in *sphere), descending through the clusters
-    bool groupHitsObstacle(int g, const Obstacle& o, Placement& p, int* sphere) const;
-    bool groupHitsVoxels(int g, Placement& p, int* sphere) const;
+                     Confirm& c) const;
+    // the first sphere of link g in set s that touches obstacle o / the octree (its index in *sphere),
+    // descending through the clusters
+    bool setHitsObstacle(const SphereSet& s, int g, const Obstacle& o, Placed& p, int* sphere) const;
+    bool setHitsVoxels(const SphereSet& s, int g, Placed& p, int* sphere) const;
+    // do link a's spheres in set sa and link b's in set sb touch? (ca, cb: the links' bound
+    // centres in those sets, in the world)
+    bool setsTouch(const SphereSet& sa, int a, Placed& pa, const double* ca, const SphereSet& sb, int b,
+                   Placed& pb, const double* cb) const;
+    // the decisions: the spheres, then the fine spheres where they hit, then (with confirmation) the meshes
+    bool linkHitsObstacle(int g, const Obstacle& o, Placement& p, Confirm& c, int* sphere) const;
+    bool linkHitsVoxels(int g, Placement& p, Confirm& c, int* sphere) const;
+    bool linksTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p,
+                    Confirm& c) const;
     // do link g's inner spheres touch obstacle o / link h's inner spheres? (a sure collision)
     bool innerHitsObstacle(int g, const Obstacle& o, Placement& p) const;
     bool innersTouch(int g, int h, Placement& p) const;
     // do the bounding spheres of links a and b meet? (bx, by, bz: from the last place())
     bool boundsMeet(int a, int b, const double* bx, const double* by, const double* bz) const;
-    // do links a and b touch? (bx, by, bz: the links' bounding sphere centres of the last place())
-    bool groupsTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p) const;
 
     std::shared_ptr<const Robot> robot_;
     std::vector<Group> groups_;
@@ -149,13 +182,8 @@ private:
     std::vector<std::pair<int, int>> self_pairs_;
     bool confirm_;
     std::shared_ptr<const fcl::CollisionGeometryd> octree_geom_;
-    // sphere arrays, structure of arrays; local centres in the anchor frame. A link's
-    // spheres are stored cluster by cluster; orig_ is a sphere's index in the link's spec.
-    std::vector<double> lx_, ly_, lz_, r_;
-    std::vector<int> orig_;
-    // clusters of at most kLeaf nearby spheres of one link: bounding sphere (anchor frame), sphere range
-    std::vector<double> clx_, cly_, clz_, cr_;
-    std::vector<int> cl_first_, cl_count_, cl_group_;  // cl_group_: the link a cluster belongs to
+    SphereSet coarse_, fine_;
+    bool has_fine_ = false;
     // inner spheres: centres in the anchor frame (structure of arrays) and radii
     std::vector<double> ilx_, ily_, ilz_, inner_r_;
     bool has_inner_ = false;
