@@ -10,7 +10,9 @@ the same states (when it is built) and the ratio, and the native engine's
 sphere model of the robot (``collision: spheres``) on the same states:
 checks per CPU-second, the ratio to the native mesh checks of this run, and
 how many states the spheres call free that collide on meshes (false free),
-and how many colliding states the inner spheres settle without a mesh test.
+each with and without confirmation on the meshes, and with and without the
+fine spheres; and how many colliding states the inner spheres settle
+without a mesh test.
 """
 
 from __future__ import annotations

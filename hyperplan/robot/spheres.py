@@ -518,6 +518,25 @@ def _geometry_key(geoms: list[LinkGeometry], base: LinkSpheres | None, margin: f
     return h.hexdigest()[:32]
 
 
+def _cover(geoms: list[LinkGeometry], given_c: np.ndarray, given_r: np.ndarray, margin: float, reach: float,
+           cell: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The given spheres plus what covers the rest of a link's geometry: sphere geometries as they
+    are (plus ``margin``), and fitted spheres (:func:`fit_geometry` with ``reach``) over every
+    triangle the given spheres do not hold."""
+    centres, radii = [given_c], [given_r]
+    for g in geoms:
+        if g.shape.kind == "sphere":
+            centres.append(g.origin[:3, 3][None])
+            radii.append(np.array([g.shape.size[0] + margin]))
+            continue
+        tri, slack = link_triangles(g)
+        inset = margin + slack
+        c, r = fit_geometry(tri[uncovered(tri, given_c, given_r, inset)], g, inset, max(reach, 2 * inset), cell=cell)
+        centres.append(c)
+        radii.append(r)
+    return np.vstack(centres), np.concatenate(radii)
+
+
 def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None = None,
                  margin: float = MARGIN, cache: bool = True) -> LinkSpheres:
     """Spheres covering one link's geometry: ``base`` plus fitted spheres over what it leaves uncovered.
@@ -529,21 +548,10 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
     names = ("centres", "radii", "inner_centres", "inner_radii")
     if cache and (hit := _load(path, names)) is not None:
         return LinkSpheres(link, *hit)
-    centres = [np.zeros((0, 3))] if base is None else [base.centres]
-    radii = [np.zeros(0)] if base is None else [base.radii]
-    given_c, given_r = np.vstack(centres), np.concatenate(radii)
-    for g in geoms:
-        if g.shape.kind == "sphere":
-            centres.append(g.origin[:3, 3][None])
-            radii.append(np.array([g.shape.size[0] + margin]))
-            continue
-        tri, slack = link_triangles(g)
-        inset = margin + slack
-        c, r = fit_geometry(tri[uncovered(tri, given_c, given_r, inset)], g, inset, max(REACH, 2 * inset))
-        centres.append(c)
-        radii.append(r)
+    given = (np.zeros((0, 3)), np.zeros(0)) if base is None else (base.centres, base.radii)
+    centres, radii = _cover(geoms, *given, margin, REACH)
     inner = [inner_spheres(g) for g in geoms]
-    out = LinkSpheres(link, np.vstack(centres), np.concatenate(radii),
+    out = LinkSpheres(link, centres, radii,
                       np.vstack([np.zeros((0, 3))] + [c for c, _ in inner]),
                       np.concatenate([np.zeros(0)] + [r for _, r in inner]))
     if cache:
@@ -585,18 +593,7 @@ def fine_spheres(geoms: list[LinkGeometry], margin: float = MARGIN, reach: float
     path = _cache_dir() / f"fine-{_geometry_key(geoms, None, margin, reach, cell)}.npz"
     if cache and (hit := _load(path, ("centres", "radii"))) is not None:
         return hit
-    centres, radii = [np.zeros((0, 3))], [np.zeros(0)]
-    for g in geoms:
-        if g.shape.kind == "sphere":
-            centres.append(g.origin[:3, 3][None])
-            radii.append(np.array([g.shape.size[0] + margin]))
-            continue
-        tri, slack = link_triangles(g)
-        inset = margin + slack
-        c, r = fit_geometry(tri, g, inset, max(reach, 2 * inset), cell=cell)
-        centres.append(c)
-        radii.append(r)
-    out = np.vstack(centres), np.concatenate(radii)
+    out = _cover(geoms, np.zeros((0, 3)), np.zeros(0), margin, reach, cell)
     if cache:
         _store(path, centres=out[0], radii=out[1])
     return out

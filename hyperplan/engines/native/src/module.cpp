@@ -164,6 +164,17 @@ hp::SphereModelSpec sphereModel(const py::dict& d) {
     return m;
 }
 
+// the tests' k-d trees hold rows of an array, identified by their index
+struct Row {
+    const double* v;
+    long long index;
+    bool operator==(const Row& o) const { return index == o.index; }
+};
+struct RowCoords {
+    const double* operator()(const Row& r) const { return r.v; }
+};
+using RowTree = hp::KdNearest<Row, RowCoords>;
+
 // The k-d tree the tree planners search, over the rows of `points` (added in order, then every
 // `remove_every`-th one removed), asked for each row of `queries`: the indices of the k nearest
 // rows, nearest first (-1 pads), the nearest one alone, and those within `radius` (nearest first).
@@ -172,15 +183,7 @@ py::tuple kdNearest(const DArray& points, const DArray& queries, int k, double r
     if (points.ndim() != 2 || queries.ndim() != 2 || points.shape(1) != queries.shape(1))
         throw std::invalid_argument("points, queries: expected (N, D) and (M, D) arrays");
     const unsigned int dim = static_cast<unsigned int>(points.shape(1));
-    struct Row {
-        const double* v;
-        long long index;
-        bool operator==(const Row& o) const { return index == o.index; }
-    };
-    struct Coords {
-        const double* operator()(const Row& r) const { return r.v; }
-    };
-    hp::KdNearest<Row, Coords> tree(dim);
+    RowTree tree(dim);
     for (py::ssize_t i = 0; i < points.shape(0); ++i) tree.add(Row{points.data(i, 0), i});
     if (remove_every > 0)
         for (py::ssize_t i = 0; i < points.shape(0); i += remove_every)
@@ -208,15 +211,7 @@ py::tuple kdNearest(const DArray& points, const DArray& queries, int k, double r
 IArray kdNearestGrowing(const DArray& points, const DArray& query, int remove_every) {
     if (points.ndim() != 2 || query.ndim() != 1 || points.shape(1) != query.shape(0))
         throw std::invalid_argument("points, query: expected an (N, D) and a (D,) array");
-    struct Row {
-        const double* v;
-        long long index;
-        bool operator==(const Row& o) const { return index == o.index; }
-    };
-    struct Coords {
-        const double* operator()(const Row& r) const { return r.v; }
-    };
-    hp::KdNearest<Row, Coords> tree(static_cast<unsigned int>(points.shape(1)));
+    RowTree tree(static_cast<unsigned int>(points.shape(1)));
     const Row q{query.data(0), -1};
     IArray out({static_cast<py::ssize_t>(points.shape(0))});
     for (py::ssize_t i = 0; i < points.shape(0); ++i) {
@@ -251,7 +246,7 @@ PYBIND11_MODULE(_native, m) {
     m.def("kd_nearest_growing", &kdNearestGrowing, py::arg("points"), py::arg("query"), py::arg("remove_every") = 0,
           "the nearest of one query after each point added to a k-d tree (for the tests)");
     m.def("use_kd_trees", &hp::useKdTrees, py::arg("on"),
-          "tree planners (the RRT family, SST, PRM) made afterwards search a k-d tree (True, the default) or OMPL's GNAT");
+          "tree planners (the RRT family, SST, the PRMs) made afterwards search a k-d tree (True, the default) or OMPL's GNAT");
     m.def("planner_names", &hp::plannerNames);
     m.def("planner_info", [](const std::string& name) {
         const auto info = hp::plannerInfo(name);

@@ -67,8 +67,8 @@ using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 // The tree planners search exact k-d tree nearest neighbours (nearest.hpp says
 // why) instead of GNAT: the same algorithms, parameters and answers, in less
 // time. Only in a real vector space, whose (Euclidean) distance is the one the
-// tree computes; elsewhere they keep OMPL's default. PRM's roadmap too;
-// LazyPRM keeps GNAT (it also removes vertices from the tree; not tried).
+// tree computes; elsewhere they keep OMPL's default. The roadmaps of PRM,
+// PRM*, LazyPRM and LazyPRM* too.
 std::atomic<bool> use_kd_trees{true};
 
 // a motion's coordinates: planners name its state `state` or `state_`
@@ -116,18 +116,23 @@ public:
     explicit KdTRRT(const ob::SpaceInformationPtr& si) : og::TRRT(si) { nearestNeighbors_ = kdTree<Motion>(si); }
 };
 
-class KdPRM : public og::PRM {  // its roadmap's vertices: their states are in a property map
+// PRM and LazyPRM (and their star variants): a roadmap's vertices, whose states are in a property
+// map. LazyPRM removes a vertex from the tree before it frees the vertex's state, so the tree can
+// still read the state to find its leaf.
+template <class P>
+class KdRoadmap : public P {
 public:
-    explicit KdPRM(const ob::SpaceInformationPtr& si) : og::PRM(si) {
+    explicit KdRoadmap(const ob::SpaceInformationPtr& si) : P(si) {
         if (!kdTreesFor(si)) return;
-        nn_ = std::make_shared<KdNearest<Vertex, VertexState>>(si->getStateDimension(), VertexState{&stateProperty_});
+        this->nn_ = std::make_shared<KdNearest<typename P::Vertex, VertexState>>(si->getStateDimension(),
+                                                                               VertexState{&this->stateProperty_});
     }
 
 private:
     struct VertexState {
-        const boost::property_map<Graph, vertex_state_t>::type* states;
-        const double* operator()(const Vertex v) const {
-            return (*states)[v]->as<ob::RealVectorStateSpace::StateType>()->values;
+        const typename boost::property_map<typename P::Graph, typename P::vertex_state_t>::type* states;
+        const double* operator()(const typename P::Vertex v) const {
+            return (*states)[v]->template as<ob::RealVectorStateSpace::StateType>()->values;
         }
     };
 };
@@ -163,12 +168,12 @@ const std::map<std::string, Factory>& factories() {
         {"KPIECE1", make<og::KPIECE1>()},
         {"LBKPIECE1", make<og::LBKPIECE1>()},
         {"LBTRRT", make<KdTree<og::LBTRRT, State_>>()},
-        {"LazyPRM", make<og::LazyPRM>()},
-        {"LazyPRMstar", make<og::LazyPRMstar>()},
+        {"LazyPRM", make<KdRoadmap<og::LazyPRM>>()},
+        {"LazyPRMstar", make<KdRoadmap<og::LazyPRMstar>>()},
         {"LazyRRT", make<KdTree<og::LazyRRT>>()},
         {"PDST", make<og::PDST>()},
-        {"PRM", make<KdPRM>()},
-        {"PRMstar", make<og::PRMstar>()},
+        {"PRM", make<KdRoadmap<og::PRM>>()},
+        {"PRMstar", make<KdRoadmap<og::PRMstar>>()},
         {"ProjEST", make<og::ProjEST>()},
         {"RLRT", make<og::RLRT>()},
         {"RRT", make<KdTree<og::RRT>>()},
