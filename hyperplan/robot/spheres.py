@@ -71,6 +71,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import UserError
 from ..fsio import atomic_write_bytes
+from .kinematics import Kinematics
 from .links import LinkGeometry, link_geometries
 
 #: how far (m) inside a sphere every surface point of a link lies
@@ -601,7 +602,6 @@ def fine_spheres(geoms: list[LinkGeometry], margin: float = MARGIN, reach: float
 
 def moving_links(desc) -> set[str]:
     """The links that move with the robot's joints (not rigidly on its root)."""
-    from .kinematics import Kinematics
     kin = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, dict(desc.other_joints))
     names = [link.name for link in desc.urdf.robot.links]
     kin.set_frames([(name, np.eye(4)) for name in names])

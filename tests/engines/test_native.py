@@ -314,8 +314,11 @@ def test_kd_trees_plan_what_gnat_plans():
     """A seeded plan with the k-d tree is the plan OMPL's GNAT makes: the same answers and the same
     seeds taken from OMPL's seed sequence, so the same samples, checks and path (each tree in a
     process of its own)."""
-    # (LazyPRM also removes vertices from its tree; PRM is left out: its second thread makes runs unpaired)
-    jobs = [_speed_job(p, 10.0, {}, seed=s) for p in ("RRTConnect", "BiTRRT", "LazyPRM") for s in (0, 1, 2)]
+    # LazyPRM (which also removes vertices from its tree) on the table, which it solves at these seeds
+    # with either tree; PRM is left out: its second thread makes its runs unpaired
+    jobs = [_speed_job(p, 10.0, {}, seed=s) for p in ("RRTConnect", "BiTRRT") for s in (0, 1, 2)]
+    jobs += [_speed_job("LazyPRM", 10.0, {}, problem="scenes/problems/fetch_table.yaml", seed=s)
+             for s in (0, 1, 2)]
     runs = {kd: probe("plan", {"engine": "native", "jobs": jobs, "kd_trees": kd})["jobs"] for kd in (True, False)}
     for with_kd, with_gnat in zip(runs[True], runs[False]):
         (a,), (b,) = with_kd["records"], with_gnat["records"]

@@ -39,7 +39,18 @@ namespace hp {
 template <typename T, typename Coords>
 class KdNearest : public ompl::NearestNeighbors<T> {
 public:
-    explicit KdNearest(unsigned int dim, Coords coords = Coords()) : dim_(dim), coords_(coords) { clear(); }
+    explicit KdNearest(unsigned int dim, Coords coords = Coords()) : dim_(dim), coords_(coords) {
+        // the search computes distances itself; this is for those who ask the structure for its
+        // distance (LazyPRM's connection strategy bounds its neighbours with it)
+        this->setDistanceFunction([dim, coords](const T& a, const T& b) {
+            const double* p = coords(a);
+            const double* q = coords(b);
+            double d2 = 0.0;
+            for (unsigned int d = 0; d < dim; ++d) d2 += (p[d] - q[d]) * (p[d] - q[d]);
+            return std::sqrt(d2);
+        });
+        clear();
+    }
 
     bool reportsSortedResults() const override { return true; }
 
