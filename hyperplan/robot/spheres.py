@@ -62,9 +62,11 @@ import hashlib
 import heapq
 import io
 import os
+import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -539,7 +541,7 @@ def _cover(geoms: list[LinkGeometry], given_c: np.ndarray, given_r: np.ndarray, 
 
 
 def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None = None,
-                 margin: float = MARGIN, cache: bool = True) -> LinkSpheres:
+                 margin: float = MARGIN, cache: bool = True, on_fit: Callable[[], None] | None = None) -> LinkSpheres:
     """Spheres covering one link's geometry: ``base`` plus fitted spheres over what it leaves uncovered.
 
     Sphere geometries are used as they are (radius + margin); the rest is
@@ -549,6 +551,8 @@ def link_spheres(link: str, geoms: list[LinkGeometry], base: LinkSpheres | None 
     names = ("centres", "radii", "inner_centres", "inner_radii")
     if cache and (hit := _load(path, names)) is not None:
         return LinkSpheres(link, *hit)
+    if on_fit:
+        on_fit()
     given = (np.zeros((0, 3)), np.zeros(0)) if base is None else (base.centres, base.radii)
     centres, radii = _cover(geoms, *given, margin, REACH)
     inner = [inner_spheres(g) for g in geoms]
@@ -579,7 +583,8 @@ def _store(path: Path, **arrays: np.ndarray) -> None:
 
 
 def fine_spheres(geoms: list[LinkGeometry], margin: float = MARGIN, reach: float = FINE_REACH,
-                 cell: float = FINE_CELL, cache: bool = True) -> tuple[np.ndarray, np.ndarray]:
+                 cell: float = FINE_CELL, cache: bool = True,
+                 on_fit: Callable[[], None] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """A link's fine covering: fitted spheres alone (no shipped ones, which reach further past the
     meshes), centred in the closed solids with radius = depth + ``reach``; sphere geometries as they
     are (plus the margin). Empty when the link is spheres only (its covering is already exact).
@@ -594,6 +599,8 @@ def fine_spheres(geoms: list[LinkGeometry], margin: float = MARGIN, reach: float
     path = _cache_dir() / f"fine-{_geometry_key(geoms, None, margin, reach, cell)}.npz"
     if cache and (hit := _load(path, ("centres", "radii"))) is not None:
         return hit
+    if on_fit:
+        on_fit()
     out = _cover(geoms, np.zeros((0, 3)), np.zeros(0), margin, reach, cell)
     if cache:
         _store(path, centres=out[0], radii=out[1])
@@ -625,16 +632,26 @@ def robot_spheres(desc, source: str = "auto", geometries: list[LinkGeometry] | N
         raise UserError(f"spheres: {source} spheres need a spherized URDF (the robot's `spheres:` field, "
                         f"or {Path(desc.urdf_path).stem}_spherized.urdf beside its URDF)", file=str(desc.file))
     shipped = read_spherized_urdf(file) if file is not None and source != "fitted" else {}
+    told = []
+
+    def on_fit() -> None:  # fitting takes a minute or so: say why nothing seems to happen, once
+        if not told:
+            told.append(True)
+            print(f"hyperplan: fitting the sphere model of {desc.name} (once; cached in {_cache_dir()})",
+                  file=sys.stderr, flush=True)
+
     links = []
     if source == "shipped":
         links = [shipped[name] for name in shipped]
     else:
         for name in dict.fromkeys(list(by_link) + list(shipped)):
             if name in by_link:  # (a shipped link without collision geometry has nothing to cover)
-                links.append(link_spheres(name, by_link[name], shipped.get(name), cache=cache))
+                links.append(link_spheres(name, by_link[name], shipped.get(name), cache=cache, on_fit=on_fit))
         if fine:
             moving = moving_links(desc)
-            links = [replace(s, **dict(zip(("fine_centres", "fine_radii"), fine_spheres(by_link[s.link], cache=cache))))
-                     if s.link in moving else s for s in links]
+            for i, s in enumerate(links):
+                if s.link in moving:
+                    c, r = fine_spheres(by_link[s.link], cache=cache, on_fit=on_fit)
+                    links[i] = replace(s, fine_centres=c, fine_radii=r)
     links = [s for s in links if len(s.radii)]
     return SphereModel(links, source, str(file) if file is not None and source != "fitted" else "")

@@ -181,8 +181,10 @@ def test_fine_spheres_cover_tighter_on_the_moving_links(stick, cache):
     assert S.robot_spheres(stick, fine=False).links[1].fine_radii.size == 0
 
 
-def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path):
+def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path, capsys):
     first = S.robot_spheres(stick)
+    # a fit says so once (it can take a minute); a model from the cache says nothing
+    assert capsys.readouterr().err.count("fitting the sphere model of stick") == 1
     files = sorted(cache.glob("*.npz"))
     # one entry per link, and one per fine covering (the moving links but the sphere)
     assert len([f for f in files if not f.name.startswith("fine-")]) == 4
@@ -192,6 +194,7 @@ def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path):
         assert np.array_equal(a.centres, b.centres) and np.array_equal(a.radii, b.radii)
         assert np.array_equal(a.fine_centres, b.fine_centres) and np.array_equal(a.fine_radii, b.fine_radii)
     assert sorted(cache.glob("*.npz")) == files  # nothing refitted
+    assert capsys.readouterr().err == ""
     # a changed mesh gets new entries (its covering and its fine covering); the others stay
     trimesh.creation.capsule(height=0.25, radius=0.03, count=[12, 12]).export(tmp_path / "lower.stl")
     _MESH_CACHE.clear()
