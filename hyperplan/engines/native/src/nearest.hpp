@@ -42,13 +42,8 @@ public:
     explicit KdNearest(unsigned int dim, Coords coords = Coords()) : dim_(dim), coords_(coords) {
         // the search computes distances itself; this is for those who ask the structure for its
         // distance (LazyPRM's connection strategy bounds its neighbours with it)
-        this->setDistanceFunction([dim, coords](const T& a, const T& b) {
-            const double* p = coords(a);
-            const double* q = coords(b);
-            double d2 = 0.0;
-            for (unsigned int d = 0; d < dim; ++d) d2 += (p[d] - q[d]) * (p[d] - q[d]);
-            return std::sqrt(d2);
-        });
+        this->setDistanceFunction(
+            [dim, coords](const T& a, const T& b) { return std::sqrt(squaredDistance(coords(a), coords(b), dim)); });
         clear();
     }
 
@@ -74,12 +69,7 @@ public:
         n.items.push_back(data);
         ++size_;
         if (last_.valid) {
-            // the same sum in the same order as distances(), so ties compare as in a search
-            double d2 = 0.0;
-            for (unsigned int d = 0; d < dim_; ++d) {
-                const double e = p[d] - last_.q[d];
-                d2 += e * e;
-            }
+            const double d2 = squaredDistance(p, last_.q.data(), dim_);
             if (d2 < last_.d2) {
                 last_.d2 = d2;
                 last_.found = data;
@@ -184,6 +174,16 @@ private:
         std::vector<T> items;
         bool leaf() const { return axis < 0; }
     };
+
+    // the same sum in the same order as distances(), so ties compare as in a search
+    static double squaredDistance(const double* p, const double* q, unsigned int dim) {
+        double d2 = 0.0;
+        for (unsigned int d = 0; d < dim; ++d) {
+            const double e = p[d] - q[d];
+            d2 += e * e;
+        }
+        return d2;
+    }
 
     struct ByDistance {
         bool operator()(const std::pair<double, T>& a, const std::pair<double, T>& b) const { return a.first < b.first; }

@@ -39,7 +39,7 @@ struct PlannerInfo {
 
 std::vector<std::string> plannerNames();
 PlannerInfo plannerInfo(const std::string& name);
-// tree planners (the RRT family, SST, PRM) made from now on search a k-d tree (true, the default) or OMPL's GNAT
+// tree planners (the RRT family, SST, the PRMs) made from now on search a k-d tree (true, the default) or OMPL's GNAT
 // (false: to measure one against the other, benchmarks/nearest.py)
 void useKdTrees(bool on);
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);

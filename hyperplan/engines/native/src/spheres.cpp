@@ -524,15 +524,15 @@ SphereChecker::Placement SphereChecker::placement() const {
     return p;
 }
 
-const double* SphereChecker::anchorFrame(int anchor) const {
+const Affine& SphereChecker::anchor(int a) const {
     const int nj = static_cast<int>(robot_->tree.parent.size());
-    return scratch().anchors[anchor < 0 ? nj : anchor].m;
+    return scratch().anchors[a < 0 ? nj : a];
 }
 
 void SphereChecker::placeClusters(const SphereSet& s, int g, Placed& p) const {
     if (p.group_placed[g]) return;
     p.group_placed[g] = 1;
-    const double* m = anchorFrame(groups_[g].anchor);
+    const double* m = anchor(groups_[g].anchor).m;
     const int a = s.cfirst[g];
     transformPoints(m, s.clx.data() + a, s.cly.data() + a, s.clz.data() + a, p.cx + a, p.cy + a, p.cz + a,
                     s.ccount[g]);
@@ -542,7 +542,7 @@ void SphereChecker::placeSpheres(const SphereSet& s, int c, Placed& p) const {
     if (p.cluster_placed[c]) return;
     p.cluster_placed[c] = 1;
     const int a = s.cl_first[c];
-    transformPoints(anchorFrame(s.cl_anchor[c]), s.lx.data() + a, s.ly.data() + a, s.lz.data() + a, p.x + a, p.y + a,
+    transformPoints(anchor(s.cl_anchor[c]).m, s.lx.data() + a, s.ly.data() + a, s.lz.data() + a, p.x + a, p.y + a,
                     p.z + a, s.cl_count[c]);
 }
 
@@ -551,7 +551,7 @@ void SphereChecker::placeInner(int g, Placement& p) const {
     p.inner_placed[g] = 1;
     const Group& G = groups_[g];
     const int a = G.ifirst;
-    transformPoints(anchorFrame(G.anchor), ilx_.data() + a, ily_.data() + a, ilz_.data() + a, p.ix + a, p.iy + a,
+    transformPoints(anchor(G.anchor).m, ilx_.data() + a, ily_.data() + a, ilz_.data() + a, p.ix + a, p.iy + a,
                     p.iz + a, G.icount);
 }
 
@@ -674,9 +674,7 @@ bool SphereChecker::linksTouch(int a, int b, const double* bx, const double* by,
                 std::copy(coarse_centre, coarse_centre + 3, centre);
                 return {&coarse_, &p.coarse};
             }
-            const double* m = anchorFrame(groups_[g].anchor);
-            const double* l = &fine_.bc[3 * g];
-            for (int i = 0; i < 3; ++i) centre[i] = m[4 * i] * l[0] + m[4 * i + 1] * l[1] + m[4 * i + 2] * l[2] + m[4 * i + 3];
+            anchor(groups_[g].anchor).apply(&fine_.bc[3 * g], centre);
             return {&fine_, &p.fine};
         };
         const auto sa = side(a, ca, fa);
@@ -715,20 +713,25 @@ bool SphereChecker::innersTouch(int g, int h, Placement& p) const {
     return false;
 }
 
-bool SphereChecker::meshesTouch(const Group& a, const Group& b, Confirm& c) const {
-    if (a.meshes.empty() || b.meshes.empty()) return true;  // nothing finer to ask: the spheres decide
+const std::vector<Affine>& SphereChecker::meshFrames(Confirm& c) const {
     if (!c.placed) {
         c.frames.resize(robot_->nFrames());
         robot_->frames(c.q, c.frames.data());
         c.placed = true;
     }
+    return c.frames;
+}
+
+bool SphereChecker::meshesTouch(const Group& a, const Group& b, Confirm& c) const {
+    if (a.meshes.empty() || b.meshes.empty()) return true;  // nothing finer to ask: the spheres decide
+    const std::vector<Affine>& frames = meshFrames(c);
     static const fcl::CollisionRequestd request;
     fcl::CollisionResultd& result = scratch().result;
     for (int i : a.meshes)
         for (int j : b.meshes) {
             result.clear();
-            if (fcl::collide(robot_->geoms_[i].get(), c.frames[i].toFcl(), robot_->geoms_[j].get(),
-                             c.frames[j].toFcl(), request, result) > 0)
+            if (fcl::collide(robot_->geoms_[i].get(), frames[i].toFcl(), robot_->geoms_[j].get(), frames[j].toFcl(),
+                             request, result) > 0)
                 return true;
         }
     return false;
@@ -737,16 +740,12 @@ bool SphereChecker::meshesTouch(const Group& a, const Group& b, Confirm& c) cons
 bool SphereChecker::meshTouches(const Group& a, const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf,
                                 Confirm& c) const {
     if (a.meshes.empty()) return true;  // nothing finer to ask: the spheres decide
-    if (!c.placed) {
-        c.frames.resize(robot_->nFrames());
-        robot_->frames(c.q, c.frames.data());
-        c.placed = true;
-    }
+    const std::vector<Affine>& frames = meshFrames(c);
     static const fcl::CollisionRequestd request;
     fcl::CollisionResultd& result = scratch().result;
     for (int i : a.meshes) {
         result.clear();
-        if (fcl::collide(robot_->geoms_[i].get(), c.frames[i].toFcl(), geom, tf, request, result) > 0) return true;
+        if (fcl::collide(robot_->geoms_[i].get(), frames[i].toFcl(), geom, tf, request, result) > 0) return true;
     }
     return false;
 }

@@ -149,7 +149,9 @@ private:
     void placeSpheres(const SphereSet& s, int c, Placed& p) const;
     void placeInner(int g, Placement& p) const;
     // the world frame of an anchor (-1: the root) from the last place()
-    const double* anchorFrame(int anchor) const;
+    const Affine& anchor(int a) const;
+    // the meshes' frames at the state being confirmed, placed on first use
+    const std::vector<Affine>& meshFrames(Confirm& c) const;
     template <bool Describe>
     bool collides(const double* q, std::string* what) const;
     // do the meshes of two links touch? / does a link's mesh touch a scene geometry?
