@@ -1,13 +1,15 @@
 """Default RRTConnect on MotionBenchMaker's Fetch problems: the robot as spheres against the robot as meshes.
 
-    python benchmarks/planning_spheres.py MBM_DIR [--every 5] [--time 10] [--seed 0]
+    python benchmarks/planning_spheres.py MBM_DIR [--every 5] [--time 10] [--seed 0] [--fine]
 
 MBM_DIR holds the sets imported by ``hyperplan problems import-mbm --robot
 fetch --out MBM_DIR`` (one folder per set). Every ``--every``-th problem of
 each set is planned once with each collision model, both in this one process
 (native engine), alternating per problem so that machine load hits both
 alike. Prints per set and overall: solved counts, the median solve time
-(unsolved runs count as the time limit) and the ratio mesh / spheres.
+(unsolved runs count as the time limit) and the ratio mesh / spheres. With
+``--fine`` the two sides are the sphere model without its fine covering
+(``coarse``) and with it (``spheres``), instead of meshes and spheres.
 """
 
 from __future__ import annotations
@@ -34,13 +36,26 @@ def median_time(records, limit: float) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_arguments(parser, every=5)
+    parser.add_argument("--fine", action="store_true",
+                        help="compare the sphere model without its fine covering with it (not meshes with spheres)")
     args = parser.parse_args()
 
     from hyperplan.engines.native import NativeEngine
+    from hyperplan.engines.native.spheres import sphere_arrays
     from hyperplan.job import PlanningJob
+    from hyperplan.robot.spheres import robot_spheres
+
+    class WithoutFine(NativeEngine):
+        """The sphere model without its fine covering (read from the sphere cache for each job)."""
+
+        def spheres(self, desc, other_joints=None):
+            return sphere_arrays(desc, robot_spheres(desc, fine=False), other_joints)
 
     engine = NativeEngine()
-    models = ("mesh", "spheres")
+    # side: (engine, collision model)
+    sides = ({"coarse": (WithoutFine(), "spheres"), "spheres": (engine, "spheres")} if args.fine
+             else {"mesh": (engine, "mesh"), "spheres": (engine, "spheres")})
+    models = tuple(sides)
     overall = {m: [] for m in models}
     t_start = time.time()
     for name, files in problem_sets(args):
@@ -48,9 +63,10 @@ def main() -> None:
         for k, path in enumerate(files):
             order = models if k % 2 == 0 else models[::-1]
             for m in order:
+                side, collision = sides[m]
                 job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
-                                  collision=m, seed=args.seed)
-                rec = next(iter(engine.run(job)))
+                                  collision=collision, seed=args.seed)
+                rec = next(iter(side.run(job)))
                 per[m].append(rec)
         line = [f"{name:17s} {len(files):3d} problems"]
         for m in models:
@@ -59,13 +75,13 @@ def main() -> None:
             line.append(f"{m}: solved {solved}, median {median_time(per[m], args.time) * 1e3:8.1f} ms"
                         + (f" ({bad} invalid start/goal)" if bad else ""))
             overall[m] += per[m]
-        ratio = median_time(per["mesh"], args.time) / median_time(per["spheres"], args.time)
+        ratio = median_time(per[models[0]], args.time) / median_time(per["spheres"], args.time)
         print("; ".join(line) + f"; ratio {ratio:.1f}x", flush=True)
-    line = [f"{'all':17s} {len(overall['mesh']):3d} problems"]
+    line = [f"{'all':17s} {len(overall[models[0]]):3d} problems"]
     for m in models:
         solved = sum(r.status == "exact" for r in overall[m])
         line.append(f"{m}: solved {solved}, median {median_time(overall[m], args.time) * 1e3:8.1f} ms")
-    ratio = median_time(overall["mesh"], args.time) / median_time(overall["spheres"], args.time)
+    ratio = median_time(overall[models[0]], args.time) / median_time(overall["spheres"], args.time)
     print("; ".join(line) + f"; ratio {ratio:.1f}x (wall {time.time() - t_start:.0f} s)")
 
 
