@@ -12,9 +12,10 @@ A query (configuration x, budget b <= B) is answered in two steps:
    over the active dimensions; a category mismatch counts 1).
 2. **Resample**: per problem, a speed-mode session of b seconds is
    simulated by drawing that configuration's recorded runs with
-   replacement: a drawn solved run whose time fits in the time left is a
-   solved run, otherwise it is the cut-off (unsolved) run and the session
-   ends. The L_q loss (q = 0.7, HyperPlan's :mod:`hyperplan.losses`) of the
+   replacement (an unsolved run, censored at its time, is redrawn among
+   the longer runs where more time is left: :func:`resample`): a drawn
+   solved run whose time fits in the time left is a solved run, otherwise
+   it is the cut-off (unsolved) run and the session ends. The L_q loss (q = 0.7, HyperPlan's :mod:`hyperplan.losses`) of the
    simulated records is the answer. A cut-off run recorded as unsolved keeps
    its goal distance; a derived cut-off of a run that solved later has no
    distance of its own: it ends as that configuration's recorded cut-off
@@ -48,9 +49,14 @@ from hyperplan.space import SearchSpace
 DATA = Path(__file__).resolve().parents[1] / "data" / "tabular_speed.json.gz"
 
 
+#: the version of the query answer (:func:`resample`): results cached under another were computed
+#: with other noise ("km": censored runs redrawn, since 2026-12-15; before, no suffix)
+NOISE = "km"
+
+
 def data_digest(path: str = str(DATA)) -> str:
-    """A short digest of a recorded table, for caches of results computed on it."""
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:10]
+    """A short digest of a recorded table and of the noise model, for caches of results computed on it."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:10] + f"-{NOISE}"
 
 
 @lru_cache(maxsize=None)
@@ -92,9 +98,40 @@ def derive(runs: list, budget: float) -> list:
 
 
 def resample(runs: list, budget: float, rng: np.random.Generator, max_runs: int = 1000) -> list:
-    """A speed-mode session of ``budget`` seconds drawn from ``runs`` with replacement."""
+    """A speed-mode session of ``budget`` seconds drawn from ``runs`` with replacement.
+
+    An unsolved recorded run is censored: it ran ``t`` seconds without a
+    solution, and says nothing about what it would have done with more time.
+    Most are the cut-off run of their session, given only the seconds the
+    session had left (0.08 s after 27 solved runs of the best Fetch Shelf
+    configuration). Drawn where more than its ``t`` is left, it is redrawn
+    among the runs recorded longer than ``t`` (solved or not), and stays a
+    failure only when there is none: a draw from the Kaplan-Meier estimate of
+    the run-time distribution (Efron's redistribution to the right). Taken
+    as a failure instead, a censored run drawn first made a planner that
+    solves in 0.03 s fail the problem of a 1.5 s session (loss t + l_max):
+    the best Fetch Shelf configuration did so in 9.5 % of its sessions,
+    while a planner whose one run per session returns an approximate path
+    never varies.
+    """
+    times = np.array([t for _, t, _ in runs], dtype=float)
     idx = rng.integers(len(runs), size=max_runs)
-    return _session((runs[k] for k in idx), budget, lambda t, left: left)
+
+    def drawn():
+        used = 0.0
+        for k in idx:
+            status, t, _ = runs[k]
+            while status != EXACT and t < budget - used:
+                longer = np.flatnonzero(times > t)
+                if longer.size == 0:
+                    break
+                k = int(longer[rng.integers(longer.size)])
+                status, t, _ = runs[k]
+            if status == EXACT:
+                used += t
+            yield runs[k]
+
+    return _session(drawn(), budget, lambda t, left: left)
 
 
 class Tabular:
