@@ -27,6 +27,7 @@ settings, e.g. ``bohb[min_bandwidth=0.001;random_fraction=0.333]``.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import sys
@@ -74,7 +75,7 @@ def run_one(problem_name: str, spec: str, seed: int, iterations: int) -> dict:
         evals = peers.RUNNERS[name](problem, seed, settings, **kw)
     cpu = time.process_time() - t0
     total = schedule_cost(space=problem.space, **settings)
-    tr = trace(evals, problem)
+    tr = trace(evals, problem, kw.get("confirm", 1) if name in OURS else 1)
     # the regret on a grid of budget fractions (last value at or before each point)
     costs = np.array([c for c, _ in tr])
     regrets = np.array([r for _, r in tr])
@@ -91,14 +92,24 @@ def problem_cost_unit(problem) -> float:
     return float(getattr(problem, "n_problems", 1))
 
 
+def code_digest() -> str:
+    """A digest of the code a result depends on (HyperPlan's optimizers and the suite's problems,
+    drivers and peers): results cached under another digest are not reused."""
+    h = hashlib.sha256()
+    for path in sorted([*(ROOT / "hyperplan" / "optimizers").glob("*.py"),
+                        *(ROOT / "benchmarks" / "optsuite").glob("*.py")]):
+        h.update(path.name.encode() + path.read_bytes())
+    return h.hexdigest()[:8]
+
+
 def cache_file(cache: Path, problem: str, spec: str, iterations: int) -> Path:
-    """A tabular problem's results are kept per recorded table (its data's digest): re-recording it
-    must not mix old results with new ones."""
+    """Results are kept per code version (:func:`code_digest`) and, for a tabular problem, per recorded
+    table and noise model (its data's digest): re-recording it must not mix old results with new ones."""
     folder = problem
     if problem.startswith("tab-"):
         from optsuite.tabular import data_digest
         folder = f"{problem}@{data_digest()}"
-    return cache / f"it{iterations}" / folder / f"{spec}.jsonl"
+    return cache / f"it{iterations}@{code_digest()}" / folder / f"{spec}.jsonl"
 
 
 def load_cache(path: Path) -> dict[int, dict]:

@@ -4,7 +4,7 @@
 
 From the recorded table alone (no optimizer): for each budget of the
 Hyperband schedule (B/9, B/3, B), the Spearman correlation of every
-configuration's noise-free loss with its loss at B, which planners make up
+configuration's noise-free (expected) loss with its loss at B, which planners make up
 the best 15 % at that budget, and where the best configurations at B rank
 at the smaller budgets. docs/optimizers.md quotes it.
 """
@@ -35,7 +35,7 @@ def main(argv=None) -> int:
         tab = Tabular(table)
         big = tab.max_budget
         budgets = [big / tab.eta ** 2, big / tab.eta, big]
-        losses = {b: np.array([tab.loss_at(i, b) for i in range(len(tab.configs))]) for b in budgets}
+        losses = {b: tab.expected_losses(b) for b in budgets}
         planners = np.array([c["planner"] for c in tab.configs])
         n_top = int(round(0.15 * len(tab.configs)))
         print(f"{table}: {len(tab.configs)} configurations, optimum {tab.optimum:.3f}")

@@ -98,6 +98,7 @@ class RunConfig:
     robot: str | None = None
     collision: str = "mesh"
     warm_start: list[str] = field(default_factory=list)
+    confirm: int = 1
     test_budget: float | None = None
     executor: str = "local"
     scheduler: str | None = None
@@ -113,6 +114,8 @@ class RunConfig:
             "budgets": {"min": self.min_budget, "max": self.max_budget, "eta": self.eta},
             "optimizer": {"name": self.optimizer, "seed": self.seed, "brackets": self.brackets,
                           "n_configs": self.n_configs, **self.bohb,
+                          # only when set, so runs made before confirmation existed keep their fingerprint
+                          **({"confirm": self.confirm} if self.confirm != 1 else {}),
                           # only when set, so runs made before warm starts existed keep their fingerprint
                           **({"warm_start": [os.path.relpath(d, Path(self.file).parent) for d in self.warm_start]}
                              if self.warm_start else {})},
@@ -202,12 +205,14 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
     of = f.sub("optimizer", default={})
-    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", *BOHB_FIELDS})
+    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", "confirm", *BOHB_FIELDS})
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
     # budgets.iterations is also the number of Hyperband iterations, unless brackets says otherwise
     brackets = of.number("brackets", default=iterations, integer=True, low=1)
     n_configs = of.number("n_configs", default=None, integer=True, low=1)
+    # evaluations at the largest budget a configuration needs to be the incumbent (optimizers.base)
+    confirm = of.number("confirm", default=1, integer=True, low=1, high=10)
     bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
     if bohb and optimizer != "bohb":
         raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")
@@ -237,6 +242,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     return RunConfig(
         file=str(path), problems=problems, loss=loss, min_budget=min_budget, max_budget=max_budget,
         eta=int(eta), optimizer=optimizer, seed=int(seed), brackets=brackets, n_configs=n_configs,
+        confirm=int(confirm),
         bohb=bohb, space=space, engine=engine, workers=int(workers), output=output,
         representation=representation, memory_limit_mb=memory,
         octomap_resolution=float(f.number("octomap_resolution", default=DEFAULT_OCTOMAP_RESOLUTION, low=0,
@@ -275,6 +281,8 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         out["optimizer"]["brackets"] = cfg.brackets
     if cfg.n_configs is not None:
         out["optimizer"]["n_configs"] = cfg.n_configs
+    if cfg.confirm != 1:
+        out["optimizer"]["confirm"] = cfg.confirm
     if cfg.memory_limit_mb is not None:
         out["memory_limit_mb"] = cfg.memory_limit_mb
     if cfg.robot:

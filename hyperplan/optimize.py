@@ -67,12 +67,14 @@ def _can_be_active(space, param, planner: str) -> bool:
 
 def make_optimizer(cfg: RunConfig, space, warm_start=None):
     if cfg.optimizer == "random":
-        return RandomSearch(space, max_budget=cfg.max_budget, n_configs=cfg.n_configs, seed=cfg.seed)
+        return RandomSearch(space, max_budget=cfg.max_budget, n_configs=cfg.n_configs, seed=cfg.seed,
+                            confirm=cfg.confirm)
     if cfg.optimizer == "bohb":
         return BOHB(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
-                    n_iterations=cfg.brackets, seed=cfg.seed, warm_start=warm_start, **cfg.bohb)
+                    n_iterations=cfg.brackets, seed=cfg.seed, warm_start=warm_start, confirm=cfg.confirm,
+                    **cfg.bohb)
     return Hyperband(space, min_budget=cfg.min_budget, max_budget=cfg.max_budget, eta=cfg.eta,
-                     n_iterations=cfg.brackets, seed=cfg.seed)
+                     n_iterations=cfg.brackets, seed=cfg.seed, confirm=cfg.confirm)
 
 
 class Progress:

@@ -562,7 +562,23 @@ class Store:
 
     def best(self, budget: float | None = None) -> dict[str, Any] | None:
         """The best SUCCESS evaluation (lowest loss, earliest on ties) at the
-        largest budget that has a SUCCESS, or at ``budget``; None if there is none."""
+        largest budget that has a SUCCESS, or at ``budget``; None if there is none.
+
+        A run made with ``optimizer.confirm`` > 1 (without ``budget``): the
+        incumbent's first evaluation, as the optimizer chose it
+        (:func:`hyperplan.optimizers.base.select_incumbent`), with its
+        ``loss`` the mean over its evaluations at that budget and
+        ``evaluations`` their count."""
+        confirm = int(self.config.get("optimizer", {}).get("confirm", 1)) if budget is None else 1
+        if confirm > 1:
+            from hyperplan.optimizers.base import select_incumbent
+            rows = self._results("", (), order="r.seq", limit="")
+            pick = select_incumbent(((r, r["config"], r["budget"], r["loss"] if r["status"] == "SUCCESS"
+                                      else math.inf) for r in rows), confirm)
+            if pick is None:
+                return None
+            row, mean, n = pick
+            return {**row, "loss": mean, "evaluations": n}
         if budget is None:
             rows = self._read("SELECT MAX(j.budget) AS b FROM results r JOIN jobs j"
                               " ON j.job_id = r.job_id WHERE r.status = 'SUCCESS'")

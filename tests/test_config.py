@@ -58,6 +58,8 @@ def test_iterations_are_hpbandsters_n_iterations(tmp_path, budgets, min_budget, 
     ("validate_paths: yes please\n", r"c.yaml: validate_paths: expected true, false or \{factor: N\}"),
     ("validate_paths: {factor: 0.5}\n", r"c.yaml: validate_paths.factor: expected a number >= 1"),
     ("validate_paths: {step: 2}\n", r"c.yaml: validate_paths: unknown field\(s\) step"),
+    ("optimizer: {confirm: 0}\n", r"c.yaml: optimizer.confirm: expected an integer >= 1, got 0"),
+    ("optimizer: {confirm: 2.5}\n", r"c.yaml: optimizer.confirm: expected an integer"),
 ])
 def test_errors_name_file_and_field(tmp_path, extra, message):
     with pytest.raises(UserError, match=message):
@@ -115,3 +117,13 @@ def test_validate_paths_reaches_the_planning_jobs(tmp_path):
     assert c.fingerprint_dict()["validate_paths"] == 10
     c = load_config(cfg(tmp_path, "validate_paths: {factor: 5}\n"))
     assert planning_job(c, {"planner": "RRTConnect"}, 0.9, "j0").validation_factor == 5
+
+
+def test_confirm_reaches_every_optimizer_and_the_fingerprint(tmp_path):
+    from hyperplan.optimize import make_optimizer
+    c = load_config(cfg(tmp_path))
+    assert c.confirm == 1 and "confirm" not in c.fingerprint_dict()["optimizer"]   # old stores still resume
+    c = load_config(cfg(tmp_path, "optimizer: {confirm: 3}\n"))
+    assert c.fingerprint_dict()["optimizer"]["confirm"] == 3
+    for name in ("bohb", "hyperband", "random"):
+        assert make_optimizer(dataclasses.replace(c, optimizer=name, n_configs=4), c.space).confirm == 3

@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from hyperplan.optimizers import BOHB, Hyperband, RandomSearch
+from hyperplan.optimizers.base import select_incumbent
 
 
 def schedule_cost(min_budget: float, max_budget: float, eta: int, iterations: int, space) -> float:
@@ -42,12 +43,20 @@ def parse_spec(spec: str) -> tuple[str, dict]:
 
 def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | None = None,
              warm_start=None) -> list:
+    """``bohb_kwargs`` are BOHB's settings; ``confirm`` (:mod:`hyperplan.optimizers.base`) is taken by all
+    three. The run stops at the schedule's total budget: confirmation repeats are paid out of it."""
     space = problem.space
+    total = schedule_cost(space=space, **settings)
+    if name in ("random", "hyperband"):
+        extra = dict(bohb_kwargs or {})
+        confirm = extra.pop("confirm", 1)
+        if extra:
+            raise ValueError(f"{name} takes only confirm, not {sorted(extra)}")
     if name == "random":
-        n = int(schedule_cost(space=space, **settings) // settings["max_budget"])
-        opt = RandomSearch(space, max_budget=settings["max_budget"], n_configs=n, seed=seed)
+        n = int(total // settings["max_budget"])
+        opt = RandomSearch(space, max_budget=settings["max_budget"], n_configs=n, seed=seed, confirm=confirm)
     elif name == "hyperband":
-        opt = Hyperband(space, seed=seed, n_iterations=settings["iterations"],
+        opt = Hyperband(space, seed=seed, n_iterations=settings["iterations"], confirm=confirm,
                         **{k: settings[k] for k in ("min_budget", "max_budget", "eta")})
     else:
         kw = {**(HPBANDSTER_LIKE if name == "bohb-old" else {}), **(bohb_kwargs or {})}
@@ -55,42 +64,47 @@ def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | 
             kw["warm_start"] = warm_start
         opt = BOHB(space, seed=seed, n_iterations=settings["iterations"],
                    **{k: settings[k] for k in ("min_budget", "max_budget", "eta")}, **kw)
-    return drive(opt, problem, seed)
+    return drive(opt, problem, seed, budget_cap=total)
 
 
-def drive(opt, problem, seed: int) -> list[tuple]:
-    """Ask/tell ``opt`` on ``problem`` until it is finished: (config, budget, status, loss, cost) per evaluation.
+def drive(opt, problem, seed: int, budget_cap: float = math.inf) -> list[tuple]:
+    """Ask/tell ``opt`` on ``problem`` until it is finished or the next job would take the budget units used
+    past ``budget_cap``: (config, budget, status, loss, cost) per evaluation.
 
     The problem's noise comes from a generator of its own per seed, the same for every optimizer."""
     rng = np.random.default_rng([seed, 99])
-    out = []
+    out, used = [], 0.0
     while not opt.finished:
         job = opt.ask()
+        if used + job.budget > budget_cap * (1 + 1e-9):
+            break
+        used += job.budget
         status, loss, cost = problem.evaluate(job.config, job.budget, rng)
         opt.tell(job.id, loss, status)
         out.append((dict(job.config), job.budget, status, loss, cost))
     return out
 
 
-def trace(evals: list, problem) -> list[tuple[float, float]]:
+def trace(evals: list, problem, confirm: int = 1) -> list[tuple[float, float]]:
     """(cumulative cost, regret of the incumbent) after each evaluation.
 
-    The incumbent is the best successful evaluation on the largest budget
-    that has one so far (as :meth:`hyperplan.optimizers.Optimizer.incumbent`).
+    The incumbent is :func:`hyperplan.optimizers.base.select_incumbent`'s
+    (as :meth:`hyperplan.optimizers.Optimizer.incumbent`): with ``confirm =
+    1`` the best successful evaluation on the largest budget that has one
+    so far; a peer's evaluations never repeat a configuration, so the rule
+    is the same for every optimizer.
     """
-    out, used = [], 0.0
-    best_b, best_loss, best_cfg = -math.inf, math.inf, None
+    out, used, seen = [], 0.0, []
     cache: dict = {}
-    for config, budget, status, loss, cost in evals:
+    for k, (config, budget, status, loss, cost) in enumerate(evals):
         used += cost
-        if status == "SUCCESS" and loss is not None and math.isfinite(loss):
-            if budget > best_b or (budget == best_b and loss < best_loss):
-                best_b, best_loss, best_cfg = budget, loss, config
-        if best_cfg is None:
+        ok = status == "SUCCESS" and loss is not None and math.isfinite(loss)
+        seen.append((k, config, budget, float(loss) if ok else math.inf))
+        pick = select_incumbent(seen, confirm)
+        if pick is None:
             out.append((used, math.nan))
             continue
-        key = id(best_cfg)
-        if key not in cache:
-            cache[key] = problem.true_loss(best_cfg) - problem.optimum
-        out.append((used, cache[key]))
+        if pick[0] not in cache:
+            cache[pick[0]] = problem.true_loss(evals[pick[0]][0]) - problem.optimum
+        out.append((used, cache[pick[0]]))
     return out

@@ -26,10 +26,17 @@ A query (configuration x, budget b <= B) is answered in two steps:
    planned check jobs). ``check()`` compares derived with directly planned
    losses.
 
-Regret uses the noise-free loss: L_q at B of the configuration's recorded
-runs in their recorded order (no resampling), minus the best such value in
-the table. An evaluation costs ``b x problems`` planner-seconds (speed mode
-uses the whole budget).
+Regret uses the noise-free loss: the mean L_q at B of ``EXPECTED_DRAWS``
+resampled sessions (the expectation of what an evaluation answers, by
+Monte Carlo with a fixed seed, cached in ``benchmarks/.cache/tabular``),
+minus the best such value in the table. The recorded order alone
+(:meth:`Tabular.loss_at`) is one draw: a configuration whose three recorded
+sessions happened to open with a solved run scores low there even when one
+of its runs in three ran 1.3 s without a solution (a LazyPRM on Baxter Box:
+0.05 s in recorded order, 11.9 s expected), and a regret measured on it
+rewarded optimizers for landing on such configurations by luck. An
+evaluation costs ``b x problems`` planner-seconds (speed mode uses the
+whole budget).
 """
 
 from __future__ import annotations
@@ -37,6 +44,8 @@ from __future__ import annotations
 import gzip
 import hashlib
 import json
+import os
+import zlib
 from functools import lru_cache
 from pathlib import Path
 
@@ -47,11 +56,16 @@ from hyperplan.records import EXACT, TIMEOUT, RunRecord
 from hyperplan.space import SearchSpace
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "tabular_speed.json.gz"
+CACHE = Path(__file__).resolve().parents[1] / ".cache" / "tabular"
+#: resampled sessions per configuration behind the noise-free loss (its Monte Carlo error on the best
+#: configurations is below 1 ms; on those that fail a problem now and then it is a few seconds)
+EXPECTED_DRAWS = 400
 
 
 #: the version of the query answer (:func:`resample`): results cached under another were computed
-#: with other noise ("km": censored runs redrawn, since 2026-12-15; before, no suffix)
-NOISE = "km"
+#: with other noise or regret ("km-mean": censored runs redrawn, regret on the expected loss, since
+#: 2026-12-15; before, no suffix)
+NOISE = "km-mean"
 
 
 def data_digest(path: str = str(DATA)) -> str:
@@ -162,8 +176,9 @@ class Tabular:
         # cut-offs end the same way (a planner that reports approximate paths keeps doing so)
         self._cuts = [{p: next(((s, d) for s, _, d in r[::-1] if s != EXACT), None) for p, r in runs.items()}
                       for runs in self.runs]
-        self.true = np.array([self._loss_of({p: derive(r, self.max_budget) for p, r in runs.items()},
-                                            self.max_budget, i) for i, runs in enumerate(self.runs)])
+        self._digest = data_digest(path)
+        self._shuffle_seed = shuffle_seed
+        self.true = self.expected_losses(self.max_budget)
         self.optimum = float(self.true.min())
 
     def _loss_of(self, runs_by_problem: dict, budget: float, index: int | None = None) -> float:
@@ -185,6 +200,22 @@ class Tabular:
     def loss_at(self, index: int, budget: float) -> float:
         """The noise-free (recorded-order) loss of recorded configuration ``index`` at ``budget``."""
         return self._loss_of({p: derive(r, budget) for p, r in self.runs[index].items()}, budget, index)
+
+    def expected_losses(self, budget: float, draws: int = EXPECTED_DRAWS) -> np.ndarray:
+        """Per recorded configuration, the mean loss of ``draws`` resampled sessions of ``budget`` seconds."""
+        key = f"expected-{self.table}-{budget:.6g}-{draws}-shuffle{self._shuffle_seed}@{self._digest}.npy"
+        path = CACHE / key
+        if path.exists():
+            return np.load(path)
+        rng = np.random.default_rng([zlib.crc32(self.table.encode()), round(budget * 1e6), draws])
+        out = np.array([np.mean([self._loss_of({p: resample(r, budget, rng) for p, r in runs.items()}, budget, i)
+                                 for _ in range(draws)]) for i, runs in enumerate(self.runs)])
+        CACHE.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        with open(tmp, "wb") as fh:
+            np.save(fh, out)
+        os.replace(tmp, path)           # shards of the suite may compute it at the same time
+        return out
 
     def true_loss(self, config: dict) -> float:
         return float(self.true[self.nearest(config)])

@@ -32,12 +32,27 @@ with a stable string id, and learns from their losses:
     ``pending_jobs()``). A mismatch means the search space, seed or settings
     differ from the logged run, and is a :class:`~hyperplan.errors.UserError`.
 
+Confirmation (``confirm = k > 1``): losses of planners are heavy-tailed (a
+configuration that fails one problem in a few sessions scores t + l_max
+there and near its best otherwise), so the best single loss at the largest
+budget is mostly the luckiest draw. With ``k > 1``, a configuration whose
+mean loss at the largest budget beats the incumbent's is re-evaluated there
+(jobs ``"<id>-r<j>"``, asked before any new job; one challenger at a time,
+the one of lowest mean) until it has ``k`` evaluations or its mean no
+longer beats the incumbent's; the incumbent is
+the configuration of lowest mean among those evaluated ``k`` times there,
+or among all while none is (:func:`select_incumbent`). Repeats are told
+like any job but do not reach the subclass's schedule; ``total_jobs`` and
+``total_budget`` do not count them.
+
 Subclasses implement ``_next_job()`` (returns a new job or ``None``),
-``_on_result(result)`` and ``finished``.
+``_on_result(result)``, ``_finished`` (the schedule is done) and
+``max_budget``; ``_on_repeat(result)`` sees the repeats.
 """
 
 from __future__ import annotations
 
+import json
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping
@@ -50,7 +65,7 @@ from hyperplan.errors import UserError
 from hyperplan.space import SearchSpace
 from hyperplan.status import Status
 
-__all__ = ["Job", "Optimizer", "Result", "Status", "configs_equal"]
+__all__ = ["Job", "Optimizer", "Result", "Status", "config_key", "configs_equal", "select_incumbent"]
 
 
 @dataclass(frozen=True)
@@ -109,30 +124,90 @@ def configs_equal(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
     return True
 
 
+def config_key(config: Mapping[str, Any]) -> str:
+    """A configuration's identity for grouping its evaluations (repeats carry an equal dict)."""
+    return json.dumps({k: (bool(v) if isinstance(v, np.bool_) else v) for k, v in config.items()},
+                      sort_keys=True, default=float)
+
+
+def _same_budget(a: float, b: float) -> bool:
+    return abs(a - b) <= 1e-9 * max(1.0, abs(b))
+
+
+def _pick(groups: Mapping[str, tuple[list[float], Any]], confirm: int) -> tuple[str, float] | None:
+    """(key, mean) of the lowest mean loss among the groups with ``confirm`` or more losses, else among
+    all; ties go to the earliest group; None if every mean is +inf."""
+    best = None
+    for need in (confirm, 1):
+        for key, (losses, _) in groups.items():
+            if len(losses) >= need:
+                mean = float(np.mean(losses))
+                if math.isfinite(mean) and (best is None or mean < best[1]):
+                    best = (key, mean)
+        if best is not None:
+            return best
+    return None
+
+
+def select_incumbent(evaluations: Iterable[tuple[Any, Mapping[str, Any], float, float]],
+                     confirm: int = 1) -> tuple[Any, float, int] | None:
+    """The incumbent among ``(tag, config, budget, loss)`` evaluations (loss +inf for a failure).
+
+    On the largest budget where a configuration has a finite mean loss,
+    grouped by configuration: the lowest mean among the configurations
+    evaluated there ``confirm`` times or more (confirmed), or among all of
+    them if none is; ties go to the earliest. Returns the ``tag`` of its first evaluation there, its
+    mean and its count. ``confirm = 1``: the best single loss, ties to the
+    first told.
+    """
+    evaluations = list(evaluations)
+    for top in sorted({b for _, _, b, loss in evaluations if math.isfinite(loss)}, reverse=True):
+        at_top = [e for e in evaluations if _same_budget(e[2], top)]
+        if confirm == 1:
+            tag, _, _, loss = min((e for e in at_top if math.isfinite(e[3])), key=lambda e: e[3])
+            return tag, loss, 1
+        groups: dict[str, tuple[list[float], Any]] = {}
+        for tag, config, _, loss in at_top:
+            groups.setdefault(config_key(config), ([], tag))[0].append(loss)
+        pick = _pick(groups, confirm)
+        if pick is not None:
+            return groups[pick[0]][1], pick[1], len(groups[pick[0]][0])
+    return None
+
+
 @dataclass
 class _State:
     jobs: dict[str, Job] = field(default_factory=dict)
     pending: dict[str, Job] = field(default_factory=dict)
     results: list[Result] = field(default_factory=list)
+    repeats: list[Job] = field(default_factory=list)        # confirmations to ask, in order
+    top: dict[str, tuple] = field(default_factory=dict)     # config key -> (losses at max budget, first job)
 
 
 class Optimizer(ABC):
     """Base class; see the module docstring for the contract."""
 
-    def __init__(self, space: SearchSpace, *, seed: int):
+    #: the largest budget a job may have (confirmations run there); set by subclasses
+    max_budget: float
+
+    def __init__(self, space: SearchSpace, *, seed: int, confirm: int = 1):
         if not isinstance(space, SearchSpace):
             raise TypeError(f"expected a SearchSpace, got {type(space).__name__}")
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
             raise UserError(f"seed must be a non-negative integer, got {seed!r}", field="seed")
+        if isinstance(confirm, bool) or not isinstance(confirm, (int, np.integer)) or not 1 <= confirm <= 10:
+            raise UserError(f"confirm must be an integer from 1 (no repeats) to 10, got {confirm!r}",
+                            field="confirm")
         self.space = space
         self.seed = int(seed)
+        self.confirm = int(confirm)
         self.rng = np.random.default_rng(self.seed)
         self._state = _State()
 
     # --- the contract
     def ask(self) -> Job | None:
         """The next job to run, or None (see the module docstring)."""
-        job = self._next_job()
+        job = self._state.repeats.pop(0) if self._state.repeats else self._next_job()
         if job is None:
             return None
         if job.id in self._state.jobs:
@@ -158,23 +233,51 @@ class Optimizer(ABC):
         job = self._state.pending.pop(job_id)
         result = Result(job, loss, status)
         self._state.results.append(result)
-        self._on_result(result)
+        if self.confirm > 1 and self._is_top(job.budget):
+            self._race(result)
+        if "-r" in job.id:
+            self._on_repeat(result)
+        else:
+            self._on_result(result)
         return result
 
     @property
-    @abstractmethod
     def finished(self) -> bool:
         """True when every job this optimizer will issue has been told."""
+        return self._finished and not self._state.repeats and not self._state.pending
 
     @property
-    def total_jobs(self) -> int | None:
-        """How many jobs this optimizer issues in all (None: not fixed in advance)."""
-        return None
+    @abstractmethod
+    def _finished(self) -> bool:
+        """True when the subclass's schedule has issued and been told every job."""
 
-    @property
-    def total_budget(self) -> float | None:
-        """The budget of every job it issues, summed (None: not known in advance)."""
-        return None
+    def _is_top(self, budget: float) -> bool:
+        return abs(budget - self.max_budget) <= 1e-9 * max(1.0, self.max_budget)
+
+    def _race(self, result: Result) -> None:
+        """Queue a repeat, at the largest budget, of the unconfirmed configuration of lowest mean there if
+        that mean beats the incumbent's (the best confirmed one's, or while none is confirmed, the best
+        other one's). Checked after every result there: when the incumbent's mean worsens, a challenger
+        passed over before gets its repeat."""
+        top = self._state.top
+        key = config_key(result.job.config)
+        top.setdefault(key, ([], result.job))[0].append(result.model_loss)
+        queued = {config_key(j.config) for j in self._state.repeats}
+        queued |= {config_key(j.config) for j in self._state.pending.values() if "-r" in j.id}
+        open_ = {k: v for k, v in top.items() if len(v[0]) < self.confirm and k not in queued}
+        if not open_:
+            return
+        challenger = _pick(open_, 1)
+        if challenger is None:
+            return
+        rival = _pick({k: v for k, v in top.items() if k != challenger[0]}, self.confirm)
+        if rival is not None and challenger[1] >= rival[1]:
+            return
+        losses, first = top[challenger[0]]
+        self._state.repeats.append(Job(
+            id=f"{first.id}-r{len(losses)}", config=dict(first.config), budget=first.budget,
+            iteration=first.iteration, bracket=first.bracket, rung=first.rung,
+            config_index=first.config_index, model_based=first.model_based))
 
     def pending_jobs(self) -> list[Job]:
         """Jobs asked and not yet told, in the order they were asked."""
@@ -186,15 +289,13 @@ class Optimizer(ABC):
         return tuple(self._state.results)
 
     def incumbent(self) -> Result | None:
-        """Best SUCCESS result on the largest budget that has one (ties: first told)."""
-        best: Result | None = None
-        for r in self._state.results:
-            if r.status is not Status.SUCCESS:
-                continue
-            if best is None or r.job.budget > best.job.budget or (
-                    r.job.budget == best.job.budget and r.loss < best.loss):
-                best = r
-        return best
+        """The first result of the incumbent configuration (:func:`select_incumbent` with ``confirm``).
+
+        With ``confirm = 1``: the best SUCCESS result on the largest budget
+        that has one (ties: first told)."""
+        pick = select_incumbent(((r, r.job.config, r.job.budget, r.model_loss) for r in self._state.results),
+                                self.confirm)
+        return pick[0] if pick else None
 
     def replay(self, events: Iterable[tuple]) -> None:
         """Re-apply a logged sequence of asks and tells to a fresh optimizer."""
@@ -238,4 +339,13 @@ class Optimizer(ABC):
         """A new job (never issued before) or None."""
 
     def _on_result(self, result: Result) -> None:  # noqa: B027 - optional hook
-        """Called after each tell."""
+        """Called after each tell of a job of the subclass's schedule."""
+
+    def _on_repeat(self, result: Result) -> None:  # noqa: B027 - optional hook
+        """Called after each tell of a confirmation repeat (``confirm`` > 1)."""
+
+    def top_losses(self, config: Mapping[str, Any]) -> list[float]:
+        """Every loss of ``config`` at the largest budget so far (+inf for failures); kept when
+        ``confirm`` > 1, else empty."""
+        entry = self._state.top.get(config_key(config))
+        return list(entry[0]) if entry else []

@@ -66,7 +66,7 @@ import numpy as np
 from scipy.stats import rankdata, spearmanr
 
 from hyperplan.errors import UserError
-from hyperplan.optimizers.base import Result
+from hyperplan.optimizers.base import Result, config_key
 from hyperplan.optimizers.hyperband import Hyperband
 from hyperplan.optimizers.kde import KDE, impute
 from hyperplan.optimizers.warm_start import WarmStart
@@ -88,9 +88,9 @@ class BOHB(Hyperband):
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
                  bandwidth_factor: float = 3.0, min_bandwidth: float = 0.03, category_floor: bool = True,
                  ratio_dims: str = "all", pool_budgets: bool = False, prior_weight: float = 0.0,
-                 warm_start: WarmStart | None = None):
+                 warm_start: WarmStart | None = None, confirm: int = 1):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
-                         n_iterations=n_iterations, seed=seed)
+                         n_iterations=n_iterations, seed=seed, confirm=confirm)
         if min_points_in_model is None:
             min_points_in_model = space.dims + 1
         _positive_int("min_points_in_model", min_points_in_model)
@@ -121,6 +121,7 @@ class BOHB(Hyperband):
         self._canonical = _Canonical(space)
         self._vectors: dict[float, list[np.ndarray]] = {}
         self._losses: dict[float, list[float]] = {}
+        self._top_index: dict[str, int] = {}      # config key -> its point in the largest budget's data
         self._warm: dict[tuple[int, float], tuple[list[np.ndarray], list[float]]] = {}
         self._first: list[dict] = []
         self._warm_verdicts: dict[tuple[float, int], bool] = {}
@@ -136,6 +137,15 @@ class BOHB(Hyperband):
         b = result.job.budget
         self._vectors.setdefault(b, []).append(self.space.encode(result.job.config))
         self._losses.setdefault(b, []).append(result.model_loss)
+        if self.confirm > 1 and self._is_top(b):
+            self._top_index[config_key(result.job.config)] = len(self._losses[b]) - 1
+
+    def _on_repeat(self, result: Result) -> None:
+        """A confirmed configuration is one point of the model at its mean loss, not its first draw: a
+        configuration that failed its repeat leaves the good points."""
+        b = result.job.budget
+        i = self._top_index[config_key(result.job.config)]
+        self._losses[b][i] = float(np.mean(self.top_losses(result.job.config)))
 
     def _groups(self, budget: float | str) -> list[tuple[list[np.ndarray], list[float]]]:
         """The (vectors, losses) groups a model of ``budget`` is fitted on.

@@ -156,8 +156,8 @@ class Hyperband(Optimizer):
     """
 
     def __init__(self, space: SearchSpace, *, min_budget: float, max_budget: float, eta: int = 3,
-                 n_iterations: int | None = None, seed: int):
-        super().__init__(space, seed=seed)
+                 n_iterations: int | None = None, seed: int, confirm: int = 1):
+        super().__init__(space, seed=seed, confirm=confirm)
         self.stages = num_stages(min_budget, max_budget, eta)
         if n_iterations is None:
             n_iterations = self.stages
@@ -182,7 +182,7 @@ class Hyperband(Optimizer):
         return sum(sum(b.n) for b in self.schedule)
 
     @property
-    def finished(self) -> bool:
+    def _finished(self) -> bool:
         return len(self._iterations) == self.n_iterations and all(it.done for it in self._iterations)
 
     def _next_job(self) -> Job | None:

@@ -17,8 +17,9 @@ __all__ = ["RandomSearch"]
 class RandomSearch(Optimizer):
     """``n_configs`` uniform configurations at ``max_budget`` (None: no end)."""
 
-    def __init__(self, space: SearchSpace, *, max_budget: float, n_configs: int | None = None, seed: int):
-        super().__init__(space, seed=seed)
+    def __init__(self, space: SearchSpace, *, max_budget: float, n_configs: int | None = None, seed: int,
+                 confirm: int = 1):
+        super().__init__(space, seed=seed, confirm=confirm)
         if isinstance(max_budget, bool) or not isinstance(max_budget, (int, float)) or not max_budget > 0 \
                 or max_budget == float("inf"):
             raise UserError(f"expected a positive number of seconds, got {max_budget!r}", field="max_budget")
@@ -34,8 +35,8 @@ class RandomSearch(Optimizer):
         return self.n_configs
 
     @property
-    def finished(self) -> bool:
-        return self.n_configs is not None and self._issued == self.n_configs and not self.pending_jobs()
+    def _finished(self) -> bool:
+        return self.n_configs is not None and self._issued == self.n_configs
 
     def _next_job(self) -> Job | None:
         if self.n_configs is not None and self._issued >= self.n_configs:

@@ -49,3 +49,32 @@ def test_a_failure_with_nothing_longer_stays_a_failure():
     failed = [r for r in first if r[0] != SOLVED]
     assert np.mean([r[0] != SOLVED for r in first]) == pytest.approx(0.5, abs=0.04)
     assert all(r[2] == 0.4 for r in failed)                    # keeps its goal distance
+
+
+class _Deterministic:
+    """A problem whose loss is the configuration's x: repeats confirm what the first evaluation said."""
+
+    def evaluate(self, config, budget, rng):
+        return "SUCCESS", float(config["x"]), budget
+
+    def true_loss(self, config):
+        return float(config["x"])
+
+    optimum = 0.0
+
+
+def test_confirmation_repeats_are_paid_from_the_same_budget():
+    from optsuite.drivers import drive, trace
+
+    from hyperplan.optimizers import RandomSearch
+    from hyperplan.space import Float, SearchSpace
+
+    space = SearchSpace([Float("x", 0.0, 1.0, 0.5)])
+    opt = RandomSearch(space, max_budget=1.0, n_configs=10, seed=0, confirm=2)
+    evals = drive(opt, _Deterministic(), seed=0, budget_cap=10.0)
+    assert len(evals) == 10 and sum(e[1] for e in evals) == 10.0
+    distinct = {e[0]["x"] for e in evals}
+    assert len(distinct) < 10                                   # some of the budget went to repeats
+    # the incumbent is the best configuration seen twice, and trace() scores it so
+    twice = [x for x in distinct if sum(e[0]["x"] == x for e in evals) == 2]
+    assert trace(evals, _Deterministic(), confirm=2)[-1][1] == min(twice)
