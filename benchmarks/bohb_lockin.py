@@ -89,7 +89,9 @@ def main(argv=None) -> int:
             locked, fits, picks, regrets, cats = [], [], [], [], []
             for seed in range(args.seeds):
                 problem = make_synthetic(problem_name, seed)
-                opt = Probe(problem.space, min_budget=1, max_budget=27, eta=3, n_iterations=12, seed=seed, **kw)
+                # the model alone, as diagnosed before confirmation existed: the best single loss
+                opt = Probe(problem.space, min_budget=1, max_budget=27, eta=3, n_iterations=12, seed=seed,
+                            **{"confirm": 1, **kw})
                 evals = drive(opt, problem, seed)
                 regrets.append(trace(evals, problem)[-1][1])
                 locked.append(opt.incumbent().job.config["planner"] != problem.planners[problem.best])

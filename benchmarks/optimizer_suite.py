@@ -40,7 +40,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from optsuite.drivers import parse_spec, run_ours, schedule_cost, trace  # noqa: E402
+from optsuite.drivers import confirm_of, parse_spec, run_ours, schedule_cost, trace  # noqa: E402
 from optsuite.problems import SYNTHETIC, make_synthetic  # noqa: E402
 
 TABLES = ["fetch-shelf", "fetch-box", "baxter-box"]
@@ -75,7 +75,7 @@ def run_one(problem_name: str, spec: str, seed: int, iterations: int) -> dict:
         evals = peers.RUNNERS[name](problem, seed, settings, **kw)
     cpu = time.process_time() - t0
     total = schedule_cost(space=problem.space, **settings)
-    tr = trace(evals, problem, kw.get("confirm", 1) if name in OURS else 1)
+    tr = trace(evals, problem, confirm_of(name, kw))
     # the regret on a grid of budget fractions (last value at or before each point)
     costs = np.array([c for c, _ in tr])
     regrets = np.array([r for _, r in tr])

@@ -58,7 +58,7 @@ def main(argv=None) -> int:
                 n = len(evals)
                 picks.append(sum(model))
                 first.append(model.index(True) + 1 if any(model) else math.nan)
-                regrets.append(trace(evals, problem)[-1][1])
+                regrets.append(trace(evals, problem, opt.confirm)[-1][1])
             r = np.array(regrets)
             print(f"{table:<12} {name:<22} {n:5d} {np.mean(picks):11.1f} {np.nanmean(first):8.1f} "
                   f"{r.mean():8.3f} {r.std(ddof=1) / math.sqrt(r.size):7.3f}", flush=True)

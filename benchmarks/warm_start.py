@@ -33,7 +33,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from hyperplan.optimizers.warm_start import from_results  # noqa: E402
-from optsuite.drivers import parse_spec, run_ours, trace  # noqa: E402
+from optsuite.drivers import confirm_of, parse_spec, run_ours, trace  # noqa: E402
 from optsuite.tabular import Tabular, data_digest  # noqa: E402
 
 
@@ -87,7 +87,7 @@ def main(argv=None) -> int:
                     warm = from_results([(name, [(c, b, s, v) for c, b, s, v, _ in earlier])], target.space,
                                         ladder, say=lambda s: None)
                 evals = run_ours("bohb", target, seed, settings, kwargs, warm_start=warm)
-                tr = trace(evals, target)
+                tr = trace(evals, target, confirm_of("bohb", kwargs))
                 r = {"source": name, "seed": seed, "final": tr[-1][1], "first_bracket": tr[12][1],
                      "trace": tr, "evals": len(tr), "cost": tr[-1][0]}
                 done[(name, seed)] = r

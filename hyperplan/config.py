@@ -48,6 +48,7 @@ from .fsio import atomic_write_text
 from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .planner_names import check_planner_names
+from .optimizers.base import DEFAULT_CONFIRM
 from .optimizers.hyperband import from_iterations_budgets
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR
@@ -98,7 +99,7 @@ class RunConfig:
     robot: str | None = None
     collision: str = "mesh"
     warm_start: list[str] = field(default_factory=list)
-    confirm: int = 1
+    confirm: int = DEFAULT_CONFIRM
     test_budget: float | None = None
     executor: str = "local"
     scheduler: str | None = None
@@ -114,7 +115,7 @@ class RunConfig:
             "budgets": {"min": self.min_budget, "max": self.max_budget, "eta": self.eta},
             "optimizer": {"name": self.optimizer, "seed": self.seed, "brackets": self.brackets,
                           "n_configs": self.n_configs, **self.bohb,
-                          # only when set, so runs made before confirmation existed keep their fingerprint
+                          # left out at 1 (the rule before confirmation existed): older runs resume with confirm: 1
                           **({"confirm": self.confirm} if self.confirm != 1 else {}),
                           # only when set, so runs made before warm starts existed keep their fingerprint
                           **({"warm_start": [os.path.relpath(d, Path(self.file).parent) for d in self.warm_start]}
@@ -212,7 +213,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     brackets = of.number("brackets", default=iterations, integer=True, low=1)
     n_configs = of.number("n_configs", default=None, integer=True, low=1)
     # evaluations at the largest budget a configuration needs to be the incumbent (optimizers.base)
-    confirm = of.number("confirm", default=1, integer=True, low=1, high=10)
+    confirm = of.number("confirm", default=DEFAULT_CONFIRM, integer=True, low=1, high=10)
     bohb = {k: of.get(k) for k in BOHB_FIELDS if of.has(k)}
     if bohb and optimizer != "bohb":
         raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")

@@ -122,7 +122,9 @@ def test_validate_paths_reaches_the_planning_jobs(tmp_path):
 def test_confirm_reaches_every_optimizer_and_the_fingerprint(tmp_path):
     from hyperplan.optimize import make_optimizer
     c = load_config(cfg(tmp_path))
-    assert c.confirm == 1 and "confirm" not in c.fingerprint_dict()["optimizer"]   # old stores still resume
+    assert c.confirm == 2 and c.fingerprint_dict()["optimizer"]["confirm"] == 2
+    c = load_config(cfg(tmp_path, "optimizer: {confirm: 1}\n"))
+    assert "confirm" not in c.fingerprint_dict()["optimizer"]     # runs made before confirmation resume
     c = load_config(cfg(tmp_path, "optimizer: {confirm: 3}\n"))
     assert c.fingerprint_dict()["optimizer"]["confirm"] == 3
     for name in ("bohb", "hyperband", "random"):

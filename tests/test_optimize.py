@@ -61,13 +61,15 @@ def test_kill_mid_run_then_resume_loses_and_repeats_nothing(tmp_path):
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     before = results(out)
-    assert 2 <= len(before) < TOTAL
+    assert 2 <= len([r for r in before if "-r" not in r["job_id"]]) < TOTAL
 
     summary = run_optimization(load_config(path), say=lambda s: None)
     after = results(out)
     assert summary["finished"]
     ids = [r["job_id"] for r in after]
-    assert len(ids) == len(set(ids)) == TOTAL  # nothing duplicated, the schedule completed
+    assert len(ids) == len(set(ids))  # nothing duplicated
+    assert len([i for i in ids if "-r" not in i]) == TOTAL  # the schedule completed
+    assert all(i.rsplit("-r", 1)[0] in ids for i in ids)   # a confirmation repeats a job of the run
     kept = {r["job_id"]: r for r in after}
     for r in before:  # nothing finished before the kill was lost or re-run
         assert kept[r["job_id"]]["loss"] == r["loss"]

@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from hyperplan.optimizers import BOHB, Hyperband, RandomSearch
-from hyperplan.optimizers.base import select_incumbent
+from hyperplan.optimizers.base import DEFAULT_CONFIRM, select_incumbent
 
 
 def schedule_cost(min_budget: float, max_budget: float, eta: int, iterations: int, space) -> float:
@@ -24,7 +24,17 @@ def schedule_cost(min_budget: float, max_budget: float, eta: int, iterations: in
 
 #: BOHB as HpBandSter 0.7.4 does it (HyperPlan's defaults before the lock-in fix)
 HPBANDSTER_LIKE = dict(category_floor=False, ratio_dims="active", min_bandwidth=1e-3, pool_budgets=False,
-                       prior_weight=0.0)
+                       prior_weight=0.0, confirm=1)
+
+
+def confirm_of(name: str, kw: dict) -> int:
+    """The ``confirm`` an optimizer of the suite runs with: its setting, else HyperPlan's default for
+    ours, HpBandSter's 1 for ``bohb-old``; the peers never repeat a configuration (1)."""
+    if name == "bohb-old":
+        return kw.get("confirm", HPBANDSTER_LIKE["confirm"])
+    if name in ("bohb", "hyperband", "random"):
+        return kw.get("confirm", DEFAULT_CONFIRM)
+    return 1
 
 
 def parse_spec(spec: str) -> tuple[str, dict]:
@@ -49,7 +59,7 @@ def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | 
     total = schedule_cost(space=space, **settings)
     if name in ("random", "hyperband"):
         extra = dict(bohb_kwargs or {})
-        confirm = extra.pop("confirm", 1)
+        confirm = extra.pop("confirm", DEFAULT_CONFIRM)
         if extra:
             raise ValueError(f"{name} takes only confirm, not {sorted(extra)}")
     if name == "random":

@@ -102,7 +102,7 @@ class _Job:
 
 class _HpBandSterHyperband(Hyperband):
     def __init__(self, space, cg, **kw):
-        super().__init__(space, **kw)
+        super().__init__(space, confirm=1, **kw)      # HpBandSter: the best single loss
         self.cg = cg
         self.raw: dict[str, dict] = {}
 

@@ -65,7 +65,12 @@ from hyperplan.errors import UserError
 from hyperplan.space import SearchSpace
 from hyperplan.status import Status
 
-__all__ = ["Job", "Optimizer", "Result", "Status", "config_key", "configs_equal", "select_incumbent"]
+__all__ = ["DEFAULT_CONFIRM", "Job", "Optimizer", "Result", "Status", "config_key", "configs_equal",
+           "select_incumbent"]
+
+#: evaluations at the largest budget a configuration needs to be the incumbent (1: HpBandSter's rule,
+#: the best single loss); docs/optimizers.md, "The winner's curse", has the figures behind 2
+DEFAULT_CONFIRM = 2
 
 
 @dataclass(frozen=True)
@@ -190,7 +195,7 @@ class Optimizer(ABC):
     #: the largest budget a job may have (confirmations run there); set by subclasses
     max_budget: float
 
-    def __init__(self, space: SearchSpace, *, seed: int, confirm: int = 1):
+    def __init__(self, space: SearchSpace, *, seed: int, confirm: int = DEFAULT_CONFIRM):
         if not isinstance(space, SearchSpace):
             raise TypeError(f"expected a SearchSpace, got {type(space).__name__}")
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:

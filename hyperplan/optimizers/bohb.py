@@ -66,7 +66,7 @@ import numpy as np
 from scipy.stats import rankdata, spearmanr
 
 from hyperplan.errors import UserError
-from hyperplan.optimizers.base import Result, config_key
+from hyperplan.optimizers.base import DEFAULT_CONFIRM, Result, config_key
 from hyperplan.optimizers.hyperband import Hyperband
 from hyperplan.optimizers.kde import KDE, impute
 from hyperplan.optimizers.warm_start import WarmStart
@@ -88,7 +88,7 @@ class BOHB(Hyperband):
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
                  bandwidth_factor: float = 3.0, min_bandwidth: float = 0.03, category_floor: bool = True,
                  ratio_dims: str = "all", pool_budgets: bool = False, prior_weight: float = 0.0,
-                 warm_start: WarmStart | None = None, confirm: int = 1):
+                 warm_start: WarmStart | None = None, confirm: int = DEFAULT_CONFIRM):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
                          n_iterations=n_iterations, seed=seed, confirm=confirm)
         if min_points_in_model is None:

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from hyperplan.errors import UserError
-from hyperplan.optimizers.base import Job, Optimizer, Result
+from hyperplan.optimizers.base import DEFAULT_CONFIRM, Job, Optimizer, Result
 from hyperplan.space import SearchSpace
 
 __all__ = ["Bracket", "Hyperband", "from_iterations_budgets", "hyperband_schedule", "num_stages"]
@@ -156,7 +156,7 @@ class Hyperband(Optimizer):
     """
 
     def __init__(self, space: SearchSpace, *, min_budget: float, max_budget: float, eta: int = 3,
-                 n_iterations: int | None = None, seed: int, confirm: int = 1):
+                 n_iterations: int | None = None, seed: int, confirm: int = DEFAULT_CONFIRM):
         super().__init__(space, seed=seed, confirm=confirm)
         self.stages = num_stages(min_budget, max_budget, eta)
         if n_iterations is None:

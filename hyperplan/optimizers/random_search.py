@@ -8,7 +8,7 @@ with each other and read like Hyperband's.
 from __future__ import annotations
 
 from hyperplan.errors import UserError
-from hyperplan.optimizers.base import Job, Optimizer
+from hyperplan.optimizers.base import DEFAULT_CONFIRM, Job, Optimizer
 from hyperplan.space import SearchSpace
 
 __all__ = ["RandomSearch"]
@@ -18,7 +18,7 @@ class RandomSearch(Optimizer):
     """``n_configs`` uniform configurations at ``max_budget`` (None: no end)."""
 
     def __init__(self, space: SearchSpace, *, max_budget: float, n_configs: int | None = None, seed: int,
-                 confirm: int = 1):
+                 confirm: int = DEFAULT_CONFIRM):
         super().__init__(space, seed=seed, confirm=confirm)
         if isinstance(max_budget, bool) or not isinstance(max_budget, (int, float)) or not max_budget > 0 \
                 or max_budget == float("inf"):

@@ -58,7 +58,7 @@ def run_events(seed):
 
 def test_model_needs_enough_points_on_a_budget():
     space = load(SPEED)  # 6 dims: min_points_in_model = 7; n_good = 7 and > 6 bad points
-    opt = BOHB(space, min_budget=1, max_budget=1, n_iterations=40, seed=0)
+    opt = BOHB(space, min_budget=1, max_budget=1, n_iterations=40, seed=0, confirm=1)
     assert opt.min_points_in_model == 7
     for k in range(14):
         assert opt.model_budget() is None
@@ -72,7 +72,7 @@ def test_model_needs_enough_points_on_a_budget():
 
 
 def test_largest_budget_with_a_model_is_used_and_candidates_are_valid():
-    opt = make(0)
+    opt = make(0, confirm=1)
     drive(opt)
     space = opt.space
     for r in opt.results:
@@ -86,10 +86,10 @@ def test_largest_budget_with_a_model_is_used_and_candidates_are_valid():
 
 
 def test_random_fraction_one_is_pure_random_and_zero_always_models():
-    a = make(1, random_fraction=1.0)
+    a = make(1, random_fraction=1.0, confirm=1)
     drive(a)
     assert not any(r.job.model_based for r in a.results)
-    b = BOHB(load(SPEED), min_budget=1, max_budget=1, n_iterations=30, seed=1, random_fraction=0.0)
+    b = BOHB(load(SPEED), min_budget=1, max_budget=1, n_iterations=30, seed=1, random_fraction=0.0, confirm=1)
     for _ in range(30):
         j = b.ask()
         assert j.model_based == (b.model_budget() is not None)
@@ -203,7 +203,7 @@ def test_bad_settings_are_user_errors(kwargs, message):
 
 
 def test_hyperband_and_bohb_share_the_schedule():
-    b, h = make(0), Hyperband(load(SPEED), min_budget=1, max_budget=27, n_iterations=6, seed=0)
+    b, h = make(0, confirm=1), Hyperband(load(SPEED), min_budget=1, max_budget=27, n_iterations=6, seed=0, confirm=1)
     assert b.schedule == h.schedule
 
     def per_rung(opt):

@@ -32,7 +32,7 @@ def test_a_lucky_first_loss_is_repeated_and_loses_on_its_mean():
     assert "-r" not in c.id
     assert opt.ask() is None and opt.finished
     assert opt.incumbent().job.id == a.id          # mean 1.0 over 2 beats B's 2.75
-    plain = RandomSearch(SPACE, max_budget=1.0, n_configs=3, seed=0)
+    plain = RandomSearch(SPACE, max_budget=1.0, n_configs=3, seed=0, confirm=1)
     ask_tell(plain, [1.0, 0.5, 2.0])
     assert plain.incumbent().job.id == b.id        # without confirmation: B's lucky 0.5
 

@@ -141,7 +141,7 @@ def small(seed=0, **kw):
 
 
 def test_full_run_issues_exactly_the_schedule():
-    hb = small()
+    hb = small(confirm=1)      # HpBandSter's schedule exactly (confirmation adds repeats: test_confirm.py)
     events = drive(hb, workers=4)
     asks = [e for e in events if e[0] == "ask"]
     expected = sum(sum(b.n) for b in hb.schedule)
@@ -222,7 +222,8 @@ def test_tell_misuse_is_a_bug():
 @pytest.mark.parametrize("cut", [0, 1, 7, 40, 77, 100, 129])
 def test_replayed_optimizer_continues_exactly_like_the_uninterrupted_one(cut):
     events = drive(small(seed=3), workers=3, order_seed=1)
-    assert len(events) == 130
+    repeats = [e for e in events if "-r" in e[1]]
+    assert repeats and len(events) - len(repeats) == 130     # 65 jobs asked and told, and the repeats
     reference = small(seed=3)
     for e in events[:cut]:
         if e[0] == "ask":
@@ -292,7 +293,7 @@ def small_incumbent(events):
 
 def test_incumbent_is_best_on_largest_budget():
     space = SearchSpace([Bool("b", True)])
-    hb = Hyperband(space, min_budget=1, max_budget=3, n_iterations=1, seed=0)
+    hb = Hyperband(space, min_budget=1, max_budget=3, n_iterations=1, seed=0, confirm=1)
     jobs = [hb.ask() for _ in range(3)]
     for j, v in zip(jobs, [1.0, 0.1, 2.0]):
         hb.tell(j.id, v)

@@ -15,12 +15,12 @@ ROOT = Path(__file__).resolve().parents[2]
 SPEED = ROOT / "configs" / "spaces" / "speed.yaml"
 
 
-def make(seed=0, n=30):
-    return RandomSearch(load(SPEED), max_budget=729, n_configs=n, seed=seed)
+def make(seed=0, n=30, **kw):
+    return RandomSearch(load(SPEED), max_budget=729, n_configs=n, seed=seed, **kw)
 
 
 def test_issues_n_configs_at_the_max_budget_in_parallel():
-    rs = make(n=5)
+    rs = make(n=5, confirm=1)        # the schedule alone (confirmation: test_confirm.py)
     jobs = [rs.ask() for _ in range(5)]
     assert [j.id for j in jobs] == ["0-0-0", "1-0-0", "2-0-0", "3-0-0", "4-0-0"]
     assert all(j.budget == 729.0 and j.rung == 0 for j in jobs)
@@ -54,7 +54,7 @@ def test_configs_are_uniform_over_planners_and_valid():
 
 def test_seed_reproducibility_and_replay():
     def run(seed):
-        rs, events = make(seed), []
+        rs, events = make(seed, confirm=1), []
         for _ in range(30):
             j = rs.ask()
             events.append(("ask", j.id, dict(j.config)))
@@ -64,7 +64,7 @@ def test_seed_reproducibility_and_replay():
 
     assert run(3) == run(3) and run(3) != run(4)
     events = run(3)
-    rs = make(3)
+    rs = make(3, confirm=1)
     rs.replay(events[:21])  # ends with an ask: one pending job
     assert [j.id for j in rs.pending_jobs()] == ["10-0-0"]
     assert rs.pending_jobs()[0].config == events[20][2]

@@ -202,4 +202,4 @@ output: new
     summary = run_optimization(load_config(cfg), say=lambda s: None)   # resume: replays, then finishes
     assert summary["finished"]
     with open_store(tmp_path / "new") as s:
-        assert len(s.results(include_records=False)) == 6
+        assert len([r for r in s.results(include_records=False) if "-r" not in r["job_id"]]) == 6
