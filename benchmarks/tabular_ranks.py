@@ -6,7 +6,8 @@ From the recorded table alone (no optimizer): for each budget of the
 Hyperband schedule (B/9, B/3, B), the Spearman correlation of every
 configuration's noise-free (expected) loss with its loss at B, which planners make up
 the best 15 % at that budget, and where the best configurations at B rank
-at the smaller budgets. docs/optimizers.md quotes it.
+at the smaller budgets; and how many configurations score far lower in
+their recorded order (one draw) than in expectation. docs/optimizers.md quotes it.
 """
 
 from __future__ import annotations
@@ -39,6 +40,13 @@ def main(argv=None) -> int:
         planners = np.array([c["planner"] for c in tab.configs])
         n_top = int(round(0.15 * len(tab.configs)))
         print(f"{table}: {len(tab.configs)} configurations, optimum {tab.optimum:.3f}")
+        recorded = np.array([tab.loss_at(i, big) for i in range(len(tab.configs))])
+        lucky = np.flatnonzero(losses[big] - recorded > 0.5)
+        if lucky.size:
+            worst = lucky[np.argmax(losses[big][lucky] - recorded[lucky])]
+            print(f"  {lucky.size} configurations score > 0.5 s lower in recorded order than in expectation; "
+                  f"most: #{worst} {tab.configs[worst]['planner']} {recorded[worst]:.3f} recorded, "
+                  f"{losses[big][worst]:.3f} expected")
         for b in budgets:
             rho = spearmanr(losses[b], losses[big]).correlation
             top = Counter(planners[np.argsort(losses[b], kind="stable")[:n_top]]).most_common(5)

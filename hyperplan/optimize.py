@@ -9,10 +9,13 @@ were asked but never finished are run again, nothing finished is re-run.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 import time
 from typing import Callable
+
+import numpy as np
 
 from .config import FINGERPRINT_KEYS, RunConfig, write_run_config
 from .config_file import split_config, write_planner_config
@@ -100,7 +103,8 @@ class Progress:
         best = (f"{incumbent.loss:.4g} {split_config(dict(incumbent.job.config))[0]} @ {incumbent.job.budget:g}s"
                 if incumbent else None)
         self.live.finished(job.budget, f"[{self.done:4d}{total}] {time.monotonic() - self.started:6.0f}s  "
-                           f"it {job.iteration} bracket {job.bracket} rung {job.rung}  t={job.budget:g}s  "
+                           f"it {job.iteration} bracket {job.bracket} rung {job.rung}"
+                           f"{' repeat' if '-r' in job.id else ''}  t={job.budget:g}s  "
                            f"{planner}({short})  loss {value}{inc}", best)
 
 
@@ -152,7 +156,10 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
 
     def on_result(done: Scored) -> None:
         opt.tell(done.ask.job_id, done.loss, done.status)
-        progress.line(done.ask.tag, done.status, done.loss, opt.incumbent())
+        inc = opt.incumbent()
+        if inc is not None and len(opt.top_losses(inc.job.config)) > 1:
+            inc = dataclasses.replace(inc, loss=float(np.mean(opt.top_losses(inc.job.config))))
+        progress.line(done.ask.tag, done.status, done.loss, inc)
 
     try:
         with progress.live, executor_for(cfg, executor) as ex:

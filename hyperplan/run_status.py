@@ -48,6 +48,7 @@ def read_status(run_dir: str | Path) -> dict[str, Any]:
                  "budget": r["budget"], "message": (r.get("timings") or {}).get("message", "")}
                 for r in results if r["status"] != "SUCCESS"]
     return {"kind": config.get("kind") or "optimize", "finished": len(results), "pending": len(pending),
+            "repeats": sum("-r" in r["job_id"] for r in results),
             "scheduled": scheduled_jobs(config), "best": best, "per_planner": dict(per_planner),
             "failures": failures, "budget_done": sum(r["budget"] for r in results),
             "wall_time": sum(r["wall_time"] or 0.0 for r in results)}
@@ -55,7 +56,11 @@ def read_status(run_dir: str | Path) -> dict[str, Any]:
 
 def format_status(run_dir: str | Path, s: dict[str, Any], max_failures: int = 10) -> list[str]:
     total = f" of {s['scheduled']}" if s["scheduled"] else ""
-    lines = [f"{run_dir}: {s['kind']} store, {s['finished']}{total} evaluations finished, "
+    # confirmation repeats come on top of the schedule (optimizers.base)
+    n = s.get("repeats", 0)
+    repeats = f" and {n} confirmation repeat{'s' if n != 1 else ''}" if n else ""
+    done = s["finished"] - s.get("repeats", 0)
+    lines = [f"{run_dir}: {s['kind']} store, {done}{total} evaluations finished{repeats}, "
              f"{s['pending']} asked and not finished (running now, or cut off if the run was stopped)",
              f"  budgets of the finished evaluations: {s['budget_done']:.1f} s in all; "
              f"worker wall time {s['wall_time']:.1f} s"]
@@ -63,7 +68,8 @@ def format_status(run_dir: str | Path, s: dict[str, Any], max_failures: int = 10
         b = s["best"]
         params = ", ".join(f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}"
                            for k, v in b["config"].items() if k != "planner")
-        lines.append(f"  incumbent: {b['config'].get('planner')}({params}) loss {b['loss']:.4g} "
+        over = f" (mean of {b['evaluations']} evaluations)" if b.get("evaluations", 1) > 1 else ""
+        lines.append(f"  incumbent: {b['config'].get('planner')}({params}) loss {b['loss']:.4g}{over} "
                      f"at {b['budget']:g} s ({b['job_id']})")
     if s["per_planner"]:
         statuses = [st for st in EVAL_STATUSES if any(c[st] for c in s["per_planner"].values())]

@@ -51,6 +51,7 @@ from hyperplan.errors import UserError
 from hyperplan.fingerprint import diff_configs, fingerprint_of, lookup
 from hyperplan.fsio import StorageError
 from hyperplan.lock import RunLock, lock_path
+from hyperplan.incumbent import select_incumbent
 from hyperplan.records import RunRecord
 from hyperplan.status import Status
 from hyperplan.store_integrity import check_empty_file, check_existing
@@ -571,7 +572,6 @@ class Store:
         ``evaluations`` their count."""
         confirm = int(self.config.get("optimizer", {}).get("confirm", 1)) if budget is None else 1
         if confirm > 1:
-            from hyperplan.optimizers.base import select_incumbent
             rows = self._results("", (), order="r.seq", limit="")
             pick = select_incumbent(((r, r["config"], r["budget"], r["loss"] if r["status"] == "SUCCESS"
                                       else math.inf) for r in rows), confirm)

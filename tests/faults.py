@@ -20,7 +20,7 @@ TINY = """
 problems: [{problems}]
 loss: L_q
 budgets: {{min: {low}, max: {high}, eta: 3}}
-optimizer: {{name: hyperband, seed: 3, brackets: 2}}
+optimizer: {{name: hyperband, seed: 3, brackets: 2, confirm: 1}}   # no repeats: an exact count
 space: speed.yaml
 workers: 1
 output: {output}

@@ -30,6 +30,23 @@ def test_status_of_a_running_store(tmp_path, capsys):
     store.close()
 
 
+def test_status_counts_confirmation_repeats_apart(tmp_path, capsys):
+    config = {**CONFIG, "optimizer": {**CONFIG["optimizer"], "confirm": 2}}
+    store = open_study(tmp_path, config)
+    for job_id, cfg, loss in [("0-0-2", {"planner": "RRTConnect", "range": 2.0}, 0.4),
+                              ("0-0-2-r1", {"planner": "RRTConnect", "range": 2.0}, 0.6),
+                              ("0-1-2", {"planner": "EST", "range": 1.0}, 0.2)]:
+        store.log_ask(job_id, cfg, 9.0)
+        store.log_result(job_id, "SUCCESS", loss, {"a": loss}, [], 1.0, "w0")
+    assert main(["status", str(tmp_path)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith(f"{tmp_path}: optimize store, 2 of 13 evaluations finished and 1 confirmation "
+                             f"repeat, 0 asked")
+    # EST's 0.2 is one draw; RRTConnect's 0.5 is the mean of two
+    assert "incumbent: RRTConnect(range=2) loss 0.5 (mean of 2 evaluations) at 9 s (0-0-2)" in out[2]
+    store.close()
+
+
 def test_bad_input(tmp_path, capsys):
     assert main(["status", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()

@@ -12,7 +12,7 @@ CONFIG = f"""
 problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]
 loss: L_q
 budgets: {{min: 0.1, max: 0.3, eta: 3}}
-optimizer: {{name: hyperband, seed: 3, brackets: 2}}
+optimizer: {{name: hyperband, seed: 3, brackets: 2, confirm: 1}}   # no repeats: an exact count
 space: speed.yaml
 engine: python
 workers: 2

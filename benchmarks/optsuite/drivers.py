@@ -14,7 +14,8 @@ import math
 import numpy as np
 
 from hyperplan.optimizers import BOHB, Hyperband, RandomSearch
-from hyperplan.optimizers.base import DEFAULT_CONFIRM, select_incumbent
+from hyperplan.incumbent import select_incumbent
+from hyperplan.optimizers.base import DEFAULT_CONFIRM
 
 
 def schedule_cost(min_budget: float, max_budget: float, eta: int, iterations: int, space) -> float:

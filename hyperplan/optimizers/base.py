@@ -39,11 +39,11 @@ budget is mostly the luckiest draw. With ``k > 1``, a configuration whose
 mean loss at the largest budget beats the incumbent's is re-evaluated there
 (jobs ``"<id>-r<j>"``, asked before any new job; one challenger at a time,
 the one of lowest mean) until it has ``k`` evaluations or its mean no
-longer beats the incumbent's; the incumbent is
-the configuration of lowest mean among those evaluated ``k`` times there,
-or among all while none is (:func:`select_incumbent`). Repeats are told
-like any job but do not reach the subclass's schedule; ``total_jobs`` and
-``total_budget`` do not count them.
+longer beats the incumbent's. The incumbent is the configuration of lowest
+mean among those evaluated ``k`` times there, or among all while none is
+(:func:`select_incumbent`). Repeats are told like any job but do not reach
+the subclass's schedule; ``total_jobs`` and ``total_budget`` do not count
+them.
 
 Subclasses implement ``_next_job()`` (returns a new job or ``None``),
 ``_on_result(result)``, ``_finished`` (the schedule is done) and
@@ -52,7 +52,6 @@ Subclasses implement ``_next_job()`` (returns a new job or ``None``),
 
 from __future__ import annotations
 
-import json
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping
@@ -62,6 +61,7 @@ from typing import Any
 import numpy as np
 
 from hyperplan.errors import UserError
+from hyperplan.incumbent import lowest_mean, same_budget, config_key, select_incumbent
 from hyperplan.space import SearchSpace
 from hyperplan.status import Status
 
@@ -129,63 +129,13 @@ def configs_equal(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
     return True
 
 
-def config_key(config: Mapping[str, Any]) -> str:
-    """A configuration's identity for grouping its evaluations (repeats carry an equal dict)."""
-    return json.dumps({k: (bool(v) if isinstance(v, np.bool_) else v) for k, v in config.items()},
-                      sort_keys=True, default=float)
-
-
-def _same_budget(a: float, b: float) -> bool:
-    return abs(a - b) <= 1e-9 * max(1.0, abs(b))
-
-
-def _pick(groups: Mapping[str, tuple[list[float], Any]], confirm: int) -> tuple[str, float] | None:
-    """(key, mean) of the lowest mean loss among the groups with ``confirm`` or more losses, else among
-    all; ties go to the earliest group; None if every mean is +inf."""
-    best = None
-    for need in (confirm, 1):
-        for key, (losses, _) in groups.items():
-            if len(losses) >= need:
-                mean = float(np.mean(losses))
-                if math.isfinite(mean) and (best is None or mean < best[1]):
-                    best = (key, mean)
-        if best is not None:
-            return best
-    return None
-
-
-def select_incumbent(evaluations: Iterable[tuple[Any, Mapping[str, Any], float, float]],
-                     confirm: int = 1) -> tuple[Any, float, int] | None:
-    """The incumbent among ``(tag, config, budget, loss)`` evaluations (loss +inf for a failure).
-
-    On the largest budget where a configuration has a finite mean loss,
-    grouped by configuration: the lowest mean among the configurations
-    evaluated there ``confirm`` times or more (confirmed), or among all of
-    them if none is; ties go to the earliest. Returns the ``tag`` of its first evaluation there, its
-    mean and its count. ``confirm = 1``: the best single loss, ties to the
-    first told.
-    """
-    evaluations = list(evaluations)
-    for top in sorted({b for _, _, b, loss in evaluations if math.isfinite(loss)}, reverse=True):
-        at_top = [e for e in evaluations if _same_budget(e[2], top)]
-        if confirm == 1:
-            tag, _, _, loss = min((e for e in at_top if math.isfinite(e[3])), key=lambda e: e[3])
-            return tag, loss, 1
-        groups: dict[str, tuple[list[float], Any]] = {}
-        for tag, config, _, loss in at_top:
-            groups.setdefault(config_key(config), ([], tag))[0].append(loss)
-        pick = _pick(groups, confirm)
-        if pick is not None:
-            return groups[pick[0]][1], pick[1], len(groups[pick[0]][0])
-    return None
-
-
 @dataclass
 class _State:
     jobs: dict[str, Job] = field(default_factory=dict)
     pending: dict[str, Job] = field(default_factory=dict)
     results: list[Result] = field(default_factory=list)
     repeats: list[Job] = field(default_factory=list)        # confirmations to ask, in order
+    repeat_ids: set[str] = field(default_factory=set)       # every confirmation ever queued
     top: dict[str, tuple] = field(default_factory=dict)     # config key -> (losses at max budget, first job)
 
 
@@ -240,7 +190,7 @@ class Optimizer(ABC):
         self._state.results.append(result)
         if self.confirm > 1 and self._is_top(job.budget):
             self._race(result)
-        if "-r" in job.id:
+        if job.id in self._state.repeat_ids:
             self._on_repeat(result)
         else:
             self._on_result(result)
@@ -256,8 +206,20 @@ class Optimizer(ABC):
     def _finished(self) -> bool:
         """True when the subclass's schedule has issued and been told every job."""
 
+    @property
+    def total_jobs(self) -> int | None:
+        """How many jobs this optimizer's schedule issues in all (None: not fixed in advance); confirmation
+        repeats come on top."""
+        return None
+
+    @property
+    def total_budget(self) -> float | None:
+        """The budget of every job its schedule issues, summed (None: not known in advance); confirmation
+        repeats come on top."""
+        return None
+
     def _is_top(self, budget: float) -> bool:
-        return abs(budget - self.max_budget) <= 1e-9 * max(1.0, self.max_budget)
+        return same_budget(budget, self.max_budget)
 
     def _race(self, result: Result) -> None:
         """Queue a repeat, at the largest budget, of the unconfirmed configuration of lowest mean there if
@@ -268,21 +230,22 @@ class Optimizer(ABC):
         key = config_key(result.job.config)
         top.setdefault(key, ([], result.job))[0].append(result.model_loss)
         queued = {config_key(j.config) for j in self._state.repeats}
-        queued |= {config_key(j.config) for j in self._state.pending.values() if "-r" in j.id}
+        queued |= {config_key(j.config) for j in self._state.pending.values() if j.id in self._state.repeat_ids}
         open_ = {k: v for k, v in top.items() if len(v[0]) < self.confirm and k not in queued}
         if not open_:
             return
-        challenger = _pick(open_, 1)
+        challenger = lowest_mean(open_, 1)
         if challenger is None:
             return
-        rival = _pick({k: v for k, v in top.items() if k != challenger[0]}, self.confirm)
+        rival = lowest_mean({k: v for k, v in top.items() if k != challenger[0]}, self.confirm)
         if rival is not None and challenger[1] >= rival[1]:
             return
         losses, first = top[challenger[0]]
-        self._state.repeats.append(Job(
-            id=f"{first.id}-r{len(losses)}", config=dict(first.config), budget=first.budget,
-            iteration=first.iteration, bracket=first.bracket, rung=first.rung,
-            config_index=first.config_index, model_based=first.model_based))
+        repeat = Job(id=f"{first.id}-r{len(losses)}", config=dict(first.config), budget=first.budget,
+                     iteration=first.iteration, bracket=first.bracket, rung=first.rung,
+                     config_index=first.config_index, model_based=first.model_based)
+        self._state.repeats.append(repeat)
+        self._state.repeat_ids.add(repeat.id)
 
     def pending_jobs(self) -> list[Job]:
         """Jobs asked and not yet told, in the order they were asked."""

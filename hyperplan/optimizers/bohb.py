@@ -47,6 +47,12 @@ The departures (defaults; ``benchmarks/optimizer_suite.py`` and
   good points of a planner collapse onto one point, candidates drawn with
   3 x 1e-3 cannot leave it; the model re-proposes what it has.
 
+Confirmation (``confirm``, :mod:`~hyperplan.optimizers.base`, 2 by default
+for all three of HyperPlan's optimizers; HpBandSter: 1): a configuration
+must win on its mean over two evaluations at the largest budget to be the
+incumbent, and the model sees a confirmed configuration at that mean (a
+configuration that failed its repeat leaves the good points).
+
 ``pool_budgets`` (off by default): before any single budget has enough
 results, fit one model on all budgets pooled. In the quickstart's schedule
 (40 evaluations, 28 new configurations) the model then proposes twice as
@@ -66,7 +72,8 @@ import numpy as np
 from scipy.stats import rankdata, spearmanr
 
 from hyperplan.errors import UserError
-from hyperplan.optimizers.base import DEFAULT_CONFIRM, Result, config_key
+from hyperplan.incumbent import config_key
+from hyperplan.optimizers.base import DEFAULT_CONFIRM, Result
 from hyperplan.optimizers.hyperband import Hyperband
 from hyperplan.optimizers.kde import KDE, impute
 from hyperplan.optimizers.warm_start import WarmStart

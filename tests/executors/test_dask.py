@@ -17,7 +17,13 @@ from hyperplan.executors.local import LocalExecutor  # noqa: E402
 from hyperplan.optimize import run_optimization  # noqa: E402
 from hyperplan.store import open_store  # noqa: E402
 from tests.conftest import ROOT  # noqa: E402
-from tests.test_optimize import CONFIG, TOTAL  # noqa: E402
+from tests.test_optimize import CONFIG as OPTIMIZE_CONFIG  # noqa: E402
+from tests.test_optimize import TOTAL  # noqa: E402
+
+# without confirmation repeats: how many there are depends on the measured losses, and the Dask run is
+# compared job for job with a local one
+CONFIG = OPTIMIZE_CONFIG.replace("brackets: 2}", "brackets: 2, confirm: 1}")
+assert CONFIG != OPTIMIZE_CONFIG
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
 

@@ -6,7 +6,7 @@ import pytest
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers import BOHB, Hyperband, RandomSearch
-from hyperplan.optimizers.base import select_incumbent
+from hyperplan.incumbent import select_incumbent
 from hyperplan.space import Categorical, Float, SearchSpace
 from hyperplan.store import open_study
 
