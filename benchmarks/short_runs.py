@@ -27,8 +27,8 @@ from hyperplan.optimizers import BOHB, Hyperband  # noqa: E402
 from optsuite.drivers import HPBANDSTER_LIKE, trace  # noqa: E402
 from optsuite.tabular import Tabular  # noqa: E402
 
-VARIANTS = {"bohb (as HpBandSter)": HPBANDSTER_LIKE, "bohb": {},
-            "bohb, pooled budgets": {"pool_budgets": True}, "hyperband": None}
+VARIANTS = {"bohb (as HpBandSter)": HPBANDSTER_LIKE, "bohb": {}, "bohb, confirm 1": {"confirm": 1},
+            "bohb, pooled budgets": {"pool_budgets": True}, "hyperband": None, "hyperband, confirm 1": "hb1"}
 
 
 def main(argv=None) -> int:
@@ -41,11 +41,14 @@ def main(argv=None) -> int:
     for table in ("fetch-shelf", "fetch-box", "baxter-box"):
         problem = Tabular(table)
         for name, kw in VARIANTS.items():
-            picks, first, regrets, n = [], [], [], 0
+            picks, first, regrets, n = [], [], [], []
             for seed in range(args.seeds):
                 common = dict(min_budget=problem.min_budget, max_budget=problem.max_budget, eta=3,
                               n_iterations=args.iterations, seed=seed)
-                opt = Hyperband(problem.space, **common) if kw is None else BOHB(problem.space, **common, **kw)
+                if kw is None or kw == "hb1":
+                    opt = Hyperband(problem.space, **common, **({"confirm": 1} if kw else {}))
+                else:
+                    opt = BOHB(problem.space, **common, **kw)
                 rng = np.random.default_rng([seed, 99])
                 evals, model = [], []
                 while not opt.finished:
@@ -55,12 +58,13 @@ def main(argv=None) -> int:
                     evals.append((dict(job.config), job.budget, status, loss, cost))
                     if job.rung == 0:
                         model.append(job.model_based)
-                n = len(evals)
+                n.append(len(evals))
                 picks.append(sum(model))
                 first.append(model.index(True) + 1 if any(model) else math.nan)
                 regrets.append(trace(evals, problem, opt.confirm)[-1][1])
             r = np.array(regrets)
-            print(f"{table:<12} {name:<22} {n:5d} {np.mean(picks):11.1f} {np.nanmean(first):8.1f} "
+            first_at = f"{np.nanmean(first):8.1f}" if not np.all(np.isnan(first)) else f"{'-':>8}"
+            print(f"{table:<12} {name:<22} {np.mean(n):5.1f} {np.mean(picks):11.1f} {first_at} "
                   f"{r.mean():8.3f} {r.std(ddof=1) / math.sqrt(r.size):7.3f}", flush=True)
     print("(model picks: new configurations the model proposed; first at: which new configuration was "
           "the model's first)")

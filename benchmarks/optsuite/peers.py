@@ -208,7 +208,9 @@ def run_optuna(problem, seed, settings):
                                             reduction_factor=settings["eta"])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        study = optuna.create_study(sampler=optuna.samplers.TPESampler(seed=seed), pruner=pruner)
+        # a fixed name: the pruner assigns trials to brackets by a hash of the study name (random otherwise)
+        study = optuna.create_study(sampler=optuna.samplers.TPESampler(seed=seed), pruner=pruner,
+                                    study_name=f"suite-{seed}")
         total, used, out = _total(problem, settings), 0.0, []
         rng = np.random.default_rng([seed, 99])
         unit = getattr(problem, "n_problems", 1)
