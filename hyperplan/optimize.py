@@ -86,6 +86,7 @@ class Progress:
     def __init__(self, total_hint: int | None, stream=None, work: float | None = None, work_done: float = 0.0,
                  done: int = 0):
         self.done = done
+        self.repeats = 0            # confirmation repeats: on top of the schedule's total_hint
         self.total = total_hint
         self.stream = stream if stream is not None else sys.stdout
         self.started = time.monotonic()
@@ -93,10 +94,12 @@ class Progress:
                                  stream=self.stream)
 
     def line(self, job: Job, status: Status, loss, incumbent) -> None:
-        self.done += 1
+        repeat = "-r" in job.id
+        self.done += not repeat
+        self.repeats += repeat
         planner, params = split_config(dict(job.config))
         short = ", ".join(f"{k}={_fmt(v)}" for k, v in params.items())
-        total = f"/{self.total}" if self.total else ""
+        total = (f"/{self.total}" if self.total else "") + (f" +{self.repeats}r" if self.repeats else "")
         inc = (f" | best {incumbent.loss:.4g} @ {incumbent.job.budget:g}s "
                f"{split_config(dict(incumbent.job.config))[0]}") if incumbent else ""
         value = f"{loss:.4g}" if loss is not None and math.isfinite(loss) else status.value
@@ -104,7 +107,7 @@ class Progress:
                 if incumbent else None)
         self.live.finished(job.budget, f"[{self.done:4d}{total}] {time.monotonic() - self.started:6.0f}s  "
                            f"it {job.iteration} bracket {job.bracket} rung {job.rung}"
-                           f"{' repeat' if '-r' in job.id else ''}  t={job.budget:g}s  "
+                           f"{' repeat' if repeat else ''}  t={job.budget:g}s  "
                            f"{planner}({short})  loss {value}{inc}", best)
 
 
@@ -139,12 +142,13 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
         warm = warm_start_of_run(cfg, space, fresh=not events, say=say)
     opt = make_optimizer(cfg, space, warm)
     opt.replay(events)
-    finished_before = sum(1 for e in events if e[0] == "tell")
+    finished_before = sum(1 for e in events if e[0] == "tell" and "-r" not in e[1])
     rerun = list(opt.pending_jobs())
     if events:
         say(f"resuming {cfg.output}: {finished_before} evaluations done, {len(rerun)} to run again")
     progress = Progress(opt.total_jobs, done=finished_before, work=opt.total_budget,
                         work_done=sum(r["budget"] for r in store.results(include_records=False)))
+    progress.repeats = sum(1 for e in events if e[0] == "tell" and "-r" in e[1])
 
     def next_ask() -> Ask | None:
         job = rerun.pop(0) if rerun else opt.ask()
