@@ -32,6 +32,7 @@ import json
 import math
 import sys
 import time
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -92,9 +93,10 @@ def problem_cost_unit(problem) -> float:
     return float(getattr(problem, "n_problems", 1))
 
 
+@lru_cache(maxsize=None)
 def code_digest() -> str:
     """A digest of the code a result depends on (HyperPlan's optimizers and the suite's problems,
-    drivers and peers): results cached under another digest are not reused."""
+    drivers and peers), as this process loaded it: results cached under another digest are not reused."""
     h = hashlib.sha256()
     for path in sorted([*(ROOT / "hyperplan" / "optimizers").glob("*.py"),
                         *(ROOT / "benchmarks" / "optsuite").glob("*.py")]):

@@ -567,7 +567,7 @@ class Store:
 
         A run made with ``optimizer.confirm`` > 1 (without ``budget``): the
         incumbent's first evaluation, as the optimizer chose it
-        (:func:`hyperplan.optimizers.base.select_incumbent`), with its
+        (:func:`hyperplan.incumbent.select_incumbent`), with its
         ``loss`` the mean over its evaluations at that budget and
         ``evaluations`` their count."""
         confirm = int(self.config.get("optimizer", {}).get("confirm", 1)) if budget is None else 1

@@ -99,7 +99,7 @@ def drive(opt, problem, seed: int, budget_cap: float = math.inf) -> list[tuple]:
 def trace(evals: list, problem, confirm: int = 1) -> list[tuple[float, float]]:
     """(cumulative cost, regret of the incumbent) after each evaluation.
 
-    The incumbent is :func:`hyperplan.optimizers.base.select_incumbent`'s
+    The incumbent is :func:`hyperplan.incumbent.select_incumbent`'s
     (as :meth:`hyperplan.optimizers.Optimizer.incumbent`): with ``confirm =
     1`` the best successful evaluation on the largest budget that has one
     so far; a peer's evaluations never repeat a configuration, so the rule
