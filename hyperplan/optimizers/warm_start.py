@@ -13,8 +13,9 @@ run's store is read through :class:`hyperplan.store.Store`:
   the new run's largest, its next smaller one the new next smaller, and so
   on; old budgets below the new ladder map to its smallest budget.
 * **Best configurations first**: the best ``first`` (default 3)
-  configurations of each earlier run at its largest budget are the new
-  run's first configurations, in that order.
+  configurations of each earlier run at its largest budget (by their mean
+  loss there, confirmation repeats included) are the new run's first
+  configurations, in that order.
 * Configurations whose planner is not in the new space (or that are not
   valid there) are skipped with one note per run; a missing run directory,
   a directory without a store, or a run with another loss is a
@@ -35,8 +36,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
+import numpy as np
+
 from hyperplan.errors import UserError
 from hyperplan.fsio import atomic_write_text
+from hyperplan.incumbent import config_key
 from hyperplan.optimizers.hyperband import hyperband_schedule
 from hyperplan.space import SearchSpace
 from hyperplan.store import db_path, open_store
@@ -132,13 +136,22 @@ def from_results(runs: Sequence[tuple[str, Sequence[tuple[Mapping, float, str, f
             notes.append(f"note: warm start from {name}: skipped configurations of {what}, not in this space")
             say(notes[-1])
         if ok:
+            # by the mean over a configuration's evaluations at the largest budget (its confirmation
+            # repeats included), as the earlier run ranked its incumbent
             top = max(b for _, b, _ in ok)
+            groups: dict[str, tuple[dict, list[float]]] = {}
+            for config, b, v in ok:
+                if b == top:
+                    groups.setdefault(config_key(config), (config, []))[1].append(v)
+            entries = list(groups.values())
+            ranked = sorted((float(np.mean(vs)), i) for i, (_, vs) in enumerate(entries))
             taken = 0
-            for _, i in sorted((v, i) for i, (_, b, v) in enumerate(ok) if b == top and math.isfinite(v)):
-                if taken == first:
+            for mean, i in ranked:
+                config = entries[i][0]
+                if taken == first or not math.isfinite(mean):
                     break
-                if ok[i][0] not in firsts:
-                    firsts.append(ok[i][0])
+                if config not in firsts:
+                    firsts.append(config)
                     taken += 1
     return WarmStart(tuple(observations), tuple(firsts), tuple(notes))
 

@@ -9,7 +9,7 @@ import pytest
 from hyperplan.config import load_config
 from hyperplan.errors import UserError
 from hyperplan.optimizers import BOHB
-from hyperplan.optimizers.warm_start import WarmStart, load_runs, map_budget, snapshot
+from hyperplan.optimizers.warm_start import WarmStart, from_results, load_runs, map_budget, snapshot
 from hyperplan.space import load
 from hyperplan.store import open_study, open_store
 from tests.conftest import ROOT
@@ -203,3 +203,14 @@ output: new
     assert summary["finished"]
     with open_store(tmp_path / "new") as s:
         assert len([r for r in s.results(include_records=False) if "-r" not in r["job_id"]]) == 6
+
+
+def test_best_first_ranks_by_the_mean_over_confirmation_repeats():
+    space = load(ROOT / "configs" / "spaces" / "speed.yaml")
+    lucky = {"planner": "RRTConnect", "range": 1.0, "intermediate_states": False}
+    steady = {"planner": "RRTConnect", "range": 2.0, "intermediate_states": False}
+    rows = [(lucky, 4.5, "SUCCESS", 0.1), (lucky, 4.5, "TIMEOUT", None),     # its repeat failed
+            (steady, 4.5, "SUCCESS", 0.5), (steady, 4.5, "SUCCESS", 0.6)]
+    warm = from_results([("old", rows)], space, [0.5, 1.5, 4.5], say=lambda s: None)
+    assert warm.first == (space.validate(steady),)                # the failed one never comes first
+    assert len(warm.observations) == 4                            # the model still sees every draw
