@@ -15,8 +15,9 @@ A query (configuration x, budget b <= B) is answered in two steps:
    replacement (an unsolved run, censored at its time, is redrawn among
    the longer runs where more time is left: :func:`resample`): a drawn
    solved run whose time fits in the time left is a solved run, otherwise
-   it is the cut-off (unsolved) run and the session ends. The L_q loss (q = 0.7, HyperPlan's :mod:`hyperplan.losses`) of the
-   simulated records is the answer. A cut-off run recorded as unsolved keeps
+   it is the cut-off (unsolved) run and the session ends. The L_q loss
+   (q = 0.7, HyperPlan's :mod:`hyperplan.losses`) of the simulated records
+   is the answer. A cut-off run recorded as unsolved keeps
    its goal distance; a derived cut-off of a run that solved later has no
    distance of its own: it ends as that configuration's recorded cut-off
    run ended (its status and goal distance: a planner that reports
@@ -198,7 +199,8 @@ class Tabular:
         return int(same[np.argmin(np.sum(diff * diff, axis=1))])
 
     def loss_at(self, index: int, budget: float) -> float:
-        """The noise-free (recorded-order) loss of recorded configuration ``index`` at ``budget``."""
+        """The recorded-order loss of recorded configuration ``index`` at ``budget``: one draw of its noise
+        (the noise-free loss is :meth:`expected_losses`)."""
         return self._loss_of({p: derive(r, budget) for p, r in self.runs[index].items()}, budget, index)
 
     def expected_losses(self, budget: float, draws: int = EXPECTED_DRAWS) -> np.ndarray:
