@@ -99,11 +99,11 @@ def drive(opt, problem, seed: int, budget_cap: float = math.inf) -> list[tuple]:
 def trace(evals: list, problem, confirm: int = 1) -> list[tuple[float, float]]:
     """(cumulative cost, regret of the incumbent) after each evaluation.
 
-    The incumbent is :func:`hyperplan.incumbent.select_incumbent`'s
-    (as :meth:`hyperplan.optimizers.Optimizer.incumbent`): with ``confirm =
-    1`` the best successful evaluation on the largest budget that has one
-    so far; a peer's evaluations never repeat a configuration, so the rule
-    is the same for every optimizer.
+    The incumbent is :func:`hyperplan.incumbent.select_incumbent`'s with
+    the optimizer's own ``confirm`` (:func:`confirm_of`), as
+    :meth:`hyperplan.optimizers.Optimizer.incumbent` picks it; with
+    ``confirm = 1`` (the peers, which never repeat a configuration) the best
+    successful evaluation on the largest budget that has one so far.
     """
     out, used, seen = [], 0.0, []
     cache: dict = {}
