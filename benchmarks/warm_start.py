@@ -48,6 +48,7 @@ def reach(tr, target):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=50)
+    ap.add_argument("--first-seed", type=int, default=0, help="seeds first..first+seeds-1")
     ap.add_argument("--iterations", type=int, default=12)
     ap.add_argument("--targets", type=float, nargs="*", default=[1.4, 0.5],
                     help="regrets to reach, seconds of L_q (default 1.4 0.5)")
@@ -77,7 +78,7 @@ def main(argv=None) -> int:
     with open(args.cache, "a") as fh:
         if args.report:
             args.shard = (args.seeds, 1)        # nothing to compute
-        for seed in range(args.shard[0], args.seeds, args.shard[1]):
+        for seed in range(args.first_seed + args.shard[0], args.first_seed + args.seeds, args.shard[1]):
             for name, source in [("cold", None), *sources.items()]:
                 if (name, seed) in done:
                     continue
@@ -94,16 +95,18 @@ def main(argv=None) -> int:
                 fh.write(json.dumps(r) + "\n")
                 fh.flush()
         from scipy.stats import wilcoxon
-    seeds = [s for s in range(args.seeds) if all((name, s) in done for name in ["cold", *sources])]
+    seeds = [s for s in range(args.first_seed, args.first_seed + args.seeds)
+             if all((name, s) in done for name in ["cold", *sources])]
     if len(seeds) < args.seeds:
         print(f"only {len(seeds)} of {args.seeds} seeds are complete")
     print(f"target Fetch Shelf (tabular), BOHB, {len(seeds)} seeds, {args.iterations} iterations")
     rows = {name: [done[(name, s)] for s in seeds] for name in ["cold", *sources]}
     base_13 = np.array([r["first_bracket"] for r in rows["cold"]])
+    base_fin = np.array([r["final"] for r in rows["cold"]])
     for target_regret in args.targets:
         print(f"\nregret target {target_regret:g}")
         print(f"{'start':<11} {'evals to target':>16} {'planner-s to target':>20} {'misses':>7} "
-              f"{'regret @13':>11} {'final regret':>13} {'p (evals)':>10} {'p (@13)':>8}")
+              f"{'regret @13':>11} {'final regret':>13} {'p (evals)':>10} {'p (@13)':>8} {'p (final)':>9}")
         hits = {name: [reach(r["trace"], target_regret) for r in rs] for name, rs in rows.items()}
         base_e = np.array([h[0] if h else r["evals"] for h, r in zip(hits["cold"], rows["cold"])], dtype=float)
         for name, rs in rows.items():
@@ -114,8 +117,9 @@ def main(argv=None) -> int:
             fin = np.array([r["final"] for r in rs])
             p1 = "" if name == "cold" else f"{wilcoxon(e, base_e, zero_method='zsplit').pvalue:10.3g}"
             p2 = "" if name == "cold" else f"{wilcoxon(r13, base_13, zero_method='zsplit').pvalue:8.3g}"
+            p3 = "" if name == "cold" else f"{wilcoxon(fin, base_fin, zero_method='zsplit').pvalue:9.3g}"
             print(f"{name:<11} {np.mean(e):8.1f} (med {np.median(e):4.0f}) {np.mean(c):11.1f} (med {np.median(c):5.0f}) "
-                  f"{misses:7d} {np.mean(r13):11.3f} {np.mean(fin):13.3f} {p1:>10} {p2:>8}")
+                  f"{misses:7d} {np.mean(r13):11.3f} {np.mean(fin):13.3f} {p1:>10} {p2:>8} {p3:>9}")
     print("(evals/planner-s to target: mean (median); a miss counts the whole run)")
     return 0
 
