@@ -25,6 +25,7 @@ from .executors.base import Executor
 from .executors.process import check_worker_starts
 from .fsio import writable_dir
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
+from .optimizers.base import is_repeat
 from .optimizers.warm_start import warm_start_of_run
 from .planners import Registry
 from .problem_check import require_valid
@@ -84,9 +85,9 @@ class Progress:
     """One line per evaluation, and a live bar on a terminal (:class:`~hyperplan.progress.LiveProgress`)."""
 
     def __init__(self, total_hint: int | None, stream=None, work: float | None = None, work_done: float = 0.0,
-                 done: int = 0):
+                 done: int = 0, repeats: int = 0):
         self.done = done
-        self.repeats = 0            # confirmation repeats: on top of the schedule's total_hint
+        self.repeats = repeats      # confirmation repeats: on top of the schedule's total_hint
         self.total = total_hint
         self.stream = stream if stream is not None else sys.stdout
         self.started = time.monotonic()
@@ -94,7 +95,7 @@ class Progress:
                                  stream=self.stream)
 
     def line(self, job: Job, status: Status, loss, incumbent) -> None:
-        repeat = "-r" in job.id
+        repeat = is_repeat(job.id)
         self.done += not repeat
         self.repeats += repeat
         planner, params = split_config(dict(job.config))
@@ -142,13 +143,14 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
         warm = warm_start_of_run(cfg, space, fresh=not events, say=say)
     opt = make_optimizer(cfg, space, warm)
     opt.replay(events)
-    finished_before = sum(1 for e in events if e[0] == "tell" and "-r" not in e[1])
+    told = [e[1] for e in events if e[0] == "tell"]
+    repeats_before = sum(map(is_repeat, told))
+    finished_before = len(told) - repeats_before
     rerun = list(opt.pending_jobs())
     if events:
         say(f"resuming {cfg.output}: {finished_before} evaluations done, {len(rerun)} to run again")
-    progress = Progress(opt.total_jobs, done=finished_before, work=opt.total_budget,
+    progress = Progress(opt.total_jobs, done=finished_before, repeats=repeats_before, work=opt.total_budget,
                         work_done=sum(r["budget"] for r in store.results(include_records=False)))
-    progress.repeats = sum(1 for e in events if e[0] == "tell" and "-r" in e[1])
 
     def next_ask() -> Ask | None:
         job = rerun.pop(0) if rerun else opt.ask()

@@ -13,6 +13,7 @@ from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Any
 
+from .optimizers.base import is_repeat
 from .optimizers.hyperband import hyperband_schedule
 from .store import EVAL_STATUSES
 from .store import open_store
@@ -48,7 +49,7 @@ def read_status(run_dir: str | Path) -> dict[str, Any]:
                  "budget": r["budget"], "message": (r.get("timings") or {}).get("message", "")}
                 for r in results if r["status"] != "SUCCESS"]
     return {"kind": config.get("kind") or "optimize", "finished": len(results), "pending": len(pending),
-            "repeats": sum("-r" in r["job_id"] for r in results),
+            "repeats": sum(is_repeat(r["job_id"]) for r in results),
             "scheduled": scheduled_jobs(config), "best": best, "per_planner": dict(per_planner),
             "failures": failures, "budget_done": sum(r["budget"] for r in results),
             "wall_time": sum(r["wall_time"] or 0.0 for r in results)}

@@ -53,6 +53,7 @@ Subclasses implement ``_next_job()`` (returns a new job or ``None``),
 from __future__ import annotations
 
 import math
+import re
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -66,7 +67,7 @@ from hyperplan.space import SearchSpace
 from hyperplan.status import Status
 
 __all__ = ["DEFAULT_CONFIRM", "Job", "Optimizer", "Result", "Status", "config_key", "configs_equal",
-           "select_incumbent"]
+           "is_repeat", "repeat_id", "select_incumbent"]
 
 #: evaluations at the largest budget a configuration needs to be the incumbent (1: HpBandSter's rule,
 #: the best single loss); docs/optimizers.md, "The winner's curse", has the figures behind 2
@@ -129,13 +130,22 @@ def configs_equal(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
     return True
 
 
+def repeat_id(first_id: str, j: int) -> str:
+    """The id of the ``j``-th confirmation repeat of job ``first_id``."""
+    return f"{first_id}-r{j}"
+
+
+def is_repeat(job_id: str) -> bool:
+    """Whether ``job_id`` names a confirmation repeat (:func:`repeat_id`); stored ids are read the same way."""
+    return re.search(r"-r\d+$", job_id) is not None
+
+
 @dataclass
 class _State:
     jobs: dict[str, Job] = field(default_factory=dict)
     pending: dict[str, Job] = field(default_factory=dict)
     results: list[Result] = field(default_factory=list)
     repeats: list[Job] = field(default_factory=list)        # confirmations to ask, in order
-    repeat_ids: set[str] = field(default_factory=set)       # every confirmation ever queued
     top: dict[str, tuple] = field(default_factory=dict)     # config key -> (losses at max budget, first job)
 
 
@@ -190,7 +200,7 @@ class Optimizer(ABC):
         self._state.results.append(result)
         if self.confirm > 1 and self._is_top(job.budget):
             self._race(result)
-        if job.id in self._state.repeat_ids:
+        if is_repeat(job.id):
             self._on_repeat(result)
         else:
             self._on_result(result)
@@ -230,7 +240,7 @@ class Optimizer(ABC):
         key = config_key(result.job.config)
         top.setdefault(key, ([], result.job))[0].append(result.model_loss)
         queued = {config_key(j.config) for j in self._state.repeats}
-        queued |= {config_key(j.config) for j in self._state.pending.values() if j.id in self._state.repeat_ids}
+        queued |= {config_key(j.config) for j in self._state.pending.values() if is_repeat(j.id)}
         open_ = {k: v for k, v in top.items() if len(v[0]) < self.confirm and k not in queued}
         if not open_:
             return
@@ -241,11 +251,10 @@ class Optimizer(ABC):
         if rival is not None and challenger[1] >= rival[1]:
             return
         losses, first = top[challenger[0]]
-        repeat = Job(id=f"{first.id}-r{len(losses)}", config=dict(first.config), budget=first.budget,
-                     iteration=first.iteration, bracket=first.bracket, rung=first.rung,
-                     config_index=first.config_index, model_based=first.model_based)
-        self._state.repeats.append(repeat)
-        self._state.repeat_ids.add(repeat.id)
+        self._state.repeats.append(Job(
+            id=repeat_id(first.id, len(losses)), config=dict(first.config), budget=first.budget,
+            iteration=first.iteration, bracket=first.bracket, rung=first.rung,
+            config_index=first.config_index, model_based=first.model_based))
 
     def pending_jobs(self) -> list[Job]:
         """Jobs asked and not yet told, in the order they were asked."""
