@@ -15,8 +15,6 @@ import sys
 import time
 from typing import Callable
 
-import numpy as np
-
 from .config import FINGERPRINT_KEYS, RunConfig, write_run_config
 from .config_file import split_config, write_planner_config
 from .engines.describe import engine_info, engine_registry
@@ -162,9 +160,9 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
 
     def on_result(done: Scored) -> None:
         opt.tell(done.ask.job_id, done.loss, done.status)
-        inc = opt.incumbent()
-        if inc is not None and len(opt.top_losses(inc.job.config)) > 1:
-            inc = dataclasses.replace(inc, loss=float(np.mean(opt.top_losses(inc.job.config))))
+        pick = opt.incumbent_estimate()
+        # the incumbent at its mean over its evaluations there (confirmation repeats included)
+        inc = dataclasses.replace(pick[0], loss=pick[1]) if pick else None
         progress.line(done.ask.tag, done.status, done.loss, inc)
 
     try:

@@ -270,9 +270,13 @@ class Optimizer(ABC):
 
         With ``confirm = 1``: the best SUCCESS result on the largest budget
         that has one (ties: first told)."""
-        pick = select_incumbent(((r, r.job.config, r.job.budget, r.model_loss) for r in self._state.results),
-                                self.confirm)
+        pick = self.incumbent_estimate()
         return pick[0] if pick else None
+
+    def incumbent_estimate(self) -> tuple[Result, float, int] | None:
+        """(first result, mean loss, evaluations) of the incumbent configuration at its budget."""
+        return select_incumbent(((r, r.job.config, r.job.budget, r.model_loss) for r in self._state.results),
+                                self.confirm)
 
     def replay(self, events: Iterable[tuple]) -> None:
         """Re-apply a logged sequence of asks and tells to a fresh optimizer."""
