@@ -572,13 +572,14 @@ class Store:
         ``evaluations`` their count."""
         confirm = int(self.config.get("optimizer", {}).get("confirm", 1)) if budget is None else 1
         if confirm > 1:
-            rows = self._results("", (), order="r.seq", limit="")
-            pick = select_incumbent(((r, r["config"], r["budget"], r["loss"] if r["status"] == "SUCCESS"
+            # choose on the light rows, then read the one chosen with its run records
+            rows = self._results(include_records=False)
+            pick = select_incumbent(((r["job_id"], r["config"], r["budget"], r["loss"] if r["status"] == "SUCCESS"
                                       else math.inf) for r in rows), confirm)
             if pick is None:
                 return None
-            row, mean, n = pick
-            return {**row, "loss": mean, "evaluations": n}
+            job_id, mean, n = pick
+            return {**self.result(job_id), "loss": mean, "evaluations": n}
         if budget is None:
             rows = self._read("SELECT MAX(j.budget) AS b FROM results r JOIN jobs j"
                               " ON j.job_id = r.job_id WHERE r.status = 'SUCCESS'")
