@@ -27,8 +27,10 @@ from hyperplan.optimizers import BOHB, Hyperband  # noqa: E402
 from optsuite.drivers import HPBANDSTER_LIKE, trace  # noqa: E402
 from optsuite.tabular import Tabular  # noqa: E402
 
-VARIANTS = {"bohb (as HpBandSter)": HPBANDSTER_LIKE, "bohb": {}, "bohb, confirm 1": {"confirm": 1},
-            "bohb, pooled budgets": {"pool_budgets": True}, "hyperband": None, "hyperband, confirm 1": "hb1"}
+# name: (optimizer, its settings)
+VARIANTS = {"bohb (as HpBandSter)": (BOHB, HPBANDSTER_LIKE), "bohb": (BOHB, {}),
+            "bohb, confirm 1": (BOHB, {"confirm": 1}), "bohb, pooled budgets": (BOHB, {"pool_budgets": True}),
+            "hyperband": (Hyperband, {}), "hyperband, confirm 1": (Hyperband, {"confirm": 1})}
 
 
 def main(argv=None) -> int:
@@ -40,15 +42,12 @@ def main(argv=None) -> int:
           f"{'regret':>8} {'s.e.':>7}")
     for table in ("fetch-shelf", "fetch-box", "baxter-box"):
         problem = Tabular(table)
-        for name, kw in VARIANTS.items():
+        for name, (kind, kw) in VARIANTS.items():
             picks, first, regrets, n = [], [], [], []
             for seed in range(args.seeds):
                 common = dict(min_budget=problem.min_budget, max_budget=problem.max_budget, eta=3,
                               n_iterations=args.iterations, seed=seed)
-                if kw is None or kw == "hb1":
-                    opt = Hyperband(problem.space, **common, **({"confirm": 1} if kw else {}))
-                else:
-                    opt = BOHB(problem.space, **common, **kw)
+                opt = kind(problem.space, **common, **kw)
                 rng = np.random.default_rng([seed, 99])
                 evals, model = [], []
                 while not opt.finished:
