@@ -27,12 +27,10 @@ settings, e.g. ``bohb[min_bandwidth=0.001;random_fraction=0.333]``.
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import math
 import sys
 import time
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +39,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from optsuite.drivers import confirm_of, parse_spec, run_ours, schedule_cost, trace  # noqa: E402
+from optsuite.drivers import code_digest, confirm_of, parse_spec, run_ours, schedule_cost, trace  # noqa: E402
 from optsuite.problems import SYNTHETIC, make_synthetic  # noqa: E402
 
 TABLES = ["fetch-shelf", "fetch-box", "baxter-box"]
@@ -91,17 +89,6 @@ def run_one(problem_name: str, spec: str, seed: int, iterations: int) -> dict:
 def problem_cost_unit(problem) -> float:
     """Planner-seconds per budget unit (tabular jobs plan every problem of the table)."""
     return float(getattr(problem, "n_problems", 1))
-
-
-@lru_cache(maxsize=None)
-def code_digest() -> str:
-    """A digest of the code a result depends on (HyperPlan's optimizers and the suite's problems,
-    drivers and peers), as this process loaded it: results cached under another digest are not reused."""
-    h = hashlib.sha256()
-    for path in sorted([*(ROOT / "hyperplan" / "optimizers").glob("*.py"),
-                        *(ROOT / "benchmarks" / "optsuite").glob("*.py")]):
-        h.update(path.name.encode() + path.read_bytes())
-    return h.hexdigest()[:8]
 
 
 def cache_file(cache: Path, problem: str, spec: str, iterations: int) -> Path:

@@ -9,7 +9,15 @@ reads a store). Sources:
 * ``fetch-box``: the same robot, the Box class (the paper's curriculum: Box before Shelf);
 * ``baxter-box``: another robot;
 * ``unrelated``: the Shelf table with its records shuffled among the
-  configurations (losses that say nothing about the configurations).
+  configurations (losses that say nothing about the configurations), one
+  fixed shuffle for every seed: one unrelated source, met 50 or 250 times;
+* ``unrelated-new``: a new shuffle for every seed (shuffle ``10000 + seed``):
+  unrelated sources as they come, which is what "an unrelated run" means
+  for a user;
+* ``cold-reseeded``: not a warm start, the noise floor: a cold run whose
+  optimizer seed is ``seed + 10000`` (the problem's noise stream is the same).
+  A warm start that changes nothing but the optimizer's random stream would
+  differ from cold this much.
 
 Reported: evaluations and planner-seconds until the incumbent's regret is
 at most ``--target`` (runs that never get there count their whole length
@@ -33,7 +41,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from hyperplan.optimizers.warm_start import from_results  # noqa: E402
-from optsuite.drivers import confirm_of, parse_spec, run_ours, trace  # noqa: E402
+from optsuite.drivers import code_digest, confirm_of, parse_spec, run_ours, trace  # noqa: E402
 from optsuite.tabular import Tabular, data_digest  # noqa: E402
 
 
@@ -53,7 +61,7 @@ def main(argv=None) -> int:
     ap.add_argument("--targets", type=float, nargs="*", default=[1.4, 0.5],
                     help="regrets to reach, seconds of L_q (default 1.4 0.5)")
     ap.add_argument("--cache", type=Path, default=None,
-                    help="default: benchmarks/.cache/warm_start@<digest of the recorded table>.jsonl")
+                    help="default: benchmarks/.cache/warm_start@<digest of the recorded table>-<of the code>.jsonl")
     ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
                     help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")
@@ -62,10 +70,14 @@ def main(argv=None) -> int:
     _, kwargs = parse_spec(f"bohb[{args.bohb}]")
     if args.cache is None:
         tag = f"[{args.bohb}]" if args.bohb else ""
-        args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start{tag}@{data_digest()}.jsonl"
+        args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start{tag}@{data_digest()}-{code_digest()}.jsonl"
     target = Tabular("fetch-shelf")
-    sources = {"fetch-box": Tabular("fetch-box"), "baxter-box": Tabular("baxter-box"),
-               "unrelated": Tabular("fetch-shelf", shuffle_seed=1)}
+    fixed = {"fetch-box": Tabular("fetch-box"), "baxter-box": Tabular("baxter-box"),
+             "unrelated": Tabular("fetch-shelf", shuffle_seed=1)}
+    # source tables by seed (None: a cold run)
+    sources = {**{name: (lambda seed, t=t: t) for name, t in fixed.items()},
+               "unrelated-new": lambda seed: Tabular("fetch-shelf", shuffle_seed=10_000 + seed),
+               "cold-reseeded": None}
     settings = {"min_budget": target.min_budget, "max_budget": target.max_budget, "eta": 3,
                 "iterations": args.iterations}
     ladder = sorted({target.min_budget * 3 ** k for k in range(3)})
@@ -84,10 +96,11 @@ def main(argv=None) -> int:
                     continue
                 warm = None
                 if source is not None:
-                    earlier = run_ours("bohb", source, seed + 1000, settings)
+                    earlier = run_ours("bohb", source(seed), seed + 1000, settings)
                     warm = from_results([(name, [(c, b, s, v) for c, b, s, v, _ in earlier])], target.space,
                                         ladder, say=lambda s: None)
-                evals = run_ours("bohb", target, seed, settings, kwargs, warm_start=warm)
+                opt_seed = seed + 10_000 if name == "cold-reseeded" else seed
+                evals = run_ours("bohb", target, opt_seed, settings, kwargs, warm_start=warm, noise_seed=seed)
                 tr = trace(evals, target, confirm_of("bohb", kwargs))
                 r = {"source": name, "seed": seed, "final": tr[-1][1], "first_bracket": tr[12][1],
                      "trace": tr, "evals": len(tr), "cost": tr[-1][0]}
@@ -105,7 +118,7 @@ def main(argv=None) -> int:
     base_fin = np.array([r["final"] for r in rows["cold"]])
     for target_regret in args.targets:
         print(f"\nregret target {target_regret:g}")
-        print(f"{'start':<11} {'evals to target':>16} {'planner-s to target':>20} {'misses':>7} "
+        print(f"{'start':<13} {'evals to target':>16} {'planner-s to target':>20} {'misses':>7} "
               f"{'regret @13':>11} {'final regret':>13} {'p (evals)':>10} {'p (@13)':>8} {'p (final)':>9}")
         hits = {name: [reach(r["trace"], target_regret) for r in rs] for name, rs in rows.items()}
         base_e = np.array([h[0] if h else r["evals"] for h, r in zip(hits["cold"], rows["cold"])], dtype=float)
@@ -118,7 +131,7 @@ def main(argv=None) -> int:
             p1 = "" if name == "cold" else f"{wilcoxon(e, base_e, zero_method='zsplit').pvalue:10.3g}"
             p2 = "" if name == "cold" else f"{wilcoxon(r13, base_13, zero_method='zsplit').pvalue:8.3g}"
             p3 = "" if name == "cold" else f"{wilcoxon(fin, base_fin, zero_method='zsplit').pvalue:9.3g}"
-            print(f"{name:<11} {np.mean(e):8.1f} (med {np.median(e):4.0f}) {np.mean(c):11.1f} (med {np.median(c):5.0f}) "
+            print(f"{name:<13} {np.mean(e):8.1f} (med {np.median(e):4.0f}) {np.mean(c):11.1f} (med {np.median(c):5.0f}) "
                   f"{misses:7d} {np.mean(r13):11.3f} {np.mean(fin):13.3f} {p1:>10} {p2:>8} {p3:>9}")
     print("(evals/planner-s to target: mean (median); a miss counts the whole run)")
     return 0

@@ -8,14 +8,19 @@ live in :mod:`benchmarks.optsuite.peers` and are imported only when run.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
+from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
 from hyperplan.optimizers import BOHB, Hyperband, RandomSearch
 from hyperplan.incumbent import select_incumbent
 from hyperplan.optimizers.base import DEFAULT_CONFIRM
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def schedule_cost(min_budget: float, max_budget: float, eta: int, iterations: int, space) -> float:
@@ -53,9 +58,10 @@ def parse_spec(spec: str) -> tuple[str, dict]:
 
 
 def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | None = None,
-             warm_start=None) -> list:
+             warm_start=None, noise_seed: int | None = None) -> list:
     """``bohb_kwargs`` are BOHB's settings; ``confirm`` (:mod:`hyperplan.optimizers.base`) is taken by all
-    three. The run stops at the schedule's total budget: confirmation repeats are paid out of it."""
+    three. The run stops at the schedule's total budget: confirmation repeats are paid out of it.
+    ``noise_seed`` (default ``seed``) seeds the problem's noise apart from the optimizer."""
     space = problem.space
     total = schedule_cost(space=space, **settings)
     if name in ("random", "hyperband"):
@@ -75,7 +81,7 @@ def run_ours(name: str, problem, seed: int, settings: dict, bohb_kwargs: dict | 
             kw["warm_start"] = warm_start
         opt = BOHB(space, seed=seed, n_iterations=settings["iterations"],
                    **{k: settings[k] for k in ("min_budget", "max_budget", "eta")}, **kw)
-    return drive(opt, problem, seed, budget_cap=total)
+    return drive(opt, problem, seed if noise_seed is None else noise_seed, budget_cap=total)
 
 
 def drive(opt, problem, seed: int, budget_cap: float = math.inf) -> list[tuple]:
@@ -119,3 +125,14 @@ def trace(evals: list, problem, confirm: int = 1) -> list[tuple[float, float]]:
             cache[pick[0]] = problem.true_loss(evals[pick[0]][0]) - problem.optimum
         out.append((used, cache[pick[0]]))
     return out
+
+
+@lru_cache(maxsize=None)
+def code_digest() -> str:
+    """A digest of the code a result depends on (HyperPlan's optimizers and the suite's problems,
+    drivers and peers), as this process loaded it: results cached under another digest are not reused."""
+    h = hashlib.sha256()
+    for path in sorted([*(ROOT / "hyperplan" / "optimizers").glob("*.py"),
+                        *(ROOT / "benchmarks" / "optsuite").glob("*.py")]):
+        h.update(path.name.encode() + path.read_bytes())
+    return h.hexdigest()[:8]

@@ -47,7 +47,7 @@ import hashlib
 import json
 import os
 import zlib
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -179,8 +179,16 @@ class Tabular:
                       for runs in self.runs]
         self._digest = data_digest(path)
         self._shuffle_seed = shuffle_seed
-        self.true = self.expected_losses(self.max_budget)
-        self.optimum = float(self.true.min())
+
+    @cached_property
+    def true(self) -> np.ndarray:
+        """Per recorded configuration, its expected loss at the largest budget (computed when first asked:
+        a table that is only a warm start's source never needs it)."""
+        return self.expected_losses(self.max_budget)
+
+    @property
+    def optimum(self) -> float:
+        return float(self.true.min())
 
     def _loss_of(self, runs_by_problem: dict, budget: float, index: int | None = None) -> float:
         cuts = self._cuts[index] if index is not None else {}
