@@ -10,7 +10,8 @@ reads a store). Sources:
 * ``baxter-box``: another robot;
 * ``unrelated``: the Shelf table with its records shuffled among the
   configurations (losses that say nothing about the configurations), one
-  fixed shuffle for every seed: one unrelated source, met 50 or 250 times;
+  fixed shuffle for every seed: one unrelated source, met 50 or 250 times
+  (``--shuffle N`` takes another one, row ``unrelated-N``);
 * ``unrelated-new``: a new shuffle for every seed (shuffle ``10000 + seed``):
   unrelated sources as they come, which is what "an unrelated run" means
   for a user;
@@ -65,6 +66,8 @@ def main(argv=None) -> int:
     ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
                     help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")
+    ap.add_argument("--shuffle", type=int, default=1,
+                    help="the fixed shuffle of the 'unrelated' source (row 'unrelated-N' unless 1)")
     ap.add_argument("--bohb", default="", help="BOHB settings of the target runs, e.g. 'random_fraction=0.5'")
     args = ap.parse_args(argv)
     _, kwargs = parse_spec(f"bohb[{args.bohb}]")
@@ -73,7 +76,8 @@ def main(argv=None) -> int:
         args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start{tag}@{data_digest()}-{code_digest()}.jsonl"
     target = Tabular("fetch-shelf")
     fixed = {"fetch-box": Tabular("fetch-box"), "baxter-box": Tabular("baxter-box"),
-             "unrelated": Tabular("fetch-shelf", shuffle_seed=1)}
+             "unrelated" if args.shuffle == 1 else f"unrelated-{args.shuffle}":
+                 Tabular("fetch-shelf", shuffle_seed=args.shuffle)}
     # source tables by seed (None: a cold run)
     sources = {**{name: (lambda seed, t=t: t) for name, t in fixed.items()},
                "unrelated-new": lambda seed: Tabular("fetch-shelf", shuffle_seed=10_000 + seed),
