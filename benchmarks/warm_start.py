@@ -25,7 +25,7 @@ at most ``--target`` (runs that never get there count their whole length
 and are counted as misses), the regret after the first 13 evaluations (the
 first bracket), and the final regret; paired Wilcoxon warm vs cold.
 
-Run: ``nice -n 10 python benchmarks/warm_start.py --seeds 50``
+Run: ``nice -n 10 python benchmarks/warm_start.py --seeds 250`` (about 8 minutes on 2 cores as two processes, ``--shard 0/2`` and ``--shard 1/2``, then ``--report``)
 """
 
 from __future__ import annotations
