@@ -56,11 +56,11 @@ configuration that failed its repeat leaves the good points).
 ``pool_budgets`` (off by default): before any single budget has enough
 results, fit one model on all budgets pooled. In the quickstart's schedule
 (40 evaluations, 28 new configurations) the model then proposes twice as
-many of them (13 instead of 6.6, the first 11th instead of 21st), but the
-final regret on the tabular benchmark was not better (Fetch Shelf 1.49
-against 1.51, Fetch Box 1.07 against 0.91, Baxter Box 0.61 against 0.46;
-50 seeds, s.e. about 0.06-0.15; ``benchmarks/short_runs.py``), so it is
-not adopted.
+many of them (13.9 instead of 6.8, the first 11th instead of 22nd), but the
+final regret on the tabular benchmark was not lower (Fetch Shelf 1.26
+against 1.22, Fetch Box 0.024 against 0.010, Baxter Box 0.042 against
+0.042; 400 seeds; ``benchmarks/short_runs.py``, docs/optimizers.md), so it
+is not adopted.
 """
 
 from __future__ import annotations
