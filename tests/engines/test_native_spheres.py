@@ -38,9 +38,16 @@ pytestmark = pytest.mark.skipif(not _native_built(), reason="native engine not b
 CASES = [("robots/fetch.yaml", "scenes/box.yaml"), ("robots/baxter_left.yaml", "scenes/baxter_table.yaml")]
 
 
+def states(default: int, full: int):
+    """How many states a sweep checks: ``default`` in the default run, ``full`` with ``-m slow``. The full
+    sweeps of the two tests below took 13 of the test run's 31 minutes on a 2-core AMD EPYC."""
+    return pytest.mark.parametrize("n", [default, pytest.param(full, marks=pytest.mark.slow)])
+
+
+@states(1000, 3000)
 @pytest.mark.parametrize("robot,scene", CASES)
-def test_spheres_alone_never_call_a_colliding_state_free(robot, scene):
-    r = probe("agreement", {"robot": robot, "scene": scene, "n": 3000, "confirm": False})
+def test_spheres_alone_never_call_a_colliding_state_free(robot, scene, n):
+    r = probe("agreement", {"robot": robot, "scene": scene, "n": n, "confirm": False})
     for kind in ("uniform", "near"):
         c = r[kind]
         assert c["false_free"] == 0, (kind, c)
@@ -62,10 +69,11 @@ def test_collision_spheres_agrees_with_meshes(robot, scene):
     assert r["static"] == []
 
 
+@states(500, 2000)
 @pytest.mark.parametrize("robot,scene", CASES)
-def test_sphere_culling_drops_no_touching_pair(robot, scene):
+def test_sphere_culling_drops_no_touching_pair(robot, scene, n):
     """The engine tests link bounds, then clusters, then spheres; NumPy tests every sphere: same verdicts."""
-    r = probe("oracle", {"robot": robot, "scene": scene, "n": 2000})
+    r = probe("oracle", {"robot": robot, "scene": scene, "n": n})
     for kind in ("uniform", "near"):
         assert r[kind]["disagree"] == 0, (kind, r[kind])
         assert 0 < r[kind]["free"] < r[kind]["n"], (kind, r[kind])
