@@ -39,15 +39,15 @@ CASES = [("robots/fetch.yaml", "scenes/box.yaml"), ("robots/baxter_left.yaml", "
 
 
 def states(default: int, full: int):
-    """How many states a sweep checks: ``default`` in the default run, ``full`` with ``-m slow``. The full
-    sweeps of the two tests below took 13 of the test run's 31 minutes on a 2-core AMD EPYC."""
+    """How many states a sweep checks: ``default`` in the default run, ``full`` with ``-m slow``. The culling
+    oracle tests every sphere in NumPy: at 2,000 states it took 425 s (Baxter) and 146 s (Fetch) of the test
+    run's 31 minutes on a 2-core AMD EPYC, at 500 states 108 s and 38 s."""
     return pytest.mark.parametrize("n", [default, pytest.param(full, marks=pytest.mark.slow)])
 
 
-@states(1000, 3000)
 @pytest.mark.parametrize("robot,scene", CASES)
-def test_spheres_alone_never_call_a_colliding_state_free(robot, scene, n):
-    r = probe("agreement", {"robot": robot, "scene": scene, "n": n, "confirm": False})
+def test_spheres_alone_never_call_a_colliding_state_free(robot, scene):
+    r = probe("agreement", {"robot": robot, "scene": scene, "n": 3000, "confirm": False})
     for kind in ("uniform", "near"):
         c = r[kind]
         assert c["false_free"] == 0, (kind, c)
