@@ -75,9 +75,9 @@ def main(argv=None) -> int:
         tag = f"[{args.bohb}]" if args.bohb else ""
         args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start{tag}@{data_digest()}-{code_digest()}.jsonl"
     target = Tabular("fetch-shelf")
+    unrelated = "unrelated" if args.shuffle == 1 else f"unrelated-{args.shuffle}"
     fixed = {"fetch-box": Tabular("fetch-box"), "baxter-box": Tabular("baxter-box"),
-             "unrelated" if args.shuffle == 1 else f"unrelated-{args.shuffle}":
-                 Tabular("fetch-shelf", shuffle_seed=args.shuffle)}
+             unrelated: Tabular("fetch-shelf", shuffle_seed=args.shuffle)}
     # source tables by seed (None: a cold run)
     sources = {**{name: (lambda seed, t=t: t) for name, t in fixed.items()},
                "unrelated-new": lambda seed: Tabular("fetch-shelf", shuffle_seed=10_000 + seed),
