@@ -29,6 +29,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -92,13 +93,15 @@ def problem_cost_unit(problem) -> float:
 
 
 def cache_file(cache: Path, problem: str, spec: str, iterations: int) -> Path:
-    """Results are kept per code version (:func:`code_digest`) and, for a tabular problem, per recorded
-    table and noise model (its data's digest): re-recording it must not mix old results with new ones."""
+    """Results are kept per code version (:func:`code_digest`: a peer's leaves out our BOHB) and, for a
+    tabular problem, per recorded table and noise model (its data's digest): re-recording it must not mix
+    old results with new ones."""
     folder = problem
     if problem.startswith("tab-"):
         from optsuite.tabular import data_digest
         folder = f"{problem}@{data_digest()}"
-    return cache / f"it{iterations}@{code_digest()}" / folder / f"{spec}.jsonl"
+    peer = parse_spec(spec)[0] in PEERS
+    return cache / f"it{iterations}@{code_digest(peer)}" / folder / f"{spec}.jsonl"
 
 
 def load_cache(path: Path) -> dict[int, dict]:
@@ -302,5 +305,17 @@ def main(argv=None) -> int:
     return report(args)
 
 
+def with_fixed_hash_seed() -> None:
+    """Re-run this script with ``PYTHONHASHSEED=0`` unless it has that already.
+
+    SMAC3 2.4.1's choices depend on the iteration order of a set of strings: the same seed gave a regret of
+    0.003 under hash seed 0 and 0.389 under hash seed 1 (cond8, seed 1). A cached result must be what the
+    next run would compute."""
+    if os.environ.get("PYTHONHASHSEED") != "0":
+        os.environ["PYTHONHASHSEED"] = "0"
+        os.execv(sys.executable, [sys.executable, *sys.argv])
+
+
 if __name__ == "__main__":
+    with_fixed_hash_seed()
     raise SystemExit(main())

@@ -127,12 +127,29 @@ def trace(evals: list, problem, confirm: int = 1) -> list[tuple[float, float]]:
     return out
 
 
+#: HyperPlan's optimizer modules the peers never run (they use only Hyperband's schedule and base class)
+OURS_ONLY = frozenset({"bohb.py", "kde.py", "warm_start.py", "random_search.py"})
+
+
+def digest_files(peer: bool = False) -> list[Path]:
+    """The files :func:`code_digest` covers.
+
+    Ours depend on HyperPlan's optimizers, the incumbent rule, the search space and the suite's problems,
+    drivers and peers. A peer's leave out the modules in :data:`OURS_ONLY`: an edit of BOHB must not
+    recompute hours of HpBandSter, Optuna and SMAC results that cannot have changed."""
+    hp = ROOT / "hyperplan"
+    files = [*(hp / "optimizers").glob("*.py"), hp / "incumbent.py", hp / "space.py",
+             *(ROOT / "benchmarks" / "optsuite").glob("*.py")]
+    if peer:
+        files = [f for f in files if not (f.parent.name == "optimizers" and f.name in OURS_ONLY)]
+    return sorted(files)
+
+
 @lru_cache(maxsize=None)
-def code_digest() -> str:
-    """A digest of the code a result depends on (HyperPlan's optimizers and the suite's problems,
-    drivers and peers), as this process loaded it: results cached under another digest are not reused."""
+def code_digest(peer: bool = False) -> str:
+    """A digest of :func:`digest_files`, as this process loaded them: results cached under another digest
+    are not reused."""
     h = hashlib.sha256()
-    for path in sorted([*(ROOT / "hyperplan" / "optimizers").glob("*.py"),
-                        *(ROOT / "benchmarks" / "optsuite").glob("*.py")]):
+    for path in digest_files(peer):
         h.update(path.name.encode() + path.read_bytes())
     return h.hexdigest()[:8]

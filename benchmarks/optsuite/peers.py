@@ -18,14 +18,16 @@
   largest one; each evaluation costs its budget. Trials run until the next
   evaluation would exceed the total budget.
 * ``smac``: SMAC3's ``MultiFidelityFacade`` (random forest, Hyperband
-  intensifier, eta 3), ask/tell, with the same total-budget rule.
+  intensifier, eta 3), ask/tell, with the same total-budget rule. A failed
+  evaluation is told as CRASHED with the worst successful loss so far as its
+  cost (:func:`_failure_cost`); SMBO's per-tell save to disk is switched off
+  for the run (I/O only).
 """
 
 from __future__ import annotations
 
 import importlib.util
 import logging
-import math
 import warnings
 
 import numpy as np
@@ -238,22 +240,29 @@ def run_optuna(problem, seed, settings):
 
 # ----------------------------------------------------------------------------- SMAC3
 def run_smac(problem, seed, settings):
+    import tempfile
+    from pathlib import Path
+
     from smac import MultiFidelityFacade, Scenario
     from smac.intensifier.hyperband import Hyperband as SmacHB
     from smac.runhistory.dataclasses import TrialValue
+    from smac.runner.abstract_runner import StatusType
     logging.getLogger("smac").setLevel(logging.ERROR)
     cs = config_space(problem.space, seed)
     total = _total(problem, settings)
     unit = getattr(problem, "n_problems", 1)
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), tempfile.TemporaryDirectory(prefix=f"smac-{seed}-") as tmp:
         warnings.simplefilter("ignore")
         scenario = Scenario(cs, deterministic=True, n_trials=100_000, min_budget=settings["min_budget"],
-                            max_budget=settings["max_budget"], seed=seed, output_directory=_tmpdir(seed))
+                            max_budget=settings["max_budget"], seed=seed, output_directory=Path(tmp))
         smac = MultiFidelityFacade(scenario, target_function=lambda config, seed, budget: 0.0,
                                    intensifier=SmacHB(scenario, eta=settings["eta"], incumbent_selection="highest_budget"),
                                    overwrite=True, logging_level=40)
+        # SMBO writes its whole run history to disk after every tell (a quarter of its run time); nothing
+        # reads it back in a run that never resumes
+        smac._optimizer.save = lambda: None
         rng = np.random.default_rng([seed, 99])
-        used, out = 0.0, []
+        used, out, worst = 0.0, [], None
         while True:
             info = smac.ask()
             b = float(info.budget)
@@ -263,13 +272,19 @@ def run_smac(problem, seed, settings):
             status, loss, cost = problem.evaluate(config, b, rng)
             used += cost
             out.append((config, b, status, loss, cost))
-            smac.tell(info, TrialValue(cost=loss if status == "SUCCESS" else math.inf))
+            if status == "SUCCESS":
+                worst = loss if worst is None else max(worst, loss)
+                smac.tell(info, TrialValue(cost=loss))
+            else:
+                smac.tell(info, TrialValue(cost=_failure_cost(worst), status=StatusType.CRASHED))
 
 
-def _tmpdir(seed):
-    import tempfile
-    from pathlib import Path
-    return Path(tempfile.mkdtemp(prefix=f"smac-{seed}-"))
+def _failure_cost(worst: float | None) -> float:
+    """A failure's cost for SMAC's random forest: the worst successful loss so far (1.0 before any).
+
+    SMAC's own crash cost, +inf, reaches the forest's training targets through its log-scaled encoder
+    as NaN and -inf; HpBandSter's and our KDE split good from bad by rank, where +inf is harmless."""
+    return 1.0 if worst is None else float(worst)
 
 
 RUNNERS = {"hpbandster": run_hpbandster, "optuna": run_optuna, "smac": run_smac}
