@@ -22,8 +22,8 @@ reads a store). Sources:
 
 Reported: evaluations and planner-seconds until the incumbent's regret is
 at most ``--target`` (runs that never get there count their whole length
-and are counted as misses), the regret after the first 13 evaluations (the
-first bracket), and the final regret; paired Wilcoxon warm vs cold.
+and are counted as misses), the regret after the first bracket (13
+evaluations with the tables' budgets), and the final regret; paired Wilcoxon warm vs cold.
 
 Run: ``nice -n 10 python benchmarks/warm_start.py --seeds 250`` (about 8 minutes on 2 cores as two processes, ``--shard 0/2`` and ``--shard 1/2``, then ``--report``)
 """
@@ -41,6 +41,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
+from hyperplan.optimizers.hyperband import hyperband_schedule  # noqa: E402
 from hyperplan.optimizers.warm_start import from_results  # noqa: E402
 from optsuite.drivers import code_digest, confirm_of, parse_spec, run_ours, trace  # noqa: E402
 from optsuite.tabular import Tabular, data_digest  # noqa: E402
@@ -84,7 +85,9 @@ def main(argv=None) -> int:
                "cold-reseeded": None}
     settings = {"min_budget": target.min_budget, "max_budget": target.max_budget, "eta": 3,
                 "iterations": args.iterations}
-    ladder = sorted({target.min_budget * 3 ** k for k in range(3)})
+    first_bracket = hyperband_schedule(target.min_budget, target.max_budget, 3, 1)[0]
+    ladder = sorted(first_bracket.budgets)
+    n_first = sum(first_bracket.n)      # 13 evaluations with the tables' budgets (1/6 .. 1.5 s)
     done = {}
     if args.cache.exists():
         for line in args.cache.read_text().splitlines():
@@ -106,7 +109,7 @@ def main(argv=None) -> int:
                 opt_seed = seed + 10_000 if name == "cold-reseeded" else seed
                 evals = run_ours("bohb", target, opt_seed, settings, kwargs, warm_start=warm, noise_seed=seed)
                 tr = trace(evals, target, confirm_of("bohb", kwargs))
-                r = {"source": name, "seed": seed, "final": tr[-1][1], "first_bracket": tr[12][1],
+                r = {"source": name, "seed": seed, "final": tr[-1][1], "first_bracket": tr[min(n_first, len(tr)) - 1][1],
                      "trace": tr, "evals": len(tr), "cost": tr[-1][0]}
                 done[(name, seed)] = r
                 fh.write(json.dumps(r) + "\n")
@@ -123,7 +126,7 @@ def main(argv=None) -> int:
     for target_regret in args.targets:
         print(f"\nregret target {target_regret:g}")
         print(f"{'start':<13} {'evals to target':>16} {'planner-s to target':>20} {'misses':>7} "
-              f"{'regret @13':>11} {'final regret':>13} {'p (evals)':>10} {'p (@13)':>8} {'p (final)':>9}")
+              f"{f'regret @{n_first}':>11} {'final regret':>13} {'p (evals)':>10} {f'p (@{n_first})':>8} {'p (final)':>9}")
         hits = {name: [reach(r["trace"], target_regret) for r in rs] for name, rs in rows.items()}
         base_e = np.array([h[0] if h else r["evals"] for h, r in zip(hits["cold"], rows["cold"])], dtype=float)
         for name, rs in rows.items():
