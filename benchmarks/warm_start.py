@@ -42,7 +42,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from hyperplan.optimizers.hyperband import hyperband_schedule  # noqa: E402
-from hyperplan.optimizers.warm_start import from_results  # noqa: E402
+from hyperplan.optimizers.warm_start import WARM_FIRST, from_results  # noqa: E402
 from optsuite.drivers import code_digest, confirm_of, parse_spec, run_ours, trace  # noqa: E402
 from optsuite.tabular import Tabular, data_digest  # noqa: E402
 
@@ -69,11 +69,15 @@ def main(argv=None) -> int:
     ap.add_argument("--report", action="store_true", help="only print the table from the cache")
     ap.add_argument("--shuffle", type=int, default=1,
                     help="the fixed shuffle of the 'unrelated' source (row 'unrelated-N' unless 1)")
+    ap.add_argument("--first", type=int, default=WARM_FIRST,
+                    help=f"best configurations of the earlier run tried first (optimizer.warm_start_first; "
+                         f"default {WARM_FIRST}, 0: they only feed the model)")
     ap.add_argument("--bohb", default="", help="BOHB settings of the target runs, e.g. 'random_fraction=0.5'")
     args = ap.parse_args(argv)
     _, kwargs = parse_spec(f"bohb[{args.bohb}]")
     if args.cache is None:
         tag = f"[{args.bohb}]" if args.bohb else ""
+        tag += f"[first={args.first}]" if args.first != WARM_FIRST else ""
         args.cache = ROOT / "benchmarks" / ".cache" / f"warm_start{tag}@{data_digest()}-{code_digest()}.jsonl"
     target = Tabular("fetch-shelf")
     unrelated = "unrelated" if args.shuffle == 1 else f"unrelated-{args.shuffle}"
@@ -105,7 +109,7 @@ def main(argv=None) -> int:
                 if source is not None:
                     earlier = run_ours("bohb", source(seed), seed + 1000, settings)
                     warm = from_results([(name, [(c, b, s, v) for c, b, s, v, _ in earlier])], target.space,
-                                        ladder, say=lambda s: None)
+                                        ladder, first=args.first, say=lambda s: None)
                 opt_seed = seed + 10_000 if name == "cold-reseeded" else seed
                 evals = run_ours("bohb", target, opt_seed, settings, kwargs, warm_start=warm, noise_seed=seed)
                 tr = trace(evals, target, confirm_of("bohb", kwargs))

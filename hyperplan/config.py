@@ -9,6 +9,7 @@
                                                  # n_iterations, min = max / eta^iterations (2021 code)
     optimizer: {name: bohb, seed: 0, brackets: 6}  # bohb | hyperband | random; BOHB settings too
                                        # warm_start: [../runs/box]  earlier runs seed BOHB's model
+                                       # warm_start_first: 3  their best tried first (0: model only)
     space: spaces/speed.yaml           # a file (relative to this one or to configs/) or inline mapping
     engine: auto                       # auto | python | native
     workers: 2                         # default: one per core
@@ -50,6 +51,7 @@ from .losses import Loss, get_loss
 from .planner_names import check_planner_names
 from .optimizers.base import DEFAULT_CONFIRM
 from .optimizers.hyperband import from_iterations_budgets
+from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR
 from .yamlio import Fields, load_yaml
@@ -99,6 +101,8 @@ class RunConfig:
     robot: str | None = None
     collision: str = "mesh"
     warm_start: list[str] = field(default_factory=list)
+    #: the best configurations of each earlier run tried first (0: they only feed the model)
+    warm_start_first: int = WARM_FIRST
     confirm: int = DEFAULT_CONFIRM
     test_budget: float | None = None
     executor: str = "local"
@@ -119,7 +123,9 @@ class RunConfig:
                           **({"confirm": self.confirm} if self.confirm != 1 else {}),
                           # only when set, so runs made before warm starts existed keep their fingerprint
                           **({"warm_start": [os.path.relpath(d, Path(self.file).parent) for d in self.warm_start]}
-                             if self.warm_start else {})},
+                             if self.warm_start else {}),
+                          **({"warm_start_first": self.warm_start_first}
+                             if self.warm_start and self.warm_start_first != WARM_FIRST else {})},
             "space": self.space.to_dict(),
             "engine": self.engine,
             "representation": self.representation,
@@ -206,7 +212,8 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
     of = f.sub("optimizer", default={})
-    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", "confirm", *BOHB_FIELDS})
+    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", "warm_start_first", "confirm",
+                       *BOHB_FIELDS})
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
     # budgets.iterations is also the number of Hyperband iterations, unless brackets says otherwise
@@ -218,6 +225,9 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     if bohb and optimizer != "bohb":
         raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")
     warm_start = _warm_start(of, base, optimizer)
+    warm_start_first = of.number("warm_start_first", default=WARM_FIRST, integer=True, low=0, high=100)
+    if of.has("warm_start_first") and not warm_start:
+        raise of.error("warm_start_first", "needs optimizer.warm_start (the earlier runs to take them from)")
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
@@ -251,7 +261,8 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
-        robot=robot, collision=collision, warm_start=warm_start, executor=executor, scheduler=scheduler,
+        robot=robot, collision=collision, warm_start=warm_start, warm_start_first=warm_start_first,
+        executor=executor, scheduler=scheduler,
         validate_paths=validate, space_file=space_file,
         test_budget=_optional_float(f.number("test_budget", default=None, low=0, strict_low=True)))
 

@@ -12,10 +12,14 @@ run's store is read through :class:`hyperplan.store.Store`:
 * **Budgets** map by position from the top: the old run's largest budget is
   the new run's largest, its next smaller one the new next smaller, and so
   on; old budgets below the new ladder map to its smallest budget.
-* **Best configurations first**: the best ``first`` (default 3)
-  configurations of each earlier run at its largest budget (by their mean
-  loss there, confirmation repeats included) are the new run's first
-  configurations, in that order.
+* **Best configurations first**: the best ``first`` (``WARM_FIRST``, 3;
+  ``optimizer.warm_start_first`` in a run config) configurations of each
+  earlier run at its largest budget (by their mean loss there, confirmation
+  repeats included) are the new run's first configurations, in that order.
+  They are where a related run gains most, and where an unrelated one that
+  looks good on small budgets costs most (they pass the first rung and take
+  its promotions); with 0 the earlier runs only feed the model
+  (benchmarks/warm_start.py ``--first``; README, "Warm start").
 * Configurations whose planner is not in the new space (or that are not
   valid there) are skipped with one note per run; a missing run directory,
   a directory without a store, or a run with another loss is a
@@ -45,9 +49,11 @@ from hyperplan.optimizers.hyperband import hyperband_schedule
 from hyperplan.space import SearchSpace
 from hyperplan.store import db_path, open_store
 
-__all__ = ["WarmStart", "from_results", "load_runs", "map_budget", "snapshot", "warm_start_of_run"]
+__all__ = ["WARM_FIRST", "WarmStart", "from_results", "load_runs", "map_budget", "snapshot", "warm_start_of_run"]
 
 FIELD = "optimizer.warm_start"
+#: best configurations of each earlier run tried first, by default
+WARM_FIRST = 3
 SNAPSHOT = "warm_start.json"
 
 
@@ -85,7 +91,7 @@ def map_budget(budget: float, old_ladder: Sequence[float], new_ladder: Sequence[
 
 
 def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: Mapping[str, Any],
-              new_ladder: Sequence[float], *, first: int = 3, say: Callable[[str], None] = print,
+              new_ladder: Sequence[float], *, first: int = WARM_FIRST, say: Callable[[str], None] = print,
               file: str | None = None) -> WarmStart:
     """Read the stores of ``run_dirs`` into a :class:`WarmStart` for a run over ``space``."""
     runs = []
@@ -107,7 +113,7 @@ def load_runs(run_dirs: Sequence[str | os.PathLike], space: SearchSpace, loss: M
 
 
 def from_results(runs: Sequence[tuple[str, Sequence[tuple[Mapping, float, str, float | None]]]],
-                 space: SearchSpace, new_ladder: Sequence[float], *, first: int = 3,
+                 space: SearchSpace, new_ladder: Sequence[float], *, first: int = WARM_FIRST,
                  say: Callable[[str], None] = print) -> WarmStart:
     """A :class:`WarmStart` from ``(name, [(config, budget, status, loss), ...])`` per earlier run."""
     observations: list = []
@@ -178,7 +184,7 @@ def warm_start_of_run(cfg, space: SearchSpace, *, fresh: bool, say: Callable[[st
     ladder = hyperband_schedule(cfg.min_budget, cfg.max_budget, cfg.eta, 1)[0].budgets
     loss = cfg.fingerprint_dict()["loss"]
     return snapshot(cfg.output, fresh, lambda: load_runs(cfg.warm_start, space, loss, ladder, say=say,
-                                                         file=cfg.file))
+                                                         first=cfg.warm_start_first, file=cfg.file))
 
 
 def _loss_text(loss: Any) -> str:

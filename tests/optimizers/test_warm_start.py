@@ -102,8 +102,31 @@ def test_run_config_field(tmp_path):
     rc = load_config(cfg)
     assert rc.warm_start == [str(tmp_path / "old")]
     assert rc.fingerprint_dict()["optimizer"]["warm_start"] == ["old"]
+    assert rc.warm_start_first == 3 and "warm_start_first" not in rc.fingerprint_dict()["optimizer"]
+    cfg.write_text(body + "optimizer: {warm_start: old, warm_start_first: 0}\n")
+    rc = load_config(cfg)
+    assert rc.warm_start_first == 0 and rc.fingerprint_dict()["optimizer"]["warm_start_first"] == 0
+    cfg.write_text(body + "optimizer: {warm_start: old, warm_start_first: -1}\n")
+    with pytest.raises(UserError, match=r"c\.yaml: optimizer\.warm_start_first: .*>= 0"):
+        load_config(cfg)
+    cfg.write_text(body + "optimizer: {warm_start_first: 1}\n")
+    with pytest.raises(UserError, match=r"optimizer\.warm_start_first: needs optimizer\.warm_start"):
+        load_config(cfg)
     cfg.write_text(body)
     assert "warm_start" not in load_config(cfg).fingerprint_dict()["optimizer"]   # old fingerprints unchanged
+
+
+def test_with_first_zero_the_earlier_run_only_feeds_the_model(tmp_path):
+    run = old_run(tmp_path / "old", rows())
+    warm = load_runs([run], load(SPEED), LOSS, [0.5, 1.5, 4.5], first=0, say=lambda s: None)
+    assert warm.first == () and len(warm.observations) == len(rows())
+    opt = BOHB(load(SPEED), min_budget=0.5, max_budget=4.5, n_iterations=3, seed=0, warm_start=warm)
+    assert opt.model_budget() is not None
+    # no earlier configuration is tried as such: the first jobs are the model's picks and random draws
+    best = load_runs([run], load(SPEED), LOSS, [0.5, 1.5, 4.5], say=lambda s: None).first
+    jobs = [opt.ask() for _ in range(9)]
+    assert not any(j.config in best for j in jobs)
+    assert any(j.model_based for j in jobs) and not all(j.model_based for j in jobs)
 
 
 def events_of(opt, n, loss):
