@@ -63,7 +63,7 @@ EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
                "bandwidth_factor", "min_bandwidth", "category_floor", "ratio_dims", "pool_budgets",
-               "prior_weight"}
+               "prior_weight", "warm_trust_early"}
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 RUN_CONFIG = "run.yaml"

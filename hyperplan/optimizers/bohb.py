@@ -95,7 +95,8 @@ class BOHB(Hyperband):
                  top_n_percent: int = 15, num_samples: int = 64, random_fraction: float = 1 / 3,
                  bandwidth_factor: float = 3.0, min_bandwidth: float = 0.03, category_floor: bool = True,
                  ratio_dims: str = "all", pool_budgets: bool = False, prior_weight: float = 0.0,
-                 warm_start: WarmStart | None = None, confirm: int = DEFAULT_CONFIRM):
+                 warm_trust_early: bool = True, warm_start: WarmStart | None = None,
+                 confirm: int = DEFAULT_CONFIRM):
         super().__init__(space, min_budget=min_budget, max_budget=max_budget, eta=eta,
                          n_iterations=n_iterations, seed=seed, confirm=confirm)
         if min_points_in_model is None:
@@ -116,12 +117,14 @@ class BOHB(Hyperband):
         self.min_bandwidth = float(min_bandwidth)
         if ratio_dims not in ("active", "all"):
             raise UserError(f"ratio_dims must be 'active' or 'all', got {ratio_dims!r}", field="ratio_dims")
-        for key, v in (("category_floor", category_floor), ("pool_budgets", pool_budgets)):
+        for key, v in (("category_floor", category_floor), ("pool_budgets", pool_budgets),
+                       ("warm_trust_early", warm_trust_early)):
             if not isinstance(v, (bool, np.bool_)):
                 raise UserError(f"{key} must be true or false, got {v!r}", field=key)
         self.category_floor = bool(category_floor)
         self.ratio_dims = ratio_dims
         self.pool_budgets = bool(pool_budgets)
+        self.warm_trust_early = bool(warm_trust_early)
         _number_in("prior_weight", prior_weight, 0.0, math.inf)
         self.prior_weight = float(prior_weight)
         self._cardinalities = space.cardinalities
@@ -240,7 +243,10 @@ class BOHB(Hyperband):
         """Whether the warm-start model of ``budget`` ranks this run's own results right so far.
 
         With fewer than ``WARM_CHECK`` results of its own the run trusts the
-        earlier runs. After that, the warm-only model's density ratio must
+        earlier runs, unless ``warm_trust_early`` is false: then they steer
+        only after passing the check (with ``warm_start_first: 0``, a
+        cautious start: level with cold on every unrelated source measured,
+        at the cost of most of a related one's gain; docs/optimizers.md). After that, the warm-only model's density ratio must
         correlate positively (Spearman) with the loss quantiles of the
         run's own results (each within its budget; all tied counts as no),
         by more than chance: rho > ``WARM_Z`` / sqrt(n - 1), a one-sided 5 %
@@ -251,7 +257,7 @@ class BOHB(Hyperband):
         here stops steering the sampling.
         """
         if sum(len(v) for v in self._losses.values()) < WARM_CHECK or self._split(("warm-only", budget)) is None:
-            return True
+            return self.warm_trust_early
         key = (budget, sum(len(v) for v in self._losses.values()))
         if key not in self._warm_verdicts:
             good, bad = self.models(("warm-only", budget))

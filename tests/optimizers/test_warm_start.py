@@ -237,3 +237,20 @@ def test_best_first_ranks_by_the_mean_over_confirmation_repeats():
     warm = from_results([("old", rows)], space, [0.5, 1.5, 4.5], say=lambda s: None)
     assert warm.first == (space.validate(steady),)                # the failed one never comes first
     assert len(warm.observations) == 4                            # the model still sees every draw
+
+
+def test_a_cautious_start_uses_the_earlier_model_only_after_it_passes_the_check(tmp_path):
+    run = old_run(tmp_path / "old", rows())
+    warm = load_runs([run], load(SPEED), LOSS, [0.5, 1.5, 4.5], first=0, say=lambda s: None)
+    kw = dict(min_budget=0.5, max_budget=4.5, n_iterations=3, seed=0, warm_start=warm)
+    assert BOHB(load(SPEED), **kw).model_budget()[0] == "warm"        # trusted before the check
+    cautious = BOHB(load(SPEED), warm_trust_early=False, **kw)
+    assert cautious.model_budget() is None
+    assert not any(cautious.ask().model_based for _ in range(5))
+    with pytest.raises(UserError, match="warm_trust_early must be true or false"):
+        BOHB(load(SPEED), warm_trust_early="no", **kw)
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(f"problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]\nloss: L_q\n"
+                   "budgets: {min: 1, max: 9}\noptimizer: {warm_start: old, warm_start_first: 0, "
+                   "warm_trust_early: false}\n")
+    assert load_config(cfg).bohb == {"warm_trust_early": False}
