@@ -246,9 +246,10 @@ class BOHB(Hyperband):
         earlier runs, unless ``warm_trust_early`` is false: then they steer
         only after passing the check (with ``warm_start_first: 0``, a
         cautious start: level with cold on every unrelated source measured,
-        at the cost of most of a related one's gain; docs/optimizers.md). After that, the warm-only model's density ratio must
-        correlate positively (Spearman) with the loss quantiles of the
-        run's own results (each within its budget; all tied counts as no),
+        at the cost of most of a related one's gain; docs/optimizers.md).
+        After that, the warm-only model's density ratio must correlate
+        positively (Spearman) with the loss quantiles of the run's own
+        results (each within its budget; all tied counts as no),
         by more than chance: rho > ``WARM_Z`` / sqrt(n - 1), a one-sided 5 %
         test of no relation for n results. With "rho > 0" alone an unrelated
         run passed about half the checks and kept steering (it needed 45.8
