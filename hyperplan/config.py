@@ -226,8 +226,10 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise of.error(sorted(bohb)[0], f"is a BOHB setting, but the optimizer is {optimizer}")
     warm_start = _warm_start(of, base, optimizer)
     warm_start_first = of.number("warm_start_first", default=WARM_FIRST, integer=True, low=0, high=100)
-    if of.has("warm_start_first") and not warm_start:
-        raise of.error("warm_start_first", "needs optimizer.warm_start (the earlier runs to take them from)")
+    # both only act on the earlier runs' results: without them a setting would be silently ignored
+    for field in ("warm_start_first", "warm_trust_early"):
+        if of.has(field) and not warm_start:
+            raise of.error(field, "needs optimizer.warm_start (the earlier runs to take them from)")
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 

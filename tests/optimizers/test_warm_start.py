@@ -112,6 +112,9 @@ def test_run_config_field(tmp_path):
     cfg.write_text(body + "optimizer: {warm_start_first: 1}\n")
     with pytest.raises(UserError, match=r"optimizer\.warm_start_first: needs optimizer\.warm_start"):
         load_config(cfg)
+    cfg.write_text(body + "optimizer: {warm_trust_early: false}\n")
+    with pytest.raises(UserError, match=r"c\.yaml: optimizer\.warm_trust_early: needs optimizer\.warm_start"):
+        load_config(cfg)
     cfg.write_text(body)
     assert "warm_start" not in load_config(cfg).fingerprint_dict()["optimizer"]   # old fingerprints unchanged
 
