@@ -227,9 +227,9 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     warm_start = _warm_start(of, base, optimizer)
     warm_start_first = of.number("warm_start_first", default=WARM_FIRST, integer=True, low=0, high=100)
     # both only act on the earlier runs' results: without them a setting would be silently ignored
-    for field in ("warm_start_first", "warm_trust_early"):
-        if of.has(field) and not warm_start:
-            raise of.error(field, "needs optimizer.warm_start (the earlier runs to take them from)")
+    for name in ("warm_start_first", "warm_trust_early"):
+        if of.has(name) and not warm_start:
+            raise of.error(name, "needs optimizer.warm_start (the earlier runs to take them from)")
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
 
