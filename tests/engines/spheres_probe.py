@@ -83,8 +83,8 @@ def octree(args):
 def _sphere_verdicts(arrays: dict, kin, obstacles, states: np.ndarray) -> np.ndarray:
     """Free (True) or not per state, as the engine decides without confirmation, every sphere tested:
     a link touches an obstacle (or another link) when its spheres do and, if it has fine spheres,
-    those do too (each side of a pair its fine spheres where it has them, else its spheres); or,
-    when there are fine spheres, when its inner spheres touch (a sure collision)."""
+    those do too (each side of a pair its fine spheres where it has them, else its spheres); or
+    when its spheres and its inner spheres touch (a sure collision)."""
     from scipy.spatial.distance import cdist
 
     anchors = kin.anchors(states)                       # (N, J + 1, 4, 4), the last the root
@@ -101,7 +101,6 @@ def _sphere_verdicts(arrays: dict, kin, obstacles, states: np.ndarray) -> np.nda
     def has_fine(g):
         return len(radii(g, "fine_radii")) > 0
 
-    inner = any(has_fine(g) for g in groups)
     hit = np.zeros(len(states), dtype=bool)
 
     def obstacle_hit(o, g, key, rkey):
@@ -136,20 +135,22 @@ def _sphere_verdicts(arrays: dict, kin, obstacles, states: np.ndarray) -> np.nda
     for o in obstacles:
         for g in groups:
             touch = obstacle_hit(o, g, "centres", "radii")
+            settled = obstacle_hit(o, g, "inner_centres", "inner_radii")
             if has_fine(g):
-                touch &= obstacle_hit(o, g, "fine_centres", "fine_radii")
-            if inner and g["anchor"] >= 0:
-                touch |= obstacle_hit(o, g, "inner_centres", "inner_radii")
-            hit |= touch
+                settled |= obstacle_hit(o, g, "fine_centres", "fine_radii")
+            else:
+                settled[:] = True
+            hit |= touch & settled
     for a, b in arrays["self_pairs"]:
         ga, gb = groups[a], groups[b]
         touch = pair_hit(ga, "centres", gb, "centres")
+        settled = pair_hit(ga, "inner_centres", gb, "inner_centres")
         if has_fine(ga) or has_fine(gb):
-            touch &= pair_hit(ga, "fine_centres" if has_fine(ga) else "centres",
-                              gb, "fine_centres" if has_fine(gb) else "centres", only=touch)
-        if inner:
-            touch |= pair_hit(ga, "inner_centres", gb, "inner_centres")
-        hit |= touch
+            settled |= pair_hit(ga, "fine_centres" if has_fine(ga) else "centres",
+                                gb, "fine_centres" if has_fine(gb) else "centres", only=touch & ~settled)
+        else:
+            settled[:] = True
+        hit |= touch & settled
     return ~hit
 
 

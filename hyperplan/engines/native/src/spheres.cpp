@@ -118,6 +118,8 @@ struct Scratch {
     std::vector<double> bounds, buf;
     std::vector<char> placed;
     std::vector<int> na, nb;
+    std::vector<int> pairs;    // (obstacle, link) pairs whose bounds meet, as obstacle * links + link
+    std::vector<int> pending;  // sphere hits waiting for their mesh confirmation, kPendingInts each
     fcl::CollisionResultd result;
 };
 
@@ -469,14 +471,19 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
     Confirm confirm{q0.data(), frames, false};
     for (std::size_t g = 0; g < ng; ++g) {
         if (groups_[g].anchor >= 0) continue;
+        const int gi = static_cast<int>(g);
         int s;
-        for (const auto& o : obstacles_)
-            if (linkHitsObstacle(static_cast<int>(g), o, pl, confirm, &s))
-                static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) +
-                                             ") touches " + o.name);
-        if (voxels_ && linkHitsVoxels(static_cast<int>(g), pl, confirm, &s))
-            static_collisions_.push_back(groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) +
-                                         ") touches the octomap");
+        for (std::size_t oi = 0; oi < obstacles_.size(); ++oi) {
+            const Obstacle& o = obstacles_[oi];
+            const Verdict v = obstacleVerdict(gi, o, pl, &s);
+            if (v == kCollision || (v == kConfirm && meshTouches(groups_[g], o.geom.get(), o.tf, confirm)))
+                static_collisions_.push_back(describe(kObstacleHit, gi, static_cast<int>(oi), s));
+        }
+        if (!voxels_) continue;
+        const Verdict v = voxelVerdict(gi, pl, &s);
+        if (v == kCollision ||
+            (v == kConfirm && meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(), confirm)))
+            static_collisions_.push_back(describe(kVoxelHit, gi, 0, s));
     }
 }
 
@@ -508,13 +515,14 @@ SphereChecker::Placement SphereChecker::placement() const {
         return at;
     };
     Placement p;
+    p.coarse.anchors = p.fine.anchors = scr.anchors.data();
     double* a = take(ns);
     double* b = take(nc);
-    p.coarse = Placed{a, a + ns, a + 2 * ns, b, b + nc, b + 2 * nc, flags, flags + ng};
+    p.coarse = Placed{a, a + ns, a + 2 * ns, b, b + nc, b + 2 * nc, flags, flags + ng, p.coarse.anchors};
     flags += ng + nc;
     a = take(fs);
     b = take(fc);
-    p.fine = Placed{a, a + fs, a + 2 * fs, b, b + fc, b + 2 * fc, flags, flags + ng};
+    p.fine = Placed{a, a + fs, a + 2 * fs, b, b + fc, b + 2 * fc, flags, flags + ng, p.coarse.anchors};
     flags += ng + fc;
     a = take(ni);
     p.ix = a;
@@ -524,15 +532,14 @@ SphereChecker::Placement SphereChecker::placement() const {
     return p;
 }
 
-const Affine& SphereChecker::anchor(int a) const {
-    const int nj = static_cast<int>(robot_->tree.parent.size());
-    return scratch().anchors[a < 0 ? nj : a];
+const Affine& SphereChecker::anchor(const Placed& p, int a) const {
+    return p.anchors[a < 0 ? robot_->tree.parent.size() : a];
 }
 
 void SphereChecker::placeClusters(const SphereSet& s, int g, Placed& p) const {
     if (p.group_placed[g]) return;
     p.group_placed[g] = 1;
-    const double* m = anchor(groups_[g].anchor).m;
+    const double* m = anchor(p, groups_[g].anchor).m;
     const int a = s.cfirst[g];
     transformPoints(m, s.clx.data() + a, s.cly.data() + a, s.clz.data() + a, p.cx + a, p.cy + a, p.cz + a,
                     s.ccount[g]);
@@ -542,7 +549,7 @@ void SphereChecker::placeSpheres(const SphereSet& s, int c, Placed& p) const {
     if (p.cluster_placed[c]) return;
     p.cluster_placed[c] = 1;
     const int a = s.cl_first[c];
-    transformPoints(anchor(s.cl_anchor[c]).m, s.lx.data() + a, s.ly.data() + a, s.lz.data() + a, p.x + a, p.y + a,
+    transformPoints(anchor(p, s.cl_anchor[c]).m, s.lx.data() + a, s.ly.data() + a, s.lz.data() + a, p.x + a, p.y + a,
                     p.z + a, s.cl_count[c]);
 }
 
@@ -551,7 +558,7 @@ void SphereChecker::placeInner(int g, Placement& p) const {
     p.inner_placed[g] = 1;
     const Group& G = groups_[g];
     const int a = G.ifirst;
-    transformPoints(anchor(G.anchor).m, ilx_.data() + a, ily_.data() + a, ilz_.data() + a, p.ix + a, p.iy + a,
+    transformPoints(anchor(p.coarse, G.anchor).m, ilx_.data() + a, ily_.data() + a, ilz_.data() + a, p.ix + a, p.iy + a,
                     p.iz + a, G.icount);
 }
 
@@ -648,24 +655,26 @@ bool SphereChecker::setsTouch(const SphereSet& sa, int ga, Placed& pa, const dou
     return false;
 }
 
-bool SphereChecker::linkHitsObstacle(int g, const Obstacle& o, Placement& p, Confirm& c, int* sphere) const {
-    if (!setHitsObstacle(coarse_, g, o, p.coarse, sphere)) return false;
+SphereChecker::Verdict SphereChecker::obstacleVerdict(int g, const Obstacle& o, Placement& p, int* sphere) const {
+    if (!setHitsObstacle(coarse_, g, o, p.coarse, sphere)) return kMiss;
+    if (has_inner_ && innerHitsObstacle(g, o, p)) return kCollision;
     int fine_sphere;
-    if (fine_.has(g) && !setHitsObstacle(fine_, g, o, p.fine, &fine_sphere)) return false;
-    return !confirm_ || meshTouches(groups_[g], o.geom.get(), o.tf, c);
+    if (fine_.has(g) && !setHitsObstacle(fine_, g, o, p.fine, &fine_sphere)) return kMiss;
+    return confirm_ ? kConfirm : kCollision;
 }
 
-bool SphereChecker::linkHitsVoxels(int g, Placement& p, Confirm& c, int* sphere) const {
-    if (!setHitsVoxels(coarse_, g, p.coarse, sphere)) return false;
+SphereChecker::Verdict SphereChecker::voxelVerdict(int g, Placement& p, int* sphere) const {
+    if (!setHitsVoxels(coarse_, g, p.coarse, sphere)) return kMiss;
     int fine_sphere;
-    if (fine_.has(g) && !setHitsVoxels(fine_, g, p.fine, &fine_sphere)) return false;
-    return !confirm_ || meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(), c);
+    if (fine_.has(g) && !setHitsVoxels(fine_, g, p.fine, &fine_sphere)) return kMiss;
+    return confirm_ ? kConfirm : kCollision;
 }
 
-bool SphereChecker::linksTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p,
-                               Confirm& c) const {
+SphereChecker::Verdict SphereChecker::selfVerdict(int a, int b, const double* bx, const double* by, const double* bz,
+                                                  Placement& p) const {
     const double ca[3] = {bx[a], by[a], bz[a]}, cb[3] = {bx[b], by[b], bz[b]};
-    if (!setsTouch(coarse_, a, p.coarse, ca, coarse_, b, p.coarse, cb)) return false;
+    if (!setsTouch(coarse_, a, p.coarse, ca, coarse_, b, p.coarse, cb)) return kMiss;
+    if (has_inner_ && innersTouch(a, b, p)) return kCollision;
     if (fine_.has(a) || fine_.has(b)) {
         // each side's fine spheres where it has them, else its spheres (both cover the meshes)
         double fa[3], fb[3];
@@ -674,14 +683,14 @@ bool SphereChecker::linksTouch(int a, int b, const double* bx, const double* by,
                 std::copy(coarse_centre, coarse_centre + 3, centre);
                 return {&coarse_, &p.coarse};
             }
-            anchor(groups_[g].anchor).apply(&fine_.bc[3 * g], centre);
+            anchor(p.fine, groups_[g].anchor).apply(&fine_.bc[3 * g], centre);
             return {&fine_, &p.fine};
         };
         const auto sa = side(a, ca, fa);
         const auto sb = side(b, cb, fb);
-        if (!setsTouch(*sa.first, a, *sa.second, fa, *sb.first, b, *sb.second, fb)) return false;
+        if (!setsTouch(*sa.first, a, *sa.second, fa, *sb.first, b, *sb.second, fb)) return kMiss;
     }
-    return !confirm_ || meshesTouch(groups_[a], groups_[b], c);
+    return confirm_ ? kConfirm : kCollision;
 }
 
 bool SphereChecker::innerHitsObstacle(int g, const Obstacle& o, Placement& p) const {
@@ -752,11 +761,11 @@ bool SphereChecker::meshTouches(const Group& a, const fcl::CollisionGeometryd* g
 
 template <bool Describe>
 bool SphereChecker::collides(const double* q, std::string* what) const {
-    const std::size_t ng = groups_.size();
+    const std::size_t ng = groups_.size(), no = obstacles_.size();
     Scratch& scr = scratch();
     // link bounds first: they are placed before the placement takes the buffer
     std::vector<double>& lb = scr.bounds;
-    lb.resize(3 * ng + (3 + obstacles_.size()) * moving_.size());
+    lb.resize(3 * ng + (3 + no) * moving_.size());
     double* bx = lb.data();
     double* by = bx + ng;
     double* bz = by + ng;
@@ -776,74 +785,80 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     }
     // gaps[o * nm + k]: link k's bound against obstacle o's world box (<= 0: they meet)
     double* gaps = mz + nm;
-    for (std::size_t oi = 0; oi < obstacles_.size(); ++oi)
+    for (std::size_t oi = 0; oi < no; ++oi)
         boundGaps(obstacles_[oi].lo, obstacles_[oi].hi, mx, my, mz, moving_r_.data(), nm, gaps + oi * nm);
-    // With confirmation or fine spheres, the inner spheres first: one touching an obstacle or
-    // another link's inner sphere is a sure collision (the solids overlap), so a state that
-    // penetrates anywhere asks neither. FCL tests surfaces, so it calls an obstacle wholly inside a
-    // link free; the inner spheres call that a collision (it is one): the only case where the
-    // verdicts differ from the meshes'.
-    if ((confirm_ || has_fine_) && has_inner_) {
-        for (std::size_t oi = 0; oi < obstacles_.size(); ++oi)
-            for (int k = 0; k < nm; ++k)
-                if (gaps[oi * nm + k] <= 0.0 && innerHitsObstacle(moving_[k], obstacles_[oi], pl)) {
-                    if (Describe) *what = groups_[moving_[k]].link + " touches " + obstacles_[oi].name;
-                    return true;
-                }
-        // (not against an octree: its cells are small enough to lie wholly inside a link, where
-        // FCL's surface test calls them free; the verdicts are to stay exactly the meshes')
-        for (const auto& p : self_pairs_) {
-            if (boundsMeet(p.first, p.second, bx, by, bz) && innersTouch(p.first, p.second, pl)) {
-                if (Describe) *what = groups_[p.first].link + " touches " + groups_[p.second].link;
-                return true;
-            }
-        }
+    // the pairs that meet, in one branch-free pass (most do not, and a branch per pair mispredicts)
+    std::vector<int>& pairs = scr.pairs;
+    pairs.resize(no * nm);
+    int np = 0;
+    for (int i = 0; i < static_cast<int>(no) * nm; ++i) {
+        pairs[np] = i;
+        np += gaps[i] <= 0.0;
     }
-    for (std::size_t oi = 0; oi < obstacles_.size(); ++oi) {
+
+    // Each pair through its verdict (obstacleVerdict). A hit waiting for the meshes waits until
+    // every pair has had its verdict, since a later pair's inner spheres may settle the state
+    // without any mesh test. A free state, the common case in planning, asks neither inner
+    // spheres nor meshes.
+    std::vector<int>& pending = scr.pending;
+    pending.clear();
+    auto hit = [&](int kind, int a, int b, int sphere) {
+        if (Describe) *what = describe(kind, a, b, sphere);
+        return true;
+    };
+    for (int j = 0; j < np; ++j) {
+        const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
         const Obstacle& o = obstacles_[oi];
-        const double* gap = gaps + oi * nm;
-        for (int k = 0; k < nm; ++k) {
-            if (gap[k] > 0.0) continue;
-            const int g = moving_[k];
-            const double radius = coarse_.br[g];
-            if (o.kind != kMesh) {
-                if (!touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &radius, 1)) continue;
-            } else {
-                const double p[3] = {bx[g], by[g], bz[g]};
-                double local[3];
-                o.inv.apply(p, local);
-                const double rr = radius + kSlack;
-                if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
-            }
-            int s;
-            if (linkHitsObstacle(g, o, pl, confirm, &s)) {
-                if (Describe) *what = groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) + ") touches " + o.name;
-                return true;
-            }
+        const double radius = coarse_.br[g];
+        if (o.kind != kMesh) {
+            if (!touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &radius, 1)) continue;
+        } else {
+            const double p[3] = {bx[g], by[g], bz[g]};
+            double local[3];
+            o.inv.apply(p, local);
+            const double rr = radius + kSlack;
+            if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
         }
+        int s;
+        const Verdict v = obstacleVerdict(g, o, pl, &s);
+        if (v == kCollision) return hit(kObstacleHit, g, oi, s);
+        if (v == kConfirm) pending.insert(pending.end(), {kObstacleHit, g, oi, s});
     }
     if (voxels_) {
+        // (no inner spheres against an octree: its cells are small enough to lie wholly inside a
+        // link, where FCL's surface test calls them free; the verdicts are to stay the meshes')
         for (int g : moving_) {
             const double bc[3] = {bx[g], by[g], bz[g]};
             if (!voxels_->touches(bc, coarse_.br[g])) continue;
             int s;
-            if (!linkHitsVoxels(g, pl, confirm, &s)) continue;
-            if (Describe) *what = groups_[g].link + " (sphere " + std::to_string(coarse_.orig[s]) + ") touches the octomap";
-            return true;
+            const Verdict v = voxelVerdict(g, pl, &s);
+            if (v == kCollision) return hit(kVoxelHit, g, 0, s);
+            if (v == kConfirm) pending.insert(pending.end(), {kVoxelHit, g, 0, s});
         }
     }
-    // Self-collision: links of one robot sit closer to each other (adjacent
-    // links, a tucked arm) than the spheres' outward slack, so a sphere hit
-    // between two links is confirmed on their meshes (their inner spheres,
-    // tested above, did not touch). A miss needs no confirmation: the
-    // spheres cover the meshes.
+    // Self-collision: links of one robot sit closer to each other (adjacent links, a tucked arm)
+    // than the spheres' outward slack, so a hit between two links is confirmed the same way.
     for (const auto& p : self_pairs_) {
-        if (!boundsMeet(p.first, p.second, bx, by, bz) || !linksTouch(p.first, p.second, bx, by, bz, pl, confirm))
-            continue;
-        if (Describe) *what = groups_[p.first].link + " touches " + groups_[p.second].link;
-        return true;
+        if (!boundsMeet(p.first, p.second, bx, by, bz)) continue;
+        const Verdict v = selfVerdict(p.first, p.second, bx, by, bz, pl);
+        if (v == kCollision) return hit(kSelfHit, p.first, p.second, 0);
+        if (v == kConfirm) pending.insert(pending.end(), {kSelfHit, p.first, p.second, 0});
+    }
+    for (std::size_t j = 0; j < pending.size(); j += kPendingInts) {
+        const int kind = pending[j], a = pending[j + 1], b = pending[j + 2];
+        const bool meshes =
+            kind == kObstacleHit ? meshTouches(groups_[a], obstacles_[b].geom.get(), obstacles_[b].tf, confirm)
+            : kind == kVoxelHit  ? meshTouches(groups_[a], octree_geom_.get(), fcl::Transform3d::Identity(), confirm)
+                                 : meshesTouch(groups_[a], groups_[b], confirm);
+        if (meshes) return hit(kind, a, b, pending[j + 3]);
     }
     return false;
+}
+
+std::string SphereChecker::describe(int kind, int a, int b, int sphere) const {
+    if (kind == kSelfHit) return groups_[a].link + " touches " + groups_[b].link;
+    return groups_[a].link + " (sphere " + std::to_string(coarse_.orig[sphere]) + ") touches " +
+           (kind == kObstacleHit ? obstacles_[b].name : std::string("the octomap"));
 }
 
 bool SphereChecker::isValid(const double* q) const {

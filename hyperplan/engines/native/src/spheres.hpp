@@ -126,6 +126,7 @@ private:
         double *cx, *cy, *cz;  // cluster bounds
         char* group_placed;    // the link's cluster bounds are placed
         char* cluster_placed;  // the cluster's spheres are placed
+        const Affine* anchors; // the joint frames of the state (the last: the root)
     };
     struct Placement {
         Placed coarse, fine;
@@ -148,8 +149,8 @@ private:
     void placeClusters(const SphereSet& s, int g, Placed& p) const;
     void placeSpheres(const SphereSet& s, int c, Placed& p) const;
     void placeInner(int g, Placement& p) const;
-    // the world frame of an anchor (-1: the root) from the last place()
-    const Affine& anchor(int a) const;
+    // the world frame of an anchor (-1: the root) at the placement's state
+    const Affine& anchor(const Placed& p, int a) const;
     // the meshes' frames at the state being confirmed, placed on first use
     const std::vector<Affine>& meshFrames(Confirm& c) const;
     template <bool Describe>
@@ -166,11 +167,22 @@ private:
     // centres in those sets, in the world)
     bool setsTouch(const SphereSet& sa, int a, Placed& pa, const double* ca, const SphereSet& sb, int b,
                    Placed& pb, const double* cb) const;
-    // the decisions: the spheres, then the fine spheres where they hit, then (with confirmation) the meshes
-    bool linkHitsObstacle(int g, const Obstacle& o, Placement& p, Confirm& c, int* sphere) const;
-    bool linkHitsVoxels(int g, Placement& p, Confirm& c, int* sphere) const;
-    bool linksTouch(int a, int b, const double* bx, const double* by, const double* bz, Placement& p,
-                    Confirm& c) const;
+    // Does link g touch obstacle o / the octree / link b? Its spheres first: a miss is a miss (they
+    // cover the meshes). On a hit, its inner spheres (not against an octree: its cells can lie
+    // wholly inside a link): touching too, the solids overlap, a collision. Then its fine spheres
+    // where it has them (for a pair, each side's where it has them, else its spheres): a miss is
+    // a miss. What is left is a collision, or with confirmation a hit for the meshes to confirm.
+    // FCL tests surfaces, so it calls an obstacle wholly inside a link free, where the inner
+    // spheres call it a collision (it is one): the one case where the verdicts differ from the
+    // meshes'.
+    enum Verdict { kMiss, kCollision, kConfirm };
+    Verdict obstacleVerdict(int g, const Obstacle& o, Placement& p, int* sphere) const;
+    Verdict voxelVerdict(int g, Placement& p, int* sphere) const;
+    Verdict selfVerdict(int a, int b, const double* bx, const double* by, const double* bz, Placement& p) const;
+    // what touches what: link a and obstacle b / the octree / link b (sphere: the coarse sphere that hit)
+    enum HitKind { kObstacleHit = 0, kVoxelHit = 1, kSelfHit = 2 };
+    static constexpr int kPendingInts = 4;  // kind, a, b, sphere
+    std::string describe(int kind, int a, int b, int sphere) const;
     // do link g's inner spheres touch obstacle o / link h's inner spheres? (a sure collision)
     bool innerHitsObstacle(int g, const Obstacle& o, Placement& p) const;
     bool innersTouch(int g, int h, Placement& p) const;
