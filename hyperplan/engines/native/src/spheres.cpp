@@ -657,7 +657,6 @@ bool SphereChecker::setsTouch(const SphereSet& sa, int ga, Placed& pa, const dou
 
 SphereChecker::Verdict SphereChecker::obstacleVerdict(int g, const Obstacle& o, Placement& p, int* sphere) const {
     if (!setHitsObstacle(coarse_, g, o, p.coarse, sphere)) return kMiss;
-    if (has_inner_ && innerHitsObstacle(g, o, p)) return kCollision;
     int fine_sphere;
     if (fine_.has(g) && !setHitsObstacle(fine_, g, o, p.fine, &fine_sphere)) return kMiss;
     return confirm_ ? kConfirm : kCollision;
@@ -806,6 +805,13 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         if (Describe) *what = describe(kind, a, b, sphere);
         return true;
     };
+    // The inner spheres against the obstacles first, where the bounds meet: a few balls per link,
+    // and a touch settles a colliding state before any of its spheres are placed.
+    if (has_inner_)
+        for (int j = 0; j < np; ++j) {
+            const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
+            if (innerHitsObstacle(g, obstacles_[oi], pl)) return hit(kObstacleHit, g, oi, -1);
+        }
     for (int j = 0; j < np; ++j) {
         const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
         const Obstacle& o = obstacles_[oi];
@@ -857,8 +863,8 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
 
 std::string SphereChecker::describe(int kind, int a, int b, int sphere) const {
     if (kind == kSelfHit) return groups_[a].link + " touches " + groups_[b].link;
-    return groups_[a].link + " (sphere " + std::to_string(coarse_.orig[sphere]) + ") touches " +
-           (kind == kObstacleHit ? obstacles_[b].name : std::string("the octomap"));
+    const std::string which = sphere < 0 ? "" : " (sphere " + std::to_string(coarse_.orig[sphere]) + ")";
+    return groups_[a].link + which + " touches " + (kind == kObstacleHit ? obstacles_[b].name : std::string("the octomap"));
 }
 
 bool SphereChecker::isValid(const double* q) const {
