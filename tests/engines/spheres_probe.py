@@ -84,7 +84,8 @@ def _sphere_verdicts(arrays: dict, kin, obstacles, states: np.ndarray) -> np.nda
     """Free (True) or not per state, as the engine decides without confirmation, every sphere tested:
     a link touches an obstacle (or another link) when its spheres do and, if it has fine spheres,
     those do too (each side of a pair its fine spheres where it has them, else its spheres); or
-    when its spheres and its inner spheres touch (a sure collision)."""
+    a moving link touches an obstacle when its inner spheres do, and another link when its spheres
+    and its inner spheres do (sure collisions)."""
     from scipy.spatial.distance import cdist
 
     anchors = kin.anchors(states)                       # (N, J + 1, 4, 4), the last the root
@@ -135,12 +136,11 @@ def _sphere_verdicts(arrays: dict, kin, obstacles, states: np.ndarray) -> np.nda
     for o in obstacles:
         for g in groups:
             touch = obstacle_hit(o, g, "centres", "radii")
-            settled = obstacle_hit(o, g, "inner_centres", "inner_radii")
             if has_fine(g):
-                settled |= obstacle_hit(o, g, "fine_centres", "fine_radii")
-            else:
-                settled[:] = True
-            hit |= touch & settled
+                touch &= obstacle_hit(o, g, "fine_centres", "fine_radii")
+            if g["anchor"] >= 0:  # (a link on the root's body is decided once, by its spheres)
+                touch |= obstacle_hit(o, g, "inner_centres", "inner_radii")
+            hit |= touch
     for a, b in arrays["self_pairs"]:
         ga, gb = groups[a], groups[b]
         touch = pair_hit(ga, "centres", gb, "centres")

@@ -795,10 +795,13 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         np += gaps[i] <= 0.0;
     }
 
-    // Each pair through its verdict (obstacleVerdict). A hit waiting for the meshes waits until
-    // every pair has had its verdict, since a later pair's inner spheres may settle the state
-    // without any mesh test. A free state, the common case in planning, asks neither inner
-    // spheres nor meshes.
+    // Each pair through its verdict (obstacleVerdict and the others). A hit waiting for the meshes
+    // waits until every pair has had its verdict, since a later pair's inner spheres may settle
+    // the state without any mesh test. A free state, the common case in planning, asks no mesh
+    // and no self pair's inner spheres (before, each check tested the inner spheres of every self
+    // pair whose bounds met: benchmarks/native_ab.py plan measured the change at 1.07x summed
+    // solve time on MotionBenchMaker's Fetch problems, and 0.89x on collision.py's states, half
+    // of which collide).
     std::vector<int>& pending = scr.pending;
     pending.clear();
     auto hit = [&](int kind, int a, int b, int sphere) {
@@ -806,7 +809,8 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         return true;
     };
     // The inner spheres against the obstacles first, where the bounds meet: a few balls per link,
-    // and a touch settles a colliding state before any of its spheres are placed.
+    // and a touch settles a colliding state before any of its spheres are placed. (Also without
+    // confirmation: a sure collision.)
     if (has_inner_)
         for (int j = 0; j < np; ++j) {
             const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];

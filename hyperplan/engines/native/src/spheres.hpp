@@ -168,13 +168,13 @@ private:
     bool setsTouch(const SphereSet& sa, int a, Placed& pa, const double* ca, const SphereSet& sb, int b,
                    Placed& pb, const double* cb) const;
     // Does link g touch obstacle o / the octree / link b? Its spheres first: a miss is a miss (they
-    // cover the meshes). On a hit, its inner spheres (not against an octree: its cells can lie
-    // wholly inside a link): touching too, the solids overlap, a collision. Then its fine spheres
-    // where it has them (for a pair, each side's where it has them, else its spheres): a miss is
-    // a miss. What is left is a collision, or with confirmation a hit for the meshes to confirm.
-    // FCL tests surfaces, so it calls an obstacle wholly inside a link free, where the inner
-    // spheres call it a collision (it is one): the one case where the verdicts differ from the
-    // meshes'.
+    // cover the meshes). For a pair of links, on a hit their inner spheres: touching too, the solids
+    // overlap, a collision (against obstacles collides() asks the inner spheres before anything
+    // else). Then the fine spheres where the link has them (for a pair, each side's where it has
+    // them, else its spheres): a miss is a miss. What is left is a collision, or with confirmation
+    // a hit for the meshes to confirm. FCL tests surfaces, so it calls an obstacle wholly inside a
+    // link free, where the inner spheres call it a collision (it is one): the one case where the
+    // verdicts differ from the meshes'.
     enum Verdict { kMiss, kCollision, kConfirm };
     Verdict obstacleVerdict(int g, const Obstacle& o, Placement& p, int* sphere) const;
     Verdict voxelVerdict(int g, Placement& p, int* sphere) const;

@@ -30,6 +30,20 @@ Affine Affine::from4x4(const double* r) {
     return a;
 }
 
+Affine Affine::operator*(const Affine& o) const {
+    Affine r;
+    const double* a = m;
+    const double* b = o.m;
+    for (int i = 0; i < 3; ++i) {
+        const double a0 = a[4 * i], a1 = a[4 * i + 1], a2 = a[4 * i + 2];
+        r.m[4 * i + 0] = a0 * b[0] + a1 * b[4] + a2 * b[8];
+        r.m[4 * i + 1] = a0 * b[1] + a1 * b[5] + a2 * b[9];
+        r.m[4 * i + 2] = a0 * b[2] + a1 * b[6] + a2 * b[10];
+        r.m[4 * i + 3] = a0 * b[3] + a1 * b[7] + a2 * b[11] + a[4 * i + 3];
+    }
+    return r;
+}
+
 void Affine::apply(const double* p, double* out) const {
     for (int i = 0; i < 3; ++i)
         out[i] = m[4 * i] * p[0] + m[4 * i + 1] * p[1] + m[4 * i + 2] * p[2] + m[4 * i + 3];
