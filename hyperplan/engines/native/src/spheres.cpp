@@ -799,8 +799,8 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     // waits until every pair has had its verdict, since a later pair's inner spheres may settle
     // the state without any mesh test. A free state, the common case in planning, asks no mesh
     // and no self pair's inner spheres (before, each check tested the inner spheres of every self
-    // pair whose bounds met: benchmarks/native_ab.py plan measured the change at 1.07x summed
-    // solve time on MotionBenchMaker's Fetch problems, and 0.89x on collision.py's states, half
+    // pair whose bounds met: benchmarks/native_ab.py plan measured the change at 1.08x summed
+    // solve time on MotionBenchMaker's Fetch problems, and 0.88x on collision.py's states, half
     // of which collide).
     std::vector<int>& pending = scr.pending;
     pending.clear();
