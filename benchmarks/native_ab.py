@@ -87,7 +87,9 @@ def build(rev: str, name: str) -> Path:
         f.write(archive.stdout)
         f.seek(0)
         with tarfile.open(fileobj=f) as tar:
-            tar.extractall(src, filter="data")
+            # our own repository's files; the "data" filter (Python >= 3.11.4) where there is one
+            kwargs = {"filter": "data"} if hasattr(tarfile, "data_filter") else {}
+            tar.extractall(src, **kwargs)
     module = src / NATIVE / "src" / "module.cpp"
     module.write_text(module_local(module.read_text(), name))
     out = CACHE / f"build-{name}"
