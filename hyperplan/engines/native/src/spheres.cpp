@@ -111,6 +111,11 @@ HP_SIMD void boundGaps(const double* lo, const double* hi, const double* __restr
     }
 }
 
+// A hit of the spheres waiting for its mesh test: what touches what (SphereChecker::describe's arguments).
+struct PendingHit {
+    int kind, a, b, sphere;
+};
+
 // Per-thread scratch space, looked up once per check (thread_local access in a
 // shared library is a function call).
 struct Scratch {
@@ -119,7 +124,7 @@ struct Scratch {
     std::vector<char> placed;
     std::vector<int> na, nb;
     std::vector<int> pairs;    // (obstacle, link) pairs whose bounds meet, as obstacle * links + link
-    std::vector<int> pending;  // sphere hits waiting for their mesh confirmation, kPendingInts each
+    std::vector<PendingHit> pending;  // sphere hits waiting for their mesh confirmation
     fcl::CollisionResultd result;
 };
 
@@ -476,13 +481,12 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
         for (std::size_t oi = 0; oi < obstacles_.size(); ++oi) {
             const Obstacle& o = obstacles_[oi];
             const Verdict v = obstacleVerdict(gi, o, pl, &s);
-            if (v == kCollision || (v == kConfirm && meshTouches(groups_[g], o.geom.get(), o.tf, confirm)))
+            if (v == kCollision || (v == kConfirm && meshesConfirm(kObstacleHit, gi, static_cast<int>(oi), confirm)))
                 static_collisions_.push_back(describe(kObstacleHit, gi, static_cast<int>(oi), s));
         }
         if (!voxels_) continue;
         const Verdict v = voxelVerdict(gi, pl, &s);
-        if (v == kCollision ||
-            (v == kConfirm && meshTouches(groups_[g], octree_geom_.get(), fcl::Transform3d::Identity(), confirm)))
+        if (v == kCollision || (v == kConfirm && meshesConfirm(kVoxelHit, gi, 0, confirm)))
             static_collisions_.push_back(describe(kVoxelHit, gi, 0, s));
     }
 }
@@ -515,14 +519,14 @@ SphereChecker::Placement SphereChecker::placement() const {
         return at;
     };
     Placement p;
-    p.coarse.anchors = p.fine.anchors = scr.anchors.data();
+    const Affine* anchors = scr.anchors.data();
     double* a = take(ns);
     double* b = take(nc);
-    p.coarse = Placed{a, a + ns, a + 2 * ns, b, b + nc, b + 2 * nc, flags, flags + ng, p.coarse.anchors};
+    p.coarse = Placed{a, a + ns, a + 2 * ns, b, b + nc, b + 2 * nc, flags, flags + ng, anchors};
     flags += ng + nc;
     a = take(fs);
     b = take(fc);
-    p.fine = Placed{a, a + fs, a + 2 * fs, b, b + fc, b + 2 * fc, flags, flags + ng, p.coarse.anchors};
+    p.fine = Placed{a, a + fs, a + 2 * fs, b, b + fc, b + 2 * fc, flags, flags + ng, anchors};
     flags += ng + fc;
     a = take(ni);
     p.ix = a;
@@ -802,7 +806,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     // pair whose bounds met: benchmarks/native_ab.py plan measured the change at 1.08x summed
     // solve time on MotionBenchMaker's Fetch problems, and 0.88x on collision.py's states, half
     // of which collide).
-    std::vector<int>& pending = scr.pending;
+    std::vector<PendingHit>& pending = scr.pending;
     pending.clear();
     auto hit = [&](int kind, int a, int b, int sphere) {
         if (Describe) *what = describe(kind, a, b, sphere);
@@ -832,7 +836,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         int s;
         const Verdict v = obstacleVerdict(g, o, pl, &s);
         if (v == kCollision) return hit(kObstacleHit, g, oi, s);
-        if (v == kConfirm) pending.insert(pending.end(), {kObstacleHit, g, oi, s});
+        if (v == kConfirm) pending.push_back({kObstacleHit, g, oi, s});
     }
     if (voxels_) {
         // (no inner spheres against an octree: its cells are small enough to lie wholly inside a
@@ -843,7 +847,7 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
             int s;
             const Verdict v = voxelVerdict(g, pl, &s);
             if (v == kCollision) return hit(kVoxelHit, g, 0, s);
-            if (v == kConfirm) pending.insert(pending.end(), {kVoxelHit, g, 0, s});
+            if (v == kConfirm) pending.push_back({kVoxelHit, g, 0, s});
         }
     }
     // Self-collision: links of one robot sit closer to each other (adjacent links, a tucked arm)
@@ -852,17 +856,17 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         if (!boundsMeet(p.first, p.second, bx, by, bz)) continue;
         const Verdict v = selfVerdict(p.first, p.second, bx, by, bz, pl);
         if (v == kCollision) return hit(kSelfHit, p.first, p.second, 0);
-        if (v == kConfirm) pending.insert(pending.end(), {kSelfHit, p.first, p.second, 0});
+        if (v == kConfirm) pending.push_back({kSelfHit, p.first, p.second, 0});
     }
-    for (std::size_t j = 0; j < pending.size(); j += kPendingInts) {
-        const int kind = pending[j], a = pending[j + 1], b = pending[j + 2];
-        const bool meshes =
-            kind == kObstacleHit ? meshTouches(groups_[a], obstacles_[b].geom.get(), obstacles_[b].tf, confirm)
-            : kind == kVoxelHit  ? meshTouches(groups_[a], octree_geom_.get(), fcl::Transform3d::Identity(), confirm)
-                                 : meshesTouch(groups_[a], groups_[b], confirm);
-        if (meshes) return hit(kind, a, b, pending[j + 3]);
-    }
+    for (const PendingHit& h : pending)
+        if (meshesConfirm(h.kind, h.a, h.b, confirm)) return hit(h.kind, h.a, h.b, h.sphere);
     return false;
+}
+
+bool SphereChecker::meshesConfirm(int kind, int a, int b, Confirm& c) const {
+    if (kind == kObstacleHit) return meshTouches(groups_[a], obstacles_[b].geom.get(), obstacles_[b].tf, c);
+    if (kind == kVoxelHit) return meshTouches(groups_[a], octree_geom_.get(), fcl::Transform3d::Identity(), c);
+    return meshesTouch(groups_[a], groups_[b], c);
 }
 
 std::string SphereChecker::describe(int kind, int a, int b, int sphere) const {

@@ -181,8 +181,9 @@ private:
     Verdict selfVerdict(int a, int b, const double* bx, const double* by, const double* bz, Placement& p) const;
     // what touches what: link a and obstacle b / the octree / link b (sphere: the coarse sphere that hit)
     enum HitKind { kObstacleHit = 0, kVoxelHit = 1, kSelfHit = 2 };
-    static constexpr int kPendingInts = 4;  // kind, a, b, sphere
     std::string describe(int kind, int a, int b, int sphere) const;
+    // do the meshes confirm that hit? (the same arguments)
+    bool meshesConfirm(int kind, int a, int b, Confirm& c) const;
     // do link g's inner spheres touch obstacle o / link h's inner spheres? (a sure collision)
     bool innerHitsObstacle(int g, const Obstacle& o, Placement& p) const;
     bool innersTouch(int g, int h, Placement& p) const;
