@@ -11,30 +11,12 @@
 #include <fcl/narrowphase/collision.h>
 #include <octomap/OcTree.h>
 
-// The inner loops below are branch-free over structure-of-arrays data, so the
-// compiler vectorizes them; on x86-64 GCC also emits an AVX2 version of each
-// and picks one at load time (the default clone is the scalar/SSE2 fallback).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define HP_SIMD __attribute__((target_clones("avx2", "default")))
-#else
-#define HP_SIMD
-#endif
+#include "sphere_kernels.hpp"
 
 namespace hp {
 namespace {
 
-// Spheres get this much slack, so rounding can never call touching shapes apart.
-constexpr double kSlack = 1e-9;
-
-enum Kind { kBox = 0, kCylinder = 1, kSphere = 2, kMesh = 3 };
-
-// Squared distance from p (obstacle frame) to a box of half extents h centred at c.
-inline double boxDist2(double px, double py, double pz, const double* c, const double* h) {
-    const double dx = std::max(std::fabs(px - c[0]) - h[0], 0.0);
-    const double dy = std::max(std::fabs(py - c[1]) - h[1], 0.0);
-    const double dz = std::max(std::fabs(pz - c[2]) - h[2], 0.0);
-    return dx * dx + dy * dy + dz * dz;
-}
+using namespace spheres_detail;
 
 // Does any of n spheres touch the primitive? Centres in the world; inv maps
 // world -> primitive frame. Returns 1 if so (branch-free, vectorized).
@@ -489,6 +471,7 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
         if (v == kCollision || (v == kConfirm && meshesConfirm(kVoxelHit, gi, 0, confirm)))
             static_collisions_.push_back(describe(kVoxelHit, gi, 0, s));
     }
+    prepareReach();
 }
 
 void SphereChecker::place(const double* q, double* bx, double* by, double* bz) const {
@@ -885,15 +868,6 @@ std::optional<std::string> SphereChecker::contact(const double* q) const {
     std::string what;
     if (collides<true>(q, &what)) return what;
     return std::nullopt;
-}
-
-int SphereChecker::firstInvalid(const double* qs, int k, int* checked) const {
-    const int dof = robot_->dof();
-    for (int i = 0; i < k; ++i) {
-        ++*checked;
-        if (!isValid(qs + static_cast<std::size_t>(i) * dof)) return i;
-    }
-    return k;
 }
 
 }  // namespace hp
