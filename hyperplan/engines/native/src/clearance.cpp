@@ -29,52 +29,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // the rounding of a few dozen products of numbers near 1.
 constexpr double kMargin = 1e-6;
 
-// The least (distance from a sphere's centre to the primitive) minus its radius over n spheres:
-// a lower bound on their clearance, negative where one overlaps it. Centres in the world; inv
-// maps the world to the primitive's frame; a mesh stands for its bounding box (centre c, half h).
-HP_SIMD double minClearance(int kind, const double* size, const double* c, const double* h, const double* inv,
-                            const double* x, const double* y, const double* z, const double* r, int n) {
-    double best = kInf;
-    const double m0 = inv[0], m1 = inv[1], m2 = inv[2], m3 = inv[3];
-    const double m4 = inv[4], m5 = inv[5], m6 = inv[6], m7 = inv[7];
-    const double m8 = inv[8], m9 = inv[9], m10 = inv[10], m11 = inv[11];
-    if (kind == kSphere) {
-        const double cx = -(m0 * m3 + m4 * m7 + m8 * m11);
-        const double cy = -(m1 * m3 + m5 * m7 + m9 * m11);
-        const double cz = -(m2 * m3 + m6 * m7 + m10 * m11);
-        for (int i = 0; i < n; ++i) {
-            const double dx = x[i] - cx, dy = y[i] - cy, dz = z[i] - cz;
-            best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz) - r[i] - size[0]);
-        }
-        return best;
-    }
-    double c0 = 0, c1 = 0, c2 = 0, h0, h1, h2;
-    if (kind == kBox) {
-        h0 = 0.5 * size[0], h1 = 0.5 * size[1], h2 = 0.5 * size[2];
-    } else if (kind == kMesh) {
-        c0 = c[0], c1 = c[1], c2 = c[2], h0 = h[0], h1 = h[1], h2 = h[2];
-    } else {  // cylinder: radius size[0], length size[1]
-        const double rad = size[0], hl = 0.5 * size[1];
-        for (int i = 0; i < n; ++i) {
-            const double px = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-            const double py = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-            const double pz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
-            const double dr = std::max(std::sqrt(px * px + py * py) - rad, 0.0);
-            const double dz = std::max(std::fabs(pz) - hl, 0.0);
-            best = std::min(best, std::sqrt(dr * dr + dz * dz) - r[i]);
-        }
-        return best;
-    }
+// Does any of n spheres, grown by pad, touch the obstacle? As touches(), and a mesh stands for
+// its bounding box (centre c, half extents h, in its frame).
+HP_SIMD int anyWithin(int kind, const double* size, const double* c, const double* h, const double* inv,
+                      const double* x, const double* y, const double* z, const double* r, int n, double pad) {
+    if (kind != kMesh) return touches(kind, size, inv, x, y, z, r, n, pad);
+    int hit = 0;
     for (int i = 0; i < n; ++i) {
-        const double px = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3 - c0;
-        const double py = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7 - c1;
-        const double pz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11 - c2;
-        const double dx = std::max(std::fabs(px) - h0, 0.0);
-        const double dy = std::max(std::fabs(py) - h1, 0.0);
-        const double dz = std::max(std::fabs(pz) - h2, 0.0);
-        best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz) - r[i]);
+        const double p[3] = {inv[0] * x[i] + inv[1] * y[i] + inv[2] * z[i] + inv[3],
+                             inv[4] * x[i] + inv[5] * y[i] + inv[6] * z[i] + inv[7],
+                             inv[8] * x[i] + inv[9] * y[i] + inv[10] * z[i] + inv[11]};
+        const double rr = r[i] + pad;
+        hit |= boxDist2(p[0], p[1], p[2], c, h) <= rr * rr;
     }
-    return best;
+    return hit;
 }
 
 // far[k] = 1 where bounding sphere k (centre x, y, z; radius r) is more than tau[k] from the
@@ -92,16 +60,23 @@ HP_SIMD void boundsFar(const double* lo, const double* hi, const double* __restr
     }
 }
 
-// the least distance between two sets of spheres minus their radii
-double minPairClearance(const double* ax, const double* ay, const double* az, const double* ar, int na,
-                        const double* bx, const double* by, const double* bz, const double* br, int nb) {
-    double best = kInf;
+// do any of na and nb spheres, grown by pad between them, touch?
+HP_SIMD int anyPairWithin(const double* ax, const double* ay, const double* az, const double* ar, int na,
+                          const double* bx, const double* by, const double* bz, const double* br, int nb, double pad) {
+    int hit = 0;
     for (int i = 0; i < na; ++i)
         for (int j = 0; j < nb; ++j) {
             const double dx = ax[i] - bx[j], dy = ay[i] - by[j], dz = az[i] - bz[j];
-            best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz) - ar[i] - br[j]);
+            const double rr = ar[i] + br[j] + pad;
+            hit |= dx * dx + dy * dy + dz * dz <= rr * rr;
         }
-    return best;
+    return hit;
+}
+
+// do two spheres, grown by pad between them, touch?
+inline bool within(double ax, double ay, double az, double ar, double bx, double by, double bz, double br, double pad) {
+    const double dx = ax - bx, dy = ay - by, dz = az - bz, rr = ar + br + pad;
+    return dx * dx + dy * dy + dz * dz <= rr * rr;
 }
 
 double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
@@ -213,72 +188,53 @@ void SphereChecker::reach(const double* a, const double* b, Reach& out) const {
                       prefix[self_pairs_[p].second][pair_depth_[p].second];
 }
 
-double SphereChecker::obstacleClearance(int g, const Obstacle& o, Placed& p, double tau) const {
+bool SphereChecker::obstacleNear(int g, const Obstacle& o, Placed& p, double pad) const {
     placeClusters(coarse_, g, p);
-    double best = kInf;
     for (int c = coarse_.cfirst[g]; c < coarse_.cfirst[g] + coarse_.ccount[g]; ++c) {
-        const double d = minClearance(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, p.cx + c, p.cy + c, p.cz + c,
-                                      &coarse_.cr[c], 1);
-        if (d >= tau) {
-            best = std::min(best, d);
+        if (!anyWithin(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, p.cx + c, p.cy + c, p.cz + c, &coarse_.cr[c], 1,
+                       pad))
             continue;
-        }
         placeSpheres(coarse_, c, p);
         const int a = coarse_.cl_first[c];
-        best = std::min(best, minClearance(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, p.x + a, p.y + a, p.z + a,
-                                           coarse_.r.data() + a, coarse_.cl_count[c]));
-        if (best <= kMargin) return best;
+        if (anyWithin(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, p.x + a, p.y + a, p.z + a, coarse_.r.data() + a,
+                      coarse_.cl_count[c], pad))
+            return true;
     }
-    return best;
+    return false;
 }
 
-double SphereChecker::voxelClearance(int g, Placed& p, double tau) const {
+bool SphereChecker::voxelsNear(int g, Placed& p, double pad) const {
     placeClusters(coarse_, g, p);
-    double best = kInf;
     for (int c = coarse_.cfirst[g]; c < coarse_.cfirst[g] + coarse_.ccount[g]; ++c) {
         const double cc[3] = {p.cx[c], p.cy[c], p.cz[c]};
-        const double d = voxels_->clearance(cc, coarse_.cr[c]);
-        if (d >= tau) {
-            best = std::min(best, d);
-            continue;
-        }
+        if (voxels_->clearance(cc, coarse_.cr[c]) > pad) continue;
         placeSpheres(coarse_, c, p);
         for (int i = coarse_.cl_first[c]; i < coarse_.cl_first[c] + coarse_.cl_count[c]; ++i) {
             const double sc[3] = {p.x[i], p.y[i], p.z[i]};
-            best = std::min(best, voxels_->clearance(sc, coarse_.r[i]));
+            if (voxels_->clearance(sc, coarse_.r[i]) <= pad) return true;
         }
-        if (best <= kMargin) return best;
     }
-    return best;
+    return false;
 }
 
-double SphereChecker::pairClearance(int a, int b, const double* cb, Placed& p, double tau) const {
+bool SphereChecker::pairNear(int a, int b, const double* cb, Placed& p, double pad) const {
     placeClusters(coarse_, a, p);
     placeClusters(coarse_, b, p);
     const SphereSet& s = coarse_;
-    double best = kInf;
     for (int u = s.cfirst[a]; u < s.cfirst[a] + s.ccount[a]; ++u) {
         // this cluster against the other link's bound first
-        const double du = norm3(p.cx[u] - cb[0], p.cy[u] - cb[1], p.cz[u] - cb[2]) - s.cr[u] - s.br[b];
-        if (du >= tau) {
-            best = std::min(best, du);
-            continue;
-        }
+        if (!within(p.cx[u], p.cy[u], p.cz[u], s.cr[u], cb[0], cb[1], cb[2], s.br[b], pad)) continue;
         for (int v = s.cfirst[b]; v < s.cfirst[b] + s.ccount[b]; ++v) {
-            const double d = norm3(p.cx[u] - p.cx[v], p.cy[u] - p.cy[v], p.cz[u] - p.cz[v]) - s.cr[u] - s.cr[v];
-            if (d >= tau) {
-                best = std::min(best, d);
-                continue;
-            }
+            if (!within(p.cx[u], p.cy[u], p.cz[u], s.cr[u], p.cx[v], p.cy[v], p.cz[v], s.cr[v], pad)) continue;
             placeSpheres(s, u, p);
             placeSpheres(s, v, p);
             const int i = s.cl_first[u], j = s.cl_first[v];
-            best = std::min(best, minPairClearance(p.x + i, p.y + i, p.z + i, s.r.data() + i, s.cl_count[u], p.x + j,
-                                                   p.y + j, p.z + j, s.r.data() + j, s.cl_count[v]));
-            if (best <= kMargin) return best;
+            if (anyPairWithin(p.x + i, p.y + i, p.z + i, s.r.data() + i, s.cl_count[u], p.x + j, p.y + j, p.z + j,
+                              s.r.data() + j, s.cl_count[v], pad))
+                return true;
         }
     }
-    return best;
+    return false;
 }
 
 double SphereChecker::certified(const double* q, const Reach& reach, double want) const {
@@ -287,7 +243,7 @@ double SphereChecker::certified(const double* q, const Reach& reach, double want
     const int nm = static_cast<int>(moving_.size());
     thread_local std::vector<double> buf;
     thread_local std::vector<char> far;
-    buf.resize(3 * ng + 5 * static_cast<std::size_t>(nm));
+    buf.resize(3 * ng + 4 * static_cast<std::size_t>(nm));
     far.resize(static_cast<std::size_t>(nm));
     double* bx = buf.data();
     double* by = bx + ng;
@@ -297,67 +253,54 @@ double SphereChecker::certified(const double* q, const Reach& reach, double want
     double* mx = bz + ng;
     double* my = mx + nm;
     double* mz = my + nm;
-    double* tau = mz + nm;    // the clearance that certifies `want` for each moving link
-    double* clear = tau + nm; // each moving link's clearance so far (capped at tau)
+    // how far each moving link's spheres can move within `want` of q (and the margin)
+    double* pad = mz + nm;
     for (int k = 0; k < nm; ++k) {
         const int g = moving_[k];
         mx[k] = bx[g];
         my[k] = by[g];
         mz[k] = bz[g];
-        tau[k] = want * reach.link[g] + kMargin;
-        clear[k] = tau[k];
-        if (!(tau[k] < kInf)) return 0.0;
+        pad[k] = want * reach.link[g] + kMargin;
+        if (!(pad[k] < kInf)) return 0.0;
     }
-    // A link's clearance from an obstacle, as finely as needed: its bound against the obstacle's
-    // world box for all links at once (most are far), then its bound against the obstacle itself,
-    // then its clusters and spheres.
+    // Every sphere grown by how far it can move must be clear of everything: the checker's tests
+    // with grown spheres, from the links' bounds down to the spheres. The inner spheres too, which
+    // the checker asks against the obstacles before the spheres.
     for (std::size_t oi = 0; oi < no; ++oi) {
         const Obstacle& o = obstacles_[oi];
-        boundsFar(o.lo, o.hi, mx, my, mz, moving_r_.data(), tau, nm, far.data());
+        boundsFar(o.lo, o.hi, mx, my, mz, moving_r_.data(), pad, nm, far.data());
         for (int k = 0; k < nm; ++k) {
             if (far[k]) continue;
             const int g = moving_[k];
-            const double c[3] = {bx[g], by[g], bz[g]};
-            double d = minClearance(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, c, c + 1, c + 2, &coarse_.br[g], 1);
-            if (d < tau[k]) d = obstacleClearance(g, o, pl.coarse, tau[k]);
             const Group& G = groups_[g];
             if (G.icount > 0) {
-                // the inner spheres too: touching, they make a collision even where no sphere does
                 placeInner(g, pl);
                 const int i = G.ifirst;
-                d = std::min(d, minClearance(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, pl.ix + i, pl.iy + i,
-                                             pl.iz + i, inner_r_.data() + i, G.icount));
+                if (anyWithin(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, pl.ix + i, pl.iy + i, pl.iz + i,
+                              inner_r_.data() + i, G.icount, pad[k]))
+                    return 0.0;
             }
-            clear[k] = std::min(clear[k], d);
-            if (clear[k] <= kMargin) return 0.0;
+            const double c[3] = {bx[g], by[g], bz[g]};
+            if (anyWithin(o.kind, o.size, o.aabb_c, o.aabb_h, o.inv.m, c, c + 1, c + 2, &coarse_.br[g], 1, pad[k]) &&
+                obstacleNear(g, o, pl.coarse, pad[k]))
+                return 0.0;
         }
     }
     if (voxels_)
         for (int k = 0; k < nm; ++k) {
             const int g = moving_[k];
             const double c[3] = {bx[g], by[g], bz[g]};
-            double d = voxels_->clearance(c, coarse_.br[g]);
-            if (d < tau[k]) d = voxelClearance(g, pl.coarse, tau[k]);
-            clear[k] = std::min(clear[k], d);
-            if (clear[k] <= kMargin) return 0.0;
+            if (voxels_->clearance(c, coarse_.br[g]) <= pad[k] && voxelsNear(g, pl.coarse, pad[k])) return 0.0;
         }
-    double best = want;
-    for (int k = 0; k < nm; ++k) {
-        const double L = reach.link[moving_[k]];
-        if (L > 0.0) best = std::min(best, (clear[k] - kMargin) / L);
-    }
     for (std::size_t pi = 0; pi < self_pairs_.size(); ++pi) {
         const int a = self_pairs_[pi].first, b = self_pairs_[pi].second;
-        const double L = reach.pair[pi];
-        if (!(L < kInf)) return 0.0;
-        const double t = best * L + kMargin;  // no pair needs to certify more than the links already do
-        const double ca[3] = {bx[a], by[a], bz[a]}, cb[3] = {bx[b], by[b], bz[b]};
-        double d = norm3(ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]) - coarse_.br[a] - coarse_.br[b];
-        if (d < t) d = pairClearance(a, b, cb, pl.coarse, t);
-        if (d <= kMargin) return 0.0;
-        if (L > 0.0) best = std::min(best, (d - kMargin) / L);
+        const double t = want * reach.pair[pi] + kMargin;
+        if (!(t < kInf)) return 0.0;
+        if (!within(bx[a], by[a], bz[a], coarse_.br[a], bx[b], by[b], bz[b], coarse_.br[b], t)) continue;
+        const double cb[3] = {bx[b], by[b], bz[b]};
+        if (pairNear(a, b, cb, pl.coarse, t)) return 0.0;
     }
-    return std::max(best, 0.0);
+    return want;
 }
 
 }  // namespace hp

@@ -18,51 +18,6 @@ namespace {
 
 using namespace spheres_detail;
 
-// Does any of n spheres touch the primitive? Centres in the world; inv maps
-// world -> primitive frame. Returns 1 if so (branch-free, vectorized).
-inline __attribute__((always_inline)) int touches(int kind, const double* size, const double* inv,
-                                                  const double* x, const double* y, const double* z, const double* r,
-                                                  int n) {
-    int hit = 0;
-    const double m0 = inv[0], m1 = inv[1], m2 = inv[2], m3 = inv[3];
-    const double m4 = inv[4], m5 = inv[5], m6 = inv[6], m7 = inv[7];
-    const double m8 = inv[8], m9 = inv[9], m10 = inv[10], m11 = inv[11];
-    if (kind == kBox) {
-        const double hx = 0.5 * size[0], hy = 0.5 * size[1], hz = 0.5 * size[2];
-        for (int i = 0; i < n; ++i) {
-            const double px = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-            const double py = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-            const double pz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
-            const double dx = std::max(std::fabs(px) - hx, 0.0);
-            const double dy = std::max(std::fabs(py) - hy, 0.0);
-            const double dz = std::max(std::fabs(pz) - hz, 0.0);
-            const double rr = r[i] + kSlack;
-            hit |= (dx * dx + dy * dy + dz * dz <= rr * rr);
-        }
-    } else if (kind == kCylinder) {
-        const double rad = size[0], hl = 0.5 * size[1];
-        for (int i = 0; i < n; ++i) {
-            const double px = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-            const double py = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-            const double pz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
-            const double dr = std::max(std::sqrt(px * px + py * py) - rad, 0.0);
-            const double dz = std::max(std::fabs(pz) - hl, 0.0);
-            const double rr = r[i] + kSlack;
-            hit |= (dr * dr + dz * dz <= rr * rr);
-        }
-    } else {  // sphere: only its centre matters
-        const double cx = -(m0 * m3 + m4 * m7 + m8 * m11);
-        const double cy = -(m1 * m3 + m5 * m7 + m9 * m11);
-        const double cz = -(m2 * m3 + m6 * m7 + m10 * m11);
-        for (int i = 0; i < n; ++i) {
-            const double dx = x[i] - cx, dy = y[i] - cy, dz = z[i] - cz;
-            const double rr = r[i] + size[0] + kSlack;
-            hit |= (dx * dx + dy * dy + dz * dz <= rr * rr);
-        }
-    }
-    return hit;
-}
-
 // touches() over a link's spheres, compiled per instruction set
 HP_SIMD int anyTouches(int kind, const double* size, const double* inv, const double* x, const double* y,
                        const double* z, const double* r, int n) {

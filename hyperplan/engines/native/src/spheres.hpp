@@ -92,7 +92,8 @@ public:
     // any state within |t - t_q| <= the returned value (in units of t) touches anything, so those
     // states are valid, as isValid would say (the spheres cover the meshes). Distances are refined
     // only until they certify `want`, which bounds the answer. 0: q is not certified (a sphere
-    // touches or is too near something): ask isValid.
+    // touches or is too near something): ask isValid. The test is the checker's own with every
+    // sphere grown by how far it can move within `want`, so it certifies `want` or nothing.
     double certified(const double* q, const Reach& reach, double want) const;
 
     std::size_t nSpheres() const { return coarse_.r.size(); }
@@ -204,12 +205,11 @@ private:
     bool innersTouch(int g, int h, Placement& p) const;
     // do the bounding spheres of links a and b meet? (bx, by, bz: from the last place())
     bool boundsMeet(int a, int b, const double* bx, const double* by, const double* bz) const;
-    // clearance.cpp: lower bounds on the distance (metres; negative where they overlap) from link
-    // g's spheres to obstacle o / the octree, and between links a and b (cb: b's bound centre),
-    // refined from the cluster bounds to the spheres only where a bound is nearer than tau
-    double obstacleClearance(int g, const Obstacle& o, Placed& p, double tau) const;
-    double voxelClearance(int g, Placed& p, double tau) const;
-    double pairClearance(int a, int b, const double* cb, Placed& p, double tau) const;
+    // clearance.cpp: do link g's spheres, grown by pad, touch obstacle o / the octree / link b's
+    // (cb: b's bound centre)? From the cluster bounds down to the spheres.
+    bool obstacleNear(int g, const Obstacle& o, Placed& p, double pad) const;
+    bool voxelsNear(int g, Placed& p, double pad) const;
+    bool pairNear(int a, int b, const double* cb, Placed& p, double pad) const;
     // the motion bound's data, from the joint tree (clearance.cpp)
     void prepareReach();
 
