@@ -37,7 +37,7 @@ public:
         const double t = static_cast<double>(i) / n_;
         for (int d = 0; d < dof_; ++d) q_[d] = a_[d] + t * (b_[d] - a_[d]);
         const double c = want > 0 ? sc_.certified(q_, *reach_, static_cast<double>(want) / n_) : 0.0;
-        if (c > 0.0) return std::min(want, static_cast<int>(std::floor(c * n_ * (1.0 - 1e-12))));
+        if (c > 0.0) return std::min(want, static_cast<int>(std::floor(c * n_ + 1e-9)));
         return sc_.isValid(q_) ? 0 : -1;
     }
 
