@@ -7,7 +7,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "motion.hpp"
 #include "nearest.hpp"
 #include "planning.hpp"
 #include "spheres.hpp"
@@ -224,15 +223,6 @@ IArray kdNearestGrowing(const DArray& points, const DArray& query, int remove_ev
     return out;
 }
 
-const hp::SphereChecker* sphereChecker(const hp::World& w) {
-    if (!w.spheres()) throw std::invalid_argument("this world checks meshes, not a sphere model");
-    return w.spheres();
-}
-
-void state(const hp::World& w, const DArray& q) {
-    if (q.ndim() != 1 || q.shape(0) != w.robot->dof()) throw std::invalid_argument("expected one state of dof values");
-}
-
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -369,33 +359,7 @@ PYBIND11_MODULE(_native, m) {
             if (q.ndim() != 1 || q.shape(0) != w.robot->dof())
                 throw std::invalid_argument("expected one state of dof values");
             return w.contact(q.data());
-        })
-        .def("check_motion",
-             [](const hp::World& w, const DArray& a, const DArray& b, int segments, bool first) {
-                 const hp::SphereChecker* sc = sphereChecker(w);
-                 state(w, a);
-                 state(w, b);
-                 int evaluated = 0;
-                 const int bad = hp::invalidOnMotion(*sc, a.data(), b.data(), w.robot->dof(), segments, first,
-                                                     &evaluated);
-                 return py::make_tuple(bad, evaluated);
-             },
-             py::arg("a"), py::arg("b"), py::arg("segments"), py::arg("first") = false,
-             "The sphere model's motion check: (index 1..segments of an invalid state of a + i/segments (b - a), "
-             "or 0 when all are valid; how many states it checked). first: the first invalid one")
-        .def("certified",
-             [](const hp::World& w, const DArray& q, const DArray& a, const DArray& b, double want) {
-                 const hp::SphereChecker* sc = sphereChecker(w);
-                 state(w, q);
-                 state(w, a);
-                 state(w, b);
-                 hp::SphereChecker::Reach reach;
-                 sc->reach(a.data(), b.data(), reach);
-                 return sc->certified(q.data(), reach, want);
-             },
-             py::arg("q"), py::arg("a"), py::arg("b"), py::arg("want"),
-             "How far (in units of t, at most want) around q the sphere model certifies the motion "
-             "a + t (b - a) free; 0: not certified");
+        });
 
     py::class_<hp::Planning>(m, "Planning")
         .def(py::init([](std::shared_ptr<hp::World> world, std::vector<double> lower, std::vector<double> upper,

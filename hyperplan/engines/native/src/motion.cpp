@@ -1,8 +1,5 @@
 #include "motion.hpp"
 
-#include <cmath>
-#include <deque>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -17,94 +14,62 @@ namespace {
 
 const double* values(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 
-// One motion's states, checked or certified.
-class MotionCheck {
-public:
-    MotionCheck(const SphereChecker& sc, const double* a, const double* b, int dof, int n)
-        : sc_(sc), a_(a), b_(b), dof_(dof), n_(n) {
-        thread_local SphereChecker::Reach reach;
-        thread_local std::vector<double> q;
-        sc_.reach(a, b, reach);
-        reach_ = &reach;
-        q.resize(dof);
-        q_ = q.data();
+// interior indices 1..n-1 of an edge of n segments, coarse to fine (midpoints of ever smaller intervals)
+const std::vector<int>& bisectionOrder(int n) {
+    thread_local std::vector<int> order;
+    thread_local int cached = -1;
+    if (cached == n) return order;
+    order.clear();
+    std::vector<std::pair<int, int>> level{{0, n}}, next;
+    while (!level.empty()) {
+        next.clear();
+        for (auto [a, b] : level) {
+            if (b - a < 2) continue;
+            const int m = (a + b) / 2;
+            order.push_back(m);
+            next.emplace_back(a, m);
+            next.emplace_back(m, b);
+        }
+        level.swap(next);
     }
-
-    // Checks state i. Returns -1 if it is invalid, else how many states on each side of it are
-    // certified valid with it (0: only itself), as far as `want` states.
-    int evaluate(int i, int want) {
-        ++evaluated;
-        const double t = static_cast<double>(i) / n_;
-        for (int d = 0; d < dof_; ++d) q_[d] = a_[d] + t * (b_[d] - a_[d]);
-        const double c = want > 0 ? sc_.certified(q_, *reach_, static_cast<double>(want) / n_) : 0.0;
-        if (c > 0.0) return std::min(want, static_cast<int>(std::floor(c * n_ + 1e-9)));
-        return sc_.isValid(q_) ? 0 : -1;
-    }
-
-    int evaluated = 0;
-
-private:
-    const SphereChecker& sc_;
-    const double *a_, *b_;
-    const int dof_, n_;
-    const SphereChecker::Reach* reach_;
-    double* q_;
-};
+    cached = n;
+    return order;
+}
 
 }  // namespace
 
-int invalidOnMotion(const SphereChecker& sc, const double* a, const double* b, int dof, int n, bool first,
-                    int* evaluated) {
-    if (n < 1) throw std::invalid_argument("a motion needs at least one segment");
-    MotionCheck m(sc, a, b, dof, n);
-    int bad = 0;
-    if (first) {
-        for (int i = 1; i <= n;) {
-            const int r = m.evaluate(i, n - i);
-            if (r < 0) {
-                bad = i;
-                break;
-            }
-            i += r + 1;
+BatchMotionValidator::BatchMotionValidator(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
+                                           std::shared_ptr<std::atomic<std::uint64_t>> checks)
+    : ob::MotionValidator(si), world_(std::move(world)), checks_(std::move(checks)),
+      dof_(si->getStateDimension()) {}
+
+bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+    const SphereChecker* sc = world_->spheres();
+    if (!si_->isValid(s2)) {  // counted by the state validity checker
+        invalid_++;
+        return false;
+    }
+    const int n = static_cast<int>(si_->getStateSpace()->validSegmentCount(s1, s2));
+    const auto& order = bisectionOrder(n);
+    const double* a = values(s1);
+    const double* b = values(s2);
+    thread_local std::vector<double> buf;
+    buf.resize(static_cast<std::size_t>(kBatch) * dof_);
+    int checked = 0;
+    bool ok = true;
+    for (std::size_t start = 0; ok && start < order.size(); start += kBatch) {
+        const int k = static_cast<int>(std::min<std::size_t>(kBatch, order.size() - start));
+        for (int i = 0; i < k; ++i) {
+            const double t = static_cast<double>(order[start + i]) / n;
+            for (unsigned int d = 0; d < dof_; ++d) buf[i * dof_ + d] = a[d] + t * (b[d] - a[d]);
         }
-    } else {
-        // the end state first, then stretches (lo, hi) whose ends are known valid and whose inside
-        // is not, at their midpoints, widest first
-        const int r = m.evaluate(n, n - 1);
-        if (r < 0) {
-            bad = n;
+        if (sc) {
+            ok = sc->firstInvalid(buf.data(), k, &checked) == k;
         } else {
-            thread_local std::deque<std::pair<int, int>> open;
-            open.clear();
-            if (n - r > 1) open.emplace_back(0, n - r);
-            while (!open.empty()) {
-                const auto [lo, hi] = open.front();
-                open.pop_front();
-                const int mid = (lo + hi) / 2;
-                const int rm = m.evaluate(mid, std::max(mid - lo, hi - mid) - 1);
-                if (rm < 0) {
-                    bad = mid;
-                    break;
-                }
-                if (mid - rm - lo > 1) open.emplace_back(lo, mid - rm);
-                if (hi - (mid + rm) > 1) open.emplace_back(mid + rm, hi);
-            }
+            for (int i = 0; ok && i < k; ++i, ++checked) ok = world_->isValid(&buf[i * dof_]);
         }
     }
-    *evaluated += m.evaluated;
-    return bad;
-}
-
-SphereMotionValidator::SphereMotionValidator(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
-                                             std::shared_ptr<std::atomic<std::uint64_t>> checks)
-    : ob::MotionValidator(si), world_(std::move(world)), spheres_(*world_->spheres()), checks_(std::move(checks)),
-      dof_(static_cast<int>(si->getStateDimension())) {}
-
-bool SphereMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-    const int n = static_cast<int>(si_->getStateSpace()->validSegmentCount(s1, s2));
-    int evaluated = 0;
-    const bool ok = invalidOnMotion(spheres_, values(s1), values(s2), dof_, n, false, &evaluated) == 0;
-    checks_->fetch_add(static_cast<std::uint64_t>(evaluated), std::memory_order_relaxed);
+    checks_->fetch_add(static_cast<std::uint64_t>(checked), std::memory_order_relaxed);
     if (ok)
         valid_++;
     else
@@ -112,13 +77,34 @@ bool SphereMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2
     return ok;
 }
 
-bool SphereMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
-                                        std::pair<ob::State*, double>& lastValid) const {
+bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                       std::pair<ob::State*, double>& lastValid) const {
+    const SphereChecker* sc = world_->spheres();
     const int n = static_cast<int>(si_->getStateSpace()->validSegmentCount(s1, s2));
-    int evaluated = 0;
-    const int bad = invalidOnMotion(spheres_, values(s1), values(s2), dof_, n, true, &evaluated);
-    checks_->fetch_add(static_cast<std::uint64_t>(evaluated), std::memory_order_relaxed);
-    if (bad == 0) {
+    const double* a = values(s1);
+    const double* b = values(s2);
+    thread_local std::vector<double> buf;
+    buf.resize(static_cast<std::size_t>(kBatch) * dof_);
+    int checked = 0;
+    int bad = -1;  // index (1..n) of the first invalid state along the edge
+    for (int start = 1; bad < 0 && start <= n; start += kBatch) {
+        const int k = std::min(kBatch, n - start + 1);
+        for (int i = 0; i < k; ++i) {
+            const double t = static_cast<double>(start + i) / n;
+            for (unsigned int d = 0; d < dof_; ++d) buf[i * dof_ + d] = a[d] + t * (b[d] - a[d]);
+        }
+        int first = k;
+        if (sc) {
+            first = sc->firstInvalid(buf.data(), k, &checked);
+        } else {
+            for (first = 0; first < k; ++first, ++checked)
+                if (!world_->isValid(&buf[first * dof_])) break;
+            if (first < k) ++checked;
+        }
+        if (first < k) bad = start + first;
+    }
+    checks_->fetch_add(static_cast<std::uint64_t>(checked), std::memory_order_relaxed);
+    if (bad < 0) {
         valid_++;
         return true;
     }

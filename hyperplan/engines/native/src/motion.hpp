@@ -1,7 +1,6 @@
-// Motion validation on the sphere model: the states of an edge that a checked
-// state's clearance certifies free are skipped (clearance.cpp), so the edge's
-// verdict is that of checking each state at the space's resolution, for fewer
-// checks.
+// Motion validation that checks the states of an edge in batches (the sphere
+// model): the end state first, then the interior states in bisection order,
+// several per call, interpolated into one flat buffer without OMPL states.
 #pragma once
 
 #include <atomic>
@@ -15,19 +14,13 @@
 
 namespace hp {
 
-class SphereChecker;
-
-// The states a + (i / n) (b - a), i = 1..n, of a straight motion (dof values per state): the
-// index of an invalid one, or 0 when all are valid (a itself is taken as valid). first: the first
-// invalid state, looking in order; otherwise any, looking coarse to fine (midpoints of ever
-// smaller stretches), which finds a collision sooner. *evaluated counts the states it checked.
-int invalidOnMotion(const SphereChecker& sc, const double* a, const double* b, int dof, int n, bool first,
-                    int* evaluated);
-
-class SphereMotionValidator : public ompl::base::MotionValidator {
+class BatchMotionValidator : public ompl::base::MotionValidator {
 public:
-    SphereMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const World> world,
-                          std::shared_ptr<std::atomic<std::uint64_t>> checks);
+    // how many states of an edge go to the checker per call
+    static constexpr int kBatch = 8;
+
+    BatchMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const World> world,
+                         std::shared_ptr<std::atomic<std::uint64_t>> checks);
 
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
@@ -35,9 +28,8 @@ public:
 
 private:
     std::shared_ptr<const World> world_;
-    const SphereChecker& spheres_;
     std::shared_ptr<std::atomic<std::uint64_t>> checks_;
-    int dof_;
+    unsigned int dof_;
 };
 
 }  // namespace hp

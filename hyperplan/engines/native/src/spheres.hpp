@@ -54,8 +54,6 @@ public:
     explicit VoxelField(const octomap::OcTree& tree);
     // does a sphere (centre, radius) touch an occupied cell?
     bool touches(const double* c, double r) const;
-    // a lower bound on the distance from a sphere to the occupied cells (negative: may touch)
-    double clearance(const double* c, double r) const;
     bool empty() const { return n_[0] == 0; }
 
 private:
@@ -78,23 +76,9 @@ public:
 
     bool isValid(const double* q) const;
     std::optional<std::string> contact(const double* q) const;
-
-    // How fast the spheres can move along the straight motion from a to b (dof values each):
-    // between parameters t and t' of a + t (b - a), a sphere centre of link g moves at most
-    // |t - t'| * link[g], and the centres of self pair p's two links move relative to each other
-    // by at most |t - t'| * pair[p]. Infinite for every link when the joint tree breaks the
-    // bound's assumptions (clearance.cpp): then nothing is certified.
-    struct Reach {
-        std::vector<double> link, pair;
-    };
-    void reach(const double* a, const double* b, Reach& out) const;
-    // How far along a motion with this reach the state q on it is certified free: no sphere of
-    // any state within |t - t_q| <= the returned value (in units of t) touches anything, so those
-    // states are valid, as isValid would say (the spheres cover the meshes). Distances are refined
-    // only until they certify `want`, which bounds the answer. 0: q is not certified (a sphere
-    // touches or is too near something): ask isValid. The test is the checker's own with every
-    // sphere grown by how far it can move within `want`, so it certifies `want` or nothing.
-    double certified(const double* q, const Reach& reach, double want) const;
+    // the first invalid state of k states (rows of dof values), or k when all are valid;
+    // counts how many it checked in *checked
+    int firstInvalid(const double* qs, int k, int* checked) const;
 
     std::size_t nSpheres() const { return coarse_.r.size(); }
     std::size_t nFineSpheres() const { return fine_.r.size(); }
@@ -205,13 +189,6 @@ private:
     bool innersTouch(int g, int h, Placement& p) const;
     // do the bounding spheres of links a and b meet? (bx, by, bz: from the last place())
     bool boundsMeet(int a, int b, const double* bx, const double* by, const double* bz) const;
-    // clearance.cpp: do link g's spheres, grown by pad, touch obstacle o / the octree / link b's
-    // (cb: b's bound centre)? From the cluster bounds down to the spheres.
-    bool obstacleNear(int g, const Obstacle& o, Placed& p, double pad) const;
-    bool voxelsNear(int g, Placed& p, double pad) const;
-    bool pairNear(int a, int b, const double* cb, Placed& p, double pad) const;
-    // the motion bound's data, from the joint tree (clearance.cpp)
-    void prepareReach();
 
     std::shared_ptr<const Robot> robot_;
     std::vector<Group> groups_;
@@ -228,15 +205,6 @@ private:
     std::vector<Obstacle> obstacles_;
     std::unique_ptr<VoxelField> voxels_;
     std::vector<std::string> static_collisions_;
-    // For reach(): per joint of the tree, the length of the offset from its parent's origin and
-    // the speed of its own motion (a revolute joint: the axis' length, 1 for URDF's unit axes; a
-    // prismatic one: its origin's speed); per link, the farthest sphere centre from its anchor's
-    // origin; per self pair, how many joints up each link's chain are not the other's too.
-    std::vector<std::vector<int>> chain_;  // per link: its anchor and the anchor's ancestors, to the root
-    std::vector<double> joint_offset_, joint_speed_;
-    std::vector<double> link_extent_;
-    std::vector<std::pair<int, int>> pair_depth_;
-    bool reach_sound_ = true;
 };
 
 }  // namespace hp
