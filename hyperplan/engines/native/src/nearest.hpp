@@ -11,11 +11,6 @@
 // coordinates axis by axis in a fixed-size block, so a leaf's distances are
 // computed in one vectorized pass over contiguous memory.
 //
-// Each leaf also keeps the bounding box of its points, and a search skips a
-// leaf whose box is no nearer than the best found so far: in 8 to 14
-// dimensions a leaf's points fill a small part of its cell, whose bound alone
-// let most of the leaves a search scanned hold nothing near enough.
-//
 // The answers are the same as GNAT's (both are exact); only exact distance
 // ties may be broken differently.
 //
@@ -58,7 +53,6 @@ public:
         last_.valid = false;
         nodes_.assign(1, Node{});
         pts_.clear();
-        boxes_.clear();
         newLeaf(0);
         size_ = 0;
     }
@@ -72,7 +66,6 @@ public:
         if (full(leaf)) grow(leaf);  // a leaf of one repeated point (or a split's crowded side)
         Node& n = nodes_[leaf];
         put(n, p, n.items.size());
-        include(leaf, p);
         n.items.push_back(data);
         ++size_;
         if (last_.valid) {
@@ -84,7 +77,6 @@ public:
         }
     }
 
-    // (the leaf's box stays as it was: it still holds the points left)
     bool remove(const T& data) override {
         last_.valid = false;
         Node& n = nodes_[leafOf(coords_(data))];
@@ -206,7 +198,6 @@ private:
         const double* q;
         std::vector<double>& offset;  // per axis: q's offset to the current cell
         std::vector<double>& d2;
-        double bound = std::numeric_limits<double>::infinity();  // what scan returned last
         Query(const KdNearest& t, const double* point)
             : tree(t), q(point), offset(scratch(0)), d2(scratch(1)) {
             offset.assign(t.dim_, 0.0);
@@ -221,11 +212,8 @@ private:
         double visit(int i, double cell2, const Scan& scan) {
             const Node& n = tree.nodes_[i];
             if (n.leaf()) {
-                // no point of the leaf is nearer than its box: none would pass scan's test (a
-                // point's squared distance, summed in the same order, is never below the box's)
-                if (tree.boxDistance(i, q) >= bound) return bound;
                 tree.distances(n, q, d2);
-                return bound = scan(n, d2.data());
+                return scan(n, d2.data());
             }
             const double off = q[n.axis] - n.cut;
             double bound = visit(off < 0 ? n.lo : n.hi, cell2, scan);
@@ -267,35 +255,6 @@ private:
         nodes_[i].base = pts_.size();
         nodes_[i].blocks = 1;
         pts_.resize(pts_.size() + std::size_t(dim_) * kLeaf, kFar);
-        emptyBox(i);
-    }
-
-    // node i's box: lowest coordinates (dim), then highest (dim); empty: +inf and -inf
-    double* box(int i) { return boxes_.data() + 2 * std::size_t(dim_) * i; }
-    const double* box(int i) const { return boxes_.data() + 2 * std::size_t(dim_) * i; }
-    void emptyBox(int i) {
-        boxes_.resize(std::max(boxes_.size(), 2 * std::size_t(dim_) * (i + 1)));
-        std::fill(box(i), box(i) + dim_, kFar);
-        std::fill(box(i) + dim_, box(i) + 2 * dim_, -kFar);
-    }
-    void include(int i, const double* p) {
-        double* lo = box(i);
-        double* hi = lo + dim_;
-        for (unsigned int d = 0; d < dim_; ++d) {
-            lo[d] = std::min(lo[d], p[d]);
-            hi[d] = std::max(hi[d], p[d]);
-        }
-    }
-    // squared distance from q to leaf i's box (+inf when empty), summed as distances() sums
-    double boxDistance(int i, const double* q) const {
-        const double* lo = box(i);
-        const double* hi = lo + dim_;
-        double d2 = 0.0;
-        for (unsigned int d = 0; d < dim_; ++d) {
-            const double e = std::max(std::max(lo[d] - q[d], q[d] - hi[d]), 0.0);
-            d2 += e * e;
-        }
-        return d2;
     }
 
     bool full(int i) const { return nodes_[i].items.size() == stride(nodes_[i]); }
@@ -354,7 +313,6 @@ private:
         nodes_[a].base = nodes_[leaf].base;
         nodes_[a].blocks = nodes_[leaf].blocks;
         std::fill(pts_.begin() + nodes_[a].base, pts_.begin() + nodes_[a].base + dim_ * old_stride, kFar);
-        emptyBox(a);
         newLeaf(a + 1);
         std::vector<double> p(dim_);
         for (std::size_t s = 0; s < n; ++s) {
@@ -362,7 +320,6 @@ private:
             const int side = p[axis] < cut ? a : a + 1;
             if (full(side)) grow(side);
             put(nodes_[side], p.data(), nodes_[side].items.size());
-            include(side, p.data());
             nodes_[side].items.push_back(items[s]);
         }
         Node& node = nodes_[leaf];
@@ -378,8 +335,7 @@ private:
     unsigned int dim_;
     Coords coords_;
     std::vector<Node> nodes_;
-    std::vector<double> pts_;    // the leaves' coordinate blocks
-    std::vector<double> boxes_;  // the leaves' bounding boxes (box())
+    std::vector<double> pts_;  // the leaves' coordinate blocks
     std::size_t size_ = 0;
     // nearest()'s last query and its answer, kept up to date by add() (so a query is not thread-safe; nor is GNAT's)
     struct Last {
