@@ -188,7 +188,8 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
     print(f"all: {len(records)} problems, {len(both)} solved by every build (checks differ on {differ}); summed "
           "solve time there: " + "; ".join(
               f"{v}: {total[v]:.2f} s ({total[first] / total[v]:.3f}x), median "
-              f"{np.median([r[v].time for r in both]) * 1e3:.1f} ms" for v in names))
+              f"{np.median([r[v].time for r in both]) * 1e3:.1f} ms, {sum(r[v].checks for r in both):,} checks"
+              for v in names))
 
 
 def main() -> None:
