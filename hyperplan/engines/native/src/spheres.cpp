@@ -87,6 +87,23 @@ HP_SIMD int anyTouches(int kind, const double* size, const double* inv, const do
     return touches(kind, size, inv, x, y, z, r, n);
 }
 
+// Does any of na spheres touch any of nb others? Every pair, branch-free (most pairs tested miss,
+// so an early exit would save little and mispredict often); vectorized over the second set.
+HP_SIMD int anyPairTouches(const double* ax, const double* ay, const double* az, const double* ar, int na,
+                           const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+                           const double* __restrict br, int nb) {
+    int hit = 0;
+    for (int i = 0; i < na; ++i) {
+        const double x = ax[i], y = ay[i], z = az[i], r = ar[i];
+        for (int j = 0; j < nb; ++j) {
+            const double ex = x - bx[j], ey = y - by[j], ez = z - bz[j];
+            const double er = r + br[j] + kSlack;
+            hit |= ex * ex + ey * ey + ez * ez <= er * er;
+        }
+    }
+    return hit;
+}
+
 // centres of n spheres placed by the rigid transform m (3x4, row-major)
 HP_SIMD void transformPoints(const double* m, const double* lx, const double* ly, const double* lz, double* x,
                              double* y, double* z, int n) {
@@ -628,16 +645,21 @@ bool SphereChecker::setsTouch(const SphereSet& sa, int ga, Placed& pa, const dou
     placeClusters(sa, ga, pa);
     placeClusters(sb, gb, pb);
     // each link's clusters that reach the other link's bound, then those against each other, then their spheres
-    std::vector<int>& na = scratch().na;
-    std::vector<int>& nb = scratch().nb;
+    Scratch& scr = scratch();
+    std::vector<int>& na = scr.na;
+    std::vector<int>& nb = scr.nb;
+    // (branch-free: whether a cluster is near is a coin toss the branch predictor loses)
     auto near = [](const SphereSet& s, int g, const Placed& p, const double* other, double other_r,
                    std::vector<int>& out) {
-        out.clear();
+        out.resize(s.ccount[g]);
+        int n = 0;
         for (int u = s.cfirst[g]; u < s.cfirst[g] + s.ccount[g]; ++u) {
             const double dx = p.cx[u] - other[0], dy = p.cy[u] - other[1], dz = p.cz[u] - other[2];
             const double rr = s.cr[u] + other_r + kSlack;
-            if (dx * dx + dy * dy + dz * dz <= rr * rr) out.push_back(u);
+            out[n] = u;
+            n += dx * dx + dy * dy + dz * dz <= rr * rr;
         }
+        out.resize(n);
     };
     near(sa, ga, pa, cb, sb.br[gb], na);
     if (na.empty()) return false;
@@ -649,12 +671,10 @@ bool SphereChecker::setsTouch(const SphereSet& sa, int ga, Placed& pa, const dou
             if (dx * dx + dy * dy + dz * dz > rr * rr) continue;
             placeSpheres(sa, u, pa);
             placeSpheres(sb, v, pb);
-            for (int i = sa.cl_first[u]; i < sa.cl_first[u] + sa.cl_count[u]; ++i)
-                for (int j = sb.cl_first[v]; j < sb.cl_first[v] + sb.cl_count[v]; ++j) {
-                    const double ex = pa.x[i] - pb.x[j], ey = pa.y[i] - pb.y[j], ez = pa.z[i] - pb.z[j];
-                    const double er = sa.r[i] + sb.r[j] + kSlack;
-                    if (ex * ex + ey * ey + ez * ez <= er * er) return true;
-                }
+            const int i = sa.cl_first[u], j = sb.cl_first[v];
+            if (anyPairTouches(pa.x + i, pa.y + i, pa.z + i, sa.r.data() + i, sa.cl_count[u], pb.x + j, pb.y + j,
+                               pb.z + j, sb.r.data() + j, sb.cl_count[v]))
+                return true;
         }
     return false;
 }
