@@ -141,7 +141,6 @@ struct Scratch {
     std::vector<char> placed;
     std::vector<int> na, nb;
     std::vector<int> pairs;    // (obstacle, link) pairs whose bounds meet, as obstacle * links + link
-    std::vector<int> self_meet;  // self pairs whose bounds meet (indices into self_pairs_)
     std::vector<PendingHit> pending;  // sphere hits waiting for their mesh confirmation
     fcl::CollisionResultd result;
 };
@@ -873,16 +872,8 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
     }
     // Self-collision: links of one robot sit closer to each other (adjacent links, a tucked arm)
     // than the spheres' outward slack, so a hit between two links is confirmed the same way.
-    // the pairs whose link bounds meet, listed without a branch per pair as for the obstacles
-    std::vector<int>& meet = scr.self_meet;
-    meet.resize(self_pairs_.size());
-    int nmeet = 0;
-    for (int k = 0; k < static_cast<int>(self_pairs_.size()); ++k) {
-        meet[nmeet] = k;
-        nmeet += boundsMeet(self_pairs_[k].first, self_pairs_[k].second, bx, by, bz);
-    }
-    for (int j = 0; j < nmeet; ++j) {
-        const auto& p = self_pairs_[meet[j]];
+    for (const auto& p : self_pairs_) {
+        if (!boundsMeet(p.first, p.second, bx, by, bz)) continue;
         const Verdict v = selfVerdict(p.first, p.second, bx, by, bz, pl);
         if (v == kCollision) return hit(kSelfHit, p.first, p.second, 0);
         if (v == kConfirm) pending.push_back({kSelfHit, p.first, p.second, 0});
