@@ -648,7 +648,7 @@ bool SphereChecker::setsTouch(const SphereSet& sa, int ga, Placed& pa, const dou
     Scratch& scr = scratch();
     std::vector<int>& na = scr.na;
     std::vector<int>& nb = scr.nb;
-    // (branch-free: whether a cluster is near is a coin toss the branch predictor loses)
+    // (listed without a branch per cluster, as collides() lists the obstacle pairs)
     auto near = [](const SphereSet& s, int g, const Placed& p, const double* other, double other_r,
                    std::vector<int>& out) {
         out.resize(s.ccount[g]);

@@ -30,20 +30,6 @@ Affine Affine::from4x4(const double* r) {
     return a;
 }
 
-Affine Affine::operator*(const Affine& o) const {
-    Affine r;
-    const double* a = m;
-    const double* b = o.m;
-    for (int i = 0; i < 3; ++i) {
-        const double a0 = a[4 * i], a1 = a[4 * i + 1], a2 = a[4 * i + 2];
-        r.m[4 * i + 0] = a0 * b[0] + a1 * b[4] + a2 * b[8];
-        r.m[4 * i + 1] = a0 * b[1] + a1 * b[5] + a2 * b[9];
-        r.m[4 * i + 2] = a0 * b[2] + a1 * b[6] + a2 * b[10];
-        r.m[4 * i + 3] = a0 * b[3] + a1 * b[7] + a2 * b[11] + a[4 * i + 3];
-    }
-    return r;
-}
-
 void Affine::apply(const double* p, double* out) const {
     for (int i = 0; i < 3; ++i)
         out[i] = m[4 * i] * p[0] + m[4 * i + 1] * p[1] + m[4 * i + 2] * p[2] + m[4 * i + 3];
@@ -207,22 +193,13 @@ void Robot::anchors(const double* q, Affine* out) const {
             a = std::sin(v);
             b = 1.0 - std::cos(v);
         }
-        double l[12];
+        Affine local;
         const double* p = tree.pre[i].m;
         const double* k1 = tree.k1[i].m;
         const double* k2 = tree.k2[i].m;
-        for (int j = 0; j < 12; ++j) l[j] = p[j] + a * k1[j] + b * k2[j];
-        // out[i] = out[parent] * local as Affine::operator* computes it, written out here: the
-        // compiler kept the operator a call per joint
-        const double* m = out[tree.parent[i] < 0 ? n : tree.parent[i]].m;
-        double* r = out[i].m;
-        for (int row = 0; row < 3; ++row) {
-            const double a0 = m[4 * row], a1 = m[4 * row + 1], a2 = m[4 * row + 2];
-            r[4 * row + 0] = a0 * l[0] + a1 * l[4] + a2 * l[8];
-            r[4 * row + 1] = a0 * l[1] + a1 * l[5] + a2 * l[9];
-            r[4 * row + 2] = a0 * l[2] + a1 * l[6] + a2 * l[10];
-            r[4 * row + 3] = a0 * l[3] + a1 * l[7] + a2 * l[11] + m[4 * row + 3];
-        }
+        for (int j = 0; j < 12; ++j) local.m[j] = p[j] + a * k1[j] + b * k2[j];
+        const int par = tree.parent[i] < 0 ? n : tree.parent[i];
+        out[i] = out[par] * local;
     }
 }
 

@@ -20,10 +20,25 @@ struct Affine {
     double m[12];
     static Affine identity();
     static Affine from4x4(const double* rowmajor16);
+    // (defined below, inline: forward kinematics takes one product per joint per check)
     Affine operator*(const Affine& o) const;
     void apply(const double* p, double* out) const;  // out = R p + t
     fcl::Transform3d toFcl() const;
 };
+
+inline Affine Affine::operator*(const Affine& o) const {
+    Affine r;
+    const double* a = m;
+    const double* b = o.m;
+    for (int i = 0; i < 3; ++i) {
+        const double a0 = a[4 * i], a1 = a[4 * i + 1], a2 = a[4 * i + 2];
+        r.m[4 * i + 0] = a0 * b[0] + a1 * b[4] + a2 * b[8];
+        r.m[4 * i + 1] = a0 * b[1] + a1 * b[5] + a2 * b[9];
+        r.m[4 * i + 2] = a0 * b[2] + a1 * b[6] + a2 * b[10];
+        r.m[4 * i + 3] = a0 * b[3] + a1 * b[7] + a2 * b[11] + a[4 * i + 3];
+    }
+    return r;
+}
 
 // One collision shape: box (x, y, z), cylinder (radius, length), sphere
 // (radius) or a triangle mesh, with a bounding sphere and an AABB in its own
