@@ -118,6 +118,21 @@ def load(name: str):
     return module
 
 
+def alternating(worlds: dict, states: np.ndarray, rounds: int) -> tuple[dict, dict]:
+    """Each world's validity checks of the states, ``rounds`` times, the worlds taking turns (in
+    reverse order every other round), so that a shared machine's load hits them alike: the CPU
+    seconds per world and its verdicts."""
+    names = list(worlds)
+    cpu = dict.fromkeys(names, 0.0)
+    verdicts = {}
+    for r in range(rounds):
+        for v in names if r % 2 == 0 else names[::-1]:
+            t0 = time.process_time()
+            verdicts[v] = worlds[v].is_valid_many(states)
+            cpu[v] += time.process_time() - t0
+    return cpu, verdicts
+
+
 def checks(mods: dict, rounds: int, scene_name: str, modes: list[str]) -> None:
     from collision import draw_states
 
@@ -143,13 +158,7 @@ def checks(mods: dict, rounds: int, scene_name: str, modes: list[str]) -> None:
             arrays = None if mode == "mesh" else sphere_arrays(model.desc, spheres, confirm=mode == "confirm")
             worlds[v] = m.World(robot, obstacles, spheres=arrays) if arrays else m.World(robot, obstacles)
             worlds[v].is_valid_many(states[:500])  # warm up
-        cpu = dict.fromkeys(names, 0.0)
-        verdicts = {}
-        for r in range(rounds):
-            for v in names if r % 2 == 0 else names[::-1]:
-                t0 = time.process_time()
-                verdicts[v] = worlds[v].is_valid_many(states)
-                cpu[v] += time.process_time() - t0
+        cpu, verdicts = alternating(worlds, states, rounds)
         first = names[0]
         print(f"  {mode:8s} " + "; ".join(
             f"{v}: {rounds * len(states) / cpu[v]:,.0f} checks/CPU-s ({cpu[first] / cpu[v]:.2f}x), "

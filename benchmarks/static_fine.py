@@ -42,6 +42,8 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
 
+    from native_ab import alternating
+
     from hyperplan.engines.native import _native, robot_arrays
     from hyperplan.engines.native.engine import obstacle_dicts
     from hyperplan.engines.native.spheres import sphere_arrays
@@ -85,16 +87,10 @@ def main() -> None:
                                         for q in states[truth & ~alone.is_valid_many(states)])
             print("  false collisions of spheres alone, moving only, by pair: " + "; ".join(
                 f"{k} {n}" for k, n in pairs.most_common(5)))
-        cpu = dict.fromkeys(worlds, 0.0)
-        for r in range(args.rounds):
-            for k in list(worlds) if r % 2 == 0 else list(worlds)[::-1]:
-                t0 = time.process_time()
-                worlds[k].is_valid_many(states)
-                cpu[k] += time.process_time() - t0
+        cpu, verdicts = alternating(worlds, states, args.rounds)
         first = next(iter(worlds))
         parts = []
-        for k, w in worlds.items():
-            v = w.is_valid_many(states)
+        for k, v in verdicts.items():
             parts.append(f"{k}: {args.rounds * len(states) / cpu[k]:,.0f} checks/CPU-s ({cpu[first] / cpu[k]:.2f}x), "
                          f"false collisions {(truth & ~v).sum() / truth.sum():.2%}, false free {int((v & ~truth).sum())}")
         print(f"  {'confirmed' if confirm else 'alone'}: " + "; ".join(parts), flush=True)

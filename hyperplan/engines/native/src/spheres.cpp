@@ -87,17 +87,18 @@ HP_SIMD int anyTouches(int kind, const double* size, const double* inv, const do
     return touches(kind, size, inv, x, y, z, r, n);
 }
 
-// Does any of na spheres touch any of nb others? Every pair, branch-free (most pairs tested miss,
-// so an early exit would save little and mispredict often); vectorized over the second set.
+// Does any of na spheres touch any of nb others, with pad of slack between them? Every pair,
+// branch-free (most pairs tested miss, so an early exit would save little and mispredict often);
+// vectorized over the second set.
 HP_SIMD int anyPairTouches(const double* ax, const double* ay, const double* az, const double* ar, int na,
                            const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
-                           const double* __restrict br, int nb) {
+                           const double* __restrict br, int nb, double pad) {
     int hit = 0;
     for (int i = 0; i < na; ++i) {
         const double x = ax[i], y = ay[i], z = az[i], r = ar[i];
         for (int j = 0; j < nb; ++j) {
             const double ex = x - bx[j], ey = y - by[j], ez = z - bz[j];
-            const double er = r + br[j] + kSlack;
+            const double er = r + br[j] + pad;
             hit |= ex * ex + ey * ey + ez * ez <= er * er;
         }
     }
@@ -673,7 +674,7 @@ bool SphereChecker::setsTouch(const SphereSet& sa, int ga, Placed& pa, const dou
             placeSpheres(sb, v, pb);
             const int i = sa.cl_first[u], j = sb.cl_first[v];
             if (anyPairTouches(pa.x + i, pa.y + i, pa.z + i, sa.r.data() + i, sa.cl_count[u], pb.x + j, pb.y + j,
-                               pb.z + j, sb.r.data() + j, sb.cl_count[v]))
+                               pb.z + j, sb.r.data() + j, sb.cl_count[v], kSlack))
                 return true;
         }
     return false;
@@ -736,13 +737,10 @@ bool SphereChecker::innersTouch(int g, int h, Placement& p) const {
     if (A.icount == 0 || B.icount == 0) return false;
     placeInner(g, p);
     placeInner(h, p);
-    for (int i = A.ifirst; i < A.ifirst + A.icount; ++i)
-        for (int j = B.ifirst; j < B.ifirst + B.icount; ++j) {
-            const double dx = p.ix[i] - p.ix[j], dy = p.iy[i] - p.iy[j], dz = p.iz[i] - p.iz[j];
-            const double rr = inner_r_[i] + inner_r_[j];
-            if (dx * dx + dy * dy + dz * dz <= rr * rr) return true;
-        }
-    return false;
+    const int i = A.ifirst, j = B.ifirst;
+    // no slack: inner spheres lie inside the solids, so only a true touch is a sure collision
+    return anyPairTouches(p.ix + i, p.iy + i, p.iz + i, inner_r_.data() + i, A.icount, p.ix + j, p.iy + j, p.iz + j,
+                          inner_r_.data() + j, B.icount, 0.0) != 0;
 }
 
 const std::vector<Affine>& SphereChecker::meshFrames(Confirm& c) const {
