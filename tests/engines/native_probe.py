@@ -296,7 +296,28 @@ def nearest_growing(args):
     return {"wrong": int(wrong), "changes": int(np.count_nonzero(np.diff(found)))}
 
 
-COMMANDS = {"nearest_growing": nearest_growing, "nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
+def sin_cos(args):
+    """Forward kinematics' vectorized sines and cosines against NumPy's (libm), on uniform angles,
+    angles next to every quadrant boundary (where the reduction picks the quadrant) and large ones."""
+    import numpy as np
+
+    from hyperplan.engines.native import _native
+
+    rng = np.random.default_rng(args["seed"])
+    boundaries = np.arange(-64, 65) * (np.pi / 4)
+    near = (boundaries[:, None] + np.array([-1e-12, -1e-15, 0.0, 1e-15, 1e-12])).ravel()
+    cases = {"uniform": rng.uniform(-20, 20, args["n"]), "boundaries": near,
+             "large": rng.uniform(-1e5, 1e5, args["n"]), "zero": np.array([0.0, -0.0])}
+    out = {}
+    for name, x in cases.items():
+        s, c = _native.sin_cos(x)
+        out[name] = {"sin": float(np.abs(s - np.sin(x)).max()), "cos": float(np.abs(c - np.cos(x)).max())}
+    s, c = _native.sin_cos(np.array([0.0, -0.0]))
+    out["zero_exact"] = s.tolist() == [0.0, 0.0] and c.tolist() == [1.0, 1.0]
+    return out
+
+
+COMMANDS = {"sin_cos": sin_cos, "nearest_growing": nearest_growing, "nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
 
 if __name__ == "__main__":
     command = sys.argv[1]

@@ -61,6 +61,16 @@ def validity():
     return {(c["robot"], c["scene"]): c for c in r["cases"]}
 
 
+def test_sines_and_cosines_match_libm():
+    """Forward kinematics' own vectorized sin/cos (simd.cpp) are within 2 units in the last place
+    of libm's (NumPy's) everywhere a joint angle can be, quadrant boundaries included: a wrong
+    coefficient or quadrant would be off by far more."""
+    r = probe("sin_cos", {"seed": 5, "n": 200_000})
+    for name in ("uniform", "boundaries", "large", "zero"):
+        assert r[name]["sin"] < 4.5e-16 and r[name]["cos"] < 4.5e-16, (name, r[name])
+    assert r["zero_exact"]
+
+
 @pytest.mark.parametrize("robot,scene", VALIDITY_CASES)
 def test_same_validity_and_fk(validity, robot, scene):
     r = validity[(robot, scene)]

@@ -66,11 +66,12 @@ pybind11_add_module(_native
   src/planning.cpp
   src/planners.cpp
   src/spheres.cpp
-  src/motion.cpp)
-# The sphere tests' min/max over doubles vectorize only when the compiler may
+  src/motion.cpp
+  src/simd.cpp)
+# The sphere tests' min/max and the sines' selects over doubles vectorize only when the compiler may
 # assume floating-point operations do not trap (they do not by default at run time).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(src/spheres.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+  set_source_files_properties(src/spheres.cpp src/simd.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 endif()
 target_include_directories(_native PRIVATE ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(_native PRIVATE ${HYPERPLAN_OMPL_LIBRARY} fcl ${OCTOMAP_LIBRARIES} Eigen3::Eigen)

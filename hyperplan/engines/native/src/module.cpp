@@ -9,6 +9,7 @@
 
 #include "nearest.hpp"
 #include "planning.hpp"
+#include "simd.hpp"
 #include "spheres.hpp"
 #include "world.hpp"
 
@@ -245,6 +246,11 @@ PYBIND11_MODULE(_native, m) {
           py::arg("remove_every") = 0, "the tree planners' k-d tree asked directly (for the tests)");
     m.def("kd_nearest_growing", &kdNearestGrowing, py::arg("points"), py::arg("query"), py::arg("remove_every") = 0,
           "the nearest of one query after each point added to a k-d tree (for the tests)");
+    m.def("sin_cos", [](const DArray& x) {
+        DArray s(x.size()), c(x.size());
+        hp::sinCos(x.data(), static_cast<int>(x.size()), s.mutable_data(), c.mutable_data());
+        return py::make_tuple(s, c);
+    }, py::arg("x"), "forward kinematics' sines and cosines of a flat array of angles (for the tests)");
     m.def("use_kd_trees", &hp::useKdTrees, py::arg("on"),
           "tree planners (the RRT family, SST, the PRMs) made afterwards search a k-d tree (True, the default) or OMPL's GNAT");
     m.def("planner_names", &hp::plannerNames);

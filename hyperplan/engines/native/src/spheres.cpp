@@ -1,5 +1,7 @@
 #include "spheres.hpp"
 
+#include "simd.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,15 +12,6 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <octomap/OcTree.h>
-
-// The inner loops below are branch-free over structure-of-arrays data, so the
-// compiler vectorizes them; on x86-64 GCC also emits an AVX2 version of each
-// and picks one at load time (the default clone is the scalar/SSE2 fallback).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define HP_SIMD __attribute__((target_clones("avx2", "default")))
-#else
-#define HP_SIMD
-#endif
 
 namespace hp {
 namespace {

@@ -1,5 +1,6 @@
 #include "world.hpp"
 
+#include "simd.hpp"
 #include "spheres.hpp"
 
 #include <cmath>
@@ -183,15 +184,27 @@ Robot::Robot(JointTree tree_, int dof, std::vector<int> frame_anchor, std::vecto
 void Robot::anchors(const double* q, Affine* out) const {
     const int n = static_cast<int>(tree.parent.size());
     out[n] = Affine::identity();
+    // every joint's sine and cosine in one vectorized pass (on the stack for any real robot)
+    constexpr int kStack = 64;
+    double stack[3 * kStack];
+    std::vector<double> heap;
+    double* v = stack;
+    if (n > kStack) {
+        heap.resize(3 * static_cast<std::size_t>(n));
+        v = heap.data();
+    }
+    double* sin = v + n;
+    double* cos = sin + n;
+    for (int i = 0; i < n; ++i) v[i] = q[tree.qindex[i]];
+    sinCos(v, n, sin, cos);
     for (int i = 0; i < n; ++i) {
-        const double v = q[tree.qindex[i]];
         double a, b;
         if (tree.prismatic[i]) {
-            a = v;
+            a = v[i];
             b = 0.0;
         } else {
-            a = std::sin(v);
-            b = 1.0 - std::cos(v);
+            a = sin[i];
+            b = 1.0 - cos[i];
         }
         Affine local;
         const double* p = tree.pre[i].m;

@@ -1,0 +1,47 @@
+#include "simd.hpp"
+
+#include <cmath>
+
+namespace hp {
+
+HP_SIMD void sinCos(const double* __restrict x, int n, double* __restrict s, double* __restrict c) {
+    constexpr double kTwoOverPi = 0.63661977236758134308;
+    // pi/2 in three parts, the first two with trailing zero bits, so k * part is exact for the
+    // k of any |x| < 1e5 and the reduction loses nothing (Cody and Waite)
+    constexpr double kP1 = 1.57079632673412561417e+00;
+    constexpr double kP2 = 6.07710050650619224932e-11;
+    constexpr double kP3 = 2.02226624879595063154e-21;
+    for (int i = 0; i < n; ++i) {
+        const double k = std::nearbyint(x[i] * kTwoOverPi);
+        const double r = ((x[i] - k * kP1) - k * kP2) - k * kP3;  // |r| <= pi/4
+        const double r2 = r * r;
+        // Taylor series to r^17 and r^18: on |r| <= pi/4 the terms left out are below 1e-19
+        double ps = 1.0 / 355687428096000.0;  // 1/17!
+        ps = ps * r2 - 1.0 / 1307674368000.0;
+        ps = ps * r2 + 1.0 / 6227020800.0;
+        ps = ps * r2 - 1.0 / 39916800.0;
+        ps = ps * r2 + 1.0 / 362880.0;
+        ps = ps * r2 - 1.0 / 5040.0;
+        ps = ps * r2 + 1.0 / 120.0;
+        ps = ps * r2 - 1.0 / 6.0;
+        const double sr = r + r * r2 * ps;
+        double pc = -1.0 / 6402373705728000.0;  // -1/18!
+        pc = pc * r2 + 1.0 / 20922789888000.0;
+        pc = pc * r2 - 1.0 / 87178291200.0;
+        pc = pc * r2 + 1.0 / 479001600.0;
+        pc = pc * r2 - 1.0 / 3628800.0;
+        pc = pc * r2 + 1.0 / 40320.0;
+        pc = pc * r2 - 1.0 / 720.0;
+        pc = pc * r2 + 1.0 / 24.0;
+        const double cr = 1.0 - 0.5 * r2 + r2 * r2 * pc;
+        // the quadrant k mod 4 in floating point: before AVX-512 x86 has no vector conversion
+        // from double to a 64-bit integer, and one would stop the loop from vectorizing
+        const double m = k - 4.0 * std::floor(0.25 * k);
+        const bool swap = (m == 1.0) | (m == 3.0);
+        const double ss = swap ? cr : sr, cc = swap ? sr : cr;
+        s[i] = m >= 2.0 ? -ss : ss;
+        c[i] = (m == 1.0) | (m == 2.0) ? -cc : cc;
+    }
+}
+
+}  // namespace hp
