@@ -33,6 +33,8 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "simd.hpp"
+
 namespace hp {
 
 // Coords(const T&) -> const double*: the point's dim coordinates (the state's values)
@@ -161,7 +163,7 @@ public:
 
 private:
     // points per leaf block: four AVX2 steps per axis
-    static constexpr std::size_t kLeaf = 16;
+    static constexpr std::size_t kLeaf = 16;  // (leafDistances16's size)
     // the coordinate of an empty slot: its distance is +inf, never a neighbour
     static constexpr double kFar = std::numeric_limits<double>::infinity();
 
@@ -239,8 +241,13 @@ private:
     // squared distances from q to every slot of leaf n (+inf for the empty ones)
     void distances(const Node& n, const double* q, std::vector<double>& out) const {
         const std::size_t m = stride(n);
-        out.assign(m, 0.0);
+        if (out.size() < m) out.resize(m);
         double* o = out.data();
+        if (m == 16) {  // every leaf but those of repeated points
+            leafDistances16(column(n, 0), q, dim_, o);
+            return;
+        }
+        std::fill(o, o + m, 0.0);
         for (unsigned int d = 0; d < dim_; ++d) {
             const double* c = column(n, d);
             const double qd = q[d];

@@ -1,6 +1,7 @@
 #include "simd.hpp"
 
 #include <cmath>
+#include <cstddef>
 
 namespace hp {
 
@@ -42,6 +43,20 @@ HP_SIMD void sinCos(const double* __restrict x, int n, double* __restrict s, dou
         s[i] = m >= 2.0 ? -ss : ss;
         c[i] = (m == 1.0) | (m == 2.0) ? -cc : cc;
     }
+}
+
+HP_SIMD void leafDistances16(const double* __restrict cols, const double* __restrict q, unsigned int dim,
+                             double* __restrict out) {
+    double acc[16] = {};
+    for (unsigned int d = 0; d < dim; ++d) {
+        const double* c = cols + 16 * static_cast<std::size_t>(d);
+        const double qd = q[d];
+        for (int i = 0; i < 16; ++i) {
+            const double e = c[i] - qd;
+            acc[i] += e * e;
+        }
+    }
+    for (int i = 0; i < 16; ++i) out[i] = acc[i];
 }
 
 }  // namespace hp

@@ -19,4 +19,8 @@ namespace hp {
 // and libm's sincos, one angle per call, was 5 % of a plan's time.
 void sinCos(const double* x, int n, double* s, double* c);
 
+// out[i] = sum over d < dim, in that order, of (cols[d * 16 + i] - q[d])^2 for the 16 points of a
+// k-d tree leaf stored axis by axis: the sums stay in registers across the axes.
+void leafDistances16(const double* cols, const double* q, unsigned int dim, double* out);
+
 }  // namespace hp
