@@ -47,16 +47,21 @@ HP_SIMD void sinCos(const double* __restrict x, int n, double* __restrict s, dou
 
 HP_SIMD void leafDistances16(const double* __restrict cols, const double* __restrict q, unsigned int dim,
                              double* __restrict out) {
-    double acc[16] = {};
+    // four vectors of four sums, written out: left to itself GCC unrolls the 16 lanes and
+    // shuffles them through the registers
+    typedef double V4 __attribute__((vector_size(32)));
+    V4 acc[4] = {};
     for (unsigned int d = 0; d < dim; ++d) {
         const double* c = cols + 16 * static_cast<std::size_t>(d);
         const double qd = q[d];
-        for (int i = 0; i < 16; ++i) {
-            const double e = c[i] - qd;
-            acc[i] += e * e;
+        for (int j = 0; j < 4; ++j) {
+            V4 v;
+            __builtin_memcpy(&v, c + 4 * j, sizeof v);
+            const V4 e = v - qd;
+            acc[j] += e * e;
         }
     }
-    for (int i = 0; i < 16; ++i) out[i] = acc[i];
+    __builtin_memcpy(out, acc, sizeof acc);
 }
 
 }  // namespace hp
