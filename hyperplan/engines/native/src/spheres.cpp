@@ -109,21 +109,17 @@ HP_SIMD void transformPoints(const double* m, const double* lx, const double* ly
 }
 
 // gap[k] = squared distance from bounding sphere centre k to the box [lo, hi] minus its squared
-// radius (with slack): <= 0 where they meet. Returns 1 if any does. Arithmetic only, so the loop
-// vectorizes.
-HP_SIMD int boundGaps(const double* lo, const double* hi, const double* __restrict x, const double* __restrict y,
-                      const double* __restrict z, const double* __restrict r, int n, double* __restrict gap) {
+// radius (with slack): <= 0 where they meet. Arithmetic only, so the loop vectorizes.
+HP_SIMD void boundGaps(const double* lo, const double* hi, const double* __restrict x, const double* __restrict y,
+                       const double* __restrict z, const double* __restrict r, int n, double* __restrict gap) {
     const double l0 = lo[0], l1 = lo[1], l2 = lo[2], h0 = hi[0], h1 = hi[1], h2 = hi[2];
-    int any = 0;
     for (int k = 0; k < n; ++k) {
         const double ex = std::max(std::max(l0 - x[k], x[k] - h0), 0.0);
         const double ey = std::max(std::max(l1 - y[k], y[k] - h1), 0.0);
         const double ez = std::max(std::max(l2 - z[k], z[k] - h2), 0.0);
         const double rr = r[k] + kSlack;
         gap[k] = ex * ex + ey * ey + ez * ez - rr * rr;
-        any |= gap[k] <= 0.0;
     }
-    return any;
 }
 
 // A hit of the spheres waiting for its mesh test: what touches what (SphereChecker::describe's arguments).
@@ -801,23 +797,17 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         my[k] = by[moving_[k]];
         mz[k] = bz[moving_[k]];
     }
-    // gaps[o * nm + k]: link k's bound against obstacle o's world box (<= 0: they meet); the pairs
-    // that meet listed branch-free (a branch per pair mispredicts), only for the obstacles some
-    // link meets (the list's dependence from one pair to the next made it a third of this
-    // function's time when it ran over every pair)
+    // gaps[o * nm + k]: link k's bound against obstacle o's world box (<= 0: they meet)
     double* gaps = mz + nm;
+    for (std::size_t oi = 0; oi < no; ++oi)
+        boundGaps(obstacles_[oi].lo, obstacles_[oi].hi, mx, my, mz, moving_r_.data(), nm, gaps + oi * nm);
+    // the pairs that meet, in one branch-free pass (most do not, and a branch per pair mispredicts)
     std::vector<int>& pairs = scr.pairs;
     pairs.resize(no * nm);
     int np = 0;
-    for (std::size_t oi = 0; oi < no; ++oi) {
-        const double* g = gaps + oi * nm;
-        if (!boundGaps(obstacles_[oi].lo, obstacles_[oi].hi, mx, my, mz, moving_r_.data(), nm, gaps + oi * nm))
-            continue;
-        const int first = static_cast<int>(oi) * nm;
-        for (int k = 0; k < nm; ++k) {
-            pairs[np] = first + k;
-            np += g[k] <= 0.0;
-        }
+    for (int i = 0; i < static_cast<int>(no) * nm; ++i) {
+        pairs[np] = i;
+        np += gaps[i] <= 0.0;
     }
 
     // Each pair through its verdict (obstacleVerdict and the others). A hit waiting for the meshes
