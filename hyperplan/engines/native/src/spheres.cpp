@@ -419,6 +419,19 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
             inner_r_.push_back(g.inner_radii[s]);
         }
         has_inner_ = has_inner_ || !g.inner_radii.empty();
+        // The link's bound covers its inner spheres too. They lie inside the link's solid, so inside
+        // the bound of the spheres that cover its meshes; made sure of here, since collides() asks
+        // the inner spheres only where that bound touches an obstacle.
+        if (!g.radii.empty()) {
+            double& br = coarse_.br.back();
+            const double* bc = &coarse_.bc[coarse_.bc.size() - 3];
+            for (std::size_t s = 0; s < g.inner_radii.size(); ++s) {
+                const double* c = &g.inner_centres[3 * s];
+                const double d = std::sqrt((c[0] - bc[0]) * (c[0] - bc[0]) + (c[1] - bc[1]) * (c[1] - bc[1]) +
+                                           (c[2] - bc[2]) * (c[2] - bc[2]));
+                br = std::max(br, d + g.inner_radii[s]);
+            }
+        }
         for (std::size_t k = 0; k < robot_->names_.size(); ++k)
             if (robot_->names_[k] == g.link) G.meshes.push_back(static_cast<int>(k));
         if (g.anchor >= 0) {
@@ -823,27 +836,38 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         if (Describe) *what = describe(kind, a, b, sphere);
         return true;
     };
-    // The inner spheres against the obstacles first, where the bounds meet: a few balls per link,
-    // and a touch settles a colliding state before any of its spheres are placed. (Also without
-    // confirmation: a sure collision.)
-    if (has_inner_)
-        for (int j = 0; j < np; ++j) {
-            const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
-            if (innerHitsObstacle(g, obstacles_[oi], pl)) return hit(kObstacleHit, g, oi, -1);
-        }
+    // Of those, the pairs where the link's bound touches the obstacle itself (a mesh: its box), in
+    // the same order: only there can the link's inner spheres or spheres touch it. (Before, the
+    // inner spheres were asked wherever the bound met the world box: two pairs per check on
+    // MotionBenchMaker's shelves, of which two thirds never touch the obstacle.)
+    int nt = 0;
     for (int j = 0; j < np; ++j) {
         const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
         const Obstacle& o = obstacles_[oi];
         const double radius = coarse_.br[g];
+        bool touching;
         if (o.kind != kMesh) {
-            if (!touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &radius, 1)) continue;
+            touching = touches(o.kind, o.size, o.inv.m, bx + g, by + g, bz + g, &radius, 1) != 0;
         } else {
             const double p[3] = {bx[g], by[g], bz[g]};
             double local[3];
             o.inv.apply(p, local);
             const double rr = radius + kSlack;
-            if (boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) > rr * rr) continue;
+            touching = boxDist2(local[0], local[1], local[2], o.aabb_c, o.aabb_h) <= rr * rr;
         }
+        if (touching) pairs[nt++] = pairs[j];
+    }
+    // The inner spheres against the obstacles first: a few balls per link, and a touch settles a
+    // colliding state before any of its spheres are placed. (Also without confirmation: a sure
+    // collision.)
+    if (has_inner_)
+        for (int j = 0; j < nt; ++j) {
+            const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
+            if (innerHitsObstacle(g, obstacles_[oi], pl)) return hit(kObstacleHit, g, oi, -1);
+        }
+    for (int j = 0; j < nt; ++j) {
+        const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
+        const Obstacle& o = obstacles_[oi];
         int s;
         const Verdict v = obstacleVerdict(g, o, pl, &s);
         if (v == kCollision) return hit(kObstacleHit, g, oi, s);
