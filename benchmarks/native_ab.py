@@ -3,6 +3,8 @@
     python benchmarks/native_ab.py build REV NAME          # the extension at git revision REV, as NAME
     python benchmarks/native_ab.py checks NAME NAME ... [--rounds 20] [--scene box] [--modes confirm,alone]
     python benchmarks/native_ab.py plan NAME NAME ... --mbm-dir DIR [--every 20] [--time 10] [--sets box,cage]
+    python benchmarks/native_ab.py build REV NAME --timers  # the same, timing its collision checks
+    python benchmarks/native_ab.py share NAME --mbm-dir DIR [--every 10] [--time 10] [--sets box,cage]
 
 A change to the sphere checker is judged against the build before it on the
 same states and the same planning problems, alternating between the builds
@@ -29,6 +31,16 @@ solved, the summed time, its ratio to the first build and the median.
 With the same verdicts the builds plan the same plans from the same seed,
 so a difference in check counts on a solved problem means the verdicts
 differ; the script counts such problems.
+
+``share``: how much of a plan the collision checks take, with one build made
+``--timers`` (compiled with -DHP_CHECK_TIMERS: the motion and state checks
+time themselves). Default RRTConnect on meshes and on ``collision: spheres``,
+alternating, one run per problem; per set and over all, the median solve
+time of each (unsolved runs count as ``--time``), the median time the
+spheres' plans spend outside the checker, and their ratio: how much faster
+than meshes planning on spheres could get if its checks cost nothing (the
+planner, its nearest-neighbour search and OMPL's bookkeeping stay). It also
+prints the mean cost of a check during planning, on each side.
 """
 
 from __future__ import annotations
@@ -69,7 +81,7 @@ def module_local(source: str, name: str) -> str:
     return source
 
 
-def build(rev: str, name: str) -> Path:
+def build(rev: str, name: str, timers: bool = False) -> Path:
     if not re.fullmatch(r"\w+", name):
         fail(f"build name {name!r}: letters, digits and _ only (it becomes part of a module name)")
     try:
@@ -94,7 +106,8 @@ def build(rev: str, name: str) -> Path:
     module.write_text(module_local(module.read_text(), name))
     out = CACHE / f"build-{name}"
     for cmd in ([cmake, "-S", str(src / NATIVE), "-B", str(out), "-DCMAKE_BUILD_TYPE=Release",
-                 f"-Dpybind11_DIR={pybind11.get_cmake_dir()}", f"-DPython_EXECUTABLE={sys.executable}"],
+                 f"-Dpybind11_DIR={pybind11.get_cmake_dir()}", f"-DPython_EXECUTABLE={sys.executable}",
+                 f"-DCMAKE_CXX_FLAGS={'-DHP_CHECK_TIMERS' if timers else ''}"],
                 [cmake, "--build", str(out), "-j2"]):
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
@@ -201,12 +214,58 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
               for v in names))
 
 
+def share(mod, args: argparse.Namespace) -> None:
+    import hyperplan.engines.native.engine as engine_module
+    from mbm_sets import problem_sets, solve_time
+
+    from hyperplan.job import PlanningJob
+
+    if not getattr(mod, "CHECK_TIMERS", False):
+        fail("share needs a build made with --timers (native_ab.py build REV NAME --timers)")
+    sides = ("mesh", "spheres")
+    engine = engine_module.NativeEngine()
+    installed = engine_module._native
+    engine_module._native = mod  # the engine builds its worlds from this module
+    rows = {side: [] for side in sides}  # (set, solve time, seconds in checks, checks)
+    try:
+        for set_name, files in problem_sets(args):
+            for k, path in enumerate(files):
+                for side in sides if k % 2 == 0 else sides[::-1]:
+                    job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
+                                      collision=side, seed=args.seed)
+                    before = mod.check_seconds()
+                    rec = next(iter(engine.run(job)))
+                    rows[side].append((set_name, solve_time(rec, args.time), mod.check_seconds() - before,
+                                       rec.checks))
+    finally:
+        engine_module._native = installed
+
+    def line(label: str, keep) -> str:
+        mesh = [r for r in rows["mesh"] if keep(r)]
+        spheres = [r for r in rows["spheres"] if keep(r)]
+        m = np.median([r[1] for r in mesh])
+        s = np.median([r[1] for r in spheres])
+        outside = np.median([max(r[1] - r[2], 0.0) for r in spheres])
+        return (f"  {label:17s} {len(mesh):3d} problems; median mesh {m * 1e3:8.1f} ms, spheres {s * 1e3:8.1f} ms "
+                f"({m / s:.1f}x), spheres outside the checker {outside * 1e3:7.1f} ms: at most {m / outside:.0f}x "
+                "with free checks")
+
+    for set_name, _ in problem_sets(args):
+        print(line(set_name, lambda r, n=set_name: r[0] == n), flush=True)
+    print(line("all", lambda r: True))
+    for side in sides:
+        spent, made, total = (sum(r[i] for r in rows[side]) for i in (2, 3, 1))
+        print(f"  {side}: {spent:.1f} of {total:.1f} s in collision checks ({spent / total:.0%}), "
+              f"{made:,} checks, {spent / made * 1e6:.2f} us per check")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     b = sub.add_parser("build")
     b.add_argument("rev")
     b.add_argument("name")
+    b.add_argument("--timers", action="store_true", help="compile the checks' timers in (for share)")
     c = sub.add_parser("checks")
     c.add_argument("names", nargs="+")
     c.add_argument("--rounds", type=int, default=20)
@@ -219,9 +278,19 @@ def main() -> None:
     p.add_argument("--time", type=float, default=10.0)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
+    h = sub.add_parser("share")
+    h.add_argument("name")
+    h.add_argument("--mbm-dir", required=True, help="the sets hyperplan problems import-mbm --robot fetch wrote")
+    h.add_argument("--every", type=int, default=10)
+    h.add_argument("--time", type=float, default=10.0)
+    h.add_argument("--seed", type=int, default=0)
+    h.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
     args = parser.parse_args()
     if args.command == "build":
-        build(args.rev, args.name)
+        build(args.rev, args.name, timers=args.timers)
+        return
+    if args.command == "share":
+        share(load(args.name), args)
         return
     mods = {name: load(name) for name in args.names}
     if args.command == "checks":

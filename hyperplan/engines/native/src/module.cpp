@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "check_timer.hpp"
 #include "nearest.hpp"
 #include "planning.hpp"
 #include "simd.hpp"
@@ -246,6 +247,10 @@ PYBIND11_MODULE(_native, m) {
           py::arg("remove_every") = 0, "the tree planners' k-d tree asked directly (for the tests)");
     m.def("kd_nearest_growing", &kdNearestGrowing, py::arg("points"), py::arg("query"), py::arg("remove_every") = 0,
           "the nearest of one query after each point added to a k-d tree (for the tests)");
+    m.attr("CHECK_TIMERS") = hp::kCheckTimers;
+    m.def("check_seconds", &hp::checkSeconds,
+          "seconds spent in collision checks while planning, by every thread so far (0 unless built "
+          "with -DHP_CHECK_TIMERS: benchmarks/native_ab.py build --timers)");
     m.def("sin_cos", [](const DArray& x) {
         DArray s(x.size()), c(x.size());
         hp::sinCos(x.data(), static_cast<int>(x.size()), s.mutable_data(), c.mutable_data());

@@ -5,6 +5,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "check_timer.hpp"
 #include "spheres.hpp"
 
 namespace ob = ompl::base;
@@ -44,6 +45,7 @@ BatchMotionValidator::BatchMotionValidator(const ob::SpaceInformationPtr& si, st
       dof_(si->getStateDimension()) {}
 
 bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+    const CheckTimer timer;
     const SphereChecker* sc = world_->spheres();
     if (!si_->isValid(s2)) {  // counted by the state validity checker
         invalid_++;
@@ -79,6 +81,7 @@ bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
 
 bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                        std::pair<ob::State*, double>& lastValid) const {
+    const CheckTimer timer;
     const SphereChecker* sc = world_->spheres();
     const int n = static_cast<int>(si_->getStateSpace()->validSegmentCount(s1, s2));
     const double* a = values(s1);

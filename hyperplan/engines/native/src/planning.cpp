@@ -1,5 +1,6 @@
 #include "planning.hpp"
 
+#include "check_timer.hpp"
 #include "motion.hpp"
 
 #include <chrono>
@@ -35,6 +36,7 @@ public:
         : ob::StateValidityChecker(si), world_(std::move(world)), count_(std::move(count)) {}
 
     bool isValid(const ob::State* state) const override {
+        const CheckTimer timer;
         count_->fetch_add(1, std::memory_order_relaxed);
         return world_->isValid(state->as<ob::RealVectorStateSpace::StateType>()->values);
     }
