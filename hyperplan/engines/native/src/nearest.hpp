@@ -163,7 +163,8 @@ public:
 
 private:
     // points per leaf block: four AVX2 steps per axis
-    static constexpr std::size_t kLeaf = 16;  // (leafDistances16's size)
+    static constexpr std::size_t kLeaf = 16;
+    static_assert(kLeaf == 16, "a full leaf's distances are leafDistances16's");
     // the coordinate of an empty slot: its distance is +inf, never a neighbour
     static constexpr double kFar = std::numeric_limits<double>::infinity();
 
@@ -243,7 +244,7 @@ private:
         const std::size_t m = stride(n);
         if (out.size() < m) out.resize(m);
         double* o = out.data();
-        if (m == 16) {  // every leaf but those of repeated points
+        if (m == kLeaf) {  // every leaf but those of repeated points
             leafDistances16(column(n, 0), q, dim_, o);
             return;
         }

@@ -7,14 +7,13 @@ namespace hp {
 
 HP_SIMD void sinCos(const double* __restrict x, int n, double* __restrict s, double* __restrict c) {
     constexpr double kTwoOverPi = 0.63661977236758134308;
-    // pi/2 in three parts, the first two with trailing zero bits, so k * part is exact for the
-    // k of any |x| < 1e5 and the reduction loses nothing (Cody and Waite)
-    constexpr double kP1 = 1.57079632673412561417e+00;
-    constexpr double kP2 = 6.07710050650619224932e-11;
-    constexpr double kP3 = 2.02226624879595063154e-21;
+    // pi/2 as a head of 33 significant bits and the rest (Cody and Waite): k * head is exact for
+    // |k| < 2^20, and x - k * head then too, so r is off only by the rounding of k * tail
+    constexpr double kHead = 1.57079632673412561417e+00;
+    constexpr double kTail = 6.07710050650619224932e-11;
     for (int i = 0; i < n; ++i) {
         const double k = std::nearbyint(x[i] * kTwoOverPi);
-        const double r = ((x[i] - k * kP1) - k * kP2) - k * kP3;  // |r| <= pi/4
+        const double r = (x[i] - k * kHead) - k * kTail;  // |r| <= pi/4 (and a rounding)
         const double r2 = r * r;
         // Taylor series to r^17 and r^18: on |r| <= pi/4 the terms left out are below 1e-19
         double ps = 1.0 / 355687428096000.0;  // 1/17!

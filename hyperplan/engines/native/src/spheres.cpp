@@ -422,15 +422,13 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
         // The link's bound covers its inner spheres too. They lie inside the link's solid, so inside
         // the bound of the spheres that cover its meshes; made sure of here, since collides() asks
         // the inner spheres only where that bound touches an obstacle.
-        if (!g.radii.empty()) {
-            double& br = coarse_.br.back();
-            const double* bc = &coarse_.bc[coarse_.bc.size() - 3];
-            for (std::size_t s = 0; s < g.inner_radii.size(); ++s) {
-                const double* c = &g.inner_centres[3 * s];
-                const double d = std::sqrt((c[0] - bc[0]) * (c[0] - bc[0]) + (c[1] - bc[1]) * (c[1] - bc[1]) +
-                                           (c[2] - bc[2]) * (c[2] - bc[2]));
-                br = std::max(br, d + g.inner_radii[s]);
-            }
+        double& bound = coarse_.br.back();
+        const double* bc = &coarse_.bc[coarse_.bc.size() - 3];
+        for (std::size_t s = 0; s < g.inner_radii.size(); ++s) {
+            const double* c = &g.inner_centres[3 * s];
+            const double d = std::sqrt((c[0] - bc[0]) * (c[0] - bc[0]) + (c[1] - bc[1]) * (c[1] - bc[1]) +
+                                       (c[2] - bc[2]) * (c[2] - bc[2]));
+            bound = std::max(bound, d + g.inner_radii[s]);
         }
         for (std::size_t k = 0; k < robot_->names_.size(); ++k)
             if (robot_->names_[k] == g.link) G.meshes.push_back(static_cast<int>(k));
@@ -837,9 +835,8 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         return true;
     };
     // Of those, the pairs where the link's bound touches the obstacle itself (a mesh: its box), in
-    // the same order: only there can the link's inner spheres or spheres touch it. (Before, the
-    // inner spheres were asked wherever the bound met the world box: two pairs per check on
-    // MotionBenchMaker's shelves, of which two thirds never touch the obstacle.)
+    // the same order: only there can the link's inner spheres or spheres touch it, and on
+    // MotionBenchMaker's shelves two thirds of the pairs whose bound meets the world box do not.
     int nt = 0;
     for (int j = 0; j < np; ++j) {
         const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];

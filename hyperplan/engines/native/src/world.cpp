@@ -193,18 +193,18 @@ void Robot::anchors(const double* q, Affine* out) const {
         heap.resize(3 * static_cast<std::size_t>(n));
         v = heap.data();
     }
-    double* sin = v + n;
-    double* cos = sin + n;
+    double* sines = v + n;
+    double* cosines = sines + n;
     for (int i = 0; i < n; ++i) v[i] = q[tree.qindex[i]];
-    sinCos(v, n, sin, cos);
+    sinCos(v, n, sines, cosines);
     for (int i = 0; i < n; ++i) {
         double a, b;
         if (tree.prismatic[i]) {
             a = v[i];
             b = 0.0;
         } else {
-            a = sin[i];
-            b = 1.0 - cos[i];
+            a = sines[i];
+            b = 1.0 - cosines[i];
         }
         Affine local;
         const double* p = tree.pre[i].m;
