@@ -215,13 +215,13 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
 
 
 def share(mod, args: argparse.Namespace) -> None:
+    if not getattr(mod, "CHECK_TIMERS", False):
+        fail("share needs a build made with --timers (native_ab.py build REV NAME --timers)")
     import hyperplan.engines.native.engine as engine_module
     from mbm_sets import problem_sets, solve_time
 
     from hyperplan.job import PlanningJob
 
-    if not getattr(mod, "CHECK_TIMERS", False):
-        fail("share needs a build made with --timers (native_ab.py build REV NAME --timers)")
     sides = ("mesh", "spheres")
     engine = engine_module.NativeEngine()
     installed = engine_module._native

@@ -2,13 +2,14 @@
 
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from native_ab import module_local  # noqa: E402
+from native_ab import module_local, share  # noqa: E402
 
 
 def test_the_real_module_source_is_renamed_and_every_class_made_module_local():
@@ -27,3 +28,9 @@ def test_a_source_of_another_shape_is_refused_not_half_patched():
         module_local('PYBIND11_MODULE(other, m) { py::class_<A>(m, "A"); }', "x")
     with pytest.raises(SystemExit, match="no py::class_"):
         module_local("PYBIND11_MODULE(_native, m) { }", "x")
+
+
+def test_share_refuses_a_build_without_the_check_timers():
+    """a build without timers would report every plan as all planner and no checks"""
+    with pytest.raises(SystemExit, match="--timers"):
+        share(SimpleNamespace(CHECK_TIMERS=False, check_seconds=lambda: 0.0), SimpleNamespace())

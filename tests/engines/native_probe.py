@@ -317,7 +317,14 @@ def sin_cos(args):
     return out
 
 
-COMMANDS = {"sin_cos": sin_cos, "nearest_growing": nearest_growing, "nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
+def timers(args):
+    """Whether this build times its collision checks (only benchmark builds should)."""
+    from hyperplan.engines.native import _native
+
+    return {"check_timers": bool(_native.CHECK_TIMERS), "check_seconds": float(_native.check_seconds())}
+
+
+COMMANDS = {"timers": timers, "sin_cos": sin_cos, "nearest_growing": nearest_growing, "nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
 
 if __name__ == "__main__":
     command = sys.argv[1]

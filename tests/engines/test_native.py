@@ -71,6 +71,11 @@ def test_sines_and_cosines_match_libm():
     assert r["zero_exact"]
 
 
+def test_the_installed_engine_does_not_time_its_checks():
+    """the checks' timers (check_timer.hpp) are for benchmark builds: the product build has none"""
+    assert probe("timers") == {"check_timers": False, "check_seconds": 0.0}
+
+
 @pytest.mark.parametrize("robot,scene", VALIDITY_CASES)
 def test_same_validity_and_fk(validity, robot, scene):
     r = validity[(robot, scene)]
