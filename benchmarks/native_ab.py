@@ -227,8 +227,10 @@ def share(mod, args: argparse.Namespace) -> None:
     installed = engine_module._native
     engine_module._native = mod  # the engine builds its worlds from this module
     rows = {side: [] for side in sides}  # (set, solve time, seconds in checks, checks)
+    set_names = []
     try:
         for set_name, files in problem_sets(args):
+            set_names.append(set_name)
             for k, path in enumerate(files):
                 for side in sides if k % 2 == 0 else sides[::-1]:
                     job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
@@ -250,7 +252,7 @@ def share(mod, args: argparse.Namespace) -> None:
                 f"({m / s:.1f}x), spheres outside the checker {outside * 1e3:7.1f} ms: at most {m / outside:.0f}x "
                 "with free checks")
 
-    for set_name, _ in problem_sets(args):
+    for set_name in set_names:
         print(line(set_name, lambda r, n=set_name: r[0] == n), flush=True)
     print(line("all", lambda r: True))
     for side in sides:
@@ -271,20 +273,20 @@ def main() -> None:
     c.add_argument("--rounds", type=int, default=20)
     c.add_argument("--scene", default="box")
     c.add_argument("--modes", default="confirm,alone", help="comma-separated: confirm, alone, mesh")
+
+    def problem_options(parser: argparse.ArgumentParser, every: int) -> None:
+        parser.add_argument("--mbm-dir", required=True, help="the sets hyperplan problems import-mbm --robot fetch wrote")
+        parser.add_argument("--every", type=int, default=every)
+        parser.add_argument("--time", type=float, default=10.0)
+        parser.add_argument("--seed", type=int, default=0)
+        parser.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
+
     p = sub.add_parser("plan")
     p.add_argument("names", nargs="+")
-    p.add_argument("--mbm-dir", required=True, help="the sets hyperplan problems import-mbm --robot fetch wrote")
-    p.add_argument("--every", type=int, default=20)
-    p.add_argument("--time", type=float, default=10.0)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
+    problem_options(p, every=20)
     h = sub.add_parser("share")
     h.add_argument("name")
-    h.add_argument("--mbm-dir", required=True, help="the sets hyperplan problems import-mbm --robot fetch wrote")
-    h.add_argument("--every", type=int, default=10)
-    h.add_argument("--time", type=float, default=10.0)
-    h.add_argument("--seed", type=int, default=0)
-    h.add_argument("--sets", default=None, help="comma-separated set folders (default: all)")
+    problem_options(h, every=10)
     args = parser.parse_args()
     if args.command == "build":
         build(args.rev, args.name, timers=args.timers)

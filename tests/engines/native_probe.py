@@ -312,8 +312,7 @@ def sin_cos(args):
     for name, x in cases.items():
         s, c = _native.sin_cos(x)
         out[name] = {"sin": float(np.abs(s - np.sin(x)).max()), "cos": float(np.abs(c - np.cos(x)).max())}
-    s, c = _native.sin_cos(np.array([0.0, -0.0]))
-    out["zero_exact"] = s.tolist() == [0.0, 0.0] and c.tolist() == [1.0, 1.0]
+    out["zero_exact"] = s.tolist() == [0.0, 0.0] and c.tolist() == [1.0, 1.0]  # (the last case: the zeros)
     return out
 
 
