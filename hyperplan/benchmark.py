@@ -49,6 +49,7 @@ from .robot.model import RobotModel
 from .runner import Ask, Scored, executor_for, planning_job, run_jobs
 from .space import SearchSpace
 from .store import open_store, open_study
+from .validation import VAMP_FACTOR
 
 FINGERPRINT_KEYS = ["configs", "problems", "time", "runs", "engine", "representation", "collision"]
 
@@ -156,7 +157,9 @@ def bench_run_config(configs: list[BenchConfig], problems: list[str], *, time: f
                      representation=representation, memory_limit_mb=None,
                      octomap_resolution=DEFAULT_OCTOMAP_RESOLUTION, max_runs=1, simplify_time=1.0,
                      segment_fraction=0.005, collision=collision, executor="dask" if scheduler else "local",
-                     scheduler=scheduler)
+                     scheduler=scheduler,
+                     # VAMP's spheres are not conservative: every solution is re-checked on the meshes
+                     validate_paths=VAMP_FACTOR if collision == "vamp" else None)
 
 
 def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, time: float, runs: int,
@@ -221,6 +224,7 @@ class Cell:
     all_times: list[float] = field(default_factory=list)   # unsolved runs at the time limit
     lengths: list[float] = field(default_factory=list)
     failures: int = 0   # jobs that crashed, timed out or ran out of memory
+    invalid_paths: int = 0  # solutions re-validation rejected (collision: vamp), counted as unsolved
 
     def add(self, records: list[dict], status: str, budget: float) -> None:
         self.runs += 1
@@ -234,6 +238,8 @@ class Cell:
             self.all_times.append(budget)
             if status != "SUCCESS":
                 self.failures += 1
+            elif rec is not None and rec["status"] == "invalid_path":
+                self.invalid_paths += 1
 
     def stats(self, q: float, budget: float) -> dict[str, Any]:
         solved = len(self.solved_times)
@@ -243,7 +249,7 @@ class Cell:
                 "median_time": float(np.median(self.solved_times)) if solved else None,
                 "q_time": qt, "q_censored": qt is not None and qt >= budget,
                 "length": float(np.median(self.lengths)) if self.lengths else None,
-                "failures": self.failures}
+                "failures": self.failures, "invalid_paths": self.invalid_paths}
 
 
 def summarize(output: Path, problems: list[ProblemEntry], configs: list[BenchConfig], *, time: float,

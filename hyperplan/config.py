@@ -16,7 +16,8 @@
     output: ../runs/quickstart         # where the SQLite store and reports go
     test_budget: 120                   # optional: evaluate's t per problem (default: the max budget)
     representation: mesh               # mesh | octomap
-    collision: mesh                    # the robot: mesh (exact) | spheres (native engine)
+    collision: mesh                    # the robot: mesh (exact) | spheres (native engine) | vamp (VAMP's
+                                       # robots; solutions re-validated on meshes by default: docs/vamp.md)
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
@@ -53,7 +54,7 @@ from .optimizers.base import DEFAULT_CONFIRM
 from .optimizers.hyperband import from_iterations_budgets
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
-from .validation import DEFAULT_FACTOR
+from .validation import DEFAULT_FACTOR, VAMP_FACTOR
 from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
@@ -248,7 +249,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise ef.error("scheduler", "missing: the Dask scheduler's address, e.g. tcp://host:8786")
     if executor == "local" and scheduler:
         raise ef.error("scheduler", "is for kind: dask")
-    validate = _validate_paths(f)
+    validate = _validate_paths(f, collision)
     robot = f.str("robot", default=None)
     if robot is not None:
         robot = str((base / robot).resolve())
@@ -340,15 +341,19 @@ def load_run(run_dir: str | Path | None, run_config: str | Path | None = None,
     return load_config(path, overrides=overrides)
 
 
-def _validate_paths(f: Fields) -> float | None:
-    value = f.get("validate_paths", False)
+def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:
+    # VAMP's spheres are not conservative: its solutions are re-validated on the meshes unless
+    # validate_paths: false says otherwise (at the motion validator's resolution: hyperplan.validation)
+    vamp = collision == "vamp"
+    factor = VAMP_FACTOR if vamp else DEFAULT_FACTOR
+    value = f.get("validate_paths", vamp)
     if isinstance(value, bool):
-        return DEFAULT_FACTOR if value else None
+        return factor if value else None
     if not isinstance(value, dict):
         raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {value!r}")
     vf = f.sub("validate_paths")
     vf.reject_unknown({"factor"})
-    return float(vf.number("factor", default=DEFAULT_FACTOR, low=1))
+    return float(vf.number("factor", default=factor, low=1))
 
 
 def _warm_start(of: Fields, base: Path, optimizer: str) -> list[str]:

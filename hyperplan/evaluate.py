@@ -35,6 +35,7 @@ from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jo
 from .status import Status
 from .store import open_study
 from .tables import COLUMNS, NA_THRESHOLD, Column, Evaluation
+from .vamp import require_vamp
 
 EVAL_DIR = "evaluate"
 #: the parts of the run config an evaluation store is tied to
@@ -118,6 +119,10 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
         columns.append(Column(title, name, rep, pset, list(sets[pset])))
     configs = {"optimized": dict(config), "baseline": dict(baseline or default_baseline(cfg.loss.name))}
     jobs = plan_jobs(cfg, configs, columns, budget)
+    if cfg.collision == "vamp":  # before the store is opened
+        for rep in sorted({c.representation for c in columns}):
+            require_vamp(cfg.engine, sorted({p for c in columns if c.representation == rep for p in c.problems}),
+                         rep, file=cfg.file)
 
     store_dir = Path(store_dir) if store_dir is not None else Path(cfg.output) / EVAL_DIR
     writable_dir(store_dir, "evaluation directory")
@@ -198,6 +203,9 @@ def _fill_columns(cfg, store, evaluation: Evaluation, configs) -> None:
                 continue
             if any(rec.get("status") in ("invalid_start", "invalid_goal") for rec in r["records"] or []):
                 col.invalid.append(pid)
+            statuses = [rec.get("status") for rec in r["records"] or []]
+            col.invalid_paths += statuses.count("invalid_path")
+            col.solutions += statuses.count("exact") + statuses.count("invalid_path")
             key = pid if pid not in per else f"{pid} ({p})"
             per[key] = float(next(iter(r["per_problem_losses"].values())))
         col.per_problem = per

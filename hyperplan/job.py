@@ -9,8 +9,9 @@ from .errors import UserError
 
 MODES = ("speed", "convergence")
 REPRESENTATIONS = ("mesh", "octomap")
-#: the robot's collision model: its meshes (exact) or spheres covering them (native engine)
-COLLISION_MODELS = ("mesh", "spheres")
+#: the robot's collision model: its meshes (exact), spheres covering them (native engine), or
+#: VAMP's spheres and SIMD checks (native engine, VAMP's four robots; not conservative: docs/vamp.md)
+COLLISION_MODELS = ("mesh", "spheres", "vamp")
 #: voxel size (m) of a scene turned into an OctoMap
 DEFAULT_OCTOMAP_RESOLUTION = 0.02
 

@@ -33,6 +33,7 @@ from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jo
 from .status import Status
 from .store import open_study
 from .store_export import write_csv
+from .vamp import require_vamp
 
 
 def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], None]):
@@ -121,6 +122,8 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
     space = restricted_space(cfg, registry, say)
     ids = problem_ids(cfg)
     require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written
+    if cfg.collision == "vamp":
+        require_vamp(cfg.engine, cfg.problems, cfg.representation, file=cfg.file)
     if executor is None and cfg.executor == "local":
         check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
     writable_dir(cfg.output)

@@ -44,6 +44,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from .config import load_config
+from .vamp import require_vamp
 from .config_file import best_of_run, describe_config
 from .errors import UserError
 from .evaluate import evaluate
@@ -164,6 +165,7 @@ class GridSettings:
     workers: int | None = None
     dask_scheduler: str | None = None
     octomap: bool = True
+    collision: str = "mesh"              # the robot's collision model of every row (--collision)
 
     def __post_init__(self):
         if isinstance(self.scale, bool) or not isinstance(self.scale, (int, float)) \
@@ -179,7 +181,9 @@ class GridSettings:
     def key(self) -> dict[str, Any]:
         """What a finished row's result depends on (besides its config file)."""
         return {"scale": self.scale, "iterations": self.iterations,
-                "across_per_class": self.across_per_class, "octomap": self.octomap}
+                "across_per_class": self.across_per_class, "octomap": self.octomap,
+                # only when not meshes, so rows finished before this setting stay finished
+                **({"collision": self.collision} if self.collision != "mesh" else {})}
 
 
 def scaled_overrides(config: Path, s: GridSettings, output: Path) -> dict[str, Any]:
@@ -200,7 +204,18 @@ def scaled_overrides(config: Path, s: GridSettings, output: Path) -> dict[str, A
         out["workers"] = s.workers
     if s.dask_scheduler:
         out["executor"] = {"kind": "dask", "scheduler": s.dask_scheduler}
+    if s.collision != "mesh":
+        out["collision"] = s.collision
     return out
+
+
+def check_collision(rows: list[Row], s: GridSettings) -> None:
+    """``--collision vamp``: refuse in one line, before any row runs, a row VAMP cannot plan."""
+    if s.collision != "vamp":
+        return
+    for row in rows:
+        cfg = load_config(row.config, {"collision": s.collision})
+        require_vamp(cfg.engine, cfg.problems, cfg.representation, file=str(row.config))
 
 
 def _write_text(path: Path, text: str) -> None:

@@ -38,6 +38,8 @@ class Column:
     failed: list[str] = field(default_factory=list)
     invalid: list[str] = field(default_factory=list)   # problems whose start/goal is in collision
     missing: int = 0
+    solutions: int = 0       # exact runs, re-validated ones included (with validate_paths)
+    invalid_paths: int = 0   # of those, the ones re-validation rejected (status invalid_path)
 
 
 @dataclass
@@ -58,6 +60,11 @@ class Evaluation:
 
     def values(self) -> dict[str, float | None]:
         return {c.title: c.loss for c in self.columns}
+
+
+COLLISION_NOTES = {"spheres": ", robot as spheres",
+                   "vamp": ", robot and scene as VAMP's spheres (not conservative; paths re-validated on meshes "
+                           "when validate_paths is on)"}
 
 
 def format_loss(value: float | None, na_threshold: float = NA_THRESHOLD) -> str:
@@ -90,7 +97,7 @@ def markdown_table(evaluations: list[Evaluation]) -> str:
 
 def notes(ev: Evaluation) -> list[str]:
     out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem, {ev.engine} engine"
-           f"{', robot as spheres' if ev.collision == 'spheres' else ''}; losses over {ev.na_threshold:g} "
+           f"{COLLISION_NOTES.get(ev.collision, '')}; losses over {ev.na_threshold:g} "
            "(or with a failed job) print as N/A; – = not evaluated; baseline: "
            f"{describe_config(ev.baseline) if ev.baseline else '?'}"
            f"{'' if len(ev.baseline) > 1 else ' (default parameters)'}."]
@@ -103,6 +110,9 @@ def notes(ev: Evaluation) -> list[str]:
             bits.append(f"failed jobs: {', '.join(c.failed[:5])}")
         if c.missing:
             bits.append(f"{c.missing} not evaluated yet")
+        if c.invalid_paths:
+            bits.append(f"{c.invalid_paths} of {c.solutions} solutions rejected by re-validation "
+                        "(counted as unsolved)")
         out.append(f"{c.title}: " + "; ".join(bits))
     return out
 
@@ -126,7 +136,8 @@ def write_tables(evaluations: list[Evaluation], out_dir: str | Path, stem: str =
                               "configuration": c.config_name, "representation": c.representation,
                               "collision": ev.collision,
                               "problems": c.problems, "per_problem": c.per_problem, "failed": c.failed,
-                              "invalid_start_or_goal": c.invalid, "missing": c.missing}
+                              "invalid_start_or_goal": c.invalid, "missing": c.missing,
+                              "solutions": c.solutions, "invalid_paths": c.invalid_paths}
                     for c in ev.columns}} for ev in evaluations], indent=1, default=str))
     return {"markdown": md, "csv": csv_path, "json": raw}
 

@@ -17,6 +17,13 @@ a thin obstacle between two checked states.
   engine, the native FCL checker for paths of the Python engine;
 * every state must also be inside the joint limits.
 
+Paths planned with ``collision: vamp`` (VAMP's spheres, which are not
+conservative) are re-validated on the meshes by the native engine's own FCL
+checker, in the worker itself: a checker independent of the one that planned,
+and fast enough to check every solution by default. By default at
+:data:`VAMP_FACTOR` (1): the meshes at the motion validator's resolution, the
+check a path planned on meshes gets (``docs/vamp.md``).
+
 The two engines' OMPL builds must not share a process, and the native
 checker is part of the native extension: in a process that loaded the
 ``ompl`` wheel (a Python-engine worker) the native checker runs in a child
@@ -45,14 +52,19 @@ from .robot.model import RobotModel
 from .scene.octomap import scene_octree
 
 DEFAULT_FACTOR = 10.0
+#: the default factor for paths planned with collision: vamp
+VAMP_FACTOR = 1.0
 DEFAULT_SEGMENT_FRACTION = 0.005
 CHECKERS = ("fcl", "native")
 #: slack on the joint limits (a path's end states are clipped to them, interpolation is exact)
 LIMIT_TOLERANCE = 1e-9
 
 
-def other_checker(engine: str) -> str:
-    """The checker that validates ``engine``'s paths: the one the engine does not plan with."""
+def other_checker(engine: str, collision: str = "mesh") -> str:
+    """The checker that validates ``engine``'s paths: the one the engine does not plan with
+    (for collision: vamp, the native engine's meshes)."""
+    if engine == "native" and collision == "vamp":
+        return "native"
     if engine == "native":
         return "fcl"
     if engine == "python":

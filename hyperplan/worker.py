@@ -117,9 +117,9 @@ def _with_path(msg: dict, record, engine, job, files: dict[str, str], validators
     if job.paths:
         msg["path"] = {k: [[float(x) for x in row] for row in v] for k, v in paths.items()}
     if job.validate_paths and record.status == "exact":
-        key = (job.validation_factor, job.segment_fraction)
+        key = (other_checker(engine.name, job.collision), job.validation_factor, job.segment_fraction)
         if key not in validators:
-            validators[key] = PathValidator(other_checker(engine.name), *key)
+            validators[key] = PathValidator(*key)
         verdicts = [validators[key].check(files[record.problem], states, representation=job.representation,
                                           resolution=job.octomap_resolution, path=kind)
                     for kind, states in paths.items()]

@@ -10,6 +10,7 @@ from ..benchmark import (check_problem, problem_files, read_configs, run_benchma
 from ..engines.describe import resolve_engine
 from ..errors import UserError
 from ..job import COLLISION_MODELS
+from ..vamp import require_vamp
 from .plan import parse_params
 
 
@@ -29,7 +30,8 @@ def register(sub) -> None:
     p.add_argument("--output", default="runs/benchmark", help="output folder (default runs/benchmark)")
     p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
-                   help="the robot's collision model: mesh (exact) or spheres (native engine)")
+                   help="the robot's collision model: mesh (exact), spheres or vamp (native engine; "
+                        "vamp: VAMP's Fetch, Baxter, Panda, UR5, not conservative: docs/vamp.md)")
     p.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS", help="run on this Dask scheduler's workers")
     p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
@@ -52,6 +54,8 @@ def run(args) -> int:
         raise UserError(f"--collision {args.collision}: needs the native engine (--engine native), not {engine}")
     configs = validate_configs(read_configs(args.config, args.planner, parse_params(args.param)), engine)
     files = problem_files(args.problems, args.every)
+    if args.collision == "vamp":
+        require_vamp(engine, files)
     problems = [check_problem(f) for f in files]
     ids = [p.id for p in problems]
     dup = sorted({i for i in ids if ids.count(i) > 1})
@@ -72,7 +76,9 @@ def run(args) -> int:
     for c in configs:
         s = summary["classes"].get((c.label, "all"))
         if s:
+            rejected = (f"; {s['invalid_paths']} solution(s) rejected by re-validation on the meshes"
+                        if args.collision == "vamp" else "")
             print(f"{c.label}: solved {s['solved']}/{s['runs']} runs, median time "
-                  f"{s['median_time'] if s['median_time'] is None else round(s['median_time'], 3)} s")
+                  f"{s['median_time'] if s['median_time'] is None else round(s['median_time'], 3)} s{rejected}")
     print(f"{counts['new']} new run(s) of {counts['runs']}; written: " + ", ".join(str(p) for p in paths.values()))
     return 0

@@ -45,7 +45,8 @@ def run(args) -> int:
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
     if "validation" in summary:
         v = summary["validation"]
-        print(f"re-validation ({cfg.validate_paths:g}x finer, the other engine's checker): "
+        checker = "on the meshes" if cfg.collision == "vamp" else "the other engine's checker"
+        print(f"re-validation ({cfg.validate_paths:g}x finer, {checker}): "
               f"{v['invalid_paths']} of {v['solutions']} solutions invalid (counted as unsolved)")
     if not args.no_baseline:
         cmp = compare_with_baseline(cfg, best["config"])

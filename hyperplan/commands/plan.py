@@ -26,7 +26,8 @@ from ..paths import SolutionPath, write_path
 from ..problem import load_problem
 from ..problem_check import ProblemChecker
 from ..status import Status
-from ..validation import other_checker
+from ..validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
+from ..vamp import require_vamp
 
 #: exit status of ``plan`` when some problems were not planned (start or goal in collision)
 EXIT_INVALID_PROBLEMS = 3
@@ -49,7 +50,9 @@ def register(sub) -> None:
     p.add_argument("--engine", default="auto", choices=list(ENGINES))
     p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS))
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
-                   help="the robot's collision model: mesh (exact) or spheres (native engine)")
+                   help="the robot's collision model: mesh (exact), spheres (native engine) or vamp (VAMP's "
+                        "Fetch, Baxter, Panda, UR5 on the native engine; solutions re-validated on the meshes "
+                        "unless --no-validate: docs/vamp.md)")
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the planner's random numbers: the same seed plans the same paths "
                         "(each run is seeded from it, the problem and the run index; default 0)")
@@ -77,8 +80,26 @@ def add_path_arguments(p) -> None:
     g.add_argument("--validate", action="store_true",
                    help="re-validate every solution with the other engine's checker at a finer resolution; "
                         "an invalid one counts as unsolved (status invalid_path)")
-    g.add_argument("--validation-factor", type=float, default=10.0,
-                   help="how many times finer than the motion validator to re-check (default 10)")
+    g.add_argument("--no-validate", action="store_true",
+                   help="with --collision vamp: do not re-validate solutions on the meshes (on by default)")
+    g.add_argument("--validation-factor", type=float, default=None,
+                   help="how many times finer than the motion validator to re-check (default 10; "
+                        "1 for --collision vamp, the meshes at the planner's resolution)")
+
+
+def validation_defaults(args) -> None:
+    """--validate and --validation-factor as given, or their defaults for the collision model:
+    collision: vamp re-validates on the meshes unless --no-validate."""
+    vamp = getattr(args, "collision", "mesh") == "vamp"
+    if args.no_validate and args.validate:
+        raise UserError("--validate and --no-validate contradict each other")
+    if args.no_validate and not vamp:
+        raise UserError("--no-validate: only with --collision vamp (validation is off otherwise)")
+    args.validate = args.validate or (vamp and not args.no_validate)
+    if args.validation_factor is None:
+        args.validation_factor = VAMP_FACTOR if vamp else DEFAULT_FACTOR
+    if not args.validation_factor >= 1:
+        raise UserError(f"--validation-factor: expected a number >= 1, got {args.validation_factor:g}")
 
 
 def parse_params(items: list[str]) -> dict[str, str]:
@@ -177,6 +198,9 @@ def run(args) -> int:
         raise UserError(f"--runs: expected at least 1, got {args.runs}")
     if args.records and not args.json:
         raise UserError("--records: only with --json")
+    validation_defaults(args)
+    if args.collision == "vamp":
+        require_vamp(args.engine, args.problems, args.representation)
     problems, invalid = check_problems(args.problems)
     for bad in invalid:
         print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
@@ -256,7 +280,8 @@ def run(args) -> int:
                 print(f"  {pid}: not solved ({why})")
             if args.validate and "invalid_paths" in s:
                 print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "
-                      f"({args.validation_factor:g}x finer, {other_checker(engine_name)} checker)")
+                      f"({args.validation_factor:g}x finer, "
+                      f"{other_checker(engine_name, args.collision)} checker)")
                 for v in s["invalid"]:
                     print(f"    {planner} on {pid}: {v['path']} path, segment {v['segment']} at "
                           f"{v['fraction']:.3f}: {v['contact']}")

@@ -6,7 +6,8 @@ import shlex
 import sys
 from pathlib import Path
 
-from ..table1 import GridSettings, load_grid, run_grid, select_rows, write_merged
+from ..job import COLLISION_MODELS
+from ..table1 import GridSettings, check_collision, load_grid, run_grid, select_rows, write_merged
 from ..table1_estimate import print_estimate
 
 
@@ -26,6 +27,9 @@ def register(sub) -> None:
     p.add_argument("--across-per-class", type=int, default=None, metavar="N",
                    help="across classes: only the first N problems of each class (default: all)")
     p.add_argument("--no-octomap", action="store_true", help="skip the octomap columns")
+    p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
+                   help="the robot's collision model of every row: mesh (exact, the paper's), spheres or vamp "
+                        "(native engine; docs/vamp.md); default output runs/table1/scale-S-<model>")
     p.add_argument("--out", default=None,
                    help="where rows and the merged table go (default: runs/table1/scale-S)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the configs')")
@@ -46,13 +50,15 @@ def register(sub) -> None:
 def run(args) -> int:
     grid_rows = load_grid(args.grid)
     rows = select_rows(grid_rows, args.rows)
-    out = Path(args.out) if args.out else Path("runs") / "table1" / f"scale-{args.scale:g}"
+    model = "" if args.collision == "mesh" else f"-{args.collision}"
+    out = Path(args.out) if args.out else Path("runs") / "table1" / f"scale-{args.scale:g}{model}"
     s = GridSettings(out=out, scale=args.scale, iterations=args.iterations,
                      across_per_class=args.across_per_class, workers=args.workers,
-                     dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap)
+                     dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap, collision=args.collision)
     if args.estimate:
         print_estimate(rows, s, args.job_overhead, args.row_overhead)
         return 0
+    check_collision(rows, s)
     if s.scale != 1:
         print(f"SCALED RUN: every budget is the paper's times {s.scale:g} (training and test)")
     if s.iterations is not None:

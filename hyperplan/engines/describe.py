@@ -42,6 +42,13 @@ def engine_info(engine: str) -> dict[str, str]:
     return {"engine_resolved": data["engine"], "ompl_version": data.get("ompl_version", "")}
 
 
+def engine_vamp(engine: str) -> tuple[str, dict | None]:
+    """``(resolved engine, what it says about collision: vamp)``: None for an engine without VAMP,
+    else ``{"built", "cpu", "robots": [{name, joints, resolution, spheres}]}``."""
+    data = _describe(engine)
+    return data["engine"], data.get("vamp")
+
+
 def resolve_engine(engine: str) -> str:
     """``auto`` as the workers will see it (``native`` when the extension is built, else ``python``).
 
@@ -55,6 +62,9 @@ def main() -> None:
     try:
         engine = get_engine(name)
         data = {**registry_to_dict(engine.registry()), "ompl_version": engine.ompl_version}
+        vamp = getattr(engine, "vamp_info", None)
+        if vamp is not None:
+            data["vamp"] = vamp()
     except UserError as exc:
         data = {"error": str(exc)}
     sys.stdout.write(json.dumps(data) + "\n")

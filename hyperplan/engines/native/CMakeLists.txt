@@ -60,6 +60,47 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
 
+# collision: vamp. VAMP's header-only C++ comes from the vamp-planner sdist that
+# `python -m hyperplan.robot.models` (setup.sh, before this build) unpacks into the model cache;
+# it is never part of this repository. Without the headers, pdqsort or an x86-64 compiler that
+# takes AVX2/FMA, the engine is built without it and `collision: vamp` is refused in one line.
+if(DEFINED ENV{HYPERPLAN_CACHE} AND NOT "$ENV{HYPERPLAN_CACHE}" STREQUAL "")
+  set(_hp_cache "$ENV{HYPERPLAN_CACHE}")
+else()
+  set(_hp_cache "$ENV{HOME}/.cache/hyperplan")
+endif()
+set(_hp_vamp_default "${_hp_cache}/models/vamp-planner-0.6.4/vamp/include")
+if(DEFINED ENV{HYPERPLAN_VAMP_INCLUDE} AND NOT "$ENV{HYPERPLAN_VAMP_INCLUDE}" STREQUAL "")
+  set(_hp_vamp_default "$ENV{HYPERPLAN_VAMP_INCLUDE}")
+endif()
+set(HYPERPLAN_VAMP_INCLUDE "${_hp_vamp_default}" CACHE PATH
+    "the folder holding vamp/robots/fetch.hh (VAMP's headers, from the vamp-planner 0.6.4 sdist)")
+set(HYPERPLAN_VAMP OFF)
+set(_vamp_missing "")
+if(NOT EXISTS "${HYPERPLAN_VAMP_INCLUDE}/vamp/robots/fetch.hh")
+  list(APPEND _vamp_missing "VAMP's headers in ${HYPERPLAN_VAMP_INCLUDE} (python -m hyperplan.robot.models)")
+endif()
+find_path(HYPERPLAN_PDQSORT_INCLUDE pdqsort.h)
+if(NOT HYPERPLAN_PDQSORT_INCLUDE)
+  list(APPEND _vamp_missing "pdqsort (apt-get install pdqsort-dev)")
+endif()
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" HYPERPLAN_CXX_AVX2)
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" OR NOT HYPERPLAN_CXX_AVX2)
+  list(APPEND _vamp_missing "an x86-64 compiler that takes -mavx2 -mfma")
+endif()
+set(_vamp_sources "")
+if(_vamp_missing)
+  string(REPLACE ";" ", " _vamp_missing "${_vamp_missing}")
+  message(WARNING "hyperplan: building the native engine without collision: vamp, missing: ${_vamp_missing}")
+else()
+  set(HYPERPLAN_VAMP ON)
+  set(_vamp_sources src/vamp_fetch.cpp src/vamp_baxter.cpp src/vamp_panda.cpp src/vamp_ur5.cpp)
+endif()
+
+# The VAMP units go last: an inline function (of the standard library, of Eigen) that they and
+# the other units both emit is then linked in its first, non-AVX2 copy, so code outside VAMP
+# never runs an AVX2 instruction on a CPU without it.
 pybind11_add_module(_native
   src/module.cpp
   src/world.cpp
@@ -67,7 +108,22 @@ pybind11_add_module(_native
   src/planners.cpp
   src/spheres.cpp
   src/motion.cpp
-  src/simd.cpp)
+  src/simd.cpp
+  src/vamp.cpp
+  ${_vamp_sources})
+if(HYPERPLAN_VAMP)
+  # VAMP's own release flags (its cmake/CompilerSettings.cmake), with AVX2/FMA instead of -march=native
+  set(_vamp_includes "${HYPERPLAN_VAMP_INCLUDE}")
+  # (a system folder as -I would break the standard headers' #include_next)
+  if(NOT HYPERPLAN_PDQSORT_INCLUDE MATCHES "^/usr(/local)?/include/?$")
+    list(APPEND _vamp_includes "${HYPERPLAN_PDQSORT_INCLUDE}")
+  endif()
+  set_source_files_properties(${_vamp_sources} PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-O3;-fno-math-errno;-fno-signed-zeros;-fno-trapping-math;-fno-rounding-math;-ffp-contract=fast;-Wno-ignored-attributes"
+    INCLUDE_DIRECTORIES "${_vamp_includes}")
+  set_source_files_properties(src/vamp.cpp PROPERTIES COMPILE_DEFINITIONS HP_VAMP)
+  message(STATUS "hyperplan: collision: vamp from ${HYPERPLAN_VAMP_INCLUDE}")
+endif()
 # The sphere tests' min/max and the sines' selects over doubles vectorize only when the compiler may
 # assume floating-point operations do not trap (they do not by default at run time).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -40,6 +40,7 @@ from ..base import Engine, Prepared, finish_record, projection_of, records_costs
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
+from ...vamp import robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -148,8 +149,26 @@ class NativeEngine(Engine):
             self._robots[key] = sphere_arrays(desc, robot_spheres(desc), other_joints)
         return self._robots[key]
 
+    @staticmethod
+    def vamp_info() -> dict:
+        """What this build offers for collision: vamp (see :func:`hyperplan.vamp.vamp_unavailable`)."""
+        cpu = bool(_native.vamp_cpu())
+        return {"built": bool(_native.VAMP_BUILT), "cpu": cpu,
+                "robots": list(_native.vamp_robots()) if cpu else []}
+
+    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = 0.02):
+        """VAMP's robot and the problem's scene (collision: vamp), raising UserError when it has none."""
+        info = self.vamp_info()
+        why = vamp_unavailable(info, self.name)
+        if why:
+            raise UserError(why)
+        name, qindex, held = robot_match(problem.robot, problem.other_joints, info["robots"])
+        return _native.VampChecker(name, qindex, held, **scene_arrays(problem.scene, representation, resolution))
+
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
         robot = self.robot(problem.robot, problem.other_joints)
+        if collision == "vamp":
+            return _native.World(robot, [], vamp=self.vamp_checker(problem, representation, resolution)), None
         spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
         if representation == "octomap":
             octree = bytes(scene_octree_bytes(problem.scene, resolution))

@@ -12,6 +12,7 @@
 #include "planning.hpp"
 #include "simd.hpp"
 #include "spheres.hpp"
+#include "vamp.hpp"
 #include "world.hpp"
 
 namespace py = pybind11;
@@ -225,6 +226,23 @@ IArray kdNearestGrowing(const DArray& points, const DArray& query, int remove_ev
     return out;
 }
 
+template <std::size_t N>
+std::vector<std::array<float, N>> floatRows(const DArray& a, const char* what) {
+    std::vector<std::array<float, N>> out;
+    if (a.size() == 0) return out;
+    if (a.ndim() != 2 || a.shape(1) != static_cast<py::ssize_t>(N))
+        throw std::invalid_argument(std::string(what) + ": expected an (M, " + std::to_string(N) + ") array");
+    out.resize(a.shape(0));
+    for (py::ssize_t i = 0; i < a.shape(0); ++i)
+        for (std::size_t j = 0; j < N; ++j) out[i][j] = static_cast<float>(a.at(i, j));
+    return out;
+}
+
+const double* state(const DArray& q, int dof) {
+    if (q.ndim() != 1 || q.shape(0) != dof) throw std::invalid_argument("expected one state of dof values");
+    return q.data();
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -279,6 +297,70 @@ PYBIND11_MODULE(_native, m) {
         return d;
     });
 
+    m.attr("VAMP_BUILT") = hp::vampBuilt();
+    m.def("vamp_cpu", &hp::cpuHasAvx2, "whether this CPU runs AVX2 and FMA code (collision: vamp needs it)");
+    m.def("vamp_robots", [] {
+        py::list out;
+        for (const auto& r : hp::vampRobots()) {
+            py::dict d;
+            d["name"] = r.name;
+            d["joints"] = r.joints;
+            d["resolution"] = r.resolution;
+            d["spheres"] = r.spheres;
+            out.append(d);
+        }
+        return out;
+    }, "VAMP's robots compiled in: [{name, joints, resolution, spheres}] (empty without VAMP or AVX2)");
+    py::class_<hp::VampChecker, std::shared_ptr<hp::VampChecker>>(m, "VampChecker")
+        .def(py::init([](const std::string& robot, std::vector<int> qindex, std::vector<double> held,
+                         const DArray& cuboids, const DArray& capsules, const DArray& spheres, const DArray& points,
+                         double point_radius) {
+                 hp::VampScene scene;
+                 scene.cuboids = floatRows<15>(cuboids, "cuboids");
+                 scene.capsules = floatRows<7>(capsules, "capsules");
+                 scene.spheres = floatRows<4>(spheres, "spheres");
+                 scene.points = floatRows<3>(points, "points");
+                 scene.point_radius = static_cast<float>(point_radius);
+                 return hp::makeVampChecker(robot, qindex, held, scene);
+             }),
+             py::arg("robot"), py::arg("qindex"), py::arg("held"), py::arg("cuboids"), py::arg("capsules"),
+             py::arg("spheres"), py::arg("points"), py::arg("point_radius") = 0.0,
+             "VAMP's robot `robot` in a scene; qindex[j]: our joint index of VAMP joint j, or -1 (held[j])")
+        .def_property_readonly("dof", &hp::VampChecker::dof)
+        .def("is_valid", [](const hp::VampChecker& c, const DArray& q) { return c.isValid(state(q, c.dof())); })
+        .def("is_valid_many",
+             [](const hp::VampChecker& c, const DArray& q) {
+                 const py::ssize_t n = q.ndim() == 2 ? q.shape(0) : 0;
+                 if (n) row(q, c.dof(), 0);
+                 std::unique_ptr<bool[]> buf(new bool[n > 0 ? n : 1]);
+                 {
+                     py::gil_scoped_release release;
+                     c.validMany(q.data(), static_cast<std::size_t>(n), buf.get());
+                 }
+                 py::array_t<bool> out(n);
+                 std::copy(buf.get(), buf.get() + n, out.mutable_data());
+                 return out;
+             },
+             "Validity of each row of an (N, dof) array, eight distinct states per SIMD call")
+        .def("check_motion",
+             [](const hp::VampChecker& c, const DArray& a, const DArray& b) {
+                 std::uint64_t checked = 0;
+                 const bool ok = c.checkMotion(state(a, c.dof()), state(b, c.dof()), &checked);
+                 return py::make_tuple(ok, checked);
+             },
+             "(valid, states checked) of the edge a-b in VAMP's rake order")
+        .def("check_motion_last_valid",
+             [](const hp::VampChecker& c, const DArray& a, const DArray& b) {
+                 std::uint64_t checked = 0;
+                 double t = 1.0;
+                 const bool ok = c.checkMotion(state(a, c.dof()), state(b, c.dof()), &t, &checked);
+                 return py::make_tuple(ok, t, checked);
+             },
+             "(valid, fraction of the edge at the last valid state, states checked), in order along a-b")
+        .def("edge_states", [](const hp::VampChecker& c, const DArray& a, const DArray& b) {
+            return c.edgeStates(state(a, c.dof()), state(b, c.dof()));
+        });
+
     py::class_<hp::Robot, std::shared_ptr<hp::Robot>>(m, "Robot")
         .def(py::init(&makeRobot), py::arg("tree"), py::arg("dof"), py::arg("shapes"), py::arg("names"),
              py::arg("self_pairs"), py::arg("ee_anchor"), py::arg("ee_const"))
@@ -322,7 +404,8 @@ PYBIND11_MODULE(_native, m) {
 
     py::class_<hp::World, std::shared_ptr<hp::World>>(m, "World")
         .def(py::init([](std::shared_ptr<hp::Robot> robot, const py::list& obstacles, py::bytes octree,
-                         double resolution, const py::object& spheres) {
+                         double resolution, const py::object& spheres,
+                         std::shared_ptr<hp::VampChecker> vamp) {
                  std::vector<hp::ObstacleSpec> obs;
                  for (auto item : obstacles) {
                      auto d = item.cast<py::dict>();
@@ -335,11 +418,12 @@ PYBIND11_MODULE(_native, m) {
                  std::optional<hp::SphereModelSpec> model;
                  if (!spheres.is_none()) model = sphereModel(spheres.cast<py::dict>());
                  return std::make_shared<hp::World>(robot, std::move(obs), std::string(octree), resolution,
-                                                    model ? &*model : nullptr);
+                                                    model ? &*model : nullptr, std::move(vamp));
              }),
              py::arg("robot"), py::arg("obstacles"), py::arg("octree") = py::bytes(), py::arg("resolution") = 0.0,
-             py::arg("spheres") = py::none(),
-             "spheres: check the robot as this sphere model (hyperplan.robot.spheres) instead of its meshes")
+             py::arg("spheres") = py::none(), py::arg("vamp") = nullptr,
+             "spheres: check the robot as this sphere model (hyperplan.robot.spheres) instead of its meshes; "
+             "vamp: check robot and scene as this VampChecker (collision: vamp; obstacles are then unused)")
         .def_property_readonly("n_spheres",
                                [](const hp::World& w) { return w.spheres() ? w.spheres()->nSpheres() : 0; })
         .def_property_readonly("n_fine_spheres",

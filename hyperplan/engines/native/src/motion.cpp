@@ -7,6 +7,7 @@
 
 #include "check_timer.hpp"
 #include "spheres.hpp"
+#include "vamp.hpp"
 
 namespace ob = ompl::base;
 
@@ -112,6 +113,40 @@ bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
         return true;
     }
     const double t = static_cast<double>(bad - 1) / n;
+    if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
+    lastValid.second = t;
+    invalid_++;
+    return false;
+}
+
+VampMotionValidator::VampMotionValidator(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
+                                         std::shared_ptr<std::atomic<std::uint64_t>> checks)
+    : ob::MotionValidator(si), world_(std::move(world)), checks_(std::move(checks)) {}
+
+bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+    const CheckTimer timer;
+    std::uint64_t checked = 0;
+    // as OMPL's discrete validator, no bounds check: the planners keep states inside them
+    const bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &checked);
+    checks_->fetch_add(checked, std::memory_order_relaxed);
+    if (ok)
+        valid_++;
+    else
+        invalid_++;
+    return ok;
+}
+
+bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                      std::pair<ob::State*, double>& lastValid) const {
+    const CheckTimer timer;
+    std::uint64_t checked = 0;
+    double t = 1.0;
+    const bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &t, &checked);
+    checks_->fetch_add(checked, std::memory_order_relaxed);
+    if (ok) {
+        valid_++;
+        return true;
+    }
     if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
     lastValid.second = t;
     invalid_++;

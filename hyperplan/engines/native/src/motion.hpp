@@ -32,4 +32,20 @@ private:
     unsigned int dof_;
 };
 
+// collision: vamp: OMPL 2.0's VAMP motion validator (VAMP's rake at the robot's resolution), plus
+// the lastValid overload it leaves out, which the KPIECE family, PDST and STRIDE extend with.
+class VampMotionValidator : public ompl::base::MotionValidator {
+public:
+    VampMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const World> world,
+                        std::shared_ptr<std::atomic<std::uint64_t>> checks);
+
+    bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+    bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                     std::pair<ompl::base::State*, double>& lastValid) const override;
+
+private:
+    std::shared_ptr<const World> world_;
+    std::shared_ptr<std::atomic<std::uint64_t>> checks_;
+};
+
 }  // namespace hp

@@ -117,7 +117,10 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     ss_ = std::make_shared<og::SimpleSetup>(space);
     auto si = ss_->getSpaceInformation();
     ss_->setStateValidityChecker(std::make_shared<Checker>(si, world_, checks_));
-    if (world_->spheres()) si->setMotionValidator(std::make_shared<BatchMotionValidator>(si, world_, checks_));
+    if (world_->vamp())
+        si->setMotionValidator(std::make_shared<VampMotionValidator>(si, world_, checks_));
+    else if (world_->spheres())
+        si->setMotionValidator(std::make_shared<BatchMotionValidator>(si, world_, checks_));
     ob::ScopedState<> start(space), goal(space);
     for (std::size_t i = 0; i < dof; ++i) {
         start[i] = problem.start[i];

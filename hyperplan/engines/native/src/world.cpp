@@ -2,6 +2,7 @@
 
 #include "simd.hpp"
 #include "spheres.hpp"
+#include "vamp.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -238,8 +239,11 @@ Affine Robot::endEffector(const double* q) const {
 
 // ---------------------------------------------------------------- World
 World::World(std::shared_ptr<const Robot> robot_, std::vector<ObstacleSpec> obstacles,
-             const std::string& octree, double octree_resolution, const SphereModelSpec* spheres)
-    : robot(std::move(robot_)) {
+             const std::string& octree, double octree_resolution, const SphereModelSpec* spheres,
+             std::shared_ptr<const VampChecker> vamp)
+    : robot(std::move(robot_)), vamp_(std::move(vamp)) {
+    if (vamp_ && vamp_->dof() > robot->dof())
+        throw std::invalid_argument("collision: vamp: the joint map names more joints than the robot has");
     std::shared_ptr<octomap::OcTree> octomap_tree;
     for (auto& o : obstacles) {
         obstacle_names_.push_back(o.name);
@@ -414,12 +418,17 @@ const std::vector<std::string>& World::staticCollisions() const {
 }
 
 bool World::isValid(const double* q) const {
+    if (vamp_) return vamp_->isValid(q);
     if (spheres_) return spheres_->isValid(q);
     if (!static_collisions_.empty()) return false;
     return !firstContact<false>(q, nullptr);
 }
 
 std::optional<std::string> World::contact(const double* q) const {
+    if (vamp_) {
+        if (vamp_->isValid(q)) return std::nullopt;
+        return std::string("in collision (VAMP's spheres)");
+    }
     if (spheres_) return spheres_->contact(q);
     if (!static_collisions_.empty()) return static_collisions_.front();
     std::string what;

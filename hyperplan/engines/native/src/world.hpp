@@ -90,6 +90,7 @@ public:
 
 class SphereChecker;
 struct SphereModelSpec;
+class VampChecker;
 
 struct ObstacleSpec {
     std::string name;
@@ -103,7 +104,8 @@ public:
     // binary data that fcl.OcTree(resolution, data) takes; empty for none
     // spheres: check the robot as this sphere model instead of its meshes
     World(std::shared_ptr<const Robot> robot, std::vector<ObstacleSpec> obstacles,
-          const std::string& octree, double octree_resolution, const SphereModelSpec* spheres = nullptr);
+          const std::string& octree, double octree_resolution, const SphereModelSpec* spheres = nullptr,
+          std::shared_ptr<const VampChecker> vamp = nullptr);
 
     bool isValid(const double* q) const;
     // a description of the first collision found at q, or nothing
@@ -115,6 +117,8 @@ public:
     bool hasOctree() const { return octree_ != nullptr; }
     // the sphere model this world checks, or null (meshes)
     const SphereChecker* spheres() const { return spheres_.get(); }
+    // VAMP's model of the robot and this world's scene (collision: vamp), or null
+    const VampChecker* vamp() const { return vamp_.get(); }
 
 private:
     template <bool Describe>
@@ -133,6 +137,7 @@ private:
     std::vector<std::string> static_collisions_;
     std::vector<std::string> notes_;
     std::shared_ptr<const SphereChecker> spheres_;
+    std::shared_ptr<const VampChecker> vamp_;
 };
 
 }  // namespace hp

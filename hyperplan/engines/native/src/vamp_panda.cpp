@@ -1,0 +1,7 @@
+// VAMP's Panda, compiled for AVX2 (see vamp.hpp); its own translation unit keeps the compile of the
+// generated code to one robot at a time.
+#include "vamp_robot.hpp"
+
+#include <vamp/robots/panda.hh>
+
+HP_VAMP_ROBOT(Panda, Panda)

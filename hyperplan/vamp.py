@@ -1,0 +1,161 @@
+"""``collision: vamp``: which robots VAMP covers, and a scene as VAMP's shapes.
+
+VAMP (KavrakiLab, Apache-2.0) generates SIMD sphere forward kinematics and
+collision checks per robot; the native engine compiles the headers of the
+vamp-planner sdist that setup caches (``docs/vamp.md``). This module is pure
+Python and loads no engine: the optimizing process checks a run here before
+anything is written, from what the native engine says about itself in a
+child process (:func:`hyperplan.engines.describe.engine_vamp`).
+
+A robot is VAMP's when its joint names are: every planned joint is one of
+VAMP's joints for that robot and every other VAMP joint is held in
+``other_joints`` (a one-arm Baxter file holds the other arm there). The file
+name does not matter.
+
+Scenes, in the robot's base frame (obstacle poses already include the
+scene's ``base_offset``):
+
+* boxes become VAMP cuboids (the z-aligned kind when upright);
+* cylinders become capsules: VAMP's checks skip its cylinder list, and a
+  capsule of the same axis and radius holds the cylinder, so the caps make
+  the obstacle up to one radius longer at each end (never shorter);
+* spheres stay spheres;
+* ``representation: octomap``: the octomap's cells become VAMP's point cloud
+  (CAPT), one point per cell centre with the radius of the cell's
+  circumscribed sphere (so every cell is covered);
+* scene meshes are refused with ``representation: mesh``: VAMP has no mesh
+  shape. Their octomap (``representation: octomap``) is the way to plan
+  around them.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable
+
+import numpy as np
+
+from .errors import UserError
+
+#: VAMP's robots, for messages when the engine cannot say (VAMP not built, no AVX2)
+VAMP_ROBOT_NAMES = ("Fetch", "Baxter", "Panda", "UR5")
+
+
+def _known(robots: list[dict]) -> str:
+    names = [r["name"] for r in robots] or [n.lower() for n in VAMP_ROBOT_NAMES]
+    return ", ".join(names)
+
+
+def match_robot(joints: Iterable[str], held: dict[str, float], robots: list[dict],
+                robot_name: str = "") -> tuple[str, list[int], list[float]]:
+    """``(vamp robot, qindex, held values)`` of a robot planning ``joints`` with ``held`` fixed.
+
+    ``qindex[j]`` is the index in ``joints`` of VAMP's joint j, or -1 when it
+    is held (its value in ``held values``). Raises :class:`UserError` when no
+    VAMP robot has these joints.
+    """
+    joints = list(joints)
+    for r in robots:
+        names = list(r["joints"])
+        if not set(joints) <= set(names):
+            continue
+        missing = [n for n in names if n not in joints and n not in held]
+        if missing:
+            raise UserError(f"collision: vamp: robot {robot_name or '?'} plans joints of VAMP's {r['name']}, "
+                            f"but VAMP's joint(s) {', '.join(missing)} are neither planned nor held in "
+                            "other_joints")
+        qindex = [joints.index(n) if n in joints else -1 for n in names]
+        values = [0.0 if n in joints else float(held[n]) for n in names]
+        return r["name"], qindex, values
+    raise UserError(f"collision: vamp: robot {robot_name or '?'} (joints {', '.join(joints)}) is none of VAMP's "
+                    f"robots; vamp covers {_known(robots)} (matched by joint names)")
+
+
+def robot_match(desc, other_joints: dict[str, float] | None, robots: list[dict]) -> tuple[str, list[int], list[float]]:
+    """:func:`match_robot` for a :class:`~hyperplan.robot.description.RobotDescription` and a problem's held joints."""
+    held = dict(desc.other_joints)
+    held.update(other_joints or {})
+    return match_robot(desc.joints, held, robots, desc.name)
+
+
+def check_scene(scene, representation: str, file: str | None = None) -> None:
+    """One line refusing a scene VAMP cannot hold under ``representation``."""
+    if representation == "octomap":
+        return
+    meshes = [o.name for o in scene.obstacles if o.shape.kind == "mesh"]
+    if meshes:
+        raise UserError(f"collision: vamp: scene {scene.name} has mesh obstacle(s) {', '.join(meshes[:3])}"
+                        f"{' ...' if len(meshes) > 3 else ''}; VAMP has no mesh shape: use representation: "
+                        "octomap (its cells become VAMP's point cloud)", file=file)
+
+
+def scene_arrays(scene, representation: str = "mesh", resolution: float = 0.02) -> dict:
+    """The keyword arguments of ``_native.VampChecker`` for ``scene`` (cuboids, capsules, spheres, points)."""
+    cuboids, capsules, spheres = [], [], []
+    points = np.zeros((0, 3))
+    point_radius = 0.0
+    if representation == "octomap":
+        from .scene.octomap import occupied_cells
+        cells = occupied_cells(scene, resolution)
+        points = (np.asarray(cells, dtype=float) + 0.5) * resolution
+        point_radius = resolution * np.sqrt(3.0) / 2.0
+    else:
+        check_scene(scene, representation)
+        for o in scene.obstacles:
+            pose = np.asarray(o.pose, dtype=float)
+            rot, centre = pose[:3, :3], pose[:3, 3]
+            if o.shape.kind == "box":
+                half = np.asarray(o.shape.size, dtype=float) / 2.0
+                cuboids.append(np.concatenate([centre, rot[:, 0], rot[:, 1], rot[:, 2], half]))
+            elif o.shape.kind == "cylinder":
+                radius, length = (float(v) for v in o.shape.size)
+                axis = rot[:, 2] * length / 2.0
+                capsules.append(np.concatenate([centre + axis, centre - axis, [radius]]))
+            elif o.shape.kind == "sphere":
+                spheres.append(np.concatenate([centre, [float(o.shape.size[0])]]))
+
+    def rows(items, width):
+        return np.array(items, dtype=float).reshape(-1, width)
+
+    return {"cuboids": rows(cuboids, 15), "capsules": rows(capsules, 7), "spheres": rows(spheres, 4),
+            "points": np.ascontiguousarray(points, dtype=float).reshape(-1, 3), "point_radius": float(point_radius)}
+
+
+def vamp_unavailable(info: dict | None, engine: str) -> str | None:
+    """Why ``collision: vamp`` cannot run on ``engine`` (described as ``info``), or None when it can."""
+    if info is None:
+        return (f"collision: vamp needs the native engine; the {engine} engine has no VAMP "
+                f"(engines with vamp: native, for {', '.join(VAMP_ROBOT_NAMES)})")
+    if not info.get("built"):
+        return ("collision: vamp is not built into this native engine (VAMP's headers or pdqsort were missing "
+                "at build time: run `python -m hyperplan.robot.models`, apt-get install pdqsort-dev, then "
+                "reinstall; docs/vamp.md)")
+    if not info.get("cpu"):
+        return "collision: vamp needs a CPU with AVX2 and FMA; this one has not (mesh and spheres still work)"
+    return None
+
+
+def require_vamp(engine: str, problems: Iterable[str], representation: str = "mesh",
+                 file: str | None = None) -> None:
+    """Refuse, in one line and before anything is written, a ``collision: vamp`` run that cannot run.
+
+    Asks the engine in a child process (so this process loads none), then
+    matches every problem's robot and checks its scene.
+    """
+    from .engines.describe import engine_vamp
+    from .problem import load_problem
+
+    resolved, info = engine_vamp(engine)
+    why = vamp_unavailable(info, resolved)
+    if why:
+        raise UserError(why, file=file)
+    seen = set()
+    for path in problems:
+        problem = load_problem(path)
+        key = (str(problem.robot.file), tuple(sorted((problem.other_joints or {}).items())))
+        if key not in seen:
+            seen.add(key)
+            try:
+                robot_match(problem.robot, problem.other_joints, info["robots"])
+            except UserError as exc:
+                raise UserError(f"{exc} (problem {path})", file=file) from None
+        check_scene(problem.scene, representation, file=file)
