@@ -3,9 +3,10 @@
 #   1. (root only) the system libraries of the native engine, and python3-venv;
 #   2. a virtual environment, .venv in this folder, unless PYTHON names an
 #      interpreter to install into (it must not be an externally managed one);
-#   3. the package with its test extras (the native engine is compiled when its
-#      libraries are there; reruns rebuild only what changed);
-#   4. the benchmark's robot models into the model cache (kept between runs).
+#   3. the benchmark's robot models and VAMP's headers into the model cache (kept
+#      between runs), before the build, which compiles collision: vamp from them;
+#   4. the package with its test extras (the native engine is compiled when its
+#      libraries are there; reruns rebuild only what changed).
 # It never installs into the system's Python (PEP 668) and never uses
 # --break-system-packages.
 set -euo pipefail
@@ -13,7 +14,7 @@ cd "$(dirname "$0")"
 say() { echo "setup: $*" >&2; }
 die() { say "$*"; exit 1; }
 
-NATIVE_LIBS="libompl-dev libfcl-dev liboctomap-dev libeigen3-dev"
+NATIVE_LIBS="libompl-dev libfcl-dev liboctomap-dev libeigen3-dev pdqsort-dev"
 BASE_PY=${PYTHON:-python3}
 command -v "$BASE_PY" >/dev/null || die "no $BASE_PY found; install Python 3.11 or newer (apt-get install python3 python3-venv) or set PYTHON=/path/to/python3.11"
 "$BASE_PY" -c 'import sys; sys.exit(sys.version_info < (3, 11))' \
@@ -79,8 +80,9 @@ else
 fi
 
 "$PY" -m pip install -q --upgrade pip >/dev/null 2>&1 || true
+# stdlib only, from this source tree: the models, and VAMP's headers for the build below
+"$PY" -m hyperplan.robot.models
 "$PY" -m pip install -q -e '.[test]'
-"$PY" -m hyperplan.cli fetch-models
 "$PY" -m hyperplan.cli --version
 if [ -n "$VENV" ]; then
   say "done. Activate the environment in your shell with:  . $VENV/bin/activate"

@@ -1,16 +1,17 @@
-"""``hyperplan fetch-models``: put the benchmark's robot models into the cache."""
+"""``hyperplan fetch-models``: put the benchmark's robot models, and VAMP's headers, into the cache."""
 
 from __future__ import annotations
-from ..robot.models import fetch_models
+from ..robot.models import fetch_models, vamp_include_dir
 
 
 def register(sub) -> None:
-    p = sub.add_parser("fetch-models", help="download the Fetch/Baxter models (MotionBenchMaker's) into the cache")
+    p = sub.add_parser("fetch-models", help="download the Fetch/Baxter models (MotionBenchMaker's) and VAMP's headers "
+                                              "(collision: vamp, built into the native engine) into the cache")
     p.add_argument("--force", action="store_true", help="download again even if cached")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     path = fetch_models(force=args.force)
-    print(f"robot models in {path}")
+    print(f"robot models in {path}; VAMP's headers in {vamp_include_dir()} (the native engine's build reads them)")
     return 0

@@ -1,0 +1,227 @@
+"""collision: vamp in the native engine: VAMP's robots and checks, OMPL's planners on them, refusals.
+
+Engine checks run in a child process (``vamp_probe.py``) or through the CLI,
+so the native extension never loads next to the ``ompl`` wheel of other tests.
+Agreement with the meshes (VAMP's false frees) is measured in
+``benchmarks/vamp_trust.py``, not asserted here: VAMP's spheres are not
+conservative, which is why its solutions are re-validated on the meshes.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+PROBE = Path(__file__).with_name("vamp_probe.py")
+FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
+
+
+def probe(command: str, args: dict, timeout: float = 600) -> dict:
+    proc = subprocess.run([sys.executable, str(PROBE), command, json.dumps(args)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=timeout)
+    if proc.returncode != 0:
+        raise AssertionError(f"probe {command} failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def cli(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "hyperplan.cli", *args], cwd=ROOT, capture_output=True,
+                          text=True, timeout=timeout)
+
+
+def _vamp_here() -> bool:
+    proc = subprocess.run([sys.executable, "-c", "from hyperplan.engines.native import _native as n; "
+                           "import sys; sys.exit(not (n.VAMP_BUILT and n.vamp_cpu()))"],
+                          cwd=ROOT, capture_output=True)
+    return proc.returncode == 0
+
+
+pytestmark = pytest.mark.skipif(not _vamp_here(), reason="native engine without collision: vamp, or no AVX2")
+
+
+STICK_URDF = """<?xml version="1.0"?>
+<robot name="stick">
+  <link name="base"><collision><geometry><box size="0.3 0.3 0.1"/></geometry></collision></link>
+  <link name="upper"><collision><origin xyz="0 0 0.2"/><geometry><cylinder radius="0.04" length="0.4"/></geometry>
+  </collision></link>
+  <link name="tip"><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="upper"/><origin xyz="0 0 0.05"/>
+    <axis xyz="0 1 0"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="upper"/><child link="tip"/><origin xyz="0 0 0.4"/>
+    <axis xyz="0 1 0"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+</robot>
+"""
+STICK = """name: stick
+urdf: stick.urdf
+joints: [j1, j2]
+end_effector: tip
+home: [0.0, 0.0]
+allowed_collisions: [[base, upper], [upper, tip]]
+"""
+
+
+def speed_planners() -> list[str]:
+    space = yaml.safe_load((ROOT / "configs" / "spaces" / "speed.yaml").read_text())
+    return list(space["parameters"]["planner"]["choices"])
+
+
+def write_problem(tmp_path: Path, objects: list[dict], base_offset: dict | None = None, robot: str | None = None,
+                  start="home", goal="home", name: str = "p") -> Path:
+    scene = {"name": f"{name}-scene", "objects": objects}
+    if base_offset:
+        scene["base_offset"] = base_offset
+    (tmp_path / f"{name}-scene.yaml").write_text(yaml.safe_dump(scene))
+    problem = {"id": name, "robot": robot or str(ROOT / "robots" / "fetch.yaml"), "scene": f"{name}-scene.yaml",
+               "start": start, "goal": goal}
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(problem))
+    return path
+
+
+def test_engine_names_vamps_robots_by_their_joints():
+    info = probe("info", {})
+    assert info["built"] and info["cpu"]
+    robots = {r["name"]: r for r in info["robots"]}
+    assert set(robots) == {"fetch", "baxter", "panda", "ur5"}
+    fetch = yaml.safe_load((ROOT / "robots" / "fetch.yaml").read_text())
+    assert robots["fetch"]["joints"] == fetch["joints"]
+    assert len(robots["baxter"]["joints"]) == 14
+
+
+def test_each_planner_of_the_speed_space_solves_a_fetch_problem():
+    planners = speed_planners()
+    out = probe("plan", {"problem": FETCH_BOX, "planners": planners, "budget": 10.0})
+    for name in planners:
+        assert out[name]["status"] == "exact", (name, out[name])
+        # the path's every edge passes VAMP's own motion check (what the planner was told)
+        assert out[name]["edges_valid"], (name, out[name])
+        assert out[name]["checks"] > 0
+
+
+def test_last_valid_is_the_last_free_state_before_the_first_collision():
+    r = probe("last_valid", {"problem": FETCH_BOX, "n": 60})
+    assert r["colliding_edges"] >= 60 and r["free_edges"] >= 20
+    assert r["rake_disagrees"] == 0, r       # both overloads check the same states
+    assert r["free_t_not_1"] == 0, r
+    assert r["last_not_free"] == 0, r
+    assert r["earlier_collision"] == 0, r
+    assert r["next_not_colliding"] == 0, r
+    assert 0 <= r["t_range"][0] < r["t_range"][1] < 1, r
+
+
+@pytest.mark.parametrize("shape", [{"box": {"size": [0.3, 0.3, 0.3]}}, {"cylinder": {"radius": 0.15, "length": 0.3}},
+                                   {"sphere": {"radius": 0.15}}])
+def test_an_obstacle_on_the_robot_collides_one_away_does_not(tmp_path, shape):
+    # the scene frame is 2 m along y and turned 90 degrees about z from the robot's base:
+    # scene (-2, 0, 0.3) is base (0, 0, 0.3), inside Fetch's base; scene (0, 0, 0.3) is base (0, 2, 0.3)
+    offset = {"position": [0, 2, 0], "orientation": [0, 0, 0.7071068, 0.7071068]}
+    on = write_problem(tmp_path, [{"name": "on", **shape, "position": [-2, 0, 0.3]}], offset, name="on")
+    away = write_problem(tmp_path, [{"name": "away", **shape, "position": [0, 0, 0.3]}], offset, name="away")
+    assert probe("states", {"problem": str(on)}) == {"vamp": [False], "mesh": [False]}
+    assert probe("states", {"problem": str(away)}) == {"vamp": [True], "mesh": [True]}
+
+
+def test_octomap_cells_are_vamps_point_cloud(tmp_path):
+    box = {"box": {"size": [0.3, 0.3, 0.3]}}
+    on = write_problem(tmp_path, [{"name": "on", **box, "position": [0, 0, 0.3]}], name="on")
+    away = write_problem(tmp_path, [{"name": "away", **box, "position": [0, 2, 0.3]}], name="away")
+    assert probe("states", {"problem": str(on), "representation": "octomap"}) == {"vamp": [False], "mesh": [False]}
+    assert probe("states", {"problem": str(away), "representation": "octomap"}) == {"vamp": [True], "mesh": [True]}
+    r = cli("plan", str(away), "--collision", "vamp", "--representation", "octomap", "--once", "--time", "1", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["problems"]["away"]["statuses"] == {"exact": 1}
+
+
+def test_scene_meshes_are_refused_in_one_line(tmp_path):
+    mesh = next((Path.home() / ".cache").glob("hyperplan/models/*/fetch/meshes/*.STL"), None)
+    if mesh is None:
+        pytest.skip("no cached mesh")
+    path = write_problem(tmp_path, [{"name": "blob", "mesh": {"file": str(mesh)}, "position": [0, 2, 0]}])
+    r = cli("plan", str(path), "--collision", "vamp", "--once")
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "mesh" in lines[0] and "representation: octomap" in lines[0], r.stderr
+
+
+def test_refusals_name_the_engine_or_robot_and_write_nothing(tmp_path):
+    r = cli("plan", FETCH_BOX, "--collision", "vamp", "--engine", "python", "--once")
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert "python engine" in r.stderr and "native" in r.stderr
+    # a robot none of VAMP's: joints j1, j2
+    (tmp_path / "stick.urdf").write_text(STICK_URDF)
+    (tmp_path / "stick.yaml").write_text(STICK)
+    problem = write_problem(tmp_path, [], robot=str(tmp_path / "stick.yaml"), name="p_stick")
+    r = cli("plan", str(problem), "--collision", "vamp", "--once")
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert "robot stick" in r.stderr and "fetch, baxter, panda, ur5" in r.stderr
+    # optimize refuses before its output folder exists
+    out = tmp_path / "run"
+    cfg = {"problems": [FETCH_BOX], "loss": "L_q", "budgets": {"max": 0.5}, "engine": "python",
+           "collision": "vamp", "output": str(out)}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    r = cli("optimize", str(tmp_path / "c.yaml"), "--no-baseline")
+    assert r.returncode == 2 and "python engine" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not out.exists()
+
+
+def test_plan_json_names_the_model_and_counts_rejected_paths():
+    r = cli("plan", FETCH_BOX, "--collision", "vamp", "--once", "--time", "5", "--json")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["collision"] == "vamp" and s["engine"] == "native"
+    p = s["problems"]["fetch-box-nominal"]
+    # re-validated on the meshes by default: the count is there whatever it is
+    assert "invalid_paths" in p and p["solved"] + p["invalid_paths"] == 1
+    r = cli("plan", FETCH_BOX, "--collision", "vamp", "--once", "--time", "5", "--json", "--no-validate")
+    assert "invalid_paths" not in json.loads(r.stdout)["problems"]["fetch-box-nominal"]
+
+
+def test_a_fetch_file_that_holds_the_torso_is_vamps_fetch(tmp_path):
+    robot = yaml.safe_load((ROOT / "robots" / "fetch.yaml").read_text())
+    robot.update(name="fetch_arm", joints=robot["joints"][1:], home=robot["home"][1:],
+                 projection_joints=robot["projection_joints"], continuous=robot["continuous"])
+    (tmp_path / "arm.yaml").write_text(yaml.safe_dump(robot))
+    problem = write_problem(tmp_path, [], robot=str(tmp_path / "arm.yaml"), name="p_arm")
+    r = cli("plan", str(problem), "--collision", "vamp", "--once")
+    # the torso is VAMP's joint too: neither planned nor held, so refused in one line
+    assert r.returncode == 2 and "torso_lift_joint" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    robot["other_joints"] = {"torso_lift_joint": 0.1}
+    (tmp_path / "arm.yaml").write_text(yaml.safe_dump(robot))
+    held = [1.32, 1.4, -0.2, 1.72, 0.0, 1.66, 0.0]
+    states = probe("states", {"problem": str(problem), "states": [held]})
+    assert states == {"vamp": [True], "mesh": [True]}
+
+
+def test_a_one_arm_baxter_file_holds_the_other_arm():
+    r = cli("plan", str(ROOT / "scenes" / "problems" / "baxter_table.yaml"), "--collision", "vamp", "--once",
+            "--time", "5", "--json", "--no-validate")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["problems"]["baxter_table"]["solved"] == 1
+
+
+@pytest.mark.parametrize("robot", ["panda", "ur5"])
+def test_panda_and_ur5_by_joint_names(tmp_path, robot):
+    models = Path.home() / ".cache" / "hyperplan" / "models" / "vamp-planner-0.6.4"
+    spec = {"panda": ([f"panda_joint{i}" for i in range(1, 8)], "panda_hand",
+                      [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785], [2.35, 1.0, 0.0, -0.8, 0.0, 2.5, 0.785]),
+            "ur5": (["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
+                     "wrist_3_joint"], "ee_link", [0.0, -1.57, 1.2, -1.2, -1.57, 0.0], [1.5, -1.2, 1.0, -1.4, -1.57, 0.5])}
+    joints, ee, start, goal = spec[robot]
+    desc = {"name": f"my_{robot}", "urdf": f"{{models}}/{robot}/{robot}.urdf",
+            "srdf": f"{{models}}/{robot}/{robot}.srdf", "joints": joints, "end_effector": ee, "home": start,
+            "allowed_collisions": "srdf", "projection_joints": joints[:2]}
+    if not (models / robot / f"{robot}.urdf").exists():
+        pytest.skip(f"no cached {robot} model")
+    (tmp_path / "robot.yaml").write_text(yaml.safe_dump(desc))
+    problem = write_problem(tmp_path, [{"name": "ball", "sphere": {"radius": 0.1}, "position": [2.0, 2.0, 2.0]}],
+                            robot=str(tmp_path / "robot.yaml"), start=dict(zip(joints, start)),
+                            goal=dict(zip(joints, goal)), name=robot)
+    r = cli("plan", str(problem), "--collision", "vamp", "--once", "--time", "5", "--json", "--no-validate")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["problems"][robot]["solved"] == 1

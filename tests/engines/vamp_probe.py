@@ -1,0 +1,101 @@
+"""Helper process for tests/engines/test_native_vamp.py (the native engine in a process of its own).
+
+    python tests/engines/vamp_probe.py COMMAND '<json arguments>'
+
+prints one JSON object on its last line of stdout. Commands:
+- ``info``: what the engine says about collision: vamp;
+- ``states``: VAMP's and the meshes' verdicts on given states of a problem;
+- ``last_valid``: the lastValid overload against single-state checks along edges;
+- ``plan``: planners with collision: vamp on one problem, each path checked again edge by edge.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+
+def _engine():
+    from hyperplan.engines.native import NativeEngine
+    return NativeEngine()
+
+
+def info(args):
+    return _engine().vamp_info()
+
+
+def states(args):
+    engine = _engine()
+    rep = args.get("representation", "mesh")
+    mesh = engine.prepare(args["problem"], rep, collision="mesh")
+    vamp = engine.prepare(args["problem"], rep, collision="vamp")
+    qs = [np.asarray(q, dtype=float) for q in args.get("states") or [mesh.problem.start]]
+    return {"vamp": [bool(vamp.world.is_valid(q)) for q in qs], "mesh": [bool(mesh.world.is_valid(q)) for q in qs]}
+
+
+def last_valid(args):
+    from hyperplan.problem import load_problem
+
+    engine = _engine()
+    problem = load_problem(args["problem"])
+    checker = engine.vamp_checker(problem)
+    robot = problem.robot
+    rng = np.random.default_rng(args.get("seed", 0))
+    out = {"colliding_edges": 0, "free_edges": 0, "rake_disagrees": 0, "last_not_free": 0, "next_not_colliding": 0,
+           "earlier_collision": 0, "t_range": [1.0, 0.0], "free_t_not_1": 0}
+    while out["colliding_edges"] < args["n"] or out["free_edges"] < 20:
+        a = rng.uniform(robot.lower, robot.upper)
+        if not checker.is_valid(a):
+            continue
+        # short edges, so that both free and colliding ones come up
+        b = np.clip(a + rng.normal(0, 0.4, robot.dof), robot.lower, robot.upper)
+        ok, t, _ = checker.check_motion_last_valid(a, b)
+        rake_ok, _ = checker.check_motion(a, b)
+        out["rake_disagrees"] += int(ok != rake_ok)
+        if ok:
+            out["free_edges"] += 1
+            out["free_t_not_1"] += int(t != 1.0)
+            continue
+        out["colliding_edges"] += 1
+        n = checker.edge_states(a, b)
+        j = round(t * n)  # the last free state is state j of the edge (state 0 is a)
+        out["t_range"] = [min(out["t_range"][0], t), max(out["t_range"][1], t)]
+        out["last_not_free"] += int(not checker.is_valid(a + t * (b - a)))
+        out["next_not_colliding"] += int(checker.is_valid(a + (j + 1) / n * (b - a)))
+        out["earlier_collision"] += int(any(not checker.is_valid(a + k / n * (b - a)) for k in range(1, j + 1)))
+    return out
+
+
+def plan(args):
+    from hyperplan.job import PlanningJob
+
+    engine = _engine()
+    prep = engine.prepare(args["problem"], collision="vamp")
+    checker = engine.vamp_checker(prep.problem)
+    out = {}
+    for name in args["planners"]:
+        job = PlanningJob(problems=[args["problem"]], planner=name, budget=args.get("budget", 10.0), max_runs=1,
+                          collision="vamp", paths=True, seed=args.get("seed", 0))
+        rec = list(engine.run(job))[-1]
+        path = engine.take_path(rec.problem, rec.run)
+        edges_ok = None
+        if path is not None:
+            raw = np.asarray(path["raw"])
+            edges_ok = all(checker.check_motion(raw[k], raw[k + 1])[0] for k in range(len(raw) - 1))
+        out[name] = {"status": rec.status, "time": rec.time, "checks": rec.checks, "edges_valid": edges_ok}
+    return out
+
+
+if __name__ == "__main__":
+    command, raw = sys.argv[1], sys.argv[2]
+    result = globals()[command](json.loads(raw))
+    sys.stdout.write(json.dumps(result) + "\n")
+    sys.stdout.flush()
+    import os
+    os._exit(0)
