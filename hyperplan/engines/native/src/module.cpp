@@ -456,6 +456,28 @@ PYBIND11_MODULE(_native, m) {
             return w.contact(q.data());
         });
 
+    m.def("check_motions",
+          [](std::shared_ptr<hp::World> world, std::vector<double> lower, std::vector<double> upper,
+             double segment_fraction, const DArray& a, const DArray& b, bool last_valid) {
+              hp::ProblemSpec p;
+              p.lower = std::move(lower);
+              p.upper = std::move(upper);
+              p.segment_fraction = segment_fraction;
+              std::vector<double> va(a.data(), a.data() + a.size()), vb(b.data(), b.data() + b.size());
+              hp::MotionChecks r;
+              {
+                  py::gil_scoped_release release;
+                  r = hp::checkMotions(world, p, va, vb, last_valid);
+              }
+              py::array_t<bool> valid(static_cast<py::ssize_t>(r.valid.size()));
+              for (std::size_t i = 0; i < r.valid.size(); ++i) valid.mutable_data()[i] = r.valid[i];
+              return py::make_tuple(valid, r.checks);
+          },
+          py::arg("world"), py::arg("lower"), py::arg("upper"), py::arg("segment_fraction"), py::arg("a"), py::arg("b"),
+          py::arg("last_valid") = false,
+          "(verdicts, states checked) of the edges a[i] -> b[i] as a planner on this world checks them "
+          "(for benchmarks/collision_vamp.py)");
+
     py::class_<hp::Planning>(m, "Planning")
         .def(py::init([](std::shared_ptr<hp::World> world, std::vector<double> lower, std::vector<double> upper,
                          std::vector<double> start, std::vector<double> goal, std::vector<double> velocity,

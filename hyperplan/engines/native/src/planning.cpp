@@ -96,6 +96,41 @@ std::vector<std::vector<double>> waypoints(og::PathGeometric& path, std::size_t 
 
 }  // namespace
 
+MotionChecks checkMotions(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::vector<double>& a,
+                          const std::vector<double>& b, bool last_valid) {
+    const std::size_t dof = problem.lower.size();
+    if (dof == 0 || a.size() != b.size() || a.size() % dof)
+        throw std::invalid_argument("edges: expected two (N, dof) arrays");
+    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dof));
+    ob::RealVectorBounds bounds(static_cast<unsigned int>(dof));
+    for (std::size_t i = 0; i < dof; ++i) {
+        bounds.setLow(i, problem.lower[i]);
+        bounds.setHigh(i, problem.upper[i]);
+    }
+    space->setBounds(bounds);
+    space->setLongestValidSegmentFraction(problem.segment_fraction);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    auto checks = std::make_shared<std::atomic<std::uint64_t>>(0);
+    si->setStateValidityChecker(std::make_shared<Checker>(si, world, checks));
+    if (world->vamp())
+        si->setMotionValidator(std::make_shared<VampMotionValidator>(si, world, checks));
+    else if (world->spheres())
+        si->setMotionValidator(std::make_shared<BatchMotionValidator>(si, world, checks));
+    si->setup();
+    ob::ScopedState<> s1(space), s2(space), last(space);
+    MotionChecks out;
+    for (std::size_t e = 0; e < a.size() / dof; ++e) {
+        for (std::size_t i = 0; i < dof; ++i) {
+            s1[i] = a[e * dof + i];
+            s2[i] = b[e * dof + i];
+        }
+        std::pair<ob::State*, double> lv(last.get(), 0.0);
+        out.valid.push_back(last_valid ? si->checkMotion(s1.get(), s2.get(), lv) : si->checkMotion(s1.get(), s2.get()));
+    }
+    out.checks = checks->load();
+    return out;
+}
+
 Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& name,
                    const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
                    bool mode_speed)

@@ -65,6 +65,17 @@ struct ProblemSpec {
     std::vector<unsigned int> projection_joints;
 };
 
+// The motion checks a planner on this world makes (same state validity checker and motion validator,
+// same resolution), for each edge a[i] -> b[i] (rows of dof values): the verdicts and the states
+// checked. last_valid: through the overload that reports the last valid state (the KPIECE family's).
+// For benchmarks/collision_vamp.py.
+struct MotionChecks {
+    std::vector<bool> valid;
+    std::uint64_t checks = 0;
+};
+MotionChecks checkMotions(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::vector<double>& a,
+                          const std::vector<double>& b, bool last_valid);
+
 class Planning {
 public:
     // mode_speed: the first solution ends a run (cost threshold +inf);

@@ -1,0 +1,117 @@
+"""How often collision: vamp calls a colliding state free: VAMP's verdicts against the meshes.
+
+    python benchmarks/vamp_trust.py [MBM_DIR] [--every 5] [--states 1000] [--seed 0]
+
+VAMP's sphere models are not conservative. This counts, on the same states
+for both checkers (native engine, one process):
+
+* the states of ``benchmarks/collision.py`` (Fetch, Box scene);
+* with MBM_DIR (sets imported by ``hyperplan problems import-mbm --robot
+  fetch``, optionally with ``--robot-file robots/fetch_mbm.yaml``): for every
+  ``--every``-th problem of each set, ``--states`` uniform states and as many
+  near the meshes' collision boundary (the last free or first colliding state
+  of a bisected free-colliding segment, so about half collide).
+
+Per group: states, mesh-colliding states, false frees (VAMP free, meshes
+colliding; split into self-collisions and scene contacts, and the links
+most often involved) and false collisions (VAMP colliding, meshes free).
+False frees among paths are in ``benchmarks/planning_vamp.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from collision import draw_states  # noqa: E402
+
+
+class Tally:
+    def __init__(self):
+        self.n = self.colliding = self.false_free = self.false_collision = self.self_ff = 0
+        self.pairs: collections.Counter = collections.Counter()
+
+    def add(self, mesh_world, mesh, vamp, states, scene_names: set[str]) -> None:
+        self.n += len(states)
+        self.colliding += int((~mesh).sum())
+        ff = np.nonzero(vamp & ~mesh)[0]
+        self.false_free += len(ff)
+        self.false_collision += int((~vamp & mesh).sum())
+        for i in ff:
+            what = mesh_world.contact(np.ascontiguousarray(states[i])) or "?"
+            parts = what.split(" touches ")
+            if len(parts) == 2 and parts[1] not in scene_names:
+                self.self_ff += 1
+                self.pairs[what] += 1
+            else:
+                self.pairs[f"{parts[0]} touches the scene"] += 1
+
+    def line(self, label: str) -> str:
+        top = ", ".join(f"{k} {v}" for k, v in self.pairs.most_common(4))
+        return (f"{label:34s} {self.n:7d} states, {self.colliding:6d} colliding on meshes; VAMP false free "
+                f"{self.false_free:5d} ({self.false_free / max(1, self.colliding):6.2%} of the colliding; "
+                f"{self.self_ff} self, {self.false_free - self.self_ff} scene), false collision "
+                f"{self.false_collision:5d} ({self.false_collision / max(1, self.n - self.colliding):6.2%} of the "
+                f"free){'; most: ' + top if top else ''}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("mbm_dir", nargs="?")
+    parser.add_argument("--every", type=int, default=5)
+    parser.add_argument("--states", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--sets", default=None)
+    args = parser.parse_args()
+
+    from hyperplan.engines.native import NativeEngine
+    from hyperplan.engines.native.spheres import near_states
+    from hyperplan.robot.model import RobotModel
+
+    engine = NativeEngine()
+    rng = np.random.default_rng(args.seed)
+
+    box = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
+    mesh, vamp = engine.prepare(box).world, engine.prepare(box, collision="vamp").world
+    problem = engine.prepare(box).problem
+    model = RobotModel(problem.robot)
+    states = draw_states(model, model.checker(problem.scene.obstacles), 5000, np.random.default_rng(args.seed))
+    t = Tally()
+    t.add(mesh, mesh.is_valid_many(states), vamp.is_valid_many(states), states,
+          {o.name for o in problem.scene.obstacles})
+    print(t.line("collision.py's states (Fetch, Box)"), flush=True)
+    if not args.mbm_dir:
+        return
+    from mbm_sets import problem_sets
+
+    overall = {"uniform": Tally(), "near": Tally()}
+    for name, files in problem_sets(args):
+        per = {"uniform": Tally(), "near": Tally()}
+        for path in files:
+            pm = engine.prepare(str(path))
+            pv = engine.prepare(str(path), collision="vamp")
+            desc = pm.problem.robot
+            names = {o.name for o in pm.problem.scene.obstacles}
+            groups = {"uniform": rng.uniform(desc.lower, desc.upper, size=(args.states, desc.dof)),
+                      "near": near_states(pm.world, desc.lower, desc.upper, args.states, rng)}
+            for kind, qs in groups.items():
+                qs = np.ascontiguousarray(qs)
+                m, v = pm.world.is_valid_many(qs), pv.world.is_valid_many(qs)
+                per[kind].add(pm.world, m, v, qs, names)
+                overall[kind].add(pm.world, m, v, qs, names)
+        for kind, tally in per.items():
+            print(tally.line(f"{name} ({len(files)} problems), {kind}"), flush=True)
+    for kind, tally in overall.items():
+        print(tally.line(f"all MBM Fetch, {kind}"))
+
+
+if __name__ == "__main__":
+    main()
