@@ -225,3 +225,16 @@ def test_panda_and_ur5_by_joint_names(tmp_path, robot):
     r = cli("plan", str(problem), "--collision", "vamp", "--once", "--time", "5", "--json", "--no-validate")
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["problems"][robot]["solved"] == 1
+
+
+def test_optimize_under_vamp_records_the_model_and_counts_rejected_paths(tmp_path):
+    cfg = {"problems": [FETCH_BOX], "loss": "L_q", "budgets": {"max": 0.2}, "collision": "vamp", "workers": 1,
+           "optimizer": {"name": "random", "n_configs": 2, "seed": 0}, "space": str(ROOT / "configs" / "spaces" /
+                                                                                    "speed.yaml"),
+           "output": str(tmp_path / "run")}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    r = cli("optimize", str(tmp_path / "c.yaml"), "--no-baseline")
+    assert r.returncode == 0, r.stderr
+    assert "re-validation (1x finer, on the meshes)" in r.stdout, r.stdout
+    run = yaml.safe_load((tmp_path / "run" / "run.yaml").read_text())
+    assert run["collision"] == "vamp" and run["validate_paths"] == {"factor": 1.0}
