@@ -211,7 +211,8 @@ def test_panda_and_ur5_by_joint_names(tmp_path, robot):
     spec = {"panda": ([f"panda_joint{i}" for i in range(1, 8)], "panda_hand",
                       [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785], [2.35, 1.0, 0.0, -0.8, 0.0, 2.5, 0.785]),
             "ur5": (["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
-                     "wrist_3_joint"], "ee_link", [0.0, -1.57, 1.2, -1.2, -1.57, 0.0], [1.5, -1.2, 1.0, -1.4, -1.57, 0.5])}
+                     "wrist_3_joint"], "ee_link", [0.0, -1.57, 1.2, -1.2, -1.57, 0.0],
+                    [1.5, -1.2, 1.0, -1.4, -1.57, 0.5])}
     joints, ee, start, goal = spec[robot]
     desc = {"name": f"my_{robot}", "urdf": f"{{models}}/{robot}/{robot}.urdf",
             "srdf": f"{{models}}/{robot}/{robot}.srdf", "joints": joints, "end_effector": ee, "home": start,

@@ -26,8 +26,9 @@ def test_headers_are_added_to_a_cache_made_before_them(tmp_path):
     (root / ".complete").write_text("vamp-planner==0.6.4\n")
     (root / "fetch" / "kept.txt").write_text("the models are not fetched again")
     # stdlib only, from the source tree: what setup runs before the package is installed
+    env = {**os.environ, "HYPERPLAN_CACHE": str(tmp_path), "HYPERPLAN_SDIST": str(_sdist())}
     proc = subprocess.run([sys.executable, "-S", "-m", "hyperplan.robot.models"], cwd=ROOT, capture_output=True,
-                          text=True, env={**os.environ, "HYPERPLAN_CACHE": str(tmp_path), "HYPERPLAN_SDIST": str(_sdist())})
+                          text=True, env=env)
     assert proc.returncode == 0, proc.stderr
     assert (root / "fetch" / "kept.txt").exists()
     vamp = root / "vamp"
