@@ -35,7 +35,7 @@ from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jo
 from .status import Status
 from .store import open_study
 from .tables import COLUMNS, NA_THRESHOLD, Column, Evaluation
-from .vamp import require_vamp
+from .vamp_check import require_vamp
 
 EVAL_DIR = "evaluate"
 #: the parts of the run config an evaluation store is tied to

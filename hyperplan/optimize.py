@@ -33,7 +33,7 @@ from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jo
 from .status import Status
 from .store import open_study
 from .store_export import write_csv
-from .vamp import require_vamp
+from .vamp_check import require_vamp
 
 
 def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], None]):

@@ -44,7 +44,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from .config import load_config
-from .vamp import require_vamp
+from .vamp_check import require_vamp
 from .config_file import best_of_run, describe_config
 from .errors import UserError
 from .evaluate import evaluate

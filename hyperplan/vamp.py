@@ -3,7 +3,7 @@
 VAMP (KavrakiLab, Apache-2.0) generates SIMD sphere forward kinematics and
 collision checks per robot; the native engine compiles the headers of the
 vamp-planner sdist that setup caches (``docs/vamp.md``). This module is pure
-Python and loads no engine: the optimizing process checks a run here before
+Python and loads no engine; :mod:`hyperplan.vamp_check` refuses a run before
 anything is written, from what the native engine says about itself in a
 child process (:func:`hyperplan.engines.describe.engine_vamp`).
 
@@ -35,6 +35,7 @@ from typing import Iterable
 import numpy as np
 
 from .errors import UserError
+from .scene.octomap import occupied_cells
 
 #: VAMP's robots, for messages when the engine cannot say (VAMP not built, no AVX2)
 VAMP_ROBOT_NAMES = ("Fetch", "Baxter", "Panda", "UR5")
@@ -94,7 +95,6 @@ def scene_arrays(scene, representation: str = "mesh", resolution: float = 0.02) 
     points = np.zeros((0, 3))
     point_radius = 0.0
     if representation == "octomap":
-        from .scene.octomap import occupied_cells
         cells = occupied_cells(scene, resolution)
         points = (np.asarray(cells, dtype=float) + 0.5) * resolution
         point_radius = resolution * np.sqrt(3.0) / 2.0
@@ -132,30 +132,3 @@ def vamp_unavailable(info: dict | None, engine: str) -> str | None:
     if not info.get("cpu"):
         return "collision: vamp needs a CPU with AVX2 and FMA; this one has not (mesh and spheres still work)"
     return None
-
-
-def require_vamp(engine: str, problems: Iterable[str], representation: str = "mesh",
-                 file: str | None = None) -> None:
-    """Refuse, in one line and before anything is written, a ``collision: vamp`` run that cannot run.
-
-    Asks the engine in a child process (so this process loads none), then
-    matches every problem's robot and checks its scene.
-    """
-    from .engines.describe import engine_vamp
-    from .problem import load_problem
-
-    resolved, info = engine_vamp(engine)
-    why = vamp_unavailable(info, resolved)
-    if why:
-        raise UserError(why, file=file)
-    seen = set()
-    for path in problems:
-        problem = load_problem(path)
-        key = (str(problem.robot.file), tuple(sorted((problem.other_joints or {}).items())))
-        if key not in seen:
-            seen.add(key)
-            try:
-                robot_match(problem.robot, problem.other_joints, info["robots"])
-            except UserError as exc:
-                raise UserError(f"{exc} (problem {path})", file=file) from None
-        check_scene(problem.scene, representation, file=file)

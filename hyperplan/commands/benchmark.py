@@ -10,7 +10,7 @@ from ..benchmark import (check_problem, problem_files, read_configs, run_benchma
 from ..engines.describe import resolve_engine
 from ..errors import UserError
 from ..job import COLLISION_MODELS
-from ..vamp import require_vamp
+from ..vamp_check import require_vamp
 from .plan import parse_params
 
 

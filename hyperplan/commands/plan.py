@@ -27,7 +27,7 @@ from ..problem import load_problem
 from ..problem_check import ProblemChecker
 from ..status import Status
 from ..validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
-from ..vamp import require_vamp
+from ..vamp_check import require_vamp
 
 #: exit status of ``plan`` when some problems were not planned (start or goal in collision)
 EXIT_INVALID_PROBLEMS = 3
