@@ -82,7 +82,7 @@ def main() -> int:
                               simplify=True, simplify_time=0.5, segment_fraction=fraction,
                               paths=True)
                     out = worker.run(job)
-                    for (prob, run), kept in sorted(out.paths.items()):
+                    for _key, kept in sorted(out.paths.items()):
                         for kind, states in kept.items():
                             for factor, v in validators.items():
                                 verdict = v.check(file, np.array(states), path=kind)

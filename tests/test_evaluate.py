@@ -75,7 +75,7 @@ def test_table_row_and_resume(run_dir, across_root, capsys):
     assert math.isclose(within.loss, sum(within.per_problem.values()) / 3)
     # at t = 0.3 s a solved problem costs at most 0.3, an unsolved one t + d^2 > 0.3
     for c in ev.columns:
-        for pid, loss in c.per_problem.items():
+        for loss in c.per_problem.values():
             assert loss > 0
 
     # every job is in the store, one per (configuration, representation, problem)

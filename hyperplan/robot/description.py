@@ -156,7 +156,7 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
     urdf = load_urdf(urdf_path, packages)
     joints = urdf_joints(urdf)
     by_name = {j.name: j for j in joints}
-    link_names = [l.name for l in urdf.robot.links]
+    link_names = [link.name for link in urdf.robot.links]
     root = f.str("base_link", default=None) or root_link(joints, link_names)
 
     groups, srdf_pairs = read_srdf(srdf_path) if srdf_path else ({}, set())
@@ -202,7 +202,10 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         v = given_vel.get(jn, uj.limit.velocity if uj.limit is not None else None)
         if v is None or v <= 0:
             raise f.error("velocity_limits", f"no positive velocity limit for {jn!r} (URDF has none)")
-        lower.append(lo); upper.append(hi); cont.append(is_cont); vel.append(float(v))
+        lower.append(lo)
+        upper.append(hi)
+        cont.append(is_cont)
+        vel.append(float(v))
 
     other = f.get("other_joints") or {}
     if not isinstance(other, dict):

@@ -11,7 +11,7 @@ psutil = pytest.importorskip("psutil")
 
 from hyperplan.config import load_config  # noqa: E402
 from hyperplan.executors import make_executor  # noqa: E402
-from hyperplan.executors.bundle import make_bundle
+from hyperplan.executors.bundle import make_bundle  # noqa: E402
 from hyperplan.executors.dask_cluster import LocalDaskCluster  # noqa: E402
 from hyperplan.executors.local import LocalExecutor  # noqa: E402
 from hyperplan.optimize import run_optimization  # noqa: E402

@@ -24,7 +24,7 @@ def check_moveit_schema(doc: dict, robot_yaml) -> None:
     assert isinstance(configs, dict) and configs
     registry = engine_registry("auto")
     desc = load_robot(robot_yaml)
-    links = {l.name for l in desc.urdf.robot.links}
+    links = {link.name for link in desc.urdf.robot.links}
     ompl_name = {"KPIECE": "KPIECE1", "BKPIECE": "BKPIECE1", "LBKPIECE": "LBKPIECE1"}
     for name, entry in configs.items():
         assert re.fullmatch(r"[A-Za-z0-9_]+", name)
@@ -47,7 +47,7 @@ def check_moveit_schema(doc: dict, robot_yaml) -> None:
                 assert all(j in desc.joints for j in inner)
     groups = {k: v for k, v in doc.items() if k != "planner_configs"}
     assert groups
-    for group, value in groups.items():
+    for value in groups.values():
         assert isinstance(value["planner_configs"], list)
         assert all(n in configs for n in value["planner_configs"])
         if "default_planner_config" in value:

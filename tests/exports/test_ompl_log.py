@@ -51,7 +51,7 @@ def test_log_becomes_ompl_database(tiny_run, tmp_path, capsys):
     assert status == expected
     enums = [d for (d,) in db.execute("SELECT description FROM enums WHERE name = 'status' ORDER BY value")]
     assert enums == list(PLANNER_STATUS)
-    lengths = sorted(l for (l,) in db.execute("SELECT solution_length FROM runs WHERE solved = 1"))
+    lengths = sorted(length for (length,) in db.execute("SELECT solution_length FROM runs WHERE solved = 1"))
     assert lengths == pytest.approx(sorted(rec["length"] for _, rec in records if rec["status"] == "exact"))
     # the script's own views were computed from our columns
     assert db.execute("SELECT COUNT(*) FROM bestPlannerConfigs").fetchone()[0] >= 1

@@ -181,7 +181,7 @@ def test_related_warm_start_finds_the_good_planner_sooner(tmp_path):
     space = load(SPEED)
     data = []
     rng = np.random.default_rng(5)
-    for i in range(60):
+    for _ in range(60):
         c = space.sample(rng)
         data.append((c, 9.0, "SUCCESS", toy(type("J", (), {"config": c, "budget": 9.0}))))
     warm = load_runs([old_run(tmp_path / "old", data)], space, LOSS, [1.0, 3.0, 9.0], say=lambda s: None)

@@ -10,7 +10,7 @@ from tests.conftest import ROOT
 
 def test_computed_pairs_stand_in_for_a_missing_srdf(tmp_path):
     text = (ROOT / "robots" / "fetch.yaml").read_text().replace("{models}", str(models_dir()))
-    lines = [l for l in text.splitlines() if not l.startswith(("srdf:", "group:", "allowed_collisions:"))]
+    lines = [line for line in text.splitlines() if not line.startswith(("srdf:", "group:", "allowed_collisions:"))]
     bare = tmp_path / "fetch_bare.yaml"
     bare.write_text("\n".join(lines) + "\n")
     desc = load_robot(bare, require_allowed=False)

@@ -33,7 +33,7 @@ def test_unknown_field(tmp_path):
 
 def test_missing_other_joint_values(tmp_path):
     text = (ROOT / "robots" / "baxter_left.yaml").read_text()
-    text = "\n".join(l for l in text.splitlines() if not l.startswith("other_joints"))
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("other_joints"))
     with pytest.raises(UserError, match=r"other_joints: no value for movable joint\(s\) right_s0"):
         load_robot(write(tmp_path, text))
 
