@@ -8,7 +8,8 @@ losses) and one run config ``<key>.yaml`` per row. For every selected row,
 1. loads the row's config with every budget multiplied by ``scale`` (the
    training budgets ``budgets.max``/``min`` and the test budget
    ``test_budget``; ``iterations``, and so the schedule's shape, is kept
-   unless ``iterations`` is given) and its output under ``<out>/<key>``;
+   unless ``iterations`` is given), its output under ``<out>/<key>`` and its
+   own optimizer seed (:func:`row_seed`: from the row's key, shifted by ``seed``);
 2. runs (or resumes) the optimization there;
 3. evaluates the best configuration and the loss's default baseline
    (:func:`~hyperplan.baseline.default_baseline`) at the scaled test budget
@@ -39,6 +40,7 @@ import math
 import os
 import platform
 import time
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -164,6 +166,7 @@ class GridSettings:
     workers: int | None = None
     dask_scheduler: str | None = None
     octomap: bool = True
+    seed: int = 0                        # shifts every row's optimizer seed (row_seed)
 
     def __post_init__(self):
         if isinstance(self.scale, bool) or not isinstance(self.scale, (int, float)) \
@@ -175,15 +178,25 @@ class GridSettings:
             raise UserError(f"--across-per-class: expected at least 1, got {self.across_per_class}")
         if self.workers is not None and self.workers < 1:
             raise UserError(f"--workers: expected at least 1, got {self.workers}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise UserError(f"--seed: expected a non-negative integer, got {self.seed!r}")
 
     def key(self) -> dict[str, Any]:
         """What a finished row's result depends on (besides its config file)."""
         return {"scale": self.scale, "iterations": self.iterations,
-                "across_per_class": self.across_per_class, "octomap": self.octomap}
+                "across_per_class": self.across_per_class, "octomap": self.octomap, "seed": self.seed}
 
 
-def scaled_overrides(config: Path, s: GridSettings, output: Path) -> dict[str, Any]:
-    """Config overrides: every budget times ``s.scale``, the output under the grid's folder."""
+def row_seed(key: str, shift: int = 0) -> int:
+    """The optimizer seed of the row ``key``: derived from the key, so rows start from different random
+    configurations (with one seed for all, every row's first samples were the same), and stable across
+    runs and machines (crc32, not Python's salted ``hash``). ``shift`` moves every row's seed at once."""
+    return (zlib.crc32(key.encode()) + shift) % 2**31
+
+
+def scaled_overrides(config: Path, s: GridSettings, output: Path, key: str | None = None) -> dict[str, Any]:
+    """Config overrides: every budget times ``s.scale``, the output under the grid's folder, and (given
+    the row's ``key``) the row's own optimizer seed."""
     f = Fields(load_yaml(config), config)
     budgets = dict(f.sub("budgets").data)
     for k in ("min", "max"):
@@ -196,6 +209,10 @@ def scaled_overrides(config: Path, s: GridSettings, output: Path) -> dict[str, A
     test = f.get("test_budget")
     if isinstance(test, (int, float)) and not isinstance(test, bool):
         out["test_budget"] = test * s.scale
+    if key is not None:
+        optimizer = f.get("optimizer")
+        optimizer = dict(optimizer) if isinstance(optimizer, dict) else {"name": optimizer} if optimizer else {}
+        out["optimizer"] = {**optimizer, "seed": row_seed(key, s.seed)}
     if s.workers is not None:
         out["workers"] = s.workers
     if s.dask_scheduler:
@@ -247,7 +264,7 @@ def run_row(row: Row, s: GridSettings, say: Callable[[str], None] = print) -> di
 
     mark("optimize")
     try:
-        cfg = load_config(row.config, scaled_overrides(row.config, s, row_dir / "optimize"))
+        cfg = load_config(row.config, scaled_overrides(row.config, s, row_dir / "optimize", row.key))
         say(f"{row.key}: optimize {len(cfg.problems)} problem(s), {cfg.loss.name}, budgets "
             f"{cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}, {cfg.brackets} iterations), "
             f"test budget {cfg.test_budget if cfg.test_budget is not None else cfg.max_budget:g} s; "

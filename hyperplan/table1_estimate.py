@@ -54,7 +54,7 @@ class RowCost:
 
 
 def row_cost(row: Row, s: GridSettings) -> RowCost:
-    cfg = load_config(row.config, scaled_overrides(row.config, s, s.out / row.key / "optimize"))
+    cfg = load_config(row.config, scaled_overrides(row.config, s, s.out / row.key / "optimize", row.key))
     n = len(cfg.problems)
     if cfg.optimizer == "random":
         schedule_jobs, per_problem = cfg.n_configs or 0, (cfg.n_configs or 0) * cfg.max_budget

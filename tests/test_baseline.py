@@ -11,7 +11,6 @@ from hyperplan.config import load_run
 from hyperplan.config_file import best_of_run
 from hyperplan.evaluate import evaluate
 from hyperplan.store import open_store
-from tests.tiny_run import make_tiny_run
 
 
 def explain(best, baseline, loss="L_q"):
@@ -42,8 +41,8 @@ def test_unfinished():
 
 
 @pytest.fixture(scope="module")
-def run_dir(tmp_path_factory):
-    return make_tiny_run(tmp_path_factory.mktemp("baseline"))
+def run_dir(tiny_run_copy):
+    return tiny_run_copy("baseline")
 
 
 def test_default_per_loss():

@@ -20,14 +20,13 @@ from hyperplan.problem_sets import across_class_problems, within_class_problems
 from hyperplan.tables import format_loss, markdown_table, write_tables
 from hyperplan.store import open_store
 from tests.conftest import ROOT
-from tests.tiny_run import make_tiny_run
 
 PROBLEMS = ROOT / "scenes" / "problems"
 
 
 @pytest.fixture(scope="module")
-def run_dir(tmp_path_factory):
-    return make_tiny_run(tmp_path_factory.mktemp("evaluate"))
+def run_dir(tiny_run_copy):
+    return tiny_run_copy("evaluate")
 
 
 @pytest.fixture(scope="module")

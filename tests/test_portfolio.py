@@ -11,12 +11,11 @@ from hyperplan.config import load_run
 from hyperplan.losses import get_loss
 from hyperplan.portfolio import (Estimator, compare_races, load_candidates, race_loss, select,
                                  write_outputs)
-from tests.tiny_run import make_tiny_run
 
 
 @pytest.fixture(scope="module")
-def run_dir(tmp_path_factory):
-    return make_tiny_run(tmp_path_factory.mktemp("portfolio"))
+def run_dir(tiny_run_copy):
+    return tiny_run_copy("portfolio")
 
 
 def test_candidates_are_the_largest_budget_evaluations(run_dir):

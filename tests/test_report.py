@@ -5,14 +5,13 @@ import pytest
 from hyperplan.cli import main
 from hyperplan.report import (GREY, incumbent_series, load_results, planner_colours, planner_order,
                               rounds, write_report)
-from tests.tiny_run import make_tiny_run
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.fixture(scope="module")
-def run_dir(tmp_path_factory):
-    return make_tiny_run(tmp_path_factory.mktemp("report"))
+def run_dir(tiny_run_copy):
+    return tiny_run_copy("report")
 
 
 def test_results_rounds_and_planner_order(run_dir):

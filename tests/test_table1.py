@@ -15,7 +15,7 @@ from hyperplan.cli import main
 from hyperplan.config import load_config
 from hyperplan.errors import UserError
 from hyperplan.table1 import (GridRun, GridSettings, agreement, load_grid, markdown, notes, planner_family,
-                              run_grid, scaled_overrides, select_rows)
+                              row_seed, run_grid, scaled_overrides, select_rows)
 from tests.conftest import ROOT
 
 PAPER = ROOT / "configs" / "paper"
@@ -66,6 +66,23 @@ def test_scale_multiplies_every_budget(tmp_path):
     assert cfg.min_budget == pytest.approx(7.29 / 9) and cfg.brackets == 2 and cfg.workers == 1
     with pytest.raises(UserError, match="--scale: expected a positive factor"):
         GridSettings(out=tmp_path, scale=0)
+
+
+def test_rows_are_seeded_apart_and_reproducibly(tmp_path):
+    """Each row's optimizer seed comes from its key (the config's seed 0 is replaced); --seed shifts all."""
+    rows = load_grid(PAPER)
+    s = GridSettings(out=tmp_path, scale=0.01)
+    seeds = {r.key: load_config(r.config, scaled_overrides(r.config, s, tmp_path / r.key, r.key)).seed
+             for r in rows}
+    assert len(set(seeds.values())) == len(rows)           # no two rows share a seed
+    assert seeds["fetch-L_q-box"] == row_seed("fetch-L_q-box")   # the same in every process and run
+    shifted = GridSettings(out=tmp_path, scale=0.01, seed=5)
+    row = next(r for r in rows if r.key == "fetch-L_q-box")
+    cfg = load_config(row.config, scaled_overrides(row.config, shifted, tmp_path / "x", row.key))
+    assert cfg.seed == (row_seed("fetch-L_q-box") + 5) % 2**31 and cfg.optimizer == "bohb"
+    assert s.key() != shifted.key()                          # a finished row is redone under another shift
+    with pytest.raises(UserError, match="--seed: expected a non-negative integer"):
+        GridSettings(out=tmp_path, seed=-1)
 
 
 def test_select_rows():

@@ -21,7 +21,10 @@ output: run
 
 
 def make_tiny_run(folder: Path) -> Path:
-    """Run (or resume) the tiny optimization in ``folder``; returns its run directory."""
+    """Run (or resume) the tiny optimization in ``folder``; returns its run directory.
+
+    Tests take it through the session's ``tiny_run_copy`` fixture (conftest.py), which runs it once and
+    hands each module its own copy; call this directly only to test the run itself."""
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / "tiny.yaml"
     path.write_text(CONFIG)

@@ -29,6 +29,9 @@ def register(sub) -> None:
     p.add_argument("--out", default=None,
                    help="where rows and the merged table go (default: runs/table1/scale-S)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the configs')")
+    p.add_argument("--seed", type=int, default=0,
+                   help="shift every row's optimizer seed by this much (each row's seed is derived from its "
+                        "key, so rows start apart; default 0)")
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
                    help="plan every job on this Dask scheduler's workers, e.g. tcp://host:8786")
     p.add_argument("--estimate", action="store_true",
@@ -49,7 +52,7 @@ def run(args) -> int:
     out = Path(args.out) if args.out else Path("runs") / "table1" / f"scale-{args.scale:g}"
     s = GridSettings(out=out, scale=args.scale, iterations=args.iterations,
                      across_per_class=args.across_per_class, workers=args.workers,
-                     dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap)
+                     dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap, seed=args.seed)
     if args.estimate:
         print_estimate(rows, s, args.job_overhead, args.row_overhead)
         return 0

@@ -1,9 +1,7 @@
 import pytest
 
-from tests.tiny_run import make_tiny_run
-
 
 @pytest.fixture(scope="package")
-def tiny_run(tmp_path_factory):
-    """One real tiny optimization (Python engine, fetch_box) shared by the export tests."""
-    return make_tiny_run(tmp_path_factory.mktemp("exports"))
+def tiny_run(tiny_run_copy):
+    """The session's real tiny optimization (Python engine, fetch_box), one copy for the export tests."""
+    return tiny_run_copy("exports")

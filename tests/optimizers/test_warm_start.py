@@ -201,11 +201,10 @@ def test_resume_reads_the_store_as_left(tmp_path):
         assert len(s.results()) == 5
 
 
-def test_a_warm_run_end_to_end_resumes_identically(tmp_path):
+def test_a_warm_run_end_to_end_resumes_identically(tmp_path, tiny_run_copy):
     """Real planning: a tiny earlier run, then a warm BOHB run stopped after 3 evaluations and resumed."""
     from hyperplan.optimize import run_optimization
-    from tests.tiny_run import make_tiny_run
-    old = make_tiny_run(tmp_path / "old")
+    old = tiny_run_copy("warm-old")
     cfg = tmp_path / "warm.yaml"
     cfg.write_text(f"""
 problems: [{ROOT / 'scenes' / 'problems' / 'fetch_box.yaml'}]
