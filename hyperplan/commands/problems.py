@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from pathlib import Path
+
+from ..job import DEFAULT_OCTOMAP_RESOLUTION
 from ..problems.generate import Settings, generate
 from ..problems.mbm_import import import_mbm
 
@@ -28,6 +30,11 @@ def register(sub) -> None:
     g.add_argument("--max-attempts", type=int, default=None,
                    help="give up after this many sampled scenes (default max(100, 25 x count))")
     g.add_argument("--moveit", action="store_true", help="also write MoveIt scene/request YAML under moveit/")
+    g.add_argument("--octomap-resolution", type=float, default=DEFAULT_OCTOMAP_RESOLUTION, metavar="METRES",
+                   help="reject an instance whose start or goal collides with the scene's octomap at this "
+                        f"resolution (default {DEFAULT_OCTOMAP_RESOLUTION:g}, the run configs' default)")
+    g.add_argument("--no-octomap-check", action="store_true",
+                   help="keep instances whose start or goal collides in the octomap (meshes only)")
     g.set_defaults(func=run_generate)
 
     m = psub.add_parser("import-mbm", help="turn MotionBenchMaker's published problems into problem files")
@@ -52,7 +59,8 @@ def run_generate(args) -> int:
                  out=Path(args.out), ik_restarts=args.ik_restarts,
                  check_planners=tuple(p.strip() for p in (args.check_solvable or "").split(",") if p.strip()),
                  check_time=args.check_time,
-                 max_attempts=args.max_attempts, moveit=args.moveit)
+                 max_attempts=args.max_attempts, moveit=args.moveit,
+                 octomap_resolution=None if args.no_octomap_check else args.octomap_resolution)
     m = generate(s)
     print(f"{len(m['instances'])} problems in {args.out} ({m['attempts']} attempts)")
     return 0

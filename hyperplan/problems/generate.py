@@ -13,8 +13,12 @@ For attempt k = 0, 1, 2, ... (each with its own random stream seeded by
    checking and with loose tolerances (5 cm, 0.35 rad) comes first: when it
    finds nothing the target is taken as out of reach (a failed full search
    costs ~15 s); its answer seeds the full search;
-4. round the goal to 1e-6 rad and check it again (valid, within tolerance)
-   and keep the instance.
+4. round the goal to 1e-6 rad and check it again (valid, within tolerance);
+5. reject if the start or the goal collides with the scene's octomap at
+   ``octomap_resolution`` (the octomap covers every obstacle and inflates
+   it by less than a cell, so a state a few millimetres from an object can
+   be valid on meshes and collide in the octomap; an instance tested in both
+   representations must be valid in both), and keep the instance.
 
 No planner decides which instances are kept (as in MotionBenchMaker): a
 set holds hard instances as well as easy ones, so a baseline evaluated on it
@@ -48,15 +52,16 @@ import numpy as np
 from ..baseline import BASELINE
 from ..errors import UserError
 from ..ik import pose_error, solve_ik
-from ..job import PlanningJob
+from ..job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
 from ..problem import cached_robot
 from ..robot.model import RobotModel
+from ..scene.octomap import scene_octree
 from ..scene.scene import scene_from_dict
 from .classes import grasp_target, load_class, repo_root
 from .export import dump_yaml, moveit_request, moveit_scene, path_ref, problem_dict
 
 TRIAGE_RESTARTS = 12
-REASONS = ("start_in_collision", "no_ik", "goal_after_rounding", "not_solvable")
+REASONS = ("start_in_collision", "no_ik", "goal_after_rounding", "octomap_collision", "not_solvable")
 GENERATED = ("problem*.yaml", "scene*.yaml", "manifest.yaml", "README.md")
 
 
@@ -72,6 +77,7 @@ class Settings:
     moveit: bool = False
     check_planners: tuple[str, ...] = ()   # empty: no solvability check
     check_time: float = 10.0
+    octomap_resolution: float | None = DEFAULT_OCTOMAP_RESOLUTION   # None: no octomap check
 
     def __post_init__(self):
         if self.count < 1:
@@ -88,6 +94,9 @@ class Settings:
             self.max_attempts = max(100, 25 * self.count)
         if self.max_attempts < 1:
             raise UserError(f"expected at least 1, got {self.max_attempts}", field="--max-attempts")
+        if self.octomap_resolution is not None and not (self.octomap_resolution > 0):
+            raise UserError(f"expected a positive resolution in metres, got {self.octomap_resolution}",
+                            field="--octomap-resolution")
 
     def command(self, out_text: str) -> str:
         cmd = (f"hyperplan problems generate --robot {self.robot} --class {self.class_name} "
@@ -95,6 +104,10 @@ class Settings:
                f"--ik-restarts {self.ik_restarts} --max-attempts {self.max_attempts}")
         if self.check_planners:
             cmd += f" --check-solvable {','.join(self.check_planners)} --check-time {self.check_time:g}"
+        if self.octomap_resolution is None:
+            cmd += " --no-octomap-check"
+        elif self.octomap_resolution != DEFAULT_OCTOMAP_RESOLUTION:
+            cmd += f" --octomap-resolution {self.octomap_resolution:g}"
         if self.moveit:
             cmd += " --moveit"
         return f"{cmd} --out {out_text}"
@@ -139,6 +152,16 @@ def _seed_ompl(seed: int) -> None:
         ou.RNG.setSeed(int(seed) + 1)  # OMPL wants a positive seed
     except Exception:  # noqa: BLE001 - only makes planner runs repeatable; never fatal
         pass
+
+
+def _octomap_contact(model: RobotModel, scene, resolution: float, start, goal) -> str | None:
+    """Why the start or the goal collides with the scene's octomap at ``resolution``, or None."""
+    octree_checker = model.checker([], scene_octree(scene, resolution))
+    for which, q in (("start", start), ("goal", goal)):
+        contact = octree_checker.contact(q)
+        if contact is not None:
+            return f"{which} at {resolution:g} m: {contact}"
+    return None
 
 
 def _solvable(engine, adir: Path, k: int, s: Settings, scene_data: dict, placement, desc, start, goal) -> str | None:
@@ -223,6 +246,11 @@ def generate(s: Settings, log=None) -> dict:
             if dp > cls.position_tolerance or dr > cls.orientation_tolerance or not checker.is_valid(goal):
                 reject(k, "goal_after_rounding", f"{dp:.4g} m, {dr:.4g} rad off or in collision")
                 continue
+            if s.octomap_resolution is not None:
+                contact = _octomap_contact(model, scene, s.octomap_resolution, start, goal)
+                if contact is not None:
+                    reject(k, "octomap_collision", contact)
+                    continue
             note = ""
             if engine is not None:
                 solver = _solvable(engine, tmp / f"a{k}", k, s, scene_data, placement, desc, start, goal)
@@ -269,6 +297,7 @@ def generate(s: Settings, log=None) -> dict:
                               if s.check_planners else "none"),
         "ik_restarts": s.ik_restarts,
         "max_attempts": s.max_attempts,
+        "octomap_check": s.octomap_resolution if s.octomap_resolution is not None else "none",
         "attempts": attempts,
         "rejected": rejected,
         "instances": instances,
@@ -291,6 +320,9 @@ def _readme(m: dict, cls, placement) -> str:
     rej = ", ".join(f"{n} {r.replace('_', ' ')}" for r, n in m["rejected"].items()) or "none"
     targets = sorted({e["target"] for e in m["instances"]})
     sc = m["solvability_check"]
+    octo = ("Start and goal are also valid in the scene's octomap at "
+            f"{m['octomap_check']:g} m (the octomap columns test them there)."
+            if m.get("octomap_check", "none") != "none" else "Not checked in the octomap.")
     check = ("Kept when start and goal are valid and the goal meets the tolerances; no planner decided "
              "(no solvability check)." if sc == "none" else
              f"Kept only if one of {', '.join(sc['planners'])} (Python engine) solved it within {sc['time']:g} s.")
@@ -305,6 +337,7 @@ Start: the robot's home configuration. Goal: collision-aware IK of the grasp
 pose of {', '.join(targets)} (object · grasp offset · ee_offset⁻¹, position
 tolerance {cls.position_tolerance:g} m, orientation tolerance
 {cls.orientation_tolerance:g} rad, {m['ik_restarts']} random restarts). {check}
+{octo}
 
 {m['attempts']} attempts; rejected: {rej}.
 

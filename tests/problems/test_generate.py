@@ -135,3 +135,19 @@ def test_cli_errors_are_user_errors(tmp_path, capsys):
     (tmp_path / "busy" / "notes.txt").write_text("mine")
     assert main(["problems", "generate", "--robot", "fetch", "--class", "box", "--out", str(tmp_path / "busy")]) == 2
     assert "not a generated set" in capsys.readouterr().err
+
+
+def test_instances_colliding_in_the_octomap_are_rejected(easy_class, tmp_path):
+    """At a coarse resolution the octomap's cells swell the can and the table past the grasp pose: every
+    attempt that passes on meshes is rejected there, counted in the manifest, and the error says why."""
+    out = tmp_path / "coarse"
+    with pytest.raises(UserError, match="octomap collision"):
+        _generate(easy_class, out, octomap_resolution=0.25, max_attempts=4)
+    m = load_yaml(out / "manifest.yaml")
+    assert m["octomap_check"] == 0.25 and m["rejected"]["octomap_collision"] > 0
+    assert all(r["detail"].startswith(("start at 0.25 m", "goal at 0.25 m"))
+               for r in m["rejections"] if r["reason"] == "octomap_collision")
+    # the default (0.02 m) keeps instances, and says in the manifest that it checked
+    fine = _generate(easy_class, tmp_path / "fine")
+    assert fine["octomap_check"] == 0.02 and len(fine["instances"]) == 2
+    assert "--octomap-resolution" not in fine["command"]
