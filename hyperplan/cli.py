@@ -1,8 +1,10 @@
 """The ``hyperplan`` command line: parse, call, print.
 
 Each command lives in its own module under :mod:`hyperplan.commands` with
-``register(subparsers)`` (adds its parser and sets ``func``) so commands can
-be added without touching this file. A :class:`~hyperplan.errors.UserError`
+``register(subparsers)`` (adds its parser and sets ``func``); :data:`COMMANDS`
+lists them with their one-line summaries. Only the module of the command
+being run is imported: the others pull in meshes, URDFs, OMPL and plotting,
+seconds of imports that ``hyperplan --help`` or ``status`` should not pay. A :class:`~hyperplan.errors.UserError`
 prints as one line and exits 2; a file-system write that failed mid-run
 (:class:`~hyperplan.fsio.StorageError`, or any ``OSError``) prints as one
 line naming the path and exits 4; ``--debug`` shows the traceback too.
@@ -12,8 +14,8 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import pkgutil
 import sys
+from collections.abc import Iterable
 
 from . import __version__, commands
 from .errors import UserError
@@ -40,21 +42,77 @@ class _Version(argparse.Action):
         parser.exit()
 
 
-def build_parser() -> argparse.ArgumentParser:
+#: every command and its summary, in the order of a tuning session, then the helpers;
+#: command ``a-b`` lives in :mod:`hyperplan.commands.a_b`
+COMMANDS = {
+    "optimize": "select and tune a planner for the config's problems (BOHB)",
+    "evaluate": "the paper's Table I row: optimized vs baseline, octomaps, other problems of the class "
+                "and of other classes",
+    "plan": "run one planner configuration on one or more problems",
+    "report": "Fig. 2 (sampled configurations), incumbent over time, and a Markdown/HTML report of a run",
+    "status": "show a running or finished run's progress, incumbent, counts and failures",
+    "export": "write a tuned configuration or a run's results in another tool's format",
+    "benchmark": "benchmark planner configurations on problems (solved %%, times, lengths)",
+    "portfolio": "select N configurations that run in parallel (first solution wins) minimise the loss; "
+                 "--run races them",
+    "table1": "the paper's Table I: optimize + evaluate every row of a grid folder (configs/paper), "
+              "merged beside the published numbers; resumable",
+    "planners": "list an engine's planners with their parameters (type, default, bounds) and projections",
+    "problems": "generate problem sets from scene classes, or import MotionBenchMaker's",
+    "show": "render a problem's scene with the robot at start and goal to a PNG",
+    "robot": "robot description helpers",
+    "fetch-models": "download the Fetch/Baxter models (MotionBenchMaker's) into the cache",
+}
+
+
+class _Commands:
+    """The subparsers action as a command module sees it: its parser gets the summary of
+    :data:`COMMANDS` as help and description, so the summary is written once."""
+
+    def __init__(self, sub):
+        self._sub = sub
+
+    def add_parser(self, name: str, **kwargs):
+        kwargs.setdefault("help", COMMANDS[name])
+        kwargs.setdefault("description", COMMANDS[name].replace("%%", "%"))
+        return self._sub.add_parser(name, **kwargs)
+
+
+def command_module(name: str):
+    return importlib.import_module(f"{commands.__name__}.{name.replace('-', '_')}")
+
+
+def build_parser(full: Iterable[str] | None = None) -> argparse.ArgumentParser:
+    """The parser; commands in ``full`` (default: all) get their own options, the others
+    only their name and summary (enough for ``hyperplan --help``), so their modules are not imported."""
     parser = argparse.ArgumentParser(
         prog="hyperplan",
         description="Select and tune motion planners by hyperparameter optimization (BOHB over OMPL).")
     parser.add_argument("--version", action=_Version, help="show the version and the engine plans run on")
     parser.add_argument("--debug", action="store_true", help="show tracebacks for errors")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
-        module = importlib.import_module(f"{commands.__name__}.{info.name}")
-        module.register(sub)
+    full = set(COMMANDS if full is None else full)
+    for name, summary in COMMANDS.items():
+        if name in full:
+            command_module(name).register(_Commands(sub))
+        else:
+            sub.add_parser(name, help=summary)
     return parser
 
 
+def invoked_command(argv: list[str]) -> str | None:
+    """The command ``argv`` runs: its first word that is not an option (the top-level
+    options take no value), if that names a command."""
+    for arg in argv:
+        if not arg.startswith("-"):
+            return arg if arg in COMMANDS else None
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = invoked_command(argv)
+    parser = build_parser([command] if command else [])
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

@@ -14,7 +14,7 @@ from .plan import parse_params
 
 
 def register(sub) -> None:
-    p = sub.add_parser("benchmark", help="benchmark planner configurations on problems (solved %%, times, lengths)")
+    p = sub.add_parser("benchmark")
     p.add_argument("problems", nargs="+", metavar="PROBLEM", help="problem files or folders of them")
     p.add_argument("--config", action="append", default=[], metavar="CONFIG.yaml",
                    help="a configuration file (as optimize writes best.yaml); repeatable")

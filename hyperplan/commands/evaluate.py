@@ -17,8 +17,7 @@ from .plan import parse_params
 
 
 def register(sub) -> None:
-    p = sub.add_parser("evaluate", help="the paper's Table I row: optimized vs baseline, octomaps, "
-                                        "other problems of the class and of other classes")
+    p = sub.add_parser("evaluate")
     p.add_argument("run_dir", metavar="RUN_DIR", nargs="?",
                    help="an optimize output directory (with run.yaml and best.yaml)")
     p.add_argument("--config", metavar="BEST.yaml", default=None,

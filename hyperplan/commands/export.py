@@ -17,7 +17,7 @@ from ..yamlio import Fields, load_yaml
 
 
 def register(sub) -> None:
-    p = sub.add_parser("export", help="write a tuned configuration or a run's results in another tool's format")
+    p = sub.add_parser("export")
     esub = p.add_subparsers(dest="export_command", metavar="FORMAT", required=True)
     m = esub.add_parser("moveit", help="a configuration as ompl_planning.yaml entries for MoveIt")
     m.add_argument("config", metavar="BEST.yaml", help="a configuration file (as optimize writes best.yaml)")

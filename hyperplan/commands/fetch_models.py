@@ -5,7 +5,7 @@ from ..robot.models import fetch_models
 
 
 def register(sub) -> None:
-    p = sub.add_parser("fetch-models", help="download the Fetch/Baxter models (MotionBenchMaker's) into the cache")
+    p = sub.add_parser("fetch-models")
     p.add_argument("--force", action="store_true", help="download again even if cached")
     p.set_defaults(func=run)
 

@@ -11,7 +11,7 @@ from ..optimize import run_optimization
 
 
 def register(sub) -> None:
-    p = sub.add_parser("optimize", help="select and tune a planner for the config's problems (BOHB)")
+    p = sub.add_parser("optimize")
     p.add_argument("config", metavar="CONFIG.yaml")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: config, else cores)")
     p.add_argument("--output", default=None, help="output directory (default: the config's)")

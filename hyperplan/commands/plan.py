@@ -33,7 +33,7 @@ EXIT_INVALID_PROBLEMS = 3
 
 
 def register(sub) -> None:
-    p = sub.add_parser("plan", help="run one planner configuration on one or more problems")
+    p = sub.add_parser("plan")
     p.add_argument("problems", nargs="+", metavar="PROBLEM.yaml")
     p.add_argument("--planner", default=None, help="OMPL planner name (default RRTConnect)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",

@@ -12,8 +12,7 @@ from ..portfolio import (PORTFOLIO_DIR, compare_races, comparison_markdown, sele
 
 
 def register(sub) -> None:
-    p = sub.add_parser("portfolio", help="select N configurations that run in parallel (first solution "
-                                         "wins) minimise the loss; --run races them")
+    p = sub.add_parser("portfolio")
     p.add_argument("run_dir", metavar="RUN_DIR", help="an optimize output directory")
     p.add_argument("--size", type=int, required=True, help="number of configurations (parallel planners)")
     p.add_argument("--budget", type=float, default=None,

@@ -8,7 +8,7 @@ from ..problems.mbm_import import import_mbm
 
 
 def register(sub) -> None:
-    p = sub.add_parser("problems", help="generate problem sets from scene classes, or import MotionBenchMaker's")
+    p = sub.add_parser("problems")
     psub = p.add_subparsers(dest="problems_command", metavar="ACTION")
 
     g = psub.add_parser("generate", help="sample instances of a scene class (start home, goal by IK; no planner decides)")

@@ -6,8 +6,7 @@ from ..report import write_report
 
 
 def register(sub) -> None:
-    p = sub.add_parser("report", help="Fig. 2 (sampled configurations), incumbent over time, "
-                                      "and a Markdown/HTML report of a run")
+    p = sub.add_parser("report")
     p.add_argument("run_dir", metavar="RUN_DIR", help="an optimize output directory")
     p.add_argument("--output", default=None, help="where to write (default: RUN_DIR/report)")
     p.add_argument("--top", type=int, default=7,

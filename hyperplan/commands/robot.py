@@ -12,7 +12,7 @@ from ..robot.description import load_robot
 
 
 def register(sub) -> None:
-    p = sub.add_parser("robot", help="robot description helpers")
+    p = sub.add_parser("robot")
     rsub = p.add_subparsers(dest="robot_command", metavar="ROBOT_COMMAND", required=True)
     a = rsub.add_parser(
         "allowed-collisions",

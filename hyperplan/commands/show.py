@@ -12,7 +12,7 @@ from ..problems.motion import render_motion
 
 
 def register(sub) -> None:
-    p = sub.add_parser("show", help="render a problem's scene with the robot at start and goal to a PNG")
+    p = sub.add_parser("show")
     p.add_argument("problem", metavar="PROBLEM.yaml")
     p.add_argument("--out", required=True, help="PNG file to write (or .gif for an animation of --path)")
     p.add_argument("--path", default=None, metavar="PATH.yaml",

@@ -7,7 +7,7 @@ from ..run_status import format_status, read_status
 
 
 def register(sub) -> None:
-    p = sub.add_parser("status", help="show a running or finished run's progress, incumbent, counts and failures")
+    p = sub.add_parser("status")
     p.add_argument("run_dir", metavar="RUN_DIR", help="a directory holding hyperplan.sqlite")
     p.add_argument("--failures", type=int, default=10, help="how many of the last failures to list (default 10)")
     p.set_defaults(func=run)

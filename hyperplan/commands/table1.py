@@ -11,8 +11,7 @@ from ..table1_estimate import print_estimate
 
 
 def register(sub) -> None:
-    p = sub.add_parser("table1", help="the paper's Table I: optimize + evaluate every row of a grid folder "
-                                      "(configs/paper), merged beside the published numbers; resumable")
+    p = sub.add_parser("table1")
     p.add_argument("grid", metavar="GRID_DIR",
                    help="a folder with published.yaml and one run config per row (configs/paper)")
     p.add_argument("--rows", nargs="+", default=None, metavar="KEY",

@@ -5,10 +5,16 @@
 * :class:`RandomSearch` - uniform sampling at the maximum budget (baseline).
 """
 
-from hyperplan.optimizers.base import Job, Optimizer, Result, Status, configs_equal
-from hyperplan.optimizers.bohb import BOHB
-from hyperplan.optimizers.hyperband import Bracket, Hyperband, hyperband_schedule, num_stages
-from hyperplan.optimizers.random_search import RandomSearch
+import importlib
+
+# where each public name lives; imported on first use, so that reading a run
+# (``hyperplan status``) does not load BOHB's SciPy
+_HOMES = {
+    "Job": "base", "Optimizer": "base", "Result": "base", "Status": "base", "configs_equal": "base",
+    "BOHB": "bohb",
+    "Bracket": "hyperband", "Hyperband": "hyperband", "hyperband_schedule": "hyperband", "num_stages": "hyperband",
+    "RandomSearch": "random_search",
+}
 
 __all__ = [
     "BOHB",
@@ -23,3 +29,9 @@ __all__ = [
     "hyperband_schedule",
     "num_stages",
 ]
+
+
+def __getattr__(name: str):
+    if name not in _HOMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"{__name__}.{_HOMES[name]}"), name)
