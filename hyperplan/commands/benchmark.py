@@ -27,7 +27,8 @@ def register(sub) -> None:
     p.add_argument("--every", type=int, default=1, metavar="K",
                    help="take every K-th problem of each folder (default: all)")
     p.add_argument("--output", default="runs/benchmark", help="output folder (default runs/benchmark)")
-    p.add_argument("--engine", default="auto", choices=["auto", "python", "native"])
+    p.add_argument("--engine", default="auto", choices=["auto", "python", "native"],
+                   help="planning engine (default auto = native when built)")
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
                    help="the robot's collision model: mesh (exact) or spheres (native engine)")
     p.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")

@@ -12,7 +12,8 @@ from ..optimize import run_optimization
 
 def register(sub) -> None:
     p = sub.add_parser("optimize")
-    p.add_argument("config", metavar="CONFIG.yaml")
+    p.add_argument("config", metavar="CONFIG.yaml",
+                   help="the run config: problems, search space, loss, budgets, optimizer (docs/run-config.md)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: config, else cores)")
     p.add_argument("--output", default=None, help="output directory (default: the config's)")
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",

@@ -21,7 +21,7 @@ from ..engines import ENGINES
 from ..errors import UserError
 from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
-from ..job import COLLISION_MODELS, MODES, REPRESENTATIONS, PlanningJob
+from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, MODES, REPRESENTATIONS, PlanningJob
 from ..paths import SolutionPath, write_path
 from ..problem import load_problem
 from ..problem_check import ProblemChecker
@@ -34,7 +34,7 @@ EXIT_INVALID_PROBLEMS = 3
 
 def register(sub) -> None:
     p = sub.add_parser("plan")
-    p.add_argument("problems", nargs="+", metavar="PROBLEM.yaml")
+    p.add_argument("problems", nargs="+", metavar="PROBLEM.yaml", help="problem files to plan on")
     p.add_argument("--planner", default=None, help="OMPL planner name (default RRTConnect)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="planner parameter, repeatable (e.g. --param range=1.5)")
@@ -46,8 +46,12 @@ def register(sub) -> None:
     p.add_argument("--runs", type=int, default=10, help="runs in convergence mode")
     p.add_argument("--once", action="store_true", help="plan once per problem instead of re-planning")
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
-    p.add_argument("--engine", default="auto", choices=list(ENGINES))
-    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS))
+    p.add_argument("--engine", default="auto", choices=list(ENGINES),
+                   help="planning engine: native (our C++ extension), python (the ompl wheel), "
+                        "auto = native when built (default)")
+    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS),
+                   help="the scene as its meshes and primitives (default) or as an octomap of them "
+                        f"({DEFAULT_OCTOMAP_RESOLUTION:g} m cells)")
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
                    help="the robot's collision model: mesh (exact) or spheres (native engine)")
     p.add_argument("--seed", type=int, default=0,

@@ -19,7 +19,7 @@ def register(sub) -> None:
                    help="select from evaluations at this budget (default: the largest evaluated)")
     p.add_argument("--distinct", action="store_true", help="never pick the same configuration twice")
     p.add_argument("--draws", type=int, default=400, help="simulated races per problem (default 400)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="seed of the simulated races (default 0)")
     p.add_argument("--run", action="store_true",
                    help="race the portfolio (N processes, first solution wins) against its best single "
                         "configuration and report the measured speedup")

@@ -22,9 +22,10 @@ def register(sub) -> None:
                     "step 2 writes); (2) run this command with --out, e.g. --out allowed.yaml beside the robot "
                     "YAML; (3) put allowed_collisions: allowed.yaml in the robot YAML (relative to it). "
                     "A robot with an SRDF needs none of this: allowed_collisions: srdf.")
-    a.add_argument("robot", metavar="ROBOT.yaml")
-    a.add_argument("--samples", type=int, default=2000)
-    a.add_argument("--seed", type=int, default=0)
+    a.add_argument("robot", metavar="ROBOT.yaml", help="the robot description YAML (docs/robot.md)")
+    a.add_argument("--samples", type=int, default=2000,
+                   help="random joint configurations to check every link pair in (default 2000)")
+    a.add_argument("--seed", type=int, default=0, help="seed of the random configurations (default 0)")
     a.add_argument("--always-fraction", type=float, default=0.95,
                    help="a pair colliding in at least this fraction of samples is allowed")
     a.add_argument("--include-never", action="store_true",

@@ -13,7 +13,7 @@ from ..problems.motion import render_motion
 
 def register(sub) -> None:
     p = sub.add_parser("show")
-    p.add_argument("problem", metavar="PROBLEM.yaml")
+    p.add_argument("problem", metavar="PROBLEM.yaml", help="the problem file to draw")
     p.add_argument("--out", required=True, help="PNG file to write (or .gif for an animation of --path)")
     p.add_argument("--path", default=None, metavar="PATH.yaml",
                    help="draw this solution path: end-effector trace and ghosted poses (.png) or an animation (.gif)")

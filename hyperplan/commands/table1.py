@@ -32,7 +32,7 @@ def register(sub) -> None:
                    help="plan every job on this Dask scheduler's workers, e.g. tcp://host:8786")
     p.add_argument("--estimate", action="store_true",
                    help="only print the grid's planning budget and job counts, and the wall time this "
-                        "implies for --workers (see --overhead); runs nothing")
+                        "implies for --workers (see --job-overhead and --row-overhead); runs nothing")
     p.add_argument("--job-overhead", type=float, default=None, metavar="SECONDS",
                    help="with --estimate: wall seconds a job costs beyond its planning budget "
                         "(default: measured from the finished rows under --out, else 0.5)")
