@@ -1,6 +1,6 @@
 """The command line and problem listing that the MotionBenchMaker planning benchmarks share.
 
-MBM_DIR holds the sets ``hyperplan problems import-mbm --robot fetch --out
+MBM_DIR holds the sets ``hyperplan problems import-mbm --robot fetch --output
 MBM_DIR`` wrote, one folder per set; a benchmark plans every ``--every``-th
 problem of each.
 """

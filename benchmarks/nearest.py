@@ -2,7 +2,7 @@
 
     python benchmarks/nearest.py MBM_DIR [--planner RRTConnect] [--every 10] [--time 10] [--collision spheres] [--sets box,cage]
 
-MBM_DIR holds the sets ``hyperplan problems import-mbm --robot fetch --out
+MBM_DIR holds the sets ``hyperplan problems import-mbm --robot fetch --output
 MBM_DIR`` wrote. Every ``--every``-th problem of each set is planned once
 with each tree in this one process, alternating which goes first. The seed
 is the same, and so are the plans: both trees are exact and take the same

@@ -3,7 +3,7 @@
     python benchmarks/planning_spheres.py MBM_DIR [--every 5] [--time 10] [--seed 0] [--fine | --shipped]
 
 MBM_DIR holds the sets imported by ``hyperplan problems import-mbm --robot
-fetch --out MBM_DIR`` (one folder per set). Every ``--every``-th problem of
+fetch --output MBM_DIR`` (one folder per set). Every ``--every``-th problem of
 each set is planned once with each collision model, both in this one process
 (native engine), alternating per problem so that machine load hits both
 alike. Prints per set and overall: solved counts, the median solve time

@@ -97,7 +97,7 @@ def evaluate(cfg: RunConfig, config: dict[str, Any], *, budget: float | None = N
         budget = cfg.test_budget if cfg.test_budget is not None else cfg.max_budget
     budget = float(budget)
     if not (budget > 0) or not math.isfinite(budget):
-        raise UserError(f"--budget: expected a positive number of seconds, got {budget!r}")
+        raise UserError(f"--time: expected a positive number of seconds, got {budget!r}")
     if not (na_threshold > 0):
         raise UserError(f"--na-threshold: expected a positive loss, got {na_threshold!r}")
     problem_ids(cfg)   # the training problems load and share the robot

@@ -89,7 +89,7 @@ def load_candidates(run_dir: str | Path, budget: float | None = None) -> tuple[f
         budget = budgets[-1]
     match = [b for b in budgets if abs(b - budget) <= 1e-9 * max(1.0, budget)]
     if not match:
-        raise UserError(f"--budget {budget:g}: no evaluation at that budget (evaluated: "
+        raise UserError(f"--time {budget:g}: no evaluation at that budget (evaluated: "
                         f"{', '.join(f'{b:g}' for b in budgets)})")
     budget = match[0]
     by_key: dict[str, Candidate] = {}

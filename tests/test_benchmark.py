@@ -31,7 +31,7 @@ def test_benchmark_tables_resume_and_invalid(tmp_path, capsys):
     cfg.write_text("planner: RRTConnect\nparams: {range: 1.5}\n")
     out = tmp_path / "bench"
     argv = ["benchmark", str(box), "--config", str(cfg), "--planner", "RRT", "--param", "range=2",
-            "--runs", "2", "--time", "0.5", "--engine", "python", "--workers", "2", "--output", str(out)]
+            "--repeats", "2", "--time", "0.5", "--engine", "python", "--workers", "2", "--output", str(out)]
     assert main(argv) == 0
     text = capsys.readouterr().out
     assert "invalid problem" in text and "problem0002.yaml" in text
@@ -80,7 +80,7 @@ def test_bad_input(tmp_path, capsys):
     assert capsys.readouterr().err.startswith(f"hyperplan: error: {bad}: planner: the python engine has no planner")
     assert main(["benchmark", str(tmp_path / "nowhere")]) == 2
     assert "no such problem file or folder" in capsys.readouterr().err
-    assert main(["benchmark", str(box), "--runs", "0"]) == 2
+    assert main(["benchmark", str(box), "--repeats", "0"]) == 2
 
 
 @pytest.mark.slow   # starts a scheduler and a worker: about a minute on a loaded machine
@@ -92,7 +92,7 @@ def test_benchmark_on_a_dask_cluster(tmp_path, capsys):
     try:
         address = cluster.start(timeout=60)
         out = tmp_path / "bench"
-        assert main(["benchmark", str(box), "--runs", "2", "--time", "0.3", "--engine", "python",
+        assert main(["benchmark", str(box), "--repeats", "2", "--time", "0.3", "--engine", "python",
                      "--dask-scheduler", address, "--output", str(out)]) == 0
         assert "2 new run(s) of 2" in capsys.readouterr().out
     finally:

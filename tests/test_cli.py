@@ -101,3 +101,25 @@ def test_python_dash_m_hyperplan(args):
     proc = subprocess.run([sys.executable, "-m", "hyperplan", *args], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("usage: hyperplan" if args == ["--help"] else "usage: hyperplan plan")
+
+
+def test_one_name_per_concept_old_names_still_parse():
+    outputs, times = [], []
+    for path, parser in parsers(build_parser()):
+        for action in parser._actions:
+            names = action.option_strings
+            if {"--out", "--output"} & set(names):
+                assert names[:2] == ["--output", "--out"] and action.dest == "output", (path, names)
+                outputs.append(path)
+            if {"--time", "--budget"} & set(names):
+                assert names[:2] == ["--time", "--budget"] and action.dest == "time", (path, names)
+                times.append(path)
+    assert {"hyperplan optimize", "hyperplan export moveit", "hyperplan show", "hyperplan table1",
+            "hyperplan robot allowed-collisions", "hyperplan problems generate"} <= set(outputs)
+    assert {"hyperplan plan", "hyperplan benchmark", "hyperplan evaluate", "hyperplan portfolio"} <= set(times)
+    p = build_parser()
+    assert p.parse_args(["benchmark", "a.yaml", "--runs", "3"]).repeats == 3      # the old name, hidden
+    assert p.parse_args(["benchmark", "a.yaml", "--repeats", "2"]).repeats == 2
+    assert p.parse_args(["plan", "a.yaml", "--runs", "4"]).runs == 4              # convergence runs
+    assert p.parse_args(["show", "a.yaml", "--out", "v.png"]).output == "v.png"
+    assert p.parse_args(["evaluate", "run", "--budget", "5"]).time == 5.0

@@ -112,7 +112,7 @@ def test_cli_with_a_config_file_and_budget(run_dir, tmp_path, capsys):
     best.write_text("planner: RRTConnect\nparams: {range: 2.0}\n")
     out = tmp_path / "ev"
     rc = main(["evaluate", "--config", str(best), "--run-config", str(run_dir / "run.yaml"),
-               "--budget", "0.2", "--no-octomap", "--output", str(out), "--na-threshold", "0.5"])
+               "--time", "0.2", "--no-octomap", "--output", str(out), "--na-threshold", "0.5"])
     assert rc == 0
     text = capsys.readouterr().out
     assert "RRTConnect, range=2" in text and "t = 0.2 s" in text
@@ -125,8 +125,8 @@ def test_user_errors(tmp_path, run_dir, capsys):
     assert main(["evaluate", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and "run.yaml" in err and str(tmp_path) in err
-    assert main(["evaluate", str(run_dir), "--budget", "-1", "--output", str(tmp_path / "e")]) == 2
-    assert "--budget" in capsys.readouterr().err
+    assert main(["evaluate", str(run_dir), "--time", "-1", "--output", str(tmp_path / "e")]) == 2
+    assert "--time" in capsys.readouterr().err
     assert main(["evaluate", str(run_dir), "--across-classes", "--generated-root", str(tmp_path / "x"),
                  "--output", str(tmp_path / "e")]) == 2
     assert "generated-root" in capsys.readouterr().err

@@ -107,7 +107,7 @@ def test_show_with_a_bad_path_is_one_line_exit_2(tmp_path, fetch):
     p.waypoints[1, 4] = 9.0
     bad = write_path(p, tmp_path / "bad.yaml", fetch.robot)
     proc = subprocess.run([sys.executable, "-m", "hyperplan.cli", "show", str(FETCH_BOX), "--path", str(bad),
-                           "--out", str(tmp_path / "m.png")], capture_output=True, text=True, cwd=ROOT)
+                           "--output", str(tmp_path / "m.png")], capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and str(bad) in lines[0] and "waypoints[1]" in lines[0] and "elbow_flex_joint" in lines[0]

@@ -87,7 +87,7 @@ def test_cli_selects_and_reports_user_errors(run_dir, tmp_path, capsys):
     assert "| 2 |" in capsys.readouterr().out
     assert (tmp_path / "o" / "portfolio.yaml").exists()
     assert main(["portfolio", str(run_dir), "--size", "0"]) == 2
-    assert main(["portfolio", str(run_dir), "--size", "2", "--budget", "9"]) == 2
+    assert main(["portfolio", str(run_dir), "--size", "2", "--time", "9"]) == 2
     assert main(["portfolio", str(tmp_path), "--size", "2"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 3 and "--size" in err[0] and "9" in err[1] and "run.yaml" in err[2]

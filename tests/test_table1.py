@@ -165,7 +165,7 @@ def tiny_grid(tmp_path):
 def test_a_killed_grid_resumes_and_does_not_redo_finished_rows(tiny_grid, tmp_path):
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "hyperplan.cli", "table1", str(tiny_grid), "--scale", "1",
-           "--across-per-class", "1", "--no-octomap", "--out", str(out)]
+           "--across-per-class", "1", "--no-octomap", "--output", str(out)]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
                             cwd=ROOT)
     first = out / "fetch-L_q-box" / "row.json"

@@ -8,5 +8,5 @@ other_joints: {}                 # every other joint of this URDF is fixed
 end_effector: panda_hand
 home: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]
 projection_joints: [panda_joint1, panda_joint2]
-# computed by `hyperplan robot allowed-collisions examples/panda/panda.yaml --out examples/panda/allowed.yaml`
+# computed by `hyperplan robot allowed-collisions examples/panda/panda.yaml --output examples/panda/allowed.yaml`
 allowed_collisions: allowed.yaml

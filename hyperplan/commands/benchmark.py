@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import os
 from pathlib import Path
 
@@ -21,12 +22,16 @@ def register(sub) -> None:
     p.add_argument("--planner", default=None, help="also benchmark this planner (with --param)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="parameter of --planner, repeatable")
-    p.add_argument("--runs", type=int, default=1, help="runs per configuration and problem (default 1)")
-    p.add_argument("--time", type=float, default=10.0, help="time limit t of each run, seconds (default 10)")
+    p.add_argument("--repeats", type=int, default=1,
+                   help="repetitions of each configuration on each problem (default 1)")
+    p.add_argument("--runs", dest="repeats", type=int, default=argparse.SUPPRESS,
+                   help=argparse.SUPPRESS)  # this option's name until --runs came to mean convergence runs in plan
+    p.add_argument("--time", "--budget", type=float, default=10.0,
+                   help="time limit t of each run, seconds (default 10)")
     p.add_argument("--q", type=float, default=0.7, help="quantile of planning time to report (default 0.7)")
     p.add_argument("--every", type=int, default=1, metavar="K",
                    help="take every K-th problem of each folder (default: all)")
-    p.add_argument("--output", default="runs/benchmark", help="output folder (default runs/benchmark)")
+    p.add_argument("--output", "--out", default="runs/benchmark", help="output folder (default runs/benchmark)")
     p.add_argument("--engine", default="auto", choices=["auto", "python", "native"],
                    help="planning engine (default auto = native when built)")
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
@@ -38,8 +43,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    if args.runs < 1:
-        raise UserError(f"--runs: expected at least 1, got {args.runs}")
+    if args.repeats < 1:
+        raise UserError(f"--repeats: expected at least 1, got {args.repeats}")
     if not args.time > 0:
         raise UserError(f"--time: expected a positive number of seconds, got {args.time}")
     if not 0 < args.q <= 1:
@@ -64,12 +69,12 @@ def run(args) -> int:
         print(f"invalid problem {p.path}: {p.invalid}")
     output = Path(args.output)
     print(f"benchmarking {len(configs)} configuration(s) on {len(problems) - len(invalid)} problem(s) "
-          f"({len(invalid)} invalid), {args.runs} run(s) each, t = {args.time:g} s, engine {engine}, output {output}")
-    counts = run_benchmark(configs, problems, time=args.time, runs=args.runs, output=output, engine=engine,
+          f"({len(invalid)} invalid), {args.repeats} repetition(s) each, t = {args.time:g} s, engine {engine}, output {output}")
+    counts = run_benchmark(configs, problems, time=args.time, runs=args.repeats, output=output, engine=engine,
                            workers=args.workers or os.cpu_count() or 1, scheduler=args.dask_scheduler,
                            collision=args.collision, force_new=args.force_new)
     summary = summarize(output, problems, configs, time=args.time, q=args.q)
-    paths = write_outputs(output, summary, problems, configs, time=args.time, q=args.q, runs=args.runs)
+    paths = write_outputs(output, summary, problems, configs, time=args.time, q=args.q, runs=args.repeats)
     for c in configs:
         s = summary["classes"].get((c.label, "all"))
         if s:

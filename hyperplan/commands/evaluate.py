@@ -24,7 +24,7 @@ def register(sub) -> None:
                    help="the planner configuration to evaluate (default: the run's best.yaml)")
     p.add_argument("--run-config", metavar="CONFIG.yaml", default=None,
                    help="the run config (problems, loss, engine); default: RUN_DIR/run.yaml")
-    p.add_argument("--budget", type=float, default=None,
+    p.add_argument("--time", "--budget", type=float, default=None,
                    help="the test budget: t in seconds per problem for every job of the table, optimized "
                         "and baseline alike (default: the run config's test_budget, else its max "
                         "budget; the paper's grid, configs/paper: 120 for L_q/D_q, 300 for C_q)")
@@ -54,7 +54,7 @@ def register(sub) -> None:
     p.add_argument("--collision", choices=list(COLLISION_MODELS), default=None,
                    help="the robot's collision model in every column, octomap ones too (default: the run's)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the run's)")
-    p.add_argument("--output", default=None,
+    p.add_argument("--output", "--out", default=None,
                    help="where the store and tables go (default: RUN_DIR/evaluate)")
     p.add_argument("--force-new", action="store_true", help="start the evaluation store over")
     p.set_defaults(func=run)
@@ -93,7 +93,7 @@ def run(args) -> int:
         raise UserError(f"--across-per-class: expected at least 1, got {args.across_per_class}")
     baseline = baseline_config(cfg, args.baseline, args.baseline_param)
     out = Path(args.output) if args.output else Path(cfg.output) / EVAL_DIR
-    ev = evaluate(cfg, config, budget=args.budget, within_class=args.within_class, baseline=baseline,
+    ev = evaluate(cfg, config, budget=args.time, within_class=args.within_class, baseline=baseline,
                   across_classes=args.across_classes, generated_root=args.generated_root,
                   across_per_class=args.across_per_class,
                   octomap=not args.no_octomap, store_dir=out, na_threshold=args.na_threshold,

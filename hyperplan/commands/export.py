@@ -26,13 +26,13 @@ def register(sub) -> None:
     m.add_argument("--name", default=None, help="name of the planner configuration (default HyperPlan<planner>)")
     m.add_argument("--robot", default=None, metavar="ROBOT.yaml",
                    help="the robot (default: the robot of the run that wrote BEST.yaml)")
-    m.add_argument("--out", default=None,
+    m.add_argument("--output", "--out", default=None,
                    help="file to write (default: ompl_planning.yaml beside BEST.yaml; - prints it)")
     m.set_defaults(func=run_moveit)
     o = esub.add_parser("ompl-benchmark",
                         help="a run's records as an OMPL benchmark log (ompl_benchmark_statistics.py, Planner Arena)")
     o.add_argument("run_dir", metavar="RUN_DIR", help="a directory holding hyperplan.sqlite")
-    o.add_argument("--out", default=None, metavar="DIR",
+    o.add_argument("--output", "--out", default=None, metavar="DIR",
                    help="folder for the logs, one per problem and budget (default RUN_DIR/ompl_benchmark)")
     o.set_defaults(func=run_ompl_log)
 
@@ -85,10 +85,10 @@ def run_moveit(args) -> int:
     text = export.text(str(path))
     for note in export.notes:
         print(f"note: {note}", file=sys.stderr)
-    if args.out == "-":
+    if args.output == "-":
         sys.stdout.write(text)
         return 0
-    out = Path(args.out) if args.out else path.with_name("ompl_planning.yaml")
+    out = Path(args.output) if args.output else path.with_name("ompl_planning.yaml")
     try:
         out.write_text(text)
     except OSError as exc:
@@ -101,7 +101,7 @@ def run_moveit(args) -> int:
 
 
 def run_ompl_log(args) -> int:
-    folder, logs = export_store(args.run_dir, args.out)
+    folder, logs = export_store(args.run_dir, args.output)
     print(f"wrote {len(logs)} experiment log(s) (one per problem and budget) into {folder}")
     print(f"make a Planner Arena database: python -m ompl.ompl_benchmark_statistics {folder}/*.log -d benchmark.db "
           f"(OMPL's ompl_benchmark_statistics.py), then load benchmark.db at plannerarena.org")

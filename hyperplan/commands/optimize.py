@@ -15,7 +15,7 @@ def register(sub) -> None:
     p.add_argument("config", metavar="CONFIG.yaml",
                    help="the run config: problems, search space, loss, budgets, optimizer (docs/run-config.md)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: config, else cores)")
-    p.add_argument("--output", default=None, help="output directory (default: the config's)")
+    p.add_argument("--output", "--out", default=None, help="output directory (default: the config's)")
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
                    help="run the evaluations on this Dask scheduler's workers, e.g. tcp://host:8786 "
                         "(overrides the config's executor)")

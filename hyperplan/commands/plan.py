@@ -40,7 +40,8 @@ def register(sub) -> None:
                    help="planner parameter, repeatable (e.g. --param range=1.5)")
     p.add_argument("--config", default=None, metavar="BEST.yaml",
                    help="take planner and parameters from a configuration file (as written by optimize)")
-    p.add_argument("--time", type=float, default=10.0, help="time budget t per problem, seconds")
+    p.add_argument("--time", "--budget", type=float, default=10.0,
+                   help="time budget t per problem, seconds (default 10)")
     p.add_argument("--mode", choices=list(MODES), default="speed",
                    help="speed: re-plan until t is used; convergence: --runs runs of t/runs")
     p.add_argument("--runs", type=int, default=10, help="runs in convergence mode")

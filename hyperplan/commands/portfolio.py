@@ -15,8 +15,8 @@ def register(sub) -> None:
     p = sub.add_parser("portfolio")
     p.add_argument("run_dir", metavar="RUN_DIR", help="an optimize output directory")
     p.add_argument("--size", type=int, required=True, help="number of configurations (parallel planners)")
-    p.add_argument("--budget", type=float, default=None,
-                   help="select from evaluations at this budget (default: the largest evaluated)")
+    p.add_argument("--time", "--budget", type=float, default=None,
+                   help="select from evaluations at this budget t, seconds (default: the largest evaluated)")
     p.add_argument("--distinct", action="store_true", help="never pick the same configuration twice")
     p.add_argument("--draws", type=int, default=400, help="simulated races per problem (default 400)")
     p.add_argument("--seed", type=int, default=0, help="seed of the simulated races (default 0)")
@@ -29,7 +29,7 @@ def register(sub) -> None:
     p.add_argument("--engine", choices=list(ENGINES), default=None,
                    help="engine for --run (default: the run's; auto = native when built)")
     p.add_argument("--run-config", default=None, help="the run config (default: RUN_DIR/run.yaml)")
-    p.add_argument("--output", default=None, help="where to write (default: RUN_DIR/portfolio)")
+    p.add_argument("--output", "--out", default=None, help="where to write (default: RUN_DIR/portfolio)")
     p.set_defaults(func=run)
 
 
@@ -39,7 +39,7 @@ def run(args) -> int:
     if args.races < 1:
         raise UserError(f"--races: expected at least 1, got {args.races}")
     cfg = load_run(args.run_dir, args.run_config, overrides={"engine": args.engine})
-    sel = select(cfg, args.run_dir, args.size, budget=args.budget, distinct=args.distinct,
+    sel = select(cfg, args.run_dir, args.size, budget=args.time, distinct=args.distinct,
                  draws=args.draws, seed=args.seed)
     print(selection_markdown(sel))
     cmp = None

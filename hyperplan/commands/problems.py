@@ -17,7 +17,7 @@ def register(sub) -> None:
                    help="class name (scenes/classes/NAME.yaml: box, shelf, table, tall, narrow) or a class file")
     g.add_argument("--count", type=int, default=20, help="instances to keep (default 20)")
     g.add_argument("--seed", type=int, default=0, help="random seed (default 0); same seed, same files")
-    g.add_argument("--out", required=True, help="output folder (created; a previous generated set there is replaced)")
+    g.add_argument("--output", "--out", required=True, help="output folder (created; a previous generated set there is replaced)")
     g.add_argument("--check-solvable", metavar="PLANNER[,PLANNER...]", default=None,
                    help="optional solvability check (off by default): keep an instance only if one of "
                         "these planners (Python engine; not the baseline RRTConnect) solves it within "
@@ -34,7 +34,7 @@ def register(sub) -> None:
     m.add_argument("--robot", required=True, help="fetch, baxter, panda or ur5 (the cached model's folder)")
     m.add_argument("--class", dest="class_name", default=None,
                    help="our class name (box, shelf, table, tall, narrow) or an MBM set name; default: all sets")
-    m.add_argument("--out", default=None, help="output folder (default: mbm/ROBOT)")
+    m.add_argument("--output", "--out", default=None, help="output folder (default: mbm/ROBOT)")
     m.add_argument("--robot-file", default=None, help="robot YAML to plan with (default: robots/ROBOT.yaml)")
     m.add_argument("--limit", type=int, default=None, help="import only the first N problems of each set")
     m.add_argument("--check", action="store_true", help="also report how many starts and goals are valid for us")
@@ -49,17 +49,17 @@ def register(sub) -> None:
 
 def run_generate(args) -> int:
     s = Settings(robot=args.robot, class_name=args.class_name, count=args.count, seed=args.seed,
-                 out=Path(args.out), ik_restarts=args.ik_restarts,
+                 out=Path(args.output), ik_restarts=args.ik_restarts,
                  check_planners=tuple(p.strip() for p in (args.check_solvable or "").split(",") if p.strip()),
                  check_time=args.check_time,
                  max_attempts=args.max_attempts, moveit=args.moveit)
     m = generate(s)
-    print(f"{len(m['instances'])} problems in {args.out} ({m['attempts']} attempts)")
+    print(f"{len(m['instances'])} problems in {args.output} ({m['attempts']} attempts)")
     return 0
 
 
 def run_import(args) -> int:
-    out = Path(args.out) if args.out else Path("mbm") / args.robot
+    out = Path(args.output) if args.output else Path("mbm") / args.robot
     summary = import_mbm(args.robot, out, class_name=args.class_name, robot_file=args.robot_file,
                          limit=args.limit, check=args.check)
     for name, info in summary.items():

@@ -8,7 +8,7 @@ from ..report import write_report
 def register(sub) -> None:
     p = sub.add_parser("report")
     p.add_argument("run_dir", metavar="RUN_DIR", help="an optimize output directory")
-    p.add_argument("--output", default=None, help="where to write (default: RUN_DIR/report)")
+    p.add_argument("--output", "--out", default=None, help="where to write (default: RUN_DIR/report)")
     p.add_argument("--top", type=int, default=7,
                    help="planners with their own colour, by samples; the rest are grey (default 7)")
     p.add_argument("--title", default=None, help="title of the plots and the report (default: run name)")

@@ -19,7 +19,7 @@ def register(sub) -> None:
         help="compute allowed-collision pairs from random configurations (for robots without an SRDF)",
         description="Compute the link pairs collision checking may skip, for a robot without an SRDF. Steps: "
                     "(1) write the robot YAML (allowed_collisions may be left out, or already name the file "
-                    "step 2 writes); (2) run this command with --out, e.g. --out allowed.yaml beside the robot "
+                    "step 2 writes); (2) run this command with --output, e.g. --output allowed.yaml beside the robot "
                     "YAML; (3) put allowed_collisions: allowed.yaml in the robot YAML (relative to it). "
                     "A robot with an SRDF needs none of this: allowed_collisions: srdf.")
     a.add_argument("robot", metavar="ROBOT.yaml", help="the robot description YAML (docs/robot.md)")
@@ -30,7 +30,7 @@ def register(sub) -> None:
                    help="a pair colliding in at least this fraction of samples is allowed")
     a.add_argument("--include-never", action="store_true",
                    help="also allow pairs that never collided (faster checks, MoveIt's default; riskier)")
-    a.add_argument("--out", required=True,
+    a.add_argument("--output", "--out", required=True,
                    help="YAML file to write (then name it in the robot YAML's allowed_collisions)")
     a.set_defaults(func=run_allowed)
 
@@ -44,8 +44,8 @@ def run_allowed(args) -> int:
     pairs = [p for reason in ("adjacent", "always", "never") for p in by_reason[reason]]
     doc = {"robot": desc.name, "samples": args.samples, "seed": args.seed,
            "counts": {k: len(v) for k, v in by_reason.items()}, "allowed_collisions": pairs}
-    Path(args.out).write_text(yaml.safe_dump(doc, sort_keys=False))
-    print(f"{len(pairs)} allowed pairs ({', '.join(f'{k} {len(v)}' for k, v in by_reason.items())}) -> {args.out}")
-    rel = os.path.relpath(Path(args.out).resolve(), Path(args.robot).resolve().parent)
+    Path(args.output).write_text(yaml.safe_dump(doc, sort_keys=False))
+    print(f"{len(pairs)} allowed pairs ({', '.join(f'{k} {len(v)}' for k, v in by_reason.items())}) -> {args.output}")
+    rel = os.path.relpath(Path(args.output).resolve(), Path(args.robot).resolve().parent)
     print(f"next: put allowed_collisions: {rel} in {args.robot}")
     return 0

@@ -1,4 +1,4 @@
-"""``hyperplan show PROBLEM.yaml --out view.png``: picture of a problem (offscreen, no display).
+"""``hyperplan show PROBLEM.yaml --output view.png``: picture of a problem (offscreen, no display).
 
 With ``--path PATH.yaml`` (written by ``hyperplan plan --path``, or a MoveIt
 trajectory) it draws that motion instead: ``.png`` for the end effector's
@@ -14,7 +14,7 @@ from ..problems.motion import render_motion
 def register(sub) -> None:
     p = sub.add_parser("show")
     p.add_argument("problem", metavar="PROBLEM.yaml", help="the problem file to draw")
-    p.add_argument("--out", required=True, help="PNG file to write (or .gif for an animation of --path)")
+    p.add_argument("--output", "--out", required=True, help="PNG file to write (or .gif for an animation of --path)")
     p.add_argument("--path", default=None, metavar="PATH.yaml",
                    help="draw this solution path: end-effector trace and ghosted poses (.png) or an animation (.gif)")
     p.add_argument("--poses", type=int, default=5, help="robot poses drawn along --path in a .png (default 5)")
@@ -35,12 +35,12 @@ def run(args) -> int:
     if args.width < 50 or args.height < 50:
         raise UserError(f"image too small: {args.width}x{args.height}", field="--width/--height")
     if args.path:
-        out = render_motion(args.problem, args.path, args.out, width=args.width, height=args.height,
+        out = render_motion(args.problem, args.path, args.output, width=args.width, height=args.height,
                             elev=args.elev, azim=args.azim, title=args.title, highlight=tuple(args.highlight),
                             poses=args.poses, frames=args.frames, fps=args.fps)
         print(f"wrote {out}")
         return 0
-    out = render_problem(args.problem, args.out, width=args.width, height=args.height, elev=args.elev,
+    out = render_problem(args.problem, args.output, width=args.width, height=args.height, elev=args.elev,
                          azim=args.azim, title=args.title,
                          highlight=tuple(args.highlight))
     print(f"wrote {out}")

@@ -25,7 +25,7 @@ def register(sub) -> None:
     p.add_argument("--across-per-class", type=int, default=None, metavar="N",
                    help="across classes: only the first N problems of each class (default: all)")
     p.add_argument("--no-octomap", action="store_true", help="skip the octomap columns")
-    p.add_argument("--out", default=None,
+    p.add_argument("--output", "--out", default=None,
                    help="where rows and the merged table go (default: runs/table1/scale-S)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the configs')")
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
@@ -35,7 +35,7 @@ def register(sub) -> None:
                         "implies for --workers (see --job-overhead and --row-overhead); runs nothing")
     p.add_argument("--job-overhead", type=float, default=None, metavar="SECONDS",
                    help="with --estimate: wall seconds a job costs beyond its planning budget "
-                        "(default: measured from the finished rows under --out, else 0.5)")
+                        "(default: measured from the finished rows under --output, else 0.5)")
     p.add_argument("--row-overhead", type=float, default=None, metavar="SECONDS",
                    help="with --estimate: wall seconds a row costs besides its jobs (engine, worker "
                         "start-up, problem scans; default: measured, else 60)")
@@ -45,7 +45,7 @@ def register(sub) -> None:
 def run(args) -> int:
     grid_rows = load_grid(args.grid)
     rows = select_rows(grid_rows, args.rows)
-    out = Path(args.out) if args.out else Path("runs") / "table1" / f"scale-{args.scale:g}"
+    out = Path(args.output) if args.output else Path("runs") / "table1" / f"scale-{args.scale:g}"
     s = GridSettings(out=out, scale=args.scale, iterations=args.iterations,
                      across_per_class=args.across_per_class, workers=args.workers,
                      dask_scheduler=args.dask_scheduler, octomap=not args.no_octomap)

@@ -97,7 +97,7 @@ class Settings:
             cmd += f" --check-solvable {','.join(self.check_planners)} --check-time {self.check_time:g}"
         if self.moveit:
             cmd += " --moveit"
-        return f"{cmd} --out {out_text}"
+        return f"{cmd} --output {out_text}"
 
 
 def _round_inside(q: np.ndarray, lo: np.ndarray, hi: np.ndarray, digits: int = 6) -> np.ndarray:

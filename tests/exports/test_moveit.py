@@ -72,7 +72,7 @@ def test_group_name_and_joint_projection(tmp_path, capsys):
     best = tmp_path / "best.yaml"
     best.write_text("planner: KPIECE1\nparams: {range: 2.0, projection: shoulder}\n")
     assert main(["export", "moveit", str(best), "--robot", str(FETCH), "--group", "arm", "--name", "Tuned",
-                 "--out", "-"]) == 0
+                 "--output", "-"]) == 0
     doc = yaml.safe_load(capsys.readouterr().out)
     check_moveit_schema(doc, FETCH)
     assert doc["planner_configs"]["Tuned"]["projection_evaluator"] == "joints(shoulder_pan_joint,shoulder_lift_joint)"

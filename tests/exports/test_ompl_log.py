@@ -22,7 +22,7 @@ def ompl_statistics(logs, db):
 
 
 def test_log_becomes_ompl_database(tiny_run, tmp_path, capsys):
-    assert main(["export", "ompl-benchmark", str(tiny_run), "--out", str(tmp_path / "logs")]) == 0
+    assert main(["export", "ompl-benchmark", str(tiny_run), "--output", str(tmp_path / "logs")]) == 0
     out = capsys.readouterr().out
     with open_store(tiny_run) as store:
         results = store.results()

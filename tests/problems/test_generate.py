@@ -127,11 +127,11 @@ def test_unreachable_target_ends_with_a_clear_error(tmp_path, root):
 
 
 def test_cli_errors_are_user_errors(tmp_path, capsys):
-    assert main(["problems", "generate", "--robot", "fetch", "--class", "kitchen", "--out", str(tmp_path / "x")]) == 2
+    assert main(["problems", "generate", "--robot", "fetch", "--class", "kitchen", "--output", str(tmp_path / "x")]) == 2
     assert "unknown class 'kitchen'" in capsys.readouterr().err
-    assert main(["problems", "generate", "--robot", "panda", "--class", "box", "--out", str(tmp_path / "x")]) == 2
+    assert main(["problems", "generate", "--robot", "panda", "--class", "box", "--output", str(tmp_path / "x")]) == 2
     assert "no placement for robot 'panda'" in capsys.readouterr().err
     (tmp_path / "busy").mkdir()
     (tmp_path / "busy" / "notes.txt").write_text("mine")
-    assert main(["problems", "generate", "--robot", "fetch", "--class", "box", "--out", str(tmp_path / "busy")]) == 2
+    assert main(["problems", "generate", "--robot", "fetch", "--class", "box", "--output", str(tmp_path / "busy")]) == 2
     assert "not a generated set" in capsys.readouterr().err

@@ -12,7 +12,7 @@ from hyperplan.yamlio import load_yaml
 def test_fetch_box_problems_load_and_are_valid(tmp_path, capsys):
     out = tmp_path / "mbm"
     assert main(["problems", "import-mbm", "--robot", "fetch", "--class", "box", "--limit", "3",
-                 "--out", str(out)]) == 0
+                 "--output", str(out)]) == 0
     assert "box: 3 problems" in capsys.readouterr().out
     files = sorted((out / "box").glob("problem*.yaml"))
     assert [f.name for f in files] == ["problem0001.yaml", "problem0002.yaml", "problem0003.yaml"]
@@ -30,14 +30,14 @@ def test_fetch_box_problems_load_and_are_valid(tmp_path, capsys):
 def test_baxter_sets_plan_both_arms(tmp_path):
     out = tmp_path / "mbm"
     assert main(["problems", "import-mbm", "--robot", "baxter", "--class", "bookshelf_tall_both_arms_easy",
-                 "--limit", "2", "--out", str(out)]) == 0
+                 "--limit", "2", "--output", str(out)]) == 0
     assert (out / "baxter_both_arms.yaml").exists()
     prob = load_problem(out / "bookshelf_tall_both_arms_easy" / "problem0001.yaml")
     assert prob.robot.group == "both_arms" and prob.robot.dof == 14
 
 
 def test_unknown_set_is_a_user_error(tmp_path, capsys):
-    assert main(["problems", "import-mbm", "--robot", "fetch", "--class", "kitchen", "--out", str(tmp_path)]) == 2
+    assert main(["problems", "import-mbm", "--robot", "fetch", "--class", "kitchen", "--output", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert "no published set 'kitchen'" in err and "box" in err
 

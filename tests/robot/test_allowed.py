@@ -33,6 +33,6 @@ def test_help_gives_the_steps_in_order(capsys):
     with _pytest.raises(SystemExit):
         main(["robot", "allowed-collisions", "--help"])
     text = " ".join(capsys.readouterr().out.split())
-    write, run, name = (text.index(s) for s in ("(1) write the robot YAML", "(2) run this command with --out",
+    write, run, name = (text.index(s) for s in ("(1) write the robot YAML", "(2) run this command with --output",
                                                 "(3) put allowed_collisions: allowed.yaml"))
     assert write < run < name
