@@ -10,7 +10,7 @@ joints) or ``end_effector`` (FK position of the end effector).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from .errors import UserError
@@ -28,6 +28,10 @@ class ParamSpec:
     choices: tuple[str, ...] = ()
     low: float | None = None
     high: float | None = None
+    #: the value OMPL's planner starts with (None: not read; see the engines' registries)
+    default: Any = None
+    #: OMPL's range suggestion ("low:step:high", "low:high" or "0,1"): a hint for tuning, not a limit
+    suggested: str = ""
 
     def parse(self, value: Any, planner: str) -> Any:
         """The value as this parameter's type, from YAML or a ``--param k=v`` string."""
@@ -104,7 +108,7 @@ def P(name: str, type: str, setter: str, **kw) -> ParamSpec:  # noqa: N802 - tab
 RANGE = P("range", "float", "setRange", low=0.0)
 GOAL_BIAS = P("goal_bias", "float", "setGoalBias", low=0.0, high=1.0)
 INTERMEDIATE = P("intermediate_states", "bool", "setIntermediateStates")
-PROJECTION = P("projection", "choice", "", choices=PROJECTIONS)
+PROJECTION = P("projection", "choice", "", choices=PROJECTIONS, default=DEFAULT_PROJECTION)
 NEIGHBORS = P("max_nearest_neighbors", "int", "setMaxNearestNeighbors", low=1)
 BORDER = P("border_fraction", "float", "setBorderFraction", low=0.0, high=1.0)
 MIN_VALID = P("min_valid_path_fraction", "float", "setMinValidPathFraction", low=0.0, high=1.0)
@@ -174,29 +178,29 @@ def python_registry() -> Registry:
     return Registry("python", PYTHON_PLANNERS)
 
 
-def describe(registry: Registry) -> list[str]:
-    """One line per planner: name and its parameters, for ``hyperplan planners``."""
-    lines = []
+def with_defaults(registry: Registry, defaults: dict[str, dict[str, Any]]) -> Registry:
+    """``registry`` with each parameter's ``default`` from ``defaults[planner][param]``."""
+    specs = []
     for name in registry.names():
         spec = registry.get(name)
-        ps = ", ".join(f"{p.name}:{p.type if p.type != 'choice' else '|'.join(p.choices)}"
-                       for p in spec.params.values())
-        lines.append(f"{name:16s} {ps or '(no parameters)'}")
-    return lines
-
-
+        given = defaults.get(name, {})
+        params = {k: replace(p, default=given.get(k, p.default)) for k, p in spec.params.items()}
+        specs.append(replace(spec, params=params))
+    return Registry(registry.engine, specs)
 
 
 def registry_to_dict(registry: Registry) -> dict:
     return {"engine": registry.engine, "planners": [
         {"name": spec.name, "projection": spec.projection, "optimizing": spec.optimizing,
          "params": [{"name": p.name, "type": p.type, "setter": p.setter, "choices": list(p.choices),
-                     "low": p.low, "high": p.high} for p in spec.params.values()]}
+                     "low": p.low, "high": p.high, "default": p.default, "suggested": p.suggested}
+                    for p in spec.params.values()]}
         for spec in (registry.get(n) for n in registry.names())]}
 
 
 def registry_from_dict(data: dict) -> Registry:
     specs = [PlannerSpec(p["name"], {q["name"]: ParamSpec(q["name"], q["type"], q["setter"], tuple(q["choices"]),
-                                                          q["low"], q["high"]) for q in p["params"]},
+                                                          q["low"], q["high"], q.get("default"),
+                                                          q.get("suggested", "")) for q in p["params"]},
                          projection=p["projection"], optimizing=p["optimizing"]) for p in data["planners"]]
     return Registry(data["engine"], specs)

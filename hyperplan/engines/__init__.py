@@ -13,9 +13,12 @@ follows whichever is already loaded).
 from __future__ import annotations
 
 import sys
+from typing import TYPE_CHECKING
 
 from ..errors import UserError
-from .base import Engine
+
+if TYPE_CHECKING:   # .base loads robots and meshes; naming the engines (ENGINES) should not
+    from .base import Engine
 
 ENGINES = ("auto", "python", "native")
 

@@ -67,6 +67,10 @@ class Engine(ABC):
     def registry(self) -> Registry:
         """The planners and parameters this engine offers."""
 
+    def described_registry(self) -> Registry:
+        """:meth:`registry` with the parameters' defaults, for ``hyperplan planners``."""
+        return self.registry()
+
     def prepare(self, path: str, representation: str = "mesh",
                 resolution: float = DEFAULT_OCTOMAP_RESOLUTION, collision: str = "mesh") -> Prepared:
         """Load a problem (robot, scene, collision world) once; later jobs reuse it.

@@ -54,7 +54,7 @@ def main() -> None:
     name = sys.argv[1] if len(sys.argv) > 1 else "auto"
     try:
         engine = get_engine(name)
-        data = {**registry_to_dict(engine.registry()), "ompl_version": engine.ompl_version}
+        data = {**registry_to_dict(engine.described_registry()), "ompl_version": engine.ompl_version}
     except UserError as exc:
         data = {"error": str(exc)}
     sys.stdout.write(json.dumps(data) + "\n")

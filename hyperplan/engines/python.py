@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import UserError
 from ..job import PlanningJob
-from ..planners import Registry, python_registry
+from ..planners import Registry, python_registry, with_defaults
 from ..problem import Problem
 from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
                        RunRecord)
@@ -53,6 +53,34 @@ class PythonEngine(Engine):
 
     def registry(self) -> Registry:
         return self._registry
+
+    def described_registry(self) -> Registry:
+        """The registry with each parameter's default, read from a planner made on a dummy space.
+
+        The wheel binds no ParamSet, so the default is what the setter's getter
+        (``setRange`` -> ``getRange``) returns before setup, as OMPL's ParamSet would.
+        """
+        ob, ou = self._ob, self._ou
+        space = ob.RealVectorStateSpace(2)
+        bounds = ob.RealVectorBounds(2)
+        bounds.setLow(-1.0)
+        bounds.setHigh(1.0)
+        space.setBounds(bounds)
+        si = ob.SpaceInformation(space)
+        defaults: dict[str, dict] = {}
+        # kept alive with the engine: the wheel's AORRTC segfaults when destroyed without setup
+        self._described = []
+        ou.setLogLevel(ou.LogLevel.LOG_ERROR)   # getters of options that no longer do anything warn
+        try:
+            for name in self._registry.names():
+                planner = self._classes[name](si)
+                self._described.append(planner)
+                defaults[name] = {p.name: getattr(planner, "get" + p.setter[3:])()
+                                  for p in self._registry.get(name).params.values()
+                                  if p.setter.startswith("set") and hasattr(planner, "get" + p.setter[3:])}
+        finally:
+            ou.setLogLevel(ou.LogLevel.LOG_WARN)
+        return with_defaults(self._registry, defaults)
 
     def _seed(self, seed: int) -> None:
         """Reseed OMPL's seed generator, without its 'generation already started' error message."""

@@ -27,7 +27,7 @@ import numpy as np
 
 from ...errors import UserError
 from ...job import PlanningJob
-from ...planners import PROJECTIONS, ParamSpec, PlannerSpec, Registry
+from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
 from ...problem import Problem
 from ...records import RunRecord
 from ...robot.description import RobotDescription
@@ -52,8 +52,9 @@ def native_registry() -> Registry:
 
     Parameter names and types come from the planner's own ``params()``
     (bool, integer, real); unsigned parameters get a lower bound of 0.
-    OMPL's range suggestions are hints, not limits, so they are not used to
-    reject values. Planners that take a projection get HyperPlan's
+    OMPL's range suggestions are hints, not limits, so they are kept (for
+    ``hyperplan planners``) but not used to reject values; the default is the
+    value OMPL's ParamSet reports for a planner just made. Planners that take a projection get HyperPlan's
     ``projection`` parameter (``shoulder`` or ``end_effector``).
     """
     specs = []
@@ -64,12 +65,24 @@ def native_registry() -> Registry:
             kind = _TYPES.get(p["type"])
             if kind is None:  # a string parameter: none of the geometric planners has one today
                 continue
-            params[p["name"]] = ParamSpec(p["name"], kind, "", low=0.0 if p["type"] == "uint" else None)
+            params[p["name"]] = ParamSpec(p["name"], kind, "", low=0.0 if p["type"] == "uint" else None,
+                                          default=_default(p["default"], kind), suggested=p["range"])
         if info["projection"]:
-            params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS)
+            params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS,
+                                             default=DEFAULT_PROJECTION)
         specs.append(PlannerSpec(name, params, projection=bool(info["projection"]),
                                  optimizing=bool(info["optimizing"])))
     return Registry("native", specs)
+
+
+def _default(text: str, kind: str) -> Any:
+    """OMPL's default as ParamSet prints it ("0", "1e+06", "inf"), typed; None if it prints none."""
+    try:
+        if kind == "bool":
+            return {"0": False, "1": True}[text]
+        return int(text) if kind == "int" else float(text)
+    except (KeyError, ValueError):
+        return None
 
 
 def _param_string(value: Any) -> str:
