@@ -44,6 +44,7 @@ from .losses import get_loss
 from .problem import load_problem
 from .problem_sets import _problem_header
 from .progress import LiveProgress
+from .records import shown
 from .report import _matplotlib
 from .robot.model import RobotModel
 from .runner import Ask, Scored, executor_for, planning_job, run_jobs
@@ -363,6 +364,6 @@ def plot_boxes(times: dict, configs: list[BenchConfig], classes: list[str], budg
 def result_line(job_id: str, outcome, done: int, total: int) -> str:
     """One line per finished run, for logs."""
     rec = outcome.records[0] if outcome.records else None
-    what = (f"{rec.status} in {rec.time:.3f} s" if rec is not None and outcome.status.value == "SUCCESS"
+    what = (f"{shown(rec.status)} in {rec.time:.3f} s" if rec is not None and outcome.status.value == "SUCCESS"
             else outcome.status.value + (f": {outcome.message}" if outcome.message else ""))
     return f"[{done:5d}/{total}] {job_id}: {what}"

@@ -81,6 +81,12 @@ STATUSES = (EXACT, APPROXIMATE, TIMEOUT, CRASH, INVALID_START, INVALID_GOAL, INV
 CUT_OFF_STATUSES = frozenset({APPROXIMATE, TIMEOUT})
 
 
+def shown(status: str) -> str:
+    """A run status as printed for a user: upper case, as evaluation statuses (SUCCESS, CRASHED)
+    print beside it; stores, records and JSON keep the stored lower case."""
+    return status.upper()
+
+
 @dataclass(frozen=True)
 class RunRecord:
     """One planning run. See the module docstring for the semantics."""

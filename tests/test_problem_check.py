@@ -49,6 +49,6 @@ def test_plan_reports_each_invalid_problem_and_plans_the_others(bad_problems):
     assert "goal state is in collision" in problems["bad-goal"]["reason"]
     assert problems["fetch-box-nominal"]["solved"] == 1 and summary["status"] == "SUCCESS"
     for which in ("start", "goal"):
-        assert f"{bad_problems[which]}: {which}: invalid_{which}:" in proc.stderr
+        assert f"{bad_problems[which]}: {which}: INVALID_{which.upper()}:" in proc.stderr
     # plan output names the engine and the OMPL version it planned with
     assert summary["engine"] in ("native", "python") and summary["ompl_version"] in ("1.5.2", "2.0.1")

@@ -4,7 +4,8 @@ Exit status: 0 when every problem was planned (solved or not); 1 when the
 planning job itself failed (TIMEOUT, CRASHED, MEMOUT); 2 for bad input (a
 file, an option); 3 when some problems could not be planned because their
 start or goal state is in collision: each is reported with its status
-(``invalid_start``/``invalid_goal``) and reason, the others are planned.
+(INVALID_START/INVALID_GOAL; ``invalid_start``/``invalid_goal`` in ``--json``)
+and reason, the others are planned.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, MODES, REPRESENT
 from ..paths import SolutionPath, write_path
 from ..problem import load_problem
 from ..problem_check import ProblemChecker
+from ..records import shown
 from ..status import Status
 from ..validation import other_checker
 
@@ -81,7 +83,7 @@ def add_path_arguments(p) -> None:
                    help="with --json: put each problem's best path in the JSON output")
     g.add_argument("--validate", action="store_true",
                    help="re-validate every solution with the other engine's checker at a finer resolution; "
-                        "an invalid one counts as unsolved (status invalid_path)")
+                        "an invalid one counts as unsolved (status INVALID_PATH)")
     g.add_argument("--validation-factor", type=float, default=10.0,
                    help="how many times finer than the motion validator to re-check (default 10)")
 
@@ -184,7 +186,7 @@ def run(args) -> int:
         raise UserError("--records: only with --json")
     problems, invalid = check_problems(args.problems)
     for bad in invalid:
-        print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
+        print(f"hyperplan: {bad.problem.file}: {bad.field}: {shown(bad.status)}: {bad.reason}; not planned",
               file=sys.stderr)
     kind = path_kind(args, args.problems)
     want_paths = bool(args.path or args.path_all or args.with_path)
@@ -250,14 +252,14 @@ def run(args) -> int:
               f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
         for pid, s in summary["problems"].items():
             if "reason" in s:
-                print(f"  {pid}: {s['status']} ({s['reason']})")
+                print(f"  {pid}: {shown(s['status'])} ({s['reason']})")
             elif s["solved"]:
                 extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
                 print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {s['time']:.3f} s, "
                       f"length {s['length']:.2f}{extra}")
             else:
                 last = s["records"][-1] if s["records"] else None
-                why = f"{last['status']}, goal distance {last['goal_distance']}" if last else "no runs"
+                why = f"{shown(last['status'])}, goal distance {last['goal_distance']}" if last else "no runs"
                 print(f"  {pid}: not solved ({why})")
             if args.validate and "invalid_paths" in s:
                 print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "

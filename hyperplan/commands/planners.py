@@ -12,6 +12,7 @@ import math
 from typing import Any
 
 from ..engines import ENGINES
+from ..engines.describe import engine_info, engine_registry
 
 
 def register(sub) -> None:
@@ -112,8 +113,6 @@ def lines(registry, names: list[str], ompl_version: str) -> list[str]:
 
 
 def run(args) -> int:
-    from ..engines.describe import engine_info, engine_registry
-
     registry = engine_registry(args.engine)
     names = args.planners or registry.names()
     for name in names:
