@@ -25,6 +25,10 @@ Two vocabularies, on two levels:
 So a run that ``timeout``-ed is part of a ``SUCCESS`` evaluation; a
 ``TIMEOUT`` evaluation is a worker that was killed. The store keeps
 non-SUCCESS evaluations with a NULL loss and the records that arrived.
+
+Stored values keep these cases. Printed for a user, both are upper case
+(:func:`hyperplan.records.shown`), one casing per output; a run's status
+is printed on its problem's line, a job's on the job's own line.
 """
 
 from __future__ import annotations

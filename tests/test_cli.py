@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import subprocess
 import sys
 
@@ -123,3 +124,10 @@ def test_one_name_per_concept_old_names_still_parse():
     assert p.parse_args(["plan", "a.yaml", "--runs", "4"]).runs == 4              # convergence runs
     assert p.parse_args(["show", "a.yaml", "--out", "v.png"]).output == "v.png"
     assert p.parse_args(["evaluate", "run", "--budget", "5"]).time == 5.0
+
+
+def test_the_cli_page_lists_every_command_in_order():
+    from tests.conftest import ROOT
+    text = (ROOT / "docs" / "cli.md").read_text()
+    rows = re.findall(r"^\| `([a-z0-9-]+)` \|", text.split("## Commands", 1)[1].split("\n## ", 1)[0], re.M)
+    assert rows == list(COMMANDS)
