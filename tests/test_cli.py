@@ -131,3 +131,11 @@ def test_the_cli_page_lists_every_command_in_order():
     text = (ROOT / "docs" / "cli.md").read_text()
     rows = re.findall(r"^\| `([a-z0-9-]+)` \|", text.split("## Commands", 1)[1].split("\n## ", 1)[0], re.M)
     assert rows == list(COMMANDS)
+
+
+def test_every_command_module_is_listed():
+    import pkgutil
+
+    import hyperplan.commands
+    modules = {m.name for m in pkgutil.iter_modules(hyperplan.commands.__path__)}
+    assert modules == {name.replace("-", "_") for name in COMMANDS}
