@@ -217,7 +217,7 @@ def report(args) -> int:
 
 
 def markdown(args, ours: str) -> None:
-    """The README table: mean regret (s.e.) per problem and optimizer, ratios and p of ours."""
+    """The results table (docs/results/optimizers.md): mean regret (s.e.) per problem and optimizer, ratios and p of ours."""
     specs = args.optimizers
     head = ["problem", *specs, f"{ours}/hyperband", f"{ours}/random", f"{ours}/hpbandster", "p vs hyperband"]
     print("\n| " + " | ".join(head) + " |")
@@ -298,7 +298,7 @@ def main(argv=None) -> int:
     ap.add_argument("--shard", type=lambda t: tuple(map(int, t.split("/"))), default=(0, 1),
                     help="K/N: compute only the seeds s with s %% N == K (to run N processes)")
     ap.add_argument("--png", type=Path, default=None)
-    ap.add_argument("--markdown", action="store_true", help="also print the README table")
+    ap.add_argument("--markdown", action="store_true", help="also print the results table (docs/results/optimizers.md)")
     args = ap.parse_args(argv)
     if not args.report:
         compute(args)

@@ -5,7 +5,7 @@
 # sphere on an extra link, torso_lift_link_collision_2 (whose SRDF pair with shoulder_lift_link
 # is misspelt "torso_link_link_collision_2", so it is not disabled). Those spheres reach further
 # than the meshes: 14 of MBM's 700 published Fetch problems have a start or goal in collision
-# for fetch.yaml, none for this file (README, Reliability). The original meshes ship in the cache.
+# for fetch.yaml, none for this file (docs/motionbenchmaker.md). The original meshes ship in the cache.
 name: fetch_mbm
 urdf: "{models}/fetch/fetch.urdf"
 srdf: "{models}/fetch/fetch.srdf"

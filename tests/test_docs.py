@@ -91,7 +91,7 @@ def test_primitive_forms_agree(tmp_path):
 
 
 def test_readme_worked_example_files_load():
-    """examples/panda: the README's "Add your own robot" files (the robot is not one we ship)."""
+    """examples/panda: the files of docs/own-robot.md (the robot is not one we ship)."""
     from hyperplan.problems.classes import load_class
     from hyperplan.robot.description import load_robot
     from hyperplan.robot.links import link_geometries

@@ -185,7 +185,7 @@ def _sweep(engine: str, planners: list[str], per_class: int, budget: float, max_
 # for simplified paths: a shortcut starts and ends inside old segments, and the shortened pieces
 # are re-gridded, so their states were never checked (about 1 % of simplified paths collide
 # even at 1x). Finer re-checks do find collisions between checked states
-# (benchmarks/path_validation.py measures how many; see the README), so "no invalid state" at
+# (benchmarks/path_validation.py measures how many; see docs/results/path-validation.md), so "no invalid state" at
 # 10x is not a property of these planners at any practical segment_fraction.
 
 @needs_native

@@ -1,4 +1,4 @@
-# The README's "Add your own robot": tune for planning speed on the three
+# The worked example of docs/own-robot.md: tune for planning speed on the three
 # generated Panda tabletop problems, with small budgets (about a minute on 2 cores).
 problems: tabletop/problem*.yaml
 robot: panda.yaml

@@ -1,6 +1,6 @@
 # Franka Emika Panda (7 DOF), a robot HyperPlan does not ship: its URDF and
 # meshes come from the PyPI sdist the model cache is filled from
-# (`hyperplan fetch-models`). Used by the README's "Add your own robot".
+# (`hyperplan fetch-models`). Used by docs/own-robot.md.
 name: panda
 urdf: "{models}/panda/panda.urdf"
 joints: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]

@@ -70,7 +70,7 @@ __all__ = ["DEFAULT_CONFIRM", "Job", "Optimizer", "Result", "Status", "config_ke
            "is_repeat", "repeat_id", "select_incumbent"]
 
 #: evaluations at the largest budget a configuration needs to be the incumbent (1: HpBandSter's rule,
-#: the best single loss); docs/optimizers.md, "The winner's curse", has the figures behind 2
+#: the best single loss); docs/results/optimizers.md, "The winner's curse", has the figures behind 2
 DEFAULT_CONFIRM = 2
 
 

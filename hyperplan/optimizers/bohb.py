@@ -29,7 +29,7 @@ planner-like (conditional) spaces:
   silently: an error while modelling is a bug and propagates.
 
 The departures (defaults; ``benchmarks/optimizer_suite.py`` and
-``benchmarks/bohb_lockin.py`` print the figures, docs/optimizers.md has them):
+``benchmarks/bohb_lockin.py`` print the figures, docs/results/optimizers.md has them):
 
 * ``ratio_dims="all"``: every candidate is scored on every dimension, its
   inactive ones keeping the values of the datum it was drawn around (as
@@ -59,7 +59,7 @@ results, fit one model on all budgets pooled. In the quickstart's schedule
 many of them (13.9 instead of 6.8, the first 11th instead of 22nd), but the
 final regret on the tabular benchmark was not lower (Fetch Shelf 1.26
 against 1.22, Fetch Box 0.024 against 0.010, Baxter Box 0.042 against
-0.042; 400 seeds; ``benchmarks/short_runs.py``, docs/optimizers.md), so it
+0.042; 400 seeds; ``benchmarks/short_runs.py``, docs/results/optimizers.md), so it
 is not adopted.
 """
 
@@ -246,7 +246,7 @@ class BOHB(Hyperband):
         earlier runs, unless ``warm_trust_early`` is false: then they steer
         only after passing the check (with ``warm_start_first: 0``, a
         cautious start: level with cold on every unrelated source measured,
-        at the cost of most of a related one's gain; docs/optimizers.md).
+        at the cost of most of a related one's gain; docs/results/optimizers.md).
         After that, the warm-only model's density ratio must correlate
         positively (Spearman) with the loss quantiles of the run's own
         results (each within its budget; all tied counts as no),

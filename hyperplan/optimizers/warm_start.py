@@ -19,7 +19,7 @@ run's store is read through :class:`hyperplan.store.Store`:
   They are where a related run gains most, and where an unrelated one that
   looks good on small budgets costs most (they pass the first rung and take
   its promotions); with 0 the earlier runs only feed the model
-  (benchmarks/warm_start.py ``--first``; README, "Warm start").
+  (benchmarks/warm_start.py ``--first``; docs/optimizers.md, "Warm start").
 * Configurations whose planner is not in the new space (or that are not
   valid there) are skipped with one note per run; a missing run directory,
   a directory without a store, or a run with another loss is a
