@@ -22,6 +22,9 @@ theme:
       primary: indigo
       toggle: {icon: material/brightness-4, name: Light mode}
 
+extra_css:
+  - stylesheets/extra.css
+
 markdown_extensions:
   - toc:
       permalink: true
