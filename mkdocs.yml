@@ -9,6 +9,7 @@ use_directory_urls: false
 
 theme:
   name: material
+  font: false            # system fonts: the site makes no requests to Google Fonts
   features:
     - navigation.sections
     - navigation.top
