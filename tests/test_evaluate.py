@@ -20,14 +20,13 @@ from hyperplan.problem_sets import across_class_problems, within_class_problems
 from hyperplan.tables import format_loss, markdown_table, write_tables
 from hyperplan.store import open_store
 from tests.conftest import ROOT
-from tests.tiny_run import make_tiny_run
 
 PROBLEMS = ROOT / "scenes" / "problems"
 
 
 @pytest.fixture(scope="module")
-def run_dir(tmp_path_factory):
-    return make_tiny_run(tmp_path_factory.mktemp("evaluate"))
+def run_dir(tiny_run_copy):
+    return tiny_run_copy("evaluate")
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +74,7 @@ def test_table_row_and_resume(run_dir, across_root, capsys):
     assert math.isclose(within.loss, sum(within.per_problem.values()) / 3)
     # at t = 0.3 s a solved problem costs at most 0.3, an unsolved one t + d^2 > 0.3
     for c in ev.columns:
-        for pid, loss in c.per_problem.items():
+        for loss in c.per_problem.values():
             assert loss > 0
 
     # every job is in the store, one per (configuration, representation, problem)
