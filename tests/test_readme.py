@@ -8,7 +8,6 @@ import contextlib
 import io
 import re
 import shlex
-from pathlib import Path
 
 import pytest
 
@@ -16,7 +15,7 @@ from tests.conftest import ROOT
 
 README = ROOT / "README.md"
 MAX_LINES = 250
-#: a code block line (indented by 4+ spaces, or inside ``` fences) or an inline code span
+#: an inline code span holding a command
 INLINE = re.compile(r"`(hyperplan [^`]+)`")
 LINK = re.compile(r"\]\(([^)\s]+)\)")
 
