@@ -35,7 +35,11 @@ def _native_built() -> bool:
 pytestmark = pytest.mark.skipif(not _native_built(), reason="native engine not built")
 
 
-CASES = [("robots/fetch.yaml", "scenes/box.yaml"), ("robots/baxter_left.yaml", "scenes/baxter_table.yaml")]
+# The default tier checks Fetch (its model mostly comes from the shipped spheres); Baxter's fit takes minutes on a fresh
+# machine, so its cases, and the larger sweeps, are in the slow tier.
+FETCH = ("robots/fetch.yaml", "scenes/box.yaml")
+BAXTER = pytest.param("robots/baxter_left.yaml", "scenes/baxter_table.yaml", marks=pytest.mark.slow, id="baxter")
+CASES = [FETCH, BAXTER]
 
 
 def states(default: int, full: int):
@@ -45,9 +49,10 @@ def states(default: int, full: int):
     return pytest.mark.parametrize("n", [default, pytest.param(full, marks=pytest.mark.slow)])
 
 
+@states(1000, 3000)
 @pytest.mark.parametrize("robot,scene", CASES)
-def test_spheres_alone_never_call_a_colliding_state_free(robot, scene):
-    r = probe("agreement", {"robot": robot, "scene": scene, "n": 3000, "confirm": False})
+def test_spheres_alone_never_call_a_colliding_state_free(robot, scene, n):
+    r = probe("agreement", {"robot": robot, "scene": scene, "n": n, "confirm": False})
     for kind in ("uniform", "near"):
         c = r[kind]
         assert c["false_free"] == 0, (kind, c)
@@ -59,7 +64,8 @@ def test_spheres_alone_never_call_a_colliding_state_free(robot, scene):
 
 
 # fetch_mbm.yaml replaces links' collision geometry (collision_meshes): the spheres follow the replacements
-@pytest.mark.parametrize("robot,scene", CASES + [("robots/fetch_mbm.yaml", "scenes/box.yaml")])
+@pytest.mark.parametrize("robot,scene", CASES + [
+    pytest.param("robots/fetch_mbm.yaml", "scenes/box.yaml", marks=pytest.mark.slow, id="fetch_mbm")])
 def test_collision_spheres_agrees_with_meshes(robot, scene):
     """Spheres decide "free", meshes confirm a hit: the verdicts are the meshes'."""
     r = probe("agreement", {"robot": robot, "scene": scene, "n": 3000})
@@ -69,7 +75,7 @@ def test_collision_spheres_agrees_with_meshes(robot, scene):
     assert r["static"] == []
 
 
-@states(500, 2000)
+@states(200, 2000)
 @pytest.mark.parametrize("robot,scene", CASES)
 def test_sphere_culling_drops_no_touching_pair(robot, scene, n):
     """The engine tests link bounds, then clusters, then spheres; NumPy tests every sphere: same verdicts."""

@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
+import shutil
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 import trimesh
@@ -39,19 +44,40 @@ allowed_collisions: [[base, upper], [upper, lower], [lower, tip]]
 """
 
 
-@pytest.fixture
-def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("HYPERPLAN_CACHE", str(tmp_path / "cache"))
-    return tmp_path / "cache" / "spheres"
+def write_stick(folder):
+    """A robot no sphere file exists for: a box, a cylinder, a mesh (a capsule) and a sphere."""
+    trimesh.creation.capsule(height=0.2, radius=0.03, count=[12, 12]).export(folder / "lower.stl")
+    (folder / "stick.urdf").write_text(URDF)
+    (folder / "stick.yaml").write_text(ROBOT)
+    return load_robot(folder / "stick.yaml")
 
 
 @pytest.fixture
 def stick(tmp_path):
-    """A robot no sphere file exists for: a box, a cylinder, a mesh (a capsule) and a sphere."""
-    trimesh.creation.capsule(height=0.2, radius=0.03, count=[12, 12]).export(tmp_path / "lower.stl")
-    (tmp_path / "stick.urdf").write_text(URDF)
-    (tmp_path / "stick.yaml").write_text(ROBOT)
-    return load_robot(tmp_path / "stick.yaml")
+    return write_stick(tmp_path)
+
+
+@pytest.fixture(scope="module")
+def fitted(tmp_path_factory):
+    """The stick fitted once for the module (a fit takes about a minute on 2 cores): its folder, its
+    sphere cache, the model and what the fit printed. Tests that change the cache take a copy of it."""
+    folder = tmp_path_factory.mktemp("stick")
+    write_stick(folder)
+    err = io.StringIO()
+    with pytest.MonkeyPatch.context() as mp, contextlib.redirect_stderr(err):
+        mp.setenv("HYPERPLAN_CACHE", str(folder / "cache"))
+        model = S.robot_spheres(load_robot(folder / "stick.yaml"))
+    return SimpleNamespace(folder=folder, cache=folder / "cache" / "spheres", model=model, printed=err.getvalue())
+
+
+@pytest.fixture
+def fitted_copy(fitted, tmp_path, monkeypatch):
+    """A private copy of the fitted stick and its cache, in ``tmp_path``, with HYPERPLAN_CACHE pointing at it."""
+    shutil.copytree(fitted.folder, tmp_path, dirs_exist_ok=True)
+    monkeypatch.setenv("HYPERPLAN_CACHE", str(tmp_path / "cache"))
+    _MESH_CACHE.clear()
+    return SimpleNamespace(stick=load_robot(tmp_path / "stick.yaml"), cache=tmp_path / "cache" / "spheres",
+                           model=fitted.model)
 
 
 def all_triangles_covered(model: S.SphereModel, desc) -> int:
@@ -109,9 +135,9 @@ def test_subdivision_keeps_the_surface():
     assert np.linalg.norm(sub - np.roll(sub, -1, axis=1), axis=2).max() <= 0.02 + 1e-12
 
 
-def test_unseen_robot_gets_fitted_conservative_spheres(stick, cache):
+def test_unseen_robot_gets_fitted_conservative_spheres(fitted_copy):
+    stick, model = fitted_copy.stick, fitted_copy.model
     assert S.shipped_file(stick) is None
-    model = S.robot_spheres(stick)
     assert model.source == "fitted"
     assert {s.link for s in model.links} == {"base", "upper", "lower", "tip"}
     assert all_triangles_covered(model, stick) == 0
@@ -131,9 +157,9 @@ def test_unseen_robot_gets_fitted_conservative_spheres(stick, cache):
     assert np.hypot(radial, axial).max() <= S.REACH + 1e-6
 
 
-def test_inner_spheres_lie_inside_each_solid(stick, cache):
+def test_inner_spheres_lie_inside_each_solid(fitted_copy):
     """Inner spheres confirm collisions without the meshes, so every point of them must be in the solid."""
-    model = S.robot_spheres(stick)
+    stick, model = fitted_copy.stick, fitted_copy.model
     geoms = {g.link: g for g in link_geometries(stick)}
     counts = {}
     for s in model.links:
@@ -155,10 +181,10 @@ def test_inner_spheres_lie_inside_each_solid(stick, cache):
     assert tip.inner_radii[0] == pytest.approx(0.05 - S.INNER_MARGIN)
 
 
-def test_fine_spheres_cover_tighter_on_the_moving_links(stick, cache):
+def test_fine_spheres_cover_tighter_on_the_moving_links(fitted_copy):
     """The fine covering holds the surface too (a miss there is a miss), reaches no more than
     FINE_REACH past a closed solid, and is fitted only for links that move and are not spheres."""
-    model = S.robot_spheres(stick)
+    stick, model = fitted_copy.stick, fitted_copy.model
     fine = {s.link: len(s.fine_radii) for s in model.links}
     assert fine["base"] == 0 and fine["tip"] == 0 and fine["upper"] > 0 and fine["lower"] > 0
     as_fine = S.SphereModel([S.LinkSpheres(s.link, s.fine_centres, s.fine_radii) for s in model.links
@@ -181,10 +207,10 @@ def test_fine_spheres_cover_tighter_on_the_moving_links(stick, cache):
     assert S.robot_spheres(stick, fine=False).links[1].fine_radii.size == 0
 
 
-def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path, capsys):
-    first = S.robot_spheres(stick)
+def test_cache_is_keyed_by_mesh_contents(fitted, fitted_copy, tmp_path, capsys):
+    stick, cache, first = fitted_copy.stick, fitted_copy.cache, fitted_copy.model
     # a fit says so once (it can take a minute); a model from the cache says nothing
-    assert capsys.readouterr().err.count("fitting the sphere model of stick") == 1
+    assert fitted.printed.count("fitting the sphere model of stick") == 1
     files = sorted(cache.glob("*.npz"))
     # one entry per link, and one per fine covering (the moving links but the sphere)
     assert len([f for f in files if not f.name.startswith("fine-")]) == 4
@@ -204,15 +230,16 @@ def test_cache_is_keyed_by_mesh_contents(stick, cache, tmp_path, capsys):
     assert not np.array_equal(lower.centres, next(s for s in first.links if s.link == "lower").centres)
 
 
-def test_damaged_cache_entry_is_refitted(stick, cache):
-    S.robot_spheres(stick)
+@pytest.mark.slow   # a whole refit: about two minutes on 2 cores
+def test_damaged_cache_entry_is_refitted(fitted_copy):
+    stick, cache = fitted_copy.stick, fitted_copy.cache
     for f in cache.glob("*.npz"):
         f.write_bytes(b"not an npz")
     model = S.robot_spheres(stick)
     assert all_triangles_covered(model, stick) == 0
 
 
-def test_robot_yaml_names_its_sphere_file(stick, tmp_path, cache):
+def test_robot_yaml_names_its_sphere_file(fitted_copy, tmp_path):
     (tmp_path / "mine.urdf").write_text(
         '<robot name="s"><link name="upper"><collision><origin xyz="0 0 0.2"/>'
         '<geometry><sphere radius="0.25"/></geometry></collision></link></robot>')
