@@ -20,7 +20,7 @@ from hyperplan.status import Status
 from hyperplan.paths import SolutionPath, segment_durations
 from hyperplan.problem import load_problem
 from hyperplan.records import EXACT, INVALID_PATH
-from hyperplan.validation import PathValidator, densify, motion_resolution, other_checker
+from hyperplan.validation import PathValidator, _can_load_here, densify, motion_resolution, other_checker
 from tests import faults
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -86,7 +86,8 @@ def test_the_native_checker_runs_in_a_child_and_agrees():
     try:
         a = native.check(FETCH_BOX, straight)
         b = PathValidator("fcl").check(FETCH_BOX, straight)
-        assert native._child is not None  # never loaded here
+        # a child unless this process loaded the native engine already (another test's, in this worker)
+        assert (native._child is None) == _can_load_here("native")
         assert (a.valid, a.segment, a.fraction, a.contact) == (b.valid, b.segment, b.fraction, b.contact)
         assert a.checker == "native" and b.checker == "fcl"
     finally:

@@ -200,7 +200,8 @@ def test_bundle_carries_everything_a_problem_needs(tmp_path, monkeypatch):
 
 def test_dask_scheduler_option_selects_the_dask_executor(tmp_path, monkeypatch):
     from hyperplan import cli
-    import hyperplan.optimize as optimize_mod
+    # the command module holds its own reference to run_optimization: patch it there
+    import hyperplan.commands.optimize as optimize_mod
     (tmp_path / "c.yaml").write_text(CONFIG)
     seen = {}
 
