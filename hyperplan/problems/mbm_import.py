@@ -15,9 +15,11 @@ MotionPlanRequest). Importing a set copies those files unchanged into
 table = table_pick, tall = bookshelf_tall, narrow = bookshelf_thin), else
 MBM's set name (cage, table_under_pick, ...).
 
-Baxter's published sets (bookshelf_tall_both_arms easy/medium/hard) plan
-both arms at once (group ``both_arms``, 14 joints); our ``robots/`` files
-plan one arm, so unless ``--robot-file`` is given the import writes
+Fetch, Panda and UR5 plan with ``robots/<robot>.yaml``: each of their seven
+sets (box, cage, table_pick, table_under_pick, bookshelf_small/tall/thin)
+holds 100 problems. Baxter's published sets (bookshelf_tall_both_arms
+easy/medium/hard) plan both arms at once (group ``both_arms``, 14 joints);
+our ``robots/`` files plan one arm, so unless ``--robot-file`` is given the import writes
 ``OUT/baxter_both_arms.yaml``, a robot file for the same cached model with
 group ``both_arms``.
 """
