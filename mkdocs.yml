@@ -57,6 +57,7 @@ nav:
       - Your own robot: own-robot.md
       - Problem classes: problem-classes.md
       - MotionBenchMaker: motionbenchmaker.md
+      - The benchmark robots: robots.md
       - Dask: dask.md
   - How it works:
       - Losses: losses.md

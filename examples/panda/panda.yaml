@@ -1,6 +1,8 @@
-# Franka Emika Panda (7 DOF), a robot HyperPlan does not ship: its URDF and
-# meshes come from the PyPI sdist the model cache is filled from
-# (`hyperplan fetch-models`). Used by docs/own-robot.md.
+# Franka Emika Panda (7 DOF) as a robot of your own would be added: without an
+# SRDF, so its allowed collisions are computed. Its URDF and meshes come from
+# the PyPI sdist the model cache is filled from (`hyperplan fetch-models`).
+# Used by docs/own-robot.md. The shipped robots/panda.yaml
+# is the same arm with the SRDF's pairs.
 name: panda
 urdf: "{models}/panda/panda.urdf"
 joints: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]

@@ -3,8 +3,8 @@
 A robot file says where its URDF and SRDF are, which joints are planned (in
 state-vector order), what every other movable joint is held at, the end
 effector, the home pose, and which link pairs may touch. Nothing about a
-particular robot is known to the code: Fetch and Baxter are just two files
-under ``robots/``.
+particular robot is known to the code: Fetch, Baxter, Panda and UR5 are
+just files under ``robots/``.
 
 Paths are relative to the YAML file; ``{models}`` expands to the cache of the
 benchmark's models (fetched on first use, see :mod:`hyperplan.robot.models`).

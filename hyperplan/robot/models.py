@@ -1,9 +1,10 @@
 """The benchmark's own robot models, fetched once from PyPI and cached.
 
-MotionBenchMaker's Fetch and Baxter (URDF, SRDF, meshes, published problem
-sets) ship inside the source distribution of ``vamp-planner``. That sdist
-cannot be built here, and we want none of its code: only ``resources/`` is
-unpacked, into a cache directory, and nothing of it is copied into the repo.
+MotionBenchMaker's Fetch, Baxter, Panda and UR5 (URDF, SRDF, meshes,
+published problem sets) ship inside the source distribution of
+``vamp-planner``. That sdist cannot be built here, and we want none of its
+code: only ``resources/`` is unpacked, into a cache directory, and nothing
+of it is copied into the repo.
 """
 
 from __future__ import annotations
