@@ -149,7 +149,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_arguments(parser, every=5)
     parser.add_argument("--repeats", type=int, default=1,
-                        help="plans per problem; a problem's time is the median of its plans (default 1)")
+                        help="plans per problem (default 1); as in VAMP's evaluate_mbm.py a problem is "
+                             "unsolved if one of them fails, else its time is the median of its plans")
     parser.add_argument("--format", choices=["jsonl", "csv"], default="jsonl")
     parser.add_argument("--problems", action="store_true", help="also print a line per problem")
     args = parser.parse_args()
