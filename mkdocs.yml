@@ -87,3 +87,4 @@ nav:
       - Engines: results/engines.md
       - Path validation: results/path-validation.md
       - Machinery: results/machinery.md
+      - VAMP peer: results/vamp-peer.md
