@@ -36,7 +36,7 @@ def test_robot_file_plans_vamps_joints_and_home_is_free(robot):
 def test_box_problems_import_load_and_are_valid(tmp_path, capsys, robot, n_obstacles):
     out = tmp_path / "mbm"
     assert main(["problems", "import-mbm", "--robot", robot, "--class", "box", "--limit", "3",
-                 "--out", str(out), "--check"]) == 0
+                 "--output", str(out), "--check"]) == 0
     assert capsys.readouterr().out.strip() == f"box: 3 problems in {out / 'box'} (3 valid at start and goal for us)"
     files = sorted((out / "box").glob("problem*.yaml"))
     assert [f.name for f in files] == ["problem0001.yaml", "problem0002.yaml", "problem0003.yaml"]
@@ -51,7 +51,7 @@ def test_box_problems_import_load_and_are_valid(tmp_path, capsys, robot, n_obsta
 
 def test_import_reports_the_valid_count(tmp_path, capsys):
     assert main(["problems", "import-mbm", "--robot", "ur5", "--class", "table", "--limit", "2",
-                 "--out", str(tmp_path), "--check"]) == 0
+                 "--output", str(tmp_path), "--check"]) == 0
     assert capsys.readouterr().out.strip() == (
         f"table: 2 problems in {tmp_path / 'table'} (2 valid at start and goal for us)")
 
@@ -59,7 +59,7 @@ def test_import_reports_the_valid_count(tmp_path, capsys):
 def test_rrtconnect_solves_an_imported_panda_problem_on_meshes(tmp_path, capsys):
     out = tmp_path / "mbm"
     assert main(["problems", "import-mbm", "--robot", "panda", "--class", "box", "--limit", "1",
-                 "--out", str(out)]) == 0
+                 "--output", str(out)]) == 0
     capsys.readouterr()
     problem = out / "box" / "problem0001.yaml"
     assert main(["plan", str(problem), "--time", "10", "--once", "--validate", "--json"]) == 0
