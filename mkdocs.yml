@@ -57,6 +57,7 @@ nav:
       - Your own robot: own-robot.md
       - Problem classes: problem-classes.md
       - MotionBenchMaker: motionbenchmaker.md
+      - The benchmark robots: robots.md
       - Dask: dask.md
   - How it works:
       - Losses: losses.md
@@ -86,3 +87,4 @@ nav:
       - Engines: results/engines.md
       - Path validation: results/path-validation.md
       - Machinery: results/machinery.md
+      - VAMP peer: results/vamp-peer.md
