@@ -49,7 +49,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from mbm_sets import add_arguments, problem_sets
+from mbm_sets import add_arguments, problem_sets  # noqa: E402 (after the path insert)
 
 #: our set folder -> MBM's set name (problem_dict_to_vamp treats "box" specially)
 MBM_SET = {"shelf": "bookshelf_small", "table": "table_pick", "tall": "bookshelf_tall", "narrow": "bookshelf_thin"}

@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from vamp_peer import MBM_SET, import_vamp, problem_dict
+from vamp_peer import MBM_SET, import_vamp, problem_dict  # noqa: E402 (after the path insert)
 
 
 def main() -> None:
