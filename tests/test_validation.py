@@ -20,7 +20,7 @@ from hyperplan.status import Status
 from hyperplan.paths import SolutionPath, segment_durations
 from hyperplan.problem import load_problem
 from hyperplan.records import EXACT, INVALID_PATH
-from hyperplan.validation import PathValidator, densify, motion_resolution, other_checker
+from hyperplan.validation import PathValidator, _can_load_here, densify, motion_resolution, other_checker
 from tests import faults
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -86,7 +86,8 @@ def test_the_native_checker_runs_in_a_child_and_agrees():
     try:
         a = native.check(FETCH_BOX, straight)
         b = PathValidator("fcl").check(FETCH_BOX, straight)
-        assert native._child is not None  # never loaded here
+        # a child unless this process loaded the native engine already (another test's, in this worker)
+        assert (native._child is None) == _can_load_here("native")
         assert (a.valid, a.segment, a.fraction, a.contact) == (b.valid, b.segment, b.fraction, b.contact)
         assert a.checker == "native" and b.checker == "fcl"
     finally:
@@ -185,7 +186,7 @@ def _sweep(engine: str, planners: list[str], per_class: int, budget: float, max_
 # for simplified paths: a shortcut starts and ends inside old segments, and the shortened pieces
 # are re-gridded, so their states were never checked (about 1 % of simplified paths collide
 # even at 1x). Finer re-checks do find collisions between checked states
-# (benchmarks/path_validation.py measures how many; see the README), so "no invalid state" at
+# (benchmarks/path_validation.py measures how many; see docs/results/path-validation.md), so "no invalid state" at
 # 10x is not a property of these planners at any practical segment_fraction.
 
 @needs_native

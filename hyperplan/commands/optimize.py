@@ -11,10 +11,11 @@ from ..optimize import run_optimization
 
 
 def register(sub) -> None:
-    p = sub.add_parser("optimize", help="select and tune a planner for the config's problems (BOHB)")
-    p.add_argument("config", metavar="CONFIG.yaml")
+    p = sub.add_parser("optimize")
+    p.add_argument("config", metavar="CONFIG.yaml",
+                   help="the run config: problems, search space, loss, budgets, optimizer (docs/run-config.md)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: config, else cores)")
-    p.add_argument("--output", default=None, help="output directory (default: the config's)")
+    p.add_argument("--output", "--out", default=None, help="output directory (default: the config's)")
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
                    help="run the evaluations on this Dask scheduler's workers, e.g. tcp://host:8786 "
                         "(overrides the config's executor)")

@@ -4,7 +4,8 @@ Exit status: 0 when every problem was planned (solved or not); 1 when the
 planning job itself failed (TIMEOUT, CRASHED, MEMOUT); 2 for bad input (a
 file, an option); 3 when some problems could not be planned because their
 start or goal state is in collision: each is reported with its status
-(``invalid_start``/``invalid_goal``) and reason, the others are planned.
+(INVALID_START/INVALID_GOAL; ``invalid_start``/``invalid_goal`` in ``--json``)
+and reason, the others are planned.
 """
 
 from __future__ import annotations
@@ -21,10 +22,11 @@ from ..engines import ENGINES
 from ..errors import UserError
 from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
-from ..job import COLLISION_MODELS, MODES, REPRESENTATIONS, PlanningJob
+from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, MODES, REPRESENTATIONS, PlanningJob
 from ..paths import SolutionPath, write_path
 from ..problem import load_problem
 from ..problem_check import ProblemChecker
+from ..records import shown
 from ..status import Status
 from ..validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
 from ..vamp_check import require_vamp
@@ -34,21 +36,26 @@ EXIT_INVALID_PROBLEMS = 3
 
 
 def register(sub) -> None:
-    p = sub.add_parser("plan", help="run one planner configuration on one or more problems")
-    p.add_argument("problems", nargs="+", metavar="PROBLEM.yaml")
+    p = sub.add_parser("plan")
+    p.add_argument("problems", nargs="+", metavar="PROBLEM.yaml", help="problem files to plan on")
     p.add_argument("--planner", default=None, help="OMPL planner name (default RRTConnect)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="planner parameter, repeatable (e.g. --param range=1.5)")
     p.add_argument("--config", default=None, metavar="BEST.yaml",
                    help="take planner and parameters from a configuration file (as written by optimize)")
-    p.add_argument("--time", type=float, default=10.0, help="time budget t per problem, seconds")
+    p.add_argument("--time", "--budget", type=float, default=10.0,
+                   help="time budget t per problem, seconds (default 10)")
     p.add_argument("--mode", choices=list(MODES), default="speed",
                    help="speed: re-plan until t is used; convergence: --runs runs of t/runs")
     p.add_argument("--runs", type=int, default=10, help="runs in convergence mode")
     p.add_argument("--once", action="store_true", help="plan once per problem instead of re-planning")
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
-    p.add_argument("--engine", default="auto", choices=list(ENGINES))
-    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS))
+    p.add_argument("--engine", default="auto", choices=list(ENGINES),
+                   help="planning engine: native (our C++ extension), python (the ompl wheel), "
+                        "auto = native when built (default)")
+    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS),
+                   help="the scene as its meshes and primitives (default) or as an octomap of them "
+                        f"({DEFAULT_OCTOMAP_RESOLUTION:g} m cells)")
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
                    help="the robot's collision model: mesh (exact), spheres (native engine) or vamp (VAMP's "
                         "Fetch, Baxter, Panda, UR5 on the native engine; solutions re-validated on the meshes "
@@ -79,7 +86,7 @@ def add_path_arguments(p) -> None:
                    help="with --json: put each problem's best path in the JSON output")
     g.add_argument("--validate", action="store_true",
                    help="re-validate every solution with the other engine's checker at a finer resolution; "
-                        "an invalid one counts as unsolved (status invalid_path)")
+                        "an invalid one counts as unsolved (status INVALID_PATH)")
     g.add_argument("--no-validate", action="store_true",
                    help="with --collision vamp: do not re-validate solutions on the meshes (on by default)")
     g.add_argument("--validation-factor", type=float, default=None,
@@ -203,7 +210,7 @@ def run(args) -> int:
         require_vamp(args.engine, args.problems, args.representation)
     problems, invalid = check_problems(args.problems)
     for bad in invalid:
-        print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
+        print(f"hyperplan: {bad.problem.file}: {bad.field}: {shown(bad.status)}: {bad.reason}; not planned",
               file=sys.stderr)
     kind = path_kind(args, args.problems)
     want_paths = bool(args.path or args.path_all or args.with_path)
@@ -269,14 +276,14 @@ def run(args) -> int:
               f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
         for pid, s in summary["problems"].items():
             if "reason" in s:
-                print(f"  {pid}: {s['status']} ({s['reason']})")
+                print(f"  {pid}: {shown(s['status'])} ({s['reason']})")
             elif s["solved"]:
                 extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
                 print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {s['time']:.3f} s, "
                       f"length {s['length']:.2f}{extra}")
             else:
                 last = s["records"][-1] if s["records"] else None
-                why = f"{last['status']}, goal distance {last['goal_distance']}" if last else "no runs"
+                why = f"{shown(last['status'])}, goal distance {last['goal_distance']}" if last else "no runs"
                 print(f"  {pid}: not solved ({why})")
             if args.validate and "invalid_paths" in s:
                 print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "

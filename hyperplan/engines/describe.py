@@ -61,7 +61,7 @@ def main() -> None:
     name = sys.argv[1] if len(sys.argv) > 1 else "auto"
     try:
         engine = get_engine(name)
-        data = {**registry_to_dict(engine.registry()), "ompl_version": engine.ompl_version}
+        data = {**registry_to_dict(engine.described_registry()), "ompl_version": engine.ompl_version}
         vamp = getattr(engine, "vamp_info", None)
         if vamp is not None:
             data["vamp"] = vamp()

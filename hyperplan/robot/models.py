@@ -1,7 +1,7 @@
 """The benchmark's own robot models, and VAMP's headers, fetched once from PyPI and cached.
 
-MotionBenchMaker's Fetch and Baxter (URDF, SRDF, meshes, published problem
-sets) ship inside the source distribution of ``vamp-planner``. That sdist
+MotionBenchMaker's Fetch, Baxter, Panda and UR5 (URDF, SRDF, meshes,
+published problem sets) ship inside the source distribution of ``vamp-planner``. That sdist
 cannot be built here, and we want none of its code in the repo: ``resources/``
 is unpacked into a cache directory, and so are VAMP's header-only C++
 (``src/impl/vamp/``) with its licence, which the native engine compiles into

@@ -11,7 +11,7 @@ psutil = pytest.importorskip("psutil")
 
 from hyperplan.config import load_config  # noqa: E402
 from hyperplan.executors import make_executor  # noqa: E402
-from hyperplan.executors.bundle import make_bundle
+from hyperplan.executors.bundle import make_bundle  # noqa: E402
 from hyperplan.executors.dask_cluster import LocalDaskCluster  # noqa: E402
 from hyperplan.executors.local import LocalExecutor  # noqa: E402
 from hyperplan.optimize import run_optimization  # noqa: E402
@@ -200,7 +200,8 @@ def test_bundle_carries_everything_a_problem_needs(tmp_path, monkeypatch):
 
 def test_dask_scheduler_option_selects_the_dask_executor(tmp_path, monkeypatch):
     from hyperplan import cli
-    import hyperplan.optimize as optimize_mod
+    # the command module holds its own reference to run_optimization: patch it there
+    import hyperplan.commands.optimize as optimize_mod
     (tmp_path / "c.yaml").write_text(CONFIG)
     seen = {}
 

@@ -10,7 +10,7 @@ from tests.conftest import ROOT
 
 def test_computed_pairs_stand_in_for_a_missing_srdf(tmp_path):
     text = (ROOT / "robots" / "fetch.yaml").read_text().replace("{models}", str(models_dir()))
-    lines = [l for l in text.splitlines() if not l.startswith(("srdf:", "group:", "allowed_collisions:"))]
+    lines = [line for line in text.splitlines() if not line.startswith(("srdf:", "group:", "allowed_collisions:"))]
     bare = tmp_path / "fetch_bare.yaml"
     bare.write_text("\n".join(lines) + "\n")
     desc = load_robot(bare, require_allowed=False)
@@ -33,6 +33,6 @@ def test_help_gives_the_steps_in_order(capsys):
     with _pytest.raises(SystemExit):
         main(["robot", "allowed-collisions", "--help"])
     text = " ".join(capsys.readouterr().out.split())
-    write, run, name = (text.index(s) for s in ("(1) write the robot YAML", "(2) run this command with --out",
+    write, run, name = (text.index(s) for s in ("(1) write the robot YAML", "(2) run this command with --output",
                                                 "(3) put allowed_collisions: allowed.yaml"))
     assert write < run < name
