@@ -96,7 +96,9 @@ def test_engine_names_vamps_robots_by_their_joints():
 
 def test_each_planner_of_the_speed_space_solves_a_fetch_problem():
     planners = speed_planners()
-    out = probe("plan", {"problem": FETCH_BOX, "planners": planners, "budget": 10.0})
+    # (a generous budget: a run ends at its first solution; LazyPRM needs about 5 s of CPU here, on meshes
+    # it finds none in 20 s)
+    out = probe("plan", {"problem": FETCH_BOX, "planners": planners, "budget": 60.0})
     for name in planners:
         assert out[name]["status"] == "exact", (name, out[name])
         # the path's every edge passes VAMP's own motion check (what the planner was told)
