@@ -110,7 +110,7 @@ def main() -> None:
         for kind, tally in per.items():
             print(tally.line(f"{name} ({len(files)} problems), {kind}"), flush=True)
     for kind, tally in overall.items():
-        print(tally.line(f"all MBM Fetch, {kind}"))
+        print(tally.line(f"all MBM problems, {kind}"))
 
 
 if __name__ == "__main__":
