@@ -106,6 +106,17 @@ def test_each_planner_of_the_speed_space_solves_a_fetch_problem():
         assert out[name]["checks"] > 0
 
 
+@pytest.mark.parametrize("robot,link", [("robots/fetch.yaml", "wrist_flex_link"),
+                                        ("robots/baxter_left.yaml", "left_lower_forearm"),
+                                        ("robots/panda.yaml", "panda_link5"), ("robots/ur5.yaml", "wrist_2_link")])
+def test_vamps_robot_stands_where_ours_does(robot, link):
+    # VAMP's frames are its URDF's root, as ours: a sphere at our forward kinematics' link origin touches it
+    if not (ROOT / robot).exists():
+        pytest.skip(f"no {robot}")
+    r = probe("frames", {"robot": robot, "link": link, "n": 50})
+    assert r["hit"] == r["n"] == 50, r
+
+
 def test_last_valid_is_the_last_free_state_before_the_first_collision():
     r = probe("last_valid", {"problem": FETCH_BOX, "n": 60})
     assert r["colliding_edges"] >= 60 and r["free_edges"] >= 20

@@ -72,6 +72,36 @@ def last_valid(args):
     return out
 
 
+def frames(args):
+    """A small sphere at a link's origin (our forward kinematics) in free states: does VAMP hit it?"""
+    import dataclasses
+
+    from hyperplan.engines.native import _native
+    from hyperplan.robot.description import load_robot
+    from hyperplan.vamp import robot_match
+
+    engine = _engine()
+    desc = dataclasses.replace(load_robot(ROOT / args["robot"]), end_effector=args["link"])
+    name, qindex, held = robot_match(desc, {}, engine.vamp_info()["robots"])
+    robot = engine.robot(desc)
+
+    def none(k):
+        return np.zeros((0, k))
+
+    empty = _native.VampChecker(name, qindex, held, none(15), none(7), none(4), none(3))
+    rng = np.random.default_rng(0)
+    hit = n = 0
+    while n < args["n"]:
+        q = rng.uniform(desc.lower, desc.upper)
+        if not empty.is_valid(q):
+            continue
+        centre = robot.end_effector(q)[0][:3, 3]
+        ball = _native.VampChecker(name, qindex, held, none(15), none(7), np.array([[*centre, 0.02]]), none(3))
+        n += 1
+        hit += not ball.is_valid(q)
+    return {"hit": hit, "n": n}
+
+
 def plan(args):
     from hyperplan.job import PlanningJob
 
