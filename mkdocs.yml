@@ -63,6 +63,7 @@ nav:
       - Losses: losses.md
       - Engines: engines.md
       - The robot as spheres: spheres.md
+      - "VAMP's checks (collision: vamp)": vamp.md
       - Octomaps: octomap.md
       - Reliability: reliability.md
       - Reproducible runs: reproducibility.md
@@ -88,3 +89,4 @@ nav:
       - Path validation: results/path-validation.md
       - Machinery: results/machinery.md
       - VAMP peer: results/vamp-peer.md
+      - "collision: vamp": results/vamp.md
