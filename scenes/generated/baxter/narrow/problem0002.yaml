@@ -1,4 +1,4 @@
-# narrow class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 3); see manifest.yaml
+# narrow class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 5); see manifest.yaml
 id: baxter-narrow-0002
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0002.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.103005
-  left_s1: 0.281633
-  left_e0: 0.276632
-  left_e1: 0.265939
-  left_w0: -1.440579
-  left_w1: -0.948718
-  left_w2: 0.890772
-description: 'narrow: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  left_s0: -0.039177
+  left_s1: 0.584092
+  left_e0: -0.368728
+  left_e1: 0.955589
+  left_w0: -2.559405
+  left_w1: 1.400216
+  left_w2: -2.887023
+description: 'narrow: grasp Can2 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
+# narrow class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
 id: baxter-narrow-0004
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0004.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.956747
-  left_s1: 0.722594
-  left_e0: -2.536194
-  left_e1: 2.471728
-  left_w0: -3.055126
-  left_w1: 1.691668
-  left_w2: -0.432322
+  left_s0: -1.697034
+  left_s1: 0.385205
+  left_e0: 2.64832
+  left_e1: 1.171942
+  left_w0: -1.896427
+  left_w1: 0.767831
+  left_w2: -0.509821
 description: 'narrow: grasp Can8 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
+# narrow class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
 id: baxter-narrow-0009
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0009.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.060543
-  left_s1: 0.033686
-  left_e0: 2.729236
-  left_e1: 1.488703
-  left_w0: -3.057965
-  left_w1: 1.416261
-  left_w2: 0.400704
-description: 'narrow: grasp Can10 (start: home; goal: IK of the grasp pose)'
+  left_s0: -0.498052
+  left_s1: -0.708132
+  left_e0: -0.657695
+  left_e1: 1.962681
+  left_w0: 0.178505
+  left_w1: -1.062089
+  left_w2: 0.401681
+description: 'narrow: grasp Can6 (start: home; goal: IK of the grasp pose)'

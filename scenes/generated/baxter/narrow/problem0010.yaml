@@ -1,4 +1,4 @@
-# narrow class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
+# narrow class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
 id: baxter-narrow-0010
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0010.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.700471
-  left_s1: 0.36056
-  left_e0: 0.941634
-  left_e1: 1.618823
-  left_w0: 1.871799
-  left_w1: 0.71802
-  left_w2: 2.51537
-description: 'narrow: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  left_s0: -0.063678
+  left_s1: 0.690428
+  left_e0: -0.593453
+  left_e1: 0.861615
+  left_w0: -2.182344
+  left_w1: 1.2343
+  left_w2: -2.834239
+description: 'narrow: grasp Can2 (start: home; goal: IK of the grasp pose)'

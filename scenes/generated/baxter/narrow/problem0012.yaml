@@ -1,4 +1,4 @@
-# narrow class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 27); see manifest.yaml
+# narrow class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 35); see manifest.yaml
 id: baxter-narrow-0012
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0012.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.27469
-  left_s1: -0.046839
-  left_e0: 0.085233
-  left_e1: 1.000335
-  left_w0: -0.889493
-  left_w1: -1.084585
-  left_w2: 0.405561
+  left_s0: -1.617892
+  left_s1: 0.346958
+  left_e0: -0.788482
+  left_e1: 0.291267
+  left_w0: 2.802307
+  left_w1: 1.06665
+  left_w2: -2.201131
 description: 'narrow: grasp Can4 (start: home; goal: IK of the grasp pose)'

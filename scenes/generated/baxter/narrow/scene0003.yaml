@@ -1,19 +1,19 @@
-# narrow class, instance 3 for baxter: made by `hyperplan problems generate` (seed 0, attempt 5); see manifest.yaml
+# narrow class, instance 3 for baxter: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
 name: narrow-baxter-0003
 base_offset:
-  position: [0.0703, 0.044017, -0.7]
-  orientation: [0.0, 0.0, 0.175038, 0.984562]
+  position: [-0.076005, 0.154101, -0.7]
+  orientation: [0.0, 0.0, 0.647214, 0.762308]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.304737, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.218245, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.411989, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.238982, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.37799, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.306796, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.162773, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.125979, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.122998, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.298194, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.263902, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.356814, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.155541, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.347642, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.436335, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.056166, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.190083, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.189792, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.111165, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.11727, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.6], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.85], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,19 +1,19 @@
-# narrow class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
+# narrow class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
 name: narrow-baxter-0006
 base_offset:
-  position: [0.084913, -0.005874, -0.7]
-  orientation: [0.0, 0.0, 0.308758, 0.951141]
+  position: [0.070699, 0.058394, -0.7]
+  orientation: [0.0, 0.0, -0.085004, 0.996381]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.071329, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.191821, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.118174, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.201129, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.190025, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.162401, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.343109, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.218307, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.443807, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.363932, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.384313, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.221802, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.333021, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.438798, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.267441, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.080204, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.132717, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.122048, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.122231, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.322166, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.6], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.85], orientation: [0.0, 0.0, 0.0, 1.0]}

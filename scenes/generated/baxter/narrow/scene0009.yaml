@@ -1,19 +1,19 @@
-# narrow class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
+# narrow class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
 name: narrow-baxter-0009
 base_offset:
-  position: [0.070699, 0.058394, -0.7]
-  orientation: [0.0, 0.0, -0.085004, 0.996381]
+  position: [0.020219, 0.021178, -0.7]
+  orientation: [0.0, 0.0, -0.17618, 0.984358]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.384313, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.221802, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.333021, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.438798, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.267441, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.080204, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.132717, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.122048, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.122231, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.322166, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.355082, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.419945, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.137382, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.14686, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.259943, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.302873, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.229703, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.23809, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.385484, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.168954, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.6], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.85], orientation: [0.0, 0.0, 0.0, 1.0]}

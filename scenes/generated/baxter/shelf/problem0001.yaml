@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.093256
-  left_s1: -0.609308
-  left_e0: -0.751034
-  left_e1: 1.87587
-  left_w0: -0.329018
-  left_w1: -1.35175
-  left_w2: 0.704676
+  left_s0: -0.09323
+  left_s1: -0.609296
+  left_e0: -0.751066
+  left_e1: 1.875869
+  left_w0: -0.329005
+  left_w1: -1.351743
+  left_w2: 0.704701
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 5); see manifest.yaml
+# shelf class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
 id: baxter-shelf-0002
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0002.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.279477
-  left_s1: -0.691749
-  left_e0: -0.168793
-  left_e1: 1.327636
-  left_w0: -1.086626
-  left_w1: -1.153243
-  left_w2: 0.87878
+  left_s0: 1.692701
+  left_s1: 0.413831
+  left_e0: -2.836151
+  left_e1: 1.912812
+  left_w0: 2.197774
+  left_w1: 1.292661
+  left_w2: -0.09205
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 3 for baxter: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
+# shelf class, instance 3 for baxter: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
 id: baxter-shelf-0003
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0003.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 1.692696
-  left_s1: 0.413833
-  left_e0: -2.836157
-  left_e1: 1.912812
-  left_w0: 2.197777
-  left_w1: 1.292666
-  left_w2: -0.092047
+  left_s0: -0.888509
+  left_s1: 0.31804
+  left_e0: -1.380662
+  left_e1: 0.920092
+  left_w0: -2.859836
+  left_w1: 1.211494
+  left_w2: -1.93362
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+# shelf class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
 id: baxter-shelf-0004
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0004.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.888509
-  left_s1: 0.31804
-  left_e0: -1.380662
-  left_e1: 0.920092
-  left_w0: -2.859836
-  left_w1: 1.211494
-  left_w2: -1.93362
+  left_s0: -0.877298
+  left_s1: -0.587489
+  left_e0: 1.116085
+  left_e1: 2.514334
+  left_w0: -3.0564
+  left_w1: 1.622596
+  left_w2: 2.297235
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
+# shelf class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 12); see manifest.yaml
 id: baxter-shelf-0005
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0005.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.877289
-  left_s1: -0.587506
-  left_e0: 1.116076
-  left_e1: 2.514336
-  left_w0: -3.056392
-  left_w1: 1.622595
-  left_w2: 2.297253
+  left_s0: -0.911036
+  left_s1: 0.733345
+  left_e0: 1.272417
+  left_e1: 2.37192
+  left_w0: 2.738447
+  left_w1: 0.838823
+  left_w2: 1.113997
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 12); see manifest.yaml
+# shelf class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 13); see manifest.yaml
 id: baxter-shelf-0006
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0006.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.910787
-  left_s1: 0.732913
-  left_e0: 1.272624
-  left_e1: 2.372006
-  left_w0: 2.738839
-  left_w1: 0.839081
-  left_w2: 1.114111
+  left_s0: -0.503732
+  left_s1: -0.131755
+  left_e0: -1.389784
+  left_e1: 1.509918
+  left_w0: -0.008305
+  left_w1: -0.904093
+  left_w2: 1.352566
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

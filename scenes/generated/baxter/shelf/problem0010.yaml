@@ -1,4 +1,4 @@
-# shelf class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
+# shelf class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
 id: baxter-shelf-0010
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0010.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.956775
-  left_s1: -0.199018
-  left_e0: -2.023894
-  left_e1: 1.281221
-  left_w0: 2.95984
-  left_w1: 1.373555
-  left_w2: -1.073617
+  left_s0: 0.073206
+  left_s1: 1.046184
+  left_e0: -1.652689
+  left_e1: 1.697326
+  left_w0: -2.159918
+  left_w1: 1.194922
+  left_w2: -1.408976
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+# shelf class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
 id: baxter-shelf-0012
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0012.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.393983
-  left_s1: -0.384708
-  left_e0: 2.220632
-  left_e1: 1.886051
-  left_w0: 1.589268
-  left_w1: -0.508591
-  left_w2: -2.598294
+  left_s0: -0.808718
+  left_s1: 0.452712
+  left_e0: 2.751107
+  left_e1: 1.778877
+  left_w0: 0.732948
+  left_w1: -1.136398
+  left_w2: -3.058505
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 29); see manifest.yaml
+# shelf class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
 id: baxter-shelf-0014
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0014.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.764798
-  left_s1: 0.141692
-  left_e0: -1.167329
-  left_e1: 1.57208
-  left_w0: 0.342234
-  left_w1: -1.153881
-  left_w2: 1.131958
+  left_s0: -0.935822
+  left_s1: 0.039191
+  left_e0: -2.838649
+  left_e1: 1.579433
+  left_w0: -2.892161
+  left_w1: 1.616469
+  left_w2: -0.301041
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

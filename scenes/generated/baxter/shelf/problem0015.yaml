@@ -1,4 +1,4 @@
-# shelf class, instance 15 for baxter: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
+# shelf class, instance 15 for baxter: made by `hyperplan problems generate` (seed 0, attempt 33); see manifest.yaml
 id: baxter-shelf-0015
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0015.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.461429
-  left_s1: -0.64335
-  left_e0: -0.834621
-  left_e1: 2.021741
-  left_w0: -3.058359
-  left_w1: 1.127175
-  left_w2: -2.540643
+  left_s0: -1.171587
+  left_s1: -0.700534
+  left_e0: 1.459044
+  left_e1: 2.386634
+  left_w0: 2.854312
+  left_w1: 0.739466
+  left_w2: 2.471485
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

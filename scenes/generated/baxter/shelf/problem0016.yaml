@@ -1,4 +1,4 @@
-# shelf class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
+# shelf class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 34); see manifest.yaml
 id: baxter-shelf-0016
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0016.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.932084
-  left_s1: 0.037819
-  left_e0: -2.834715
-  left_e1: 1.579212
-  left_w0: -2.896275
-  left_w1: 1.617372
-  left_w2: -0.304761
+  left_s0: -1.478282
+  left_s1: 0.224342
+  left_e0: 1.432514
+  left_e1: 1.964951
+  left_w0: -1.070042
+  left_w1: -0.053358
+  left_w2: -0.760174
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

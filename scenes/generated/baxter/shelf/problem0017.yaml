@@ -1,4 +1,4 @@
-# shelf class, instance 17 for baxter: made by `hyperplan problems generate` (seed 0, attempt 33); see manifest.yaml
+# shelf class, instance 17 for baxter: made by `hyperplan problems generate` (seed 0, attempt 35); see manifest.yaml
 id: baxter-shelf-0017
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0017.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.171708
-  left_s1: -0.699571
-  left_e0: 1.459017
-  left_e1: 2.386488
-  left_w0: 2.853599
-  left_w1: 0.739181
-  left_w2: 2.471041
+  left_s0: -1.663749
+  left_s1: 0.589264
+  left_e0: -3.039727
+  left_e1: 1.411542
+  left_w0: -2.197026
+  left_w1: 1.145466
+  left_w2: -0.644012
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 35); see manifest.yaml
+# shelf class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 37); see manifest.yaml
 id: baxter-shelf-0019
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0019.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.663705
-  left_s1: 0.58926
-  left_e0: -3.03966
-  left_e1: 1.411542
-  left_w0: -2.197059
-  left_w1: 1.145496
-  left_w2: -0.644035
+  left_s0: 0.097633
+  left_s1: 0.41286
+  left_e0: -1.687116
+  left_e1: 2.165649
+  left_w0: -2.899776
+  left_w1: 1.421887
+  left_w2: -1.248873
 description: 'shelf: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -1,12 +1,12 @@
-# shelf class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+# shelf class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
 name: shelf-baxter-0004
 base_offset:
-  position: [0.449544, 0.098875, -0.979477]
-  orientation: [0.0, 0.0, 0.054701, 0.998503]
+  position: [0.327715, 0.170329, -0.801878]
+  orientation: [0.0, 0.0, 0.308758, 0.951141]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, 0.089979, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.294601, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.275937, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.402009, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.130903, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, 0.296608, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [1.2, 1, 0.04], position: [1.0, 0.0, 1.0], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [1.2, 0.04, 0.34], position: [1.0, -0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [1.2, 0.04, 0.34], position: [1.0, 0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,12 +1,12 @@
-# shelf class, instance 7 for baxter: made by `hyperplan problems generate` (seed 0, attempt 13); see manifest.yaml
+# shelf class, instance 7 for baxter: made by `hyperplan problems generate` (seed 0, attempt 14); see manifest.yaml
 name: shelf-baxter-0007
 base_offset:
-  position: [0.396213, -0.200044, -0.759484]
-  orientation: [0.0, 0.0, -0.155105, 0.987898]
+  position: [0.401525, 0.018222, -0.421876]
+  orientation: [0.0, 0.0, 0.108318, 0.994116]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, 0.132913, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.077231, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, 0.227114, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.232059, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.387968, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.233777, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [1.2, 1, 0.04], position: [1.0, 0.0, 1.0], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [1.2, 0.04, 0.34], position: [1.0, -0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [1.2, 0.04, 0.34], position: [1.0, 0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}

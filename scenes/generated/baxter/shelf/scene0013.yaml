@@ -1,12 +1,12 @@
-# shelf class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
+# shelf class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
 name: shelf-baxter-0013
 base_offset:
-  position: [0.357489, 0.370454, -0.489495]
-  orientation: [0.0, 0.0, 0.415542, 0.909574]
+  position: [0.301596, -0.082877, -0.823776]
+  orientation: [0.0, 0.0, -0.17618, 0.984358]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, 0.360419, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.176321, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.133232, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, 0.236435, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.382375, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, 0.25339, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [1.2, 1, 0.04], position: [1.0, 0.0, 1.0], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [1.2, 0.04, 0.34], position: [1.0, -0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [1.2, 0.04, 0.34], position: [1.0, 0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}

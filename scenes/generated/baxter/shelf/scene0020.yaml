@@ -1,12 +1,12 @@
-# shelf class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 36); see manifest.yaml
+# shelf class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 40); see manifest.yaml
 name: shelf-baxter-0020
 base_offset:
-  position: [0.431234, 0.000897, -1.029632]
-  orientation: [0.0, 0.0, -0.007066, 0.999975]
+  position: [0.128302, 0.405234, -1.059914]
+  orientation: [0.0, 0.0, 0.611698, 0.791092]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, 0.337411, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.447632, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.100139, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.179051, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.180784, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.080748, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [1.2, 1, 0.04], position: [1.0, 0.0, 1.0], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [1.2, 0.04, 0.34], position: [1.0, -0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [1.2, 0.04, 0.34], position: [1.0, 0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}

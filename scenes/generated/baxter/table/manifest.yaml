@@ -1,5 +1,5 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot baxter --class table --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --out scenes/generated/baxter/table
+command: hyperplan problems generate --robot baxter --class table --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --output scenes/generated/baxter/table
 robot: baxter
 robot_file: ../../../../robots/baxter_left.yaml
 class: table
@@ -9,33 +9,35 @@ count: 20
 solvability_check: none
 ik_restarts: 30
 max_attempts: 500
-attempts: 142
+octomap_check: 0.02
+attempts: 266
 rejected:
-  start_in_collision: 108
-  no_ik: 14
+  start_in_collision: 206
+  no_ik: 32
   goal_after_rounding: 0
+  octomap_collision: 8
   not_solvable: 0
 instances:
   - {id: baxter-table-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 8}
   - {id: baxter-table-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 13}
   - {id: baxter-table-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 14}
-  - {id: baxter-table-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 32}
-  - {id: baxter-table-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 35}
-  - {id: baxter-table-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 36}
-  - {id: baxter-table-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 37}
-  - {id: baxter-table-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 50}
-  - {id: baxter-table-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 71}
-  - {id: baxter-table-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 83}
-  - {id: baxter-table-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 92}
-  - {id: baxter-table-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 98}
-  - {id: baxter-table-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 99}
-  - {id: baxter-table-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 101}
-  - {id: baxter-table-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 105}
-  - {id: baxter-table-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 120}
-  - {id: baxter-table-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 127}
-  - {id: baxter-table-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 130}
-  - {id: baxter-table-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 139}
-  - {id: baxter-table-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 141}
+  - {id: baxter-table-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 37}
+  - {id: baxter-table-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 83}
+  - {id: baxter-table-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 92}
+  - {id: baxter-table-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 101}
+  - {id: baxter-table-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 105}
+  - {id: baxter-table-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 120}
+  - {id: baxter-table-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 127}
+  - {id: baxter-table-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 130}
+  - {id: baxter-table-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 139}
+  - {id: baxter-table-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 180}
+  - {id: baxter-table-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 196}
+  - {id: baxter-table-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 198}
+  - {id: baxter-table-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 214}
+  - {id: baxter-table-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 215}
+  - {id: baxter-table-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 230}
+  - {id: baxter-table-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 262}
+  - {id: baxter-table-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 265}
 rejections:
   - {attempt: 0, reason: start_in_collision, detail: left_upper_forearm touches table_top}
   - {attempt: 1, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
@@ -66,8 +68,11 @@ rejections:
   - {attempt: 29, reason: start_in_collision, detail: right_upper_forearm touches table_top}
   - {attempt: 30, reason: start_in_collision, detail: right_lower_elbow touches table_top}
   - {attempt: 31, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 32, reason: octomap_collision, detail: 'goal at 0.02 m: l_gripper_r_finger_2 touches the octomap'}
   - {attempt: 33, reason: start_in_collision, detail: left_lower_elbow touches table_top}
   - {attempt: 34, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 35, reason: octomap_collision, detail: 'goal at 0.02 m: left_wrist touches the octomap'}
+  - {attempt: 36, reason: octomap_collision, detail: 'goal at 0.02 m: left_upper_forearm_visual touches the octomap'}
   - {attempt: 38, reason: start_in_collision, detail: left_lower_elbow touches table_top}
   - {attempt: 39, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
   - {attempt: 40, reason: start_in_collision, detail: left_upper_forearm touches table_top}
@@ -80,6 +85,7 @@ rejections:
   - {attempt: 47, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
   - {attempt: 48, reason: start_in_collision, detail: left_upper_forearm touches table_top}
   - {attempt: 49, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 50, reason: octomap_collision, detail: 'goal at 0.02 m: left_upper_forearm_visual touches the octomap'}
   - {attempt: 51, reason: start_in_collision, detail: right_upper_elbow_visual touches Object4}
   - {attempt: 52, reason: start_in_collision, detail: right_lower_elbow touches table_top}
   - {attempt: 53, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
@@ -100,6 +106,7 @@ rejections:
   - {attempt: 68, reason: start_in_collision, detail: right_lower_elbow touches table_top}
   - {attempt: 69, reason: start_in_collision, detail: left_lower_elbow touches table_top}
   - {attempt: 70, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 71, reason: octomap_collision, detail: 'goal at 0.02 m: left_upper_forearm_visual touches the octomap'}
   - {attempt: 72, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
   - {attempt: 73, reason: start_in_collision, detail: left_lower_elbow touches table_top}
   - {attempt: 74, reason: start_in_collision, detail: right_lower_elbow touches table_top}
@@ -124,6 +131,8 @@ rejections:
   - {attempt: 95, reason: start_in_collision, detail: right_upper_forearm touches table_top}
   - {attempt: 96, reason: start_in_collision, detail: left_lower_elbow touches table_top}
   - {attempt: 97, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 98, reason: octomap_collision, detail: 'goal at 0.02 m: left_wrist touches the octomap'}
+  - {attempt: 99, reason: octomap_collision, detail: 'start at 0.02 m: left_lower_elbow touches the octomap'}
   - {attempt: 100, reason: start_in_collision, detail: right_lower_elbow touches table_top}
   - {attempt: 102, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
   - {attempt: 103, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
@@ -159,3 +168,120 @@ rejections:
   - {attempt: 137, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
   - {attempt: 138, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
   - {attempt: 140, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 141, reason: octomap_collision, detail: 'start at 0.02 m: left_lower_elbow touches the octomap'}
+  - {attempt: 142, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 143, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 144, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 145, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 146, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 147, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 148, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 149, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 150, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 151, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 152, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 153, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 154, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 155, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 156, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 157, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 158, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 159, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 160, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 161, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 162, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 163, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 164, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 165, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 166, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 167, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 168, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 169, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 170, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 171, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 172, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 173, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 174, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 175, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 176, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 177, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 178, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 179, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 181, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 182, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 183, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 184, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 185, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 186, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 187, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 188, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 189, reason: start_in_collision, detail: right_upper_elbow_visual touches Cube}
+  - {attempt: 190, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 191, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 192, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 193, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 194, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 195, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 197, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 199, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 200, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 201, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 202, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 203, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 204, reason: start_in_collision, detail: right_upper_elbow_visual touches Object3}
+  - {attempt: 205, reason: start_in_collision, detail: right_upper_elbow_visual touches Object4}
+  - {attempt: 206, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 207, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 208, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 209, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 210, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 211, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 212, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 213, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 216, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 217, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 218, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 219, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 220, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 221, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 222, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 223, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 224, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 225, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 226, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 227, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 228, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 229, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 231, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 232, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 233, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 234, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 235, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 236, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 237, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 238, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 239, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 240, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 241, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 242, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 243, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 244, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 245, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 246, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 247, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 248, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 249, reason: start_in_collision, detail: right_upper_elbow_visual touches Object4}
+  - {attempt: 250, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 251, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 252, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 253, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 254, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 255, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 256, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 257, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 258, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 259, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 260, reason: start_in_collision, detail: left_upper_forearm_visual touches table_top}
+  - {attempt: 261, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 263, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 264, reason: start_in_collision, detail: left_upper_forearm touches table_top}

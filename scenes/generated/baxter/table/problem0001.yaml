@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.809504
-  left_s1: -0.723691
-  left_e0: -0.2292
+  left_s0: -0.809487
+  left_s1: -0.723687
+  left_e0: -0.229226
   left_e1: 1.408173
-  left_w0: -0.414087
-  left_w1: -0.765472
-  left_w2: 0.485117
+  left_w0: -0.414084
+  left_w1: -0.765477
+  left_w2: 0.485133
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

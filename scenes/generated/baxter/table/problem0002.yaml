@@ -12,10 +12,10 @@ start:
   left_w2: 0.00077
 goal:
   left_s0: -1.306777
-  left_s1: -0.238577
-  left_e0: -0.806534
+  left_s1: -0.238578
+  left_e0: -0.806533
   left_e1: 0.454266
-  left_w0: 2.490761
+  left_w0: 2.49076
   left_w1: 0.539151
-  left_w2: -1.732579
+  left_w2: -1.73258
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

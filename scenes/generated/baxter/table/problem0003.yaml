@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.009845
+  left_s0: -1.009841
   left_s1: -0.980393
-  left_e0: -0.113529
-  left_e1: 1.440591
-  left_w0: -0.895168
-  left_w1: -0.711691
-  left_w2: 0.830414
+  left_e0: -0.113534
+  left_e1: 1.44059
+  left_w0: -0.895167
+  left_w1: -0.711693
+  left_w2: 0.830417
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# table class, instance 8 for baxter: made by `hyperplan problems generate` (seed 0, attempt 50); see manifest.yaml
+# table class, instance 8 for baxter: made by `hyperplan problems generate` (seed 0, attempt 105); see manifest.yaml
 id: baxter-table-0008
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0008.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.586654
-  left_s1: 0.257981
-  left_e0: 1.965413
-  left_e1: 1.523574
-  left_w0: 0.425674
-  left_w1: -0.527532
-  left_w2: -2.365551
+  left_s0: -0.656732
+  left_s1: -0.580773
+  left_e0: -1.199058
+  left_e1: 1.308168
+  left_w0: 2.601596
+  left_w1: 0.892214
+  left_w2: -1.765771
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

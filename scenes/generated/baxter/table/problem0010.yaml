@@ -1,4 +1,4 @@
-# table class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 83); see manifest.yaml
+# table class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 127); see manifest.yaml
 id: baxter-table-0010
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0010.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.893443
-  left_s1: -0.266501
-  left_e0: -1.288817
-  left_e1: 1.157942
-  left_w0: -0.266094
-  left_w1: -0.985204
-  left_w2: 1.401745
+  left_s0: -1.579386
+  left_s1: 0.086162
+  left_e0: 1.674972
+  left_e1: 1.256612
+  left_w0: -3.058515
+  left_w1: 0.35226
+  left_w2: 1.360759
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# table class, instance 17 for baxter: made by `hyperplan problems generate` (seed 0, attempt 127); see manifest.yaml
+# table class, instance 17 for baxter: made by `hyperplan problems generate` (seed 0, attempt 215); see manifest.yaml
 id: baxter-table-0017
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0017.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.579422
-  left_s1: 0.085738
-  left_e0: 1.674466
-  left_e1: 1.256604
-  left_w0: -3.058895
-  left_w1: 0.352231
-  left_w2: 1.361761
+  left_s0: -0.57653
+  left_s1: -0.348734
+  left_e0: -0.971957
+  left_e1: 1.188297
+  left_w0: 2.870186
+  left_w1: 0.901701
+  left_w2: -2.053269
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

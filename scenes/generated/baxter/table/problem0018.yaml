@@ -1,4 +1,4 @@
-# table class, instance 18 for baxter: made by `hyperplan problems generate` (seed 0, attempt 130); see manifest.yaml
+# table class, instance 18 for baxter: made by `hyperplan problems generate` (seed 0, attempt 230); see manifest.yaml
 id: baxter-table-0018
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0018.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.389905
-  left_s1: -0.148048
-  left_e0: -1.337528
-  left_e1: 1.448745
-  left_w0: -0.067971
-  left_w1: -1.091948
-  left_w2: 1.333112
+  left_s0: -0.934691
+  left_s1: -0.79361
+  left_e0: -0.464227
+  left_e1: 1.136853
+  left_w0: 2.494656
+  left_w1: 0.464519
+  left_w2: -2.215438
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,18 +1,18 @@
-# table class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 36); see manifest.yaml
+# table class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 92); see manifest.yaml
 name: table-baxter-0006
 base_offset:
-  position: [0.181258, 0.00443, -0.482408]
-  orientation: [0.0, 0.0, -0.007066, 0.999975]
+  position: [0.167076, 0.027234, -0.374317]
+  orientation: [0.0, 0.0, 0.02248, 0.999747]
 objects:
   - {name: table_top, box: [1.2, 2, 0.04], position: [1.05, 0.0, 0.7], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_left_front, box: [0.05, 0.05, 0.7], position: [0.6, 0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_right_front, box: [0.05, 0.05, 0.7], position: [0.6, -0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_left_back, box: [0.05, 0.05, 0.7], position: [1.5, 0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_right_back, box: [0.05, 0.05, 0.7], position: [1.5, -0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.12}, position: [0.874995, 0.03749, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Cube, box: [0.25, 0.25, 0.25], position: [0.776127, 0.399267, 0.85], orientation: [0.0, 0.0, 0.655422, 0.755262]}
-  - {name: Object1, cylinder: {radius: 0.05, length: 0.35}, position: [1.305146, -0.099474, 0.85], orientation: [0.0, 0.0, 0.512195, 0.858869]}
-  - {name: Object2, box: [0.2, 0.02, 0.4], position: [0.974397, -0.222253, 0.9], orientation: [0.0, 0.0, 0.513504, 0.858087]}
-  - {name: Object3, box: [0.02, 0.2, 0.4], position: [0.574828, 0.264524, 0.9], orientation: [0.0, 0.0, -0.419964, 0.907541]}
-  - {name: Object4, box: [0.2, 0.05, 0.35], position: [0.664737, -0.186385, 0.9], orientation: [0.0, 0.0, -0.382951, 0.923769]}
-  - {name: Object5, box: [0.2, 0.05, 0.35], position: [1.02636, 0.180455, 0.9], orientation: [0.0, 0.0, 0.510672, 0.859776]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.12}, position: [0.897261, 0.018148, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Cube, box: [0.25, 0.25, 0.25], position: [0.67561, 0.344816, 0.85], orientation: [0.0, 0.0, 0.194985, 0.980806]}
+  - {name: Object1, cylinder: {radius: 0.05, length: 0.35}, position: [1.301083, -0.043019, 0.85], orientation: [0.0, 0.0, -0.312157, 0.950031]}
+  - {name: Object2, box: [0.2, 0.02, 0.4], position: [1.101812, -0.237721, 0.9], orientation: [0.0, 0.0, -0.521499, 0.853252]}
+  - {name: Object3, box: [0.02, 0.2, 0.4], position: [0.661597, 0.244218, 0.9], orientation: [0.0, 0.0, -0.628958, 0.777439]}
+  - {name: Object4, box: [0.2, 0.05, 0.35], position: [0.580162, -0.186171, 0.9], orientation: [0.0, 0.0, 0.55153, 0.834155]}
+  - {name: Object5, box: [0.2, 0.05, 0.35], position: [1.061629, 0.207692, 0.9], orientation: [0.0, 0.0, 0.390584, 0.920567]}

@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 1.232915
-  left_s1: 0.406696
-  left_e0: -0.046619
+  left_s0: 1.232895
+  left_s1: 0.406695
+  left_e0: -0.046593
   left_e1: 0.892607
-  left_w0: 0.764276
-  left_w1: -1.343388
-  left_w2: -0.154866
+  left_w0: 0.764242
+  left_w1: -1.343399
+  left_w2: -0.154877
 description: 'tall: grasp Can6 (start: home; goal: IK of the grasp pose)'

@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.700775
-  left_s1: -0.004409
-  left_e0: -0.130043
-  left_e1: 0.564192
-  left_w0: -0.594115
-  left_w1: -0.701334
-  left_w2: 0.616058
+  left_s0: -1.701446
+  left_s1: -0.004748
+  left_e0: -0.12805
+  left_e1: 0.564647
+  left_w0: -0.595557
+  left_w1: -0.701204
+  left_w2: 0.615259
 description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

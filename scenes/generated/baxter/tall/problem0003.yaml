@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.215091
+  left_s0: -1.215092
   left_s1: -0.195507
   left_e0: 0.022952
   left_e1: 0.997259
-  left_w0: -0.950034
+  left_w0: -0.950035
   left_w1: -1.038888
   left_w2: 0.585354
 description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.441603
+  left_s0: 0.441604
   left_s1: -0.585583
   left_e0: 1.247825
   left_e1: 1.857931
-  left_w0: -2.662871
+  left_w0: -2.662872
   left_w1: 1.473748
   left_w2: 1.995598
 description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.304216
-  left_s1: 1.046395
-  left_e0: 2.676774
-  left_e1: 1.129226
-  left_w0: 1.636447
-  left_w1: -0.213536
-  left_w2: 1.735327
+  left_s0: -1.304197
+  left_s1: 1.046402
+  left_e0: 2.676808
+  left_e1: 1.129228
+  left_w0: 1.636425
+  left_w1: -0.213547
+  left_w2: 1.735331
 description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.571894
-  left_s1: -1.159647
-  left_e0: -0.711464
+  left_s0: 0.571893
+  left_s1: -1.159648
+  left_e0: -0.711462
   left_e1: 2.161639
-  left_w0: 2.312543
+  left_w0: 2.312542
   left_w1: 1.304368
   left_w2: -2.481436
 description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.872038
-  left_s1: -0.226427
-  left_e0: -0.598181
-  left_e1: 2.178764
-  left_w0: -2.811892
-  left_w1: 1.675809
-  left_w2: -2.487462
+  left_s0: 0.872184
+  left_s1: -0.22631
+  left_e0: -0.598309
+  left_e1: 2.178746
+  left_w0: -2.811778
+  left_w1: 1.675748
+  left_w2: -2.487289
 description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

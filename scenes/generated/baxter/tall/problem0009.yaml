@@ -1,4 +1,4 @@
-# tall class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 24); see manifest.yaml
+# tall class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
 id: baxter-tall-0009
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0009.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.573583
-  left_s1: -2.14656
-  left_e0: 1.950864
-  left_e1: 2.30924
-  left_w0: -2.867859
-  left_w1: 0.868577
-  left_w2: -2.777358
-description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'
+  left_s0: 0.226109
+  left_s1: -0.014547
+  left_e0: 0.842441
+  left_e1: 2.00876
+  left_w0: 2.977891
+  left_w1: 1.802839
+  left_w2: 2.246815
+description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

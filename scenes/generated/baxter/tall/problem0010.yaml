@@ -1,4 +1,4 @@
-# tall class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+# tall class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
 id: baxter-tall-0010
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0010.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.225588
-  left_s1: -0.013855
-  left_e0: 0.842938
-  left_e1: 2.008675
-  left_w0: 2.977129
-  left_w1: 1.802693
-  left_w2: 2.245997
-description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'
+  left_s0: 0.317519
+  left_s1: 0.674023
+  left_e0: 0.027329
+  left_e1: 0.212722
+  left_w0: -2.850978
+  left_w1: 0.90522
+  left_w2: 2.938756
+description: 'tall: grasp Can6 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 11 for baxter: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
+# tall class, instance 11 for baxter: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
 id: baxter-tall-0011
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0011.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.317723
-  left_s1: 0.674026
-  left_e0: 0.026574
-  left_e1: 0.212708
-  left_w0: -2.850103
-  left_w1: 0.905204
-  left_w2: 2.93879
-description: 'tall: grasp Can6 (start: home; goal: IK of the grasp pose)'
+  left_s0: -0.66642
+  left_s1: -0.429887
+  left_e0: 0.168536
+  left_e1: 1.797806
+  left_w0: -3.049802
+  left_w1: 1.37722
+  left_w2: 2.970184
+description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
+# tall class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 34); see manifest.yaml
 id: baxter-tall-0013
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0013.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.66642
-  left_s1: -0.429887
-  left_e0: 0.168535
-  left_e1: 1.797806
-  left_w0: -3.049804
-  left_w1: 1.37722
-  left_w2: 2.970186
-description: 'tall: grasp Can9 (start: home; goal: IK of the grasp pose)'
+  left_s0: -1.104284
+  left_s1: -0.729941
+  left_e0: 1.119398
+  left_e1: 1.832053
+  left_w0: -1.089263
+  left_w1: -0.517742
+  left_w2: 0.187046
+description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

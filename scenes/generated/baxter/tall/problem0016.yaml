@@ -1,4 +1,4 @@
-# tall class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 35); see manifest.yaml
+# tall class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 39); see manifest.yaml
 id: baxter-tall-0016
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0016.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.683831
-  left_s1: 0.587045
-  left_e0: 3.042427
-  left_e1: 1.090033
-  left_w0: -1.995711
-  left_w1: 0.832324
-  left_w2: -0.867209
-description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'
+  left_s0: -0.284161
+  left_s1: 0.506703
+  left_e0: -0.323896
+  left_e1: 0.664784
+  left_w0: -0.213631
+  left_w1: -1.262704
+  left_w2: 0.354192
+description: 'tall: grasp Can6 (start: home; goal: IK of the grasp pose)'

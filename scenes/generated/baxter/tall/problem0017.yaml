@@ -1,4 +1,4 @@
-# tall class, instance 17 for baxter: made by `hyperplan problems generate` (seed 0, attempt 37); see manifest.yaml
+# tall class, instance 17 for baxter: made by `hyperplan problems generate` (seed 0, attempt 40); see manifest.yaml
 id: baxter-tall-0017
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0017.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.819677
-  left_s1: 0.541339
-  left_e0: 0.372212
-  left_e1: 0.559778
-  left_w0: -0.482546
-  left_w1: -1.043145
-  left_w2: -0.089261
-description: 'tall: grasp Can6 (start: home; goal: IK of the grasp pose)'
+  left_s0: 1.332887
+  left_s1: -0.222691
+  left_e0: -1.566352
+  left_e1: 2.206727
+  left_w0: 2.988232
+  left_w1: 1.393948
+  left_w2: -1.70802
+description: 'tall: grasp Can3 (start: home; goal: IK of the grasp pose)'

@@ -13,11 +13,11 @@ start:
   wrist_roll_joint: 0.0
 goal:
   torso_lift_joint: 0.281773
-  shoulder_pan_joint: 1.197458
+  shoulder_pan_joint: 1.197459
   shoulder_lift_joint: 0.190091
-  upperarm_roll_joint: 1.957887
+  upperarm_roll_joint: 1.95789
   elbow_flex_joint: 0.560248
-  forearm_roll_joint: 1.143167
-  wrist_flex_joint: -1.607729
+  forearm_roll_joint: 1.143165
+  wrist_flex_joint: -1.60773
   wrist_roll_joint: -2.725325
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.384939
-  shoulder_pan_joint: -0.94875
-  shoulder_lift_joint: -0.242254
-  upperarm_roll_joint: -2.415526
-  elbow_flex_joint: -0.877295
-  forearm_roll_joint: -0.782314
-  wrist_flex_joint: -1.153902
-  wrist_roll_joint: -2.954475
+  torso_lift_joint: 0.384946
+  shoulder_pan_joint: -0.948769
+  shoulder_lift_joint: -0.242216
+  upperarm_roll_joint: -2.415446
+  elbow_flex_joint: -0.877286
+  forearm_roll_joint: -0.782405
+  wrist_flex_joint: -1.153921
+  wrist_roll_joint: -2.954444
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

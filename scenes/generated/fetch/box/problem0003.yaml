@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.376646
-  shoulder_pan_joint: 0.322046
-  shoulder_lift_joint: -0.113628
-  upperarm_roll_joint: 0.624018
-  elbow_flex_joint: 0.595928
-  forearm_roll_joint: 2.470395
-  wrist_flex_joint: -1.203899
-  wrist_roll_joint: -2.812436
+  torso_lift_joint: 0.376633
+  shoulder_pan_joint: 0.322018
+  shoulder_lift_joint: -0.113631
+  upperarm_roll_joint: 0.624148
+  elbow_flex_joint: 0.595939
+  forearm_roll_joint: 2.470263
+  wrist_flex_joint: -1.203939
+  wrist_roll_joint: -2.812395
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# box class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 14); see manifest.yaml
+# box class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
 id: fetch-box-0007
 robot: ../../../../robots/fetch.yaml
 scene: scene0007.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.38615
-  shoulder_pan_joint: 0.1216
-  shoulder_lift_joint: -0.053038
-  upperarm_roll_joint: 1.914463
-  elbow_flex_joint: -0.306035
-  forearm_roll_joint: 1.226813
-  wrist_flex_joint: -1.519945
-  wrist_roll_joint: 2.758134
+  torso_lift_joint: 0.285524
+  shoulder_pan_joint: 1.392376
+  shoulder_lift_joint: -0.33805
+  upperarm_roll_joint: -2.419803
+  elbow_flex_joint: -0.550094
+  forearm_roll_joint: -0.676178
+  wrist_flex_joint: -1.482621
+  wrist_roll_joint: -2.911837
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# box class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
+# box class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
 id: fetch-box-0012
 robot: ../../../../robots/fetch.yaml
 scene: scene0012.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.247148
-  shoulder_pan_joint: 0.497454
-  shoulder_lift_joint: -1.0e-06
-  upperarm_roll_joint: 1.969198
-  elbow_flex_joint: 1.0e-06
-  forearm_roll_joint: -1.969198
-  wrist_flex_joint: 1.560954
-  wrist_roll_joint: 0.012127
+  torso_lift_joint: 0.27035
+  shoulder_pan_joint: 1.212356
+  shoulder_lift_joint: -0.32163
+  upperarm_roll_joint: -2.113224
+  elbow_flex_joint: -0.495462
+  forearm_roll_joint: -0.949928
+  wrist_flex_joint: -1.616068
+  wrist_roll_joint: -2.77777
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

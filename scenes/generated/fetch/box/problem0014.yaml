@@ -1,4 +1,4 @@
-# box class, instance 14 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+# box class, instance 14 for fetch: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
 id: fetch-box-0014
 robot: ../../../../robots/fetch.yaml
 scene: scene0014.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.270347
-  shoulder_pan_joint: 1.21235
-  shoulder_lift_joint: -0.321616
-  upperarm_roll_joint: -2.113139
-  elbow_flex_joint: -0.495452
-  forearm_roll_joint: -0.950008
-  wrist_flex_joint: -1.616094
-  wrist_roll_joint: -2.777761
+  torso_lift_joint: 0.332048
+  shoulder_pan_joint: -0.499225
+  shoulder_lift_joint: -0.245068
+  upperarm_roll_joint: 0.89777
+  elbow_flex_joint: 1.047701
+  forearm_roll_joint: -0.976828
+  wrist_flex_joint: 1.156377
+  wrist_roll_joint: 0.688081
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

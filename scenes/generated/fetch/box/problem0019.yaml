@@ -1,4 +1,4 @@
-# box class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 35); see manifest.yaml
+# box class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 38); see manifest.yaml
 id: fetch-box-0019
 robot: ../../../../robots/fetch.yaml
 scene: scene0019.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.383844
-  shoulder_pan_joint: 0.131013
-  shoulder_lift_joint: -0.397922
-  upperarm_roll_joint: 3.087769
-  elbow_flex_joint: -0.985406
-  forearm_roll_joint: 0.059567
-  wrist_flex_joint: -0.984649
-  wrist_roll_joint: -2.963454
+  torso_lift_joint: 0.385753
+  shoulder_pan_joint: 0.898021
+  shoulder_lift_joint: -0.377854
+  upperarm_roll_joint: 2.468175
+  elbow_flex_joint: -1.281996
+  forearm_roll_joint: 0.802143
+  wrist_flex_joint: -0.938011
+  wrist_roll_joint: 2.477021
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# box class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 37); see manifest.yaml
+# box class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 41); see manifest.yaml
 id: fetch-box-0020
 robot: ../../../../robots/fetch.yaml
 scene: scene0020.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.323796
-  shoulder_pan_joint: 0.114843
-  shoulder_lift_joint: -0.30653
-  upperarm_roll_joint: 3.060254
-  elbow_flex_joint: -0.705171
-  forearm_roll_joint: 0.084073
-  wrist_flex_joint: -1.174372
-  wrist_roll_joint: 2.99653
+  torso_lift_joint: 0.378174
+  shoulder_pan_joint: -0.698776
+  shoulder_lift_joint: -0.445521
+  upperarm_roll_joint: 3.141592
+  elbow_flex_joint: -1.016327
+  forearm_roll_joint: 3.141592
+  wrist_flex_joint: 0.99999
+  wrist_roll_joint: 0.14508
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

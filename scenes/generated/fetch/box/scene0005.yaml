@@ -1,10 +1,10 @@
-# box class, instance 5 for fetch: made by `hyperplan problems generate` (seed 0, attempt 9); see manifest.yaml
+# box class, instance 5 for fetch: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
 name: box-fetch-0005
 base_offset:
-  position: [0.013418, 0.097014, -0.052973]
-  orientation: [0.0, 0.0, -0.51076, 0.859724]
+  position: [0.00398, -0.064609, -0.025469]
+  orientation: [0.0, 0.0, 0.308758, 0.951141]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.048688, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.178671, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,10 +1,10 @@
-# box class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 14); see manifest.yaml
+# box class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
 name: box-fetch-0007
 base_offset:
-  position: [0.010911, -0.067923, 0.069531]
-  orientation: [0.0, 0.0, 0.108318, 0.994116]
+  position: [0.024404, -0.041801, 0.055235]
+  orientation: [0.0, 0.0, 0.687787, 0.725913]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.103137, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.01115, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

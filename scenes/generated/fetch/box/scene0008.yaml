@@ -1,10 +1,10 @@
-# box class, instance 8 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
+# box class, instance 8 for fetch: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
 name: box-fetch-0008
 base_offset:
-  position: [0.024404, -0.041801, 0.055235]
-  orientation: [0.0, 0.0, 0.687787, 0.725913]
+  position: [-0.027856, 0.075333, 0.061438]
+  orientation: [0.0, 0.0, -0.085004, 0.996381]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.01115, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.134313, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

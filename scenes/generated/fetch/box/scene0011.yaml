@@ -1,10 +1,10 @@
-# box class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 20); see manifest.yaml
+# box class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
 name: box-fetch-0011
 base_offset:
-  position: [0.055598, -0.070254, -0.071004]
-  orientation: [0.0, 0.0, 0.527053, 0.849833]
+  position: [-0.018428, 0.089021, -0.071777]
+  orientation: [0.0, 0.0, 0.240289, 0.970701]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.072477, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.092911, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

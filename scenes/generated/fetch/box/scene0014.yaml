@@ -1,10 +1,10 @@
-# box class, instance 14 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+# box class, instance 14 for fetch: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
 name: box-fetch-0014
 base_offset:
-  position: [-0.032683, -0.031584, 0.077232]
-  orientation: [0.0, 0.0, 0.592521, 0.805555]
+  position: [-0.073573, 0.055862, -0.030944]
+  orientation: [0.0, 0.0, -0.17618, 0.984358]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.036081, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.105082, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,10 +1,10 @@
-# box class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 29); see manifest.yaml
+# box class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
 name: box-fetch-0015
 base_offset:
-  position: [-0.099351, -0.003726, -0.063859]
-  orientation: [0.0, 0.0, -0.245458, 0.969407]
+  position: [-0.07269, 0.090274, 0.094757]
+  orientation: [0.0, 0.0, 0.049299, 0.998784]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.171557, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.194176, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

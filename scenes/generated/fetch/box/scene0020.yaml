@@ -1,10 +1,10 @@
-# box class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 37); see manifest.yaml
+# box class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 41); see manifest.yaml
 name: box-fetch-0020
 base_offset:
-  position: [-0.010429, -0.067075, -0.013066]
-  orientation: [0.0, 0.0, 0.101219, 0.994864]
+  position: [-0.048977, 0.064224, 0.037211]
+  orientation: [0.0, 0.0, -0.40952, 0.912301]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.025596, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.120258, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

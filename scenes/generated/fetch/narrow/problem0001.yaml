@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.385398
-  shoulder_pan_joint: -0.283231
-  shoulder_lift_joint: -0.708457
-  upperarm_roll_joint: 2.737398
-  elbow_flex_joint: -0.45399
-  forearm_roll_joint: 2.518471
-  wrist_flex_joint: 0.456677
-  wrist_roll_joint: 0.887039
+  torso_lift_joint: 0.385459
+  shoulder_pan_joint: -0.283106
+  shoulder_lift_joint: -0.708518
+  upperarm_roll_joint: 2.73706
+  elbow_flex_joint: -0.454365
+  forearm_roll_joint: 2.518486
+  wrist_flex_joint: 0.456417
+  wrist_roll_joint: 0.887309
 description: 'narrow: grasp Can9 (start: home; goal: IK of the grasp pose)'

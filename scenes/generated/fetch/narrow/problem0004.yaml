@@ -1,4 +1,4 @@
-# narrow class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 4); see manifest.yaml
+# narrow class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 9); see manifest.yaml
 id: fetch-narrow-0004
 robot: ../../../../robots/fetch.yaml
 scene: scene0004.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.198288
-  shoulder_pan_joint: -1.448249
-  shoulder_lift_joint: 0.552034
-  upperarm_roll_joint: -0.943949
-  elbow_flex_joint: -0.550458
-  forearm_roll_joint: -2.947235
-  wrist_flex_joint: 0.222706
-  wrist_roll_joint: -2.569488
-description: 'narrow: grasp Can3 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.166953
+  shoulder_pan_joint: -0.29654
+  shoulder_lift_joint: 0.910593
+  upperarm_roll_joint: 1.391504
+  elbow_flex_joint: -0.627454
+  forearm_roll_joint: 2.297122
+  wrist_flex_joint: 0.612912
+  wrist_roll_joint: -3.12948
+description: 'narrow: grasp Can1 (start: home; goal: IK of the grasp pose)'

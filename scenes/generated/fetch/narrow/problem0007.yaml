@@ -1,4 +1,4 @@
-# narrow class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 14); see manifest.yaml
+# narrow class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
 id: fetch-narrow-0007
 robot: ../../../../robots/fetch.yaml
 scene: scene0007.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.006497
-  shoulder_pan_joint: 0.430512
-  shoulder_lift_joint: 0.295246
-  upperarm_roll_joint: 0.064357
-  elbow_flex_joint: -1.503068
-  forearm_roll_joint: 2.932267
-  wrist_flex_joint: -1.202531
-  wrist_roll_joint: -3.127855
-description: 'narrow: grasp Can5 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.271717
+  shoulder_pan_joint: -0.219871
+  shoulder_lift_joint: 0.794724
+  upperarm_roll_joint: -1.023161
+  elbow_flex_joint: -0.83727
+  forearm_roll_joint: -2.48321
+  wrist_flex_joint: 0.208377
+  wrist_roll_joint: 3.140864
+description: 'narrow: grasp Can3 (start: home; goal: IK of the grasp pose)'

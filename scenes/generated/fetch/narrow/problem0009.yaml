@@ -1,4 +1,4 @@
-# narrow class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
+# narrow class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
 id: fetch-narrow-0009
 robot: ../../../../robots/fetch.yaml
 scene: scene0009.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.34177
-  shoulder_pan_joint: 0.690374
-  shoulder_lift_joint: -0.690669
-  upperarm_roll_joint: 1.402504
-  elbow_flex_joint: -1.049604
-  forearm_roll_joint: 1.751985
-  wrist_flex_joint: -0.576886
-  wrist_roll_joint: 2.476504
-description: 'narrow: grasp Can9 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.016566
+  shoulder_pan_joint: 1.604883
+  shoulder_lift_joint: 0.884064
+  upperarm_roll_joint: 2.521752
+  elbow_flex_joint: 0.846861
+  forearm_roll_joint: 1.827528
+  wrist_flex_joint: 0.798454
+  wrist_roll_joint: 1.747001
+description: 'narrow: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 22); see manifest.yaml
+# narrow class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 28); see manifest.yaml
 id: fetch-narrow-0011
 robot: ../../../../robots/fetch.yaml
 scene: scene0011.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.075909
-  shoulder_pan_joint: -1.526632
-  shoulder_lift_joint: 0.27724
-  upperarm_roll_joint: -1.860341
-  elbow_flex_joint: 0.577093
-  forearm_roll_joint: -2.678887
-  wrist_flex_joint: 0.835964
-  wrist_roll_joint: -1.678222
-description: 'narrow: grasp Can3 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.375781
+  shoulder_pan_joint: -0.239527
+  shoulder_lift_joint: 0.887099
+  upperarm_roll_joint: -0.128957
+  elbow_flex_joint: -1.21215
+  forearm_roll_joint: 2.25629
+  wrist_flex_joint: -0.530665
+  wrist_roll_joint: -2.241203
+description: 'narrow: grasp Can5 (start: home; goal: IK of the grasp pose)'

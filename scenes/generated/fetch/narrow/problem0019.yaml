@@ -1,4 +1,4 @@
-# narrow class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 49); see manifest.yaml
+# narrow class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 61); see manifest.yaml
 id: fetch-narrow-0019
 robot: ../../../../robots/fetch.yaml
 scene: scene0019.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.382807
-  shoulder_pan_joint: -1.288683
-  shoulder_lift_joint: 0.380478
-  upperarm_roll_joint: 2.724854
-  elbow_flex_joint: 1.156943
-  forearm_roll_joint: 0.958438
-  wrist_flex_joint: -0.731783
-  wrist_roll_joint: 2.792985
-description: 'narrow: grasp Can7 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.382016
+  shoulder_pan_joint: 1.258091
+  shoulder_lift_joint: -0.179319
+  upperarm_roll_joint: -0.47826
+  elbow_flex_joint: 1.198867
+  forearm_roll_joint: -2.32951
+  wrist_flex_joint: 0.847456
+  wrist_roll_joint: 3.102161
+description: 'narrow: grasp Can5 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 50); see manifest.yaml
+# narrow class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 63); see manifest.yaml
 id: fetch-narrow-0020
 robot: ../../../../robots/fetch.yaml
 scene: scene0020.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.258926
-  shoulder_pan_joint: 0.001376
-  shoulder_lift_joint: -0.374111
-  upperarm_roll_joint: -1.419884
-  elbow_flex_joint: 0.648855
-  forearm_roll_joint: -0.514719
-  wrist_flex_joint: -0.900593
-  wrist_roll_joint: 1.837592
-description: 'narrow: grasp Can7 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.385267
+  shoulder_pan_joint: 0.880818
+  shoulder_lift_joint: -0.837067
+  upperarm_roll_joint: 2.376121
+  elbow_flex_joint: -0.791747
+  forearm_roll_joint: 3.135951
+  wrist_flex_joint: 0.203172
+  wrist_roll_joint: 0.48801
+description: 'narrow: grasp Can9 (start: home; goal: IK of the grasp pose)'

@@ -1,19 +1,19 @@
-# narrow class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 17); see manifest.yaml
+# narrow class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
 name: narrow-fetch-0009
 base_offset:
-  position: [-0.027856, 0.075333, 0.0]
-  orientation: [0.0, 0.0, -0.085004, 0.996381]
+  position: [-0.032683, -0.031584, 0.0]
+  orientation: [0.0, 0.0, 0.592521, 0.805555]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.384313, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.221802, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.333021, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.438798, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.267441, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.080204, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.132717, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.122048, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.122231, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.322166, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.286081, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.404537, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.381785, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.430752, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.061749, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.410314, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.383829, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.256686, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.347649, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.154684, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.6], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.85], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,19 +1,19 @@
-# narrow class, instance 13 for fetch: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
+# narrow class, instance 13 for fetch: made by `hyperplan problems generate` (seed 0, attempt 49); see manifest.yaml
 name: narrow-fetch-0013
 base_offset:
-  position: [0.095629, 0.068082, 0.0]
-  orientation: [0.0, 0.0, 0.415542, 0.909574]
+  position: [-0.005694, 0.023176, 0.0]
+  orientation: [0.0, 0.0, -0.244807, 0.969572]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.410186, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.328365, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.309214, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.20008, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.157551, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.376989, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.324894, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.074953, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.31578, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.431185, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.053355, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.221231, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.265229, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.438955, 0.69], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.316359, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.273602, 0.94], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, -0.392112, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.111143, 1.19], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [1.1, 0.2698, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can10, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.322566, 1.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle_bottom, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.6], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle, box: [0.62, 1, 0.04], position: [1.0, 0.0, 0.85], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.275745
-  shoulder_pan_joint: 1.044792
-  shoulder_lift_joint: 1.507652
-  upperarm_roll_joint: 2.070297
-  elbow_flex_joint: 1.704246
-  forearm_roll_joint: 1.775206
-  wrist_flex_joint: 0.840513
-  wrist_roll_joint: 1.350565
+  torso_lift_joint: 0.247183
+  shoulder_pan_joint: 1.095195
+  shoulder_lift_joint: 1.507795
+  upperarm_roll_joint: 2.136597
+  elbow_flex_joint: 1.791686
+  forearm_roll_joint: 1.857631
+  wrist_flex_joint: 0.846854
+  wrist_roll_joint: 1.228323
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.32348
+  torso_lift_joint: 0.323481
   shoulder_pan_joint: -0.297697
-  shoulder_lift_joint: -0.400213
-  upperarm_roll_joint: -1.731129
-  elbow_flex_joint: 2.200812
-  forearm_roll_joint: -0.461739
-  wrist_flex_joint: -1.9617
-  wrist_roll_joint: 1.450732
+  shoulder_lift_joint: -0.400216
+  upperarm_roll_joint: -1.731124
+  elbow_flex_joint: 2.200813
+  forearm_roll_joint: -0.46174
+  wrist_flex_joint: -1.961699
+  wrist_roll_joint: 1.450726
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

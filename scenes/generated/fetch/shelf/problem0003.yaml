@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.027414
+  torso_lift_joint: 0.027415
   shoulder_pan_joint: 0.426843
-  shoulder_lift_joint: -0.756937
+  shoulder_lift_joint: -0.756936
   upperarm_roll_joint: -1.847559
   elbow_flex_joint: -1.589792
-  forearm_roll_joint: 0.697853
-  wrist_flex_joint: 1.235106
+  forearm_roll_joint: 0.697852
+  wrist_flex_joint: 1.235107
   wrist_roll_joint: 1.796868
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -13,11 +13,11 @@ start:
   wrist_roll_joint: 0.0
 goal:
   torso_lift_joint: 0.368135
-  shoulder_pan_joint: 0.10912
-  shoulder_lift_joint: 0.851657
-  upperarm_roll_joint: 0.790248
+  shoulder_pan_joint: 0.109118
+  shoulder_lift_joint: 0.851658
+  upperarm_roll_joint: 0.790245
   elbow_flex_joint: -1.656601
-  forearm_roll_joint: 2.547412
-  wrist_flex_joint: -0.554278
-  wrist_roll_joint: -3.13201
+  forearm_roll_joint: 2.54741
+  wrist_flex_joint: -0.55428
+  wrist_roll_joint: -3.132007
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

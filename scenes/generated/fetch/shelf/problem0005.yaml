@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.017216
-  shoulder_pan_joint: 1.596668
-  shoulder_lift_joint: -0.612525
+  torso_lift_joint: 0.017212
+  shoulder_pan_joint: 1.596671
+  shoulder_lift_joint: -0.612538
   upperarm_roll_joint: 1.13301
-  elbow_flex_joint: -1.862978
-  forearm_roll_joint: 2.267551
-  wrist_flex_joint: -0.834715
-  wrist_roll_joint: 1.797474
+  elbow_flex_joint: -1.862967
+  forearm_roll_joint: 2.267537
+  wrist_flex_joint: -0.834707
+  wrist_roll_joint: 1.797477
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

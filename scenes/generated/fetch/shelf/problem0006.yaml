@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.207941
-  shoulder_pan_joint: 1.031609
-  shoulder_lift_joint: -1.075635
-  upperarm_roll_joint: -1.626532
-  elbow_flex_joint: -1.306579
-  forearm_roll_joint: 1.190023
-  wrist_flex_joint: 1.031487
-  wrist_roll_joint: 1.330471
+  torso_lift_joint: 0.207113
+  shoulder_pan_joint: 1.032391
+  shoulder_lift_joint: -1.077919
+  upperarm_roll_joint: -1.629211
+  elbow_flex_joint: -1.303989
+  forearm_roll_joint: 1.193784
+  wrist_flex_joint: 1.029394
+  wrist_roll_joint: 1.328492
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -13,11 +13,11 @@ start:
   wrist_roll_joint: 0.0
 goal:
   torso_lift_joint: 0.38427
-  shoulder_pan_joint: -0.371259
-  shoulder_lift_joint: 1.02643
-  upperarm_roll_joint: -1.58133
-  elbow_flex_joint: -1.50936
-  forearm_roll_joint: 2.084223
-  wrist_flex_joint: -1.068164
-  wrist_roll_joint: -1.504598
+  shoulder_pan_joint: -0.37126
+  shoulder_lift_joint: 1.026429
+  upperarm_roll_joint: -1.581331
+  elbow_flex_joint: -1.509361
+  forearm_roll_joint: 2.084225
+  wrist_flex_joint: -1.068165
+  wrist_roll_joint: -1.5046
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 24); see manifest.yaml
+# shelf class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 36); see manifest.yaml
 id: fetch-shelf-0015
 robot: ../../../../robots/fetch.yaml
 scene: scene0015.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.002163
-  shoulder_pan_joint: 0.700939
-  shoulder_lift_joint: -1.112295
-  upperarm_roll_joint: 1.613954
-  elbow_flex_joint: 1.79321
-  forearm_roll_joint: -2.063231
-  wrist_flex_joint: 1.427576
-  wrist_roll_joint: 1.752829
+  torso_lift_joint: 0.385846
+  shoulder_pan_joint: 0.842927
+  shoulder_lift_joint: 1.315389
+  upperarm_roll_joint: -2.900142
+  elbow_flex_joint: 1.226035
+  forearm_roll_joint: -1.762889
+  wrist_flex_joint: -0.635337
+  wrist_roll_joint: -1.40809
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# shelf class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
+# shelf class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 39); see manifest.yaml
 id: fetch-shelf-0017
 robot: ../../../../robots/fetch.yaml
 scene: scene0017.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.222992
-  shoulder_pan_joint: 1.159016
-  shoulder_lift_joint: -0.951887
-  upperarm_roll_joint: 0.833239
-  elbow_flex_joint: 0.969208
-  forearm_roll_joint: 1.218351
-  wrist_flex_joint: -0.972561
-  wrist_roll_joint: -1.740219
+  torso_lift_joint: 0.336141
+  shoulder_pan_joint: -0.476322
+  shoulder_lift_joint: -0.684218
+  upperarm_roll_joint: 1.423913
+  elbow_flex_joint: 1.820482
+  forearm_roll_joint: -0.015431
+  wrist_flex_joint: -0.419766
+  wrist_roll_joint: -0.859413
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

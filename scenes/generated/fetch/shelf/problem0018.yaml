@@ -1,4 +1,4 @@
-# shelf class, instance 18 for fetch: made by `hyperplan problems generate` (seed 0, attempt 27); see manifest.yaml
+# shelf class, instance 18 for fetch: made by `hyperplan problems generate` (seed 0, attempt 52); see manifest.yaml
 id: fetch-shelf-0018
 robot: ../../../../robots/fetch.yaml
 scene: scene0018.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.332099
-  shoulder_pan_joint: 1.603545
-  shoulder_lift_joint: 0.599928
-  upperarm_roll_joint: 1.528162
-  elbow_flex_joint: -1.351278
-  forearm_roll_joint: -1.370332
-  wrist_flex_joint: -0.096083
-  wrist_roll_joint: 0.393371
+  torso_lift_joint: 0.385592
+  shoulder_pan_joint: -0.23969
+  shoulder_lift_joint: 1.159179
+  upperarm_roll_joint: -2.47953
+  elbow_flex_joint: 1.768085
+  forearm_roll_joint: -0.507066
+  wrist_flex_joint: -0.521626
+  wrist_roll_joint: -2.949028
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

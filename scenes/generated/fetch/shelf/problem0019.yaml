@@ -1,4 +1,4 @@
-# shelf class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 28); see manifest.yaml
+# shelf class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 58); see manifest.yaml
 id: fetch-shelf-0019
 robot: ../../../../robots/fetch.yaml
 scene: scene0019.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.256381
-  shoulder_pan_joint: -1.603553
-  shoulder_lift_joint: 1.035117
-  upperarm_roll_joint: 1.724505
-  elbow_flex_joint: 1.899045
-  forearm_roll_joint: 2.656821
-  wrist_flex_joint: 0.649075
-  wrist_roll_joint: 0.950805
+  torso_lift_joint: 0.006649
+  shoulder_pan_joint: -0.814071
+  shoulder_lift_joint: -0.876665
+  upperarm_roll_joint: 1.125862
+  elbow_flex_joint: 2.020926
+  forearm_roll_joint: -0.172548
+  wrist_flex_joint: -0.720774
+  wrist_roll_joint: -0.48998
 description: 'shelf: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,12 +1,12 @@
-# shelf class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 28); see manifest.yaml
+# shelf class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 58); see manifest.yaml
 name: shelf-fetch-0019
 base_offset:
-  position: [0.0985, 0.097347, -0.27739]
-  orientation: [0.0, 0.0, -0.268327, 0.963328]
+  position: [0.009013, 0.021113, -0.254005]
+  orientation: [0.0, 0.0, 0.169527, 0.985525]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.218046, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.110205, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, 0.390667, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.240938, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.123214, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.346718, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [1.2, 1, 0.04], position: [1.0, 0.0, 1.0], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [1.2, 0.04, 0.34], position: [1.0, -0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [1.2, 0.04, 0.34], position: [1.0, 0.5, 1.15], orientation: [0.0, 0.0, 0.0, 1.0]}

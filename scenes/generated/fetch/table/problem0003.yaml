@@ -1,4 +1,4 @@
-# table class, instance 3 for fetch: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+# table class, instance 3 for fetch: made by `hyperplan problems generate` (seed 0, attempt 10); see manifest.yaml
 id: fetch-table-0003
 robot: ../../../../robots/fetch.yaml
 scene: scene0003.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.386148
-  shoulder_pan_joint: 0.060233
-  shoulder_lift_joint: 0.328564
-  upperarm_roll_joint: 0.25821
-  elbow_flex_joint: 1.466129
-  forearm_roll_joint: -0.132902
-  wrist_flex_joint: -1.770767
-  wrist_roll_joint: -0.272786
+  torso_lift_joint: 0.0
+  shoulder_pan_joint: -0.822347
+  shoulder_lift_joint: -0.987545
+  upperarm_roll_joint: -1.091482
+  elbow_flex_joint: 2.245414
+  forearm_roll_joint: -0.319355
+  wrist_flex_joint: -1.158415
+  wrist_roll_joint: 0.667229
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

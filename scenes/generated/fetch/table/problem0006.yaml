@@ -1,4 +1,4 @@
-# table class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 12); see manifest.yaml
+# table class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 13); see manifest.yaml
 id: fetch-table-0006
 robot: ../../../../robots/fetch.yaml
 scene: scene0006.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.376962
-  shoulder_pan_joint: 0.590113
-  shoulder_lift_joint: 1.094389
-  upperarm_roll_joint: 1.418253
-  elbow_flex_joint: 1.412026
-  forearm_roll_joint: -1.300009
-  wrist_flex_joint: -0.79584
-  wrist_roll_joint: -1.273475
+  torso_lift_joint: 0.386145
+  shoulder_pan_joint: 0.481056
+  shoulder_lift_joint: 1.516339
+  upperarm_roll_joint: -1.821458
+  elbow_flex_joint: 1.524412
+  forearm_roll_joint: -1.567051
+  wrist_flex_joint: 0.526449
+  wrist_roll_joint: -1.636151
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# table class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 18); see manifest.yaml
+# table class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 20); see manifest.yaml
 id: fetch-table-0009
 robot: ../../../../robots/fetch.yaml
 scene: scene0009.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.015348
-  shoulder_pan_joint: -1.185392
-  shoulder_lift_joint: -0.143545
-  upperarm_roll_joint: -1.627667
-  elbow_flex_joint: -2.071994
-  forearm_roll_joint: 0.042335
-  wrist_flex_joint: 1.124328
-  wrist_roll_joint: 1.702074
+  torso_lift_joint: 0.151232
+  shoulder_pan_joint: -0.08858
+  shoulder_lift_joint: 0.937806
+  upperarm_roll_joint: 1.161442
+  elbow_flex_joint: 2.236499
+  forearm_roll_joint: 2.344554
+  wrist_flex_joint: 1.106659
+  wrist_roll_joint: 1.213456
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# table class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
+# table class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 30); see manifest.yaml
 id: fetch-table-0015
 robot: ../../../../robots/fetch.yaml
 scene: scene0015.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.315635
-  shoulder_pan_joint: 1.48673
-  shoulder_lift_joint: 1.184056
-  upperarm_roll_joint: -2.211738
-  elbow_flex_joint: 1.671186
-  forearm_roll_joint: 0.55987
-  wrist_flex_joint: -0.485586
-  wrist_roll_joint: 2.318089
+  torso_lift_joint: 0.329188
+  shoulder_pan_joint: 1.486768
+  shoulder_lift_joint: 1.293546
+  upperarm_roll_joint: -0.795492
+  elbow_flex_joint: 1.822675
+  forearm_roll_joint: 1.282681
+  wrist_flex_joint: -0.537875
+  wrist_roll_joint: 1.676734
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

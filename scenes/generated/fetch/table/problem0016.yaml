@@ -1,4 +1,4 @@
-# table class, instance 16 for fetch: made by `hyperplan problems generate` (seed 0, attempt 28); see manifest.yaml
+# table class, instance 16 for fetch: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
 id: fetch-table-0016
 robot: ../../../../robots/fetch.yaml
 scene: scene0016.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.057658
-  shoulder_pan_joint: -1.044266
-  shoulder_lift_joint: 0.810289
-  upperarm_roll_joint: -1.325891
-  elbow_flex_joint: -2.117581
-  forearm_roll_joint: -0.537582
-  wrist_flex_joint: 1.35384
-  wrist_roll_joint: 1.009927
+  torso_lift_joint: 0.385854
+  shoulder_pan_joint: -1.591142
+  shoulder_lift_joint: 1.43685
+  upperarm_roll_joint: -2.43271
+  elbow_flex_joint: -1.97957
+  forearm_roll_joint: 1.960208
+  wrist_flex_joint: -0.821164
+  wrist_roll_joint: -1.994461
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

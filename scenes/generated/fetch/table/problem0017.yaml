@@ -1,4 +1,4 @@
-# table class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 29); see manifest.yaml
+# table class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 33); see manifest.yaml
 id: fetch-table-0017
 robot: ../../../../robots/fetch.yaml
 scene: scene0017.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.279914
-  shoulder_pan_joint: 1.605592
-  shoulder_lift_joint: 1.418474
-  upperarm_roll_joint: 2.650517
-  elbow_flex_joint: -1.840291
-  forearm_roll_joint: 1.289248
-  wrist_flex_joint: 0.577639
-  wrist_roll_joint: -1.322507
+  torso_lift_joint: 0.125453
+  shoulder_pan_joint: 0.900513
+  shoulder_lift_joint: -0.255568
+  upperarm_roll_joint: -2.099037
+  elbow_flex_joint: -2.23357
+  forearm_roll_joint: 3.141592
+  wrist_flex_joint: -1.75531
+  wrist_roll_joint: -0.9893
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

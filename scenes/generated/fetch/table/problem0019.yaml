@@ -1,4 +1,4 @@
-# table class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 32); see manifest.yaml
+# table class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 36); see manifest.yaml
 id: fetch-table-0019
 robot: ../../../../robots/fetch.yaml
 scene: scene0019.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.386146
-  shoulder_pan_joint: -1.592237
-  shoulder_lift_joint: 1.436929
-  upperarm_roll_joint: -2.433428
-  elbow_flex_joint: -1.978623
-  forearm_roll_joint: 1.959498
-  wrist_flex_joint: -0.82042
-  wrist_roll_joint: -1.993426
+  torso_lift_joint: 0.142024
+  shoulder_pan_joint: 0.787156
+  shoulder_lift_joint: 0.15371
+  upperarm_roll_joint: 2.16174
+  elbow_flex_joint: -2.072301
+  forearm_roll_joint: 0.516135
+  wrist_flex_joint: 1.429923
+  wrist_roll_joint: -1.996836
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# table class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 33); see manifest.yaml
+# table class, instance 20 for fetch: made by `hyperplan problems generate` (seed 0, attempt 37); see manifest.yaml
 id: fetch-table-0020
 robot: ../../../../robots/fetch.yaml
 scene: scene0020.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.125868
-  shoulder_pan_joint: 0.901596
-  shoulder_lift_joint: -0.256372
-  upperarm_roll_joint: -2.101673
-  elbow_flex_joint: -2.233486
-  forearm_roll_joint: 3.141592
-  wrist_flex_joint: -1.755724
-  wrist_roll_joint: -0.986641
+  torso_lift_joint: 0.270419
+  shoulder_pan_joint: 0.799312
+  shoulder_lift_joint: 0.452223
+  upperarm_roll_joint: 2.1858
+  elbow_flex_joint: -2.012986
+  forearm_roll_joint: 0.671338
+  wrist_flex_joint: 1.663158
+  wrist_roll_joint: -1.857998
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

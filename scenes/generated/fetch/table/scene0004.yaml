@@ -1,18 +1,18 @@
-# table class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 10); see manifest.yaml
+# table class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
 name: table-fetch-0004
 base_offset:
-  position: [-0.000284, -0.058933, 0.023437]
-  orientation: [0.0, 0.0, -0.681728, 0.731605]
+  position: [0.00398, -0.064609, -0.025469]
+  orientation: [0.0, 0.0, 0.308758, 0.951141]
 objects:
   - {name: table_top, box: [1.2, 2, 0.04], position: [1.05, 0.0, 0.7], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_left_front, box: [0.05, 0.05, 0.7], position: [0.6, 0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_right_front, box: [0.05, 0.05, 0.7], position: [0.6, -0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_left_back, box: [0.05, 0.05, 0.7], position: [1.5, 0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: table_leg_right_back, box: [0.05, 0.05, 0.7], position: [1.5, -0.85, 0.35], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.12}, position: [0.819467, 0.049695, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Cube, box: [0.25, 0.25, 0.25], position: [0.714389, 0.32409, 0.85], orientation: [0.0, 0.0, -0.204655, 0.978834]}
-  - {name: Object1, cylinder: {radius: 0.05, length: 0.35}, position: [1.445436, -0.021389, 0.85], orientation: [0.0, 0.0, 0.12917, 0.991622]}
-  - {name: Object2, box: [0.2, 0.02, 0.4], position: [1.105518, -0.296568, 0.9], orientation: [0.0, 0.0, 0.501273, 0.865289]}
-  - {name: Object3, box: [0.02, 0.2, 0.4], position: [0.595678, 0.246901, 0.9], orientation: [0.0, 0.0, 0.282233, 0.959346]}
-  - {name: Object4, box: [0.2, 0.05, 0.35], position: [0.570077, -0.285943, 0.9], orientation: [0.0, 0.0, 0.53816, 0.842843]}
-  - {name: Object5, box: [0.2, 0.05, 0.35], position: [1.006404, 0.101898, 0.9], orientation: [0.0, 0.0, -0.234858, 0.97203]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.12}, position: [0.856835, -0.044668, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Cube, box: [0.25, 0.25, 0.25], position: [0.710636, 0.353445, 0.85], orientation: [0.0, 0.0, -0.662877, 0.748729]}
+  - {name: Object1, cylinder: {radius: 0.05, length: 0.35}, position: [1.360713, -0.02909, 0.85], orientation: [0.0, 0.0, -0.023342, 0.999728]}
+  - {name: Object2, box: [0.2, 0.02, 0.4], position: [1.070233, -0.134087, 0.9], orientation: [0.0, 0.0, 0.379874, 0.925038]}
+  - {name: Object3, box: [0.02, 0.2, 0.4], position: [0.737931, 0.224435, 0.9], orientation: [0.0, 0.0, -0.040951, 0.999161]}
+  - {name: Object4, box: [0.2, 0.05, 0.35], position: [0.697803, -0.229987, 0.9], orientation: [0.0, 0.0, 0.700958, 0.713203]}
+  - {name: Object5, box: [0.2, 0.05, 0.35], position: [1.038024, 0.156201, 0.9], orientation: [0.0, 0.0, -0.354116, 0.935202]}

@@ -1,4 +1,4 @@
-# tall class, instance 1 for fetch: made by `hyperplan problems generate` (seed 0, attempt 0); see manifest.yaml
+# tall class, instance 1 for fetch: made by `hyperplan problems generate` (seed 0, attempt 1); see manifest.yaml
 id: fetch-tall-0001
 robot: ../../../../robots/fetch.yaml
 scene: scene0001.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.386004
-  shoulder_pan_joint: -0.074909
-  shoulder_lift_joint: 1.475632
-  upperarm_roll_joint: 1.66254
-  elbow_flex_joint: 1.58828
-  forearm_roll_joint: 1.897389
-  wrist_flex_joint: 0.1132
-  wrist_roll_joint: 1.33756
-description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.002178
+  shoulder_pan_joint: -0.390996
+  shoulder_lift_joint: -0.892845
+  upperarm_roll_joint: 1.379227
+  elbow_flex_joint: -1.452596
+  forearm_roll_joint: -0.968903
+  wrist_flex_joint: 1.217595
+  wrist_roll_joint: -1.344595
+description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'

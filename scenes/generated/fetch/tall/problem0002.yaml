@@ -1,4 +1,4 @@
-# tall class, instance 2 for fetch: made by `hyperplan problems generate` (seed 0, attempt 1); see manifest.yaml
+# tall class, instance 2 for fetch: made by `hyperplan problems generate` (seed 0, attempt 3); see manifest.yaml
 id: fetch-tall-0002
 robot: ../../../../robots/fetch.yaml
 scene: scene0002.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.002178
-  shoulder_pan_joint: -0.390996
-  shoulder_lift_joint: -0.892845
-  upperarm_roll_joint: 1.379227
-  elbow_flex_joint: -1.452596
-  forearm_roll_joint: -0.968903
-  wrist_flex_joint: 1.217595
-  wrist_roll_joint: -1.344595
+  torso_lift_joint: 0.187871
+  shoulder_pan_joint: 1.057627
+  shoulder_lift_joint: -0.674024
+  upperarm_roll_joint: -1.452925
+  elbow_flex_joint: 1.743467
+  forearm_roll_joint: -0.573492
+  wrist_flex_joint: -1.176646
+  wrist_roll_joint: 1.354952
 description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 4); see manifest.yaml
+# tall class, instance 4 for fetch: made by `hyperplan problems generate` (seed 0, attempt 7); see manifest.yaml
 id: fetch-tall-0004
 robot: ../../../../robots/fetch.yaml
 scene: scene0004.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.385992
-  shoulder_pan_joint: -0.890037
-  shoulder_lift_joint: 1.244841
-  upperarm_roll_joint: 2.348978
-  elbow_flex_joint: 1.310551
-  forearm_roll_joint: -1.369141
-  wrist_flex_joint: -0.750202
-  wrist_roll_joint: -1.53184
-description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.205901
+  shoulder_pan_joint: 1.113394
+  shoulder_lift_joint: -0.962067
+  upperarm_roll_joint: 1.74078
+  elbow_flex_joint: 1.091083
+  forearm_roll_joint: -2.037654
+  wrist_flex_joint: 1.171808
+  wrist_roll_joint: 1.042541
+description: 'tall: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+# tall class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 9); see manifest.yaml
 id: fetch-tall-0006
 robot: ../../../../robots/fetch.yaml
 scene: scene0006.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.040017
-  shoulder_pan_joint: 0.064392
-  shoulder_lift_joint: -1.036825
-  upperarm_roll_joint: 1.956487
-  elbow_flex_joint: -1.348489
-  forearm_roll_joint: 2.060594
-  wrist_flex_joint: -1.173498
-  wrist_roll_joint: 1.574083
-description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.380967
+  shoulder_pan_joint: 0.64466
+  shoulder_lift_joint: 1.518
+  upperarm_roll_joint: 1.643921
+  elbow_flex_joint: -1.619933
+  forearm_roll_joint: 2.088108
+  wrist_flex_joint: -0.083639
+  wrist_roll_joint: -2.142409
+description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 9); see manifest.yaml
+# tall class, instance 7 for fetch: made by `hyperplan problems generate` (seed 0, attempt 11); see manifest.yaml
 id: fetch-tall-0007
 robot: ../../../../robots/fetch.yaml
 scene: scene0007.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.380968
-  shoulder_pan_joint: 0.644661
-  shoulder_lift_joint: 1.518
-  upperarm_roll_joint: 1.643922
-  elbow_flex_joint: -1.619932
-  forearm_roll_joint: 2.088108
-  wrist_flex_joint: -0.083638
-  wrist_roll_joint: -2.14241
+  torso_lift_joint: 0.384342
+  shoulder_pan_joint: -0.275879
+  shoulder_lift_joint: 1.218894
+  upperarm_roll_joint: 1.292391
+  elbow_flex_joint: 1.638647
+  forearm_roll_joint: 1.886782
+  wrist_flex_joint: 0.952206
+  wrist_roll_joint: 1.608691
 description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'

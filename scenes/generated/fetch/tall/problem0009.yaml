@@ -1,4 +1,4 @@
-# tall class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 12); see manifest.yaml
+# tall class, instance 9 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
 id: fetch-tall-0009
 robot: ../../../../robots/fetch.yaml
 scene: scene0009.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.337672
-  shoulder_pan_joint: 0.174826
-  shoulder_lift_joint: 0.948742
-  upperarm_roll_joint: -1.365965
-  elbow_flex_joint: -1.39712
-  forearm_roll_joint: 1.495567
-  wrist_flex_joint: -0.037557
-  wrist_roll_joint: -0.887882
-description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.370676
+  shoulder_pan_joint: 0.637474
+  shoulder_lift_joint: -0.898033
+  upperarm_roll_joint: 1.915084
+  elbow_flex_joint: 1.841135
+  forearm_roll_joint: 0.941006
+  wrist_flex_joint: -1.125755
+  wrist_roll_joint: -1.563953
+description: 'tall: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 15); see manifest.yaml
+# tall class, instance 11 for fetch: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
 id: fetch-tall-0011
 robot: ../../../../robots/fetch.yaml
 scene: scene0011.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.370675
-  shoulder_pan_joint: 0.637467
-  shoulder_lift_joint: -0.898052
-  upperarm_roll_joint: 1.915074
-  elbow_flex_joint: 1.841131
-  forearm_roll_joint: 0.941016
-  wrist_flex_joint: -1.125736
-  wrist_roll_joint: -1.563942
-description: 'tall: grasp Can1 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.367776
+  shoulder_pan_joint: 1.598401
+  shoulder_lift_joint: 1.192323
+  upperarm_roll_joint: -2.495367
+  elbow_flex_joint: 1.273931
+  forearm_roll_joint: 1.365227
+  wrist_flex_joint: 0.499506
+  wrist_roll_joint: 1.54935
+description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'

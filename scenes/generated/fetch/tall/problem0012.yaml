@@ -1,4 +1,4 @@
-# tall class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 19); see manifest.yaml
+# tall class, instance 12 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
 id: fetch-tall-0012
 robot: ../../../../robots/fetch.yaml
 scene: scene0012.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.286179
-  shoulder_pan_joint: -1.603076
-  shoulder_lift_joint: 0.731312
-  upperarm_roll_joint: -1.710618
-  elbow_flex_joint: 1.383992
-  forearm_roll_joint: -2.40061
-  wrist_flex_joint: 1.610292
-  wrist_roll_joint: -1.592922
-description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.021517
+  shoulder_pan_joint: -0.194635
+  shoulder_lift_joint: -0.942065
+  upperarm_roll_joint: -1.399829
+  elbow_flex_joint: -1.54917
+  forearm_roll_joint: -1.735599
+  wrist_flex_joint: -0.261357
+  wrist_roll_joint: -2.042987
+description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# tall class, instance 13 for fetch: made by `hyperplan problems generate` (seed 0, attempt 21); see manifest.yaml
+# tall class, instance 13 for fetch: made by `hyperplan problems generate` (seed 0, attempt 26); see manifest.yaml
 id: fetch-tall-0013
 robot: ../../../../robots/fetch.yaml
 scene: scene0013.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.367122
-  shoulder_pan_joint: 1.598475
-  shoulder_lift_joint: 1.192256
-  upperarm_roll_joint: -2.49566
-  elbow_flex_joint: 1.275872
-  forearm_roll_joint: 1.368956
-  wrist_flex_joint: 0.499462
-  wrist_roll_joint: 1.545154
+  torso_lift_joint: 0.384772
+  shoulder_pan_joint: 0.414128
+  shoulder_lift_joint: 0.971065
+  upperarm_roll_joint: 1.687804
+  elbow_flex_joint: 1.301417
+  forearm_roll_joint: 2.045682
+  wrist_flex_joint: 0.889287
+  wrist_roll_joint: 1.773272
 description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'

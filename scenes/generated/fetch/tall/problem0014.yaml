@@ -1,4 +1,4 @@
-# tall class, instance 14 for fetch: made by `hyperplan problems generate` (seed 0, attempt 22); see manifest.yaml
+# tall class, instance 14 for fetch: made by `hyperplan problems generate` (seed 0, attempt 27); see manifest.yaml
 id: fetch-tall-0014
 robot: ../../../../robots/fetch.yaml
 scene: scene0014.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.004247
-  shoulder_pan_joint: -0.589666
-  shoulder_lift_joint: 0.747955
-  upperarm_roll_joint: 0.414965
-  elbow_flex_joint: -1.932881
-  forearm_roll_joint: 2.740995
-  wrist_flex_joint: -1.063938
-  wrist_roll_joint: 3.024537
+  torso_lift_joint: 0.385119
+  shoulder_pan_joint: -0.21422
+  shoulder_lift_joint: 1.184229
+  upperarm_roll_joint: 1.713434
+  elbow_flex_joint: 1.462338
+  forearm_roll_joint: -1.224518
+  wrist_flex_joint: -0.909549
+  wrist_roll_joint: -1.511235
 description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'

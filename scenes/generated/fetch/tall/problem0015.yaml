@@ -1,4 +1,4 @@
-# tall class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 23); see manifest.yaml
+# tall class, instance 15 for fetch: made by `hyperplan problems generate` (seed 0, attempt 29); see manifest.yaml
 id: fetch-tall-0015
 robot: ../../../../robots/fetch.yaml
 scene: scene0015.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.356772
-  shoulder_pan_joint: -0.738404
-  shoulder_lift_joint: -0.72864
-  upperarm_roll_joint: -1.86845
-  elbow_flex_joint: 1.65161
-  forearm_roll_joint: 2.301389
-  wrist_flex_joint: 1.134832
-  wrist_roll_joint: -1.388486
-description: 'tall: grasp Can1 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.162181
+  shoulder_pan_joint: 0.75166
+  shoulder_lift_joint: -0.821271
+  upperarm_roll_joint: -1.935159
+  elbow_flex_joint: 2.201975
+  forearm_roll_joint: 2.433714
+  wrist_flex_joint: 1.023074
+  wrist_roll_joint: -1.850826
+description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'

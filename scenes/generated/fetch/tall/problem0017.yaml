@@ -1,4 +1,4 @@
-# tall class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 25); see manifest.yaml
+# tall class, instance 17 for fetch: made by `hyperplan problems generate` (seed 0, attempt 33); see manifest.yaml
 id: fetch-tall-0017
 robot: ../../../../robots/fetch.yaml
 scene: scene0017.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.02147
-  shoulder_pan_joint: -0.194646
-  shoulder_lift_joint: -0.942213
-  upperarm_roll_joint: -1.399901
-  elbow_flex_joint: -1.549032
-  forearm_roll_joint: -1.735061
-  wrist_flex_joint: -0.261261
-  wrist_roll_joint: -2.04339
+  torso_lift_joint: 0.085788
+  shoulder_pan_joint: 0.889544
+  shoulder_lift_joint: -0.800224
+  upperarm_roll_joint: -1.407761
+  elbow_flex_joint: -1.702939
+  forearm_roll_joint: 0.816628
+  wrist_flex_joint: 1.359834
+  wrist_roll_joint: 1.552863
 description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'

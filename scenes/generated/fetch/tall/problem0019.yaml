@@ -1,4 +1,4 @@
-# tall class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 27); see manifest.yaml
+# tall class, instance 19 for fetch: made by `hyperplan problems generate` (seed 0, attempt 38); see manifest.yaml
 id: fetch-tall-0019
 robot: ../../../../robots/fetch.yaml
 scene: scene0019.yaml
@@ -12,12 +12,12 @@ start:
   wrist_flex_joint: 1.66
   wrist_roll_joint: 0.0
 goal:
-  torso_lift_joint: 0.38511
-  shoulder_pan_joint: -0.214223
-  shoulder_lift_joint: 1.184223
-  upperarm_roll_joint: 1.713435
-  elbow_flex_joint: 1.462364
-  forearm_roll_joint: -1.224493
-  wrist_flex_joint: -0.909554
-  wrist_roll_joint: -1.511267
-description: 'tall: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  torso_lift_joint: 0.054919
+  shoulder_pan_joint: -0.920236
+  shoulder_lift_joint: -0.44689
+  upperarm_roll_joint: -0.970362
+  elbow_flex_joint: -1.746809
+  forearm_roll_joint: 1.424237
+  wrist_flex_joint: 0.572506
+  wrist_roll_joint: 0.666
+description: 'tall: grasp Can7 (start: home; goal: IK of the grasp pose)'

@@ -1,18 +1,18 @@
-# tall class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 8); see manifest.yaml
+# tall class, instance 6 for fetch: made by `hyperplan problems generate` (seed 0, attempt 9); see manifest.yaml
 name: tall-fetch-0006
 base_offset:
-  position: [0.051937, 0.05518, 0.0]
-  orientation: [0.0, 0.0, 0.054701, 0.998503]
+  position: [0.013418, 0.097014, 0.0]
+  orientation: [0.0, 0.0, -0.51076, 0.859724]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, 0.089979, 1.38], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.294601, 1.38], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.275937, 1.38], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.02739, 0.78], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.078395, 0.78], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, 0.054112, 0.78], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.362541, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, -0.047822, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
-  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.040735, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.109547, 1.38], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can2, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.310384, 1.38], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can3, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.087374, 1.38], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can4, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, 0.127214, 0.78], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can5, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.4048, 0.78], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can6, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.20472, 0.78], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can7, cylinder: {radius: 0.03, length: 0.14}, position: [0.9, -0.19616, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can8, cylinder: {radius: 0.03, length: 0.14}, position: [0.7, 0.279532, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can9, cylinder: {radius: 0.03, length: 0.14}, position: [0.5, -0.169314, 1.08], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_bottom, box: [1.2, 1, 0.04], position: [1.0, 0.0, 0.7], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle_bottom, box: [1.2, 1, 0.04], position: [1.0, 0.0, 1.0], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: shelf_middle_top, box: [1.2, 1, 0.04], position: [1.0, 0.0, 1.3], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,0 +1,514 @@
+# Written by `hyperplan problems generate`; see README.md.
+command: hyperplan problems generate --robot baxter --class box --count 20 --seed 0 --ik-restarts 30 --max-attempts 800 --output scenes/generated/baxter/box
+robot: baxter
+robot_file: ../../../../robots/baxter_right.yaml
+class: box
+class_file: ../../../classes/box.yaml
+seed: 0
+count: 20
+solvability_check: none
+ik_restarts: 30
+max_attempts: 800
+octomap_check: 0.02
+attempts: 493
+rejected:
+  start_in_collision: 132
+  no_ik: 340
+  goal_after_rounding: 0
+  octomap_collision: 1
+  not_solvable: 0
+instances:
+  - {id: baxter-box-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 28}
+  - {id: baxter-box-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 68}
+  - {id: baxter-box-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 75}
+  - {id: baxter-box-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 109}
+  - {id: baxter-box-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 128}
+  - {id: baxter-box-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 158}
+  - {id: baxter-box-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 161}
+  - {id: baxter-box-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 173}
+  - {id: baxter-box-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 182}
+  - {id: baxter-box-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 228}
+  - {id: baxter-box-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 275}
+  - {id: baxter-box-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 285}
+  - {id: baxter-box-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 351}
+  - {id: baxter-box-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 369}
+  - {id: baxter-box-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 374}
+  - {id: baxter-box-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 446}
+  - {id: baxter-box-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 458}
+  - {id: baxter-box-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 461}
+  - {id: baxter-box-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 474}
+  - {id: baxter-box-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 492}
+rejections:
+  - {attempt: 0, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 1, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 2, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 3, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 4, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 5, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 6, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 7, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 8, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 9, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 10, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 11, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 12, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 13, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 14, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 15, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 16, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 17, reason: start_in_collision, detail: r_gripper_r_finger_tip touches base}
+  - {attempt: 18, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 19, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 20, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 21, reason: start_in_collision, detail: r_gripper_r_finger touches side_left}
+  - {attempt: 22, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 23, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 24, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 25, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 26, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 27, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 29, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 30, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 31, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 32, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 33, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 34, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 35, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 36, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 37, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 38, reason: start_in_collision, detail: r_gripper_r_finger touches side_left}
+  - {attempt: 39, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 40, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 41, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 42, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 43, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 44, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 45, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 46, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 47, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 48, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 49, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 50, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 51, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 52, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 53, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 54, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 55, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 56, reason: start_in_collision, detail: pedestal_2 touches side_front}
+  - {attempt: 57, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 58, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 59, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 60, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 61, reason: start_in_collision, detail: r_gripper_r_finger_tip touches side_left}
+  - {attempt: 62, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 63, reason: start_in_collision, detail: r_gripper_l_finger touches side_front}
+  - {attempt: 64, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 65, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 66, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 67, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 69, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 70, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 71, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 72, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 73, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 74, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 76, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 77, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 78, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 79, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 80, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 81, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 82, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 83, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 84, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 85, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 86, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 87, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 88, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 89, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 90, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 91, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 92, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 93, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 94, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 95, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 96, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 97, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 98, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 99, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 100, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 101, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 102, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 103, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 104, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 105, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 106, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 107, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 108, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 110, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 111, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 112, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 113, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 114, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 115, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 116, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 117, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 118, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 119, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 120, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 121, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 122, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 123, reason: start_in_collision, detail: right_wrist touches side_front}
+  - {attempt: 124, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 125, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 126, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 127, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 129, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 130, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 131, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 132, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 133, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 134, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 135, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 136, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 137, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 138, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 139, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 140, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 141, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 142, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 143, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 144, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 145, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 146, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 147, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 148, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 149, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 150, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 151, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 152, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 153, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 154, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 155, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 156, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 157, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 159, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 160, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 162, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 163, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 164, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 165, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 166, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 167, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 168, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 169, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 170, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 171, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 172, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 174, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 175, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 176, reason: start_in_collision, detail: right_lower_forearm touches side_right}
+  - {attempt: 177, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 178, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 179, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 180, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 181, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 183, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 184, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 185, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 186, reason: start_in_collision, detail: r_gripper_r_finger touches side_left}
+  - {attempt: 187, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 188, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 189, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 190, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 191, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 192, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 193, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 194, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 195, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 196, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 197, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 198, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 199, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 200, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 201, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 202, reason: start_in_collision, detail: right_lower_elbow touches side_left}
+  - {attempt: 203, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 204, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 205, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 206, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 207, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 208, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 209, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 210, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 211, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 212, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 213, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 214, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 215, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 216, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 217, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 218, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 219, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 220, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 221, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 222, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 223, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 224, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 225, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 226, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 227, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 229, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 230, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 231, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 232, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 233, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 234, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 235, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 236, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 237, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 238, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 239, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 240, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 241, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 242, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 243, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 244, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 245, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 246, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 247, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 248, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 249, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 250, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 251, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 252, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 253, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 254, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 255, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 256, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 257, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 258, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 259, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 260, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 261, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 262, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 263, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 264, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 265, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 266, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 267, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 268, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 269, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 270, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 271, reason: start_in_collision, detail: r_gripper_r_finger_tip touches base}
+  - {attempt: 272, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 273, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 274, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 276, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 277, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 278, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 279, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 280, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 281, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 282, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 283, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 284, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 286, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 287, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 288, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 289, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 290, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 291, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 292, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 293, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 294, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 295, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 296, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 297, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 298, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 299, reason: start_in_collision, detail: right_wrist touches side_front}
+  - {attempt: 300, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 301, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 302, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 303, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 304, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 305, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 306, reason: octomap_collision, detail: 'start at 0.02 m: right_lower_forearm touches the octomap'}
+  - {attempt: 307, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 308, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 309, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 310, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 311, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 312, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 313, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 314, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 315, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 316, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 317, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 318, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 319, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 320, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 321, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 322, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 323, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 324, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 325, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 326, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 327, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 328, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 329, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 330, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 331, reason: start_in_collision, detail: r_gripper_r_finger_tip touches base}
+  - {attempt: 332, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 333, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 334, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 335, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 336, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 337, reason: start_in_collision, detail: pedestal_2 touches side_front}
+  - {attempt: 338, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 339, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 340, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 341, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 342, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 343, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 344, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 345, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 346, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 347, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 348, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 349, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 350, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 352, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 353, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 354, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 355, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 356, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 357, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 358, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 359, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 360, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 361, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 362, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 363, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 364, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 365, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 366, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 367, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 368, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 370, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 371, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 372, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 373, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 375, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 376, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 377, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 378, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 379, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 380, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 381, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 382, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 383, reason: start_in_collision, detail: pedestal_2 touches side_front}
+  - {attempt: 384, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 385, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 386, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 387, reason: start_in_collision, detail: r_gripper_r_finger touches side_left}
+  - {attempt: 388, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 389, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 390, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 391, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 392, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 393, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 394, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 395, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 396, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 397, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 398, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 399, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 400, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 401, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 402, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 403, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 404, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 405, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 406, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 407, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 408, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 409, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 410, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 411, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 412, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 413, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 414, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 415, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 416, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 417, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 418, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 419, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 420, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 421, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 422, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 423, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 424, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 425, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 426, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 427, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 428, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 429, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 430, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 431, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 432, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 433, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 434, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 435, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 436, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 437, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 438, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 439, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 440, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 441, reason: start_in_collision, detail: r_gripper_l_finger_tip touches side_front}
+  - {attempt: 442, reason: start_in_collision, detail: r_gripper_l_finger_tip touches base}
+  - {attempt: 443, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 444, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 445, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 447, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 448, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 449, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 450, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 451, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 452, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 453, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 454, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 455, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 456, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 457, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 459, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 460, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 462, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 463, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 464, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 465, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 466, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 467, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 468, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 469, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 470, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 471, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 472, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 473, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 475, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 476, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 477, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 478, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 479, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 480, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 481, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 482, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 483, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 484, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 485, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 486, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 487, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 488, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 489, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 490, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 491, reason: no_ik, detail: 'Can1: out of reach (triage)'}
