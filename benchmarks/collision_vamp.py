@@ -112,7 +112,7 @@ def main() -> None:
               f"{', lastValid' if last_valid else ''})), per CPU-second:")
         per = {}
         for side, world in worlds.items():
-            def run(w=world):
+            def run(w=world, last_valid=last_valid):
                 return _native.check_motions(w, lower, upper, 0.005, a, b, last_valid)
             t0 = time.process_time()
             valid, checks = run()

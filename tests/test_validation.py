@@ -82,17 +82,19 @@ def test_leaving_the_joint_limits_is_invalid():
 def test_the_native_checker_runs_in_a_child_and_agrees():
     prob = load_problem(FETCH_BOX)
     straight = np.array([prob.start, prob.goal])
+    # another test in this worker process may have loaded the native engine: then it checks here
+    loaded_before = _can_load_here("native")
     native = PathValidator("native")
     try:
         a = native.check(FETCH_BOX, straight)
         b = PathValidator("fcl").check(FETCH_BOX, straight)
-        # a child unless this process loaded the native engine already (another test's, in this worker)
-        assert (native._child is None) == _can_load_here("native")
+        assert (native._child is None) == loaded_before
         assert (a.valid, a.segment, a.fraction, a.contact) == (b.valid, b.segment, b.fraction, b.contact)
         assert a.checker == "native" and b.checker == "fcl"
     finally:
         native.close()
-    assert "hyperplan.engines.native._native" not in sys.modules
+    if not loaded_before:   # the child's engine never came into this process
+        assert "hyperplan.engines.native._native" not in sys.modules
 
 
 @pytest.mark.parametrize("engine", [pytest.param("native", marks=needs_native), "python"])
