@@ -18,6 +18,7 @@ import yaml
 from .errors import UserError
 from .problem import Problem, load_problem
 from .records import INVALID_GOAL, INVALID_START
+from .robot.check import allowed_collisions_hint, self_contact
 from .robot.model import RobotModel
 
 
@@ -53,8 +54,9 @@ class ProblemChecker:
         for status, name, q in ((INVALID_START, "start", problem.start), (INVALID_GOAL, "goal", problem.goal)):
             contact = checker.contact(q)
             if contact:
+                hint = f"; {allowed_collisions_hint(problem.robot)}" if self_contact(problem.robot, contact) else ""
                 return Invalid(problem, status, "request" if is_request else name,
-                               f"the {name} state is in collision ({contact})")
+                               f"the {name} state is in collision ({contact}){hint}")
         return None
 
 

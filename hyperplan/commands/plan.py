@@ -229,7 +229,8 @@ def run(args) -> int:
             worker.close()
         engine_name = worker.engine_name or args.engine
     else:
-        outcome = Outcome(Status.SUCCESS, message="no problem could be planned")
+        outcome = Outcome(Status.SUCCESS, message="no problem could be planned: every start or goal is in "
+                                                  "collision (see above)")
     by_problem: dict[str, list] = {p.id: [] for p in problems}
     for r in outcome.records:
         by_problem.setdefault(r.problem, []).append(r)

@@ -8,6 +8,7 @@ from pathlib import Path
 import yaml
 from ..errors import UserError
 from ..robot.allowed import compute_allowed_pairs
+from ..robot.check import DEFAULT_SEGMENT_FRACTION, check_robot, format_check
 from ..robot.description import load_robot
 
 
@@ -34,6 +35,20 @@ def register(sub) -> None:
                    help="YAML file to write (then name it in the robot YAML's allowed_collisions)")
     a.set_defaults(func=run_allowed)
 
+    c = rsub.add_parser(
+        "check", help="check a robot file alone: meshes, joints, segment resolution, home collision; draw it",
+        description="Load a robot file as planning would, with no problem or scene, and print where each "
+                    "collision mesh resolved, the planned joints with their limits, what the segment "
+                    "fraction means in radians for this robot, and whether home is collision-free (if "
+                    "not: which links touch and the allowed-collisions command to run). Exit status 1 "
+                    "when home is in collision.")
+    c.add_argument("robot", metavar="ROBOT.yaml")
+    c.add_argument("--output", "--out", dest="output", default=None, metavar="ROBOT.png",
+                   help="also draw the robot at home to this PNG (links in collision in red)")
+    c.add_argument("--segment-fraction", type=float, default=DEFAULT_SEGMENT_FRACTION,
+                   help=f"the run config's segment_fraction to explain (default {DEFAULT_SEGMENT_FRACTION:g})")
+    c.set_defaults(func=run_check)
+
 
 def run_allowed(args) -> int:
     if args.samples < 1:
@@ -49,3 +64,18 @@ def run_allowed(args) -> int:
     rel = os.path.relpath(Path(args.output).resolve(), Path(args.robot).resolve().parent)
     print(f"next: put allowed_collisions: {rel} in {args.robot}")
     return 0
+
+
+def run_check(args) -> int:
+    if not args.segment_fraction > 0:
+        raise UserError(f"--segment-fraction: expected a positive fraction, got {args.segment_fraction:g}")
+    # a robot being set up may not have its allowed pairs yet: report that instead of refusing
+    desc = load_robot(args.robot, require_allowed=False)
+    result = check_robot(desc)
+    for line in format_check(result, args.segment_fraction):
+        print(line)
+    if args.output:
+        from ..robot.render import render_robot
+        touching = {link for pair in result.home_contacts for link in pair}
+        print(f"wrote {render_robot(desc, args.output, touching=touching)}")
+    return 1 if result.home_contacts else 0

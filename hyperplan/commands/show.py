@@ -6,7 +6,12 @@ trace with ghosted poses, ``.gif`` for an animation.
 """
 
 from __future__ import annotations
+
+import sys
+
 from ..errors import UserError
+from ..problem import load_problem
+from ..problem_check import ProblemChecker
 from ..problems.render import render_problem
 from ..problems.motion import render_motion
 
@@ -44,4 +49,8 @@ def run(args) -> int:
                          azim=args.azim, title=args.title,
                          highlight=tuple(args.highlight))
     print(f"wrote {out}")
+    # a picture looks fine when links touch by a millimetre: say what plan would refuse
+    bad = ProblemChecker().check(load_problem(args.problem))
+    if bad:
+        print(f"warning: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}", file=sys.stderr)
     return 0

@@ -26,6 +26,7 @@ from ..errors import UserError
 from ..yamlio import Fields, load_yaml
 from .kinematics import URDFJoint
 from .models import models_dir
+from .srdf import SRDF, group_joints, read_srdf
 from .uris import MeshResolver
 
 ROBOT_FIELDS = {
@@ -59,6 +60,10 @@ class RobotDescription:
     #: link -> mesh that replaces the URDF's collision elements of that link (None: no collision geometry)
     collision_meshes: dict[str, Path | None] = field(default_factory=dict)
     spheres_path: Path | None = None  # a spherized URDF for collision: spheres
+    #: what loading decided on the user's behalf (fixed joints of the group skipped, ...)
+    notes: list[str] = field(default_factory=list)
+    #: where allowed_collisions came from: "srdf", "file", "list" or "none"
+    allowed_source: str = "none"
 
     @property
     def dof(self) -> int:
@@ -92,21 +97,6 @@ def read_packages(f: Fields, base: Path) -> dict[str, Path]:
             raise f.error("packages", f"{name}: folder {path} not found")
         out[name] = path
     return out
-
-
-def read_srdf(path: Path) -> tuple[dict[str, list[str]], set[frozenset[str]]]:
-    """Groups (joint lists) and disabled collision pairs from an SRDF."""
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as exc:
-        raise UserError(f"not valid XML: {exc}", file=str(path)) from None
-    except FileNotFoundError:
-        raise UserError("file not found", file=str(path)) from None
-    groups = {}
-    for g in root.findall("group"):
-        groups[g.get("name")] = [j.get("name") for j in g.findall("joint")]
-    pairs = {frozenset((d.get("link1"), d.get("link2"))) for d in root.findall("disable_collisions")}
-    return groups, pairs
 
 
 def load_urdf(path: Path, packages: dict[str, Path] | None = None) -> yourdfpy.URDF:
@@ -159,26 +149,35 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
     link_names = [link.name for link in urdf.robot.links]
     root = f.str("base_link", default=None) or root_link(joints, link_names)
 
-    groups, srdf_pairs = read_srdf(srdf_path) if srdf_path else ({}, set())
+    srdf = read_srdf(srdf_path) if srdf_path else SRDF()
+    srdf_pairs = srdf.disabled
     group = f.str("group", default=None)
+    notes: list[str] = []
     if group is not None:
         if srdf_path is None:
             raise f.error("group", f"{group!r} names an SRDF group, but the robot has no srdf")
-        if group not in groups:
-            raise f.error("group", f"{group!r} is not a group of {srdf_path}; groups: {', '.join(groups) or 'none'}")
+        if group not in srdf.groups:
+            raise f.error("group", f"{group!r} is not a group of {srdf_path}; groups: "
+                                   f"{', '.join(srdf.groups) or 'none'}")
     if f.has("joints"):
         active = f.strings("joints")
+        for jn in active:
+            if jn not in by_name:
+                raise f.error("joints", f"{jn!r} is not a joint of {urdf_path.name}")
+            if by_name[jn].type not in ("revolute", "continuous", "prismatic"):
+                raise f.error("joints", f"{jn!r} is a {by_name[jn].type} joint; planned joints must move")
+        twice = [jn for i, jn in enumerate(active) if jn in active[:i]]
+        if twice:
+            raise f.error("joints", f"{twice[0]!r} is listed twice")
     elif group:
-        active = groups[group]
+        try:
+            active, notes = group_joints(srdf, group, {j.name: j.type for j in joints},
+                                         {j.child: (j.name, j.parent) for j in joints}, urdf_path.name)
+        except UserError as exc:
+            raise f.error("group", f"{exc.detail} (in {srdf_path.name}; no joints: field, so the "
+                                   "group's moving joints are planned)") from None
     else:
         raise f.error("joints", "missing: list the planned joints or name an SRDF group")
-    for jn in active:
-        if jn not in by_name:
-            raise f.error("joints", f"{jn!r} is not a joint of {urdf_path.name}")
-        if by_name[jn].type not in ("revolute", "continuous", "prismatic"):
-            raise f.error("joints", f"{jn!r} is a {by_name[jn].type} joint; planned joints must move")
-    if len(set(active)) != len(active):
-        raise f.error("joints", "a joint is listed twice")
 
     continuous_names = set(f.strings("continuous", default=[]) or [])
     urdf_by_name = {j.name: j for j in urdf.robot.joints}
@@ -231,10 +230,12 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         raise f.error("home", f"{active[i]} = {home[i]} is outside [{lo_a[i]}, {hi_a[i]}]")
 
     allowed_spec = f.get("allowed_collisions", "srdf" if srdf_path else None)
+    allowed_source = "file" if isinstance(allowed_spec, str) else "list" if isinstance(allowed_spec, list) else "none"
     if allowed_spec == "srdf":
         if not srdf_path:
             raise f.error("allowed_collisions", "'srdf' needs an srdf file")
         pairs = set(srdf_pairs)
+        allowed_source = "srdf"
     elif allowed_spec is None and not require_allowed:
         pairs = set()
     elif allowed_spec is None:
@@ -272,7 +273,7 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         collision_meshes=collision_meshes, joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
         other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
         allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root,
-        packages=packages, spheres_path=spheres_path)
+        packages=packages, spheres_path=spheres_path, notes=notes, allowed_source=allowed_source)
 
 
 def _collision_meshes(f: Fields, base: Path, link_names: list[str]) -> dict[str, Path | None]:
