@@ -47,7 +47,7 @@ import yaml
 from .engines import ENGINES
 from .errors import UserError
 from .fsio import atomic_write_text
-from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
+from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .planner_names import check_planner_names
 from .optimizers.base import DEFAULT_CONFIRM
@@ -263,7 +263,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
                                           strict_low=True)),
         max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
         simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
-        segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
+        segment_fraction=float(f.number("segment_fraction", default=DEFAULT_SEGMENT_FRACTION, low=0, strict_low=True)),
         robot=robot, collision=collision, warm_start=warm_start, warm_start_first=warm_start_first,
         executor=executor, scheduler=scheduler,
         validate_paths=validate, space_file=space_file,

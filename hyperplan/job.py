@@ -14,6 +14,8 @@ REPRESENTATIONS = ("mesh", "octomap")
 COLLISION_MODELS = ("mesh", "spheres", "vamp")
 #: voxel size (m) of a scene turned into an OctoMap
 DEFAULT_OCTOMAP_RESOLUTION = 0.02
+#: OMPL's longest valid segment fraction (MoveIt's longest_valid_segment_fraction) by default
+DEFAULT_SEGMENT_FRACTION = 0.005
 
 
 @dataclass
@@ -51,7 +53,7 @@ class PlanningJob:
     collision: str = "mesh"
     simplify: bool = False
     simplify_time: float = 1.0
-    segment_fraction: float = 0.005
+    segment_fraction: float = DEFAULT_SEGMENT_FRACTION
     paths: bool = False
     validate_paths: bool = False
     validation_factor: float = 10.0

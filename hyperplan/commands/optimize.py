@@ -8,6 +8,7 @@ from ..baseline import compare_with_baseline, default_baseline, explain_comparis
 from ..config import load_config
 from ..errors import UserError
 from ..optimize import run_optimization
+from ..reproduce import plan_command
 
 
 def register(sub) -> None:
@@ -44,6 +45,8 @@ def run(args) -> int:
         return 1
     print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
+    print(f"to plan as the run did (its seeds too): "
+          f"{plan_command(cfg, summary['best_file'], best['budget'], job_id=best['job_id'])}")
     if "validation" in summary:
         v = summary["validation"]
         checker = "on the meshes" if cfg.collision == "vamp" else "the other engine's checker"

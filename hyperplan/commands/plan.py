@@ -22,7 +22,7 @@ from ..engines import ENGINES
 from ..errors import UserError
 from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
-from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, MODES, REPRESENTATIONS, PlanningJob
+from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, MODES, REPRESENTATIONS, PlanningJob
 from ..paths import SolutionPath, write_path
 from ..problem import load_problem
 from ..problem_check import ProblemChecker
@@ -66,8 +66,29 @@ def register(sub) -> None:
     p.add_argument("--json", action="store_true",
                    help="print one JSON object: the summary per problem (add --records for every run record)")
     p.add_argument("--records", action="store_true", help="with --json: include every run record")
+    add_run_arguments(p)
     add_path_arguments(p)
     p.set_defaults(func=run)
+
+
+def add_run_arguments(p) -> None:
+    g = p.add_argument_group("run-config settings that change a plan (as an optimize run plans: see "
+                             "hyperplan.reproduce, whose command optimize and report print)")
+    g.add_argument("--segment-fraction", type=float, default=DEFAULT_SEGMENT_FRACTION, metavar="F",
+                   help="longest valid segment as a fraction of the state space's extent (the run config's "
+                        f"segment_fraction; default {DEFAULT_SEGMENT_FRACTION:g}; `hyperplan robot check` "
+                        "says what it is in radians)")
+    g.add_argument("--max-runs", type=int, default=None, metavar="N",
+                   help="bound on re-planning within t (the run config's max_runs; default 1000, 1 with --once)")
+    g.add_argument("--simplify-time", type=float, default=1.0, metavar="S",
+                   help="seconds of path simplification with --simplify (the run config's simplify_time; "
+                        "default 1)")
+    g.add_argument("--octomap-resolution", type=float, default=DEFAULT_OCTOMAP_RESOLUTION, metavar="M",
+                   help="voxel size in metres with --representation octomap (the run config's "
+                        f"octomap_resolution; default {DEFAULT_OCTOMAP_RESOLUTION:g})")
+    g.add_argument("--job-id", default="", metavar="ID",
+                   help="the job id whose seeds to replay (evaluations.csv's job_id): every run's seed "
+                        "follows from --seed, the job id, the problem and the run index")
 
 
 def add_path_arguments(p) -> None:
@@ -208,6 +229,12 @@ def run(args) -> int:
     validation_defaults(args)
     if args.collision == "vamp":
         require_vamp(args.engine, args.problems, args.representation)
+    for name in ("segment_fraction", "simplify_time", "octomap_resolution"):
+        if not getattr(args, name) > 0:
+            raise UserError(f"--{name.replace('_', '-')}: expected a positive number, got {getattr(args, name):g}")
+    if args.max_runs is not None and (args.max_runs < 1 or args.once):
+        raise UserError("--max-runs: expected at least 1" if args.max_runs < 1 else "--max-runs: not with --once")
+    max_runs = 1 if args.once else args.max_runs or 1000
     problems, invalid = check_problems(args.problems)
     for bad in invalid:
         print(f"hyperplan: {bad.problem.file}: {bad.field}: {shown(bad.status)}: {bad.reason}; not planned",
@@ -217,11 +244,12 @@ def run(args) -> int:
     engine_name = args.engine
     if problems:
         job = PlanningJob(problems=[p.file for p in problems], planner=planner, params=params,
-                          budget=args.time, mode=args.mode, runs=args.runs, max_runs=1 if args.once else 1000,
+                          budget=args.time, mode=args.mode, runs=args.runs, max_runs=max_runs,
                           representation=args.representation, collision=args.collision,
-                          simplify=args.simplify or kind == "simplified",
+                          octomap_resolution=args.octomap_resolution, segment_fraction=args.segment_fraction,
+                          simplify=args.simplify or kind == "simplified", simplify_time=args.simplify_time,
                           paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor,
-                          seed=args.seed)
+                          seed=args.seed, id=args.job_id)
         worker = WorkerProcess(engine=args.engine)
         try:
             outcome = worker.run(job)
@@ -235,6 +263,7 @@ def run(args) -> int:
     for r in outcome.records:
         by_problem.setdefault(r.problem, []).append(r)
     summary = {"planner": planner, "params": params, "time_budget": args.time, "seed": args.seed,
+               "job_id": args.job_id, "segment_fraction": args.segment_fraction, "max_runs": max_runs,
                "status": outcome.status.value, "message": outcome.message, "engine": outcome.engine,
                "ompl_version": outcome.ompl_version, "representation": args.representation,
                "collision": args.collision, "problems": {}}
@@ -273,7 +302,11 @@ def run(args) -> int:
     else:
         engine = f"{outcome.engine} engine, OMPL {outcome.ompl_version}" if outcome.engine else "no engine started"
         count = f"{len(problems)} of {len(args.problems)}" if invalid else f"{len(problems)}"
-        print(f"{planner} {params or ''} on {count} problem(s), t = {args.time:g} s, seed {args.seed}, "
+        knobs = "".join([f", segment fraction {args.segment_fraction:g}"
+                         if args.segment_fraction != DEFAULT_SEGMENT_FRACTION else "",
+                         f", max runs {max_runs}" if max_runs not in (1, 1000) else "",
+                         f", job id {args.job_id}" if args.job_id else ""])
+        print(f"{planner} {params or ''} on {count} problem(s), t = {args.time:g} s, seed {args.seed}{knobs}, "
               f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
         for pid, s in summary["problems"].items():
             if "reason" in s:

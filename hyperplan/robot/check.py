@@ -15,13 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..job import DEFAULT_SEGMENT_FRACTION
 from .collision import _collide, _fcl_transform, self_collision_pairs
 from .description import RobotDescription, mesh_resolver
 from .kinematics import Kinematics
 from .links import link_geometries
 
-#: OMPL's default, and the run config's
-DEFAULT_SEGMENT_FRACTION = 0.005
 
 
 @dataclass
