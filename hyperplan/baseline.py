@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 
+from .comparison import Comparison, side_of
 from .config import RunConfig
 from .executors.local import LocalExecutor
 from .runner import Ask, Scored, planning_job, problem_ids, run_jobs
@@ -26,8 +27,10 @@ def default_baseline(loss_name: str) -> dict:
     return dict(BASELINES.get(loss_name, BASELINE))
 
 
-def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | None = None) -> dict[str, float]:
-    """Loss of each named configuration on the config's problems at ``budget`` (default: max), in parallel."""
+def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | None = None,
+                     details: dict[str, Scored] | None = None) -> dict[str, float]:
+    """Loss of each named configuration on the config's problems at ``budget`` (default: max), in parallel;
+    each finished job's :class:`~hyperplan.runner.Scored` (records included) into ``details`` when given."""
     budget = budget or cfg.max_budget
     ids = problem_ids(cfg)
     todo = list(configs.items())
@@ -42,27 +45,51 @@ def evaluate_configs(cfg: RunConfig, configs: dict[str, dict], budget: float | N
 
     def on_result(done: Scored) -> None:
         out[done.ask.tag] = done.loss if done.loss is not None else math.inf
+        if details is not None:
+            details[done.ask.tag] = done
 
     with LocalExecutor(min(cfg.workers, len(configs)), cfg.engine, cfg.memory_limit_mb) as executor:
         run_jobs(cfg, executor, next_ask, on_result)
     return out
 
 
-def compare_with_baseline(cfg: RunConfig, best_config: dict) -> dict[str, float]:
-    return evaluate_configs(cfg, {"best": dict(best_config), "baseline": default_baseline(cfg.loss.name)})
+def compare_with_baseline(cfg: RunConfig, best_config: dict) -> Comparison:
+    """The best configuration and the default re-evaluated at the largest budget on the run's problems."""
+    baseline = default_baseline(cfg.loss.name)
+    details: dict[str, Scored] = {}
+    losses = evaluate_configs(cfg, {"best": dict(best_config), "baseline": baseline}, details=details)
+    sides = {}
+    for name, config in (("best", dict(best_config)), ("baseline", baseline)):
+        done = details.get(name)
+        by_problem: dict[str, list] = {pid: [] for pid in problem_ids(cfg)}
+        for r in (done.outcome.records if done else []):
+            by_problem.setdefault(r.problem, []).append(r)
+        sides[name] = side_of("tuned" if name == "best" else "default", config, losses.get(name), by_problem,
+                              cfg.loss, cfg.max_budget, seed=cfg.seed)
+    return Comparison(sides["best"], sides["baseline"], cfg.max_budget, cfg.loss.name)
 
 
 def explain_comparison(best: float, baseline: float, *, loss_name: str, min_budget: float,
-                       max_budget: float, baseline_name: str = "RRTConnect") -> list[str]:
+                       max_budget: float, baseline_name: str = "RRTConnect", within_noise: bool = False,
+                       easy: str | None = None) -> list[str]:
     """What the final re-evaluation means, in words: who won, and when the tuned one lost, why it may have.
 
     Losses are lower-is-better; ``inf`` means nothing finished. L_q and D_q are
     seconds, so a baseline far below the budget means the problems are easy.
+    ``easy`` (the :func:`~hyperplan.comparison.too_easy` warning) and
+    ``within_noise`` (the bootstrap intervals overlap) replace a claimed win
+    or loss: neither can be told from re-running the same configuration.
     """
     if not math.isfinite(best) and not math.isfinite(baseline):
         return ["neither configuration finished the re-evaluation"]
     if not math.isfinite(best):
         return [f"the tuned configuration LOSES: it did not finish the re-evaluation, default {baseline_name} did"]
+    ratio = f"baseline / best = {baseline / best:.2f}" if best > 0 and math.isfinite(baseline) else "no ratio"
+    if easy:
+        return [f"{ratio}, but no claim either way: {easy}"]
+    if within_noise:
+        return [f"{ratio}, within noise: re-running either configuration gives losses that overlap "
+                "(95 % bootstrap intervals over each problem's runs); no evidence that tuning helped"]
     if best <= baseline:
         if best > 0 and math.isfinite(baseline):
             return [f"baseline / best = {baseline / best:.2f}: the tuned configuration wins"]

@@ -5,10 +5,12 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..baseline import compare_with_baseline, default_baseline, explain_comparison
+from ..comparison import repeat_spread, too_easy, write_comparison
 from ..config import load_config
 from ..errors import UserError
 from ..optimize import run_optimization
 from ..reproduce import plan_command
+from ..store import open_store
 
 
 def register(sub) -> None:
@@ -54,12 +56,24 @@ def run(args) -> int:
               f"{v['invalid_paths']} of {v['solutions']} solutions invalid (counted as unsolved)")
     if not args.no_baseline:
         cmp = compare_with_baseline(cfg, best["config"])
+        with open_store(cfg.output) as store:
+            cmp.spread = repeat_spread(store.results(include_records=False), cfg.max_budget)
         baseline = default_baseline(cfg.loss.name)["planner"]
         print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
-        print(f"  best configuration: {cmp['best']:.4g}")
-        print(f"  default {baseline}: {cmp['baseline']:.4g}")
-        for line in explain_comparison(cmp["best"], cmp["baseline"], loss_name=cfg.loss.name,
+        for side, label in ((cmp.tuned, "best configuration"), (cmp.default, f"default {baseline}")):
+            interval = f" (95 % interval {side.interval[0]:.4g}..{side.interval[1]:.4g})" if side.interval else ""
+            print(f"  {label}: {side.loss:.4g}{interval}; solved {side.problems_solved}/{side.problems} problems, "
+                  f"{side.runs_solved}/{side.runs} runs")
+        easy = too_easy(cmp.default) if cfg.loss.name in ("L_q", "D_q") else None
+        if easy:
+            print(f"warning: {easy}")
+        if cmp.spread is not None:
+            print(f"  re-running one configuration at {cfg.max_budget:g} s moved its loss by up to "
+                  f"{cmp.spread:.0%} in this run")
+        for line in explain_comparison(cmp.tuned.loss, cmp.default.loss, loss_name=cfg.loss.name,
                                        min_budget=cfg.min_budget, max_budget=cfg.max_budget,
-                                       baseline_name=baseline):
+                                       baseline_name=baseline, within_noise=cmp.verdict() == "within noise",
+                                       easy=easy and "the problems are too easy (above)"):
             print(f"  {line}")
+        print(f"written: {write_comparison(cfg.output, cmp)}")
     return 0
