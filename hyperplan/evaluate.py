@@ -201,11 +201,16 @@ def _fill_columns(cfg, store, evaluation: Evaluation, configs) -> None:
             if r["status"] != Status.SUCCESS.value:
                 col.failed.append(pid)
                 continue
-            if any(rec.get("status") in ("invalid_start", "invalid_goal") for rec in r["records"] or []):
+            recs = r["records"] or []
+            if any(rec.get("status") in ("invalid_start", "invalid_goal") for rec in recs):
                 col.invalid.append(pid)
             statuses = [rec.get("status") for rec in r["records"] or []]
             col.invalid_paths += statuses.count("invalid_path")
             col.solutions += statuses.count("exact") + statuses.count("invalid_path")
+            col.runs += len(recs)
+            solved = sum(rec.get("status") == "exact" for rec in recs)
+            col.runs_solved += solved
+            col.problems_solved += solved > 0
             key = pid if pid not in per else f"{pid} ({p})"
             per[key] = float(next(iter(r["per_problem_losses"].values())))
         col.per_problem = per

@@ -1,9 +1,11 @@
 """The incumbent rule: which configuration a run's evaluations say is best.
 
 Shared by the optimizers (:meth:`hyperplan.optimizers.Optimizer.incumbent`,
-which also race challengers with it) and by the results store
-(:meth:`hyperplan.store.Store.best`, ``best.yaml``), so that both name the
-same configuration. It imports nothing of HyperPlan's.
+which also race challengers with it), the results store
+(:meth:`hyperplan.store.Store.best`, so ``best.yaml``, which ``evaluate``
+reads) and the report (:func:`incumbent_of_rows`, its best configuration and
+best per budget), so that all name the same configuration with the same
+loss. It imports nothing of HyperPlan's.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["config_key", "lowest_mean", "same_budget", "select_incumbent"]
+__all__ = ["config_key", "incumbent_of_rows", "lowest_mean", "same_budget", "select_incumbent"]
 
 
 def config_key(config: Mapping[str, Any]) -> str:
@@ -67,3 +69,13 @@ def select_incumbent(evaluations: Iterable[tuple[Any, Mapping[str, Any], float, 
         if pick is not None:
             return groups[pick[0]][1], pick[1], len(groups[pick[0]][0])
     return None
+
+
+def incumbent_of_rows(rows: Iterable[Mapping[str, Any]], confirm: int = 1,
+                      budget: float | None = None) -> tuple[Any, float, int] | None:
+    """:func:`select_incumbent` over stored evaluations (dicts with job_id, config, budget, status, loss;
+    a status other than SUCCESS counts as +inf), at ``budget`` only when given: (job_id, mean, count)."""
+    evaluations = [(r["job_id"], r["config"], float(r["budget"]),
+                    float(r["loss"]) if r["status"] == "SUCCESS" and r["loss"] is not None else math.inf)
+                   for r in rows if budget is None or same_budget(float(r["budget"]), budget)]
+    return select_incumbent(evaluations, confirm)

@@ -42,6 +42,7 @@ def read_status(run_dir: str | Path) -> dict[str, Any]:
         results = store.results(include_records=False)
         pending = store.pending()
         best = store.best() if config.get("kind") is None else None
+        invalid = store.invalid_problems()
     per_planner: dict[str, Counter] = defaultdict(Counter)
     for r in results:
         per_planner[str(r["config"].get("planner", "?"))][r["status"]] += 1
@@ -51,7 +52,7 @@ def read_status(run_dir: str | Path) -> dict[str, Any]:
     return {"kind": config.get("kind") or "optimize", "finished": len(results), "pending": len(pending),
             "repeats": sum(is_repeat(r["job_id"]) for r in results),
             "scheduled": scheduled_jobs(config), "best": best, "per_planner": dict(per_planner),
-            "failures": failures, "budget_done": sum(r["budget"] for r in results),
+            "failures": failures, "invalid": invalid, "budget_done": sum(r["budget"] for r in results),
             "wall_time": sum(r["wall_time"] or 0.0 for r in results)}
 
 
@@ -82,6 +83,14 @@ def format_status(run_dir: str | Path, s: dict[str, Any], max_failures: int = 10
         for f in s["failures"][-max_failures:]:
             msg = f": {f['message']}" if f["message"] else ""
             lines.append(f"    {f['job_id']} {f['planner']} t={f['budget']:g}s {f['status']}{msg}")
-    else:
-        lines.append("  failures: none")
+    invalid = s.get("invalid") or []
+    if invalid:
+        problems = sorted({p for _, p, _ in invalid})
+        jobs = len({j for j, _, _ in invalid})
+        lines.append(f"  not plannable: {len(problems)} problem(s) with the start or goal in collision, in {jobs} "
+                     f"job(s) ({', '.join(problems[:5])}{', ...' if len(problems) > 5 else ''}); their losses "
+                     "are penalties, not measurements (an octomap can cover a start that the meshes leave free)")
+    if not s["failures"]:
+        lines.append("  failures: no job failed, but the problems above could not be planned" if invalid
+                     else "  failures: none")
     return lines

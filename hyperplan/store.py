@@ -51,7 +51,7 @@ from hyperplan.errors import UserError
 from hyperplan.fingerprint import diff_configs, fingerprint_of, lookup
 from hyperplan.fsio import StorageError
 from hyperplan.lock import RunLock, lock_path
-from hyperplan.incumbent import select_incumbent
+from hyperplan.incumbent import incumbent_of_rows
 from hyperplan.records import RunRecord
 from hyperplan.status import Status
 from hyperplan.store_integrity import check_empty_file, check_existing
@@ -574,8 +574,7 @@ class Store:
         if confirm > 1:
             # choose on the light rows, then read the one chosen with its run records
             rows = self._results(include_records=False)
-            pick = select_incumbent(((r["job_id"], r["config"], r["budget"], r["loss"] if r["status"] == "SUCCESS"
-                                      else math.inf) for r in rows), confirm)
+            pick = incumbent_of_rows(rows, confirm)
             if pick is None:
                 return None
             job_id, mean, n = pick
@@ -590,6 +589,18 @@ class Store:
         rows = self._results("WHERE r.status = 'SUCCESS' AND abs(j.budget - ?) <= 1e-9 * max(1.0, ?)",
                              (b, abs(b)), order="r.loss, r.seq", limit="LIMIT 1")
         return rows[0] if rows else None
+
+    def invalid_problems(self) -> list[tuple[str, str, str]]:
+        """(job_id, problem, status) for every problem a stored job could not plan because its start or
+        goal is in collision (records ``invalid_start``/``invalid_goal``): penalties, not measurements."""
+        rows = self._read("SELECT job_id, records FROM results WHERE records LIKE '%invalid_start%'"
+                          " OR records LIKE '%invalid_goal%' ORDER BY seq")
+        out = []
+        for r in rows:
+            for rec in _loads(r["records"]) or []:
+                if rec.get("status") in ("invalid_start", "invalid_goal"):
+                    out.append((r["job_id"], rec.get("problem", "?"), rec["status"]))
+        return out
 
     def event_times(self) -> dict[int, float]:
         """When each event was logged: sequence number -> Unix time."""

@@ -40,6 +40,16 @@ class Column:
     missing: int = 0
     solutions: int = 0       # exact runs, re-validated ones included (with validate_paths)
     invalid_paths: int = 0   # of those, the ones re-validation rejected (status invalid_path)
+    problems_solved: int = 0     # with at least one exact run
+    runs: int = 0
+    runs_solved: int = 0
+
+    def cell(self, na_threshold: float) -> str:
+        """The table's text: the loss, or N/A with the count when some problems cannot be planned here
+        (start or goal in collision in this representation): their penalty losses are no measurement."""
+        if self.invalid and self.loss is not None:
+            return f"N/A ({len(self.invalid)}/{len(self.problems)} invalid)"
+        return format_loss(self.loss, na_threshold)
 
 
 @dataclass
@@ -81,9 +91,9 @@ TABLE_HEADER = ["problem class", "optimized planner configuration"] + [c[0] for 
 def table_rows(evaluations: list[Evaluation]) -> list[list[str]]:
     rows = []
     for ev in evaluations:
-        vals = ev.values()
+        cols = {c.title: c for c in ev.columns}
         rows.append([ev.label, describe_config(ev.config)]
-                    + [format_loss(vals.get(t), ev.na_threshold) if t in vals else "–" for t, *_ in COLUMNS])
+                    + [cols[t].cell(ev.na_threshold) if t in cols else "–" for t, *_ in COLUMNS])
     return rows
 
 
@@ -98,14 +108,18 @@ def markdown_table(evaluations: list[Evaluation]) -> str:
 def notes(ev: Evaluation) -> list[str]:
     out = [f"{ev.loss_name} at t = {ev.budget:g} s per problem, {ev.engine} engine"
            f"{COLLISION_NOTES.get(ev.collision, '')}; losses over {ev.na_threshold:g} "
-           "(or with a failed job) print as N/A; – = not evaluated; baseline: "
+           "(or with a failed job) print as N/A, and so do columns with problems whose start or goal is in "
+           "collision in that representation (with the count); – = not evaluated; baseline: "
            f"{describe_config(ev.baseline) if ev.baseline else '?'}"
            f"{'' if len(ev.baseline) > 1 else ' (default parameters)'}."]
     for c in ev.columns:
         bits = [f"{len(c.problems)} problem(s)"]
+        if c.runs:
+            bits.append(f"solved {c.problems_solved}/{len(c.problems)} problems, {c.runs_solved}/{c.runs} runs")
         if c.invalid:
             bits.append(f"start or goal in collision in {len(c.invalid)} ({', '.join(c.invalid[:5])}"
-                        f"{', ...' if len(c.invalid) > 5 else ''})")
+                        f"{', ...' if len(c.invalid) > 5 else ''}): not plannable, so the column is N/A "
+                        f"(the loss over its penalties would be {format_loss(c.loss, ev.na_threshold)})")
         if c.failed:
             bits.append(f"failed jobs: {', '.join(c.failed[:5])}")
         if c.missing:
@@ -137,7 +151,8 @@ def write_tables(evaluations: list[Evaluation], out_dir: str | Path, stem: str =
                               "collision": ev.collision,
                               "problems": c.problems, "per_problem": c.per_problem, "failed": c.failed,
                               "invalid_start_or_goal": c.invalid, "missing": c.missing,
-                              "solutions": c.solutions, "invalid_paths": c.invalid_paths}
+                              "solutions": c.solutions, "invalid_paths": c.invalid_paths,
+                              "problems_solved": c.problems_solved, "runs": c.runs, "runs_solved": c.runs_solved}
                     for c in ev.columns}} for ev in evaluations], indent=1, default=str))
     return {"markdown": md, "csv": csv_path, "json": raw}
 
