@@ -13,23 +13,31 @@ found so far against the wall-clock time since the run started (the time a
 result was stored), so one can see when the search stopped paying off.
 
 :func:`write_report` writes ``fig2.png``, ``incumbent.png``, ``report.md``
-and ``report.html`` (same content: run summary, best configuration,
-planners sampled, best per budget, Table I if ``hyperplan evaluate`` has
-made one, and the portfolio if ``hyperplan portfolio`` has).
+and ``report.html`` (same content: first tuned vs default on the same
+problems with the ratio and solved counts (:func:`tuned_vs_default`), then the
+run summary, the best configuration by the incumbent rule best.yaml uses
+(:func:`hyperplan.incumbent.incumbent_of_rows`), planners sampled, best per
+budget, Table I if ``hyperplan evaluate`` has made one, and the portfolio if
+``hyperplan portfolio`` has).
 """
 
 from __future__ import annotations
 
 import html
+import json
+import re
 from collections import Counter
 from pathlib import Path
 from typing import Any
 
+from .comparison import read_comparison
 from .config import RUN_CONFIG, load_run
 from .config_file import describe_config, split_config
 from .errors import UserError
 from .fsio import writable_dir
 from .evaluate import EVAL_DIR
+from .incumbent import incumbent_of_rows
+from .reproduce import plan_command
 from .store import open_store
 
 GREY = "#9a9a9a"
@@ -207,55 +215,140 @@ def _fmt(v) -> str:
     return str(v)
 
 
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return text in ("–", "N/A", "")
+    return True
+
+
 def _md_table(header: list[str], rows: list[list[Any]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "| " + " | ".join("---" for _ in header) + " |"]
-    lines += ["| " + " | ".join(_fmt(c) for c in r) + " |" for r in rows]
+    """A Markdown table; columns whose every cell is a number are right-aligned (``---:``), text left."""
+    cells = [[_fmt(c) for c in r] for r in rows]
+    align = ["---:" if cells and all(_is_number(r[i]) for r in cells) else "---" for i in range(len(header))]
+    lines = ["| " + " | ".join(header) + " |", "| " + " | ".join(align) + " |"]
+    lines += ["| " + " | ".join(r) + " |" for r in cells]
     return "\n".join(lines) + "\n"
 
 
+_INLINE = [(re.compile(r"\*\*(.+?)\*\*"), r"<strong>\1</strong>"), (re.compile(r"`([^`]+)`"), r"<code>\1</code>")]
+
+
+def _inline(text: str) -> str:
+    """Escaped text with **bold** and `code` turned into tags."""
+    out = html.escape(text, quote=False)
+    for pattern, repl in _INLINE:
+        out = pattern.sub(repl, out)
+    return out
+
+
 def _md_to_html(md: str) -> str:
-    """Enough Markdown for this report: headings, tables, images, lists, paragraphs, code."""
-    out, in_table, in_list = [], False, False
-    for line in md.splitlines():
-        s = line.strip()
-        if in_table and not s.startswith("|"):
-            out.append("</table>")
-            in_table = False
-        if in_list and not s.startswith("- "):
-            out.append("</ul>")
-            in_list = False
+    """Enough Markdown for this report: headings, tables (with their column alignment), images,
+    lists, paragraphs, **bold**, `code`, and code blocks (fenced or indented) each as one <pre>."""
+    out: list[str] = []
+    lines = md.splitlines()
+    i = 0
+    while i < len(lines):
+        line, s = lines[i], lines[i].strip()
+        if s.startswith("```"):
+            body = []
+            i += 1
+            while i < len(lines) and not lines[i].strip().startswith("```"):
+                body.append(lines[i])
+                i += 1
+            out.append("<pre>" + html.escape("\n".join(body), quote=False) + "</pre>")
+            i += 1
+            continue
+        if line.startswith("    "):
+            body = []
+            while i < len(lines) and lines[i].startswith("    "):
+                body.append(lines[i][4:])
+                i += 1
+            out.append("<pre>" + html.escape("\n".join(body), quote=False) + "</pre>")
+            continue
         if s.startswith("|"):
-            cells = [c.strip() for c in s.strip("|").split("|")]
-            if all(set(c) <= set("-: ") for c in cells):
-                continue
-            tag = "th" if not in_table else "td"
-            if not in_table:
-                out.append("<table>")
-                in_table = True
-            out.append("<tr>" + "".join(f"<{tag}>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
-        elif s.startswith("!["):
+            rows = []
+            while i < len(lines) and lines[i].strip().startswith("|"):
+                rows.append([c.strip() for c in lines[i].strip().strip("|").split("|")])
+                i += 1
+            out.append(_html_table(rows))
+            continue
+        if s.startswith("- "):
+            out.append("<ul>")
+            while i < len(lines) and lines[i].strip().startswith("- "):
+                out.append(f"<li>{_inline(lines[i].strip()[2:])}</li>")
+                i += 1
+            out.append("</ul>")
+            continue
+        if s.startswith("!["):
             alt, src = s[2:].split("](", 1)
             out.append(f'<p><img src="{html.escape(src.rstrip(")"))}" alt="{html.escape(alt)}"></p>')
         elif s.startswith("#"):
             level = len(s) - len(s.lstrip("#"))
-            out.append(f"<h{level}>{html.escape(s[level:].strip())}</h{level}>")
-        elif s.startswith("- "):
-            if not in_list:
-                out.append("<ul>")
-                in_list = True
-            out.append(f"<li>{html.escape(s[2:])}</li>")
-        elif s.startswith("    ") or line.startswith("    "):
-            out.append(f"<pre>{html.escape(line[4:])}</pre>")
+            out.append(f"<h{level}>{_inline(s[level:].strip())}</h{level}>")
         elif s:
-            out.append(f"<p>{html.escape(s)}</p>")
-    if in_table:
-        out.append("</table>")
-    if in_list:
-        out.append("</ul>")
+            out.append(f"<p>{_inline(s)}</p>")
+        i += 1
     style = ("body{font-family:sans-serif;max-width:60em;margin:2em auto}table{border-collapse:collapse}"
-             "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}img{max-width:100%}")
+             "td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}td.num,th.num{text-align:right}"
+             "pre{background:#f6f6f6;padding:0.5em;white-space:pre-wrap}img{max-width:100%}")
     return f"<!doctype html>\n<html><head><meta charset='utf-8'><title>HyperPlan report</title>" \
            f"<style>{style}</style></head><body>\n" + "\n".join(out) + "\n</body></html>\n"
+
+
+def _html_table(rows: list[list[str]]) -> str:
+    """A Markdown table's rows as HTML: the separator row gives each column's alignment."""
+    if len(rows) >= 2 and all(set(c) <= set("-: ") and c for c in rows[1]):
+        header, sep, body = rows[0], rows[1], rows[2:]
+    else:
+        header, sep, body = rows[0], [], rows[1:]
+    num = [c.endswith(":") and not c.startswith(":") for c in sep] + [False] * len(header)
+
+    right = ' class="num"'
+
+    def row(cells, tag):
+        return "<tr>" + "".join(f"<{tag}{right if num[k] else ''}>{_inline(c)}</{tag}>"
+                                for k, c in enumerate(cells)) + "</tr>"
+    return "<table>\n" + "\n".join([row(header, "th")] + [row(r, "td") for r in body]) + "\n</table>"
+
+
+def tuned_vs_default(run_dir: Path) -> list[str]:
+    """The report's first lines: tuned against default on the same problems, from optimize's
+    comparison and from evaluate's Table I when there is one; what to run when neither exists."""
+    lines = []
+    cmp = read_comparison(run_dir)
+    if cmp:
+        lines.append(f"**Tuned vs default**: {cmp['headline']}.")
+        if cmp.get("too_easy"):
+            lines.append(f"**Warning**: {cmp['too_easy']}")
+    table = run_dir / EVAL_DIR / "table1.json"
+    if table.is_file():
+        try:
+            ev = json.loads(table.read_text())[0]
+        except (OSError, ValueError, IndexError, KeyError):
+            ev = None
+        if ev and {"optimized", "baseline"} <= set(ev.get("columns", {})):
+            lines.append("**Tuned vs default, hyperplan evaluate**: " + _evaluate_line(ev) + ".")
+    if not lines:
+        lines.append("**Tuned vs default**: not measured yet (optimize ran with --no-baseline, or before it kept "
+                     f"its comparison); run `hyperplan evaluate {run_dir}` for Table I's optimized and baseline "
+                     "columns on the same problems.")
+    return lines
+
+
+def _evaluate_line(ev: dict) -> str:
+    opt, base = ev["columns"]["optimized"], ev["columns"]["baseline"]
+    lo, lb = opt.get("loss"), base.get("loss")
+    numbers = isinstance(lo, (int, float)) and isinstance(lb, (int, float))
+    ratio = f"baseline / optimized = {lb / lo:.2f}" if numbers and lo > 0 else "no ratio"
+
+    def solved(c):
+        n = len(c.get("problems", []))
+        return f"{c.get('problems_solved', '?')}/{n} problems ({c.get('runs_solved', '?')}/{c.get('runs', '?')} runs)"
+    return (f"optimized {_fmt(lo) if numbers else lo} vs baseline {_fmt(lb) if numbers else lb} "
+            f"({ev.get('loss')} at the test budget t = {_fmt(float(ev.get('budget', 0)))} s, the training problems): "
+            f"{ratio}; solved: optimized {solved(opt)}, baseline {solved(base)}")
 
 
 def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top: int = TOP_PLANNERS,
@@ -274,43 +367,58 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     statuses = Counter(r["status"] for r in rows)
     budgets = sorted({r["budget"] for r in rows})
     md = [f"# HyperPlan report: {name}", ""]
+    for line in tuned_vs_default(run_dir):
+        md += [line, ""]
     run_yaml = run_dir / RUN_CONFIG
     loss_name = ""
+    confirm = 1
+    cfg = None
     if run_yaml.is_file():
         try:
             cfg = load_run(run_dir)
             loss_name = cfg.loss.name
+            confirm = cfg.confirm
             lp = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.loss.params().items() if k != "name")
             probs = ", ".join(Path(p).stem for p in cfg.problems[:6]) + (", ..." if len(cfg.problems) > 6 else "")
             md += [f"{len(cfg.problems)} problem(s) ({probs}), loss {loss_name} ({lp}), optimizer {cfg.optimizer} "
                    f"(seed {cfg.seed}), engine {cfg.engine}, budgets {cfg.min_budget:g}..{cfg.max_budget:g} s "
                    f"(eta {cfg.eta}).", ""]
         except UserError:
-            pass
+            cfg = None
     md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
            f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
            f"of wall-clock time; planned with {engines_used(rows)}.", ""]
     ok = [r for r in rows if r["loss"] is not None]
-    if ok:
-        largest = max(r["budget"] for r in ok)
-        best = min((r for r in ok if r["budget"] == largest), key=lambda r: (r["loss"], r["tell_seq"]))
+    by_job = {r["job_id"]: r for r in rows}
+    pick = incumbent_of_rows(rows, confirm)
+    if pick is not None:
+        job_id, mean, n = pick
+        best = by_job[job_id]
         planner, params = split_config(dict(best["config"]))
+        over = f"mean of {n} evaluations" if n > 1 else "one evaluation"
         md += ["## Best configuration", "",
-               f"At the largest budget reached ({largest:g} s): **{describe_config(best['config'])}**, "
-               f"loss {best['loss']:.4g}{' (' + loss_name + ')' if loss_name else ''}, job {best['job_id']}.", ""]
-        md += ["    planner: " + planner] + [f"    {k}: {_fmt(v)}" for k, v in params.items()] + [""]
+               f"At the largest budget reached ({best['budget']:g} s), chosen by the incumbent rule that best.yaml "
+               f"and evaluate use (lowest mean loss among the configurations evaluated there "
+               f"{confirm} time(s) or more): **{describe_config(best['config'])}**, loss {mean:.4g}"
+               f"{' (' + loss_name + ')' if loss_name else ''}, {over}, job {best['job_id']}.", ""]
+        # full precision: this block is for copying
+        md += ["```", "planner: " + planner] + [f"{k}: {v}" for k, v in params.items()] + ["```", ""]
+        if cfg is not None and (run_dir / "best.yaml").is_file():
+            md += ["To plan with it as the run did (same settings and seeds):", "",
+                   "```", plan_command(cfg, run_dir / "best.yaml", best["budget"], job_id=best["job_id"], absolute=True),
+                   "```", ""]
         per_budget = []
         for b in budgets:
-            at_b = [r for r in ok if r["budget"] == b]
-            if at_b:
-                r = min(at_b, key=lambda r: r["loss"])
-                per_budget.append([f"{b:g}", len([x for x in rows if x["budget"] == b]), r["loss"],
+            got = incumbent_of_rows(rows, confirm, budget=b)
+            if got is not None:
+                r = by_job[got[0]]
+                per_budget.append([f"{b:g}", len([x for x in rows if x["budget"] == b]), got[1], got[2],
                                    describe_config(r["config"])])
-        md += ["## Best per budget", "", _md_table(["budget (s)", "evaluations", "best loss", "configuration"],
-                                                   per_budget)]
+        md += ["## Best per budget", "", _md_table(["budget (s)", "evaluations", "best loss", "over evaluations",
+                                                    "configuration"], per_budget)]
     counts = planner_order(rows)
     md += ["## Planners sampled", "", _md_table(
-        ["planner", "samples", "best loss", "at budget (s)"],
+        ["planner", "samples", "best single loss", "at budget (s)"],
         [[p, n, *(lambda rs: [rs[0]["loss"], f"{rs[0]['budget']:g}"] if rs else ["–", "–"])(
             sorted([r for r in ok if r["planner"] == p], key=lambda r: (-r["budget"], r["loss"])))]
          for p, n in counts])]

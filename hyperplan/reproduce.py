@@ -22,9 +22,9 @@ PLAN_DEFAULTS = {"segment_fraction": DEFAULT_SEGMENT_FRACTION, "max_runs": 1000,
                  "engine": "auto", "seed": 0}
 
 
-def _shown(path: str) -> str:
+def _shown(path: str, absolute: bool = False) -> str:
     rel = os.path.relpath(path)
-    return rel if not rel.startswith("../../") else str(Path(path).resolve())
+    return rel if not absolute and not rel.startswith("../../") else str(Path(path).resolve())
 
 
 def plan_arguments(cfg: RunConfig, budget: float, *, job_id: str | None = None) -> list[str]:
@@ -54,9 +54,10 @@ def plan_arguments(cfg: RunConfig, budget: float, *, job_id: str | None = None) 
 
 
 def plan_command(cfg: RunConfig, config_file: str | Path, budget: float, *, job_id: str | None = None,
-                 problems: list[str] | None = None) -> str:
-    """The whole command line: ``hyperplan plan PROBLEMS --config BEST.yaml ...``."""
-    files = [_shown(p) for p in (problems or cfg.problems)]
-    words = ["hyperplan", "plan", *files, "--config", _shown(str(config_file)),
+                 problems: list[str] | None = None, absolute: bool = False) -> str:
+    """The whole command line: ``hyperplan plan PROBLEMS --config BEST.yaml ...`` (paths relative to
+    the current folder, or ``absolute`` for a document read elsewhere)."""
+    files = [_shown(p, absolute) for p in (problems or cfg.problems)]
+    words = ["hyperplan", "plan", *files, "--config", _shown(str(config_file), absolute),
              *plan_arguments(cfg, budget, job_id=job_id)]
     return " ".join(shlex.quote(w) for w in words)
