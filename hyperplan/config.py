@@ -65,6 +65,11 @@ OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
                "bandwidth_factor", "min_bandwidth", "category_floor", "ratio_dims", "pool_budgets",
                "prior_weight", "warm_trust_early"}
+#: optimizer: {...} fields besides the BOHB settings
+OPTIMIZER_FIELDS = {"name", "seed", "brackets", "n_configs", "warm_start", "warm_start_first", "confirm"}
+LOSS_FIELDS = {"name", "q", "l_max", "m"}
+BUDGET_FIELDS = {"min", "max", "eta", "iterations"}
+EXECUTOR_FIELDS = {"kind", "scheduler"}
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 RUN_CONFIG = "run.yaml"
@@ -194,11 +199,11 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     if isinstance(loss_value, str):
         loss_value = {"name": loss_value}
     lf = Fields(loss_value, path, "loss")
-    lf.reject_unknown({"name", "q", "l_max", "m"})
+    lf.reject_unknown(LOSS_FIELDS)
     loss = get_loss(lf.str("name"), q=lf.get("q"), l_max=lf.get("l_max"), m=lf.get("m"), file=str(path))
 
     bf = f.sub("budgets")
-    bf.reject_unknown({"min", "max", "eta", "iterations"})
+    bf.reject_unknown(BUDGET_FIELDS)
     eta = bf.number("eta", default=3, integer=True, low=2)
     max_budget = float(bf.number("max", low=0, strict_low=True))
     iterations = None
@@ -213,8 +218,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
     of = f.sub("optimizer", default={})
-    of.reject_unknown({"name", "seed", "brackets", "n_configs", "warm_start", "warm_start_first", "confirm",
-                       *BOHB_FIELDS})
+    of.reject_unknown(OPTIMIZER_FIELDS | BOHB_FIELDS)
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
     # budgets.iterations is also the number of Hyperband iterations, unless brackets says otherwise
@@ -242,7 +246,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     collision = f.str("collision", default="mesh", choices=list(COLLISION_MODELS))
     memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
     ef = f.sub("executor", default={})
-    ef.reject_unknown({"kind", "scheduler"})
+    ef.reject_unknown(EXECUTOR_FIELDS)
     executor = ef.str("kind", default="local", choices=list(EXECUTORS))
     scheduler = ef.str("scheduler", default=None)
     if executor == "dask" and not scheduler:

@@ -99,3 +99,17 @@ def test_readme_worked_example_files_load():
     assert desc.dof == 7 and len(desc.allowed_pairs) == 10 and link_geometries(desc)
     cls = load_class(ROOT / "examples" / "panda" / "tabletop.yaml")
     assert cls.placement("panda").robot == (ROOT / "examples" / "panda" / "panda.yaml").resolve()
+
+
+def test_run_config_page_lists_every_field_the_loader_reads():
+    """docs/run-config.md's table against the loader's own field lists (hyperplan.config)."""
+    from hyperplan import config
+    page = (DOCS / "run-config.md").read_text()
+    table = page[page.index("| Field |"):page.index("\n\n", page.index("| Field |"))]
+    named = set(re.findall(r"`([a-z_]+(?:\.[a-z_]+)?)`", "\n".join(l.split("|")[1] for l in table.splitlines()[2:])))
+    wanted = set(config.TOP_FIELDS)
+    wanted |= {f"loss.{k}" for k in config.LOSS_FIELDS} | {f"budgets.{k}" for k in config.BUDGET_FIELDS}
+    wanted |= {f"optimizer.{k}" for k in config.OPTIMIZER_FIELDS | config.BOHB_FIELDS}
+    wanted |= {f"executor.{k}" for k in config.EXECUTOR_FIELDS}
+    assert sorted(wanted - named) == []
+    assert sorted(named - wanted) == []      # and nothing the loader does not read
