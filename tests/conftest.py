@@ -27,3 +27,20 @@ def tiny_run_copy(_tiny_run_once, tmp_path_factory):
         shutil.copytree(_tiny_run_once.parent, folder, dirs_exist_ok=True)
         return folder / _tiny_run_once.name
     return copy
+
+
+@pytest.fixture(scope="session")
+def easy_run(tmp_path_factory):
+    """``(run folder, optimize's output)`` of one real optimization on problems too easy to tune
+    (tests/easy_run.py), run once per session; tests read it, they do not write into it."""
+    import contextlib
+    import io
+
+    from hyperplan.cli import main
+    from tests.easy_run import write_easy_problems
+    folder = tmp_path_factory.mktemp("easy-run")
+    cfg = write_easy_problems(folder)
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["optimize", str(cfg)]) == 0
+    return folder / "out", out.getvalue()

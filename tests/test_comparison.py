@@ -67,17 +67,12 @@ def test_repeat_spread_from_stored_rows():
     assert repeat_spread(rows[2:], 2.0) is None
 
 
-def test_optimize_on_easy_problems_warns_and_claims_no_win(tmp_path, capsys):
+def test_optimize_on_easy_problems_warns_and_claims_no_win(easy_run):
     import json
 
-    from hyperplan.cli import main
-    from tests.easy_run import write_easy_problems
-
-    cfg = write_easy_problems(tmp_path)
-    assert main(["optimize", str(cfg)]) == 0
-    out = capsys.readouterr().out
+    run_dir, out = easy_run
     assert "warning: too easy to tune: default RRTConnect solves all 3 problem(s) in <= " in out
     assert "the tuned configuration wins" not in out
     assert "no claim either way" in out
-    saved = json.loads((tmp_path / "out" / "comparison.json").read_text())
+    saved = json.loads((run_dir / "comparison.json").read_text())
     assert saved["verdict"] == "too easy" and saved["default"]["problems_solved"] == 3

@@ -106,7 +106,7 @@ def test_run_config_page_lists_every_field_the_loader_reads():
     from hyperplan import config
     page = (DOCS / "run-config.md").read_text()
     table = page[page.index("| Field |"):page.index("\n\n", page.index("| Field |"))]
-    named = set(re.findall(r"`([a-z_]+(?:\.[a-z_]+)?)`", "\n".join(l.split("|")[1] for l in table.splitlines()[2:])))
+    named = set(re.findall(r"`([a-z_]+(?:\.[a-z_]+)?)`", "\n".join(row.split("|")[1] for row in table.splitlines()[2:])))
     wanted = set(config.TOP_FIELDS)
     wanted |= {f"loss.{k}" for k in config.LOSS_FIELDS} | {f"budgets.{k}" for k in config.BUDGET_FIELDS}
     wanted |= {f"optimizer.{k}" for k in config.OPTIMIZER_FIELDS | config.BOHB_FIELDS}

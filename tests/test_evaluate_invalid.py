@@ -16,7 +16,7 @@ def test_octomap_cells_with_invalid_problems_are_na_and_status_says_so(tmp_path,
     assert main(["evaluate", "--config", str(best), "--run-config", str(cfg), "--resolution", "0.25",
                  "--output", str(out), "--workers", "2"]) == 0
     text = capsys.readouterr().out
-    row = next(l for l in text.splitlines() if l.startswith("| ") and "RRTConnect" in l)
+    row = next(line for line in text.splitlines() if line.startswith("| ") and "RRTConnect" in line)
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[4] == "N/A (3/3 invalid)" and cells[5] == "N/A (3/3 invalid)"
     assert cells[2] not in ("N/A", "–") and float(cells[2]) < 0.1     # the mesh columns are measured

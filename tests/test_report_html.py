@@ -10,7 +10,6 @@ import subprocess
 import pytest
 
 from hyperplan.cli import main
-from tests.easy_run import write_easy_problems
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -27,12 +26,10 @@ document.body.appendChild(out);
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("html")
-    cfg = write_easy_problems(folder)
-    assert main(["optimize", str(cfg)]) == 0
-    assert main(["report", str(folder / "out")]) == 0
-    return folder / "out" / "report"
+def report(easy_run, tmp_path_factory):
+    out = tmp_path_factory.mktemp("html-report")
+    assert main(["report", str(easy_run[0]), "--output", str(out), "--title", "out"]) == 0
+    return out
 
 
 def rendered(html_file, tmp_path):
@@ -52,7 +49,7 @@ def rendered(html_file, tmp_path):
 @pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium (apt-get install chromium)")
 def test_report_renders_in_chromium(report, tmp_path):
     page = rendered(report / "report.html", tmp_path)
-    lines = [l for l in page["text"].splitlines() if l.strip()]
+    lines = [line for line in page["text"].splitlines() if line.strip()]
     assert lines[0] == "HyperPlan report: out"
     assert lines[1].startswith("Tuned vs default: tuned ") and "default / tuned = " in lines[1]
     assert "solved: tuned 3/3 problems" in lines[1] and "no evidence that tuning helped" in lines[1]

@@ -52,7 +52,7 @@ def test_bad_values_are_one_line_errors(tmp_path, capsys):
 
 
 def test_the_run_command_carries_the_run_settings(tmp_path, capsys):
-    path = problem(tmp_path)
+    problem(tmp_path)
     cfg_file = tmp_path / "run.yaml"
     cfg_file.write_text("problems: [reach.yaml]\nloss: D_q\nbudgets: {min: 0.5, max: 2}\nengine: python\n"
                         "segment_fraction: 0.002\nmax_runs: 4\nsimplify_time: 0.3\nvalidate_paths: {factor: 5}\n"

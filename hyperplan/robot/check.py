@@ -106,7 +106,7 @@ def self_contact(desc: RobotDescription, contact: str | None) -> bool:
     """Whether a checker's contact text (``A touches B``) is between two of the robot's links."""
     if not contact or " touches " not in contact:
         return False
-    links = {l.name for l in desc.urdf.robot.links}
+    links = {link.name for link in desc.urdf.robot.links}
     a, _, b = contact.partition(" touches ")
     return a in links and b in links
 

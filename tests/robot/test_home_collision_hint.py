@@ -1,7 +1,6 @@
 """An SRDF without disable_collisions (allowed_collisions: srdf by default): adjacent links touch at
 home. show, plan and optimize say so and name the command that fixes it."""
 
-import pytest
 
 from hyperplan.cli import main
 from tests.robot.small_arm import write_small_arm
