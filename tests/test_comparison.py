@@ -76,3 +76,23 @@ def test_optimize_on_easy_problems_warns_and_claims_no_win(easy_run):
     assert "no claim either way" in out
     saved = json.loads((run_dir / "comparison.json").read_text())
     assert saved["verdict"] == "too easy" and saved["default"]["problems_solved"] == 3
+
+
+def test_measure_default_says_a_set_is_too_easy(easy_run):
+    from hyperplan.difficulty import describe, measure_default
+    folder = easy_run[0].parent
+    side = measure_default(sorted(str(p) for p in folder.glob("reach*.yaml")), runs=5)
+    assert side.problems == 3 and side.runs == 15 and side.runs_solved == 15
+    lines = describe(side)
+    assert lines[0].startswith("default RRTConnect: solved 3/3 problems (15/15 runs), median time per problem ")
+    assert lines[1].startswith("warning: too easy to tune")
+
+
+def test_plan_notes_too_easy_for_default_rrtconnect_only(easy_run, capsys):
+    from hyperplan.cli import main
+    problem = str(easy_run[0].parent / "reach1.yaml")
+    assert main(["plan", problem, "--time", "0.05"]) == 0
+    out = capsys.readouterr().out
+    assert " ms, length " in out and "note: too easy to tune" in out
+    assert main(["plan", problem, "--time", "0.05", "--param", "range=2"]) == 0
+    assert "too easy" not in capsys.readouterr().out

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..comparison import side_of, too_easy
 from ..config_file import read_planner_config
 from ..engines import ENGINES
 from ..errors import UserError
@@ -213,6 +214,10 @@ def _write_paths(args, problems, best_paths: dict[str, list]) -> list[str]:
     return lines
 
 
+def _seconds(t: float) -> str:
+    return f"{t * 1e3:.3g} ms" if t < 0.01 else f"{t:.3f} s"
+
+
 def run(args) -> int:
     planner, params = args.planner, {}
     if args.config:
@@ -313,7 +318,7 @@ def run(args) -> int:
                 print(f"  {pid}: {shown(s['status'])} ({s['reason']})")
             elif s["solved"]:
                 extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
-                print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {s['time']:.3f} s, "
+                print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {_seconds(s['time'])}, "
                       f"length {s['length']:.2f}{extra}")
             else:
                 last = s["records"][-1] if s["records"] else None
@@ -328,6 +333,11 @@ def run(args) -> int:
                           f"{v['fraction']:.3f}: {v['contact']}")
         for line in written:
             print(line)
+        if planner == "RRTConnect" and not params and by_problem:
+            # the tuning baseline on these problems: say now if there is nothing to tune
+            warning = too_easy(side_of("default", {"planner": planner}, None, by_problem, None, args.time))
+            if warning:
+                print(f"note: {warning}")
     if outcome.status != Status.SUCCESS:
         return 1
     return EXIT_INVALID_PROBLEMS if invalid else 0

@@ -29,6 +29,9 @@ def register(sub) -> None:
     g.add_argument("--ik-restarts", type=int, default=100, help="random IK restarts per attempt (default 100)")
     g.add_argument("--max-attempts", type=int, default=None,
                    help="give up after this many sampled scenes (default max(100, 25 x count))")
+    g.add_argument("--no-difficulty", action="store_true",
+                   help="skip measuring default RRTConnect on the kept problems (10 runs of <= 1 s each), "
+                        "which warns when they are too easy to tune")
     g.add_argument("--moveit", action="store_true", help="also write MoveIt scene/request YAML under moveit/")
     g.add_argument("--octomap-resolution", type=float, default=DEFAULT_OCTOMAP_RESOLUTION, metavar="METRES",
                    help="reject an instance whose start or goal collides with the scene's octomap at this "
@@ -63,6 +66,11 @@ def run_generate(args) -> int:
                  octomap_resolution=None if args.no_octomap_check else args.octomap_resolution)
     m = generate(s)
     print(f"{len(m['instances'])} problems in {args.output} ({m['attempts']} attempts)")
+    if m["instances"] and not args.no_difficulty:
+        from ..difficulty import describe, measure_default
+        files = sorted(str(p) for p in Path(args.output).glob("problem*.yaml"))
+        for line in describe(measure_default(files)):
+            print(line)
     return 0
 
 
