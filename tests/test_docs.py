@@ -14,9 +14,15 @@ PAGES = {"robot.md": "robot", "scene.md": "scene", "class.md": "class", "problem
          "run-config.md": "config", "search-space.md": "space"}
 
 
+#: walkthroughs whose files and commands tests/test_own_robot.py runs as a whole
+WALKTHROUGHS = {"own-robot.md"}
+
+
 def examples() -> list[tuple[str, str, str]]:
     out = []
     for page in sorted(DOCS.glob("*.md")):
+        if page.name in WALKTHROUGHS:
+            continue
         for m in BLOCK.finditer(page.read_text()):
             out.append((page.name, m.group("path"), m.group("body")))
     return out

@@ -246,6 +246,8 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         # computing the pairs (require_allowed=False) may be what will write this file
         pairs = (_read_pairs(pairs_path, f, "allowed_collisions") if require_allowed or pairs_path.exists()
                  else set())
+        if not pairs_path.exists():
+            notes.append(f"allowed_collisions: {pairs_path} does not exist yet: no pair is allowed")
     elif isinstance(allowed_spec, list):
         pairs = _pairs_from_list(allowed_spec, f, "allowed_collisions")
     else:
