@@ -31,6 +31,7 @@ from ..records import shown
 from ..status import Status
 from ..validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
 from ..vamp_check import require_vamp
+from ..validation_progress import ValidationProgress
 
 #: exit status of ``plan`` when some problems were not planned (start or goal in collision)
 EXIT_INVALID_PROBLEMS = 3
@@ -108,7 +109,8 @@ def add_path_arguments(p) -> None:
                    help="with --json: put each problem's best path in the JSON output")
     g.add_argument("--validate", action="store_true",
                    help="re-validate every solution with the other engine's checker at a finer resolution; "
-                        "an invalid one counts as unsolved (status INVALID_PATH)")
+                        "an invalid one counts as unsolved (status INVALID_PATH); its time is outside the "
+                        "budget, shown as it goes and at the end")
     g.add_argument("--no-validate", action="store_true",
                    help="with --collision vamp: do not re-validate solutions on the meshes (on by default)")
     g.add_argument("--validation-factor", type=float, default=None,
@@ -256,8 +258,9 @@ def run(args) -> int:
                           paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor,
                           seed=args.seed, id=args.job_id)
         worker = WorkerProcess(engine=args.engine)
+        progress = ValidationProgress() if args.validate else None
         try:
-            outcome = worker.run(job)
+            outcome = worker.run(job, on_record=progress)
         finally:
             worker.close()
         engine_name = worker.engine_name or args.engine
@@ -299,6 +302,8 @@ def run(args) -> int:
             s["path"] = best[0].to_dict(_robot(problems, pid).velocity_limits) if best else None
     first = next(iter(summary["problems"].values()))
     summary.update(solved=first["solved"] > 0, time=first["time"], length=first["length"])
+    if args.validate and problems:
+        summary["validation_seconds"] = progress.seconds
     if args.json:
         if not args.records:
             for s in summary["problems"].values():
@@ -333,6 +338,8 @@ def run(args) -> int:
                           f"{v['fraction']:.3f}: {v['contact']}")
         for line in written:
             print(line)
+        if args.validate and problems:
+            print(progress.summary(args.time, len(problems)))
         if planner == "RRTConnect" and not params and by_problem:
             # the tuning baseline on these problems: say now if there is nothing to tune
             warning = too_easy(side_of("default", {"planner": planner}, None, by_problem, None, args.time))

@@ -22,6 +22,8 @@ import subprocess
 import sys
 import threading
 import time
+from typing import Callable
+
 from ..errors import UserError
 from ..job import PlanningJob
 from ..lifeline import Lifeline
@@ -203,7 +205,9 @@ class WorkerProcess:
         return json.loads(line)
 
     # -- jobs -------------------------------------------------------------------
-    def run(self, job: PlanningJob, *, grace: float = 5.0) -> Outcome:
+    def run(self, job: PlanningJob, *, grace: float = 5.0,
+            on_record: Callable[[RunRecord, list[dict] | None], None] | None = None) -> Outcome:
+        """Run ``job``; ``on_record(record, its validation verdicts or None)`` as each record arrives."""
         started = time.monotonic()
         if not self.alive():
             if self._proc is not None:
@@ -254,6 +258,8 @@ class WorkerProcess:
                     validations[key] = msg["validation"]
                     # re-validation is not planning: it does not eat into the job's wall limit
                     deadline += sum(v["seconds"] for v in msg["validation"])
+                if on_record is not None:
+                    on_record(records[-1], msg.get("validation"))
             elif kind == "done":
                 timings.update(msg.get("timings", {}))
                 return end(Status.SUCCESS)
