@@ -2,7 +2,7 @@
 
 ``problems generate`` keeps instances without asking a planner (see
 docs/class.md), so it measures default RRTConnect on what it kept, briefly
-(``runs`` runs of at most ``time`` seconds per problem): a set it solves in
+(re-planned for at most ``time`` seconds and ``runs`` runs per problem): a set it solves in
 a few milliseconds is too easy to tune, and that is cheapest to learn
 before an optimization is started on it.
 """
@@ -16,11 +16,12 @@ from .job import PlanningJob
 
 
 def measure_default(problem_files: list[str], *, engine: str = "auto", time: float = 1.0,
-                    runs: int = 10) -> Side:
-    """Default RRTConnect on the problems: up to ``runs`` runs of ``time`` seconds each (convergence
-    mode splits ``runs * time``; speed mode would spend the whole budget on easy problems)."""
-    job = PlanningJob(problems=list(problem_files), planner=BASELINE["planner"], budget=time * runs,
-                      mode="convergence", runs=runs, id="difficulty")
+                    runs: int = 50) -> Side:
+    """Default RRTConnect on the problems: re-planned for ``time`` seconds per problem, at most ``runs``
+    times. Many runs, since on a loaded machine a run of microseconds can take a time slice of
+    milliseconds when the process is descheduled; the median over 50 is not moved by a few."""
+    job = PlanningJob(problems=list(problem_files), planner=BASELINE["planner"], budget=time,
+                      max_runs=runs, id="difficulty")
     worker = WorkerProcess(engine=engine)
     try:
         outcome = worker.run(job)

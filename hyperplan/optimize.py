@@ -172,12 +172,36 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
         with progress.live, executor_for(cfg, executor) as ex:
             run_jobs(cfg, ex, next_ask, on_result, store=store, limit=max_evaluations)
         summary = write_outputs(cfg, store)
+        if summary["best"] is not None:
+            summary["origin"] = winner_origin(opt, summary["best"], cfg.confirm)
         if cfg.validate_paths is not None:
             summary["validation"] = validation_counts(store)
     finally:
         store.close()
     summary["finished"] = opt.finished
     return summary
+
+
+def winner_origin(opt, best: dict, confirm: int) -> dict:
+    """Where the winner came from: proposed by the model (BOHB, or a warm start's best) or sampled
+    uniformly, and the best uniformly sampled configuration at the winner's budget by the same
+    incumbent rule, to tell what the model added over random search within this run."""
+    from .incumbent import config_key, incumbent_of_rows, same_budget
+    results = opt.results
+    first = {}
+    for r in results:
+        first.setdefault(config_key(r.job.config), r.job)
+    job = first.get(config_key(best["config"]))
+    rows = [{"job_id": r.job.id, "config": dict(r.job.config), "budget": r.job.budget, "loss": r.loss,
+             "status": r.status.value} for r in results
+            if not first[config_key(r.job.config)].model_based and same_budget(r.job.budget, best["budget"])]
+    pick = incumbent_of_rows(rows, confirm)
+    by_id = {r["job_id"]: r for r in rows}
+    return {"model_based": bool(job.model_based) if job else None,
+            "first_config": bool(job and job.iteration == 0 and job.config_index == 0),
+            "configs": len(first), "model_configs": sum(j.model_based for j in first.values()),
+            "best_random": None if pick is None else {"config": by_id[pick[0]]["config"], "loss": pick[1],
+                                                       "evaluations": pick[2]}}
 
 
 def validation_counts(store) -> dict[str, int]:

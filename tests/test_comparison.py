@@ -74,6 +74,7 @@ def test_optimize_on_easy_problems_warns_and_claims_no_win(easy_run):
     assert "warning: too easy to tune: default RRTConnect solves all 3 problem(s) in <= " in out
     assert "the tuned configuration wins" not in out
     assert "no claim either way" in out
+    assert "the winner was sampled uniformly at random" in out and "(random has none)" in out
     saved = json.loads((run_dir / "comparison.json").read_text())
     assert saved["verdict"] == "too easy" and saved["default"]["problems_solved"] == 3
 
@@ -81,10 +82,10 @@ def test_optimize_on_easy_problems_warns_and_claims_no_win(easy_run):
 def test_measure_default_says_a_set_is_too_easy(easy_run):
     from hyperplan.difficulty import describe, measure_default
     folder = easy_run[0].parent
-    side = measure_default(sorted(str(p) for p in folder.glob("reach*.yaml")), runs=5)
-    assert side.problems == 3 and side.runs == 15 and side.runs_solved == 15
+    side = measure_default(sorted(str(p) for p in folder.glob("reach*.yaml")))
+    assert side.problems == 3 and side.runs == 150 and side.runs_solved == 150
     lines = describe(side)
-    assert lines[0].startswith("default RRTConnect: solved 3/3 problems (15/15 runs), median time per problem ")
+    assert lines[0].startswith("default RRTConnect: solved 3/3 problems (150/150 runs), median time per problem ")
     assert lines[1].startswith("warning: too easy to tune")
 
 
@@ -96,3 +97,13 @@ def test_plan_notes_too_easy_for_default_rrtconnect_only(easy_run, capsys):
     assert " ms, length " in out and "note: too easy to tune" in out
     assert main(["plan", problem, "--time", "0.05", "--param", "range=2"]) == 0
     assert "too easy" not in capsys.readouterr().out
+
+
+def test_origin_lines_compare_a_model_winner_with_the_best_uniform_sample():
+    from hyperplan.commands.optimize import origin_lines
+    origin = {"model_based": True, "first_config": False, "configs": 12, "model_configs": 7,
+              "best_random": {"config": {"planner": "RRT", "range": 2.0}, "loss": 0.3, "evaluations": 2}}
+    lines = origin_lines(origin, {"loss": 0.1, "budget": 4.5}, "bohb")
+    assert lines[0] == "  the winner was proposed by the model; 7 of 12 configurations came from the model"
+    assert lines[1] == ("  best uniform sample at 4.5 s: RRT, range=2, loss 0.3 (mean of 2); "
+                        "random / winner = 3.00")

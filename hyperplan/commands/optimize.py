@@ -7,6 +7,7 @@ from pathlib import Path
 from ..baseline import compare_with_baseline, default_baseline, explain_comparison
 from ..comparison import repeat_spread, too_easy, write_comparison
 from ..config import load_config
+from ..config_file import describe_config
 from ..errors import UserError
 from ..optimize import run_optimization
 from ..reproduce import plan_command
@@ -29,6 +30,24 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
+def origin_lines(origin: dict | None, best: dict, optimizer: str) -> list[str]:
+    """Whether the winner came from the model or from uniform sampling, against the best uniform sample."""
+    if not origin or origin["model_based"] is None:
+        return []
+    how = ("proposed by the model" if origin["model_based"] else "sampled uniformly at random") + (
+        ", the run's very first configuration" if origin["first_config"] else "")
+    lines = [f"  the winner was {how}; {origin['model_configs']} of {origin['configs']} configurations came "
+             f"from the model" + ("" if optimizer == "bohb" else f" ({optimizer} has none)")]
+    rnd = origin.get("best_random")
+    if origin["model_based"] and rnd:
+        ratio = rnd["loss"] / best["loss"] if best["loss"] > 0 else float("nan")
+        lines.append(f"  best uniform sample at {best['budget']:g} s: {describe_config(rnd['config'])}, loss "
+                     f"{rnd['loss']:.4g} (mean of {rnd['evaluations']}); random / winner = {ratio:.2f}")
+    elif origin["model_based"]:
+        lines.append(f"  no uniform sample reached {best['budget']:g} s to compare with")
+    return lines
+
+
 def run(args) -> int:
     if args.workers is not None and args.workers < 1:
         raise UserError(f"--workers: expected at least 1, got {args.workers}")
@@ -46,6 +65,8 @@ def run(args) -> int:
         print("no configuration finished at any budget")
         return 1
     print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
+    for line in origin_lines(summary.get("origin"), best, cfg.optimizer):
+        print(line)
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
     print(f"to plan as the run did (its seeds too): "
           f"{plan_command(cfg, summary['best_file'], best['budget'], job_id=best['job_id'])}")

@@ -30,7 +30,7 @@ def register(sub) -> None:
     g.add_argument("--max-attempts", type=int, default=None,
                    help="give up after this many sampled scenes (default max(100, 25 x count))")
     g.add_argument("--no-difficulty", action="store_true",
-                   help="skip measuring default RRTConnect on the kept problems (10 runs of <= 1 s each), "
+                   help="skip measuring default RRTConnect on the kept problems (<= 50 runs in <= 1 s each), "
                         "which warns when they are too easy to tune")
     g.add_argument("--moveit", action="store_true", help="also write MoveIt scene/request YAML under moveit/")
     g.add_argument("--octomap-resolution", type=float, default=DEFAULT_OCTOMAP_RESOLUTION, metavar="METRES",
