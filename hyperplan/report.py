@@ -371,13 +371,11 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
         md += [line, ""]
     run_yaml = run_dir / RUN_CONFIG
     loss_name = ""
-    confirm = 1
     cfg = None
     if run_yaml.is_file():
         try:
             cfg = load_run(run_dir)
             loss_name = cfg.loss.name
-            confirm = cfg.confirm
             lp = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.loss.params().items() if k != "name")
             probs = ", ".join(Path(p).stem for p in cfg.problems[:6]) + (", ..." if len(cfg.problems) > 6 else "")
             md += [f"{len(cfg.problems)} problem(s) ({probs}), loss {loss_name} ({lp}), optimizer {cfg.optimizer} "
@@ -390,16 +388,18 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
            f"of wall-clock time; planned with {engines_used(rows)}.", ""]
     ok = [r for r in rows if r["loss"] is not None]
     by_job = {r["job_id"]: r for r in rows}
-    pick = incumbent_of_rows(rows, confirm)
-    if pick is not None:
-        job_id, mean, n = pick
-        best = by_job[job_id]
+    # the very rule best.yaml is written by (Store.best), so the two never disagree
+    with open_store(run_dir) as store:
+        best = store.best()
+        confirm = int(store.config.get("optimizer", {}).get("confirm", 1))
+    if best is not None:
         planner, params = split_config(dict(best["config"]))
+        n = best.get("evaluations", 1)
         over = f"mean of {n} evaluations" if n > 1 else "one evaluation"
         md += ["## Best configuration", "",
                f"At the largest budget reached ({best['budget']:g} s), chosen by the incumbent rule that best.yaml "
                f"and evaluate use (lowest mean loss among the configurations evaluated there "
-               f"{confirm} time(s) or more): **{describe_config(best['config'])}**, loss {mean:.4g}"
+               f"{confirm} time(s) or more): **{describe_config(best['config'])}**, loss {best['loss']:.4g}"
                f"{' (' + loss_name + ')' if loss_name else ''}, {over}, job {best['job_id']}.", ""]
         # full precision: this block is for copying
         md += ["```", "planner: " + planner] + [f"{k}: {v}" for k, v in params.items()] + ["```", ""]

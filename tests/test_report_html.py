@@ -68,3 +68,10 @@ def test_report_renders_in_chromium(report, tmp_path):
             assert all(a in (want, "start" if want == "left" else want) for _, a in column), title
     planners = next(t for t in page["tables"] if t[0][0][0] == "planner")
     assert planners[0][0][1] in ("left", "start") and planners[0][1][1] == "right"
+
+
+def test_report_best_loss_is_best_yaml_loss(easy_run, report):
+    import yaml
+    best = yaml.safe_load((easy_run[0] / "best.yaml").read_text())
+    md = (report / "report.md").read_text()
+    assert f"loss {best['loss']:.4g} (L_q), mean of 2 evaluations, job {best['job_id']}." in md
