@@ -43,7 +43,7 @@ def register(sub) -> None:
                     "fraction means in radians for this robot, and whether home is collision-free (if "
                     "not: which links touch and the allowed-collisions command to run). Exit status 1 "
                     "when home is in collision.")
-    c.add_argument("robot", metavar="ROBOT.yaml")
+    c.add_argument("robot", metavar="ROBOT.yaml", help="the robot description YAML (docs/robot.md)")
     c.add_argument("--output", "--out", dest="output", default=None, metavar="ROBOT.png",
                    help="also draw the robot at home to this PNG (links in collision in red)")
     c.add_argument("--segment-fraction", type=float, default=DEFAULT_SEGMENT_FRACTION,

@@ -12,6 +12,7 @@ import sys
 from ..errors import UserError
 from ..problem import load_problem
 from ..problem_check import ProblemChecker
+from ..records import shown
 from ..problems.render import render_problem
 from ..problems.motion import render_motion
 
@@ -52,5 +53,5 @@ def run(args) -> int:
     # a picture looks fine when links touch by a millimetre: say what plan would refuse
     bad = ProblemChecker().check(load_problem(args.problem))
     if bad:
-        print(f"warning: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}", file=sys.stderr)
+        print(f"warning: {bad.problem.file}: {bad.field}: {shown(bad.status)}: {bad.reason}", file=sys.stderr)
     return 0

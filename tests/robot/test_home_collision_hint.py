@@ -20,7 +20,7 @@ def test_plan_reports_the_touching_links_and_the_fix(tmp_path, capsys):
     robot, path = problem(tmp_path)
     assert main(["plan", str(path), "--time", "0.2", "--engine", "python"]) == 3
     captured = capsys.readouterr()
-    assert "start: invalid_start: the start state is in collision (base_link touches link1)" in captured.err
+    assert "start: INVALID_START: the start state is in collision (base_link touches link1)" in captured.err
     assert "small_arm.srdf has no disable_collisions" in captured.err
     assert f"hyperplan robot allowed-collisions {robot}" in captured.err
     assert "no problem could be planned: every start or goal is in collision (see above)" in captured.out
