@@ -30,6 +30,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from .fsio import atomic_write_text
+from .incumbent import config_key, same_budget
 from .losses import Loss
 from .records import EXACT, RunRecord
 
@@ -103,7 +104,6 @@ def repeat_spread(rows: list[Mapping[str, Any]], budget: float) -> float | None:
     """How far re-running moves a loss, as the run itself measured it: over the configurations
     evaluated twice or more at ``budget`` (confirmation repeats), the largest (max - min) / mean of
     their losses; None when no configuration was repeated there."""
-    from .incumbent import config_key, same_budget
     groups: dict[str, list[float]] = {}
     for r in rows:
         if r.get("status") == "SUCCESS" and r.get("loss") is not None and same_budget(r["budget"], budget):

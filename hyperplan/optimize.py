@@ -22,6 +22,7 @@ from .errors import UserError
 from .executors.base import Executor
 from .executors.process import check_worker_starts
 from .fsio import writable_dir
+from .incumbent import config_key, incumbent_of_rows, same_budget
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
 from .optimizers.base import is_repeat
 from .optimizers.warm_start import warm_start_of_run
@@ -186,7 +187,6 @@ def winner_origin(opt, best: dict, confirm: int) -> dict:
     """Where the winner came from: proposed by the model (BOHB, or a warm start's best) or sampled
     uniformly, and the best uniformly sampled configuration at the winner's budget by the same
     incumbent rule, to tell what the model added over random search within this run."""
-    from .incumbent import config_key, incumbent_of_rows, same_budget
     results = opt.results
     first = {}
     for r in results:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..job import DEFAULT_OCTOMAP_RESOLUTION
+from ..difficulty import describe, measure_default
 from ..problems.generate import Settings, generate
 from ..problems.mbm_import import import_mbm
 
@@ -67,7 +68,6 @@ def run_generate(args) -> int:
     m = generate(s)
     print(f"{len(m['instances'])} problems in {args.output} ({m['attempts']} attempts)")
     if m["instances"] and not args.no_difficulty:
-        from ..difficulty import describe, measure_default
         files = sorted(str(p) for p in Path(args.output).glob("problem*.yaml"))
         for line in describe(measure_default(files)):
             print(line)

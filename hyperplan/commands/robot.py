@@ -11,6 +11,7 @@ from ..robot.allowed import compute_allowed_pairs
 from ..job import DEFAULT_SEGMENT_FRACTION
 from ..robot.check import check_robot, format_check
 from ..robot.description import load_robot
+from ..robot.render import render_robot
 
 
 def register(sub) -> None:
@@ -76,7 +77,6 @@ def run_check(args) -> int:
     for line in format_check(result, args.segment_fraction):
         print(line)
     if args.output:
-        from ..robot.render import render_robot
         touching = {link for pair in result.home_contacts for link in pair}
         print(f"wrote {render_robot(desc, args.output, touching=touching)}")
     return 1 if result.home_contacts else 0

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import fcl
 import numpy as np
 
 from ..job import DEFAULT_SEGMENT_FRACTION
@@ -76,7 +77,6 @@ def touching_links(desc: RobotDescription, q) -> list[tuple[str, str]]:
     kin = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, desc.other_joints)
     kin.set_frames([(g.link, g.origin) for g in geoms])
     pairs, _ = self_collision_pairs(geoms, desc.allowed_pairs, kin.frame_anchors)
-    import fcl
     objs = [fcl.CollisionObject(g.shape.to_fcl(), fcl.Transform()) for g in geoms]
     for obj, t in zip(objs, kin.frames(np.asarray(q, dtype=float)[None, :])[0]):
         obj.setTransform(_fcl_transform(t))
