@@ -45,9 +45,10 @@ def plan_arguments(cfg: RunConfig, budget: float, *, job_id: str | None = None) 
         if value != PLAN_DEFAULTS[name]:
             args += [f"--{name.replace('_', '-')}", f"{value:g}" if isinstance(value, float) else str(value)]
     if cfg.validate_paths is not None:
-        args.append("--validate")
-        if cfg.validate_paths != 10.0:
-            args += ["--validation-factor", f"{cfg.validate_paths:g}"]
+        # the factor always: plan's default depends on the collision model (10, or 1 for vamp)
+        args += ["--validate", "--validation-factor", f"{cfg.validate_paths:g}"]
+    elif cfg.collision == "vamp":
+        args.append("--no-validate")   # plan re-validates vamp paths unless told not to
     if job_id:
         args += ["--job-id", job_id]
     return args
