@@ -5,9 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..baseline import compare_with_baseline, default_baseline, explain_comparison
+from ..comparison import repeat_spread, too_easy, write_comparison
 from ..config import load_config
+from ..config_file import describe_config
 from ..errors import UserError
 from ..optimize import run_optimization
+from ..reproduce import plan_command
+from ..store import open_store
 
 
 def register(sub) -> None:
@@ -24,6 +28,24 @@ def register(sub) -> None:
                    help="skip re-evaluating the best configuration against the baseline at the end "
                         "(default RRTConnect; RRTstar for C_q)")
     p.set_defaults(func=run)
+
+
+def origin_lines(origin: dict | None, best: dict, optimizer: str) -> list[str]:
+    """Whether the winner came from the model or from uniform sampling, against the best uniform sample."""
+    if not origin or origin["model_based"] is None:
+        return []
+    how = ("proposed by the model" if origin["model_based"] else "sampled uniformly at random") + (
+        ", the run's very first configuration" if origin["first_config"] else "")
+    lines = [f"  the winner was {how}; {origin['model_configs']} of {origin['configs']} configurations came "
+             f"from the model" + ("" if optimizer == "bohb" else f" ({optimizer} has none)")]
+    rnd = origin.get("best_random")
+    if origin["model_based"] and rnd:
+        ratio = rnd["loss"] / best["loss"] if best["loss"] > 0 else float("nan")
+        lines.append(f"  best uniform sample at {best['budget']:g} s: {describe_config(rnd['config'])}, loss "
+                     f"{rnd['loss']:.4g} (mean of {rnd['evaluations']}); random / winner = {ratio:.2f}")
+    elif origin["model_based"]:
+        lines.append(f"  no uniform sample reached {best['budget']:g} s to compare with")
+    return lines
 
 
 def run(args) -> int:
@@ -43,7 +65,11 @@ def run(args) -> int:
         print("no configuration finished at any budget")
         return 1
     print(f"best at {best['budget']:g} s: {best['config']} loss {best['loss']:.4g}")
+    for line in origin_lines(summary.get("origin"), best, cfg.optimizer):
+        print(line)
     print(f"written: {summary.get('best_file')}, {summary['csv']}")
+    print(f"to plan as the run did (its seeds too): "
+          f"{plan_command(cfg, summary['best_file'], best['budget'], job_id=best['job_id'])}")
     if "validation" in summary:
         v = summary["validation"]
         checker = "on the meshes" if cfg.collision == "vamp" else "the other engine's checker"
@@ -51,12 +77,24 @@ def run(args) -> int:
               f"{v['invalid_paths']} of {v['solutions']} solutions invalid (counted as unsolved)")
     if not args.no_baseline:
         cmp = compare_with_baseline(cfg, best["config"])
+        with open_store(cfg.output) as store:
+            cmp.spread = repeat_spread(store.results(include_records=False), cfg.max_budget)
         baseline = default_baseline(cfg.loss.name)["planner"]
         print(f"re-evaluated at t = {cfg.max_budget:g} s on the same problems ({cfg.loss.name}):")
-        print(f"  best configuration: {cmp['best']:.4g}")
-        print(f"  default {baseline}: {cmp['baseline']:.4g}")
-        for line in explain_comparison(cmp["best"], cmp["baseline"], loss_name=cfg.loss.name,
+        for side, label in ((cmp.tuned, "best configuration"), (cmp.default, f"default {baseline}")):
+            interval = f" (95 % interval {side.interval[0]:.4g}..{side.interval[1]:.4g})" if side.interval else ""
+            print(f"  {label}: {side.loss:.4g}{interval}; solved {side.problems_solved}/{side.problems} problems, "
+                  f"{side.runs_solved}/{side.runs} runs")
+        easy = too_easy(cmp.default) if cfg.loss.name in ("L_q", "D_q") else None
+        if easy:
+            print(f"warning: {easy}")
+        if cmp.spread is not None:
+            print(f"  re-running one configuration at {cfg.max_budget:g} s moved its loss by up to "
+                  f"{cmp.spread:.0%} in this run")
+        for line in explain_comparison(cmp.tuned.loss, cmp.default.loss, loss_name=cfg.loss.name,
                                        min_budget=cfg.min_budget, max_budget=cfg.max_budget,
-                                       baseline_name=baseline):
+                                       baseline_name=baseline, within_noise=cmp.verdict() == "within noise",
+                                       easy=easy and "the problems are too easy (above)"):
             print(f"  {line}")
+        print(f"written: {write_comparison(cfg.output, cmp)}")
     return 0
