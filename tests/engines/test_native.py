@@ -381,6 +381,7 @@ def test_convergence_planner_improves_on_the_box(native_runs, planner):
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1800)   # its planners get up to 120 s each: the child itself is given 1800 s
 def test_unidirectional_planners_solve_the_box_given_time():
     jobs = {f"speed:{p}": _speed_job(p, 120.0, {**_defaults(SPEED, p), **params}) for p, params in SLOW_SPEED.items()}
     jobs.update({f"convergence:{p}": _convergence_job(p, 80.0, params, runs=8) for p, params in SLOW_CONVERGENCE.items()})

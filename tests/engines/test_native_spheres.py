@@ -46,7 +46,8 @@ def states(default: int, full: int):
     """How many states a sweep checks: ``default`` in the default run, ``full`` with ``-m slow``. The culling
     oracle tests every sphere in NumPy: at 2,000 states it took 425 s (Baxter) and 146 s (Fetch) of the test
     run's 31 minutes on a 2-core AMD EPYC, at 500 states 108 s and 38 s."""
-    return pytest.mark.parametrize("n", [default, pytest.param(full, marks=pytest.mark.slow)])
+    return pytest.mark.parametrize("n", [default, pytest.param(full, marks=[pytest.mark.slow,
+                                                                           pytest.mark.timeout(1200)])])
 
 
 @states(1000, 3000)
