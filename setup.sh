@@ -54,12 +54,33 @@ else
   say "  sudo apt-get install $NATIVE_LIBS g++ && bash setup.sh"
 fi
 
-# Libraries there but no compiler: the build would silently fall back to the
-# Python engine, which is not what someone who installed them wants.
-if [ -e /usr/include/ompl-1.5/ompl/config.h ] || ls /usr/include/ompl-*/ompl/config.h >/dev/null 2>&1; then
+# OMPL's headers sit in a folder named after its version (ompl-1.5 on Debian 12, ompl-1.6 on
+# Ubuntu 24.04), so ask pkg-config, then look where distributions and source builds put them.
+ompl_include() {
+  local d
+  d=$(pkg-config --variable=includedir ompl 2>/dev/null) && [ -e "$d/ompl/config.h" ] && { echo "$d"; return 0; }
+  for d in /usr/include/ompl-* /usr/local/include/ompl-* /usr/include /usr/local/include; do
+    [ -e "$d/ompl/config.h" ] && { echo "$d"; return 0; }
+  done
+  return 1
+}
+# "1.5.2" from OMPL's config.h (its OMPL_VERSION string is empty in Debian's build)
+ompl_version() {
+  sed -n 's/^#define OMPL_\(MAJOR\|MINOR\|PATCH\)_VERSION \([0-9]*\).*/\2/p' "$1/ompl/config.h" | paste -sd.
+}
+
+if OMPL_INCLUDE=$(ompl_include); then
+  # Libraries there but no compiler: the build would silently fall back to the
+  # Python engine, which is not what someone who installed them wants.
   if ! command -v c++ >/dev/null && ! command -v g++ >/dev/null; then
     die "the native engine's libraries are installed but there is no C++ compiler; install one (sudo apt-get install g++) and rerun, or uninstall libompl-dev to use the Python engine only"
   fi
+  # the range hyperplan/engines/native/CMakeLists.txt builds against
+  v=$(ompl_version "$OMPL_INCLUDE")
+  case "$v" in
+    1.5.*|1.6.*|1.7.*) say "OMPL $v in $OMPL_INCLUDE: building the native engine" ;;
+    *) say "OMPL ${v:-of unknown version} in $OMPL_INCLUDE: the native engine supports OMPL 1.5 to 1.7 and will not be built; plans run on the Python engine" ;;
+  esac
 fi
 
 if [ -n "${PYTHON:-}" ]; then

@@ -39,6 +39,7 @@ from .config import RunConfig
 from .config_file import read_planner_config
 from .engines.describe import engine_registry
 from .errors import UserError
+from .constants import SEGMENT_FRACTION
 from .job import DEFAULT_OCTOMAP_RESOLUTION
 from .losses import get_loss
 from .problem import load_problem
@@ -157,7 +158,7 @@ def bench_run_config(configs: list[BenchConfig], problems: list[str], *, time: f
                      n_configs=None, bohb={}, space=space, engine=engine, workers=workers, output=output,
                      representation=representation, memory_limit_mb=None,
                      octomap_resolution=DEFAULT_OCTOMAP_RESOLUTION, max_runs=1, simplify_time=1.0,
-                     segment_fraction=0.005, collision=collision, executor="dask" if scheduler else "local",
+                     segment_fraction=SEGMENT_FRACTION, collision=collision, executor="dask" if scheduler else "local",
                      scheduler=scheduler,
                      # VAMP's spheres are not conservative: every solution is re-checked on the meshes
                      validate_paths=VAMP_FACTOR if collision == "vamp" else None)

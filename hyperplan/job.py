@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from . import constants
 from .errors import UserError
 
 MODES = ("speed", "convergence")
@@ -13,9 +14,9 @@ REPRESENTATIONS = ("mesh", "octomap")
 #: VAMP's spheres and SIMD checks (native engine, VAMP's four robots; not conservative: docs/vamp.md)
 COLLISION_MODELS = ("mesh", "spheres", "vamp")
 #: voxel size (m) of a scene turned into an OctoMap
-DEFAULT_OCTOMAP_RESOLUTION = 0.02
+DEFAULT_OCTOMAP_RESOLUTION = constants.OCTOMAP_RESOLUTION
 #: OMPL's longest valid segment fraction (MoveIt's longest_valid_segment_fraction) by default
-DEFAULT_SEGMENT_FRACTION = 0.005
+DEFAULT_SEGMENT_FRACTION = constants.SEGMENT_FRACTION
 
 
 @dataclass
@@ -46,7 +47,7 @@ class PlanningJob:
     params: dict[str, Any] = field(default_factory=dict)
     budget: float = 1.0
     mode: str = "speed"
-    runs: int = 10
+    runs: int = constants.M
     max_runs: int = 1000
     representation: str = "mesh"
     octomap_resolution: float = DEFAULT_OCTOMAP_RESOLUTION
@@ -56,7 +57,7 @@ class PlanningJob:
     segment_fraction: float = DEFAULT_SEGMENT_FRACTION
     paths: bool = False
     validate_paths: bool = False
-    validation_factor: float = 10.0
+    validation_factor: float = constants.VALIDATION_FACTOR
     id: str = ""
     seed: int = 0
 

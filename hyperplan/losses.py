@@ -25,14 +25,15 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
+from hyperplan import constants
 from hyperplan.errors import UserError
 from hyperplan.records import EXACT, RunRecord
 
 SPEED = "speed"
 CONVERGENCE = "convergence"
 
-DEFAULT_Q = 0.7
-DEFAULT_M = 10
+DEFAULT_Q = constants.Q
+DEFAULT_M = constants.M
 DEFAULT_L_MAX = {"L_q": 100.0, "D_q": 100.0, "C_q": 1e5}
 
 

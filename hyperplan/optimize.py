@@ -47,8 +47,8 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
         raise UserError(f"the {registry.engine} engine has none of this space's planners: {exc.detail}",
                         file=cfg.space_file or cfg.file,
                         field="parameters.planner" if cfg.space_file else "space.parameters.planner") from None
-    if removed:
-        say(f"note: the {registry.engine} engine lacks {', '.join(map(str, removed))}; searching over the rest")
+    for line in space_warnings(cfg, registry, removed):
+        say(line)
     # every parameter the space can activate must exist for its planner
     planner_param = space.parameters[space.names.index("planner")]
     for planner in planner_param.choices:
@@ -60,6 +60,25 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
                 raise UserError(f"parameter {p.name!r} is active for {planner}, which has no such parameter "
                                 f"(valid: {', '.join(sorted(spec.params)) or 'none'})", file=cfg.file, field="space")
     return space
+
+
+def space_warnings(cfg: RunConfig, registry: Registry, removed: list) -> list[str]:
+    """What the chosen engine takes away from the run: said first, and kept in the store for report.md."""
+    out = []
+    if removed:
+        total = len(cfg.space.parameters[cfg.space.names.index("planner")].choices)
+        out.append(f"warning: the {registry.engine} engine lacks {len(removed)} of the space's {total} planners "
+                   f"({', '.join(map(str, removed))}); searching over the rest")
+    if cfg.loss.name == "C_q" and registry.engine == "python":
+        out.append("warning: C_q on the python engine: its best cost over time comes from solve() in slices, "
+                   "which assumes every planner resumes where it stopped; the native engine reads the cost "
+                   "through OMPL's callback (engine: native)")
+    return out
+
+
+def unavailable_planners(cfg: RunConfig, registry: Registry) -> list:
+    """The space's planners the engine lacks, in declared order."""
+    return [c for c in cfg.space.parameters[cfg.space.names.index("planner")].choices if c not in registry]
 
 
 def _can_be_active(space, param, planner: str) -> bool:
@@ -129,8 +148,12 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
         check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
     writable_dir(cfg.output)
     engine = engine_info(cfg.engine)
-    store = open_study(cfg.output, {**cfg.fingerprint_dict(), **engine}, FINGERPRINT_KEYS, config_file=cfg.file,
-                       force_new=force_new, holder="optimize")
+    # what the engine took away, for report.md: outside the fingerprint, as the engine that decides it
+    # is checked on resume below
+    missing = unavailable_planners(cfg, registry)
+    dropped = {"planners_unavailable": [str(c) for c in missing], "warnings": space_warnings(cfg, registry, missing)}
+    store = open_study(cfg.output, {**cfg.fingerprint_dict(), **engine, **dropped}, FINGERPRINT_KEYS,
+                       config_file=cfg.file, force_new=force_new, holder="optimize")
     stored = {k: store.config.get(k) for k in engine}
     if stored.get("engine_resolved") and stored != engine:
         store.close()

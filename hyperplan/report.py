@@ -67,6 +67,12 @@ def load_results(run_dir: str | Path) -> list[dict[str, Any]]:
     return rows
 
 
+def run_warnings(run_dir: str | Path) -> list[str]:
+    """What the run said first about its engine (planners it lacks, C_q on Python), as stored."""
+    with open_store(Path(run_dir)) as store:
+        return list(store.config.get("warnings") or [])
+
+
 def engines_used(rows) -> str:
     """``the native engine (OMPL 1.5.2)``: the engines the evaluations say they ran on."""
     seen = Counter((r["timings"] or {}).get("engine") and
@@ -367,6 +373,8 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     statuses = Counter(r["status"] for r in rows)
     budgets = sorted({r["budget"] for r in rows})
     md = [f"# HyperPlan report: {name}", ""]
+    warnings = run_warnings(run_dir)
+    md += [f"- {w}" for w in warnings] + ([""] if warnings else [])
     for line in tuned_vs_default(run_dir):
         md += [line, ""]
     run_yaml = run_dir / RUN_CONFIG

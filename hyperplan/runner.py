@@ -15,6 +15,7 @@ from typing import Any, Callable, Iterator, Mapping
 
 from .config import RunConfig
 from .config_file import split_config
+from .constants import M, VALIDATION_FACTOR
 from .errors import UserError
 from .executors import make_executor
 from .executors.base import Executor, Outcome
@@ -29,13 +30,13 @@ def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_i
     """The job that evaluates ``config`` at ``budget`` under the run's settings (default: its problems)."""
     planner, params = split_config(dict(config))
     return PlanningJob(problems=list(problems or cfg.problems), planner=planner, params=params,
-                       budget=float(budget), mode=cfg.loss.mode, runs=cfg.loss.m or 10,
+                       budget=float(budget), mode=cfg.loss.mode, runs=cfg.loss.m or M,
                        max_runs=cfg.max_runs if max_runs is None else max_runs,
                        representation=representation or cfg.representation, collision=cfg.collision,
                        octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
                        simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id,
                        validate_paths=cfg.validate_paths is not None,
-                       validation_factor=cfg.validate_paths or 10.0, seed=cfg.seed)
+                       validation_factor=cfg.validate_paths or VALIDATION_FACTOR, seed=cfg.seed)
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float,

@@ -52,7 +52,7 @@ from .errors import UserError
 from .evaluate import evaluate
 from .fsio import atomic_write_text
 from .optimize import run_optimization
-from .tables import format_loss, write_tables
+from .tables import NA_THRESHOLD, format_loss, write_tables
 from .yamlio import Fields, load_yaml
 
 PUBLISHED = "published.yaml"
@@ -391,7 +391,7 @@ def _less(a: float | None, b: float | None) -> bool | None:
     return a < b
 
 
-def agreement(row: Row, result: dict | None, threshold: float = 600.0) -> dict[str, tuple]:
+def agreement(row: Row, result: dict | None, threshold: float = NA_THRESHOLD) -> dict[str, tuple]:
     """(ours, paper, agrees) for each question; None = cannot tell (not run, not reported, both N/A).
 
     - ``optimized < baseline``: on the training problems;
@@ -423,13 +423,13 @@ def agreement(row: Row, result: dict | None, threshold: float = 600.0) -> dict[s
     return out
 
 
-def _fmt(v: float | None, threshold: float = 600.0) -> str:
+def _fmt(v: float | None, threshold: float = NA_THRESHOLD) -> str:
     if v is None:
         return "–"
     return format_loss(v, threshold)
 
 
-def _ratio(base: float | None, opt: float | None, threshold: float = 600.0) -> str:
+def _ratio(base: float | None, opt: float | None, threshold: float = NA_THRESHOLD) -> str:
     base, opt = _na(base, threshold), _na(opt, threshold)
     if base is None or opt is None or not math.isfinite(base) or not math.isfinite(opt) or opt <= 0:
         return "–"
@@ -455,7 +455,7 @@ def merged_rows(grid: GridRun) -> list[dict]:
     out = []
     for row in grid.rows:
         r = grid.results.get(row.key)
-        threshold = r["na_threshold"] if r else 600.0
+        threshold = r["na_threshold"] if r else NA_THRESHOLD
         ours = {c: _ours(r, c) for c in COLUMNS}
         paper = {c: _paper(row, c) for c in COLUMNS}
         invalid = {c: _invalid(r, c, grid.settings.out) for c in COLUMNS}

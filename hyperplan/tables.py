@@ -10,10 +10,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from . import constants
 from .config_file import describe_config
 
 #: losses above this print as N/A (the paper: such a test case timed out)
-NA_THRESHOLD = 600.0
+NA_THRESHOLD = constants.NA_THRESHOLD
 
 #: Table I's columns: (title, which configuration, representation, problem set)
 COLUMNS = [

@@ -46,15 +46,16 @@ from typing import Any
 
 import numpy as np
 
+from . import constants
 from .engines import loaded_engine
 from .problem import load_problem
 from .robot.model import RobotModel
 from .scene.octomap import scene_octree
 
-DEFAULT_FACTOR = 10.0
+DEFAULT_FACTOR = constants.VALIDATION_FACTOR
 #: the default factor for paths planned with collision: vamp
 VAMP_FACTOR = 1.0
-DEFAULT_SEGMENT_FRACTION = 0.005
+DEFAULT_SEGMENT_FRACTION = constants.SEGMENT_FRACTION
 CHECKERS = ("fcl", "native")
 #: slack on the joint limits (a path's end states are clipped to them, interpolation is exact)
 LIMIT_TOLERANCE = 1e-9
@@ -144,7 +145,7 @@ class FclChecker(StateChecker):
 
     name = "fcl"
 
-    def __init__(self, problem, representation: str = "mesh", resolution: float = 0.02):
+    def __init__(self, problem, representation: str = "mesh", resolution: float = constants.OCTOMAP_RESOLUTION):
         octree, obstacles = None, problem.scene.obstacles
         if representation == "octomap":
             octree, obstacles = scene_octree(problem.scene, resolution), []
@@ -159,7 +160,7 @@ class NativeChecker(StateChecker):
 
     name = "native"
 
-    def __init__(self, problem, representation: str = "mesh", resolution: float = 0.02):
+    def __init__(self, problem, representation: str = "mesh", resolution: float = constants.OCTOMAP_RESOLUTION):
         # imported here: loading the native engine loads its OMPL, which must stay out of other processes
         from .engines.native.engine import NativeEngine
         self._world = NativeEngine().prepare(problem.file, representation, resolution).world
@@ -203,7 +204,7 @@ class PathValidator:
         self._local = _can_load_here(checker) if in_process is None else in_process
 
     def check(self, problem_file: str, states: np.ndarray, *, representation: str = "mesh",
-              resolution: float = 0.02, path: str = "raw") -> Verdict:
+              resolution: float = constants.OCTOMAP_RESOLUTION, path: str = "raw") -> Verdict:
         """Validate the piecewise-linear path through ``states`` (waypoints of the problem's planned joints)."""
         states = np.asarray(states, dtype=float)
         started = time.perf_counter()

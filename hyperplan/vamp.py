@@ -34,6 +34,7 @@ from typing import Iterable
 
 import numpy as np
 
+from .constants import OCTOMAP_RESOLUTION
 from .errors import UserError
 from .scene.octomap import occupied_cells
 
@@ -89,7 +90,7 @@ def check_scene(scene, representation: str, file: str | None = None) -> None:
                         "octomap (its cells become VAMP's point cloud)", file=file)
 
 
-def scene_arrays(scene, representation: str = "mesh", resolution: float = 0.02) -> dict:
+def scene_arrays(scene, representation: str = "mesh", resolution: float = OCTOMAP_RESOLUTION) -> dict:
     """The keyword arguments of ``_native.VampChecker`` for ``scene`` (cuboids, capsules, spheres, points)."""
     cuboids, capsules, spheres = [], [], []
     points = np.zeros((0, 3))

@@ -11,6 +11,7 @@ from ..benchmark import (check_problem, problem_files, read_configs, run_benchma
 from ..engines.describe import resolve_engine
 from ..errors import UserError
 from ..job import COLLISION_MODELS
+from ..losses import DEFAULT_Q
 from ..vamp_check import require_vamp
 from .plan import parse_params
 
@@ -29,7 +30,7 @@ def register(sub) -> None:
                    help=argparse.SUPPRESS)  # this option's name until --runs came to mean convergence runs in plan
     p.add_argument("--time", "--budget", type=float, default=10.0,
                    help="time limit t of each run, seconds (default 10)")
-    p.add_argument("--q", type=float, default=0.7, help="quantile of planning time to report (default 0.7)")
+    p.add_argument("--q", type=float, default=DEFAULT_Q, help="quantile of planning time to report (default 0.7)")
     p.add_argument("--every", type=int, default=1, metavar="K",
                    help="take every K-th problem of each folder (default: all)")
     p.add_argument("--output", "--out", default="runs/benchmark", help="output folder (default runs/benchmark)")

@@ -12,7 +12,7 @@ from ..engines.describe import engine_registry
 from ..errors import UserError
 from ..evaluate import EVAL_DIR, evaluate
 from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION
-from ..tables import print_summary, write_tables
+from ..tables import NA_THRESHOLD, print_summary, write_tables
 from .plan import parse_params
 
 
@@ -45,7 +45,7 @@ def register(sub) -> None:
     p.add_argument("--resolution", type=float, default=None,
                    help="octomap resolution in metres (default: the run's octomap_resolution, "
                         f"{DEFAULT_OCTOMAP_RESOLUTION:g})")
-    p.add_argument("--na-threshold", type=float, default=600.0,
+    p.add_argument("--na-threshold", type=float, default=NA_THRESHOLD,
                    help="losses above this print as N/A (default 600, as in the paper)")
     p.add_argument("--label", default=None, help="the table row's problem class (default: from the "
                                                  "training problems' folder, else the run's name)")

@@ -49,7 +49,7 @@ def register(sub) -> None:
                    help="time budget t per problem, seconds (default 10)")
     p.add_argument("--mode", choices=list(MODES), default="speed",
                    help="speed: re-plan until t is used; convergence: --runs runs of t/runs")
-    p.add_argument("--runs", type=int, default=10, help="runs in convergence mode")
+    p.add_argument("--runs", type=int, default=PlanningJob.runs, help="runs in convergence mode")
     p.add_argument("--once", action="store_true", help="plan once per problem instead of re-planning")
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
     p.add_argument("--engine", default="auto", choices=list(ENGINES),

@@ -46,6 +46,21 @@ if(_missing)
   return()
 endif()
 
+# The engine is written against OMPL 1.5 to 1.7 (Debian's and Ubuntu's libompl-dev: 1.5 and 1.6);
+# OMPL 2.0 renamed setters and moved headers, and a version outside the range we know would show up
+# as a compile error, or as a planner that fails at run time. Outside it: the Python engine only.
+set(HYPERPLAN_OMPL_MIN 1.5)
+set(HYPERPLAN_OMPL_BELOW 1.8)
+if(NOT OMPL_VERSION OR OMPL_VERSION VERSION_LESS HYPERPLAN_OMPL_MIN
+   OR NOT OMPL_VERSION VERSION_LESS HYPERPLAN_OMPL_BELOW)
+  if(NOT OMPL_VERSION)
+    set(OMPL_VERSION "of unknown version")
+  endif()
+  message(WARNING "hyperplan: not building the native engine: it supports OMPL 1.5 to 1.7, found OMPL "
+                  "${OMPL_VERSION} (${ompl_DIR}). The package installs with the Python engine only.")
+  return()
+endif()
+
 # OMPL_LIBRARIES also names Boost's development libraries, which Debian's
 # libompl-dev does not pull in; libompl.so itself records what it needs.
 find_library(HYPERPLAN_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS})

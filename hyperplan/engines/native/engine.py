@@ -26,7 +26,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from ...errors import UserError
-from ...job import PlanningJob
+from ...job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
 from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
 from ...problem import Problem
 from ...records import RunRecord
@@ -169,7 +169,7 @@ class NativeEngine(Engine):
         return {"built": bool(_native.VAMP_BUILT), "cpu": cpu,
                 "robots": list(_native.vamp_robots()) if cpu else []}
 
-    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = 0.02):
+    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION):
         """VAMP's robot and the problem's scene (collision: vamp), raising UserError when it has none."""
         info = self.vamp_info()
         why = vamp_unavailable(info, self.name)

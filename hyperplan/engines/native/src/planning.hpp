@@ -61,7 +61,9 @@ struct RunResult {
 
 struct ProblemSpec {
     std::vector<double> lower, upper, start, goal, velocity;
-    double segment_fraction = 0.005;
+    // Always set from the job (hyperplan.constants.SEGMENT_FRACTION unless the run config says
+    // otherwise): both bindings take it as a required argument. 0 makes OMPL throw if one forgets.
+    double segment_fraction = 0.0;
     std::vector<unsigned int> projection_joints;
 };
 

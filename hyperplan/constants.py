@@ -1,0 +1,36 @@
+"""The defaults more than one module needs, each defined here once.
+
+Modules import these (some keep their older names for them, e.g.
+``job.DEFAULT_OCTOMAP_RESOLUTION``, ``tables.NA_THRESHOLD``); the native
+engine gets the segment fraction from the job, never its own copy.
+``tests/test_constants.py`` checks that no other module of ``hyperplan/``
+assigns these values itself.
+"""
+
+#: longest valid segment, as a fraction of the state space's extent (OMPL's
+#: ``setLongestValidSegmentFraction``): OMPL's and MoveIt's default, and what
+#: MotionBenchMaker's tuned Fetch configurations used, so our losses are measured at
+#: the collision-check resolution a MoveIt user plans with
+SEGMENT_FRACTION = 0.005
+
+#: voxel size (m) of a scene turned into an OctoMap: 2 cm, the cell size of a typical
+#: perception pipeline's map at arm's length; it inflates obstacles by at most one
+#: cell (docs/octomap.md), about the paper's "slightly inflates"
+OCTOMAP_RESOLUTION = 0.02
+
+#: losses above this print as N/A in Table I: the paper's threshold ("such a test case
+#: timed out"), kept so our tables compare cell by cell
+NA_THRESHOLD = 600.0
+
+#: quantile of L_q, D_q and C_q: the paper's experiments and the 2021 code, between the
+#: median (q = 0.5) and the worst case (docs/losses.md)
+Q = 0.7
+
+#: runs per problem of the convergence loss C_q (and a job's ``runs`` otherwise): the
+#: paper's and the 2021 code's value (docs/losses.md)
+M = 10
+
+#: re-validation of solution paths checks this many times finer than the motion
+#: validator: docs/results/path-validation.md found nearly everything 10x finds
+#: already at 2x to 5x, so 10x is a margin, still cheap next to planning
+VALIDATION_FACTOR = 10.0
