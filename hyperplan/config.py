@@ -54,7 +54,7 @@ from .optimizers.base import DEFAULT_CONFIRM
 from .optimizers.hyperband import from_iterations_budgets
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
-from .validation import DEFAULT_FACTOR, DEFAULT_SEGMENT_FRACTION, VAMP_FACTOR
+from .validation import DEFAULT_FACTOR, VAMP_FACTOR
 from .yamlio import Fields, load_yaml
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",

@@ -14,6 +14,7 @@ import shlex
 from pathlib import Path
 
 from .config import RunConfig
+from .constants import M
 from .job import DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION
 
 #: plan's defaults for the settings a run config can change
@@ -31,7 +32,7 @@ def plan_arguments(cfg: RunConfig, budget: float, *, job_id: str | None = None) 
     """``plan`` options (after the problems) for evaluating a configuration at ``budget`` as ``cfg`` does."""
     args = ["--time", f"{budget:g}"]
     if cfg.loss.mode == "convergence":
-        args += ["--mode", "convergence", "--runs", str(cfg.loss.m or 10)]
+        args += ["--mode", "convergence", "--runs", str(cfg.loss.m or M)]
     if cfg.loss.name == "D_q":
         args.append("--simplify")
     values = {"segment_fraction": cfg.segment_fraction, "max_runs": cfg.max_runs, "simplify_time": cfg.simplify_time,
