@@ -6,6 +6,8 @@ be added without touching this file. A :class:`~hyperplan.errors.UserError`
 prints as one line and exits 2; a file-system write that failed mid-run
 (:class:`~hyperplan.fsio.StorageError`, or any ``OSError``) prints as one
 line naming the path and exits 4; ``--debug`` shows the traceback too.
+SIGINT (Ctrl-C) exits 130 and SIGTERM 143, each with a line saying so,
+after the same shutdown (workers stopped, every result stored kept).
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import pkgutil
+import signal
 import sys
 
 from . import __version__, commands
@@ -53,7 +56,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where SIGINT's KeyboardInterrupt would be: the same clean-ups run."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
+    signal.signal(signal.SIGTERM, _on_sigterm)
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
@@ -72,6 +84,10 @@ def main(argv: list[str] | None = None) -> int:
         text = str(exc) if isinstance(exc, StorageError) else describe_os_error(exc)
         print(f"hyperplan: error: {text}", file=sys.stderr)
         return EXIT_STORAGE
+    except Terminated:
+        print("hyperplan: terminated (SIGTERM); what was stored is kept, rerun the same command to resume",
+              file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("hyperplan: interrupted", file=sys.stderr)
         return 130

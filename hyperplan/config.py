@@ -36,6 +36,7 @@ paths, the space inline; evaluate, report and portfolio read it back with
 from __future__ import annotations
 
 import glob
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,12 +46,13 @@ import yaml
 
 from .engines import ENGINES
 from .errors import UserError
+from .executors.dask_address import parse_scheduler
 from .fsio import atomic_write_text
 from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .planner_names import check_planner_names
 from .optimizers.base import DEFAULT_CONFIRM
-from .optimizers.hyperband import from_iterations_budgets
+from .optimizers.hyperband import from_iterations_budgets, schedule_size
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR
@@ -67,6 +69,13 @@ BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fr
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 RUN_CONFIG = "run.yaml"
+
+#: the smallest budget (s): below it a plan measures the clock, not the planner
+MIN_BUDGET = 0.001
+#: the largest budget (s), a day per problem: beyond it a typo, not a plan
+MAX_BUDGET = 86_400.0
+#: the most evaluations one run may plan (its schedule is held in memory)
+MAX_EVALUATIONS = 100_000
 
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
@@ -198,16 +207,22 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
 
     bf = f.sub("budgets")
     bf.reject_unknown({"min", "max", "eta", "iterations"})
-    eta = bf.number("eta", default=3, integer=True, low=2)
-    max_budget = float(bf.number("max", low=0, strict_low=True))
+    eta = bf.number("eta", default=3, integer=True, low=2, high=100)
+    max_budget = float(bf.number("max", low=MIN_BUDGET, high=MAX_BUDGET))
     iterations = None
     if bf.has("iterations"):
         if bf.has("min"):
             raise bf.error("iterations", "give min or iterations, not both")
-        min_budget, iterations = from_iterations_budgets(
-            max_budget, int(bf.number("iterations", integer=True, low=1)), int(eta))
+        iterations = int(bf.number("iterations", integer=True, low=1))
+        # min = max / eta^iterations: the largest count that keeps min at or above the floor
+        most = math.floor(math.log(max_budget / MIN_BUDGET) / math.log(eta) + 1e-9)
+        if iterations > most:
+            raise bf.error("iterations", f"{iterations} makes the smallest budget {max_budget:g} / {eta}^"
+                                         f"{iterations} s, below {MIN_BUDGET:g} s; at most {most} for max "
+                                         f"{max_budget:g}, eta {eta}")
+        min_budget, iterations = from_iterations_budgets(max_budget, iterations, int(eta))
     else:
-        min_budget = float(bf.number("min", default=max_budget, low=0, strict_low=True))
+        min_budget = float(bf.number("min", default=max_budget, low=MIN_BUDGET, high=MAX_BUDGET))
     if min_budget > max_budget:
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
@@ -232,6 +247,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
             raise of.error(name, "needs optimizer.warm_start (the earlier runs to take them from)")
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
+    _check_schedule_size(of, optimizer, min_budget, max_budget, int(eta), brackets, n_configs)
 
     space, space_file = _space(f.get("space", "speed.yaml"), f, base)
     engine = f.str("engine", default="auto", choices=list(ENGINES))
@@ -248,6 +264,11 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise ef.error("scheduler", "missing: the Dask scheduler's address, e.g. tcp://host:8786")
     if executor == "local" and scheduler:
         raise ef.error("scheduler", "is for kind: dask")
+    if scheduler:
+        try:
+            parse_scheduler(scheduler)
+        except UserError as exc:
+            raise ef.error("scheduler", exc.detail) from None
     validate = _validate_paths(f)
     robot = f.str("robot", default=None)
     if robot is not None:
@@ -266,7 +287,20 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         robot=robot, collision=collision, warm_start=warm_start, warm_start_first=warm_start_first,
         executor=executor, scheduler=scheduler,
         validate_paths=validate, space_file=space_file,
-        test_budget=_optional_float(f.number("test_budget", default=None, low=0, strict_low=True)))
+        test_budget=_optional_float(f.number("test_budget", default=None, low=MIN_BUDGET, high=MAX_BUDGET)))
+
+
+def _check_schedule_size(of: Fields, optimizer: str, min_budget: float, max_budget: float, eta: int,
+                         brackets: int | None, n_configs: int | None) -> None:
+    """At most :data:`MAX_EVALUATIONS` evaluations, counted without building the schedule."""
+    if optimizer == "random":
+        size, key = n_configs or 0, "n_configs"
+    else:
+        size, key = schedule_size(min_budget, max_budget, eta, brackets), "brackets"
+    if size > MAX_EVALUATIONS:
+        given = f"{key} {brackets if key == 'brackets' else n_configs}" if of.has(key) else "the budgets"
+        raise of.error(key, f"{given} plan {size:,} evaluations, more than {MAX_EVALUATIONS:,}; "
+                            "use fewer brackets or a smaller max/min budget ratio")
 
 
 def _optional_float(value) -> float | None:

@@ -20,6 +20,7 @@ from typing import Any
 import yaml
 
 from .errors import UserError
+from .fsio import atomic_write_text
 from .store import open_store
 from .yamlio import Fields, load_yaml
 
@@ -51,7 +52,7 @@ def planner_config_dict(config: dict[str, Any], **info: Any) -> dict[str, Any]:
 
 
 def write_planner_config(path: str | Path, config: dict[str, Any], **info: Any) -> None:
-    Path(path).write_text(yaml.safe_dump(planner_config_dict(config, **info), sort_keys=False))
+    atomic_write_text(path, yaml.safe_dump(planner_config_dict(config, **info), sort_keys=False))
 
 
 def describe_config(config: dict[str, Any]) -> str:

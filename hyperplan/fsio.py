@@ -20,6 +20,7 @@ grid's rows) is written with :func:`atomic_write_text` or
 
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
 
@@ -57,6 +58,10 @@ def writable_dir(path: str | os.PathLike, what: str = "output directory", *,
     try:
         p.mkdir(parents=True, exist_ok=True)
     except FileExistsError:
+        try:
+            os.stat(p)
+        except OSError as exc:  # a symlink loop, or a link to nothing: what is in the way is the link
+            raise fail(f"cannot create the directory: a symbolic link that leads nowhere ({_reason(exc)})") from None
         raise fail("cannot create the directory: a file is in the way") from None
     except OSError as exc:
         raise fail(f"cannot create the directory: {_reason(exc)}") from None
@@ -99,16 +104,34 @@ def atomic_write_text(path: str | os.PathLike, text: str, *,
     """
     p = Path(path)
     tmp = _temp_beside(p)
-    tmp.write_text(text, encoding=encoding, newline=newline)
-    os.replace(tmp, p)
+    with _cleaned_up(tmp, p):
+        tmp.write_text(text, encoding=encoding, newline=newline)
+        os.replace(tmp, p)
 
 
 def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
     """Write ``data`` to ``path`` as :func:`atomic_write_text` writes text."""
     p = Path(path)
     tmp = _temp_beside(p)
-    tmp.write_bytes(data)
-    os.replace(tmp, p)
+    with _cleaned_up(tmp, p):
+        tmp.write_bytes(data)
+        os.replace(tmp, p)
+
+
+@contextlib.contextmanager
+def _cleaned_up(tmp: Path, target: Path):
+    """On a failed write: no temporary file left, and the error names ``target``.
+
+    Why the name: a full disk fails at ``close``, whose OSError names no file.
+    """
+    try:
+        yield
+    except OSError as exc:
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+        raise OSError(exc.errno, _reason(exc), str(target)) from None
 
 
 def describe_os_error(exc: OSError) -> str:

@@ -20,6 +20,8 @@ from .config_file import split_config, write_planner_config
 from .engines.describe import engine_info, engine_registry
 from .errors import UserError
 from .executors.base import Executor
+from .executors.dask_address import probe_scheduler
+from .executors.local import usable_cores
 from .executors.process import check_worker_starts
 from .fsio import writable_dir
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
@@ -114,6 +116,38 @@ def _fmt(v):
     return f"{v:.3g}" if isinstance(v, float) else str(v)
 
 
+def banner(cfg: RunConfig) -> str:
+    """The line that says what a run is; printed once its checks passed (so DIR exists)."""
+    where = f"Dask at {cfg.scheduler}" if cfg.executor == "dask" else f"{cfg.workers} worker(s)"
+    return (f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
+            f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), {where}, output {cfg.output}")
+
+
+def check_optimizer_settings(cfg: RunConfig, space) -> None:
+    """Build the optimizer once, so a bad BOHB setting is refused before the store is written."""
+    try:
+        make_optimizer(cfg, space)
+    except UserError as exc:
+        if exc.file:
+            raise
+        field = exc.field if exc.field in ("min_budget", "max_budget", "eta") else f"optimizer.{exc.field}"
+        raise UserError(exc.detail, file=cfg.file, field=field) from None
+
+
+def capped_workers(cfg: RunConfig, say: Callable[[str], None]) -> RunConfig:
+    """``cfg`` with at most one local worker per usable core, and a note when that lowered it.
+
+    Why: losses are wall-clock times; workers that share a core each plan
+    slower, so an oversubscribed run scores planners by contention.
+    """
+    cores = usable_cores()
+    if cfg.workers <= cores:
+        return cfg
+    say(f"note: workers {cfg.workers} > {cores} usable core(s): running {cores}, since wall-clock "
+        "losses of workers sharing a core would measure the contention, not the planner")
+    return dataclasses.replace(cfg, workers=cores)
+
+
 def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Executor | None = None,
                      say: Callable[[str], None] = print, max_evaluations: int | None = None) -> dict:
     """Run (or resume) the optimization; returns a summary with the best configuration."""
@@ -121,8 +155,12 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
     space = restricted_space(cfg, registry, say)
     ids = problem_ids(cfg)
     require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written
+    check_optimizer_settings(cfg, space)
     if executor is None and cfg.executor == "local":
         check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
+        cfg = capped_workers(cfg, say)
+    if executor is None and cfg.executor == "dask":
+        probe_scheduler(cfg.scheduler)  # a refused connection is known now, not after writing the store
     writable_dir(cfg.output)
     engine = engine_info(cfg.engine)
     store = open_study(cfg.output, {**cfg.fingerprint_dict(), **engine}, FINGERPRINT_KEYS, config_file=cfg.file,
@@ -134,6 +172,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
                         f"(OMPL {stored['ompl_version']}), engine {cfg.engine} is now the {engine['engine_resolved']} "
                         f"engine (OMPL {engine['ompl_version']}): results would mix engines; use a new output "
                         "directory or --force-new", file=cfg.file, field="engine")
+    say(banner(cfg))
     write_run_config(cfg)  # what evaluate, report and portfolio read back
     events = store.events()
     warm = None

@@ -27,7 +27,7 @@ from .errors import UserError
 from .robot.description import RobotDescription, load_robot
 from .scene.moveit import read_request
 from .scene.scene import Scene, load_scene
-from .yamlio import Fields, load_yaml
+from .yamlio import Fields, load_yaml, short_repr
 
 PROBLEM_FIELDS = {"id", "robot", "scene", "start", "goal", "request", "description"}
 
@@ -42,6 +42,8 @@ class Problem:
     goal: np.ndarray
     other_joints: dict[str, float] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
+    #: start and goal came from a MoveIt request file (errors about them name ``request``)
+    from_request: bool = False
 
 
 _ROBOT_CACHE: dict[str, RobotDescription] = {}
@@ -69,13 +71,18 @@ def _joint_vector(value, robot: RobotDescription, f: Fields, key: str, *, lenien
         return robot.home.copy()
     if isinstance(value, (list, tuple)):
         vec = f.floats(key, length=robot.dof)
+        for i, v in enumerate(vec):
+            if not math.isfinite(v):
+                raise UserError("not a finite number", file=f.file, field=f"{f._field(key)}[{i}]")
         q = np.array(vec)
     elif isinstance(value, dict):
         q = np.full(robot.dof, np.nan)
         all_joints = {j.name: j for j in robot.urdf_joints}
         for name, v in value.items():
             if isinstance(v, bool) or not isinstance(v, (int, float)):
-                raise f.error(key, f"{name}: expected a number, got {v!r}")
+                raise f.error(key, f"{name}: expected a number, got {short_repr(v)}")
+            if not math.isfinite(v):
+                raise f.error(key, f"{name}: not a finite number")
             if name in robot.joints:
                 q[robot.joints.index(name)] = float(v)
             elif name in all_joints and all_joints[name].type != "fixed":
@@ -128,4 +135,5 @@ def load_problem(path: str | Path, robot_override: str | Path | None = None) -> 
     else:
         start = _joint_vector(f.require("start"), robot, f, "start", lenient=False, notes=notes, other=other)
         goal = _joint_vector(f.require("goal"), robot, f, "goal", lenient=False, notes=notes, other={})
-    return Problem(f.str("id", default=path.stem), str(path), robot, scene, start, goal, other, notes)
+    return Problem(f.str("id", default=path.stem), str(path), robot, scene, start, goal, other, notes,
+                   from_request=f.has("request"))

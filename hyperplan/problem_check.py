@@ -11,10 +11,6 @@ Python engine plans with (self-collision and the scene).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
-
-import yaml
-
 from .errors import UserError
 from .problem import Problem, load_problem
 from .records import INVALID_GOAL, INVALID_START
@@ -49,21 +45,13 @@ class ProblemChecker:
     def check(self, problem: Problem) -> Invalid | None:
         """None when start and goal are collision-free, else the first problem found."""
         checker = self._checker(problem)
-        is_request = "request" in _top_keys(problem.file)
+        is_request = problem.from_request
         for status, name, q in ((INVALID_START, "start", problem.start), (INVALID_GOAL, "goal", problem.goal)):
             contact = checker.contact(q)
             if contact:
                 return Invalid(problem, status, "request" if is_request else name,
                                f"the {name} state is in collision ({contact})")
         return None
-
-
-def _top_keys(path: str) -> set[str]:
-    try:
-        data = yaml.safe_load(Path(path).read_text())
-    except (OSError, yaml.YAMLError):
-        return set()
-    return set(data) if isinstance(data, dict) else set()
 
 
 def require_valid(paths: list[str]) -> list[Problem]:

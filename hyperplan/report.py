@@ -30,6 +30,7 @@ from .config_file import describe_config, split_config
 from .errors import UserError
 from .fsio import writable_dir
 from .evaluate import EVAL_DIR
+from .optimizers.base import is_repeat
 from .store import open_store
 
 GREY = "#9a9a9a"
@@ -57,6 +58,18 @@ def load_results(run_dir: str | Path) -> list[dict[str, Any]]:
         r["time"] = at.get(r["tell_seq"], t0) - t0
         r["planner"] = str(r["config"].get("planner", "?"))
     return rows
+
+
+def run_progress(cfg, rows) -> tuple[int, int] | None:
+    """(evaluations done, evaluations the schedule has), confirmation repeats left out of both."""
+    from .optimize import make_optimizer  # the optimizer knows its schedule; imported late: a heavy module
+    try:
+        total = make_optimizer(cfg, cfg.space).total_jobs
+    except UserError:
+        return None
+    if total is None:  # random search without n_configs: no end to be short of
+        return None
+    return sum(not is_repeat(r["job_id"]) for r in rows), total
 
 
 def engines_used(rows) -> str:
@@ -276,6 +289,7 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     md = [f"# HyperPlan report: {name}", ""]
     run_yaml = run_dir / RUN_CONFIG
     loss_name = ""
+    cfg = None
     if run_yaml.is_file():
         try:
             cfg = load_run(run_dir)
@@ -287,17 +301,26 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
                    f"(eta {cfg.eta}).", ""]
         except UserError:
             pass
+    progress = run_progress(cfg, rows) if cfg is not None else None
+    if progress is not None and progress[0] < progress[1]:
+        md += [f"**interrupted: {progress[0]} of {progress[1]} evaluations** (the run stopped before its "
+               "schedule ended; the same `hyperplan optimize` resumes it). Its best configuration below is the "
+               "best so far.", ""]
     md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
            f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
            f"of wall-clock time; planned with {engines_used(rows)}.", ""]
     ok = [r for r in rows if r["loss"] is not None]
     if ok:
-        largest = max(r["budget"] for r in ok)
-        best = min((r for r in ok if r["budget"] == largest), key=lambda r: (r["loss"], r["tell_seq"]))
+        # the store's incumbent rule, as best.yaml and evaluate use (optimizer.confirm counted)
+        with open_store(run_dir) as store:
+            best = store.best()
+        largest = best["budget"]
         planner, params = split_config(dict(best["config"]))
+        n = best.get("evaluations", 1)
         md += ["## Best configuration", "",
                f"At the largest budget reached ({largest:g} s): **{describe_config(best['config'])}**, "
-               f"loss {best['loss']:.4g}{' (' + loss_name + ')' if loss_name else ''}, job {best['job_id']}.", ""]
+               f"loss {best['loss']:.4g}{' (' + loss_name + ')' if loss_name else ''}"
+               f"{f', the mean of {n} evaluations' if n > 1 else ''}, job {best['job_id']}.", ""]
         md += ["    planner: " + planner] + [f"    {k}: {_fmt(v)}" for k, v in params.items()] + [""]
         per_budget = []
         for b in budgets:

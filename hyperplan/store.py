@@ -54,7 +54,7 @@ from hyperplan.lock import RunLock, lock_path
 from hyperplan.incumbent import select_incumbent
 from hyperplan.records import RunRecord
 from hyperplan.status import Status
-from hyperplan.store_integrity import check_empty_file, check_existing
+from hyperplan.store_integrity import READER_HINT, check_empty_file, check_existing
 
 DB_NAME = "hyperplan.sqlite"
 SCHEMA_VERSION = 1
@@ -286,12 +286,23 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
         conn.execute("INSERT INTO sessions (opened_at, pid, config) VALUES (?, ?, ?)",
                      (time.time(), os.getpid(), _dumps(now_cfg)))
         conn.execute("COMMIT")
+    except sqlite3.OperationalError as err:  # disk full, I/O error: nothing of this session was committed
+        _roll_back(conn)
+        raise StorageError(p, f"cannot write the results store ({err}); everything stored before is kept, "
+                              "rerun the command to resume") from None
     except BaseException:
-        if conn.in_transaction:
-            conn.execute("ROLLBACK")
-        conn.close()
+        _roll_back(conn)
         raise
     return conn
+
+
+def _roll_back(conn: sqlite3.Connection) -> None:
+    try:
+        if conn.in_transaction:
+            conn.execute("ROLLBACK")
+    except sqlite3.Error:
+        pass
+    conn.close()
 
 
 def _create_empty(p: Path, header: Sequence[tuple[str, str]]) -> None:
@@ -322,13 +333,13 @@ def open_store(path: str | os.PathLike, *, readonly: bool = True) -> "Store":
     p = db_path(path)
     if not p.is_file():
         raise UserError("no HyperPlan results store here", file=str(p))
-    check_empty_file(p)
+    check_empty_file(p, READER_HINT)
     try:
         conn = _connect(p, readonly=readonly)
     except sqlite3.DatabaseError as err:
         raise UserError(f"not a HyperPlan results store ({err})", file=str(p)) from None
     try:
-        check_existing(conn, p)
+        check_existing(conn, p, hint=READER_HINT)
     except BaseException:
         conn.close()
         raise

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
-from pathlib import Path
 from typing import Any, Mapping
 
 from hyperplan.fingerprint import MISSING
+from hyperplan.fsio import atomic_write_text
 from hyperplan.store import Store
 
 #: Fixed CSV columns, before the parameters and the per-problem losses.
@@ -44,17 +45,15 @@ def write_csv(store: Store, path: str | os.PathLike) -> int:
     param_cols = {k: (f"config.{k}" if k in reserved else k) for k in params}
     header = [*CSV_FIXED, *param_cols.values(), *(f"loss[{p}]" for p in problems)]
 
-    target = Path(path)
-    tmp = target.with_name(f".{target.name}.tmp-{os.getpid()}")
-    with open(tmp, "w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(header)
-        for r, flat in zip(rows, flat_rows):
-            per = r["per_problem_losses"] or {}
-            w.writerow([*(_cell(r[c]) for c in CSV_FIXED),
-                        *(_cell(flat.get(k, MISSING)) for k in params),
-                        *(_cell(per.get(p, MISSING)) for p in problems)])
-    os.replace(tmp, target)
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)
+    w.writerow(header)
+    for r, flat in zip(rows, flat_rows):
+        per = r["per_problem_losses"] or {}
+        w.writerow([*(_cell(r[c]) for c in CSV_FIXED),
+                    *(_cell(flat.get(k, MISSING)) for k in params),
+                    *(_cell(per.get(p, MISSING)) for p in problems)])
+    atomic_write_text(path, buf.getvalue(), encoding="utf-8", newline="")
     return len(rows)
 
 

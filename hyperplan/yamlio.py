@@ -2,10 +2,17 @@
 
 Every YAML file of the project is read the same way: YAML 1.2 floats
 (``5e-3`` is a number, not a string) and a duplicate key is an error.
+
+Hostile files are bounded: aliases may add at most :data:`MAX_ALIAS_NODES`
+nodes to a document once expanded (a "billion laughs" file adds ~10^9), and
+an error never prints a value whole (:func:`short_repr`), since printing
+expands every alias. libyaml's parser is used where PyYAML was built with it
+(a 50 MB file in seconds instead of a minute).
 """
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 from typing import Any
@@ -15,8 +22,103 @@ import yaml
 from .errors import UserError
 
 
-class _Loader(yaml.SafeLoader):
-    pass
+#: how many nodes aliases may add to one document once expanded
+MAX_ALIAS_NODES = 10_000
+#: the longest value an error message shows
+MAX_SHOWN = 80
+
+# libyaml's parser when PyYAML has it; the constructor and resolver stay Python (ours below)
+_Base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def short_repr(value: Any) -> str:
+    """``repr(value)`` cut to :data:`MAX_SHOWN` characters without building the whole repr.
+
+    Why: a value built from aliases is shared, not copied, in memory; its repr
+    is not, so ``{value!r}`` of a billion-laughs value takes the machine down.
+    """
+    out: list[str] = []
+    size = 0
+
+    def walk(v: Any) -> None:
+        nonlocal size
+        if size > MAX_SHOWN:
+            return
+        if isinstance(v, dict):
+            out.append("{"); size += 1
+            for i, (k, x) in enumerate(v.items()):
+                if size > MAX_SHOWN:
+                    return
+                if i:
+                    out.append(", "); size += 2
+                walk(k)
+                out.append(": "); size += 2
+                walk(x)
+            out.append("}"); size += 1
+        elif isinstance(v, (list, tuple)):
+            out.append("["); size += 1
+            for i, x in enumerate(v):
+                if size > MAX_SHOWN:
+                    return
+                if i:
+                    out.append(", "); size += 2
+                walk(x)
+            out.append("]"); size += 1
+        else:
+            text = repr(v) if not isinstance(v, str) or len(v) <= MAX_SHOWN else repr(v[:MAX_SHOWN])
+            out.append(text); size += len(text)
+
+    walk(value)
+    text = "".join(out)
+    return text if len(text) <= MAX_SHOWN else text[:MAX_SHOWN] + "..."
+
+
+def _expanded_size(root: yaml.Node) -> int:
+    """How many nodes aliases add to ``root`` once expanded (memoized: linear in the file).
+
+    An alias is the same node object reached twice (PyYAML's composers share
+    it), so the expanded size is a sum over a graph, computed without
+    recursion (a deeply nested file must not hit the recursion limit here).
+    """
+    sizes: dict[int, int] = {}
+    on_path: set[int] = set()
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, children_done = stack.pop()
+        key = id(node)
+        if key in sizes:
+            continue
+        kids = (node.value if isinstance(node, yaml.SequenceNode)
+                else [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else [])
+        if children_done:
+            on_path.discard(key)
+            sizes[key] = 1 + sum(sizes[id(c)] for c in kids)
+            continue
+        if key in on_path:
+            raise yaml.YAMLError("recursive alias")
+        on_path.add(key)
+        stack.append((node, True))
+        for c in kids:
+            if id(c) in on_path:
+                raise yaml.YAMLError("recursive alias")
+            if id(c) not in sizes:
+                stack.append((c, False))
+    return sizes[id(root)] - len(sizes)
+
+
+class _Loader(_Base):
+    def get_single_data(self):
+        node = self.get_single_node()
+        if node is None:
+            return None
+        try:
+            added = _expanded_size(node)
+        except yaml.YAMLError:
+            raise UserError("an alias refers to itself (a recursive structure); write the values out") from None
+        if added > MAX_ALIAS_NODES:
+            raise UserError(f"aliases (*name) expand to more than {MAX_ALIAS_NODES:,} extra values; "
+                            "write the values out or use fewer aliases")
+        return self.construct_document(node)
 
 
 _Loader.add_implicit_resolver(
@@ -40,7 +142,7 @@ def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = Fal
         key = loader.construct_object(key_node, deep=deep)
         if key in out:
             line = key_node.start_mark.line + 1
-            raise UserError(f"line {line}: duplicate key {key!r}; each key may appear only once")
+            raise UserError(f"line {line}: duplicate key {short_repr(key)}; each key may appear only once")
         out[key] = loader.construct_object(value_node, deep=deep)
     return out
 
@@ -50,7 +152,11 @@ _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _constru
 
 def parse_yaml(text: str) -> Any:
     """``text`` as YAML (see the module docstring); a duplicate key is a :class:`UserError`."""
-    return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+    loader = _Loader(text)
+    try:
+        return loader.get_single_data()
+    finally:
+        loader.dispose()
 
 
 def load_yaml(path: str | Path) -> Any:
@@ -112,9 +218,9 @@ class Fields:
         if value is None:
             return value
         if not isinstance(value, str):
-            raise self.error(key, f"expected a string, got {value!r}")
+            raise self.error(key, f"expected a string, got {short_repr(value)}")
         if choices is not None and value not in choices:
-            raise self.error(key, f"{value!r} is not one of {', '.join(choices)}")
+            raise self.error(key, f"{short_repr(value)} is not one of {', '.join(choices)}")
         return value
 
     def number(self, key: str, default: Any = ..., *, low: float | None = None,
@@ -124,17 +230,20 @@ class Fields:
             return value
         kind = "an integer" if integer else "a number"
         if isinstance(value, bool) or not isinstance(value, (int, float)) or (integer and not isinstance(value, int)):
-            raise self.error(key, f"expected {kind}, got {value!r}")
+            raise self.error(key, f"expected {kind}, got {short_repr(value)}")
+        if not math.isfinite(value):
+            # .nan compares false with every bound and .inf passes a low one: neither is a setting
+            raise self.error(key, f"not a finite number ({value}); expected {kind}")
         if low is not None and (value <= low if strict_low else value < low):
-            raise self.error(key, f"expected {kind} {'>' if strict_low else '>='} {low}, got {value!r}")
+            raise self.error(key, f"expected {kind} {'>' if strict_low else '>='} {low}, got {short_repr(value)}")
         if high is not None and value > high:
-            raise self.error(key, f"expected {kind} <= {high}, got {value!r}")
+            raise self.error(key, f"expected {kind} <= {high}, got {short_repr(value)}")
         return value
 
     def bool(self, key: str, default: Any = ...) -> bool:
         value = self.require(key) if default is ... else self.data.get(key, default)
         if not isinstance(value, bool):
-            raise self.error(key, f"expected true or false, got {value!r}")
+            raise self.error(key, f"expected true or false, got {short_repr(value)}")
         return value
 
     def floats(self, key: str, length: int | None = None, default: Any = ...) -> list[float]:
@@ -143,7 +252,7 @@ class Fields:
             return value
         if not isinstance(value, (list, tuple)) or not all(
                 isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
-            raise self.error(key, f"expected a list of numbers, got {value!r}")
+            raise self.error(key, f"expected a list of numbers, got {short_repr(value)}")
         if length is not None and len(value) != length:
             raise self.error(key, f"expected {length} numbers, got {len(value)}")
         return [float(v) for v in value]
@@ -153,7 +262,7 @@ class Fields:
         if value is None:
             return value
         if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
-            raise self.error(key, f"expected a list of strings, got {value!r}")
+            raise self.error(key, f"expected a list of strings, got {short_repr(value)}")
         return list(value)
 
     def sub(self, key: str, default: Any = ...) -> "Fields":

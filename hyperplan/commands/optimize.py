@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 from ..baseline import compare_with_baseline, default_baseline, explain_comparison
 from ..config import load_config
@@ -30,12 +30,8 @@ def run(args) -> int:
         raise UserError(f"--workers: expected at least 1, got {args.workers}")
     cfg = load_config(args.config, overrides={
         "workers": args.workers,
-        "output": str(Path(args.output).resolve()) if args.output else None,
+        "output": os.path.abspath(args.output) if args.output else None,  # resolve() raises on a loop
         "executor": {"kind": "dask", "scheduler": args.dask_scheduler} if args.dask_scheduler else None})
-    print(f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
-          f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), "
-          f"{'Dask at ' + cfg.scheduler if cfg.executor == 'dask' else f'{cfg.workers} worker(s)'}, "
-          f"output {cfg.output}")
     summary = run_optimization(cfg, force_new=args.force_new)
     best = summary["best"]
     if best is None:

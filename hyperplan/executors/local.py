@@ -3,11 +3,20 @@
 from __future__ import annotations
 
 import concurrent.futures as cf
+import os
 import queue
 
 from ..job import PlanningJob
 from .base import Executor, Outcome
 from .process import WorkerProcess
+
+
+def usable_cores() -> int:
+    """The cores this process may run on (its affinity mask, which containers and taskset narrow)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
 
 
 class LocalExecutor(Executor):

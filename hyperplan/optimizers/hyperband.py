@@ -30,7 +30,8 @@ from hyperplan.errors import UserError
 from hyperplan.optimizers.base import DEFAULT_CONFIRM, Job, Optimizer, Result
 from hyperplan.space import SearchSpace
 
-__all__ = ["Bracket", "Hyperband", "from_iterations_budgets", "hyperband_schedule", "num_stages"]
+__all__ = ["Bracket", "Hyperband", "from_iterations_budgets", "hyperband_schedule", "num_stages",
+           "schedule_size"]
 
 
 @dataclass(frozen=True)
@@ -76,7 +77,29 @@ def from_iterations_budgets(max_budget: float, num_iterations: int, eta: int = 3
         raise UserError(f"num_iterations must be a positive integer, got {num_iterations!r}",
                         field="num_iterations")
     _check_budgets(max_budget, max_budget, eta)
-    return max_budget / eta ** num_iterations, num_iterations
+    try:
+        return max_budget / eta ** num_iterations, num_iterations
+    except OverflowError:  # eta ** num_iterations beyond a float: the smallest budget would be 0
+        raise UserError(f"{num_iterations} iterations make the smallest budget {max_budget:g} / {eta}^"
+                        f"{num_iterations}, below any clock", field="num_iterations") from None
+
+
+def schedule_size(min_budget: float, max_budget: float, eta: int = 3, n_iterations: int | None = None) -> int:
+    """The number of evaluations :func:`hyperband_schedule` plans, without building it.
+
+    Why: ``n_iterations`` can be a user's ``10**9``; the schedule is a list
+    of that many brackets, this is a sum over one cycle of them.
+    """
+    m = num_stages(min_budget, max_budget, eta)
+    if n_iterations is None:
+        n_iterations = m
+    per_bracket = []
+    for i in range(m):
+        s = m - 1 - i
+        n0 = (m // (s + 1)) * eta ** s
+        per_bracket.append(sum(max(n0 // eta ** k, 1) for k in range(s + 1)))
+    cycles, rest = divmod(n_iterations, m)
+    return cycles * sum(per_bracket) + sum(per_bracket[:rest])
 
 
 def hyperband_schedule(min_budget: float, max_budget: float, eta: int = 3,
