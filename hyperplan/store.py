@@ -39,6 +39,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
 import sqlite3
 import sys
 import threading
@@ -58,6 +59,8 @@ from hyperplan.store_integrity import READER_HINT, check_empty_file, check_exist
 
 DB_NAME = "hyperplan.sqlite"
 SCHEMA_VERSION = 1
+#: free bytes below which a failed write names the free space (SQLite's errors may not say "full")
+LOW_DISK = 1 << 20
 
 EVAL_STATUSES = tuple(s.value for s in Status)
 
@@ -255,6 +258,8 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
                           ("config", _dumps(now_cfg)), ("fingerprint_keys", _dumps(keys)), ("fingerprint", fp)])
     try:
         conn = _connect(p, readonly=False)
+    except sqlite3.OperationalError as err:  # the directory proved writable: a full disk, an I/O error
+        raise _storage_error(p, "open", err) from None
     except sqlite3.DatabaseError as err:
         raise UserError(f"cannot open the results store: {err}", file=str(p)) from None
     try:
@@ -288,12 +293,22 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
         conn.execute("COMMIT")
     except sqlite3.OperationalError as err:  # disk full, I/O error: nothing of this session was committed
         _roll_back(conn)
-        raise StorageError(p, f"cannot write the results store ({err}); everything stored before is kept, "
-                              "rerun the command to resume") from None
+        raise _storage_error(p, "write", err) from None
     except BaseException:
         _roll_back(conn)
         raise
     return conn
+
+
+def _storage_error(p: Path, verb: str, err: sqlite3.Error) -> StorageError:
+    """Exit 4 naming the store; SQLite says "disk I/O error" for a full disk too, so the free space is named."""
+    try:
+        free = shutil.disk_usage(p.parent).free
+    except OSError:
+        free = None
+    full = f", {free // 1024} KB free on its disk" if free is not None and free < LOW_DISK else ""
+    return StorageError(p, f"cannot {verb} the results store ({err}{full}); everything stored before is kept, "
+                           "rerun the command to resume")
 
 
 def _roll_back(conn: sqlite3.Connection) -> None:
@@ -401,8 +416,7 @@ class Store:
                         conn.execute("ROLLBACK")
                     except sqlite3.Error:
                         pass
-                raise StorageError(self.path, f"cannot write the results store ({err}); everything "
-                                              "stored before is kept, rerun the command to resume") from None
+                raise _storage_error(self.path, "write", err) from None
             return out
 
     def _read(self, sql: str, args: Sequence[Any] = ()) -> list[dict[str, Any]]:
