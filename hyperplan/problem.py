@@ -17,6 +17,7 @@ fingers) are ignored with a note, as MotionBenchMaker's files name them all.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -44,6 +45,19 @@ class Problem:
     notes: list[str] = field(default_factory=list)
     #: start and goal came from a MoveIt request file (errors about them name ``request``)
     from_request: bool = False
+
+
+class JointLimitError(UserError):
+    """A start or goal outside the robot's joint limits: a problem nobody can plan, not a bad file.
+
+    ``plan`` reports it and plans the other problems (as for a state in
+    collision); ``which`` is ``start`` or ``goal``, ``problem_id`` the
+    problem's id."""
+
+    def __init__(self, message: str, *, file: str, field: str, which: str):
+        super().__init__(message, file=file, field=field)
+        self.which = which
+        self.problem_id: str | None = None
 
 
 _ROBOT_CACHE: dict[str, RobotDescription] = {}
@@ -105,13 +119,38 @@ def _joint_vector(value, robot: RobotDescription, f: Fields, key: str, *, lenien
     bad = np.nonzero((q < robot.lower - 1e-12) | (q > robot.upper + 1e-12))[0]
     if bad.size:
         i = int(bad[0])
-        raise f.error(key, f"{robot.joints[i]} = {q[i]:.6g} is outside its limits "
-                           f"[{robot.lower[i]:.6g}, {robot.upper[i]:.6g}]")
+        raise JointLimitError(f"{robot.joints[i]} = {q[i]:.6g} is outside its limits "
+                              f"[{robot.lower[i]:.6g}, {robot.upper[i]:.6g}]", file=f.file, field=f._field(key),
+                              which="start" if key.startswith("start") else "goal")
     return np.clip(q, robot.lower, robot.upper)
 
 
+_PROBLEM_CACHE: dict[tuple, Problem] = {}
+
+
 def load_problem(path: str | Path, robot_override: str | Path | None = None) -> Problem:
+    """The problem at ``path``, read once per process while the file is unchanged.
+
+    Why the cache: a run asks for its problems several times (ids, the start
+    and goal check, jobs), and a big file takes seconds to parse. Each call
+    gets its own copy of the joint vectors and lists.
+    """
     path = Path(path)
+    try:
+        st = path.stat()
+        key = (str(path.resolve()), st.st_mtime_ns, st.st_size, str(robot_override) if robot_override else None)
+    except OSError:  # reported, with the file's name, by _read_problem
+        key = None
+    cached = _PROBLEM_CACHE.get(key) if key else None
+    if cached is None:
+        cached = _read_problem(path, robot_override)
+        if key:
+            _PROBLEM_CACHE[key] = cached
+    return dataclasses.replace(cached, start=cached.start.copy(), goal=cached.goal.copy(),
+                               other_joints=dict(cached.other_joints), notes=list(cached.notes))
+
+
+def _read_problem(path: Path, robot_override: str | Path | None) -> Problem:
     f = Fields(load_yaml(path), path)
     f.reject_unknown(PROBLEM_FIELDS)
     base = path.parent
@@ -121,6 +160,17 @@ def load_problem(path: str | Path, robot_override: str | Path | None = None) -> 
     scene = cached_scene(scene_path)
     notes: list[str] = []
     other: dict[str, float] = {}
+    try:
+        start, goal = _start_and_goal(f, base, robot, notes, other)
+    except JointLimitError as exc:
+        exc.problem_id = f.str("id", default=path.stem)
+        raise
+    return Problem(f.str("id", default=path.stem), str(path), robot, scene, start, goal, other, notes,
+                   from_request=f.has("request"))
+
+
+def _start_and_goal(f: Fields, base: Path, robot: RobotDescription, notes: list[str],
+                    other: dict[str, float]) -> tuple[np.ndarray, np.ndarray]:
     if f.has("request"):
         if f.has("start") or f.has("goal"):
             raise f.error("request", "give either request or start/goal, not both")
@@ -135,5 +185,4 @@ def load_problem(path: str | Path, robot_override: str | Path | None = None) -> 
     else:
         start = _joint_vector(f.require("start"), robot, f, "start", lenient=False, notes=notes, other=other)
         goal = _joint_vector(f.require("goal"), robot, f, "goal", lenient=False, notes=notes, other={})
-    return Problem(f.str("id", default=path.stem), str(path), robot, scene, start, goal, other, notes,
-                   from_request=f.has("request"))
+    return start, goal

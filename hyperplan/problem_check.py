@@ -11,17 +11,26 @@ Python engine plans with (self-collision and the scene).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from .errors import UserError
-from .problem import Problem, load_problem
+from .problem import JointLimitError, Problem, load_problem
 from .records import INVALID_GOAL, INVALID_START
 from .robot.model import RobotModel
+
+
+@dataclass(frozen=True)
+class Unloaded:
+    """What is known of a problem whose start or goal could not be built: its id and file."""
+
+    id: str
+    file: str
 
 
 @dataclass(frozen=True)
 class Invalid:
     """Why a problem cannot be planned: ``status`` is ``invalid_start`` or ``invalid_goal``."""
 
-    problem: Problem = field(repr=False)
+    problem: Problem | Unloaded = field(repr=False)
     status: str
     field: str
     reason: str
@@ -52,6 +61,13 @@ class ProblemChecker:
                 return Invalid(problem, status, "request" if is_request else name,
                                f"the {name} state is in collision ({contact})")
         return None
+
+
+def out_of_limits(exc: JointLimitError, path: str) -> Invalid:
+    """A problem refused by :func:`load_problem` for a joint outside its limits, as an Invalid."""
+    status = INVALID_START if exc.which == "start" else INVALID_GOAL
+    return Invalid(Unloaded(exc.problem_id or Path(path).stem, exc.file or path), status, exc.field or exc.which,
+                   f"the {exc.which} state is outside the joint limits ({exc.detail})")
 
 
 def require_valid(paths: list[str]) -> list[Problem]:

@@ -9,6 +9,7 @@ instead of taking the machine down.
 
 from __future__ import annotations
 
+import json
 import os
 import resource
 import socket
@@ -200,3 +201,46 @@ def test_the_banner_comes_after_the_checks(tmp_path):
     config.write_text(config.read_text().replace("loss: L_q", "loss: L_q\nmemory_limit_mb: 256"))
     line, out = refused("optimize", config, "--no-baseline")
     assert "memory_limit_mb" in line and "optimizing" not in out and not (tmp_path / "out").exists()
+
+
+def test_plan_reports_a_goal_out_of_limits_and_plans_the_rest(tmp_path):
+    prob = problem(tmp_path, "home", name="limits.yaml")
+    values = HOME.strip("[]").split(", ")
+    values[0] = "5.0"                                  # torso_lift_joint's limits are [0, 0.386]
+    (tmp_path / "limits.yaml").write_text((tmp_path / "limits.yaml").read_text()
+                                          .replace("goal: home", "goal: [" + ", ".join(values) + "]"))
+    proc = cli("plan", FETCH_BOX, prob, "--once", "--time", "5", "--json")
+    assert proc.returncode == 3, proc.stderr           # was exit 2 at the first, nothing planned
+    assert "Traceback" not in proc.stderr
+    summary = json.loads(proc.stdout)["problems"]
+    assert summary["limits"]["status"] == "invalid_goal"
+    assert "outside the joint limits (torso_lift_joint = 5 is outside its limits" in summary["limits"]["reason"]
+    assert summary["fetch-box-nominal"]["solved"] == 1
+    assert f"{prob}: goal: invalid_goal:" in proc.stderr
+
+
+def test_a_50_mb_problem_file_is_parsed_once_with_libyaml(tmp_path):
+    import yaml
+
+    from hyperplan import problem as problem_module
+    from hyperplan import yamlio
+    if yaml.__with_libyaml__:
+        assert issubclass(yamlio._Loader, yaml.CSafeLoader)
+    prob = problem(tmp_path, "home", name="big.yaml")
+    with open(prob, "a") as fh:
+        fh.write("description: |\n" + ("  " + "x" * 70 + "\n") * 700_000)     # 50 MB
+    parses = []
+    real = yamlio.parse_yaml
+    try:
+        yamlio.parse_yaml = lambda text: parses.append(len(text)) or real(text)
+        first = problem_module.load_problem(prob)
+        second = problem_module.load_problem(prob)
+    finally:
+        yamlio.parse_yaml = real
+    assert len([n for n in parses if n > 1e6]) == 1 and first.id == second.id == "big"
+    second.start[0] = 99.0                              # each caller gets its own joint vectors
+    assert problem_module.load_problem(prob).start[0] != 99.0
+    started = time.monotonic()
+    proc = cli("plan", prob, "--once", "--time", "0.2")
+    assert proc.returncode == 0, proc.stderr
+    assert time.monotonic() - started < 40              # was 85 s (pure-Python PyYAML, three parses)

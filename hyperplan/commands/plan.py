@@ -23,8 +23,8 @@ from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
 from ..job import COLLISION_MODELS, MODES, REPRESENTATIONS, PlanningJob
 from ..paths import SolutionPath, write_path
-from ..problem import load_problem
-from ..problem_check import ProblemChecker
+from ..problem import JointLimitError, load_problem
+from ..problem_check import ProblemChecker, out_of_limits
 from ..status import Status
 from ..validation import other_checker
 
@@ -93,11 +93,16 @@ def parse_params(items: list[str]) -> dict[str, str]:
 
 def check_problems(paths: list[str]):
     """Load every problem (a bad file is a UserError) and split off those whose start or goal
-    is in collision: ``(plannable problems, invalid ones)``, each invalid one with its reason."""
+    is in collision or outside the joint limits: ``(plannable problems, invalid ones)``, each
+    invalid one with its reason."""
     checker = ProblemChecker()
     valid, invalid = [], []
     for path in paths:
-        problem = load_problem(path)
+        try:
+            problem = load_problem(path)
+        except JointLimitError as exc:  # unplannable like a state in collision: reported, the rest planned
+            invalid.append(out_of_limits(exc, path))
+            continue
         for note in problem.notes:
             print(f"note: {note}", file=sys.stderr)
         bad = checker.check(problem)
