@@ -8,6 +8,7 @@ from .collision import CollisionChecker, Obstacle
 from .description import RobotDescription
 from .kinematics import Kinematics
 from .links import LinkGeometry, link_geometries
+from .reach import geometry_bodies, reach, within_reach
 
 
 class RobotModel:
@@ -27,11 +28,21 @@ class RobotModel:
         self.kinematics = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, values)
         self._ee = Kinematics(desc.urdf_joints, desc.root_link, desc.joints, values)
         self._ee.set_frames([(desc.end_effector, np.eye(4))])
+        self._reach: float | None = None
 
     def end_effector_pose(self, q) -> np.ndarray:
         """World (robot base) pose(s) of the end effector link: (N, 4, 4)."""
         return self._ee.frames(q)[:, 0]
 
+    @property
+    def reach(self) -> float:
+        """Metres from the base origin beyond which no link ever is (:mod:`hyperplan.robot.reach`)."""
+        if self._reach is None:
+            self._reach = reach(self.desc, self.other_values, geometry_bodies(self.geometries))
+        return self._reach
+
     def checker(self, obstacles: list[Obstacle], octree=None) -> CollisionChecker:
+        """A checker against the ``obstacles`` within the robot's reach (the others cannot be touched)."""
         kin = Kinematics(self.desc.urdf_joints, self.desc.root_link, self.desc.joints, self.other_values)
-        return CollisionChecker(kin, self.geometries, self.desc.allowed_pairs, obstacles, octree)
+        return CollisionChecker(kin, self.geometries, self.desc.allowed_pairs,
+                                within_reach(obstacles, self.reach), octree)

@@ -34,6 +34,8 @@ from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.collision import self_collision_pairs
 from ...robot.links import LinkGeometry, link_geometries
+from ...robot.reach import geometry_bodies, within_reach
+from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
 from ...seeding import run_seed
 from ..base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
@@ -148,13 +150,30 @@ class NativeEngine(Engine):
             self._robots[key] = sphere_arrays(desc, robot_spheres(desc), other_joints)
         return self._robots[key]
 
+    def reach(self, desc: RobotDescription, other_joints: dict[str, float] | None = None, *,
+              spheres: bool = False) -> float:
+        """The robot's reach (:mod:`hyperplan.robot.reach`) over its meshes, and its spheres when they
+        are the collision model (they may stick out of the meshes), once per robot."""
+        key = ("reach", spheres, str(desc.file), tuple(sorted((other_joints or {}).items())))
+        if key not in self._robots:
+            values = {**desc.other_joints, **(other_joints or {})}
+            bodies = geometry_bodies(link_geometries(desc))
+            if spheres:
+                bodies += [(s.link, c, r) for s in robot_spheres(desc).links
+                           for cs, rs in ((s.centres, s.radii), (s.fine_centres, s.fine_radii))
+                           for c, r in zip(cs, rs)]
+            self._robots[key] = robot_reach(desc, values, bodies)
+        return self._robots[key]
+
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
         robot = self.robot(problem.robot, problem.other_joints)
         spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
         if representation == "octomap":
             octree = bytes(scene_octree_bytes(problem.scene, resolution))
             return _native.World(robot, [], octree, resolution, spheres=spheres), None
-        return _native.World(robot, obstacle_dicts(problem.scene.obstacles), spheres=spheres), None
+        obstacles = within_reach(problem.scene.obstacles, self.reach(problem.robot, problem.other_joints,
+                                                                     spheres=collision == "spheres"))
+        return _native.World(robot, obstacle_dicts(obstacles), spheres=spheres), None
 
     # -- planning -----------------------------------------------------------
     def _planning(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec, params: dict):
