@@ -46,6 +46,7 @@ from .problem_sets import _problem_header
 from .progress import LiveProgress
 from .report import _matplotlib
 from .robot.model import RobotModel
+from .executors.dask_address import probe_scheduler
 from .runner import Ask, Scored, executor_for, planning_job, run_jobs
 from .space import SearchSpace
 from .store import open_store, open_study
@@ -169,6 +170,8 @@ def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, t
     Runs on ``executor``, else the Dask cluster at ``scheduler``, else ``workers``
     local processes. Progress goes to ``stream`` (default stdout): one line
     per run, and a live bar when it is a terminal (``live`` forces it on or off)."""
+    if executor is None and scheduler:
+        probe_scheduler(scheduler)  # before the output folder is made
     output.mkdir(parents=True, exist_ok=True)
     valid = [p for p in problems if p.invalid is None]
     (output / "invalid.yaml").write_text(yaml.safe_dump(

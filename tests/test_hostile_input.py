@@ -244,3 +244,21 @@ def test_a_50_mb_problem_file_is_parsed_once_with_libyaml(tmp_path):
     proc = cli("plan", prob, "--once", "--time", "0.2")
     assert proc.returncode == 0, proc.stderr
     assert time.monotonic() - started < 40              # was 85 s (pure-Python PyYAML, three parses)
+
+
+def test_benchmark_checks_its_dask_address_before_making_its_folder(tmp_path):
+    address = f"tcp://127.0.0.1:{_closed_port()}"
+    line, _ = refused("benchmark", FETCH_BOX, "--planner", "RRTConnect", "--time", "0.2",
+                      "--output", tmp_path / "bench", "--dask-scheduler", address)
+    assert address in line and "Connection refused" in line and not (tmp_path / "bench").exists()
+    line, _ = refused("benchmark", FETCH_BOX, "--planner", "RRTConnect", "--time", "0.2",
+                      "--output", tmp_path / "bench", "--dask-scheduler", "tcp://h:99999")
+    assert "Port out of range" in line and not (tmp_path / "bench").exists()
+
+
+def test_benchmark_caps_its_workers_with_a_note(tmp_path):
+    cores = len(os.sched_getaffinity(0))
+    proc = cli("benchmark", FETCH_BOX, "--planner", "RRTConnect", "--time", "0.2", "--output", tmp_path / "b",
+               "--workers", "1000", "--engine", "python")
+    assert proc.returncode == 0, proc.stderr
+    assert f"note: 1000 workers > {cores} usable core(s): running {cores}" in proc.stderr

@@ -17,13 +17,20 @@ evaluation can end, and what each ending costs, is in :mod:`hyperplan.status`.
 
 from __future__ import annotations
 
+import sys
+
 from .base import Executor
 from .dask import DaskExecutor
-from .local import LocalExecutor
+from .local import LocalExecutor, usable_cores
 
 
 def make_executor(cfg, workers: int | None = None) -> Executor:
     """The executor a run config asks for (``executor.kind``)."""
     if cfg.executor == "dask":
         return DaskExecutor(cfg.scheduler, engine=cfg.engine, memory_limit_mb=cfg.memory_limit_mb)
-    return LocalExecutor(workers or cfg.workers, cfg.engine, cfg.memory_limit_mb)
+    n = workers or cfg.workers
+    cores = usable_cores()
+    if n > cores:  # wall-clock losses of workers sharing a core would measure the contention
+        print(f"note: {n} workers > {cores} usable core(s): running {cores}", file=sys.stderr)
+        n = cores
+    return LocalExecutor(n, cfg.engine, cfg.memory_limit_mb)

@@ -35,6 +35,7 @@ from ..job import PlanningJob
 from ..status import Status
 from .base import Executor, Outcome
 from .bundle import Bundle, lexical, make_bundle
+from .dask_address import probe_scheduler
 from .dask_worker import POOL_PLUGIN, BundlePlugin, PlannerPool, evaluate, plugin_name
 
 
@@ -56,6 +57,7 @@ class DaskExecutor(Executor):
                             "(pip install dask distributed)") from None
         if not scheduler_address:
             raise UserError("executor: dask needs the scheduler's address, e.g. tcp://host:8786")
+        probe_scheduler(scheduler_address)  # a bad address or a refused connection: known now, not in 30 s
         self.address = scheduler_address
         self.engine = resolve_engine(engine)
         self.memory_limit_mb = memory_limit_mb
