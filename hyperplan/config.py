@@ -21,6 +21,8 @@
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
                                        # {factor: 10}: that many times finer than the motion validator
+    deterministic: true                # losses from validity checks, not wall time (native engine), or
+                                       # {checks_per_second: 150000}: the rate that converts them
 
 With ``validate_paths`` every exact solution is re-checked by the other
 engine's collision checker at a finer resolution (:mod:`hyperplan.validation`);
@@ -56,11 +58,11 @@ from .optimizers.hyperband import from_iterations_budgets, schedule_size
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR
-from .yamlio import Fields, load_yaml
+from .yamlio import Fields, load_yaml, short_repr
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "collision", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor", "validate_paths", "test_budget"}
+              "simplify_time", "segment_fraction", "executor", "validate_paths", "test_budget", "deterministic"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
@@ -76,10 +78,13 @@ MIN_BUDGET = 0.001
 MAX_BUDGET = 86_400.0
 #: the most evaluations one run may plan (its schedule is held in memory)
 MAX_EVALUATIONS = 100_000
+#: --deterministic: validity checks per second a run's checks are counted at (docs/deterministic.md)
+DEFAULT_CHECK_RATE = 150_000.0
 
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
-                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths"]
+                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths",
+                    "deterministic"]
 
 
 @dataclass(frozen=True)
@@ -119,6 +124,8 @@ class RunConfig:
     #: re-validation factor (times finer than the motion validator), None when off
     validate_paths: float | None = None
     space_file: str | None = None  # where the space came from (None: inline in the config)
+    #: --deterministic: validity checks per second that a run's time is counted in (None: wall time)
+    check_rate: float | None = None
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -147,6 +154,7 @@ class RunConfig:
             "workers": self.workers,
             # only when on, so that stores made before this option resume unchanged
             **({"validate_paths": self.validate_paths} if self.validate_paths else {}),
+            **({"deterministic": {"checks_per_second": self.check_rate}} if self.check_rate else {}),
         }
 
 
@@ -286,7 +294,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         segment_fraction=float(f.number("segment_fraction", default=0.005, low=0, strict_low=True)),
         robot=robot, collision=collision, warm_start=warm_start, warm_start_first=warm_start_first,
         executor=executor, scheduler=scheduler,
-        validate_paths=validate, space_file=space_file,
+        validate_paths=validate, space_file=space_file, check_rate=_deterministic(f, loss),
         test_budget=_optional_float(f.number("test_budget", default=None, low=MIN_BUDGET, high=MAX_BUDGET)))
 
 
@@ -339,6 +347,8 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         out["validate_paths"] = {"factor": cfg.validate_paths}
     if cfg.test_budget is not None:
         out["test_budget"] = cfg.test_budget
+    if cfg.check_rate is not None:
+        out["deterministic"] = {"checks_per_second": cfg.check_rate}
     out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
     return out
 
@@ -372,6 +382,25 @@ def load_run(run_dir: str | Path | None, run_config: str | Path | None = None,
         raise UserError(f"no {RUN_CONFIG} (runs from before it was written): pass --run-config "
                         "CONFIG.yaml, the config the run was made with", file=str(run_dir))
     return load_config(path, overrides=overrides)
+
+
+def _deterministic(f: Fields, loss: Loss) -> float | None:
+    """``deterministic``: the checks-per-second rate, or None (wall time)."""
+    value = f.get("deterministic", False)
+    if value is None or value is False:
+        return None
+    if value is True:
+        rate = DEFAULT_CHECK_RATE
+    elif isinstance(value, dict):
+        df = f.sub("deterministic")
+        df.reject_unknown({"checks_per_second"})
+        rate = float(df.number("checks_per_second", default=DEFAULT_CHECK_RATE, low=1, high=1e9))
+    else:
+        raise f.error("deterministic", f"expected true, false or {{checks_per_second: N}}, got {short_repr(value)}")
+    if loss.mode != "speed":
+        # C_q reads each run's cost over wall-clock time: no work counter stands in for it
+        raise f.error("deterministic", f"is for the speed losses (L_q, D_q), not {loss.name}")
+    return rate
 
 
 def _validate_paths(f: Fields) -> float | None:

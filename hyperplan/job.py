@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -13,6 +15,8 @@ REPRESENTATIONS = ("mesh", "octomap")
 COLLISION_MODELS = ("mesh", "spheres")
 #: voxel size (m) of a scene turned into an OctoMap
 DEFAULT_OCTOMAP_RESOLUTION = 0.02
+#: with ``check_rate``: how many times its budget a run may take in wall time before it is stopped anyway
+DETERMINISTIC_SLACK = 10.0
 
 
 @dataclass
@@ -36,6 +40,13 @@ class PlanningJob:
     resolution (:mod:`hyperplan.validation`) and turns an invalid one into
     status ``invalid_path``. Validation time is not planning time: it does
     not count against the budget, and extends the job's wall limit.
+
+    ``check_rate`` (``--deterministic``): validity checks per second. A run
+    then ends after ``t * check_rate`` checks (simplification after
+    ``simplify_time * check_rate`` more) and its time is its checks divided
+    by the rate, so the same job gives the same records on any machine and
+    under any load; wall time only bounds it as a safety net,
+    :data:`DETERMINISTIC_SLACK` times longer. None: wall-clock time.
     """
 
     problems: list[str]
@@ -56,6 +67,7 @@ class PlanningJob:
     validation_factor: float = 10.0
     id: str = ""
     seed: int = 0
+    check_rate: float | None = None
 
     def __post_init__(self):
         if self.mode not in MODES:
@@ -71,6 +83,8 @@ class PlanningJob:
             raise UserError("runs and max_runs must be at least 1")
         if not self.problems:
             raise UserError("a job needs at least one problem")
+        if self.check_rate is not None and not (self.check_rate > 0 and math.isfinite(self.check_rate)):
+            raise UserError(f"check_rate: expected a positive number of checks per second, got {self.check_rate!r}")
         if not (self.validation_factor >= 1):
             raise UserError(f"validation_factor: expected a number >= 1, got {self.validation_factor!r}")
 
@@ -88,4 +102,5 @@ class PlanningJob:
     def wall_limit(self, grace: float = 5.0) -> float:
         """Seconds after which a worker still on this job is killed (planning + simplification + slack)."""
         per_problem = self.budget + (self.simplify_time if self.simplify else 0.0)
-        return len(self.problems) * per_problem * 1.2 + grace
+        slack = DETERMINISTIC_SLACK if self.check_rate else 1.0
+        return len(self.problems) * per_problem * 1.2 * slack + grace

@@ -119,8 +119,9 @@ def _fmt(v):
 def banner(cfg: RunConfig) -> str:
     """The line that says what a run is; printed once its checks passed (so DIR exists)."""
     where = f"Dask at {cfg.scheduler}" if cfg.executor == "dask" else f"{cfg.workers} worker(s)"
+    clock = f", deterministic (time = checks at {cfg.check_rate:g}/s)" if cfg.check_rate else ""
     return (f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
-            f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), {where}, output {cfg.output}")
+            f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}){clock}, {where}, output {cfg.output}")
 
 
 def check_optimizer_settings(cfg: RunConfig, space) -> None:
@@ -152,6 +153,9 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
                      say: Callable[[str], None] = print, max_evaluations: int | None = None) -> dict:
     """Run (or resume) the optimization; returns a summary with the best configuration."""
     registry = engine_registry(cfg.engine)
+    if cfg.check_rate and registry.engine != "native":
+        raise UserError(f"needs the native engine (engine {cfg.engine} is the {registry.engine} engine, which "
+                        "ends runs by wall time only)", file=cfg.file, field="deterministic")
     space = restricted_space(cfg, registry, say)
     ids = problem_ids(cfg)
     require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written

@@ -18,6 +18,9 @@ def register(sub) -> None:
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
                    help="run the evaluations on this Dask scheduler's workers, e.g. tcp://host:8786 "
                         "(overrides the config's executor)")
+    p.add_argument("--deterministic", action="store_true",
+                   help="losses from the planners' validity checks, not wall time: the same schedule and "
+                        "winner on every run (native engine; docs/deterministic.md)")
     p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
     p.add_argument("--no-baseline", action="store_true",
                    help="skip re-evaluating the best configuration against the baseline at the end "
@@ -31,7 +34,8 @@ def run(args) -> int:
     cfg = load_config(args.config, overrides={
         "workers": args.workers,
         "output": os.path.abspath(args.output) if args.output else None,  # resolve() raises on a loop
-        "executor": {"kind": "dask", "scheduler": args.dask_scheduler} if args.dask_scheduler else None})
+        "executor": {"kind": "dask", "scheduler": args.dask_scheduler} if args.dask_scheduler else None,
+        "deterministic": True if args.deterministic else None})
     summary = run_optimization(cfg, force_new=args.force_new)
     best = summary["best"]
     if best is None:

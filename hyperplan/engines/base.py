@@ -15,6 +15,7 @@ from typing import Any, Callable, Iterator
 
 from ..job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
 from ..planners import DEFAULT_PROJECTION, PlannerSpec, Registry
+from ..errors import UserError
 from ..problem import Problem, load_problem
 from ..records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
 
@@ -63,6 +64,9 @@ class Engine(ABC):
         """``{"raw": states, "simplified": states or None}`` of a run kept by :meth:`keep_path`, once."""
         return self._kept_paths.pop((problem, run), None)
 
+    #: whether runs can end after a number of validity checks (PlanningJob.check_rate)
+    counts_checks = False
+
     @abstractmethod
     def registry(self) -> Registry:
         """The planners and parameters this engine offers."""
@@ -89,6 +93,9 @@ class Engine(ABC):
 
     def run(self, job: PlanningJob) -> Iterator[RunRecord]:
         """Plan ``job`` and yield its run records in order, problem by problem."""
+        if job.check_rate and not self.counts_checks:
+            raise UserError(f"--deterministic needs the native engine; the {self.name} engine ends runs by "
+                            "wall time only")
         spec = self.registry().get(job.planner)
         params = spec.parse_params(job.params)
         for path in job.problems:
@@ -158,7 +165,8 @@ def schedule_runs(job: PlanningJob, one_run: Callable[[int, float, bool], RunRec
             break
         started = time.perf_counter()
         rec = one_run(run, remaining, False)
-        used += time.perf_counter() - started
+        # deterministic: the run's time is its checks at the job's rate, and that is what it used
+        used += rec.time if job.check_rate else time.perf_counter() - started
         yield rec
         run += 1
         if rec.status != EXACT or used >= job.budget:

@@ -26,7 +26,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from ...errors import UserError
-from ...job import PlanningJob
+from ...job import DETERMINISTIC_SLACK, PlanningJob
 from ...planners import PROJECTIONS, ParamSpec, PlannerSpec, Registry
 from ...problem import Problem
 from ...records import RunRecord
@@ -122,6 +122,7 @@ def obstacle_dicts(obstacles) -> list[dict]:
 
 class NativeEngine(Engine):
     name = "native"
+    counts_checks = True
     ompl_version = _native.OMPL_VERSION
 
     def __init__(self):
@@ -205,7 +206,14 @@ class NativeEngine(Engine):
 
     def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *, record_costs: bool) -> RunRecord:
         keep = job.paths or job.validate_paths
-        r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
+        if job.check_rate:
+            # work bounds the run; wall time only as a safety net (see PlanningJob.check_rate)
+            r = planning.run(limit * DETERMINISTIC_SLACK, job.simplify, job.simplify_time * DETERMINISTIC_SLACK,
+                             record_costs, keep, max(1, int(limit * job.check_rate)),
+                             max(1, int(job.simplify_time * job.check_rate)))
+            r["time"] = min(limit, r["checks"] / job.check_rate)
+        else:
+            r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
         if keep and r["raw_path"] is not None and r["status"] == "exact":
             self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:

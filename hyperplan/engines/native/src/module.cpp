@@ -393,18 +393,20 @@ PYBIND11_MODULE(_native, m) {
              py::arg("params"), py::arg("projection"), py::arg("speed"))
         .def("run",
              [](hp::Planning& p, double limit, bool simplify, double simplify_time, bool record_costs,
-                bool keep_path) {
+                bool keep_path, std::uint64_t check_limit, std::uint64_t simplify_checks) {
                  hp::RunResult r;
                  {
                      py::gil_scoped_release release;
-                     r = p.run(limit, simplify, simplify_time, record_costs, keep_path);
+                     r = p.run(limit, simplify, simplify_time, record_costs, keep_path, check_limit, simplify_checks);
                  }
                  return toDict(r);
              },
              py::arg("limit"), py::arg("simplify") = false, py::arg("simplify_time") = 1.0,
-             py::arg("record_costs") = false, py::arg("keep_path") = false,
+             py::arg("record_costs") = false, py::arg("keep_path") = false, py::arg("check_limit") = 0,
+             py::arg("simplify_checks") = 0,
              "One planning run of at most limit seconds (the GIL is released); keep_path adds the "
-             "waypoints as raw_path / simplified_path ((N, dof) arrays, or None)")
+             "waypoints as raw_path / simplified_path ((N, dof) arrays, or None); check_limit > 0 also ends "
+             "the run after that many validity checks (simplification after simplify_checks more)")
         .def_property_readonly("progress_properties", &hp::Planning::progressProperties)
         .def("param_values", &hp::Planning::paramValues, "The planner's parameters as OMPL reports them");
 }

@@ -188,7 +188,8 @@ std::map<std::string, std::string> Planning::paramValues() const {
     return out;
 }
 
-RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path) {
+RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path,
+                        std::uint64_t check_limit, std::uint64_t simplify_checks) {
     RunResult r;
     ss_->clear();
     checks_->store(0);
@@ -239,7 +240,14 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
     ob::PlannerStatus status;
     bool crashed = false;
     try {
-        status = ss_->solve(limit);
+        if (check_limit > 0) {
+            auto checks = checks_;
+            status = ss_->solve(ob::plannerOrTerminationCondition(
+                ob::timedPlannerTerminationCondition(limit),
+                ob::PlannerTerminationCondition([checks, check_limit] { return checks->load() >= check_limit; })));
+        } else {
+            status = ss_->solve(limit);
+        }
     } catch (const std::exception& e) {
         crashed = true;
         r.message = e.what();
@@ -281,7 +289,16 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
         if (keep_path) r.raw_path = waypoints(path, problem_.lower.size());
         if (r.status == "exact" && simplify) {
             og::PathSimplifier simplifier(ss_->getSpaceInformation());
-            simplifier.simplify(path, simplify_time);
+            if (check_limit > 0) {
+                auto checks = checks_;
+                const std::uint64_t until = checks_->load() + simplify_checks;
+                simplifier.simplify(path, ob::plannerOrTerminationCondition(
+                                              ob::timedPlannerTerminationCondition(simplify_time),
+                                              ob::PlannerTerminationCondition(
+                                                  [checks, until] { return checks->load() >= until; })));
+            } else {
+                simplifier.simplify(path, simplify_time);
+            }
             r.simplified_length = path.length();
             if (keep_path) r.simplified_path = waypoints(path, problem_.lower.size());
         }

@@ -76,7 +76,10 @@ public:
     // record_costs: keep the best cost over time (intermediate-solution
     // callback, and OMPL's "best cost" progress property polled meanwhile)
     // keep_path: copy the solution's waypoints into the result (raw and simplified)
-    RunResult run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path = false);
+    // check_limit > 0: the run also ends after that many validity checks, and simplification after
+    // simplify_checks more (--deterministic: work, not wall time, bounds the run; limit stays a safety net)
+    RunResult run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path = false,
+                  std::uint64_t check_limit = 0, std::uint64_t simplify_checks = 0);
 
     std::vector<std::string> progressProperties() const;
     // the planner's parameters as OMPL reports them now
