@@ -49,6 +49,19 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
                         field="parameters.planner" if cfg.space_file else "space.parameters.planner") from None
     if removed:
         say(f"note: the {registry.engine} engine lacks {', '.join(map(str, removed))}; searching over the rest")
+    if cfg.check_rate:
+        # threads race for the work: their check counts, so their losses, differ from run to run
+        threaded = [n for n in registry.names() if registry.get(n).multithreaded]
+        single = [n for n in registry.names() if n not in threaded]
+        try:
+            space, dropped = space.restrict("planner", single)
+        except UserError:
+            raise UserError("--deterministic: every planner of the space plans in several threads (so its work "
+                            "varies from run to run)", file=cfg.space_file or cfg.file, field="parameters.planner"
+                            if cfg.space_file else "space.parameters.planner") from None
+        if dropped:
+            say(f"note: --deterministic leaves out {', '.join(map(str, dropped))}, which plan(s) in several "
+                "threads (their work varies from run to run); searching over the rest")
     # every parameter the space can activate must exist for its planner
     planner_param = space.parameters[space.names.index("planner")]
     for planner in planner_param.choices:

@@ -67,6 +67,7 @@ class PlannerSpec:
     params: dict[str, ParamSpec]
     projection: bool = False  # needs a projection evaluator
     optimizing: bool = False  # anytime, asymptotically (near-)optimal
+    multithreaded: bool = False  # plans in several threads (OMPL's specs): its work varies run to run
 
     def parse_params(self, values: dict[str, Any]) -> dict[str, Any]:
         unknown = [k for k in values if k not in self.params]
@@ -190,6 +191,7 @@ def describe(registry: Registry) -> list[str]:
 def registry_to_dict(registry: Registry) -> dict:
     return {"engine": registry.engine, "planners": [
         {"name": spec.name, "projection": spec.projection, "optimizing": spec.optimizing,
+         "multithreaded": spec.multithreaded,
          "params": [{"name": p.name, "type": p.type, "setter": p.setter, "choices": list(p.choices),
                      "low": p.low, "high": p.high} for p in spec.params.values()]}
         for spec in (registry.get(n) for n in registry.names())]}
@@ -198,5 +200,6 @@ def registry_to_dict(registry: Registry) -> dict:
 def registry_from_dict(data: dict) -> Registry:
     specs = [PlannerSpec(p["name"], {q["name"]: ParamSpec(q["name"], q["type"], q["setter"], tuple(q["choices"]),
                                                           q["low"], q["high"]) for q in p["params"]},
-                         projection=p["projection"], optimizing=p["optimizing"]) for p in data["planners"]]
+                         projection=p["projection"], optimizing=p["optimizing"],
+                         multithreaded=p.get("multithreaded", False)) for p in data["planners"]]
     return Registry(data["engine"], specs)

@@ -99,9 +99,15 @@ def run_jobs(cfg: RunConfig, executor: Executor, next_ask: Callable[[], Ask | No
     Each ask is logged in ``store`` before it is submitted and its scored
     result is committed as soon as it arrives, before ``on_result`` sees it.
     ``next_ask`` is called only when a slot is free. Returns how many jobs finished.
+
+    With ``--deterministic`` (``cfg.check_rate``) results are taken in the
+    order their jobs were submitted: each ask then sees the same results
+    whichever worker finished first, so a model-based optimizer samples the
+    same configurations on every run (with the same number of workers).
     """
     slots = executor.slots   # fixed at the start: a cluster's size when the run began
-    running: dict[cf.Future, Ask] = {}
+    in_order = cfg.check_rate is not None
+    running: dict[cf.Future, Ask] = {}   # in submission order
     finished = 0
     while True:
         while len(running) < slots and (limit is None or finished + len(running) < limit):
@@ -113,7 +119,12 @@ def run_jobs(cfg: RunConfig, executor: Executor, next_ask: Callable[[], Ask | No
             running[executor.submit(ask.job)] = ask
         if not running:
             return finished
-        done, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
+        if in_order:
+            oldest = next(iter(running))
+            cf.wait([oldest])
+            done = [oldest]
+        else:
+            done, _ = cf.wait(list(running), return_when=cf.FIRST_COMPLETED)
         for future in done:
             ask = running.pop(future)
             outcome: Outcome = future.result()

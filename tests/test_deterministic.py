@@ -47,6 +47,7 @@ def test_two_deterministic_runs_give_the_same_schedule_losses_and_winner(tmp_pat
         proc = cli("optimize", config, "--no-baseline", "--deterministic", "--workers", "2")
         assert proc.returncode == 0, proc.stderr
         assert "deterministic (time = checks at 150000/s)" in proc.stdout
+        assert "note: --deterministic leaves out PRM, which plan(s) in several threads" in proc.stdout
         outs.append(folder / "out")
     a, b = (sorted(evaluations(o)) for o in outs)
     assert len(a) == TINY_TOTAL and a == b
@@ -71,3 +72,30 @@ def test_deterministic_is_refused_for_c_q_and_the_python_engine(tmp_path):
     assert proc.returncode == 2
     assert "deterministic: needs the native engine" in one_error_line(proc.stderr)
     assert not (tmp_path / "out").exists()
+
+
+@needs_native
+@pytest.mark.parametrize("deterministic", [False, True])
+def test_results_are_taken_in_submission_order_when_deterministic(tmp_path, deterministic):
+    from hyperplan.config import load_config
+    from hyperplan.executors.local import LocalExecutor
+    from hyperplan.runner import Ask, planning_job, problem_ids, run_jobs
+    from tests.faults import FETCH_BOX
+    (tmp_path / "c.yaml").write_text(f"problems: [{FETCH_BOX}]\nloss: L_q\nbudgets: {{min: 0.05, max: 1}}\n"
+                                     f"engine: native\ndeterministic: {str(deterministic).lower()}\n")
+    cfg = load_config(tmp_path / "c.yaml")
+    ids = problem_ids(cfg)
+    budgets = [1.0, 0.05]          # speed mode re-plans until its budget is used: job 0 ends last
+    asked, seen = [], []
+
+    def next_ask():
+        if len(asked) == len(budgets):
+            return None
+        n = len(asked)
+        asked.append(n)
+        return Ask(f"j{n}", {"planner": "RRTConnect"}, budgets[n],
+                   planning_job(cfg, {"planner": "RRTConnect"}, budgets[n], f"j{n}"), ids, tag=n)
+
+    with LocalExecutor(2, cfg.engine) as ex:
+        run_jobs(cfg, ex, next_ask, lambda scored: seen.append(scored.ask.tag))
+    assert seen == ([0, 1] if deterministic else [1, 0])

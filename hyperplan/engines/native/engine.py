@@ -70,7 +70,7 @@ def native_registry() -> Registry:
         if info["projection"]:
             params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS)
         specs.append(PlannerSpec(name, params, projection=bool(info["projection"]),
-                                 optimizing=bool(info["optimizing"])))
+                                 optimizing=bool(info["optimizing"]), multithreaded=bool(info["multithreaded"])))
     return Registry("native", specs)
 
 
