@@ -304,8 +304,8 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     progress = run_progress(cfg, rows) if cfg is not None else None
     if progress is not None and progress[0] < progress[1]:
         md += [f"**interrupted: {progress[0]} of {progress[1]} evaluations** (the run stopped before its "
-               "schedule ended; the same `hyperplan optimize` resumes it). Its best configuration below is the "
-               "best so far.", ""]
+               "schedule ended, or is still running; the same `hyperplan optimize` resumes it). Its best "
+               "configuration below is the best so far.", ""]
     md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
            f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
            f"of wall-clock time; planned with {engines_used(rows)}.", ""]

@@ -40,33 +40,20 @@ def short_repr(value: Any) -> str:
     out: list[str] = []
     size = 0
 
-    def walk(v: Any) -> None:
+    def emit(text: str) -> bool:
+        """Add ``text``; False once enough is shown (the walk then stops)."""
         nonlocal size
-        if size > MAX_SHOWN:
-            return
+        out.append(text)
+        size += len(text)
+        return size <= MAX_SHOWN
+
+    def walk(v: Any) -> bool:
         if isinstance(v, dict):
-            out.append("{"); size += 1
-            for i, (k, x) in enumerate(v.items()):
-                if size > MAX_SHOWN:
-                    return
-                if i:
-                    out.append(", "); size += 2
-                walk(k)
-                out.append(": "); size += 2
-                walk(x)
-            out.append("}"); size += 1
-        elif isinstance(v, (list, tuple)):
-            out.append("["); size += 1
-            for i, x in enumerate(v):
-                if size > MAX_SHOWN:
-                    return
-                if i:
-                    out.append(", "); size += 2
-                walk(x)
-            out.append("]"); size += 1
-        else:
-            text = repr(v) if not isinstance(v, str) or len(v) <= MAX_SHOWN else repr(v[:MAX_SHOWN])
-            out.append(text); size += len(text)
+            return (emit("{") and all((not i or emit(", ")) and walk(k) and emit(": ") and walk(x)
+                                      for i, (k, x) in enumerate(v.items())) and emit("}"))
+        if isinstance(v, (list, tuple)):
+            return emit("[") and all((not i or emit(", ")) and walk(x) for i, x in enumerate(v)) and emit("]")
+        return emit(repr(v[:MAX_SHOWN + 1]) if isinstance(v, str) else repr(v))
 
     walk(value)
     text = "".join(out)
@@ -169,6 +156,8 @@ def load_yaml(path: str | Path) -> Any:
         raise UserError(f"cannot read: {exc.strerror}", file=str(path)) from None
     try:
         return parse_yaml(text)
+    except RecursionError:  # PyYAML's pure-Python constructor on a deeply nested file (libyaml stops at 1000)
+        raise UserError("nested too deeply to read", file=str(path)) from None
     except UserError as exc:
         raise UserError(exc.detail, file=str(path)) from None
     except yaml.YAMLError as exc:
