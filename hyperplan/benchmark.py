@@ -44,12 +44,14 @@ from .losses import get_loss
 from .problem import load_problem
 from .problem_sets import _problem_header
 from .progress import LiveProgress
+from .records import shown
 from .report import _matplotlib
 from .robot.model import RobotModel
 from .executors.dask_address import probe_scheduler
 from .runner import Ask, Scored, executor_for, planning_job, run_jobs
 from .space import SearchSpace
 from .store import open_store, open_study
+from .validation import VAMP_FACTOR
 
 FINGERPRINT_KEYS = ["configs", "problems", "time", "runs", "engine", "representation", "collision"]
 
@@ -157,7 +159,9 @@ def bench_run_config(configs: list[BenchConfig], problems: list[str], *, time: f
                      representation=representation, memory_limit_mb=None,
                      octomap_resolution=DEFAULT_OCTOMAP_RESOLUTION, max_runs=1, simplify_time=1.0,
                      segment_fraction=0.005, collision=collision, executor="dask" if scheduler else "local",
-                     scheduler=scheduler)
+                     scheduler=scheduler,
+                     # VAMP's spheres are not conservative: every solution is re-checked on the meshes
+                     validate_paths=VAMP_FACTOR if collision == "vamp" else None)
 
 
 def run_benchmark(configs: list[BenchConfig], problems: list[ProblemEntry], *, time: float, runs: int,
@@ -224,6 +228,7 @@ class Cell:
     all_times: list[float] = field(default_factory=list)   # unsolved runs at the time limit
     lengths: list[float] = field(default_factory=list)
     failures: int = 0   # jobs that crashed, timed out or ran out of memory
+    invalid_paths: int = 0  # solutions re-validation rejected (collision: vamp), counted as unsolved
 
     def add(self, records: list[dict], status: str, budget: float) -> None:
         self.runs += 1
@@ -237,6 +242,8 @@ class Cell:
             self.all_times.append(budget)
             if status != "SUCCESS":
                 self.failures += 1
+            elif rec is not None and rec["status"] == "invalid_path":
+                self.invalid_paths += 1
 
     def stats(self, q: float, budget: float) -> dict[str, Any]:
         solved = len(self.solved_times)
@@ -246,7 +253,7 @@ class Cell:
                 "median_time": float(np.median(self.solved_times)) if solved else None,
                 "q_time": qt, "q_censored": qt is not None and qt >= budget,
                 "length": float(np.median(self.lengths)) if self.lengths else None,
-                "failures": self.failures}
+                "failures": self.failures, "invalid_paths": self.invalid_paths}
 
 
 def summarize(output: Path, problems: list[ProblemEntry], configs: list[BenchConfig], *, time: float,
@@ -366,6 +373,6 @@ def plot_boxes(times: dict, configs: list[BenchConfig], classes: list[str], budg
 def result_line(job_id: str, outcome, done: int, total: int) -> str:
     """One line per finished run, for logs."""
     rec = outcome.records[0] if outcome.records else None
-    what = (f"{rec.status} in {rec.time:.3f} s" if rec is not None and outcome.status.value == "SUCCESS"
+    what = (f"{shown(rec.status)} in {rec.time:.3f} s" if rec is not None and outcome.status.value == "SUCCESS"
             else outcome.status.value + (f": {outcome.message}" if outcome.message else ""))
     return f"[{done:5d}/{total}] {job_id}: {what}"

@@ -16,7 +16,8 @@
     output: ../runs/quickstart         # where the SQLite store and reports go
     test_budget: 120                   # optional: evaluate's t per problem (default: the max budget)
     representation: mesh               # mesh | octomap
-    collision: mesh                    # the robot: mesh (exact) | spheres (native engine)
+    collision: mesh                    # the robot: mesh (exact) | spheres (native engine) | vamp (VAMP's
+                                       # robots; solutions re-validated on meshes by default: docs/vamp.md)
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
@@ -57,7 +58,7 @@ from .optimizers.base import DEFAULT_CONFIRM
 from .optimizers.hyperband import from_iterations_budgets, schedule_size
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
-from .validation import DEFAULT_FACTOR
+from .validation import DEFAULT_FACTOR, VAMP_FACTOR
 from .yamlio import Fields, load_yaml, short_repr
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
@@ -277,7 +278,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
             parse_scheduler(scheduler)
         except UserError as exc:
             raise ef.error("scheduler", exc.detail) from None
-    validate = _validate_paths(f)
+    validate = _validate_paths(f, collision)
     robot = f.str("robot", default=None)
     if robot is not None:
         robot = str((base / robot).resolve())
@@ -403,15 +404,19 @@ def _deterministic(f: Fields, loss: Loss) -> float | None:
     return rate
 
 
-def _validate_paths(f: Fields) -> float | None:
-    value = f.get("validate_paths", False)
+def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:
+    # VAMP's spheres are not conservative: its solutions are re-validated on the meshes unless
+    # validate_paths: false says otherwise (at the motion validator's resolution: hyperplan.validation)
+    vamp = collision == "vamp"
+    factor = VAMP_FACTOR if vamp else DEFAULT_FACTOR
+    value = f.get("validate_paths", vamp)
     if isinstance(value, bool):
-        return DEFAULT_FACTOR if value else None
+        return factor if value else None
     if not isinstance(value, dict):
-        raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {value!r}")
+        raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {short_repr(value)}")
     vf = f.sub("validate_paths")
     vf.reject_unknown({"factor"})
-    return float(vf.number("factor", default=DEFAULT_FACTOR, low=1))
+    return float(vf.number("factor", default=factor, low=1))
 
 
 def _warm_start(of: Fields, base: Path, optimizer: str) -> list[str]:

@@ -35,6 +35,7 @@ from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jo
 from .status import Status
 from .store import open_study
 from .store_export import write_csv
+from .vamp_check import require_vamp
 
 
 def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], None]):
@@ -173,6 +174,8 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
     ids = problem_ids(cfg)
     require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written
     check_optimizer_settings(cfg, space)
+    if cfg.collision == "vamp":
+        require_vamp(cfg.engine, cfg.problems, cfg.representation, file=cfg.file)
     if executor is None and cfg.executor == "local":
         check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
         cfg = capped_workers(cfg, say)

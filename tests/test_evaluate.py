@@ -20,14 +20,13 @@ from hyperplan.problem_sets import across_class_problems, within_class_problems
 from hyperplan.tables import format_loss, markdown_table, write_tables
 from hyperplan.store import open_store
 from tests.conftest import ROOT
-from tests.tiny_run import make_tiny_run
 
 PROBLEMS = ROOT / "scenes" / "problems"
 
 
 @pytest.fixture(scope="module")
-def run_dir(tmp_path_factory):
-    return make_tiny_run(tmp_path_factory.mktemp("evaluate"))
+def run_dir(tiny_run_copy):
+    return tiny_run_copy("evaluate")
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +74,7 @@ def test_table_row_and_resume(run_dir, across_root, capsys):
     assert math.isclose(within.loss, sum(within.per_problem.values()) / 3)
     # at t = 0.3 s a solved problem costs at most 0.3, an unsolved one t + d^2 > 0.3
     for c in ev.columns:
-        for pid, loss in c.per_problem.items():
+        for loss in c.per_problem.values():
             assert loss > 0
 
     # every job is in the store, one per (configuration, representation, problem)
@@ -112,7 +111,7 @@ def test_cli_with_a_config_file_and_budget(run_dir, tmp_path, capsys):
     best.write_text("planner: RRTConnect\nparams: {range: 2.0}\n")
     out = tmp_path / "ev"
     rc = main(["evaluate", "--config", str(best), "--run-config", str(run_dir / "run.yaml"),
-               "--budget", "0.2", "--no-octomap", "--output", str(out), "--na-threshold", "0.5"])
+               "--time", "0.2", "--no-octomap", "--output", str(out), "--na-threshold", "0.5"])
     assert rc == 0
     text = capsys.readouterr().out
     assert "RRTConnect, range=2" in text and "t = 0.2 s" in text
@@ -125,8 +124,8 @@ def test_user_errors(tmp_path, run_dir, capsys):
     assert main(["evaluate", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and "run.yaml" in err and str(tmp_path) in err
-    assert main(["evaluate", str(run_dir), "--budget", "-1", "--output", str(tmp_path / "e")]) == 2
-    assert "--budget" in capsys.readouterr().err
+    assert main(["evaluate", str(run_dir), "--time", "-1", "--output", str(tmp_path / "e")]) == 2
+    assert "--time" in capsys.readouterr().err
     assert main(["evaluate", str(run_dir), "--across-classes", "--generated-root", str(tmp_path / "x"),
                  "--output", str(tmp_path / "e")]) == 2
     assert "generated-root" in capsys.readouterr().err

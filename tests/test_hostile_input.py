@@ -216,7 +216,7 @@ def test_plan_reports_a_goal_out_of_limits_and_plans_the_rest(tmp_path):
     assert summary["limits"]["status"] == "invalid_goal"
     assert "outside the joint limits (torso_lift_joint = 5 is outside its limits" in summary["limits"]["reason"]
     assert summary["fetch-box-nominal"]["solved"] == 1
-    assert f"{prob}: goal: invalid_goal:" in proc.stderr
+    assert f"{prob}: goal: INVALID_GOAL:" in proc.stderr
 
 
 def test_a_50_mb_problem_file_is_parsed_once_with_libyaml(tmp_path):

@@ -4,7 +4,8 @@ Exit status: 0 when every problem was planned (solved or not); 1 when the
 planning job itself failed (TIMEOUT, CRASHED, MEMOUT); 2 for bad input (a
 file, an option); 3 when some problems could not be planned because their
 start or goal state is in collision: each is reported with its status
-(``invalid_start``/``invalid_goal``) and reason, the others are planned.
+(INVALID_START/INVALID_GOAL; ``invalid_start``/``invalid_goal`` in ``--json``)
+and reason, the others are planned.
 """
 
 from __future__ import annotations
@@ -21,35 +22,44 @@ from ..engines import ENGINES
 from ..errors import UserError
 from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
-from ..job import COLLISION_MODELS, MODES, REPRESENTATIONS, PlanningJob
+from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, MODES, REPRESENTATIONS, PlanningJob
 from ..paths import SolutionPath, write_path
 from ..problem import JointLimitError, load_problem
 from ..problem_check import ProblemChecker, out_of_limits
+from ..records import shown
 from ..status import Status
-from ..validation import other_checker
+from ..validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
+from ..vamp_check import require_vamp
 
 #: exit status of ``plan`` when some problems were not planned (start or goal in collision)
 EXIT_INVALID_PROBLEMS = 3
 
 
 def register(sub) -> None:
-    p = sub.add_parser("plan", help="run one planner configuration on one or more problems")
-    p.add_argument("problems", nargs="+", metavar="PROBLEM.yaml")
+    p = sub.add_parser("plan")
+    p.add_argument("problems", nargs="+", metavar="PROBLEM.yaml", help="problem files to plan on")
     p.add_argument("--planner", default=None, help="OMPL planner name (default RRTConnect)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="planner parameter, repeatable (e.g. --param range=1.5)")
     p.add_argument("--config", default=None, metavar="BEST.yaml",
                    help="take planner and parameters from a configuration file (as written by optimize)")
-    p.add_argument("--time", type=float, default=10.0, help="time budget t per problem, seconds")
+    p.add_argument("--time", "--budget", type=float, default=10.0,
+                   help="time budget t per problem, seconds (default 10)")
     p.add_argument("--mode", choices=list(MODES), default="speed",
                    help="speed: re-plan until t is used; convergence: --runs runs of t/runs")
     p.add_argument("--runs", type=int, default=10, help="runs in convergence mode")
     p.add_argument("--once", action="store_true", help="plan once per problem instead of re-planning")
     p.add_argument("--simplify", action="store_true", help="simplify solution paths")
-    p.add_argument("--engine", default="auto", choices=list(ENGINES))
-    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS))
+    p.add_argument("--engine", default="auto", choices=list(ENGINES),
+                   help="planning engine: native (our C++ extension), python (the ompl wheel), "
+                        "auto = native when built (default)")
+    p.add_argument("--representation", default="mesh", choices=list(REPRESENTATIONS),
+                   help="the scene as its meshes and primitives (default) or as an octomap of them "
+                        f"({DEFAULT_OCTOMAP_RESOLUTION:g} m cells)")
     p.add_argument("--collision", default="mesh", choices=list(COLLISION_MODELS),
-                   help="the robot's collision model: mesh (exact) or spheres (native engine)")
+                   help="the robot's collision model: mesh (exact), spheres (native engine) or vamp (VAMP's "
+                        "Fetch, Baxter, Panda, UR5 on the native engine; solutions re-validated on the meshes "
+                        "unless --no-validate: docs/vamp.md)")
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the planner's random numbers: the same seed plans the same paths "
                         "(each run is seeded from it, the problem and the run index; default 0)")
@@ -76,9 +86,27 @@ def add_path_arguments(p) -> None:
                    help="with --json: put each problem's best path in the JSON output")
     g.add_argument("--validate", action="store_true",
                    help="re-validate every solution with the other engine's checker at a finer resolution; "
-                        "an invalid one counts as unsolved (status invalid_path)")
-    g.add_argument("--validation-factor", type=float, default=10.0,
-                   help="how many times finer than the motion validator to re-check (default 10)")
+                        "an invalid one counts as unsolved (status INVALID_PATH)")
+    g.add_argument("--no-validate", action="store_true",
+                   help="with --collision vamp: do not re-validate solutions on the meshes (on by default)")
+    g.add_argument("--validation-factor", type=float, default=None,
+                   help="how many times finer than the motion validator to re-check (default 10; "
+                        "1 for --collision vamp, the meshes at the planner's resolution)")
+
+
+def validation_defaults(args) -> None:
+    """--validate and --validation-factor as given, or their defaults for the collision model:
+    collision: vamp re-validates on the meshes unless --no-validate."""
+    vamp = getattr(args, "collision", "mesh") == "vamp"
+    if args.no_validate and args.validate:
+        raise UserError("--validate and --no-validate contradict each other")
+    if args.no_validate and not vamp:
+        raise UserError("--no-validate: only with --collision vamp (validation is off otherwise)")
+    args.validate = args.validate or (vamp and not args.no_validate)
+    if args.validation_factor is None:
+        args.validation_factor = VAMP_FACTOR if vamp else DEFAULT_FACTOR
+    if not args.validation_factor >= 1:
+        raise UserError(f"--validation-factor: expected a number >= 1, got {args.validation_factor:g}")
 
 
 def parse_params(items: list[str]) -> dict[str, str]:
@@ -182,9 +210,12 @@ def run(args) -> int:
         raise UserError(f"--runs: expected at least 1, got {args.runs}")
     if args.records and not args.json:
         raise UserError("--records: only with --json")
+    validation_defaults(args)
+    if args.collision == "vamp":
+        require_vamp(args.engine, args.problems, args.representation)
     problems, invalid = check_problems(args.problems)
     for bad in invalid:
-        print(f"hyperplan: {bad.problem.file}: {bad.field}: {bad.status}: {bad.reason}; not planned",
+        print(f"hyperplan: {bad.problem.file}: {bad.field}: {shown(bad.status)}: {bad.reason}; not planned",
               file=sys.stderr)
     kind = path_kind(args, args.problems)
     want_paths = bool(args.path or args.path_all or args.with_path)
@@ -250,18 +281,19 @@ def run(args) -> int:
               f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
         for pid, s in summary["problems"].items():
             if "reason" in s:
-                print(f"  {pid}: {s['status']} ({s['reason']})")
+                print(f"  {pid}: {shown(s['status'])} ({s['reason']})")
             elif s["solved"]:
                 extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
                 print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {s['time']:.3f} s, "
                       f"length {s['length']:.2f}{extra}")
             else:
                 last = s["records"][-1] if s["records"] else None
-                why = f"{last['status']}, goal distance {last['goal_distance']}" if last else "no runs"
+                why = f"{shown(last['status'])}, goal distance {last['goal_distance']}" if last else "no runs"
                 print(f"  {pid}: not solved ({why})")
             if args.validate and "invalid_paths" in s:
                 print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "
-                      f"({args.validation_factor:g}x finer, {other_checker(engine_name)} checker)")
+                      f"({args.validation_factor:g}x finer, "
+                      f"{other_checker(engine_name, args.collision)} checker)")
                 for v in s["invalid"]:
                     print(f"    {planner} on {pid}: {v['path']} path, segment {v['segment']} at "
                           f"{v['fraction']:.3f}: {v['contact']}")

@@ -27,7 +27,7 @@ import numpy as np
 
 from ...errors import UserError
 from ...job import DETERMINISTIC_SLACK, PlanningJob
-from ...planners import PROJECTIONS, ParamSpec, PlannerSpec, Registry
+from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
 from ...problem import Problem
 from ...records import RunRecord
 from ...robot.description import RobotDescription
@@ -42,6 +42,7 @@ from ..base import Engine, Prepared, finish_record, projection_of, records_costs
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
+from ...vamp import robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -54,8 +55,9 @@ def native_registry() -> Registry:
 
     Parameter names and types come from the planner's own ``params()``
     (bool, integer, real); unsigned parameters get a lower bound of 0.
-    OMPL's range suggestions are hints, not limits, so they are not used to
-    reject values. Planners that take a projection get HyperPlan's
+    OMPL's range suggestions are hints, not limits, so they are kept (for
+    ``hyperplan planners``) but not used to reject values; the default is the
+    value OMPL's ParamSet reports for a planner just made. Planners that take a projection get HyperPlan's
     ``projection`` parameter (``shoulder`` or ``end_effector``).
     """
     specs = []
@@ -66,12 +68,24 @@ def native_registry() -> Registry:
             kind = _TYPES.get(p["type"])
             if kind is None:  # a string parameter: none of the geometric planners has one today
                 continue
-            params[p["name"]] = ParamSpec(p["name"], kind, "", low=0.0 if p["type"] == "uint" else None)
+            params[p["name"]] = ParamSpec(p["name"], kind, "", low=0.0 if p["type"] == "uint" else None,
+                                          default=_default(p["default"], kind), suggested=p["range"])
         if info["projection"]:
-            params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS)
+            params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS,
+                                             default=DEFAULT_PROJECTION)
         specs.append(PlannerSpec(name, params, projection=bool(info["projection"]),
                                  optimizing=bool(info["optimizing"]), multithreaded=bool(info["multithreaded"])))
     return Registry("native", specs)
+
+
+def _default(text: str, kind: str) -> Any:
+    """OMPL's default as ParamSet prints it ("0", "1e+06", "inf"), typed; None if it prints none."""
+    try:
+        if kind == "bool":
+            return {"0": False, "1": True}[text]
+        return int(text) if kind == "int" else float(text)
+    except (KeyError, ValueError):
+        return None
 
 
 def _param_string(value: Any) -> str:
@@ -166,8 +180,26 @@ class NativeEngine(Engine):
             self._robots[key] = robot_reach(desc, values, bodies)
         return self._robots[key]
 
+    @staticmethod
+    def vamp_info() -> dict:
+        """What this build offers for collision: vamp (see :func:`hyperplan.vamp.vamp_unavailable`)."""
+        cpu = bool(_native.vamp_cpu())
+        return {"built": bool(_native.VAMP_BUILT), "cpu": cpu,
+                "robots": list(_native.vamp_robots()) if cpu else []}
+
+    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = 0.02):
+        """VAMP's robot and the problem's scene (collision: vamp), raising UserError when it has none."""
+        info = self.vamp_info()
+        why = vamp_unavailable(info, self.name)
+        if why:
+            raise UserError(why)
+        name, qindex, held = robot_match(problem.robot, problem.other_joints, info["robots"])
+        return _native.VampChecker(name, qindex, held, **scene_arrays(problem.scene, representation, resolution))
+
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
         robot = self.robot(problem.robot, problem.other_joints)
+        if collision == "vamp":
+            return _native.World(robot, [], vamp=self.vamp_checker(problem, representation, resolution)), None
         spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
         if representation == "octomap":
             octree = bytes(scene_octree_bytes(problem.scene, resolution))

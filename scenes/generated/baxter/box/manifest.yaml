@@ -1,5 +1,5 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot baxter --class box --count 20 --seed 0 --ik-restarts 30 --max-attempts 800 --out scenes/generated/baxter/box
+command: hyperplan problems generate --robot baxter --class box --count 20 --seed 0 --ik-restarts 30 --max-attempts 800 --output scenes/generated/baxter/box
 robot: baxter
 robot_file: ../../../../robots/baxter_right.yaml
 class: box
@@ -9,11 +9,13 @@ count: 20
 solvability_check: none
 ik_restarts: 30
 max_attempts: 800
-attempts: 475
+octomap_check: 0.02
+attempts: 493
 rejected:
-  start_in_collision: 127
-  no_ik: 328
+  start_in_collision: 132
+  no_ik: 340
   goal_after_rounding: 0
+  octomap_collision: 1
   not_solvable: 0
 instances:
   - {id: baxter-box-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 28}
@@ -28,14 +30,14 @@ instances:
   - {id: baxter-box-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 228}
   - {id: baxter-box-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 275}
   - {id: baxter-box-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 285}
-  - {id: baxter-box-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 306}
-  - {id: baxter-box-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 351}
-  - {id: baxter-box-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 369}
-  - {id: baxter-box-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 374}
-  - {id: baxter-box-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 446}
-  - {id: baxter-box-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 458}
-  - {id: baxter-box-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 461}
-  - {id: baxter-box-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 474}
+  - {id: baxter-box-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 351}
+  - {id: baxter-box-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 369}
+  - {id: baxter-box-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 374}
+  - {id: baxter-box-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 446}
+  - {id: baxter-box-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 458}
+  - {id: baxter-box-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 461}
+  - {id: baxter-box-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 474}
+  - {id: baxter-box-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 492}
 rejections:
   - {attempt: 0, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 1, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
@@ -331,6 +333,7 @@ rejections:
   - {attempt: 303, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 304, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 305, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 306, reason: octomap_collision, detail: 'start at 0.02 m: right_lower_forearm touches the octomap'}
   - {attempt: 307, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 308, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
   - {attempt: 309, reason: no_ik, detail: 'Can1: out of reach (triage)'}
@@ -492,3 +495,20 @@ rejections:
   - {attempt: 471, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 472, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 473, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 475, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 476, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 477, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 478, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 479, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 480, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 481, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 482, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 483, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 484, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 485, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 486, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 487, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 488, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 489, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 490, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 491, reason: no_ik, detail: 'Can1: out of reach (triage)'}

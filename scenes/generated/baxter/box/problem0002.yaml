@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.281349
-  right_s1: 0.208594
-  right_e0: -0.25238
-  right_e1: 0.246692
-  right_w0: 0.274326
-  right_w1: 1.12392
-  right_w2: -0.111443
+  right_s0: -1.316648
+  right_s1: 0.1998
+  right_e0: -0.083847
+  right_e1: 0.251373
+  right_w0: 0.091294
+  right_w1: 1.120575
+  right_w2: -0.102211
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

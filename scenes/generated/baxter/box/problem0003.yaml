@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.863822
-  right_s1: 0.330944
-  right_e0: -0.089291
-  right_e1: 0.213466
-  right_w0: -3.042876
-  right_w1: -1.021876
-  right_w2: -2.977516
+  right_s0: -0.862536
+  right_s1: 0.331106
+  right_e0: -0.095498
+  right_e1: 0.213393
+  right_w0: -3.036017
+  right_w1: -1.021919
+  right_w2: -2.977752
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

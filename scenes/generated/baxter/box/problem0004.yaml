@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.389292
+  right_s0: -1.389293
   right_s1: 0.030839
   right_e0: -0.577464
-  right_e1: 0.675895
-  right_w0: 0.710599
+  right_e1: 0.675894
+  right_w0: 0.710598
   right_w1: 0.990872
   right_w2: -0.229488
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.732447
-  right_s1: 0.246519
-  right_e0: -0.00189
-  right_e1: 0.160417
-  right_w0: 0.001996
-  right_w1: 1.158435
+  right_s0: -0.732469
+  right_s1: 0.246516
+  right_e0: -0.001761
+  right_e1: 0.160422
+  right_w0: 0.001859
+  right_w1: 1.158433
   right_w2: 0.285098
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.93015
+  right_s0: -0.930151
   right_s1: 0.07499
-  right_e0: 0.206542
+  right_e0: 0.206544
   right_e1: 0.608794
-  right_w0: -0.263581
+  right_w0: -0.263584
   right_w1: 0.90255
-  right_w2: 0.253642
+  right_w2: 0.253643
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

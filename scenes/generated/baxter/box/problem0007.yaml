@@ -12,7 +12,7 @@ start:
   right_w2: -0.18868
 goal:
   right_s0: -0.706033
-  right_s1: 0.496163
+  right_s1: 0.496164
   right_e0: -1.619433
   right_e1: 0.613947
   right_w0: 1.909265

@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.064275
-  right_s1: -0.184536
-  right_e0: -0.134445
-  right_e1: 0.875061
-  right_w0: -2.971074
+  right_s0: -1.064297
+  right_s1: -0.184539
+  right_e0: -0.134402
+  right_e1: 0.875058
+  right_w0: -2.97113
   right_w1: -0.889072
-  right_w2: -3.051644
+  right_w2: -3.051623
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

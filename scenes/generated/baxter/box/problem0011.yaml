@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.681444
-  right_s1: 0.142675
-  right_e0: -0.108234
-  right_e1: 0.21325
-  right_w0: -3.027324
-  right_w1: -1.215912
-  right_w2: -2.893097
+  right_s0: -0.68381
+  right_s1: 0.142356
+  right_e0: -0.095847
+  right_e1: 0.21336
+  right_w0: -3.040399
+  right_w1: -1.215844
+  right_w2: -2.892692
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -17,5 +17,5 @@ goal:
   right_e1: 0.543095
   right_w0: 2.090783
   right_w1: 1.365442
-  right_w2: -0.243897
+  right_w2: -0.243896
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'
