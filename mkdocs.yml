@@ -67,6 +67,7 @@ nav:
       - Octomaps: octomap.md
       - Reliability: reliability.md
       - Reproducible runs: reproducibility.md
+      - Deterministic runs: deterministic.md
       - Architecture: architecture.md
       - Development: development.md
   - File formats:

@@ -8,12 +8,15 @@ seconds of imports that ``hyperplan --help`` or ``status`` should not pay. A :cl
 prints as one line and exits 2; a file-system write that failed mid-run
 (:class:`~hyperplan.fsio.StorageError`, or any ``OSError``) prints as one
 line naming the path and exits 4; ``--debug`` shows the traceback too.
+SIGINT (Ctrl-C) exits 130 and SIGTERM 143, each with a line saying so,
+after the same shutdown (workers stopped, every result stored kept).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 from collections.abc import Iterable
 
@@ -101,6 +104,14 @@ def build_parser(full: Iterable[str] | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where SIGINT's KeyboardInterrupt would be: the same clean-ups run."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated()
+
+
 def invoked_command(argv: list[str]) -> str | None:
     """The command ``argv`` runs: its first word that is not an option (the top-level
     options take no value), if that names a command."""
@@ -111,6 +122,7 @@ def invoked_command(argv: list[str]) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    signal.signal(signal.SIGTERM, _on_sigterm)
     argv = sys.argv[1:] if argv is None else list(argv)
     command = invoked_command(argv)
     parser = build_parser([command] if command else [])
@@ -131,6 +143,10 @@ def main(argv: list[str] | None = None) -> int:
         text = str(exc) if isinstance(exc, StorageError) else describe_os_error(exc)
         print(f"hyperplan: error: {text}", file=sys.stderr)
         return EXIT_STORAGE
+    except Terminated:
+        print("hyperplan: terminated (SIGTERM); what was stored is kept, rerun the same command to resume",
+              file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("hyperplan: interrupted", file=sys.stderr)
         return 130

@@ -22,6 +22,8 @@
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
                                        # {factor: 10}: that many times finer than the motion validator
+    deterministic: true                # losses from validity checks, not wall time (native engine), or
+                                       # {checks_per_second: 150000}: the rate that converts them
 
 With ``validate_paths`` every exact solution is re-checked by the other
 engine's collision checker at a finer resolution (:mod:`hyperplan.validation`);
@@ -37,6 +39,7 @@ paths, the space inline; evaluate, report and portfolio read it back with
 from __future__ import annotations
 
 import glob
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -46,20 +49,21 @@ import yaml
 
 from .engines import ENGINES
 from .errors import UserError
+from .executors.dask_address import parse_scheduler
 from .fsio import atomic_write_text
 from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, REPRESENTATIONS
 from .losses import Loss, get_loss
 from .planner_names import check_planner_names
 from .optimizers.base import DEFAULT_CONFIRM
-from .optimizers.hyperband import from_iterations_budgets
+from .optimizers.hyperband import from_iterations_budgets, schedule_size
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR, VAMP_FACTOR
-from .yamlio import Fields, load_yaml
+from .yamlio import Fields, load_yaml, short_repr
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "collision", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor", "validate_paths", "test_budget"}
+              "simplify_time", "segment_fraction", "executor", "validate_paths", "test_budget", "deterministic"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
@@ -74,9 +78,19 @@ CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 
 RUN_CONFIG = "run.yaml"
 
+#: the smallest budget (s): below it a plan measures the clock, not the planner
+MIN_BUDGET = 0.001
+#: the largest budget (s), a day per problem: beyond it a typo, not a plan
+MAX_BUDGET = 86_400.0
+#: the most evaluations one run may plan (its schedule is held in memory)
+MAX_EVALUATIONS = 100_000
+#: --deterministic: validity checks per second a run's checks are counted at (docs/deterministic.md)
+DEFAULT_CHECK_RATE = 150_000.0
+
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
-                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths"]
+                    "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths",
+                    "deterministic"]
 
 
 @dataclass(frozen=True)
@@ -116,6 +130,8 @@ class RunConfig:
     #: re-validation factor (times finer than the motion validator), None when off
     validate_paths: float | None = None
     space_file: str | None = None  # where the space came from (None: inline in the config)
+    #: --deterministic: validity checks per second that a run's time is counted in (None: wall time)
+    check_rate: float | None = None
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -144,6 +160,7 @@ class RunConfig:
             "workers": self.workers,
             # only when on, so that stores made before this option resume unchanged
             **({"validate_paths": self.validate_paths} if self.validate_paths else {}),
+            **({"deterministic": {"checks_per_second": self.check_rate}} if self.check_rate else {}),
         }
 
 
@@ -204,16 +221,22 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
 
     bf = f.sub("budgets")
     bf.reject_unknown(BUDGET_FIELDS)
-    eta = bf.number("eta", default=3, integer=True, low=2)
-    max_budget = float(bf.number("max", low=0, strict_low=True))
+    eta = bf.number("eta", default=3, integer=True, low=2, high=100)
+    max_budget = float(bf.number("max", low=MIN_BUDGET, high=MAX_BUDGET))
     iterations = None
     if bf.has("iterations"):
         if bf.has("min"):
             raise bf.error("iterations", "give min or iterations, not both")
-        min_budget, iterations = from_iterations_budgets(
-            max_budget, int(bf.number("iterations", integer=True, low=1)), int(eta))
+        iterations = int(bf.number("iterations", integer=True, low=1))
+        # min = max / eta^iterations: the largest count that keeps min at or above the floor
+        most = math.floor(math.log(max_budget / MIN_BUDGET) / math.log(eta) + 1e-9)
+        if iterations > most:
+            raise bf.error("iterations", f"{iterations} makes the smallest budget {max_budget:g} / {eta}^"
+                                         f"{iterations} s, below {MIN_BUDGET:g} s; at most {most} for max "
+                                         f"{max_budget:g}, eta {eta}")
+        min_budget, iterations = from_iterations_budgets(max_budget, iterations, int(eta))
     else:
-        min_budget = float(bf.number("min", default=max_budget, low=0, strict_low=True))
+        min_budget = float(bf.number("min", default=max_budget, low=MIN_BUDGET, high=MAX_BUDGET))
     if min_budget > max_budget:
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
 
@@ -237,6 +260,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
             raise of.error(name, "needs optimizer.warm_start (the earlier runs to take them from)")
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
+    _check_schedule_size(of, optimizer, min_budget, max_budget, int(eta), brackets, n_configs)
 
     space, space_file = _space(f.get("space", "speed.yaml"), f, base)
     engine = f.str("engine", default="auto", choices=list(ENGINES))
@@ -253,6 +277,11 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         raise ef.error("scheduler", "missing: the Dask scheduler's address, e.g. tcp://host:8786")
     if executor == "local" and scheduler:
         raise ef.error("scheduler", "is for kind: dask")
+    if scheduler:
+        try:
+            parse_scheduler(scheduler)
+        except UserError as exc:
+            raise ef.error("scheduler", exc.detail) from None
     validate = _validate_paths(f, collision)
     robot = f.str("robot", default=None)
     if robot is not None:
@@ -270,8 +299,21 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         segment_fraction=float(f.number("segment_fraction", default=DEFAULT_SEGMENT_FRACTION, low=0, strict_low=True)),
         robot=robot, collision=collision, warm_start=warm_start, warm_start_first=warm_start_first,
         executor=executor, scheduler=scheduler,
-        validate_paths=validate, space_file=space_file,
-        test_budget=_optional_float(f.number("test_budget", default=None, low=0, strict_low=True)))
+        validate_paths=validate, space_file=space_file, check_rate=_deterministic(f, loss),
+        test_budget=_optional_float(f.number("test_budget", default=None, low=MIN_BUDGET, high=MAX_BUDGET)))
+
+
+def _check_schedule_size(of: Fields, optimizer: str, min_budget: float, max_budget: float, eta: int,
+                         brackets: int | None, n_configs: int | None) -> None:
+    """At most :data:`MAX_EVALUATIONS` evaluations, counted without building the schedule."""
+    if optimizer == "random":
+        size, key = n_configs or 0, "n_configs"
+    else:
+        size, key = schedule_size(min_budget, max_budget, eta, brackets), "brackets"
+    if size > MAX_EVALUATIONS:
+        given = f"{key} {brackets if key == 'brackets' else n_configs}" if of.has(key) else "the budgets"
+        raise of.error(key, f"{given} plan {size:,} evaluations, more than {MAX_EVALUATIONS:,}; "
+                            "use fewer brackets or a smaller max/min budget ratio")
 
 
 def _optional_float(value) -> float | None:
@@ -310,6 +352,8 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         out["validate_paths"] = {"factor": cfg.validate_paths}
     if cfg.test_budget is not None:
         out["test_budget"] = cfg.test_budget
+    if cfg.check_rate is not None:
+        out["deterministic"] = {"checks_per_second": cfg.check_rate}
     out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
     return out
 
@@ -345,6 +389,25 @@ def load_run(run_dir: str | Path | None, run_config: str | Path | None = None,
     return load_config(path, overrides=overrides)
 
 
+def _deterministic(f: Fields, loss: Loss) -> float | None:
+    """``deterministic``: the checks-per-second rate, or None (wall time)."""
+    value = f.get("deterministic", False)
+    if value is None or value is False:
+        return None
+    if value is True:
+        rate = DEFAULT_CHECK_RATE
+    elif isinstance(value, dict):
+        df = f.sub("deterministic")
+        df.reject_unknown({"checks_per_second"})
+        rate = float(df.number("checks_per_second", default=DEFAULT_CHECK_RATE, low=1, high=1e9))
+    else:
+        raise f.error("deterministic", f"expected true, false or {{checks_per_second: N}}, got {short_repr(value)}")
+    if loss.mode != "speed":
+        # C_q reads each run's cost over wall-clock time: no work counter stands in for it
+        raise f.error("deterministic", f"is for the speed losses (L_q, D_q), not {loss.name}")
+    return rate
+
+
 def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:
     # VAMP's spheres are not conservative: its solutions are re-validated on the meshes unless
     # validate_paths: false says otherwise (at the motion validator's resolution: hyperplan.validation)
@@ -354,7 +417,7 @@ def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:
     if isinstance(value, bool):
         return factor if value else None
     if not isinstance(value, dict):
-        raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {value!r}")
+        raise f.error("validate_paths", f"expected true, false or {{factor: N}}, got {short_repr(value)}")
     vf = f.sub("validate_paths")
     vf.reject_unknown({"factor"})
     return float(vf.number("factor", default=factor, low=1))

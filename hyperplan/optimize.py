@@ -20,6 +20,8 @@ from .config_file import split_config, write_planner_config
 from .engines.describe import engine_info, engine_registry
 from .errors import UserError
 from .executors.base import Executor
+from .executors.dask_address import probe_scheduler
+from .executors.local import usable_cores
 from .executors.process import check_worker_starts
 from .fsio import writable_dir
 from .incumbent import config_key, incumbent_of_rows, same_budget
@@ -49,6 +51,19 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
                         field="parameters.planner" if cfg.space_file else "space.parameters.planner") from None
     for line in space_warnings(cfg, registry, removed):
         say(line)
+    if cfg.check_rate:
+        # threads race for the work: their check counts, so their losses, differ from run to run
+        threaded = [n for n in registry.names() if registry.get(n).multithreaded]
+        single = [n for n in registry.names() if n not in threaded]
+        try:
+            space, dropped = space.restrict("planner", single)
+        except UserError:
+            raise UserError("--deterministic: every planner of the space plans in several threads (so its work "
+                            "varies from run to run)", file=cfg.space_file or cfg.file, field="parameters.planner"
+                            if cfg.space_file else "space.parameters.planner") from None
+        if dropped:
+            say(f"note: --deterministic leaves out {', '.join(map(str, dropped))}, which plan(s) in several "
+                "threads (their work varies from run to run); searching over the rest")
     # every parameter the space can activate must exist for its planner
     planner_param = space.parameters[space.names.index("planner")]
     for planner in planner_param.choices:
@@ -135,17 +150,57 @@ def _fmt(v):
     return f"{v:.3g}" if isinstance(v, float) else str(v)
 
 
+def banner(cfg: RunConfig) -> str:
+    """The line that says what a run is; printed once its checks passed (so DIR exists)."""
+    where = f"Dask at {cfg.scheduler}" if cfg.executor == "dask" else f"{cfg.workers} worker(s)"
+    clock = f", deterministic (time = checks at {cfg.check_rate:g}/s)" if cfg.check_rate else ""
+    return (f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
+            f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}){clock}, {where}, output {cfg.output}")
+
+
+def check_optimizer_settings(cfg: RunConfig, space) -> None:
+    """Build the optimizer once, so a bad BOHB setting is refused before the store is written."""
+    try:
+        make_optimizer(cfg, space)
+    except UserError as exc:
+        if exc.file:
+            raise
+        field = exc.field if exc.field in ("min_budget", "max_budget", "eta") else f"optimizer.{exc.field}"
+        raise UserError(exc.detail, file=cfg.file, field=field) from None
+
+
+def capped_workers(cfg: RunConfig, say: Callable[[str], None]) -> RunConfig:
+    """``cfg`` with at most one local worker per usable core, and a note when that lowered it.
+
+    Why: losses are wall-clock times; workers that share a core each plan
+    slower, so an oversubscribed run scores planners by contention.
+    """
+    cores = usable_cores()
+    if cfg.workers <= cores:
+        return cfg
+    say(f"note: workers {cfg.workers} > {cores} usable core(s): running {cores}, since wall-clock "
+        "losses of workers sharing a core would measure the contention, not the planner")
+    return dataclasses.replace(cfg, workers=cores)
+
+
 def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Executor | None = None,
                      say: Callable[[str], None] = print, max_evaluations: int | None = None) -> dict:
     """Run (or resume) the optimization; returns a summary with the best configuration."""
     registry = engine_registry(cfg.engine)
+    if cfg.check_rate and registry.engine != "native":
+        raise UserError(f"needs the native engine (engine {cfg.engine} is the {registry.engine} engine, which "
+                        "ends runs by wall time only)", file=cfg.file, field="deterministic")
     space = restricted_space(cfg, registry, say)
     ids = problem_ids(cfg)
     require_valid(cfg.problems)  # an unplannable start or goal stops the run before anything is written
+    check_optimizer_settings(cfg, space)
     if cfg.collision == "vamp":
         require_vamp(cfg.engine, cfg.problems, cfg.representation, file=cfg.file)
     if executor is None and cfg.executor == "local":
         check_worker_starts(cfg.engine, cfg.memory_limit_mb, file=cfg.file)
+        cfg = capped_workers(cfg, say)
+    if executor is None and cfg.executor == "dask":
+        probe_scheduler(cfg.scheduler)  # a refused connection is known now, not after writing the store
     writable_dir(cfg.output)
     engine = engine_info(cfg.engine)
     # what the engine took away, for report.md: outside the fingerprint, as the engine that decides it
@@ -161,6 +216,7 @@ def run_optimization(cfg: RunConfig, *, force_new: bool = False, executor: Execu
                         f"(OMPL {stored['ompl_version']}), engine {cfg.engine} is now the {engine['engine_resolved']} "
                         f"engine (OMPL {engine['ompl_version']}): results would mix engines; use a new output "
                         "directory or --force-new", file=cfg.file, field="engine")
+    say(banner(cfg))
     write_run_config(cfg)  # what evaluate, report and portfolio read back
     events = store.events()
     warm = None

@@ -71,6 +71,7 @@ class PlannerSpec:
     params: dict[str, ParamSpec]
     projection: bool = False  # needs a projection evaluator
     optimizing: bool = False  # anytime, asymptotically (near-)optimal
+    multithreaded: bool = False  # plans in several threads (OMPL's specs): its work varies run to run
 
     def parse_params(self, values: dict[str, Any]) -> dict[str, Any]:
         unknown = [k for k in values if k not in self.params]
@@ -192,6 +193,7 @@ def with_defaults(registry: Registry, defaults: dict[str, dict[str, Any]]) -> Re
 def registry_to_dict(registry: Registry) -> dict:
     return {"engine": registry.engine, "planners": [
         {"name": spec.name, "projection": spec.projection, "optimizing": spec.optimizing,
+         "multithreaded": spec.multithreaded,
          "params": [{"name": p.name, "type": p.type, "setter": p.setter, "choices": list(p.choices),
                      "low": p.low, "high": p.high, "default": p.default, "suggested": p.suggested}
                     for p in spec.params.values()]}
@@ -202,5 +204,6 @@ def registry_from_dict(data: dict) -> Registry:
     specs = [PlannerSpec(p["name"], {q["name"]: ParamSpec(q["name"], q["type"], q["setter"], tuple(q["choices"]),
                                                           q["low"], q["high"], q.get("default"),
                                                           q.get("suggested", "")) for q in p["params"]},
-                         projection=p["projection"], optimizing=p["optimizing"]) for p in data["planners"]]
+                         projection=p["projection"], optimizing=p["optimizing"],
+                         multithreaded=p.get("multithreaded", False)) for p in data["planners"]]
     return Registry(data["engine"], specs)

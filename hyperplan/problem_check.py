@@ -12,21 +12,26 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-
-import yaml
-
 from .errors import UserError
-from .problem import Problem, load_problem
+from .problem import JointLimitError, Problem, load_problem
 from .records import INVALID_GOAL, INVALID_START
 from .robot.check import allowed_collisions_hint, self_contact
 from .robot.model import RobotModel
 
 
 @dataclass(frozen=True)
+class Unloaded:
+    """What is known of a problem whose start or goal could not be built: its id and file."""
+
+    id: str
+    file: str
+
+
+@dataclass(frozen=True)
 class Invalid:
     """Why a problem cannot be planned: ``status`` is ``invalid_start`` or ``invalid_goal``."""
 
-    problem: Problem = field(repr=False)
+    problem: Problem | Unloaded = field(repr=False)
     status: str
     field: str
     reason: str
@@ -50,7 +55,7 @@ class ProblemChecker:
     def check(self, problem: Problem) -> Invalid | None:
         """None when start and goal are collision-free, else the first problem found."""
         checker = self._checker(problem)
-        is_request = "request" in _top_keys(problem.file)
+        is_request = problem.from_request
         for status, name, q in ((INVALID_START, "start", problem.start), (INVALID_GOAL, "goal", problem.goal)):
             contact = checker.contact(q)
             if contact:
@@ -60,12 +65,11 @@ class ProblemChecker:
         return None
 
 
-def _top_keys(path: str) -> set[str]:
-    try:
-        data = yaml.safe_load(Path(path).read_text())
-    except (OSError, yaml.YAMLError):
-        return set()
-    return set(data) if isinstance(data, dict) else set()
+def out_of_limits(exc: JointLimitError, path: str) -> Invalid:
+    """A problem refused by :func:`load_problem` for a joint outside its limits, as an Invalid."""
+    status = INVALID_START if exc.which == "start" else INVALID_GOAL
+    return Invalid(Unloaded(exc.problem_id or Path(path).stem, exc.file or path), status, exc.field or exc.which,
+                   f"the {exc.which} state is outside the joint limits ({exc.detail})")
 
 
 def require_valid(paths: list[str]) -> list[Problem]:

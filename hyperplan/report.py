@@ -38,6 +38,7 @@ from .fsio import writable_dir
 from .evaluate import EVAL_DIR
 from .incumbent import incumbent_of_rows
 from .reproduce import plan_command
+from .optimizers.base import is_repeat
 from .store import open_store
 
 GREY = "#9a9a9a"
@@ -71,6 +72,18 @@ def run_warnings(run_dir: str | Path) -> list[str]:
     """What the run said first about its engine (planners it lacks, C_q on Python), as stored."""
     with open_store(Path(run_dir)) as store:
         return list(store.config.get("warnings") or [])
+
+
+def run_progress(cfg, rows) -> tuple[int, int] | None:
+    """(evaluations done, evaluations the schedule has), confirmation repeats left out of both."""
+    from .optimize import make_optimizer  # the optimizer knows its schedule; imported late: a heavy module
+    try:
+        total = make_optimizer(cfg, cfg.space).total_jobs
+    except UserError:
+        return None
+    if total is None:  # random search without n_configs: no end to be short of
+        return None
+    return sum(not is_repeat(r["job_id"]) for r in rows), total
 
 
 def engines_used(rows) -> str:
@@ -391,6 +404,11 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
                    f"(eta {cfg.eta}).", ""]
         except UserError:
             cfg = None
+    progress = run_progress(cfg, rows) if cfg is not None else None
+    if progress is not None and progress[0] < progress[1]:
+        md += [f"**interrupted: {progress[0]} of {progress[1]} evaluations** (the run stopped before its "
+               "schedule ended, or is still running; the same `hyperplan optimize` resumes it). Its best "
+               "configuration below is the best so far.", ""]
     md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
            f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
            f"of wall-clock time; planned with {engines_used(rows)}.", ""]

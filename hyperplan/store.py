@@ -39,6 +39,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
 import sqlite3
 import sys
 import threading
@@ -54,10 +55,12 @@ from hyperplan.lock import RunLock, lock_path
 from hyperplan.incumbent import incumbent_of_rows
 from hyperplan.records import RunRecord
 from hyperplan.status import Status
-from hyperplan.store_integrity import check_empty_file, check_existing
+from hyperplan.store_integrity import READER_HINT, check_empty_file, check_existing
 
 DB_NAME = "hyperplan.sqlite"
 SCHEMA_VERSION = 1
+#: free bytes below which a failed write names the free space (SQLite's errors may not say "full")
+LOW_DISK = 1 << 20
 
 EVAL_STATUSES = tuple(s.value for s in Status)
 
@@ -255,6 +258,8 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
                           ("config", _dumps(now_cfg)), ("fingerprint_keys", _dumps(keys)), ("fingerprint", fp)])
     try:
         conn = _connect(p, readonly=False)
+    except sqlite3.OperationalError as err:  # the directory proved writable: a full disk, an I/O error
+        raise _storage_error(p, "open", err) from None
     except sqlite3.DatabaseError as err:
         raise UserError(f"cannot open the results store: {err}", file=str(p)) from None
     try:
@@ -286,12 +291,33 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
         conn.execute("INSERT INTO sessions (opened_at, pid, config) VALUES (?, ?, ?)",
                      (time.time(), os.getpid(), _dumps(now_cfg)))
         conn.execute("COMMIT")
+    except sqlite3.OperationalError as err:  # disk full, I/O error: nothing of this session was committed
+        _roll_back(conn)
+        raise _storage_error(p, "write", err) from None
     except BaseException:
-        if conn.in_transaction:
-            conn.execute("ROLLBACK")
-        conn.close()
+        _roll_back(conn)
         raise
     return conn
+
+
+def _storage_error(p: Path, verb: str, err: sqlite3.Error) -> StorageError:
+    """Exit 4 naming the store; SQLite says "disk I/O error" for a full disk too, so the free space is named."""
+    try:
+        free = shutil.disk_usage(p.parent).free
+    except OSError:
+        free = None
+    full = f", {free // 1024} KB free on its disk" if free is not None and free < LOW_DISK else ""
+    return StorageError(p, f"cannot {verb} the results store ({err}{full}); everything stored before is kept, "
+                           "rerun the command to resume")
+
+
+def _roll_back(conn: sqlite3.Connection) -> None:
+    try:
+        if conn.in_transaction:
+            conn.execute("ROLLBACK")
+    except sqlite3.Error:
+        pass
+    conn.close()
 
 
 def _create_empty(p: Path, header: Sequence[tuple[str, str]]) -> None:
@@ -322,13 +348,13 @@ def open_store(path: str | os.PathLike, *, readonly: bool = True) -> "Store":
     p = db_path(path)
     if not p.is_file():
         raise UserError("no HyperPlan results store here", file=str(p))
-    check_empty_file(p)
+    check_empty_file(p, READER_HINT)
     try:
         conn = _connect(p, readonly=readonly)
     except sqlite3.DatabaseError as err:
         raise UserError(f"not a HyperPlan results store ({err})", file=str(p)) from None
     try:
-        check_existing(conn, p)
+        check_existing(conn, p, hint=READER_HINT)
     except BaseException:
         conn.close()
         raise
@@ -390,8 +416,7 @@ class Store:
                         conn.execute("ROLLBACK")
                     except sqlite3.Error:
                         pass
-                raise StorageError(self.path, f"cannot write the results store ({err}); everything "
-                                              "stored before is kept, rerun the command to resume") from None
+                raise _storage_error(self.path, "write", err) from None
             return out
 
     def _read(self, sql: str, args: Sequence[Any] = ()) -> list[dict[str, Any]]:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 from ..baseline import compare_with_baseline, default_baseline, explain_comparison
 from ..comparison import repeat_spread, too_easy, write_comparison
@@ -23,6 +23,9 @@ def register(sub) -> None:
     p.add_argument("--dask-scheduler", default=None, metavar="ADDRESS",
                    help="run the evaluations on this Dask scheduler's workers, e.g. tcp://host:8786 "
                         "(overrides the config's executor)")
+    p.add_argument("--deterministic", action="store_true",
+                   help="losses from the planners' validity checks, not wall time: the same schedule and "
+                        "winner on every run (native engine; docs/deterministic.md)")
     p.add_argument("--force-new", action="store_true", help="start over; the old store is moved aside")
     p.add_argument("--no-baseline", action="store_true",
                    help="skip re-evaluating the best configuration against the baseline at the end "
@@ -53,12 +56,9 @@ def run(args) -> int:
         raise UserError(f"--workers: expected at least 1, got {args.workers}")
     cfg = load_config(args.config, overrides={
         "workers": args.workers,
-        "output": str(Path(args.output).resolve()) if args.output else None,
-        "executor": {"kind": "dask", "scheduler": args.dask_scheduler} if args.dask_scheduler else None})
-    print(f"optimizing {len(cfg.problems)} problem(s) with {cfg.optimizer}, loss {cfg.loss.name}, "
-          f"budgets {cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}), "
-          f"{'Dask at ' + cfg.scheduler if cfg.executor == 'dask' else f'{cfg.workers} worker(s)'}, "
-          f"output {cfg.output}")
+        "output": os.path.abspath(args.output) if args.output else None,  # resolve() raises on a loop
+        "executor": {"kind": "dask", "scheduler": args.dask_scheduler} if args.dask_scheduler else None,
+        "deterministic": True if args.deterministic else None})
     summary = run_optimization(cfg, force_new=args.force_new)
     best = summary["best"]
     if best is None:

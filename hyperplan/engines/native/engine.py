@@ -26,7 +26,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from ...errors import UserError
-from ...job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
+from ...job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
 from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
 from ...problem import Problem
 from ...records import RunRecord
@@ -34,6 +34,8 @@ from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.collision import self_collision_pairs
 from ...robot.links import LinkGeometry, link_geometries
+from ...robot.reach import geometry_bodies, within_reach
+from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
 from ...seeding import run_seed
 from ..base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
@@ -72,7 +74,7 @@ def native_registry() -> Registry:
             params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS,
                                              default=DEFAULT_PROJECTION)
         specs.append(PlannerSpec(name, params, projection=bool(info["projection"]),
-                                 optimizing=bool(info["optimizing"])))
+                                 optimizing=bool(info["optimizing"]), multithreaded=bool(info["multithreaded"])))
     return Registry("native", specs)
 
 
@@ -134,6 +136,7 @@ def obstacle_dicts(obstacles) -> list[dict]:
 
 class NativeEngine(Engine):
     name = "native"
+    counts_checks = True
     ompl_version = _native.OMPL_VERSION
 
     def __init__(self):
@@ -162,6 +165,21 @@ class NativeEngine(Engine):
             self._robots[key] = sphere_arrays(desc, robot_spheres(desc), other_joints)
         return self._robots[key]
 
+    def reach(self, desc: RobotDescription, other_joints: dict[str, float] | None = None, *,
+              spheres: bool = False) -> float:
+        """The robot's reach (:mod:`hyperplan.robot.reach`) over its meshes, and its spheres when they
+        are the collision model (they may stick out of the meshes), once per robot."""
+        key = ("reach", spheres, str(desc.file), tuple(sorted((other_joints or {}).items())))
+        if key not in self._robots:
+            values = {**desc.other_joints, **(other_joints or {})}
+            bodies = geometry_bodies(link_geometries(desc))
+            if spheres:
+                bodies += [(s.link, c, r) for s in robot_spheres(desc).links
+                           for cs, rs in ((s.centres, s.radii), (s.fine_centres, s.fine_radii))
+                           for c, r in zip(cs, rs)]
+            self._robots[key] = robot_reach(desc, values, bodies)
+        return self._robots[key]
+
     @staticmethod
     def vamp_info() -> dict:
         """What this build offers for collision: vamp (see :func:`hyperplan.vamp.vamp_unavailable`)."""
@@ -186,7 +204,9 @@ class NativeEngine(Engine):
         if representation == "octomap":
             octree = bytes(scene_octree_bytes(problem.scene, resolution))
             return _native.World(robot, [], octree, resolution, spheres=spheres), None
-        return _native.World(robot, obstacle_dicts(problem.scene.obstacles), spheres=spheres), None
+        obstacles = within_reach(problem.scene.obstacles, self.reach(problem.robot, problem.other_joints,
+                                                                     spheres=collision == "spheres"))
+        return _native.World(robot, obstacle_dicts(obstacles), spheres=spheres), None
 
     # -- planning -----------------------------------------------------------
     def _planning(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec, params: dict):
@@ -218,7 +238,14 @@ class NativeEngine(Engine):
 
     def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *, record_costs: bool) -> RunRecord:
         keep = job.paths or job.validate_paths
-        r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
+        if job.check_rate:
+            # work bounds the run; wall time only as a safety net (see PlanningJob.check_rate)
+            r = planning.run(limit * DETERMINISTIC_SLACK, job.simplify, job.simplify_time * DETERMINISTIC_SLACK,
+                             record_costs, keep, max(1, int(limit * job.check_rate)),
+                             max(1, int(job.simplify_time * job.check_rate)))
+            r["time"] = min(limit, r["checks"] / job.check_rate)
+        else:
+            r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
         if keep and r["raw_path"] is not None and r["status"] == "exact":
             self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:
