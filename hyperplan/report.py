@@ -38,6 +38,7 @@ from .fsio import writable_dir
 from .evaluate import EVAL_DIR
 from .incumbent import incumbent_of_rows
 from .reproduce import plan_command
+from .optimize import make_optimizer
 from .optimizers.base import is_repeat
 from .store import open_store
 
@@ -76,7 +77,6 @@ def run_warnings(run_dir: str | Path) -> list[str]:
 
 def run_progress(cfg, rows) -> tuple[int, int] | None:
     """(evaluations done, evaluations the schedule has), confirmation repeats left out of both."""
-    from .optimize import make_optimizer  # the optimizer knows its schedule; imported late: a heavy module
     try:
         total = make_optimizer(cfg, cfg.space).total_jobs
     except UserError:
