@@ -5,6 +5,8 @@ import socket
 import subprocess
 import sys
 
+import pytest
+
 from hyperplan.lock import RunLock, lock_path
 from hyperplan.store import open_store
 from tests.faults import TINY_TOTAL, cli, killpg, one_error_line, start_cli, tiny_config, wait_for
@@ -37,6 +39,7 @@ def test_lock_names_the_holder_and_a_dead_holder_is_taken_over(tmp_path):
         assert lock.held and f"pid {holder.pid}" in lock.stale
 
 
+@pytest.mark.slow   # three real optimizations, one killed; the lock's own tests above stay in the default tier
 def test_second_optimize_on_one_output_is_refused_and_a_killed_run_is_taken_over(tmp_path):
     config = tiny_config(tmp_path, budgets=(1, 3))  # ~12 s of planning: the second run comes while it runs
     out = tmp_path / "out"

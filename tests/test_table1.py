@@ -179,6 +179,7 @@ def tiny_grid(tmp_path):
     return folder
 
 
+@pytest.mark.slow   # a real grid killed and rerun; test_optimize keeps a real kill and resume in the default tier
 def test_a_killed_grid_resumes_and_does_not_redo_finished_rows(tiny_grid, tmp_path):
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "hyperplan.cli", "table1", str(tiny_grid), "--scale", "1",

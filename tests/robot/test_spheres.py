@@ -135,6 +135,7 @@ def test_subdivision_keeps_the_surface():
     assert np.linalg.norm(sub - np.roll(sub, -1, axis=1), axis=2).max() <= 0.02 + 1e-12
 
 
+@pytest.mark.slow   # fits the stick robot (about a minute); Fetch's model is checked in the default tier
 def test_unseen_robot_gets_fitted_conservative_spheres(fitted_copy):
     stick, model = fitted_copy.stick, fitted_copy.model
     assert S.shipped_file(stick) is None
@@ -157,6 +158,7 @@ def test_unseen_robot_gets_fitted_conservative_spheres(fitted_copy):
     assert np.hypot(radial, axial).max() <= S.REACH + 1e-6
 
 
+@pytest.mark.slow   # fits the stick robot (about a minute); Fetch's model is checked in the default tier
 def test_inner_spheres_lie_inside_each_solid(fitted_copy):
     """Inner spheres confirm collisions without the meshes, so every point of them must be in the solid."""
     stick, model = fitted_copy.stick, fitted_copy.model
@@ -181,6 +183,7 @@ def test_inner_spheres_lie_inside_each_solid(fitted_copy):
     assert tip.inner_radii[0] == pytest.approx(0.05 - S.INNER_MARGIN)
 
 
+@pytest.mark.slow   # fits the stick robot (about a minute); Fetch's model is checked in the default tier
 def test_fine_spheres_cover_tighter_on_the_moving_links(fitted_copy):
     """The fine covering holds the surface too (a miss there is a miss), reaches no more than
     FINE_REACH past a closed solid, and is fitted only for links that move and are not spheres."""
@@ -207,6 +210,7 @@ def test_fine_spheres_cover_tighter_on_the_moving_links(fitted_copy):
     assert S.robot_spheres(stick, fine=False).links[1].fine_radii.size == 0
 
 
+@pytest.mark.slow   # fits the stick robot (about a minute); Fetch's model is checked in the default tier
 def test_cache_is_keyed_by_mesh_contents(fitted, fitted_copy, tmp_path, capsys):
     stick, cache, first = fitted_copy.stick, fitted_copy.cache, fitted_copy.model
     # a fit says so once (it can take a minute); a model from the cache says nothing
@@ -239,6 +243,7 @@ def test_damaged_cache_entry_is_refitted(fitted_copy):
     assert all_triangles_covered(model, stick) == 0
 
 
+@pytest.mark.slow   # fits the stick robot (about a minute); Fetch's model is checked in the default tier
 def test_robot_yaml_names_its_sphere_file(fitted_copy, tmp_path):
     (tmp_path / "mine.urdf").write_text(
         '<robot name="s"><link name="upper"><collision><origin xyz="0 0 0.2"/>'
