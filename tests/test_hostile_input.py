@@ -248,9 +248,10 @@ def test_a_50_mb_problem_file_is_parsed_once_with_libyaml(tmp_path):
 
 def test_benchmark_checks_its_dask_address_before_making_its_folder(tmp_path):
     address = f"tcp://127.0.0.1:{_closed_port()}"
-    line, _ = refused("benchmark", FETCH_BOX, "--planner", "RRTConnect", "--time", "0.2",
-                      "--output", tmp_path / "bench", "--dask-scheduler", address)
+    line, out = refused("benchmark", FETCH_BOX, "--planner", "RRTConnect", "--time", "0.2",
+                        "--output", tmp_path / "bench", "--dask-scheduler", address)
     assert address in line and "Connection refused" in line and not (tmp_path / "bench").exists()
+    assert "benchmarking" not in out     # the banner comes after the checks
     line, _ = refused("benchmark", FETCH_BOX, "--planner", "RRTConnect", "--time", "0.2",
                       "--output", tmp_path / "bench", "--dask-scheduler", "tcp://h:99999")
     assert "Port out of range" in line and not (tmp_path / "bench").exists()

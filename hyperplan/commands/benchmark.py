@@ -9,6 +9,7 @@ from pathlib import Path
 from ..benchmark import (check_problem, problem_files, read_configs, run_benchmark, summarize,
                          validate_configs, write_outputs)
 from ..engines.describe import resolve_engine
+from ..executors.dask_address import probe_scheduler
 from ..errors import UserError
 from ..job import COLLISION_MODELS
 from ..losses import DEFAULT_Q
@@ -72,6 +73,8 @@ def run(args) -> int:
     invalid = [p for p in problems if p.invalid]
     for p in invalid:
         print(f"invalid problem {p.path}: {p.invalid}")
+    if args.dask_scheduler:
+        probe_scheduler(args.dask_scheduler)   # a bad address is refused before the banner, as in optimize
     output = Path(args.output)
     print(f"benchmarking {len(configs)} configuration(s) on {len(problems) - len(invalid)} problem(s) "
           f"({len(invalid)} invalid), {args.repeats} repetition(s) each, t = {args.time:g} s, engine {engine}, output {output}")
