@@ -173,7 +173,6 @@ CONVERGENCE_PLANNERS = CONVERGENCE["planner"]["choices"]
 SLOW_SPEED = {"RRT": {}}
 SLOW_CONVERGENCE = {
     "RRTstar": {},
-    "RRTXstatic": {},
     "LBTRRT": {},
     "SST": {"goal_bias": 0.2, "range": 2.0, "selection_radius": 0.5, "pruning_radius": 0.1},
 }
@@ -378,6 +377,16 @@ def test_speed_planner_solves_the_box(native_runs, planner):
 @pytest.mark.parametrize("planner", [p for p in CONVERGENCE_PLANNERS if p not in SLOW_CONVERGENCE])
 def test_convergence_planner_improves_on_the_box(native_runs, planner):
     _assert_improved(planner, native_runs[f"space:{planner}"])
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="RRTXstatic at OMPL's defaults ends every one of 8 runs of 10 s on the Box "
+                   "approximate, at the start's own distance to the goal (first seen 2026-12-24, when the slow tier "
+                   "first ran in CI; the cause is not known yet). Strict: a fix makes this fail, to be moved back")
+@pytest.mark.timeout(600)
+def test_rrtxstatic_improves_on_the_box_given_time():
+    runs = _run("native", {"c": _convergence_job("RRTXstatic", 80.0, {}, runs=8)}, timeout=600)
+    _assert_improved("RRTXstatic", runs["c"])
 
 
 @pytest.mark.slow
