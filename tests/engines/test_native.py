@@ -381,8 +381,8 @@ def test_convergence_planner_improves_on_the_box(native_runs, planner):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="RRTXstatic at OMPL's defaults ends every one of 8 runs of 10 s on the Box "
-                   "approximate, at the start's own distance to the goal (first seen 2026-12-24, when the slow tier "
-                   "first ran in CI; the cause is not known yet). Strict: a fix makes this fail, to be moved back")
+                   "approximate, at the same goal distance (1.46) whatever its range (first seen 2026-12-24, when the "
+                   "slow tier first ran in CI; the cause is not known yet). Strict: a fix makes this fail, to be moved back")
 @pytest.mark.timeout(600)
 def test_rrtxstatic_improves_on_the_box_given_time():
     runs = _run("native", {"c": _convergence_job("RRTXstatic", 80.0, {}, runs=8)}, timeout=600)
