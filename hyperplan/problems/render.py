@@ -63,6 +63,25 @@ def frame_axes(ax, points: np.ndarray, prob, *, elev: float, azim: float | None,
     ax.set_title(title or f"{prob.id} ({prob.robot.name})", fontsize=10)
 
 
+
+def mesh_figure(tris: list, colors: list, width: int, height: int):
+    """An off-screen figure of ``width`` x ``height`` pixels with one 3-D axis showing the triangle arrays
+    ``tris`` in ``colors``; returns (figure, axis, all triangles as one array, dpi)."""
+    all_tris = np.concatenate(tris) if tris else np.zeros((0, 3, 3))
+    all_colors = np.concatenate(colors) if colors else np.zeros((0, 4))
+
+    import matplotlib
+    matplotlib.use("Agg", force=False)
+    from matplotlib.figure import Figure
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    dpi = 100
+    fig = Figure(figsize=(width / dpi, height / dpi), dpi=dpi)
+    ax = fig.add_subplot(projection="3d")
+    ax.add_collection3d(Poly3DCollection(all_tris, facecolors=all_colors, edgecolors="none"))
+    return fig, ax, all_tris, dpi
+
+
 def render_problem(path: str | Path, out: str | Path, *, width: int = 800, height: int = 600,
                    elev: float = 22.0, azim: float | None = None, title: str | None = None,
                    highlight: tuple[str, ...] = ()) -> Path:
@@ -103,19 +122,8 @@ def render_problem(path: str | Path, out: str | Path, *, width: int = 800, heigh
         add(_triangles(g.shape, ps), START_RGBA)
     for g, _, pg in moving:
         add(_triangles(g.shape, pg), GOAL_RGBA)
-    all_tris = np.concatenate(tris) if tris else np.zeros((0, 3, 3))
-    all_colors = np.concatenate(colors) if colors else np.zeros((0, 4))
-
-    import matplotlib
-    matplotlib.use("Agg", force=False)
-    from matplotlib.figure import Figure
+    fig, ax, all_tris, dpi = mesh_figure(tris, colors, width, height)
     from matplotlib.patches import Patch
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
-    dpi = 100
-    fig = Figure(figsize=(width / dpi, height / dpi), dpi=dpi)
-    ax = fig.add_subplot(projection="3d")
-    ax.add_collection3d(Poly3DCollection(all_tris, facecolors=all_colors, edgecolors="none"))
     frame_axes(ax, all_tris.reshape(-1, 3), prob, elev=elev, azim=azim, title=title)
     fig.legend(handles=[Patch(color=START_RGBA[:3], label="start"), Patch(color=GOAL_RGBA[:3], label="goal"),
                         Patch(color=SCENE_RGBA[:3], label="scene")], loc="lower center", ncol=3, fontsize=8,

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..problems.render import _shade, _triangles
+from ..problems.render import _shade, _triangles, mesh_figure
 from .description import RobotDescription
 from .kinematics import Kinematics
 from .links import link_geometries
@@ -38,19 +38,8 @@ def render_robot(desc: RobotDescription, out: str | Path, q=None, *, touching: s
         t = _triangles(g.shape, pose)
         tris.append(t)
         colors.append(_shade(t, TOUCHING_RGBA if g.link in touching else ROBOT_RGBA))
-    all_tris = np.concatenate(tris) if tris else np.zeros((0, 3, 3))
-    all_colors = np.concatenate(colors) if colors else np.zeros((0, 4))
-
-    import matplotlib
-    matplotlib.use("Agg", force=False)
-    from matplotlib.figure import Figure
+    fig, ax, all_tris, dpi = mesh_figure(tris, colors, width, height)
     from matplotlib.patches import Patch
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
-    dpi = 100
-    fig = Figure(figsize=(width / dpi, height / dpi), dpi=dpi)
-    ax = fig.add_subplot(projection="3d")
-    ax.add_collection3d(Poly3DCollection(all_tris, facecolors=all_colors, edgecolors="none"))
     pts = all_tris.reshape(-1, 3) if len(all_tris) else np.zeros((1, 3))
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     centre, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 0.1)
