@@ -39,6 +39,10 @@ def register(sub) -> None:
                         f"resolution (default {DEFAULT_OCTOMAP_RESOLUTION:g}, the run configs' default)")
     g.add_argument("--no-octomap-check", action="store_true",
                    help="keep instances whose start or goal collides in the octomap (meshes only)")
+    g.add_argument("--valid-in", default="auto", metavar="MODEL[,MODEL]",
+                   help="also reject an instance whose start or goal collides under these collision models "
+                        "(spheres, vamp; native engine), or none; default auto: every one this machine can "
+                        "check the robot with (the manifest's command names them)")
     g.set_defaults(func=run_generate)
 
     m = psub.add_parser("import-mbm", help="turn MotionBenchMaker's published problems into problem files")
@@ -64,7 +68,8 @@ def run_generate(args) -> int:
                  check_planners=tuple(p.strip() for p in (args.check_solvable or "").split(",") if p.strip()),
                  check_time=args.check_time,
                  max_attempts=args.max_attempts, moveit=args.moveit,
-                 octomap_resolution=None if args.no_octomap_check else args.octomap_resolution)
+                 octomap_resolution=None if args.no_octomap_check else args.octomap_resolution,
+                 valid_in=_models(args.valid_in))
     m = generate(s)
     print(f"{len(m['instances'])} problems in {args.output} ({m['attempts']} attempts)")
     if m["instances"] and not args.no_difficulty:
@@ -72,6 +77,14 @@ def run_generate(args) -> int:
         for line in describe(measure_default(files)):
             print(line)
     return 0
+
+
+def _models(text: str) -> tuple[str, ...] | None:
+    if text == "auto":
+        return None
+    if text == "none":
+        return ()
+    return tuple(m.strip() for m in text.split(",") if m.strip())
 
 
 def run_import(args) -> int:

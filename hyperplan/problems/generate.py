@@ -18,7 +18,13 @@ For attempt k = 0, 1, 2, ... (each with its own random stream seeded by
    ``octomap_resolution`` (the octomap covers every obstacle and inflates
    it by less than a cell, so a state a few millimetres from an object can
    be valid on meshes and collide in the octomap; an instance tested in both
-   representations must be valid in both), and keep the instance.
+   representations must be valid in both);
+6. reject if the start or the goal collides under one of the other
+   collision models of ``valid_in`` (``spheres``, our conservative sphere
+   model; ``vamp``, VAMP's spheres, which are not conservative and may call a
+   mesh-free state colliding), checked on the native engine, and keep the
+   instance. By default (``valid_in=None``) every model this machine can
+   check the robot with; the manifest and its command name the models.
 
 No planner decides which instances are kept (as in MotionBenchMaker): a
 set holds hard instances as well as easy ones, so a baseline evaluated on it
@@ -44,7 +50,7 @@ import shutil
 import sys
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -61,7 +67,9 @@ from .classes import grasp_target, load_class, repo_root
 from .export import dump_yaml, moveit_request, moveit_scene, path_ref, problem_dict
 
 TRIAGE_RESTARTS = 12
-REASONS = ("start_in_collision", "no_ik", "goal_after_rounding", "octomap_collision", "not_solvable")
+MODELS = ("spheres", "vamp")   # collision models besides the meshes a set can be checked in
+REASONS = ("start_in_collision", "no_ik", "goal_after_rounding", "octomap_collision", "spheres_collision",
+           "vamp_collision", "not_solvable")
 GENERATED = ("problem*.yaml", "scene*.yaml", "manifest.yaml", "README.md")
 
 
@@ -78,6 +86,7 @@ class Settings:
     check_planners: tuple[str, ...] = ()   # empty: no solvability check
     check_time: float = 10.0
     octomap_resolution: float | None = DEFAULT_OCTOMAP_RESOLUTION   # None: no octomap check
+    valid_in: tuple[str, ...] | None = None   # other collision models; None: all this machine has
 
     def __post_init__(self):
         if self.count < 1:
@@ -94,6 +103,16 @@ class Settings:
             self.max_attempts = max(100, 25 * self.count)
         if self.max_attempts < 1:
             raise UserError(f"expected at least 1, got {self.max_attempts}", field="--max-attempts")
+        if self.valid_in is not None:
+            self.valid_in = tuple(self.valid_in)
+            unknown = [m for m in self.valid_in if m not in MODELS]
+            if unknown:
+                raise UserError(f"unknown collision model {unknown[0]!r}; expected a comma-separated list of "
+                                f"{', '.join(MODELS)}, or none", field="--valid-in")
+            if self.valid_in and self.check_planners:
+                raise UserError("the solvability check plans on the Python engine, the models of --valid-in "
+                                "are checked on the native one, and one process cannot load both; give "
+                                "--valid-in none with --check-solvable", field="--valid-in")
         if self.octomap_resolution is not None and not (self.octomap_resolution > 0):
             raise UserError(f"expected a positive resolution in metres, got {self.octomap_resolution}",
                             field="--octomap-resolution")
@@ -108,6 +127,8 @@ class Settings:
             cmd += " --no-octomap-check"
         elif self.octomap_resolution != DEFAULT_OCTOMAP_RESOLUTION:
             cmd += f" --octomap-resolution {self.octomap_resolution:g}"
+        if self.valid_in is not None:
+            cmd += f" --valid-in {','.join(self.valid_in) or 'none'}"
         if self.moveit:
             cmd += " --moveit"
         return f"{cmd} --output {out_text}"
@@ -164,6 +185,43 @@ def _octomap_contact(model: RobotModel, scene, resolution: float, start, goal) -
     return None
 
 
+def _model_checkers(s: Settings, desc) -> tuple[tuple[str, ...], object]:
+    """The models of ``s.valid_in`` (all this machine has for the robot when None) and a function
+    ``contact(model, scene, start, goal)``: why the start or goal collides under ``model``, or None."""
+    if s.valid_in == () or (s.valid_in is None and s.check_planners):
+        return (), None
+    try:
+        # the native engine loads OMPL 1.5 on import; only a set checked in other models needs it
+        from ..engines.native import NativeEngine
+    except ImportError as exc:
+        if s.valid_in is None:
+            return (), None
+        raise UserError(f"the native engine is not built ({exc}); it checks the models of --valid-in",
+                        field="--valid-in") from None
+    engine = NativeEngine()
+    models = s.valid_in
+    if models is None:
+        models = ("spheres",)
+        from ..vamp import robot_match, vamp_unavailable
+        info = engine.vamp_info()
+        if vamp_unavailable(info, engine.name) is None:
+            try:
+                robot_match(desc, None, info["robots"])
+                models += ("vamp",)
+            except UserError:
+                pass   # VAMP has no model of this robot: nothing to check it in
+
+    def contact(model: str, scene, start, goal) -> str | None:
+        world = engine.state_checker(desc, None, scene, model)
+        for which, q in (("start", start), ("goal", goal)):
+            why = world.contact(np.ascontiguousarray(q, dtype=float))
+            if why is not None:
+                return f"{which}: {why}"
+        return None
+
+    return models, contact
+
+
 def _solvable(engine, adir: Path, k: int, s: Settings, scene_data: dict, placement, desc, start, goal) -> str | None:
     """The first of ``s.check_planners`` that solves the attempt within ``s.check_time`` (e.g. ``PRM 1.2 s``)."""
     # the check reads the problem from files, as every engine does
@@ -204,6 +262,7 @@ def generate(s: Settings, log=None) -> dict:
         for name in s.check_planners:
             engine.registry().get(name)   # an unknown name is an error listing the valid ones
 
+    models, model_contact = _model_checkers(s, desc)
     rejected = {r: 0 for r in REASONS}
     rejections: list[dict] = []
 
@@ -251,6 +310,10 @@ def generate(s: Settings, log=None) -> dict:
                 if contact is not None:
                     reject(k, "octomap_collision", contact)
                     continue
+            contact = next(((m, c) for m in models if (c := model_contact(m, scene, start, goal))), None)
+            if contact is not None:
+                reject(k, f"{contact[0]}_collision", contact[1])
+                continue
             note = ""
             if engine is not None:
                 solver = _solvable(engine, tmp / f"a{k}", k, s, scene_data, placement, desc, start, goal)
@@ -286,7 +349,7 @@ def generate(s: Settings, log=None) -> dict:
                 break
     attempts = (instances[-1]["attempt"] + 1) if len(instances) == s.count else s.max_attempts
     manifest = {
-        "command": s.command(_out_text(out)),
+        "command": replace(s, valid_in=models).command(_out_text(out)),
         "robot": s.robot,
         "robot_file": robot_ref,
         "class": cls.name,
@@ -298,6 +361,7 @@ def generate(s: Settings, log=None) -> dict:
         "ik_restarts": s.ik_restarts,
         "max_attempts": s.max_attempts,
         "octomap_check": s.octomap_resolution if s.octomap_resolution is not None else "none",
+        "valid_in": ["mesh", *models],
         "attempts": attempts,
         "rejected": rejected,
         "instances": instances,
@@ -323,6 +387,9 @@ def _readme(m: dict, cls, placement) -> str:
     octo = ("Start and goal are also valid in the scene's octomap at "
             f"{m['octomap_check']:g} m (the octomap columns test them there)."
             if m.get("octomap_check", "none") != "none" else "Not checked in the octomap.")
+    others = [v for v in m.get("valid_in", ["mesh"]) if v != "mesh"]
+    if others:
+        octo += f" Also valid under the collision model(s) {', '.join(others)} (`collision:` in run configs)."
     check = ("Kept when start and goal are valid and the goal meets the tolerances; no planner decided "
              "(no solvability check)." if sc == "none" else
              f"Kept only if one of {', '.join(sc['planners'])} (Python engine) solved it within {sc['time']:g} s.")

@@ -189,24 +189,35 @@ class NativeEngine(Engine):
 
     def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION):
         """VAMP's robot and the problem's scene (collision: vamp), raising UserError when it has none."""
+        return self._vamp(problem.robot, problem.other_joints, problem.scene, representation, resolution)
+
+    def _vamp(self, desc: RobotDescription, other_joints: dict[str, float] | None, scene,
+              representation: str, resolution: float):
         info = self.vamp_info()
         why = vamp_unavailable(info, self.name)
         if why:
             raise UserError(why)
-        name, qindex, held = robot_match(problem.robot, problem.other_joints, info["robots"])
-        return _native.VampChecker(name, qindex, held, **scene_arrays(problem.scene, representation, resolution))
+        name, qindex, held = robot_match(desc, other_joints, info["robots"])
+        return _native.VampChecker(name, qindex, held, **scene_arrays(scene, representation, resolution))
 
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
-        robot = self.robot(problem.robot, problem.other_joints)
+        return self.state_checker(problem.robot, problem.other_joints, problem.scene, collision,
+                                  representation, resolution), None
+
+    def state_checker(self, desc: RobotDescription, other_joints: dict[str, float] | None, scene,
+                      collision: str = "mesh", representation: str = "mesh",
+                      resolution: float = DEFAULT_OCTOMAP_RESOLUTION):
+        """The world a job with this robot, scene and collision model plans in (``is_valid(q)``,
+        ``contact(q)``); also what ``problems generate`` checks a start and goal with."""
+        robot = self.robot(desc, other_joints)
         if collision == "vamp":
-            return _native.World(robot, [], vamp=self.vamp_checker(problem, representation, resolution)), None
-        spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
+            return _native.World(robot, [], vamp=self._vamp(desc, other_joints, scene, representation, resolution))
+        spheres = self.spheres(desc, other_joints) if collision == "spheres" else None
         if representation == "octomap":
-            octree = bytes(scene_octree_bytes(problem.scene, resolution))
-            return _native.World(robot, [], octree, resolution, spheres=spheres), None
-        obstacles = within_reach(problem.scene.obstacles, self.reach(problem.robot, problem.other_joints,
-                                                                     spheres=collision == "spheres"))
-        return _native.World(robot, obstacle_dicts(obstacles), spheres=spheres), None
+            octree = bytes(scene_octree_bytes(scene, resolution))
+            return _native.World(robot, [], octree, resolution, spheres=spheres)
+        obstacles = within_reach(scene.obstacles, self.reach(desc, other_joints, spheres=collision == "spheres"))
+        return _native.World(robot, obstacle_dicts(obstacles), spheres=spheres)
 
     # -- planning -----------------------------------------------------------
     def _planning(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec, params: dict):
