@@ -1,5 +1,5 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot baxter --class box --count 20 --seed 0 --ik-restarts 30 --max-attempts 800 --output scenes/generated/baxter/box
+command: 'hyperplan problems generate --robot baxter --class box --count 20 --seed 0 --ik-restarts 30 --max-attempts 800 --valid-in spheres,vamp --output scenes/generated/baxter/box'
 robot: baxter
 robot_file: ../../../../robots/baxter_right.yaml
 class: box
@@ -10,34 +10,37 @@ solvability_check: none
 ik_restarts: 30
 max_attempts: 800
 octomap_check: 0.02
-attempts: 493
+valid_in: [mesh, spheres, vamp]
+attempts: 616
 rejected:
-  start_in_collision: 132
-  no_ik: 340
+  start_in_collision: 170
+  no_ik: 423
   goal_after_rounding: 0
   octomap_collision: 1
+  spheres_collision: 0
+  vamp_collision: 2
   not_solvable: 0
 instances:
-  - {id: baxter-box-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 28}
-  - {id: baxter-box-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 68}
-  - {id: baxter-box-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 75}
-  - {id: baxter-box-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 109}
-  - {id: baxter-box-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 128}
-  - {id: baxter-box-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 158}
-  - {id: baxter-box-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 161}
-  - {id: baxter-box-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 173}
-  - {id: baxter-box-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 182}
-  - {id: baxter-box-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 228}
-  - {id: baxter-box-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 275}
-  - {id: baxter-box-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 285}
-  - {id: baxter-box-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 351}
-  - {id: baxter-box-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 369}
-  - {id: baxter-box-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 374}
-  - {id: baxter-box-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 446}
-  - {id: baxter-box-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 458}
-  - {id: baxter-box-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 461}
-  - {id: baxter-box-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 474}
-  - {id: baxter-box-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 492}
+  - {id: baxter-box-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 68}
+  - {id: baxter-box-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 75}
+  - {id: baxter-box-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 109}
+  - {id: baxter-box-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 128}
+  - {id: baxter-box-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 161}
+  - {id: baxter-box-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 173}
+  - {id: baxter-box-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 182}
+  - {id: baxter-box-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 228}
+  - {id: baxter-box-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 275}
+  - {id: baxter-box-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 285}
+  - {id: baxter-box-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 351}
+  - {id: baxter-box-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 369}
+  - {id: baxter-box-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 374}
+  - {id: baxter-box-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 446}
+  - {id: baxter-box-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 458}
+  - {id: baxter-box-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 461}
+  - {id: baxter-box-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 474}
+  - {id: baxter-box-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 492}
+  - {id: baxter-box-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 523}
+  - {id: baxter-box-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 615}
 rejections:
   - {attempt: 0, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 1, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
@@ -67,6 +70,7 @@ rejections:
   - {attempt: 25, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 26, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 27, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 28, reason: vamp_collision, detail: 'start: in collision (VAMP''s spheres)'}
   - {attempt: 29, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 30, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
   - {attempt: 31, reason: no_ik, detail: 'Can1: out of reach (triage)'}
@@ -192,6 +196,7 @@ rejections:
   - {attempt: 155, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
   - {attempt: 156, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
   - {attempt: 157, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 158, reason: vamp_collision, detail: 'start: in collision (VAMP''s spheres)'}
   - {attempt: 159, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 160, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 162, reason: no_ik, detail: 'Can1: out of reach (triage)'}
@@ -512,3 +517,124 @@ rejections:
   - {attempt: 489, reason: no_ik, detail: 'Can1: out of reach (triage)'}
   - {attempt: 490, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
   - {attempt: 491, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 493, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 494, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 495, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 496, reason: start_in_collision, detail: right_wrist touches side_front}
+  - {attempt: 497, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 498, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 499, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 500, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 501, reason: start_in_collision, detail: r_gripper_r_finger_tip touches side_left}
+  - {attempt: 502, reason: start_in_collision, detail: r_gripper_l_finger_2 touches side_front}
+  - {attempt: 503, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 504, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 505, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 506, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 507, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 508, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 509, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 510, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 511, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 512, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 513, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 514, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 515, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 516, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 517, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 518, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 519, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 520, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 521, reason: start_in_collision, detail: r_gripper_r_finger touches side_left}
+  - {attempt: 522, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 524, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 525, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 526, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 527, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 528, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 529, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 530, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 531, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 532, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 533, reason: start_in_collision, detail: r_gripper_r_finger touches side_left}
+  - {attempt: 534, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 535, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 536, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 537, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 538, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 539, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 540, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 541, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 542, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 543, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 544, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 545, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 546, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 547, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 548, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 549, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 550, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 551, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 552, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 553, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 554, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 555, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 556, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 557, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 558, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 559, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 560, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 561, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 562, reason: start_in_collision, detail: r_gripper_r_finger_2 touches base}
+  - {attempt: 563, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 564, reason: start_in_collision, detail: right_lower_forearm touches side_front}
+  - {attempt: 565, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 566, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 567, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 568, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 569, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 570, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 571, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 572, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 573, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 574, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 575, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 576, reason: start_in_collision, detail: r_gripper_l_finger_2 touches base}
+  - {attempt: 577, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 578, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 579, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 580, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 581, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 582, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 583, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 584, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 585, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 586, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 587, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 588, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 589, reason: start_in_collision, detail: r_gripper_r_finger touches side_left}
+  - {attempt: 590, reason: start_in_collision, detail: right_upper_forearm_visual touches side_left}
+  - {attempt: 591, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 592, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 593, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 594, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 595, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 596, reason: start_in_collision, detail: r_gripper_r_finger_tip touches side_left}
+  - {attempt: 597, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 598, reason: start_in_collision, detail: r_gripper_l_finger_tip touches base}
+  - {attempt: 599, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 600, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 601, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 602, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 603, reason: start_in_collision, detail: right_upper_forearm touches side_left}
+  - {attempt: 604, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 605, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 606, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 607, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 608, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 609, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 610, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 611, reason: no_ik, detail: 'Can1: no collision-free pose within 0.01 m, 0.01 rad in 30 restarts'}
+  - {attempt: 612, reason: no_ik, detail: 'Can1: out of reach (triage)'}
+  - {attempt: 613, reason: start_in_collision, detail: right_upper_forearm_visual touches side_front}
+  - {attempt: 614, reason: no_ik, detail: 'Can1: out of reach (triage)'}

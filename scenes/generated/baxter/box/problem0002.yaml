@@ -1,4 +1,4 @@
-# box class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 68); see manifest.yaml
+# box class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 75); see manifest.yaml
 id: baxter-box-0002
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0002.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.316648
-  right_s1: 0.1998
-  right_e0: -0.083847
-  right_e1: 0.251373
-  right_w0: 0.091294
-  right_w1: 1.120575
-  right_w2: -0.102211
+  right_s0: -0.862536
+  right_s1: 0.331106
+  right_e0: -0.095498
+  right_e1: 0.213393
+  right_w0: -3.036017
+  right_w1: -1.021919
+  right_w2: -2.977752
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# box class, instance 8 for baxter: made by `hyperplan problems generate` (seed 0, attempt 173); see manifest.yaml
+# box class, instance 8 for baxter: made by `hyperplan problems generate` (seed 0, attempt 228); see manifest.yaml
 id: baxter-box-0008
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0008.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.701679
-  right_s1: 0.585014
-  right_e0: 2.331921
-  right_e1: 0.342276
-  right_w0: 0.688439
-  right_w1: -1.229643
-  right_w2: -3.059
+  right_s0: -1.064297
+  right_s1: -0.184539
+  right_e0: -0.134402
+  right_e1: 0.875058
+  right_w0: -2.97113
+  right_w1: -0.889072
+  right_w2: -3.051623
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

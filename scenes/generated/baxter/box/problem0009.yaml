@@ -1,4 +1,4 @@
-# box class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 182); see manifest.yaml
+# box class, instance 9 for baxter: made by `hyperplan problems generate` (seed 0, attempt 275); see manifest.yaml
 id: baxter-box-0009
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0009.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.097115
-  right_s1: -0.178974
-  right_e0: -0.277087
-  right_e1: 0.823545
-  right_w0: 0.334761
-  right_w1: 0.960241
-  right_w2: -0.127221
+  right_s0: -0.68381
+  right_s1: 0.142356
+  right_e0: -0.095847
+  right_e1: 0.21336
+  right_w0: -3.040399
+  right_w1: -1.215844
+  right_w2: -2.892692
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

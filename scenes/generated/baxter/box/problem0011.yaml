@@ -1,4 +1,4 @@
-# box class, instance 11 for baxter: made by `hyperplan problems generate` (seed 0, attempt 275); see manifest.yaml
+# box class, instance 11 for baxter: made by `hyperplan problems generate` (seed 0, attempt 351); see manifest.yaml
 id: baxter-box-0011
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0011.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.68381
-  right_s1: 0.142356
-  right_e0: -0.095847
-  right_e1: 0.21336
-  right_w0: -3.040399
-  right_w1: -1.215844
-  right_w2: -2.892692
+  right_s0: -1.012298
+  right_s1: 0.49649
+  right_e0: -1.700683
+  right_e1: -0.038364
+  right_w0: -1.461661
+  right_w1: -1.069731
+  right_w2: -2.956401
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

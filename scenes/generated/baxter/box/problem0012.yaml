@@ -1,4 +1,4 @@
-# box class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 285); see manifest.yaml
+# box class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 369); see manifest.yaml
 id: baxter-box-0012
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0012.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.753191
-  right_s1: 0.440016
-  right_e0: -1.921765
-  right_e1: 0.543095
-  right_w0: 2.090783
-  right_w1: 1.365442
-  right_w2: -0.243896
+  right_s0: -0.840549
+  right_s1: 0.041833
+  right_e0: -1.000021
+  right_e1: 0.922563
+  right_w0: 1.235893
+  right_w1: 1.097792
+  right_w2: -0.499116
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

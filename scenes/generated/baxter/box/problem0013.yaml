@@ -1,4 +1,4 @@
-# box class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 351); see manifest.yaml
+# box class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 374); see manifest.yaml
 id: baxter-box-0013
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0013.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.012298
-  right_s1: 0.49649
-  right_e0: -1.700683
-  right_e1: -0.038364
-  right_w0: -1.461661
-  right_w1: -1.069731
-  right_w2: -2.956401
+  right_s0: -1.500926
+  right_s1: -0.089755
+  right_e0: 0.558032
+  right_e1: 0.790874
+  right_w0: -0.67575
+  right_w1: 1.003146
+  right_w2: 0.196144
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

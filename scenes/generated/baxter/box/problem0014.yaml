@@ -1,4 +1,4 @@
-# box class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 369); see manifest.yaml
+# box class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 446); see manifest.yaml
 id: baxter-box-0014
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0014.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.840549
-  right_s1: 0.041833
-  right_e0: -1.000021
-  right_e1: 0.922563
-  right_w0: 1.235893
-  right_w1: 1.097792
-  right_w2: -0.499116
+  right_s0: -1.008351
+  right_s1: 0.045512
+  right_e0: -0.059336
+  right_e1: 0.36074
+  right_w0: 0.064515
+  right_w1: 1.165221
+  right_w2: 0.127263
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

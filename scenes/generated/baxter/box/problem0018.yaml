@@ -1,4 +1,4 @@
-# box class, instance 18 for baxter: made by `hyperplan problems generate` (seed 0, attempt 461); see manifest.yaml
+# box class, instance 18 for baxter: made by `hyperplan problems generate` (seed 0, attempt 492); see manifest.yaml
 id: baxter-box-0018
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0018.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -1.083244
-  right_s1: -0.097492
-  right_e0: 0.083501
-  right_e1: 0.935821
-  right_w0: 3.017714
-  right_w1: -0.736633
-  right_w2: -3.030769
+  right_s0: -0.755919
+  right_s1: 0.240148
+  right_e0: -0.752973
+  right_e1: 0.60493
+  right_w0: -2.163885
+  right_w1: -0.928931
+  right_w2: 2.954458
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

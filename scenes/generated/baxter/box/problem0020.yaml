@@ -1,4 +1,4 @@
-# box class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 492); see manifest.yaml
+# box class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 615); see manifest.yaml
 id: baxter-box-0020
 robot: ../../../../robots/baxter_right.yaml
 scene: scene0020.yaml
@@ -11,11 +11,11 @@ start:
   right_w1: 0.2531
   right_w2: -0.18868
 goal:
-  right_s0: -0.755919
-  right_s1: 0.240148
-  right_e0: -0.752973
-  right_e1: 0.60493
-  right_w0: -2.163885
-  right_w1: -0.928931
-  right_w2: 2.954458
+  right_s0: -1.021963
+  right_s1: -0.139659
+  right_e0: -0.20429
+  right_e1: 0.973624
+  right_w0: -2.842879
+  right_w1: -0.753924
+  right_w2: 3.012399
 description: 'box: grasp Can1 (start: home; goal: IK of the grasp pose)'

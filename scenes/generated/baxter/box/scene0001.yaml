@@ -1,10 +1,10 @@
-# box class, instance 1 for baxter: made by `hyperplan problems generate` (seed 0, attempt 28); see manifest.yaml
+# box class, instance 1 for baxter: made by `hyperplan problems generate` (seed 0, attempt 68); see manifest.yaml
 name: box-baxter-0001
 base_offset:
-  position: [0.251905, -0.228945, -1.019347]
-  orientation: [0.0, 0.0, -0.870912, 0.49144]
+  position: [0.124344, -0.223493, -0.948848]
+  orientation: [0.0, 0.0, -0.847622, 0.5306]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.096909, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.111015, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,10 +1,10 @@
-# box class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 68); see manifest.yaml
+# box class, instance 2 for baxter: made by `hyperplan problems generate` (seed 0, attempt 75); see manifest.yaml
 name: box-baxter-0002
 base_offset:
-  position: [0.124344, -0.223493, -0.948848]
-  orientation: [0.0, 0.0, -0.847622, 0.5306]
+  position: [0.178, -0.196848, -1.006366]
+  orientation: [0.0, 0.0, -0.794202, 0.607654]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.111015, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.026378, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,10 +1,10 @@
-# box class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 109); see manifest.yaml
+# box class, instance 4 for baxter: made by `hyperplan problems generate` (seed 0, attempt 128); see manifest.yaml
 name: box-baxter-0004
 base_offset:
-  position: [0.158189, -0.255504, -0.919731]
-  orientation: [0.0, 0.0, -0.925698, 0.378263]
+  position: [0.182047, -0.20319, -0.950998]
+  orientation: [0.0, 0.0, -0.784343, 0.620327]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.08845, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.108594, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

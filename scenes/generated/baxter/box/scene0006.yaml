@@ -1,10 +1,10 @@
-# box class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 158); see manifest.yaml
+# box class, instance 6 for baxter: made by `hyperplan problems generate` (seed 0, attempt 173); see manifest.yaml
 name: box-baxter-0006
 base_offset:
-  position: [0.15877, -0.181919, -0.971658]
-  orientation: [0.0, 0.0, -0.789262, 0.614056]
+  position: [0.186174, -0.318595, -0.912553]
+  orientation: [0.0, 0.0, -0.913672, 0.406451]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, 0.057583, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.128264, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,10 +1,10 @@
-# box class, instance 7 for baxter: made by `hyperplan problems generate` (seed 0, attempt 161); see manifest.yaml
+# box class, instance 7 for baxter: made by `hyperplan problems generate` (seed 0, attempt 182); see manifest.yaml
 name: box-baxter-0007
 base_offset:
-  position: [0.166183, -0.207978, -0.953519]
-  orientation: [0.0, 0.0, -0.809386, 0.587277]
+  position: [0.102271, -0.207294, -0.860465]
+  orientation: [0.0, 0.0, -0.842208, 0.539154]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.086923, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.017299, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

@@ -1,10 +1,10 @@
-# box class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 285); see manifest.yaml
+# box class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 369); see manifest.yaml
 name: box-baxter-0012
 base_offset:
-  position: [0.217484, -0.260589, -0.857125]
-  orientation: [0.0, 0.0, -0.787454, 0.616373]
+  position: [0.22222, -0.233308, -0.869151]
+  orientation: [0.0, 0.0, -0.836091, 0.54859]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.188787, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.196925, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

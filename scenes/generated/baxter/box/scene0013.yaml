@@ -1,10 +1,10 @@
-# box class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 351); see manifest.yaml
+# box class, instance 13 for baxter: made by `hyperplan problems generate` (seed 0, attempt 374); see manifest.yaml
 name: box-baxter-0013
 base_offset:
-  position: [0.201094, -0.233496, -0.974003]
-  orientation: [0.0, 0.0, -0.824748, 0.5655]
+  position: [0.182405, -0.2446, -0.872551]
+  orientation: [0.0, 0.0, -0.846732, 0.532019]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.06941, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.119915, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

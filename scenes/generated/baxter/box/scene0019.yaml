@@ -1,10 +1,10 @@
-# box class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 474); see manifest.yaml
+# box class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 523); see manifest.yaml
 name: box-baxter-0019
 base_offset:
-  position: [0.201637, -0.277819, -0.877291]
-  orientation: [0.0, 0.0, -0.873668, 0.486522]
+  position: [0.252662, -0.238201, -0.913672]
+  orientation: [0.0, 0.0, -0.769169, 0.639046]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.125931, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.063219, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

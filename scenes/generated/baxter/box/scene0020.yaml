@@ -1,10 +1,10 @@
-# box class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 492); see manifest.yaml
+# box class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 615); see manifest.yaml
 name: box-baxter-0020
 base_offset:
-  position: [0.218083, -0.206354, -0.988901]
-  orientation: [0.0, 0.0, -0.801959, 0.597379]
+  position: [0.256523, -0.230413, -0.91787]
+  orientation: [0.0, 0.0, -0.821251, 0.570567]
 objects:
-  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.104998, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
+  - {name: Can1, cylinder: {radius: 0.03, length: 0.14}, position: [0.8, -0.164501, 0.55], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: base, box: [0.7, 0.7, 0.04], position: [0.8, 0.0, 0.44], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_left, box: [0.7, 0.04, 0.7], position: [0.8, -0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}
   - {name: side_right, box: [0.7, 0.04, 0.7], position: [0.8, 0.35, 0.8], orientation: [0.0, 0.0, 0.0, 1.0]}

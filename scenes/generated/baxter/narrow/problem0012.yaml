@@ -1,4 +1,4 @@
-# narrow class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 35); see manifest.yaml
+# narrow class, instance 12 for baxter: made by `hyperplan problems generate` (seed 0, attempt 37); see manifest.yaml
 id: baxter-narrow-0012
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0012.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.617892
-  left_s1: 0.346958
-  left_e0: -0.788482
-  left_e1: 0.291267
-  left_w0: 2.802307
-  left_w1: 1.06665
-  left_w2: -2.201131
+  left_s0: -1.27362
+  left_s1: 0.295004
+  left_e0: -0.790373
+  left_e1: 0.436306
+  left_w0: -0.32267
+  left_w1: -1.148078
+  left_w2: 0.926191
 description: 'narrow: grasp Can4 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# narrow class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 40); see manifest.yaml
+# narrow class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 48); see manifest.yaml
 id: baxter-narrow-0014
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0014.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.935899
-  left_s1: 0.982035
-  left_e0: -1.317111
-  left_e1: 1.58716
-  left_w0: 1.021491
-  left_w1: -1.388701
-  left_w2: 1.442585
-description: 'narrow: grasp Can4 (start: home; goal: IK of the grasp pose)'
+  left_s0: 0.659465
+  left_s1: 0.50255
+  left_e0: -0.057075
+  left_e1: 1.024729
+  left_w0: 0.437688
+  left_w1: -1.510818
+  left_w2: 0.027157
+description: 'narrow: grasp Can2 (start: home; goal: IK of the grasp pose)'

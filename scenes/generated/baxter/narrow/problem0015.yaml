@@ -1,4 +1,4 @@
-# narrow class, instance 15 for baxter: made by `hyperplan problems generate` (seed 0, attempt 48); see manifest.yaml
+# narrow class, instance 15 for baxter: made by `hyperplan problems generate` (seed 0, attempt 50); see manifest.yaml
 id: baxter-narrow-0015
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0015.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.659465
-  left_s1: 0.50255
-  left_e0: -0.057075
-  left_e1: 1.024729
-  left_w0: 0.437688
-  left_w1: -1.510818
-  left_w2: 0.027157
-description: 'narrow: grasp Can2 (start: home; goal: IK of the grasp pose)'
+  left_s0: -1.258566
+  left_s1: -1.119462
+  left_e0: 0.096283
+  left_e1: 1.571777
+  left_w0: 2.096684
+  left_w1: 0.72831
+  left_w2: -2.283101
+description: 'narrow: grasp Can8 (start: home; goal: IK of the grasp pose)'

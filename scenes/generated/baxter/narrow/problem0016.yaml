@@ -1,4 +1,4 @@
-# narrow class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 50); see manifest.yaml
+# narrow class, instance 16 for baxter: made by `hyperplan problems generate` (seed 0, attempt 57); see manifest.yaml
 id: baxter-narrow-0016
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0016.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.258566
-  left_s1: -1.119462
-  left_e0: 0.096283
-  left_e1: 1.571777
-  left_w0: 2.096684
-  left_w1: 0.72831
-  left_w2: -2.283101
+  left_s0: -0.412954
+  left_s1: -1.006816
+  left_e0: -0.874741
+  left_e1: 1.616865
+  left_w0: -0.938273
+  left_w1: -1.175913
+  left_w2: 1.144939
 description: 'narrow: grasp Can8 (start: home; goal: IK of the grasp pose)'

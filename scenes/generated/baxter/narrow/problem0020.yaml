@@ -1,4 +1,4 @@
-# narrow class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 67); see manifest.yaml
+# narrow class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 69); see manifest.yaml
 id: baxter-narrow-0020
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0020.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.366349
-  left_s1: -2.122165
-  left_e0: 1.49383
-  left_e1: 1.358549
-  left_w0: -0.459414
-  left_w1: 0.407331
-  left_w2: 0.985629
+  left_s0: 0.18931
+  left_s1: -1.435332
+  left_e0: 1.379039
+  left_e1: 1.460435
+  left_w0: -1.648798
+  left_w1: 0.986829
+  left_w2: 1.470486
 description: 'narrow: grasp Can10 (start: home; goal: IK of the grasp pose)'

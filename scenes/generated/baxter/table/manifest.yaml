@@ -1,5 +1,5 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot baxter --class table --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --output scenes/generated/baxter/table
+command: 'hyperplan problems generate --robot baxter --class table --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --valid-in spheres,vamp --output scenes/generated/baxter/table'
 robot: baxter
 robot_file: ../../../../robots/baxter_left.yaml
 class: table
@@ -10,34 +10,37 @@ solvability_check: none
 ik_restarts: 30
 max_attempts: 500
 octomap_check: 0.02
-attempts: 266
+valid_in: [mesh, spheres, vamp]
+attempts: 329
 rejected:
-  start_in_collision: 206
-  no_ik: 32
+  start_in_collision: 255
+  no_ik: 42
   goal_after_rounding: 0
-  octomap_collision: 8
+  octomap_collision: 9
+  spheres_collision: 0
+  vamp_collision: 3
   not_solvable: 0
 instances:
   - {id: baxter-table-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 8}
   - {id: baxter-table-0002, problem: problem0002.yaml, scene: scene0002.yaml, target: Can1, attempt: 13}
-  - {id: baxter-table-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 14}
-  - {id: baxter-table-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 37}
-  - {id: baxter-table-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 83}
-  - {id: baxter-table-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 92}
-  - {id: baxter-table-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 101}
-  - {id: baxter-table-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 105}
-  - {id: baxter-table-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 120}
-  - {id: baxter-table-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 127}
-  - {id: baxter-table-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 130}
-  - {id: baxter-table-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 139}
-  - {id: baxter-table-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 180}
-  - {id: baxter-table-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 196}
-  - {id: baxter-table-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 198}
-  - {id: baxter-table-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 214}
-  - {id: baxter-table-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 215}
-  - {id: baxter-table-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 230}
-  - {id: baxter-table-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 262}
-  - {id: baxter-table-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 265}
+  - {id: baxter-table-0003, problem: problem0003.yaml, scene: scene0003.yaml, target: Can1, attempt: 37}
+  - {id: baxter-table-0004, problem: problem0004.yaml, scene: scene0004.yaml, target: Can1, attempt: 83}
+  - {id: baxter-table-0005, problem: problem0005.yaml, scene: scene0005.yaml, target: Can1, attempt: 92}
+  - {id: baxter-table-0006, problem: problem0006.yaml, scene: scene0006.yaml, target: Can1, attempt: 101}
+  - {id: baxter-table-0007, problem: problem0007.yaml, scene: scene0007.yaml, target: Can1, attempt: 105}
+  - {id: baxter-table-0008, problem: problem0008.yaml, scene: scene0008.yaml, target: Can1, attempt: 120}
+  - {id: baxter-table-0009, problem: problem0009.yaml, scene: scene0009.yaml, target: Can1, attempt: 127}
+  - {id: baxter-table-0010, problem: problem0010.yaml, scene: scene0010.yaml, target: Can1, attempt: 130}
+  - {id: baxter-table-0011, problem: problem0011.yaml, scene: scene0011.yaml, target: Can1, attempt: 139}
+  - {id: baxter-table-0012, problem: problem0012.yaml, scene: scene0012.yaml, target: Can1, attempt: 180}
+  - {id: baxter-table-0013, problem: problem0013.yaml, scene: scene0013.yaml, target: Can1, attempt: 196}
+  - {id: baxter-table-0014, problem: problem0014.yaml, scene: scene0014.yaml, target: Can1, attempt: 198}
+  - {id: baxter-table-0015, problem: problem0015.yaml, scene: scene0015.yaml, target: Can1, attempt: 214}
+  - {id: baxter-table-0016, problem: problem0016.yaml, scene: scene0016.yaml, target: Can1, attempt: 215}
+  - {id: baxter-table-0017, problem: problem0017.yaml, scene: scene0017.yaml, target: Can1, attempt: 230}
+  - {id: baxter-table-0018, problem: problem0018.yaml, scene: scene0018.yaml, target: Can1, attempt: 269}
+  - {id: baxter-table-0019, problem: problem0019.yaml, scene: scene0019.yaml, target: Can1, attempt: 284}
+  - {id: baxter-table-0020, problem: problem0020.yaml, scene: scene0020.yaml, target: Can1, attempt: 328}
 rejections:
   - {attempt: 0, reason: start_in_collision, detail: left_upper_forearm touches table_top}
   - {attempt: 1, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
@@ -51,6 +54,7 @@ rejections:
   - {attempt: 10, reason: start_in_collision, detail: right_lower_elbow touches table_top}
   - {attempt: 11, reason: start_in_collision, detail: left_lower_elbow touches table_top}
   - {attempt: 12, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 14, reason: vamp_collision, detail: 'goal: in collision (VAMP''s spheres)'}
   - {attempt: 15, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
   - {attempt: 16, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
   - {attempt: 17, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
@@ -283,5 +287,67 @@ rejections:
   - {attempt: 259, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
   - {attempt: 260, reason: start_in_collision, detail: left_upper_forearm_visual touches table_top}
   - {attempt: 261, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 262, reason: vamp_collision, detail: 'goal: in collision (VAMP''s spheres)'}
   - {attempt: 263, reason: start_in_collision, detail: right_lower_elbow touches table_top}
   - {attempt: 264, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 265, reason: vamp_collision, detail: 'start: in collision (VAMP''s spheres)'}
+  - {attempt: 266, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 267, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 268, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 270, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 271, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 272, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 273, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 274, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 275, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 276, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 277, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 278, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 279, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 280, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 281, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 282, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 283, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 285, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 286, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 287, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 288, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 289, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 290, reason: start_in_collision, detail: left_upper_forearm touches table_top}
+  - {attempt: 291, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 292, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 293, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 294, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 295, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 296, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 297, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 298, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 299, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 300, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 301, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 302, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 303, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 304, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 305, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 306, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 307, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 308, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 309, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 310, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 311, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 312, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 313, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 314, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 315, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 316, reason: start_in_collision, detail: right_lower_elbow touches table_top}
+  - {attempt: 317, reason: octomap_collision, detail: 'goal at 0.02 m: left_gripper_base touches the octomap'}
+  - {attempt: 318, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 319, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 320, reason: start_in_collision, detail: right_upper_elbow_visual touches table_top}
+  - {attempt: 321, reason: start_in_collision, detail: left_lower_elbow touches table_top}
+  - {attempt: 322, reason: start_in_collision, detail: right_upper_forearm touches table_top}
+  - {attempt: 323, reason: start_in_collision, detail: right_upper_elbow_visual touches Object3}
+  - {attempt: 324, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 325, reason: start_in_collision, detail: left_upper_elbow_visual touches table_top}
+  - {attempt: 326, reason: no_ik, detail: 'Can1: no collision-free pose within 0.0001 m, 0.003 rad in 30 restarts'}
+  - {attempt: 327, reason: start_in_collision, detail: right_upper_elbow_visual touches Object3}

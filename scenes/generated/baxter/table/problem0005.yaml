@@ -1,4 +1,4 @@
-# table class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 83); see manifest.yaml
+# table class, instance 5 for baxter: made by `hyperplan problems generate` (seed 0, attempt 92); see manifest.yaml
 id: baxter-table-0005
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0005.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.893443
-  left_s1: -0.266501
-  left_e0: -1.288817
-  left_e1: 1.157942
-  left_w0: -0.266094
-  left_w1: -0.985204
-  left_w2: 1.401746
+  left_s0: -0.411102
+  left_s1: -0.302457
+  left_e0: -1.343214
+  left_e1: 1.25531
+  left_w0: -0.265583
+  left_w1: -0.875966
+  left_w2: 1.424038
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

@@ -1,4 +1,4 @@
-# table class, instance 8 for baxter: made by `hyperplan problems generate` (seed 0, attempt 105); see manifest.yaml
+# table class, instance 8 for baxter: made by `hyperplan problems generate` (seed 0, attempt 120); see manifest.yaml
 id: baxter-table-0008
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0008.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.656732
-  left_s1: -0.580773
-  left_e0: -1.199058
-  left_e1: 1.308168
-  left_w0: 2.601596
-  left_w1: 0.892214
-  left_w2: -1.765771
+  left_s0: -0.837643
+  left_s1: -0.798111
+  left_e0: -0.594319
+  left_e1: 1.588164
+  left_w0: 2.740548
+  left_w1: 0.871057
+  left_w2: -2.453033
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

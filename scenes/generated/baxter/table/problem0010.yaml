@@ -1,4 +1,4 @@
-# table class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 127); see manifest.yaml
+# table class, instance 10 for baxter: made by `hyperplan problems generate` (seed 0, attempt 130); see manifest.yaml
 id: baxter-table-0010
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0010.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.579386
-  left_s1: 0.086162
-  left_e0: 1.674972
-  left_e1: 1.256612
-  left_w0: -3.058515
-  left_w1: 0.35226
-  left_w2: 1.360759
+  left_s0: -0.389899
+  left_s1: -0.148015
+  left_e0: -1.33756
+  left_e1: 1.448744
+  left_w0: -0.067948
+  left_w1: -1.091949
+  left_w2: 1.333142
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

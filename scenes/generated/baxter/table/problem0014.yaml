@@ -1,4 +1,4 @@
-# table class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 196); see manifest.yaml
+# table class, instance 14 for baxter: made by `hyperplan problems generate` (seed 0, attempt 198); see manifest.yaml
 id: baxter-table-0014
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0014.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -1.283165
-  left_s1: -0.137555
-  left_e0: -0.724468
-  left_e1: 0.351449
-  left_w0: -0.520956
-  left_w1: -0.378661
-  left_w2: 1.221195
+  left_s0: -1.24625
+  left_s1: -0.850489
+  left_e0: -0.058427
+  left_e1: 1.718884
+  left_w0: -0.625469
+  left_w1: -0.988985
+  left_w2: 0.421985
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

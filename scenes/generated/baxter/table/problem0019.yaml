@@ -1,4 +1,4 @@
-# table class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 262); see manifest.yaml
+# table class, instance 19 for baxter: made by `hyperplan problems generate` (seed 0, attempt 284); see manifest.yaml
 id: baxter-table-0019
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0019.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: -0.482175
-  left_s1: -0.011992
-  left_e0: -1.440612
-  left_e1: 1.517862
-  left_w0: 0.038815
-  left_w1: -1.152742
-  left_w2: 1.429176
+  left_s0: -0.604531
+  left_s1: -0.316801
+  left_e0: -1.402695
+  left_e1: 1.104303
+  left_w0: -0.355459
+  left_w1: -0.79688
+  left_w2: 1.568161
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'

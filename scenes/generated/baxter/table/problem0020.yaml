@@ -1,4 +1,4 @@
-# table class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 265); see manifest.yaml
+# table class, instance 20 for baxter: made by `hyperplan problems generate` (seed 0, attempt 328); see manifest.yaml
 id: baxter-table-0020
 robot: ../../../../robots/baxter_left.yaml
 scene: scene0020.yaml
@@ -11,11 +11,11 @@ start:
   left_w1: 0.23892
   left_w2: 0.00077
 goal:
-  left_s0: 0.39075
-  left_s1: -0.874853
-  left_e0: 0.771727
-  left_e1: 1.951468
-  left_w0: -2.815145
-  left_w1: 1.091609
-  left_w2: 2.501558
+  left_s0: -0.535245
+  left_s1: -0.049325
+  left_e0: -1.715324
+  left_e1: 1.321494
+  left_w0: 3.052022
+  left_w1: 1.105109
+  left_w2: -1.400341
 description: 'table: grasp Can1 (start: home; goal: IK of the grasp pose)'
