@@ -1,5 +1,5 @@
 # Written by `hyperplan problems generate`; see README.md.
-command: hyperplan problems generate --robot fetch --class table --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --output scenes/generated/fetch/table
+command: 'hyperplan problems generate --robot fetch --class table --count 20 --seed 0 --ik-restarts 30 --max-attempts 500 --valid-in spheres,vamp --output scenes/generated/fetch/table'
 robot: fetch
 robot_file: ../../../../robots/fetch.yaml
 class: table
@@ -10,12 +10,15 @@ solvability_check: none
 ik_restarts: 30
 max_attempts: 500
 octomap_check: 0.02
+valid_in: [mesh, spheres, vamp]
 attempts: 38
 rejected:
   start_in_collision: 0
   no_ik: 15
   goal_after_rounding: 0
   octomap_collision: 3
+  spheres_collision: 0
+  vamp_collision: 0
   not_solvable: 0
 instances:
   - {id: fetch-table-0001, problem: problem0001.yaml, scene: scene0001.yaml, target: Can1, attempt: 4}
