@@ -62,6 +62,17 @@ def segment_durations(states: np.ndarray, velocity_limits: np.ndarray) -> np.nda
     return (np.abs(np.diff(states, axis=0)) / np.asarray(velocity_limits, dtype=float)).max(axis=1)
 
 
+def path_duration(states: np.ndarray, velocity_limits: np.ndarray) -> float:
+    """A run record's ``duration``: the time to follow the path with every joint within its velocity limit.
+
+    Infinite acceleration; a time parameterisation with acceleration limits
+    would only add to it. The Python engine calls this; the native engine's
+    C++ (``pathDuration`` in planning.cpp) computes the same, and
+    tests/engines/test_native.py checks it against this on its own paths.
+    """
+    return float(segment_durations(states, velocity_limits).sum())
+
+
 @dataclass
 class SolutionPath:
     """The waypoints of one solution, with the joint names they are in."""

@@ -12,16 +12,12 @@ from __future__ import annotations
 
 from typing import Iterable
 
+from . import planner_catalog
 from .errors import UserError
 
-#: OMPL 1.5.2's geometric planners as the native engine allocates them, and the wheel's (2.0.1) AORRTC
-KNOWN_PLANNERS = (
-    "ABITstar", "AITstar", "AORRTC", "AnytimePathShortening", "BFMT", "BITstar", "BKPIECE1", "BiEST",
-    "BiRLRT", "BiTRRT", "CForest", "EST", "FMT", "InformedRRTstar", "KPIECE1", "LBKPIECE1", "LBTRRT",
-    "LazyPRM", "LazyPRMstar", "LazyRRT", "PDST", "PRM", "PRMstar", "ProjEST", "RLRT", "RRT", "RRTConnect",
-    "RRTXstatic", "RRTsharp", "RRTstar", "SBL", "SORRTstar", "SPARS", "SPARStwo", "SST", "STRIDE", "TRRT",
-    "pRRT", "pSBL",
-)
+#: every planner of the catalogue: OMPL 1.5.2's geometric planners as the native engine allocates them,
+#: and the wheel's (2.0.1) AORRTC
+KNOWN_PLANNERS = tuple(sorted(planner_catalog.names()))
 
 
 def check_planner_names(names: Iterable[object], *, file: str | None, field: str) -> None:

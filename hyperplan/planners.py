@@ -1,5 +1,6 @@
-"""Planner registry: planner name -> constructor, parameter name -> typed setter.
+"""Planner registry: the planners and typed, bounded parameters one engine offers.
 
+Both engines' registries come from :mod:`hyperplan.planner_catalog`.
 Parameter names are OMPL's ParamSet names, so a configuration reads the same
 for every engine. A planner or parameter the engine does not know is an
 error listing the valid ones; nothing is looked up with ``eval`` or
@@ -14,10 +15,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from .errors import UserError
-
-PROJECTIONS = ("shoulder", "end_effector")
-#: the projection of a planner that takes one when the configuration names none
-DEFAULT_PROJECTION = "shoulder"
+from .planner_catalog import DEFAULT_PROJECTION, PROJECTIONS, Entry, on_engine
 
 
 @dataclass(frozen=True)
@@ -101,82 +99,19 @@ class Registry:
         return self._planners[name]
 
 
-def P(name: str, type: str, setter: str, **kw) -> ParamSpec:  # noqa: N802 - table shorthand
-    return ParamSpec(name, type, setter, **kw)
-
-
-# Building blocks shared by the tables below.
-RANGE = P("range", "float", "setRange", low=0.0)
-GOAL_BIAS = P("goal_bias", "float", "setGoalBias", low=0.0, high=1.0)
-INTERMEDIATE = P("intermediate_states", "bool", "setIntermediateStates")
-PROJECTION = P("projection", "choice", "", choices=PROJECTIONS, default=DEFAULT_PROJECTION)
-NEIGHBORS = P("max_nearest_neighbors", "int", "setMaxNearestNeighbors", low=1)
-BORDER = P("border_fraction", "float", "setBorderFraction", low=0.0, high=1.0)
-MIN_VALID = P("min_valid_path_fraction", "float", "setMinValidPathFraction", low=0.0, high=1.0)
-FAILED_SCORE = P("failed_expansion_score_factor", "float", "setFailedExpansionCellScoreFactor", low=0.0, high=1.0)
-REWIRE = P("rewire_factor", "float", "setRewireFactor", low=0.0)
-
-
-def params(*specs: ParamSpec) -> dict[str, ParamSpec]:
-    return {s.name: s for s in specs}
-
-
-_RRTSTAR_PARAMS = params(
-    RANGE, GOAL_BIAS, REWIRE,
-    P("use_k_nearest", "bool", "setKNearest"),
-    P("delay_collision_checking", "bool", "setDelayCC"),
-    P("tree_pruning", "bool", "setTreePruning"),
-    P("prune_threshold", "float", "setPruneThreshold", low=0.0, high=1.0),
-    P("informed_sampling", "bool", "setInformedSampling"),
-    P("sample_rejection", "bool", "setSampleRejection"),
-    P("new_state_rejection", "bool", "setNewStateRejection"),
-    P("use_admissible_heuristic", "bool", "setAdmissibleCostToCome"),
-    P("focus_search", "bool", "setFocusSearch"),
-    P("number_sampling_attempts", "int", "setNumSamplingAttempts", low=1),
-)
-
-_FMT_PARAMS = params(
-    P("num_samples", "int", "setNumSamples", low=1),
-    P("nearest_k", "bool", "setNearestK"),
-    P("radius_multiplier", "float", "setRadiusMultiplier", low=0.0),
-    P("cache_cc", "bool", "setCacheCC"),
-    P("heuristics", "bool", "setHeuristics"),
-    P("extended_fmt", "bool", "setExtendedFMT"),
-)
-
-#: What the ``ompl`` wheel (2.0.1) binds.
-PYTHON_PLANNERS = [
-    PlannerSpec("PRM", params(NEIGHBORS)),
-    PlannerSpec("PRMstar", {}, optimizing=True),
-    PlannerSpec("RRT", params(RANGE, GOAL_BIAS, INTERMEDIATE)),
-    PlannerSpec("RRTConnect", params(RANGE, INTERMEDIATE)),
-    PlannerSpec("KPIECE1", params(RANGE, GOAL_BIAS, BORDER, FAILED_SCORE, MIN_VALID, PROJECTION), projection=True),
-    PlannerSpec("BKPIECE1", params(RANGE, BORDER, FAILED_SCORE, MIN_VALID, PROJECTION), projection=True),
-    PlannerSpec("LBKPIECE1", params(RANGE, BORDER, MIN_VALID, PROJECTION), projection=True),
-    PlannerSpec("RRTstar", _RRTSTAR_PARAMS, optimizing=True),
-    PlannerSpec("InformedRRTstar", _RRTSTAR_PARAMS, optimizing=True),
-    PlannerSpec("SORRTstar", _RRTSTAR_PARAMS, optimizing=True),
-    PlannerSpec("BITstar", params(
-        REWIRE,
-        P("samples_per_batch", "int", "setSamplesPerBatch", low=1),
-        P("use_k_nearest", "bool", "setUseKNearest"),
-        P("use_graph_pruning", "bool", "setPruning"),
-        P("prune_threshold_as_fractional_cost_change", "float", "setPruneThresholdFraction", low=0.0, high=1.0),
-        P("delay_rewiring_to_first_solution", "bool", "setDelayRewiringUntilInitialSolution"),
-        P("use_just_in_time_sampling", "bool", "setJustInTimeSampling"),
-        P("drop_unconnected_samples_on_prune", "bool", "setDropSamplesOnPrune"),
-        P("stop_on_each_solution_improvement", "bool", "setStopOnSolnImprovement"),
-        P("use_strict_queue_ordering", "bool", "setStrictQueueOrdering"),
-        P("find_approximate_solutions", "bool", "setConsiderApproximateSolutions"),
-    ), optimizing=True),
-    PlannerSpec("FMT", _FMT_PARAMS, optimizing=True),
-    PlannerSpec("BFMT", _FMT_PARAMS, optimizing=True),
-    PlannerSpec("AORRTC", params(RANGE), optimizing=True),
-]
+def catalog_spec(entry: Entry, engine: str) -> PlannerSpec:
+    """A catalogue entry as ``engine`` offers it: on the Python engine, the parameters the wheel has a setter for."""
+    specs = [ParamSpec(p.name, p.type, p.wheel, low=p.low, high=p.high, default=p.default)
+             for p in entry.params if engine != "python" or p.wheel]
+    if entry.projection:
+        specs.append(ParamSpec("projection", "choice", "", choices=PROJECTIONS, default=DEFAULT_PROJECTION))
+    return PlannerSpec(entry.name, {s.name: s for s in specs}, projection=entry.projection,
+                       optimizing=entry.optimizing, multithreaded=entry.multithreaded)
 
 
 def python_registry() -> Registry:
-    return Registry("python", PYTHON_PLANNERS)
+    """What the ``ompl`` wheel binds, from the catalogue (tests/test_planner_catalog.py calls every setter)."""
+    return Registry("python", [catalog_spec(e, "python") for e in on_engine("python")])
 
 
 def with_defaults(registry: Registry, defaults: dict[str, dict[str, Any]]) -> Registry:

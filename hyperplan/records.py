@@ -77,8 +77,6 @@ INVALID_PATH = "invalid_path"
 
 #: Every status a run record may carry (a run status; see :mod:`hyperplan.status` for evaluation statuses).
 STATUSES = (EXACT, APPROXIMATE, TIMEOUT, CRASH, INVALID_START, INVALID_GOAL, INVALID_PATH)
-#: Statuses of a run cut off by the time limit (possibly with an approximate path).
-CUT_OFF_STATUSES = frozenset({APPROXIMATE, TIMEOUT})
 
 
 def shown(status: str) -> str:

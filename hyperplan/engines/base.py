@@ -8,6 +8,8 @@ builds share symbol names.
 from __future__ import annotations
 
 import dataclasses
+import math
+import sys
 import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
@@ -127,11 +129,24 @@ def records_costs(job: PlanningJob, spec: PlannerSpec) -> bool:
 
 
 def finish_record(rec: RunRecord, job: PlanningJob) -> RunRecord:
-    """A run's record with the convergence-mode rule applied: an exact run without recorded costs
-    holds its own length from the time it was found."""
+    """A run's record as both engines hand it over.
+
+    An exact run in convergence mode without recorded costs holds its own
+    length from the time it was found; a goal distance OMPL reports as
+    infinite, NaN or negative (an approximate solution it could not measure)
+    is no distance (None).
+    """
+    d = rec.goal_distance
+    if d is not None and not (math.isfinite(d) and d >= 0):
+        rec = dataclasses.replace(rec, goal_distance=None)
     if rec.status == EXACT and job.mode == "convergence" and not rec.cost_over_time:
         return dataclasses.replace(rec, cost_over_time=((rec.time, rec.length),))
     return rec
+
+
+def report_crash(job: PlanningJob, problem: str, message: str) -> None:
+    """The line a run that OMPL ended with an exception leaves on stderr; the run's record says ``crash``."""
+    print(f"hyperplan: {job.planner} crashed on {problem}: {message}", file=sys.stderr)
 
 
 def invalid_status(start_contact: str | None, goal_contact: str | None) -> str | None:

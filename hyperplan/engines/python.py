@@ -15,6 +15,8 @@ import numpy as np
 
 from ..errors import UserError
 from ..job import PlanningJob
+from ..paths import path_duration
+from ..planner_catalog import application_order
 from ..planners import Registry, python_registry, with_defaults
 from ..problem import Problem
 from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
@@ -22,20 +24,7 @@ from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, T
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..seeding import run_seed
-from .base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
-
-
-def path_duration(states: np.ndarray, velocity_limits: np.ndarray) -> float:
-    """Time to follow a piecewise-linear joint path with every joint within its velocity limit.
-
-    Each segment takes as long as its slowest joint needs (infinite
-    acceleration; a time parameterisation with acceleration limits would
-    only add to it). The native engine computes the same in C++.
-    """
-    if len(states) < 2:
-        return 0.0
-    steps = np.abs(np.diff(states, axis=0)) / velocity_limits
-    return float(steps.max(axis=1).sum())
+from .base import Engine, Prepared, finish_record, projection_of, records_costs, report_crash, schedule_runs
 
 
 class PythonEngine(Engine):
@@ -134,14 +123,15 @@ class PythonEngine(Engine):
         objective.setCostThreshold(ob.Cost(math.inf if job.mode == "speed" else 0.0))
         ss.setOptimizationObjective(objective)
         planner = self._classes[spec.name](si)
-        for name, value in params.items():
-            if name == "projection":
-                continue
+        ordered = application_order(params)
+        for name, value in ordered:
             getattr(planner, spec.params[name].setter)(value)
         if spec.projection:
             planner.setProjectionEvaluator(self._projection(space, prep, projection_of(spec, params)))
         ss.setPlanner(planner)
         ss.setup()
+        for name, value in ordered:  # as the native engine does (see application_order)
+            getattr(planner, spec.params[name].setter)(value)
         return ss, planner, counter, (start, goal, space)
 
     def _projection(self, space, prep: Prepared, kind: str):
@@ -177,17 +167,18 @@ class PythonEngine(Engine):
 
         yield from schedule_runs(job, one_run)
 
-    def _solve_anytime(self, ss, limit: float) -> tuple[object, list[tuple[float, float]]]:
+    def _solve_anytime(self, ss, limit: float,
+                       improvements: list[tuple[float, float]]) -> tuple[object, list[tuple[float, float]]]:
         """Solve in growing slices, reading the best cost between them.
 
         The wheel cannot bind OMPL's intermediate-solution callback, and
         RRT*-like planners hand their path to the problem definition only
         when ``solve`` returns; they resume their tree on the next call, so
-        slicing changes nothing but when we look. Slices start at 5 ms and
+        slicing changes nothing but when we look (tests/engines/test_python.py
+        checks that every optimizing planner the wheel binds resumes). Slices start at 5 ms and
         double up to 1/20 of the run, so the first solution time is known to
         within its slice.
         """
-        improvements: list[tuple[float, float]] = []
         started = time.perf_counter()
         slice_len = min(0.005, limit)
         status = None
@@ -214,20 +205,25 @@ class PythonEngine(Engine):
         ss.clear()
         counter[0] = 0
         started = time.perf_counter()
-        if anytime:
-            status, improvements = self._solve_anytime(ss, limit)
-        else:
-            status, improvements = ss.solve(limit), []
+        status, improvements, crashed = None, [], False
+        try:
+            if anytime:
+                status, improvements = self._solve_anytime(ss, limit, improvements)
+            else:
+                status = ss.solve(limit)
+        except Exception as exc:  # noqa: BLE001 - what OMPL threw ends this run, as on the native engine
+            crashed = True
+            report_crash(job, prep.problem.id, str(exc) or type(exc).__name__)
         elapsed = time.perf_counter() - started
-        code = status.getStatus()
         S = ob.PlannerStatus
+        code = S.CRASH if crashed else status.getStatus() if status is not None else S.TIMEOUT
         robot = prep.problem.robot
-        if code == S.EXACT_SOLUTION and ss.haveExactSolutionPath():
+        if code == S.CRASH:
+            kind = CRASH
+        elif code == S.EXACT_SOLUTION and ss.haveExactSolutionPath():
             kind = EXACT
         elif code in (S.EXACT_SOLUTION, S.APPROXIMATE_SOLUTION) and ss.haveSolutionPath():
             kind = APPROXIMATE
-        elif code == S.CRASH:
-            kind = CRASH
         elif code == S.INVALID_START:
             kind = INVALID_START
         elif code == S.INVALID_GOAL:

@@ -33,6 +33,7 @@ from typing import Any
 import yaml
 
 from ..errors import UserError
+from ..planner_catalog import DEFAULT_PROJECTION, projection_planners
 
 #: OMPL class name -> the type name MoveIt's OMPL plugin registers it under
 #: (moveit_planners_ompl, planning_context_manager.cpp). Only these three differ.
@@ -46,8 +47,6 @@ MOVEIT_PLANNERS = frozenset({
     "AITstar", "ABITstar", "BITstar",
 })
 
-#: Planners that need a projection: given none, they get the engines' default (``shoulder``).
-PROJECTION_PLANNERS = frozenset({"KPIECE1", "BKPIECE1", "LBKPIECE1", "SBL", "STRIDE", "ProjEST", "PDST"})
 
 #: What MoveIt accepts as a projection evaluator.
 PROJECTION_PATTERN = re.compile(r"^(joints\([A-Za-z0-9_./-]+(,[A-Za-z0-9_./-]+)*\)|link\([A-Za-z0-9_./-]+\))$")
@@ -116,7 +115,8 @@ def export_moveit(planner: str, params: dict[str, Any], *, group: str, name: str
             projection = value
             continue
         entry[key] = _value(value)
-    if projection is not None or planner in PROJECTION_PLANNERS:
-        entry["projection_evaluator"] = projection_evaluator(projection or "shoulder", projection_joints,
+    # a planner that takes a projection gets the engines' default when the configuration names none
+    if projection is not None or planner in projection_planners():
+        entry["projection_evaluator"] = projection_evaluator(projection or DEFAULT_PROJECTION, projection_joints,
                                                              end_effector)
     return MoveItExport(name=name, group=group, entry=entry, notes=notes, segment_fraction=segment_fraction)

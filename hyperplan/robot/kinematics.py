@@ -14,9 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-REVOLUTE = 0
-PRISMATIC = 1
-
 
 @dataclass(frozen=True)
 class URDFJoint:

@@ -19,12 +19,11 @@ call it).
 
 from __future__ import annotations
 
-import math
-import sys
 from typing import Any, Iterator
 
 import numpy as np
 
+from ... import planner_catalog
 from ...errors import UserError
 from ...job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
 from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
@@ -38,7 +37,7 @@ from ...robot.reach import geometry_bodies, within_reach
 from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
 from ...seeding import run_seed
-from ..base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
+from ..base import Engine, Prepared, finish_record, projection_of, records_costs, report_crash, schedule_runs
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
@@ -51,30 +50,37 @@ _TYPES = {"bool": "bool", "int": "int", "uint": "int", "float": "float"}
 
 
 def native_registry() -> Registry:
-    """Every planner the extension allocates, with its OMPL ParamSet parameters.
+    """Every planner the extension allocates, as the catalogue describes it, with OMPL's live values.
 
-    Parameter names and types come from the planner's own ``params()``
-    (bool, integer, real); unsigned parameters get a lower bound of 0.
-    OMPL's range suggestions are hints, not limits, so they are kept (for
-    ``hyperplan planners``) but not used to reject values; the default is the
-    value OMPL's ParamSet reports for a planner just made. Planners that take a projection get HyperPlan's
-    ``projection`` parameter (``shoulder`` or ``end_effector``).
+    A planner's parameters are its ParamSet's (bool, integer, real; string
+    parameters are left out), with the catalogue's bounds; the default is the
+    value ParamSet reports for a planner just made, and OMPL's range
+    suggestion is kept as a hint (``hyperplan planners``), not a limit. A
+    parameter or planner the catalogue lacks (an OMPL release other than the
+    one it was written from) keeps what OMPL says of it, unbounded but for
+    unsigned ones; tests/test_planner_catalog.py checks that on the installed
+    OMPL the two agree exactly.
     """
     specs = []
     for name in _native.planner_names():
         info = _native.planner_info(name)
+        entry = planner_catalog.entry(name)
         params: dict[str, ParamSpec] = {}
         for p in info["params"]:
             kind = _TYPES.get(p["type"])
-            if kind is None:  # a string parameter: none of the geometric planners has one today
+            if kind is None:  # a string parameter (AnytimePathShortening's planners)
                 continue
-            params[p["name"]] = ParamSpec(p["name"], kind, "", low=0.0 if p["type"] == "uint" else None,
+            known = entry.param(p["name"]) if entry else None
+            low, high = (known.low, known.high) if known else (0.0 if p["type"] == "uint" else None, None)
+            params[p["name"]] = ParamSpec(p["name"], kind, "", low=low, high=high,
                                           default=_default(p["default"], kind), suggested=p["range"])
-        if info["projection"]:
+        projection = entry.projection if entry else bool(info["projection"])
+        if projection:
             params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS,
                                              default=DEFAULT_PROJECTION)
-        specs.append(PlannerSpec(name, params, projection=bool(info["projection"]),
-                                 optimizing=bool(info["optimizing"]), multithreaded=bool(info["multithreaded"])))
+        specs.append(PlannerSpec(name, params, projection=projection,
+                                 optimizing=entry.optimizing if entry else bool(info["optimizing"]),
+                                 multithreaded=entry.multithreaded if entry else bool(info["multithreaded"])))
     return Registry("native", specs)
 
 
@@ -211,7 +217,7 @@ class NativeEngine(Engine):
     # -- planning -----------------------------------------------------------
     def _planning(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec, params: dict):
         robot = prep.problem.robot
-        native_params = [(k, _param_string(v)) for k, v in params.items() if k != "projection"]
+        native_params = [(k, _param_string(v)) for k, v in planner_catalog.application_order(params)]
         projection = projection_of(spec, params)
         try:
             return _native.Planning(
@@ -249,10 +255,7 @@ class NativeEngine(Engine):
         if keep and r["raw_path"] is not None and r["status"] == "exact":
             self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:
-            print(f"hyperplan: {job.planner} crashed on {pid}: {r['message']}", file=sys.stderr)
-        goal_distance = r["goal_distance"]
-        if goal_distance is not None and not math.isfinite(goal_distance):
-            goal_distance = None
+            report_crash(job, pid, r["message"])
         return RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
-                         r["duration"], goal_distance, tuple(tuple(p) for p in r["cost_over_time"]),
+                         r["duration"], r["goal_distance"], tuple(tuple(p) for p in r["cost_over_time"]),
                          int(r["checks"]))

@@ -197,23 +197,20 @@ const std::map<std::string, Factory>& factories() {
 template <class P>
 bool trySet(const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& proj) {
     if (auto p = std::dynamic_pointer_cast<P>(planner)) {
-        p->setProjectionEvaluator(proj);
+        if (proj) p->setProjectionEvaluator(proj);
         return true;
     }
     return false;
 }
 
-using ProjectionSetter = bool (*)(const ob::PlannerPtr&, const ob::ProjectionEvaluatorPtr&);
-
-// The one list of planners that take a projection, with how to give it to them.
-const std::map<std::string, ProjectionSetter>& projectionSetters() {
-    static const std::map<std::string, ProjectionSetter> table = {
-        {"BKPIECE1", &trySet<og::BKPIECE1>}, {"KPIECE1", &trySet<og::KPIECE1>},
-        {"LBKPIECE1", &trySet<og::LBKPIECE1>}, {"PDST", &trySet<og::PDST>},
-        {"ProjEST", &trySet<og::ProjEST>}, {"SBL", &trySet<og::SBL>},
-        {"STRIDE", &trySet<og::STRIDE>}, {"pSBL", &trySet<og::pSBL>},
-    };
-    return table;
+// How to hand a projection to the OMPL classes that take one (they share no base class for it).
+// Which planners get one is the catalogue's (hyperplan/planner_catalog.py) to say, at job time;
+// tests/test_planner_catalog.py checks the two agree.
+bool giveProjection(const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& proj) {
+    return trySet<og::BKPIECE1>(planner, proj) || trySet<og::KPIECE1>(planner, proj) ||
+           trySet<og::LBKPIECE1>(planner, proj) || trySet<og::PDST>(planner, proj) ||
+           trySet<og::ProjEST>(planner, proj) || trySet<og::SBL>(planner, proj) ||
+           trySet<og::STRIDE>(planner, proj) || trySet<og::pSBL>(planner, proj);
 }
 
 template <class T>
@@ -260,12 +257,8 @@ ob::PlannerPtr allocatePlanner(const std::string& name, const ob::SpaceInformati
 
 void useKdTrees(bool on) { use_kd_trees.store(on); }
 
-bool usesProjection(const std::string& name) { return projectionSetters().count(name) > 0; }
-
 void setProjection(const std::string& name, const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& proj) {
-    const auto it = projectionSetters().find(name);
-    if (it == projectionSetters().end() || !it->second(planner, proj))
-        throw std::invalid_argument("planner " + name + " takes no projection");
+    if (!giveProjection(planner, proj)) throw std::invalid_argument("planner " + name + " takes no projection");
 }
 
 PlannerInfo plannerInfo(const std::string& name) {
@@ -288,7 +281,7 @@ PlannerInfo plannerInfo(const std::string& name) {
         p.value = kv.second->getValue();
         info.params.push_back(p);
     }
-    info.projection = usesProjection(name);
+    info.projection = giveProjection(planner, nullptr);
     info.optimizing = planner->getSpecs().optimizingPaths;
     info.multithreaded = planner->getSpecs().multithreaded;
     return info;

@@ -169,15 +169,8 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     planner_ = allocatePlanner(name, si);
     std::vector<std::string> names;
     planner_->params().getParamNames(names);
-    // Some setters depend on others: LazyPRM's max_nearest_neighbors builds its connection
-    // strategy from the range as it is at that moment (0 before setup: no edges at all), and
-    // setting range afterwards resets the strategy. So range goes first, and every value is set
-    // again once the planner is set up.
-    std::vector<std::pair<std::string, std::string>> ordered;
-    for (const auto& kv : params)
-        if (kv.first == "range") ordered.push_back(kv);
-    for (const auto& kv : params)
-        if (kv.first != "range") ordered.push_back(kv);
+    // in the caller's order (hyperplan.planner_catalog.application_order: range first), now and after setup()
+    const auto& ordered = params;
     for (const auto& kv : ordered) {
         if (!planner_->params().hasParam(kv.first))
             throw std::invalid_argument("planner " + name + " has no parameter '" + kv.first + "'; valid: " +
@@ -189,9 +182,10 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
                                         "); valid parameters: " + join(names));
         }
     }
-    if (usesProjection(name)) {
+    // the caller names a projection for exactly the planners that take one (the catalogue's)
+    if (!projection.empty()) {
         ob::ProjectionEvaluatorPtr proj;
-        if (projection.empty() || projection == "shoulder") {
+        if (projection == "shoulder") {
             std::vector<double> cells;
             for (unsigned int j : problem.projection_joints) {
                 if (j >= dof) throw std::invalid_argument("projection joint out of range");
@@ -205,8 +199,6 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
             throw std::invalid_argument("projection: expected shoulder or end_effector, got '" + projection + "'");
         }
         setProjection(name, planner_, proj);
-    } else if (!projection.empty()) {
-        throw std::invalid_argument("planner " + name + " takes no projection");
     }
     ss_->setPlanner(planner_);
     // setup() before any clear(): AITstar::clear() on a planner that was never set up crashes (OMPL 1.5.2)

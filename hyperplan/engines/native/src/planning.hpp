@@ -43,7 +43,7 @@ PlannerInfo plannerInfo(const std::string& name);
 // (false: to measure one against the other, benchmarks/nearest.py)
 void useKdTrees(bool on);
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
-bool usesProjection(const std::string& name);
+// throws std::invalid_argument for a planner that takes no projection
 void setProjection(const std::string& name, const ompl::base::PlannerPtr& planner,
                    const ompl::base::ProjectionEvaluatorPtr& projection);
 
