@@ -28,6 +28,7 @@ from .incumbent import config_key, incumbent_of_rows, same_budget
 from .optimizers import BOHB, Hyperband, Job, RandomSearch
 from .optimizers.base import is_repeat
 from .optimizers.warm_start import warm_start_of_run
+from .planner_catalog import slices_on_wheel
 from .planners import Registry
 from .problem_check import require_valid
 from .progress import LiveProgress
@@ -44,7 +45,7 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
     if "planner" not in space.names:
         raise UserError("the search space has no 'planner' parameter", file=cfg.file, field="space")
     try:
-        space, removed = space.restrict("planner", registry.names())
+        space, removed = space.restrict("planner", [n for n in registry.names() if n not in _unreadable(cfg, registry)])
     except UserError as exc:
         raise UserError(f"the {registry.engine} engine has none of this space's planners: {exc.detail}",
                         file=cfg.space_file or cfg.file,
@@ -80,20 +81,34 @@ def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], No
 def space_warnings(cfg: RunConfig, registry: Registry, removed: list) -> list[str]:
     """What the chosen engine takes away from the run: said first, and kept in the store for report.md."""
     out = []
-    if removed:
+    lacking = [str(c) for c in removed if c not in registry]
+    if lacking:
         total = len(cfg.space.parameters[cfg.space.names.index("planner")].choices)
-        out.append(f"warning: the {registry.engine} engine lacks {len(removed)} of the space's {total} planners "
-                   f"({', '.join(map(str, removed))}); searching over the rest")
+        out.append(f"warning: the {registry.engine} engine lacks {len(lacking)} of the space's {total} planners "
+                   f"({', '.join(lacking)}); searching over the rest")
+    unreadable = [str(c) for c in removed if str(c) in _unreadable(cfg, registry)]
+    if unreadable:
+        out.append(f"warning: {cfg.loss.name} on the python engine leaves out {', '.join(unreadable)}: the wheel's "
+                   "planner crashes when solve() resumes, so its best cost over time cannot be read")
     if cfg.loss.name == "C_q" and registry.engine == "python":
-        out.append("warning: C_q on the python engine: its best cost over time comes from solve() in slices, "
-                   "which assumes every planner resumes where it stopped; the native engine reads the cost "
-                   "through OMPL's callback (engine: native)")
+        out.append("warning: C_q on the python engine: its best cost over time is read between slices of "
+                   "solve() (each planner checked to resume where it stopped), so an improvement is timed to "
+                   "within its slice; the native engine reads the cost through OMPL's callback (engine: native)")
     return out
 
 
 def unavailable_planners(cfg: RunConfig, registry: Registry) -> list:
-    """The space's planners the engine lacks, in declared order."""
-    return [c for c in cfg.space.parameters[cfg.space.names.index("planner")].choices if c not in registry]
+    """The space's planners the engine lacks (or cannot plan in the loss's mode with), in declared order."""
+    unreadable = _unreadable(cfg, registry)
+    return [c for c in cfg.space.parameters[cfg.space.names.index("planner")].choices
+            if c not in registry or c in unreadable]
+
+
+def _unreadable(cfg: RunConfig, registry: Registry) -> set[str]:
+    """The planners whose best cost over time the engine cannot read, when the loss needs it."""
+    if cfg.loss.mode != "convergence" or registry.engine != "python":
+        return set()
+    return {n for n in registry.names() if registry.get(n).optimizing and not slices_on_wheel(n)}
 
 
 def _can_be_active(space, param, planner: str) -> bool:

@@ -72,6 +72,10 @@ class Entry:
     projection: bool = False
     optimizing: bool = False
     multithreaded: bool = False
+    #: the wheel's planner survives solve() called again on it: the Python engine reads an optimizing
+    #: planner's best cost over time between slices of solve() (tests/engines/test_python.py checks
+    #: each one resumes); one that does not is refused on the Python engine in convergence mode
+    wheel_slices: bool = True
 
     def param(self, name: str) -> Param | None:
         return next((p for p in self.params if p.name == name), None)
@@ -109,7 +113,7 @@ CATALOG = (
         P('num_planners', INT, 2, 1, _),
         P('shortcut', BOOL, True),
     )),
-    Entry('AORRTC', WHEEL, optimizing=True, params=(
+    Entry('AORRTC', WHEEL, optimizing=True, wheel_slices=False, params=(
         P('range', FLOAT, 0.0, 0, _, wheel='setRange'),
     )),
     Entry('BFMT', BOTH, params=(
@@ -348,7 +352,9 @@ KNOWN_DIFFERENCES = (
              "are native only, and a space's planners an engine lacks are dropped with a warning"),
     ("", "", "the wheel cannot return getSpecs() or params(): the Python engine takes the optimizing and "
              "multithreaded flags from this catalogue, as OMPL 1.5.2 reports them"),
-    ("AORRTC", "", "OMPL 2.0's planner, on the Python engine only; its flags are OMPL 2.0's"),
+    ("AORRTC", "", "OMPL 2.0's planner, on the Python engine only; the wheel's crashes (segmentation "
+                   "fault) when solve() is called on it again, so its best cost over time cannot be read: "
+                   "refused in convergence mode"),
     ("BFMT", "balanced", "the wheel binds no setter: native only"),
     ("BFMT", "optimality", "the wheel binds no setter: native only"),
     ("PRM", "max_nearest_neighbors", "reads 0 until setup, which then connects 10 neighbours; a value "
@@ -379,6 +385,12 @@ def on_engine(engine: str) -> tuple[Entry, ...]:
 def projection_planners() -> frozenset[str]:
     """The planners that take a projection (``projection: shoulder | end_effector``)."""
     return frozenset(e.name for e in CATALOG if e.projection)
+
+
+def slices_on_wheel(name: str) -> bool:
+    """Whether the Python engine can read ``name``'s best cost over time (see :attr:`Entry.wheel_slices`)."""
+    known = entry(name)
+    return known is None or known.wheel_slices
 
 
 def application_order(params: dict[str, Any]) -> list[tuple[str, Any]]:

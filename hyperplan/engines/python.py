@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import UserError
 from ..job import PlanningJob
 from ..paths import path_duration
-from ..planner_catalog import application_order
+from ..planner_catalog import application_order, slices_on_wheel
 from ..planners import Registry, python_registry, with_defaults
 from ..problem import Problem
 from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
@@ -42,6 +42,13 @@ class PythonEngine(Engine):
 
     def registry(self) -> Registry:
         return self._registry
+
+    def run(self, job: PlanningJob) -> Iterator[RunRecord]:
+        if job.mode == "convergence" and not slices_on_wheel(job.planner):
+            raise UserError(f"{job.planner} on the python engine cannot record its best cost over time (the "
+                            "wheel's planner crashes when solve() resumes): mode convergence needs another "
+                            "planner")
+        yield from super().run(job)
 
     def described_registry(self) -> Registry:
         """The registry with each parameter's default, read from a planner made on a dummy space.
