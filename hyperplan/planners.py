@@ -59,8 +59,14 @@ class ParamSpec:
         if isinstance(value, bool):
             raise UserError(f"{where}: expected a number, got {value!r}")
         if (self.low is not None and number < self.low) or (self.high is not None and number > self.high):
-            raise UserError(f"{where}: {number} is outside [{self.low}, {self.high}]")
+            raise UserError(f"{where}: {number} is outside {self.bounds_text()}")
         return number
+
+    def bounds_text(self) -> str:
+        """``[0, 1]``, ``[1, inf)`` or ``(-inf, 5]``: the values the catalogue allows."""
+        low = "(-inf" if self.low is None else f"[{self.low:g}"
+        high = "inf)" if self.high is None else f"{self.high:g}]"
+        return f"{low}, {high}"
 
 
 @dataclass(frozen=True)

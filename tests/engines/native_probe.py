@@ -12,7 +12,9 @@ Commands:
   (python-fcl, which can share a process with the native engine's libfcl)
   on random configurations: verdicts, FK, self pairs;
 - ``registry``: planners and parameters, and the errors for bad ones;
-- ``plan``: run a job with an engine chosen by name, return its records.
+- ``plan``: run a job with an engine chosen by name, return its records;
+- ``catalog``: the live ParamSet of every planner (tests/test_planner_catalog.py);
+- ``durations``: the C++ path durations of exact runs, with their waypoints.
 """
 
 from __future__ import annotations
@@ -195,6 +197,47 @@ def registry(_args):
     return out
 
 
+def catalog(args):
+    """The live registry for tests/test_planner_catalog.py: every planner's ParamSet as OMPL reports it,
+    and what the engine says of each job in ``args["refused"]`` ([planner, params] pairs)."""
+    from hyperplan.engines.native import NativeEngine, _native
+    from hyperplan.errors import UserError
+    from hyperplan.job import PlanningJob
+
+    live = {n: _native.planner_info(n) for n in _native.planner_names()}
+    engine = NativeEngine()
+    problem = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
+    refused = []
+    for planner, params in args.get("refused", []):
+        try:
+            list(engine.run(PlanningJob(problems=[problem], planner=planner, params=params, budget=0.01)))
+            refused.append(None)
+        except UserError as exc:
+            refused.append(str(exc))
+    return {"ompl": _native.OMPL_VERSION, "live": live, "refused": refused}
+
+
+def durations(args):
+    """Each exact run's duration (C++) and its waypoints, raw and simplified (to time in Python)."""
+    from hyperplan.engines import get_engine
+    from hyperplan.job import PlanningJob
+    from hyperplan.problem import load_problem
+
+    engine = get_engine("native")
+    out = []
+    for job in args["jobs"]:
+        job = dict(job, problems=[str(ROOT / p) for p in job["problems"]], paths=True)
+        for rec in engine.run(PlanningJob(**job)):
+            kept = engine.take_path(rec.problem, rec.run)
+            if rec.status != "exact" or kept is None:
+                continue
+            problem = load_problem(job["problems"][0])
+            out.append({"duration": rec.duration, "raw": np.asarray(kept["raw"]).tolist(),
+                        "simplified": None if kept["simplified"] is None else np.asarray(kept["simplified"]).tolist(),
+                        "velocity": [float(v) for v in problem.robot.velocity_limits]})
+    return {"runs": out}
+
+
 def plan(args):
     from hyperplan.engines import get_engine
     from hyperplan.job import PlanningJob
@@ -323,7 +366,7 @@ def timers(args):
     return {"check_timers": bool(_native.CHECK_TIMERS), "check_seconds": float(_native.check_seconds())}
 
 
-COMMANDS = {"timers": timers, "sin_cos": sin_cos, "nearest_growing": nearest_growing, "nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
+COMMANDS = {"catalog": catalog, "durations": durations, "timers": timers, "sin_cos": sin_cos, "nearest_growing": nearest_growing, "nearest": nearest, "gil": gil, "available": available, "validity": validity, "octree": octree, "registry": registry, "plan": plan}
 
 if __name__ == "__main__":
     command = sys.argv[1]
