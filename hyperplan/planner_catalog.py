@@ -62,6 +62,8 @@ class Param:
     high: float | None = None
     #: the ompl wheel's setter; "" when the wheel binds none (the Python engine lacks the parameter)
     wheel: str = ""
+    #: OMPL keeps the parameter but ignores what it is set to (its setter warns): tuning it changes nothing
+    inert: bool = False
 
 
 @dataclass(frozen=True)
@@ -85,7 +87,7 @@ P = Param
 
 CATALOG = (
     Entry('ABITstar', NATIVE, optimizing=True, params=(
-        P('delay_rewiring_to_first_solution', BOOL, False),
+        P('delay_rewiring_to_first_solution', BOOL, False, inert=True),
         P('drop_unconnected_samples_on_prune', BOOL, False),
         P('find_approximate_solutions', BOOL, False),
         P('inflation_scaling_parameter', FLOAT, 10.0, 1, _),
@@ -96,9 +98,9 @@ CATALOG = (
         P('stop_on_each_solution_improvement', BOOL, False),
         P('truncation_scaling_parameter', FLOAT, 5.0, 1, _),
         P('use_graph_pruning', BOOL, True),
-        P('use_just_in_time_sampling', BOOL, False),
+        P('use_just_in_time_sampling', BOOL, False, inert=True),
         P('use_k_nearest', BOOL, True),
-        P('use_strict_queue_ordering', BOOL, True),
+        P('use_strict_queue_ordering', BOOL, True, inert=True),
     )),
     Entry('AITstar', NATIVE, optimizing=True, params=(
         P('find_approximate_solutions', BOOL, True),
@@ -110,7 +112,7 @@ CATALOG = (
     Entry('AnytimePathShortening', NATIVE, optimizing=True, multithreaded=True, params=(
         P('hybridize', BOOL, True),
         P('max_hybrid_paths', INT, 24, 0, _),
-        P('num_planners', INT, 2, 1, _),
+        P('num_planners', INT, 2, 0, _),  # 0: one per hardware thread
         P('shortcut', BOOL, True),
     )),
     Entry('AORRTC', WHEEL, optimizing=True, wheel_slices=False, params=(
@@ -143,7 +145,7 @@ CATALOG = (
         P('temp_change_factor', FLOAT, 0.1, 0, _),
     )),
     Entry('BITstar', BOTH, optimizing=True, params=(
-        P('delay_rewiring_to_first_solution', BOOL, False, wheel='setDelayRewiringUntilInitialSolution'),
+        P('delay_rewiring_to_first_solution', BOOL, False, wheel='setDelayRewiringUntilInitialSolution', inert=True),
         P('drop_unconnected_samples_on_prune', BOOL, False, wheel='setDropSamplesOnPrune'),
         P('find_approximate_solutions', BOOL, False, wheel='setConsiderApproximateSolutions'),
         P('prune_threshold_as_fractional_cost_change', FLOAT, 0.05, 0, 1, wheel='setPruneThresholdFraction'),
@@ -151,9 +153,9 @@ CATALOG = (
         P('samples_per_batch', INT, 100, 1, _, wheel='setSamplesPerBatch'),
         P('stop_on_each_solution_improvement', BOOL, False, wheel='setStopOnSolnImprovement'),
         P('use_graph_pruning', BOOL, True, wheel='setPruning'),
-        P('use_just_in_time_sampling', BOOL, False, wheel='setJustInTimeSampling'),
+        P('use_just_in_time_sampling', BOOL, False, wheel='setJustInTimeSampling', inert=True),
         P('use_k_nearest', BOOL, True, wheel='setUseKNearest'),
-        P('use_strict_queue_ordering', BOOL, True, wheel='setStrictQueueOrdering'),
+        P('use_strict_queue_ordering', BOOL, True, wheel='setStrictQueueOrdering', inert=True),
     )),
     Entry('BKPIECE1', BOTH, projection=True, params=(
         P('border_fraction', FLOAT, 0.9, 0, 1, wheel='setBorderFraction'),
@@ -163,7 +165,7 @@ CATALOG = (
     )),
     Entry('CForest', NATIVE, optimizing=True, multithreaded=True, params=(
         P('focus_search', BOOL, True),
-        P('num_threads', INT, 2, 1, _),
+        P('num_threads', INT, 2, 0, _),  # 0: one per hardware thread
     )),
     Entry('EST', NATIVE, params=(
         P('goal_bias', FLOAT, 0.5, 0, 1),

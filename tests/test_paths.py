@@ -33,7 +33,7 @@ def a_path(problem, n: int = 5, kind: str = "raw") -> SolutionPath:
 
 
 def test_durations_are_the_run_records_duration():
-    from hyperplan.engines.python import path_duration
+    from hyperplan.paths import path_duration
     rng = np.random.default_rng(1)
     states, v = rng.normal(size=(7, 4)), np.array([1.0, 2.0, 0.5, 3.0])
     d = segment_durations(states, v)

@@ -32,6 +32,9 @@ DIFFERENT = {(planner, param) for planner, param, _ in catalog.KNOWN_DIFFERENCES
 REFUSED = [("RRT", {"goal_bias": 1.5}), ("KPIECE1", {"border_fraction": -0.1}), ("RRTConnect", {"range": -1.0}),
            ("BITstar", {"samples_per_batch": 0})]
 
+#: every parameter OMPL ignores, to set to its other value on the native engine
+INERT = [(e.name, p.name) for e in catalog.on_engine("native") for p in e.params if p.inert]
+
 native_only = pytest.mark.skipif(not _AVAILABLE["available"], reason="the native engine is not built")
 
 
@@ -100,7 +103,8 @@ def test_application_order_sets_range_first_and_leaves_out_the_projection():
 # -- the native engine's live registry ------------------------------------------------------------
 @pytest.fixture(scope="module")
 def native():
-    return probe("catalog", {"refused": REFUSED})
+    return probe("catalog", {"refused": REFUSED, "inert": [[planner, name, not catalog.entry(planner).param(name).default]
+                                                          for planner, name in INERT]})
 
 
 def _bounds_of(suggestion: str) -> tuple[float, float] | None:
@@ -141,6 +145,13 @@ def test_native_paramsets_are_the_catalogues(native):
             if bool(info[flag]) != getattr(e, flag):
                 problems.append(f"{name}: {flag} {info[flag]}, catalogue {getattr(e, flag)}")
     assert not problems, "\n".join(problems)
+
+
+@native_only
+def test_inert_parameters_are_ignored_on_native_too(native):
+    for (planner, name), got in zip(INERT, native["inert"]):
+        p = catalog.entry(planner).param(name)
+        assert got == ("1" if p.default else "0"), (planner, name, got)
 
 
 @native_only
@@ -234,8 +245,10 @@ def test_every_wheel_setter_sets_and_every_default_is_the_catalogues(wheel):
             before, after = got[p.name]["before"], got[p.name]["after"]
             if before != p.default and (e.name, p.name) not in DIFFERENT:
                 problems.append(f"{e.name}.{p.name}: the wheel's default {before!r}, catalogue {p.default!r}")
-            if not (after == value or (p.type == "float" and math.isclose(after, value))):
-                problems.append(f"{e.name}.{p.name}: set {value!r}, read back {after!r}")
+            took = after == value or (p.type == "float" and math.isclose(after, value))
+            if took == p.inert:
+                problems.append(f"{e.name}.{p.name}: set {value!r}, read back {after!r}"
+                                + (" (the catalogue says OMPL ignores it)" if p.inert else ""))
     assert not problems, "\n".join(problems)
 
 

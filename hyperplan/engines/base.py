@@ -129,19 +129,19 @@ def records_costs(job: PlanningJob, spec: PlannerSpec) -> bool:
 
 
 def finish_record(rec: RunRecord, job: PlanningJob) -> RunRecord:
-    """A run's record as both engines hand it over.
-
-    An exact run in convergence mode without recorded costs holds its own
-    length from the time it was found; a goal distance OMPL reports as
-    infinite, NaN or negative (an approximate solution it could not measure)
-    is no distance (None).
-    """
-    d = rec.goal_distance
-    if d is not None and not (math.isfinite(d) and d >= 0):
-        rec = dataclasses.replace(rec, goal_distance=None)
+    """A run's record with the convergence-mode rule applied: an exact run without recorded costs
+    holds its own length from the time it was found."""
     if rec.status == EXACT and job.mode == "convergence" and not rec.cost_over_time:
         return dataclasses.replace(rec, cost_over_time=((rec.time, rec.length),))
     return rec
+
+
+def goal_distance(reported: float | None) -> float | None:
+    """The goal distance a run record keeps of what OMPL reported: None for infinite, NaN or negative
+    (an approximate solution OMPL could not measure), on both engines."""
+    if reported is None or not (math.isfinite(reported) and reported >= 0):
+        return None
+    return float(reported)
 
 
 def report_crash(job: PlanningJob, problem: str, message: str) -> None:

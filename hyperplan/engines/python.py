@@ -24,7 +24,8 @@ from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, T
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..seeding import run_seed
-from .base import Engine, Prepared, finish_record, projection_of, records_costs, report_crash, schedule_runs
+from .base import (Engine, Prepared, finish_record, projection_of, records_costs, report_crash, schedule_runs,
+                   goal_distance as goal_distance_of)
 
 
 class PythonEngine(Engine):
@@ -241,7 +242,7 @@ class PythonEngine(Engine):
         if kind in (EXACT, APPROXIMATE):
             path = ss.getSolutionPath()
             length = float(path.length())
-            goal_distance = 0.0 if kind == EXACT else float(pdef.getSolutionDifference())
+            goal_distance = 0.0 if kind == EXACT else goal_distance_of(pdef.getSolutionDifference())
             keep = kind == EXACT and (job.paths or job.validate_paths)
             raw_states = self._states(path, robot.dof) if keep else None
             if kind == EXACT and job.simplify:

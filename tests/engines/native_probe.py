@@ -214,7 +214,13 @@ def catalog(args):
             refused.append(None)
         except UserError as exc:
             refused.append(str(exc))
-    return {"ompl": _native.OMPL_VERSION, "live": live, "refused": refused}
+    prep = engine.prepare(problem)
+    inert = []
+    for planner, name, value in args.get("inert", []):
+        spec = engine.registry().get(planner)
+        job = PlanningJob(problems=[problem], planner=planner, params={name: value})
+        inert.append(engine._planning(prep, job, spec, spec.parse_params({name: value})).param_values()[name])
+    return {"ompl": _native.OMPL_VERSION, "live": live, "refused": refused, "inert": inert}
 
 
 def durations(args):

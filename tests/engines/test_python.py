@@ -13,7 +13,6 @@ from hyperplan import planner_catalog  # noqa: E402
 from hyperplan.engines.python import PythonEngine  # noqa: E402
 from hyperplan.errors import UserError  # noqa: E402
 from hyperplan.job import PlanningJob  # noqa: E402
-from hyperplan.paths import path_duration  # noqa: E402
 from tests.conftest import ROOT  # noqa: E402
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
@@ -70,13 +69,6 @@ def test_unknown_planner_and_parameter_list_valid_ones(engine):
         list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="RRTFoo")))
     with pytest.raises(UserError, match=r"RRTConnect has no parameter 'goal_bias'; valid: intermediate_states, range"):
         list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", params={"goal_bias": 0.1})))
-
-
-def test_path_duration_uses_slowest_joint():
-    import numpy as np
-    states = np.array([[0.0, 0.0], [1.0, 0.5], [1.0, 2.5]])
-    # segment 1: max(1/1, 0.5/2) = 1; segment 2: max(0, 2/2) = 1
-    assert math.isclose(path_duration(states, np.array([1.0, 2.0])), 2.0)
 
 
 # -- in step with the native engine (issue 34) ------------------------------------------------------

@@ -37,7 +37,8 @@ from ...robot.reach import geometry_bodies, within_reach
 from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
 from ...seeding import run_seed
-from ..base import Engine, Prepared, finish_record, projection_of, records_costs, report_crash, schedule_runs
+from ..base import (Engine, Prepared, finish_record, goal_distance, projection_of, records_costs, report_crash,
+                    schedule_runs)
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
@@ -257,5 +258,5 @@ class NativeEngine(Engine):
         if r["status"] == "crash" and r["message"]:
             report_crash(job, pid, r["message"])
         return RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
-                         r["duration"], r["goal_distance"], tuple(tuple(p) for p in r["cost_over_time"]),
+                         r["duration"], goal_distance(r["goal_distance"]), tuple(tuple(p) for p in r["cost_over_time"]),
                          int(r["checks"]))
