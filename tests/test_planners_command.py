@@ -55,9 +55,10 @@ def test_native_engine_lists_ompl_paramset_with_defaults_and_suggestions():
     assert rc["intermediate_states"]["default"] is False
     sst = params(got["SST"])
     assert sst["range"]["default"] == 5.0 and sst["selection_radius"]["default"] == 5.0
-    # unsigned parameters: bounded below by 0, defaults typed as integers
+    # bounds are the catalogue's (a count: at least 1), defaults typed as integers
     n = params(got["AITstar"])["samples_per_batch"]
-    assert n["type"] == "int" and n["low"] == 0 and n["default"] == 100
+    assert n["type"] == "int" and n["low"] == 1 and n["high"] is None and n["default"] == 100
+    assert params(got["RRT"])["goal_bias"]["low"] == 0 and params(got["RRT"])["goal_bias"]["high"] == 1
     assert params(got["BiTRRT"])["cost_threshold"]["default"] == "inf"   # JSON has no infinity
     for name in ("KPIECE1", "BKPIECE1", "SBL", "STRIDE"):
         assert got[name]["projection"] and params(got[name])["projection"]["default"] == "shoulder"

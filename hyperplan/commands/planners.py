@@ -62,9 +62,7 @@ def bounds(p) -> str:
         return "true|false"
     if p.low is None and p.high is None:
         return "any"
-    lo = "(-inf" if p.low is None else f"[{p.low:g}"
-    hi = "inf)" if p.high is None else f"{p.high:g}]"
-    return f"{lo}, {hi}"
+    return p.bounds_text()
 
 
 def listing(registry, names: list[str]) -> dict:
