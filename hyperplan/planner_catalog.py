@@ -28,7 +28,7 @@ Where the data comes from, and how it is kept true:
   refuse a value outside them (``goal_bias: 1.5``), whereas OMPL's ParamSet
   would take it; OMPL's range suggestions are hints and stay hints;
 * what the two OMPL builds do differently is in :data:`KNOWN_DIFFERENCES`
-  (and docs/planners.md); the test fails on a difference not listed there.
+  (and docs/search-space.md); the test fails on a difference not listed there.
 
 Importing this module imports nothing else of HyperPlan's and no OMPL.
 """
