@@ -259,3 +259,25 @@ def test_known_differences_name_real_planners_and_parameters():
             assert catalog.entry(planner) is not None, planner
         if param:
             assert catalog.entry(planner).param(param) is not None, (planner, param)
+
+
+def test_a_c_q_run_on_python_leaves_out_aorrtc_and_says_why(tmp_path):
+    from hyperplan.config import load_config
+    from hyperplan.optimize import restricted_space, space_warnings, unavailable_planners
+    from tests.faults import tiny_config
+
+    (tmp_path / "mine.yaml").write_text("name: mine\nparameters:\n  planner: {type: categorical, "
+                                        "choices: [RRTstar, AORRTC], default: RRTstar}\n")
+    path = tiny_config(tmp_path)
+    path.write_text(path.read_text().replace("space: speed.yaml", "space: mine.yaml").replace("loss: L_q", "loss: C_q"))
+    cfg = load_config(path)
+    said = []
+    space = restricted_space(cfg, python_registry(), said.append)
+    assert space["planner"].choices == ("RRTstar",)
+    assert unavailable_planners(cfg, python_registry()) == ["AORRTC"]
+    assert said == space_warnings(cfg, python_registry(), ["AORRTC"])
+    assert said[0] == ("warning: C_q on the python engine leaves out AORRTC: the wheel's planner crashes when "
+                       "solve() resumes, so its best cost over time cannot be read")
+    # in speed mode it stays
+    cfg = load_config(path.write_text(path.read_text().replace("loss: C_q", "loss: L_q")) and path)
+    assert restricted_space(cfg, python_registry(), said.append)["planner"].choices == ("RRTstar", "AORRTC")
