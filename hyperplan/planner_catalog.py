@@ -361,7 +361,7 @@ KNOWN_DIFFERENCES = (
     ("BFMT", "optimality", "the wheel binds no setter: native only"),
     ("PRM", "max_nearest_neighbors", "reads 0 until setup, which then connects 10 neighbours; a value "
                                       "set must be at least 1"),
-    ("LazyPRM", "max_nearest_neighbors", "reads 0 until setup, which then connects 10 neighbours; a value "
+    ("LazyPRM", "max_nearest_neighbors", "reads 0 until setup, which then connects 5 neighbours; a value "
                                           "set must be at least 1"),
 )
 
