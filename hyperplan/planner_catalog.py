@@ -347,8 +347,9 @@ CATALOG = (
     )),
 )
 
-#: (planner, parameter or "", what differs between the native engine's OMPL 1.5.2 and the wheel's 2.0.1).
-#: tests/test_planner_catalog.py fails on a live difference that is not here.
+#: (planner, parameter or "", what): where the native engine's OMPL 1.5.2 and the wheel's 2.0.1 differ,
+#: and the defaults outside their bounds. tests/test_planner_catalog.py fails on a difference in a
+#: default or a setter, or a default outside its bounds, that is not here.
 KNOWN_DIFFERENCES = (
     ("", "", "the wheel binds 13 of OMPL 1.5.2's planners (and AORRTC, which 1.5.2 lacks): the other 25 "
              "are native only, and a space's planners an engine lacks are dropped with a warning"),
