@@ -53,15 +53,16 @@ parameters:
     type: float
     low: 0.01
     high: 5
-    # Log scale: OMPL's defaults (0.2, 0.1) sit near the low end of a range
+    # Log scale: the defaults (0.2, 0.1; OMPL's control-space SST's, whereas
+    # OMPL 1.5.2's geometric SST starts at 5 and 3) sit near the low end of a range
     # spanning almost three decades.
     log: true
-    default: 0.2            # OMPL's default
+    default: 0.2            # OMPL's control-space SST's default
     active_when: {planner: [SST]}
   pruning_radius:
     type: float
     low: 0.01
     high: 5
     log: true
-    default: 0.1            # OMPL's default
+    default: 0.1            # OMPL's control-space SST's default
     active_when: {planner: [SST]}

@@ -43,7 +43,7 @@ parameters:
     type: float
     low: 0
     high: 1
-    default: 0.05           # OMPL's default for RRT, EST, KPIECE1, STRIDE
+    default: 0.05           # OMPL's default for RRT, KPIECE1, STRIDE (EST's own is 0.5)
     active_when: {planner: [RRT, EST, KPIECE1, STRIDE]}
   projection:
     type: categorical
