@@ -30,6 +30,8 @@ class ParamSpec:
     default: Any = None
     #: OMPL's range suggestion ("low:step:high", "low:high" or "0,1"): a hint for tuning, not a limit
     suggested: str = ""
+    #: OMPL keeps the parameter but ignores its value (the catalogue's ``inert``)
+    inert: bool = False
 
     def parse(self, value: Any, planner: str) -> Any:
         """The value as this parameter's type, from YAML or a ``--param k=v`` string."""
@@ -107,7 +109,7 @@ class Registry:
 
 def catalog_spec(entry: Entry, engine: str) -> PlannerSpec:
     """A catalogue entry as ``engine`` offers it: on the Python engine, the parameters the wheel has a setter for."""
-    specs = [ParamSpec(p.name, p.type, p.wheel, low=p.low, high=p.high, default=p.default)
+    specs = [ParamSpec(p.name, p.type, p.wheel, low=p.low, high=p.high, default=p.default, inert=p.inert)
              for p in entry.params if engine != "python" or p.wheel]
     if entry.projection:
         specs.append(ParamSpec("projection", "choice", "", choices=PROJECTIONS, default=DEFAULT_PROJECTION))
@@ -136,7 +138,8 @@ def registry_to_dict(registry: Registry) -> dict:
         {"name": spec.name, "projection": spec.projection, "optimizing": spec.optimizing,
          "multithreaded": spec.multithreaded,
          "params": [{"name": p.name, "type": p.type, "setter": p.setter, "choices": list(p.choices),
-                     "low": p.low, "high": p.high, "default": p.default, "suggested": p.suggested}
+                     "low": p.low, "high": p.high, "default": p.default, "suggested": p.suggested,
+                     "inert": p.inert}
                     for p in spec.params.values()]}
         for spec in (registry.get(n) for n in registry.names())]}
 
@@ -144,7 +147,8 @@ def registry_to_dict(registry: Registry) -> dict:
 def registry_from_dict(data: dict) -> Registry:
     specs = [PlannerSpec(p["name"], {q["name"]: ParamSpec(q["name"], q["type"], q["setter"], tuple(q["choices"]),
                                                           q["low"], q["high"], q.get("default"),
-                                                          q.get("suggested", "")) for q in p["params"]},
+                                                          q.get("suggested", ""), q.get("inert", False))
+                                 for q in p["params"]},
                          projection=p["projection"], optimizing=p["optimizing"],
                          multithreaded=p.get("multithreaded", False)) for p in data["planners"]]
     return Registry(data["engine"], specs)

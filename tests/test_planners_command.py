@@ -83,3 +83,12 @@ def test_unknown_planner_is_one_line_exit_2():
     assert proc.returncode == 2
     assert proc.stderr.startswith("hyperplan: error: the python engine has no planner 'RRTConect'; valid: ")
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_parameters_ompl_ignores_are_marked():
+    proc = planners("BITstar", "--engine", "python")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    row = next(line for line in proc.stdout.splitlines() if line.strip().startswith("use_strict_queue_ordering"))
+    assert "ignored by OMPL" in row
+    got = params(listed("python")["BITstar"])
+    assert got["use_strict_queue_ordering"]["inert"] and "inert" not in got["rewire_factor"]

@@ -77,6 +77,8 @@ def listing(registry, names: list[str]) -> dict:
                 entry["choices"] = list(p.choices)
             if p.suggested:
                 entry["ompl_range"] = p.suggested
+            if p.inert:
+                entry["inert"] = True
             params.append(entry)
         planners.append({"name": name, "projection": spec.projection, "optimizing": spec.optimizing,
                          "params": params})
@@ -99,6 +101,7 @@ def lines(registry, names: list[str], ompl_version: str) -> list[str]:
         for p in spec.params.values():
             hint = suggested_range(p.suggested)
             rows.append((p.name, p.type, _show(p.default), bounds(p),
+                         "ignored by OMPL (its setter keeps the default)" if p.inert else
                          f"OMPL suggests {hint[0]:g}..{hint[1]:g}" if hint else ""))
         widths = [max(len(r[i]) for r in rows) for i in range(5)]
         for r in rows:

@@ -74,7 +74,8 @@ def native_registry() -> Registry:
             known = entry.param(p["name"]) if entry else None
             low, high = (known.low, known.high) if known else (0.0 if p["type"] == "uint" else None, None)
             params[p["name"]] = ParamSpec(p["name"], kind, "", low=low, high=high,
-                                          default=_default(p["default"], kind), suggested=p["range"])
+                                          default=_default(p["default"], kind), suggested=p["range"],
+                                          inert=bool(known and known.inert))
         projection = entry.projection if entry else bool(info["projection"])
         if projection:
             params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS,
