@@ -8,6 +8,8 @@ builds share symbol names.
 from __future__ import annotations
 
 import dataclasses
+import math
+import sys
 import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
@@ -132,6 +134,19 @@ def finish_record(rec: RunRecord, job: PlanningJob) -> RunRecord:
     if rec.status == EXACT and job.mode == "convergence" and not rec.cost_over_time:
         return dataclasses.replace(rec, cost_over_time=((rec.time, rec.length),))
     return rec
+
+
+def goal_distance(reported: float | None) -> float | None:
+    """The goal distance a run record keeps of what OMPL reported: None for infinite, NaN or negative
+    (an approximate solution OMPL could not measure), on both engines."""
+    if reported is None or not (math.isfinite(reported) and reported >= 0):
+        return None
+    return float(reported)
+
+
+def report_crash(job: PlanningJob, problem: str, message: str) -> None:
+    """The line a run that OMPL ended with an exception leaves on stderr; the run's record says ``crash``."""
+    print(f"hyperplan: {job.planner} crashed on {problem}: {message}", file=sys.stderr)
 
 
 def invalid_status(start_contact: str | None, goal_contact: str | None) -> str | None:
