@@ -284,7 +284,11 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
                 ob::timedPlannerTerminationCondition(limit),
                 ob::PlannerTerminationCondition([checks, check_limit] { return checks->load() >= check_limit; })));
         } else {
-            status = ss_->solve(limit);
+            // Not ss_->solve(limit): for limits of 1 s and more OMPL then evaluates the time in a
+            // thread of its own, started and joined inside every run (a millisecond-long VAMP
+            // solve paid for that thread, more so on a loaded machine). The planners call the
+            // condition every iteration anyway, so reading the clock there is all it takes.
+            status = ss_->solve(ob::timedPlannerTerminationCondition(limit));
         }
     } catch (const std::exception& e) {
         crashed = true;
