@@ -3,6 +3,7 @@
     python benchmarks/native_ab.py build REV NAME          # the extension at git revision REV, as NAME
     python benchmarks/native_ab.py checks NAME NAME ... [--rounds 20] [--scene box] [--modes confirm,alone]
     python benchmarks/native_ab.py plan NAME NAME ... --mbm-dir DIR [--every 20] [--time 10] [--sets box,cage]
+                                        [--collision spheres|mesh|vamp]
     python benchmarks/native_ab.py build REV NAME --timers  # the same, timing its collision checks
     python benchmarks/native_ab.py share NAME --mbm-dir DIR [--every 10] [--time 10] [--sets box,cage]
 
@@ -24,7 +25,7 @@ half on segments between valid states) with the sphere model, confirmed
 CPU-second of each build, the ratio to the first, and on how many states
 its verdicts differ from the first's.
 
-``plan``: default RRTConnect, collision: spheres, on every ``--every``-th
+``plan``: default RRTConnect, collision: spheres (or ``--collision``), on every ``--every``-th
 problem of each MotionBenchMaker set (``hyperplan problems import-mbm``);
 prints the summed solve time per set and, over the problems every build
 solved, the summed time, its ratio to the first build and the median.
@@ -196,7 +197,7 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
                 for v in names if k % 2 == 0 else names[::-1]:
                     engine_module._native = mods[v]  # the engine builds its worlds from this module
                     job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
-                                      collision="spheres", seed=args.seed)
+                                      collision=args.collision, seed=args.seed)
                     rec = next(iter(engines[v].run(job)))
                     records.setdefault(str(path), {})[v] = rec
                     summed[v] += rec.time
@@ -283,6 +284,7 @@ def main() -> None:
 
     p = sub.add_parser("plan")
     p.add_argument("names", nargs="+")
+    p.add_argument("--collision", default="spheres", choices=("spheres", "mesh", "vamp"))
     problem_options(p, every=20)
     h = sub.add_parser("share")
     h.add_argument("name")
