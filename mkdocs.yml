@@ -61,6 +61,7 @@ nav:
       - Dask: dask.md
   - How it works:
       - Losses: losses.md
+      - "When an evaluation stops: max_runs": stopping.md
       - Engines: engines.md
       - The robot as spheres: spheres.md
       - "VAMP's checks (collision: vamp)": vamp.md
