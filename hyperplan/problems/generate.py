@@ -63,6 +63,7 @@ from ..problem import cached_robot
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..scene.scene import scene_from_dict
+from ..vamp import robot_match, vamp_unavailable
 from .classes import grasp_target, load_class, repo_root
 from .export import dump_yaml, moveit_request, moveit_scene, path_ref, problem_dict
 
@@ -202,7 +203,6 @@ def _model_checkers(s: Settings, desc) -> tuple[tuple[str, ...], object]:
     models = s.valid_in
     if models is None:
         models = ("spheres",)
-        from ..vamp import robot_match, vamp_unavailable
         info = engine.vamp_info()
         if vamp_unavailable(info, engine.name) is None:
             try:
