@@ -82,6 +82,8 @@ nav:
       - At a glance: results/README.md
       - Quickstart: results/quickstart.md
       - Table I: results/table1.md
+      - Table I scale sweep: results/table1-sweep.md
+      - Table I, first pass: results/table1-pass1.md
       - "Smoke run (not results)": results/smoke/README.md
       - "Smoke run: merged table": results/smoke/table1.md
       - MotionBenchMaker Fetch benchmark: results/benchmark-mbm-fetch.md
