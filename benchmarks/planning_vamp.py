@@ -1,13 +1,16 @@
 """MotionBenchMaker Fetch with collision: vamp against meshes: default RRTConnect and the quickstart's tuned one.
 
     python benchmarks/planning_vamp.py MBM_DIR [--every 5] [--time 10] [--seed 0] [--sets box,cage]
+                                       [--vamp vamp=0:0,vamp+pad+self=0.01:1]
 
 MBM_DIR holds the sets imported by ``hyperplan problems import-mbm --robot
 fetch --out MBM_DIR`` (one folder per set). Every ``--every``-th problem of
 each set is planned once per configuration (OMPL's default RRTConnect, and
-``configs/tuned/quickstart_bkpiece1.yaml``) on each side, meshes and VAMP,
-in this one process (native engine), the order of the sides alternating per
-problem so that machine load hits both alike.
+``configs/tuned/quickstart_bkpiece1.yaml``) on each side, meshes and one or
+more VAMP sides (``--vamp``: VAMP as it is, and with the obstacles padded and
+self-collisions checked again, collision: vamp's options), in this one process
+(native engine), the order of the sides alternating per problem so that
+machine load hits all alike.
 
 Every path VAMP finds is re-validated on the meshes (the native FCL checker)
 at the motion validator's resolution (``1x``, the default of collision: vamp)
@@ -39,10 +42,26 @@ def median(times: list[float]) -> float:
     return float(np.median(times)) if times else math.nan
 
 
+#: VAMP sides: name -> (padding in metres, self-collision check)
+DEFAULT_VARIANTS = "vamp=0:0,vamp+pad+self=0.01:1"
+
+
+def variants(text: str) -> dict[str, tuple[float, bool]]:
+    out = {}
+    for item in text.split(","):
+        name, _, spec = item.partition("=")
+        pad, _, own = spec.partition(":")
+        out[name] = (float(pad), bool(int(own or 0)))
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_arguments(parser, every=5)
     parser.add_argument("--configs", default="RRTConnect,tuned", help="RRTConnect, tuned or both (default)")
+    parser.add_argument("--vamp", default=DEFAULT_VARIANTS,
+                        help="the VAMP sides, NAME=PADDING:SELF,... (PADDING metres; SELF 1: self-collisions "
+                             f"checked again on our sphere model; default {DEFAULT_VARIANTS})")
     args = parser.parse_args()
 
     from hyperplan.config_file import read_planner_config
@@ -53,61 +72,72 @@ def main() -> None:
     planner, params = read_planner_config(ROOT / "configs" / "tuned" / "quickstart_bkpiece1.yaml")
     configs = {"RRTConnect": ("RRTConnect", {}), "tuned": (planner, dict(params))}
     configs = {k: configs[k] for k in args.configs.split(",")}
+    vamps = variants(args.vamp)
     engine = NativeEngine()
     validators = {"1x": PathValidator("native", 1.0), "10x": PathValidator("native", 10.0)}
     rejected: list[str] = []
-    sides = ("mesh", "vamp")
-    totals = {c: {"mesh": [], "vamp": [], "vamp_valid": [], "solved": {s: 0 for s in ("mesh", "vamp", "vamp_valid")},
-                  "rej": {"1x": 0, "10x": 0}, "crash": {s: 0 for s in sides}, "invalid": {s: 0 for s in sides},
-                  "n": 0}
-              for c in configs}
+    sides = ("mesh", *vamps)
+
+    def fresh() -> dict:
+        return {side: {"times": [], "valid_times": [], "solved": 0, "valid": 0, "rej": {"1x": 0, "10x": 0},
+                       "crash": 0, "invalid": 0} for side in sides}
+
+    totals = {c: fresh() for c in configs}
     t_start = time.time()
     print(f"# {len(configs)} configuration(s): " + "; ".join(f"{k} = {p} {q or ''}" for k, (p, q) in configs.items())
-          + f"; t = {args.time:g} s, one run per problem and side, seed {args.seed}")
+          + f"; t = {args.time:g} s, one run per problem and side, seed {args.seed}; VAMP sides: "
+          + ", ".join(f"{k} (padding {p:g} m, self check {'on' if o else 'off'})" for k, (p, o) in vamps.items()))
     for name, files in problem_sets(args):
-        per = {c: {"mesh": [], "vamp": [], "vamp_valid": [], "solved": {s: 0 for s in ("mesh", "vamp", "vamp_valid")},
-                   "rej": {"1x": 0, "10x": 0}} for c in configs}
+        per = {c: fresh() for c in configs}
         for k, path in enumerate(files):
             for cname, (pl, pp) in configs.items():
                 order = sides if k % 2 == 0 else sides[::-1]
                 for side in order:
+                    pad, own = vamps.get(side, (0.0, False))
                     job = PlanningJob(problems=[str(path)], planner=pl, params=pp, budget=args.time, max_runs=1,
-                                      collision=side, seed=args.seed, paths=side == "vamp")
+                                      collision="mesh" if side == "mesh" else "vamp", seed=args.seed,
+                                      paths=side != "mesh", vamp_padding=pad, vamp_self_check=own)
                     rec = list(engine.run(job))[-1]
                     t = rec.time if rec.status == "exact" else args.time
-                    T = totals[cname]
-                    T["crash"][side] += rec.status == "crash"
-                    T["invalid"][side] += rec.status in ("invalid_start", "invalid_goal")
-                    per[cname][side].append(t)
-                    per[cname]["solved"][side] += rec.status == "exact"
-                    if side != "vamp":
-                        continue
-                    kept = engine.take_path(rec.problem, rec.run)
+                    for P in (per[cname][side], totals[cname][side]):
+                        P["crash"] += rec.status == "crash"
+                        P["invalid"] += rec.status in ("invalid_start", "invalid_goal")
+                    P = per[cname][side]
+                    P["times"].append(t)
+                    P["solved"] += rec.status == "exact"
                     ok = rec.status == "exact"
-                    if ok and kept is not None:
-                        for label, v in validators.items():
-                            verdict = v.check(str(path), kept["raw"])
-                            if not verdict.valid:
-                                per[cname]["rej"][label] += 1
-                                rejected.append(f"{cname} {rec.problem} [{label}]: segment {verdict.segment} at "
-                                                f"{verdict.fraction:.3f}: {verdict.contact}")
-                                if label == "1x":
-                                    ok = False
-                    per[cname]["vamp_valid"].append(t if ok else args.time)
-                    per[cname]["solved"]["vamp_valid"] += ok
+                    if side != "mesh":
+                        kept = engine.take_path(rec.problem, rec.run)
+                        if ok and kept is not None:
+                            for label, v in validators.items():
+                                verdict = v.check(str(path), kept["raw"])
+                                if not verdict.valid:
+                                    P["rej"][label] += 1
+                                    rejected.append(f"{side} {cname} {rec.problem} [{label}]: segment "
+                                                    f"{verdict.segment} at {verdict.fraction:.3f}: {verdict.contact}")
+                                    if label == "1x":
+                                        ok = False
+                    P["valid_times"].append(t if ok else args.time)
+                    P["valid"] += ok
         for cname, P in per.items():
-            T = totals[cname]
-            T["n"] += len(files)
-            for key in ("mesh", "vamp", "vamp_valid"):
-                T[key] += P[key]
-                T["solved"][key] += P["solved"][key]
-            for label in P["rej"]:
-                T["rej"][label] += P["rej"][label]
-            print(line(f"{name} {cname}", len(files), P), flush=True)
+            for side in sides:
+                T, S = totals[cname][side], P[side]
+                for key in ("times", "valid_times"):
+                    T[key] += S[key]
+                for key in ("solved", "valid"):
+                    T[key] += S[key]
+                for label in S["rej"]:
+                    T["rej"][label] += S["rej"][label]
+            print(f"{name} {cname} ({len(files)} problems)", flush=True)
+            for line_ in lines(P, sides):
+                print(line_, flush=True)
     print()
     for cname, T in totals.items():
-        print(line(f"all {cname}", T["n"], T) + f"; crashes mesh {T['crash']['mesh']}, vamp {T['crash']['vamp']}; "
-              f"invalid start/goal mesh {T['invalid']['mesh']}, vamp {T['invalid']['vamp']}")
+        print(f"all {cname}")
+        for line_ in lines(T, sides):
+            print(line_)
+        print("  crashes: " + ", ".join(f"{s} {T[s]['crash']}" for s in sides) + "; invalid start/goal: "
+              + ", ".join(f"{s} {T[s]['invalid']}" for s in sides))
     print(f"(wall {time.time() - t_start:.0f} s)")
     print(f"\n{len(rejected)} VAMP path(s) rejected on the meshes:")
     for r in rejected:
@@ -116,13 +146,16 @@ def main() -> None:
         v.close()
 
 
-def line(label: str, n: int, P: dict) -> str:
-    m, v, vv = median(P["mesh"]), median(P["vamp"]), median(P["vamp_valid"])
-    s = P["solved"]
-    return (f"{label:28s} {n:3d} problems; mesh: solved {s['mesh']}, median {m * 1e3:8.1f} ms; "
-            f"vamp: solved {s['vamp']}, median {v * 1e3:7.2f} ms; ratio {m / v:6.1f}x; "
-            f"rejected on meshes {P['rej']['1x']} (1x), {P['rej']['10x']} (10x); "
-            f"vamp with mesh-valid paths: solved {s['vamp_valid']}, median {vv * 1e3:7.2f} ms, ratio {m / vv:6.1f}x")
+def lines(P: dict, sides) -> list[str]:
+    m = median(P["mesh"]["times"])
+    out = [f"  {'mesh':16s} solved {P['mesh']['solved']:3d}, median {m * 1e3:8.1f} ms"]
+    for side in sides[1:]:
+        S = P[side]
+        v, vv = median(S["times"]), median(S["valid_times"])
+        out.append(f"  {side:16s} solved {S['solved']:3d}, median {v * 1e3:8.2f} ms, ratio {m / v:6.1f}x; "
+                   f"rejected on meshes {S['rej']['1x']} (1x), {S['rej']['10x']} (10x); mesh-valid: solved "
+                   f"{S['valid']:3d}, median {vv * 1e3:8.2f} ms, ratio {m / vv:6.1f}x")
+    return out
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """How often collision: vamp calls a colliding state free: VAMP's verdicts against the meshes.
 
     python benchmarks/vamp_trust.py [MBM_DIR] [--every 5] [--states 1000] [--seed 0]
+                                    [--vamp vamp=0:0,vamp+pad=0.01:0,vamp+pad+self=0.01:1]
 
 VAMP's sphere models are not conservative. This counts, on the same states
 for both checkers (native engine, one process):
@@ -12,7 +13,9 @@ for both checkers (native engine, one process):
   near the meshes' collision boundary (the last free or first colliding state
   of a bisected free-colliding segment, so about half collide).
 
-Per group: states, mesh-colliding states, false frees (VAMP free, meshes
+Each ``--vamp`` side is collision: vamp with its options (NAME=PADDING:SELF:
+obstacles grown by PADDING metres; SELF 1: self-collisions checked again on
+our sphere model, confirmed on the meshes). Per group and side: states, mesh-colliding states, false frees (VAMP free, meshes
 colliding; split into self-collisions and scene contacts, and the links
 most often involved) and false collisions (VAMP colliding, meshes free).
 False frees among paths are in ``benchmarks/planning_vamp.py``.
@@ -70,7 +73,13 @@ def main() -> None:
     parser.add_argument("--states", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--sets", default=None)
+    parser.add_argument("--vamp", default="vamp=0:0,vamp+pad=0.01:0,vamp+pad+self=0.01:1",
+                        help="the VAMP sides, NAME=PADDING:SELF,...")
     args = parser.parse_args()
+    from planning_vamp import variants
+    from hyperplan.vamp import VampOptions
+
+    sides = {k: VampOptions(p, o) for k, (p, o) in variants(args.vamp).items()}
 
     from hyperplan.engines.native import NativeEngine
     from hyperplan.engines.native.spheres import near_states
@@ -80,37 +89,41 @@ def main() -> None:
     rng = np.random.default_rng(args.seed)
 
     box = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
-    mesh, vamp = engine.prepare(box).world, engine.prepare(box, collision="vamp").world
+    mesh = engine.prepare(box).world
     problem = engine.prepare(box).problem
     model = RobotModel(problem.robot)
     states = draw_states(model, model.checker(problem.scene.obstacles), 5000, np.random.default_rng(args.seed))
-    t = Tally()
-    t.add(mesh, mesh.is_valid_many(states), vamp.is_valid_many(states), states,
-          {o.name for o in problem.scene.obstacles})
-    print(t.line("collision.py's states (Fetch, Box)"), flush=True)
+    m = mesh.is_valid_many(states)
+    for side, opts in sides.items():
+        vamp = engine.prepare(box, collision="vamp", vamp=opts).world
+        t = Tally()
+        t.add(mesh, m, vamp.is_valid_many(states), states, {o.name for o in problem.scene.obstacles})
+        print(t.line(f"collision.py's states (Box), {side}"), flush=True)
     if not args.mbm_dir:
         return
     from mbm_sets import problem_sets
 
-    overall = {"uniform": Tally(), "near": Tally()}
+    kinds = [(kind, side) for kind in ("uniform", "near") for side in sides]
+    overall = {k: Tally() for k in kinds}
     for name, files in problem_sets(args):
-        per = {"uniform": Tally(), "near": Tally()}
+        per = {k: Tally() for k in kinds}
         for path in files:
             pm = engine.prepare(str(path))
-            pv = engine.prepare(str(path), collision="vamp")
             desc = pm.problem.robot
             names = {o.name for o in pm.problem.scene.obstacles}
             groups = {"uniform": rng.uniform(desc.lower, desc.upper, size=(args.states, desc.dof)),
                       "near": near_states(pm.world, desc.lower, desc.upper, args.states, rng)}
             for kind, qs in groups.items():
                 qs = np.ascontiguousarray(qs)
-                m, v = pm.world.is_valid_many(qs), pv.world.is_valid_many(qs)
-                per[kind].add(pm.world, m, v, qs, names)
-                overall[kind].add(pm.world, m, v, qs, names)
-        for kind, tally in per.items():
-            print(tally.line(f"{name} ({len(files)} problems), {kind}"), flush=True)
-    for kind, tally in overall.items():
-        print(tally.line(f"all MBM problems, {kind}"))
+                m = pm.world.is_valid_many(qs)
+                for side, opts in sides.items():
+                    v = engine.prepare(str(path), collision="vamp", vamp=opts).world.is_valid_many(qs)
+                    per[kind, side].add(pm.world, m, v, qs, names)
+                    overall[kind, side].add(pm.world, m, v, qs, names)
+        for (kind, side), tally in per.items():
+            print(tally.line(f"{name} ({len(files)}), {kind}, {side}"), flush=True)
+    for (kind, side), tally in overall.items():
+        print(tally.line(f"all MBM problems, {kind}, {side}"))
 
 
 if __name__ == "__main__":

@@ -18,6 +18,8 @@
     representation: mesh               # mesh | octomap
     collision: mesh                    # the robot: mesh (exact) | spheres (native engine) | vamp (VAMP's
                                        # robots; solutions re-validated on meshes by default: docs/vamp.md)
+    vamp: {padding: 0.01, self_check: true}  # collision: vamp only (these are the defaults): obstacles
+                                       # grown by padding (m); self-collisions checked again on meshes
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
@@ -59,11 +61,13 @@ from .optimizers.hyperband import from_iterations_budgets, schedule_size
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
 from .validation import DEFAULT_FACTOR, VAMP_FACTOR
+from .vamp import VampOptions
 from .yamlio import Fields, load_yaml, short_repr
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "collision", "memory_limit_mb", "octomap_resolution", "max_runs",
-              "simplify_time", "segment_fraction", "executor", "validate_paths", "test_budget", "deterministic"}
+              "simplify_time", "segment_fraction", "executor", "validate_paths", "test_budget", "deterministic",
+              "vamp"}
 EXECUTORS = ("local", "dask")
 OPTIMIZERS = ("bohb", "hyperband", "random")
 BOHB_FIELDS = {"min_points_in_model", "top_n_percent", "num_samples", "random_fraction",
@@ -132,6 +136,8 @@ class RunConfig:
     space_file: str | None = None  # where the space came from (None: inline in the config)
     #: --deterministic: validity checks per second that a run's time is counted in (None: wall time)
     check_rate: float | None = None
+    #: collision: vamp's padding and self-collision check
+    vamp: VampOptions = VampOptions()
 
     def fingerprint_dict(self) -> dict[str, Any]:
         """A JSON-ready summary of what the run is (stored; compared on resume)."""
@@ -161,6 +167,7 @@ class RunConfig:
             # only when on, so that stores made before this option resume unchanged
             **({"validate_paths": self.validate_paths} if self.validate_paths else {}),
             **({"deterministic": {"checks_per_second": self.check_rate}} if self.check_rate else {}),
+            **({"vamp": _vamp_dict(self.vamp)} if self.collision == "vamp" else {}),
         }
 
 
@@ -283,6 +290,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         except UserError as exc:
             raise ef.error("scheduler", exc.detail) from None
     validate = _validate_paths(f, collision)
+    vamp = _vamp_options(f, collision)
     robot = f.str("robot", default=None)
     if robot is not None:
         robot = str((base / robot).resolve())
@@ -299,7 +307,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         segment_fraction=float(f.number("segment_fraction", default=DEFAULT_SEGMENT_FRACTION, low=0, strict_low=True)),
         robot=robot, collision=collision, warm_start=warm_start, warm_start_first=warm_start_first,
         executor=executor, scheduler=scheduler,
-        validate_paths=validate, space_file=space_file, check_rate=_deterministic(f, loss),
+        validate_paths=validate, space_file=space_file, check_rate=_deterministic(f, loss), vamp=vamp,
         test_budget=_optional_float(f.number("test_budget", default=None, low=MIN_BUDGET, high=MAX_BUDGET)))
 
 
@@ -354,6 +362,8 @@ def run_config_dict(cfg: RunConfig) -> dict[str, Any]:
         out["test_budget"] = cfg.test_budget
     if cfg.check_rate is not None:
         out["deterministic"] = {"checks_per_second": cfg.check_rate}
+    if cfg.collision == "vamp":
+        out["vamp"] = _vamp_dict(cfg.vamp)
     out["executor"] = {"kind": cfg.executor, **({"scheduler": cfg.scheduler} if cfg.scheduler else {})}
     return out
 
@@ -406,6 +416,22 @@ def _deterministic(f: Fields, loss: Loss) -> float | None:
         # C_q reads each run's cost over wall-clock time: no work counter stands in for it
         raise f.error("deterministic", f"is for the speed losses (L_q, D_q), not {loss.name}")
     return rate
+
+
+def _vamp_options(f: Fields, collision: str) -> VampOptions:
+    if not f.has("vamp"):
+        return VampOptions()
+    if collision != "vamp":
+        raise f.error("vamp", f"is for collision: vamp, not {collision}")
+    vf = f.sub("vamp")
+    vf.reject_unknown({"padding", "self_check"})
+    default = VampOptions()
+    return VampOptions(float(vf.number("padding", default=default.padding, low=0, high=0.5)),
+                       bool(vf.bool("self_check", default=default.self_check)))
+
+
+def _vamp_dict(v: VampOptions) -> dict[str, Any]:
+    return {"padding": v.padding, "self_check": v.self_check}
 
 
 def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:

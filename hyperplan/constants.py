@@ -34,3 +34,9 @@ M = 10
 #: validator: docs/results/path-validation.md found nearly everything 10x finds
 #: already at 2x to 5x, so 10x is a margin, still cheap next to planning
 VALIDATION_FACTOR = 10.0
+
+#: collision: vamp: metres every obstacle grows by before VAMP checks it (VAMP's spheres sit a few
+#: millimetres inside the meshes; docs/results/vamp.md measured the trade-off)
+VAMP_PADDING = 0.01
+#: collision: vamp: check self-collisions again with our sphere model, confirmed on the meshes
+VAMP_SELF_CHECK = True

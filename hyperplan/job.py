@@ -45,6 +45,9 @@ class PlanningJob:
     status ``invalid_path``. Validation time is not planning time: it does
     not count against the budget, and extends the job's wall limit.
 
+    ``vamp_padding`` and ``vamp_self_check`` shape ``collision: vamp``
+    (:class:`hyperplan.vamp.VampOptions`); other models ignore them.
+
     ``check_rate`` (``--deterministic``): validity checks per second. A run
     then ends after ``t * check_rate`` checks (simplification after
     ``simplify_time * check_rate`` more) and its time is its checks divided
@@ -69,6 +72,8 @@ class PlanningJob:
     paths: bool = False
     validate_paths: bool = False
     validation_factor: float = constants.VALIDATION_FACTOR
+    vamp_padding: float = constants.VAMP_PADDING
+    vamp_self_check: bool = constants.VAMP_SELF_CHECK
     id: str = ""
     seed: int = 0
     check_rate: float | None = None
@@ -89,6 +94,8 @@ class PlanningJob:
             raise UserError("a job needs at least one problem")
         if self.check_rate is not None and not (self.check_rate > 0 and math.isfinite(self.check_rate)):
             raise UserError(f"check_rate: expected a positive number of checks per second, got {self.check_rate!r}")
+        if not (0 <= self.vamp_padding <= 0.5):
+            raise UserError(f"vamp_padding: expected metres from 0 to 0.5, got {self.vamp_padding!r}")
         if not (self.validation_factor >= 1):
             raise UserError(f"validation_factor: expected a number >= 1, got {self.validation_factor!r}")
 

@@ -36,7 +36,8 @@ def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_i
                        octomap_resolution=cfg.octomap_resolution, simplify=cfg.loss.name == "D_q",
                        simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id,
                        validate_paths=cfg.validate_paths is not None,
-                       validation_factor=cfg.validate_paths or VALIDATION_FACTOR, seed=cfg.seed, check_rate=cfg.check_rate)
+                       validation_factor=cfg.validate_paths or VALIDATION_FACTOR, seed=cfg.seed, check_rate=cfg.check_rate,
+                       vamp_padding=cfg.vamp.padding, vamp_self_check=cfg.vamp.self_check)
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float,

@@ -30,16 +30,35 @@ scene's ``base_offset``):
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Iterable
 
 import numpy as np
 
-from .constants import OCTOMAP_RESOLUTION
+from .constants import OCTOMAP_RESOLUTION, VAMP_PADDING, VAMP_SELF_CHECK
 from .errors import UserError
 from .scene.octomap import occupied_cells
 
 #: VAMP's robots, for messages when the engine cannot say (VAMP not built, no AVX2)
 VAMP_ROBOT_NAMES = ("Fetch", "Baxter", "Panda", "UR5")
+
+
+@dataclass(frozen=True)
+class VampOptions:
+    """What ``collision: vamp`` adds to VAMP's own check, where VAMP's spheres fall short of the meshes.
+
+    ``padding``: metres every obstacle grows by on every side before VAMP checks it.
+    ``self_check``: after VAMP, self-collisions are checked again with our sphere model
+    (which covers the meshes), a hit confirmed on the meshes; on an edge at the states the
+    meshes' own motion validator checks.
+    """
+
+    padding: float = VAMP_PADDING
+    self_check: bool = VAMP_SELF_CHECK
+
+    @classmethod
+    def of(cls, job) -> "VampOptions":
+        return cls(float(job.vamp_padding), bool(job.vamp_self_check))
 
 
 def _known(robots: list[dict]) -> str:
@@ -90,29 +109,35 @@ def check_scene(scene, representation: str, file: str | None = None) -> None:
                         "octomap (its cells become VAMP's point cloud)", file=file)
 
 
-def scene_arrays(scene, representation: str = "mesh", resolution: float = OCTOMAP_RESOLUTION) -> dict:
-    """The keyword arguments of ``_native.VampChecker`` for ``scene`` (cuboids, capsules, spheres, points)."""
+def scene_arrays(scene, representation: str = "mesh", resolution: float = OCTOMAP_RESOLUTION,
+                 padding: float = 0.0) -> dict:
+    """The keyword arguments of ``_native.VampChecker`` for ``scene`` (cuboids, capsules, spheres, points).
+
+    ``padding`` (metres) grows every obstacle by that much on every side (half extents, radii, the
+    point radius): VAMP's spheres sit millimetres inside the links' meshes, so a pad keeps the
+    states VAMP calls free off the meshes' obstacles (``docs/vamp.md``).
+    """
     cuboids, capsules, spheres = [], [], []
     points = np.zeros((0, 3))
     point_radius = 0.0
     if representation == "octomap":
         cells = occupied_cells(scene, resolution)
         points = (np.asarray(cells, dtype=float) + 0.5) * resolution
-        point_radius = resolution * np.sqrt(3.0) / 2.0
+        point_radius = resolution * np.sqrt(3.0) / 2.0 + padding
     else:
         check_scene(scene, representation)
         for o in scene.obstacles:
             pose = np.asarray(o.pose, dtype=float)
             rot, centre = pose[:3, :3], pose[:3, 3]
             if o.shape.kind == "box":
-                half = np.asarray(o.shape.size, dtype=float) / 2.0
+                half = np.asarray(o.shape.size, dtype=float) / 2.0 + padding
                 cuboids.append(np.concatenate([centre, rot[:, 0], rot[:, 1], rot[:, 2], half]))
             elif o.shape.kind == "cylinder":
                 radius, length = (float(v) for v in o.shape.size)
                 axis = rot[:, 2] * length / 2.0
-                capsules.append(np.concatenate([centre + axis, centre - axis, [radius]]))
+                capsules.append(np.concatenate([centre + axis, centre - axis, [radius + padding]]))
             elif o.shape.kind == "sphere":
-                spheres.append(np.concatenate([centre, [float(o.shape.size[0])]]))
+                spheres.append(np.concatenate([centre, [float(o.shape.size[0]) + padding]]))
 
     def rows(items, width):
         return np.array(items, dtype=float).reshape(-1, width)

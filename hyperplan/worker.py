@@ -39,6 +39,7 @@ from .engines import ENGINES, get_engine
 from .errors import UserError
 from .job import PlanningJob
 from .validation import PathValidator, other_checker
+from .vamp import VampOptions
 from .lifeline import watch_parent
 
 
@@ -82,7 +83,8 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
             t0 = time.perf_counter()
             files = {}
             for path in job.problems:
-                prep = engine.prepare(path, job.representation, job.octomap_resolution, job.collision)
+                prep = engine.prepare(path, job.representation, job.octomap_resolution, job.collision,
+                                      VampOptions.of(job))
                 files[prep.problem.id] = path
             t1 = time.perf_counter()
             send({"type": "started", "id": job_id})

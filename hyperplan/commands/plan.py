@@ -19,6 +19,7 @@ import numpy as np
 
 from ..comparison import side_of, too_easy
 from ..config_file import read_planner_config
+from ..constants import VAMP_PADDING
 from ..engines import ENGINES
 from ..errors import UserError
 from ..executors.base import Outcome
@@ -62,6 +63,12 @@ def register(sub) -> None:
                    help="the robot's collision model: mesh (exact), spheres (native engine) or vamp (VAMP's "
                         "Fetch, Baxter, Panda, UR5 on the native engine; solutions re-validated on the meshes "
                         "unless --no-validate: docs/vamp.md)")
+    p.add_argument("--vamp-padding", type=float, default=VAMP_PADDING, metavar="M",
+                   help=f"with --collision vamp: grow every obstacle by M metres before VAMP checks it "
+                        f"(default {VAMP_PADDING:g}; 0: VAMP's scene as it is)")
+    p.add_argument("--no-vamp-self-check", action="store_true",
+                   help="with --collision vamp: leave self-collisions to VAMP's spheres alone (by default "
+                        "they are checked again with our sphere model, confirmed on the meshes)")
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the planner's random numbers: the same seed plans the same paths "
                         "(each run is seeded from it, the problem and the run index; default 0)")
@@ -241,6 +248,10 @@ def run(args) -> int:
     validation_defaults(args)
     if args.collision == "vamp":
         require_vamp(args.engine, args.problems, args.representation)
+    elif args.vamp_padding != VAMP_PADDING or args.no_vamp_self_check:
+        raise UserError("--vamp-padding, --no-vamp-self-check: only with --collision vamp")
+    if not 0 <= args.vamp_padding <= 0.5:
+        raise UserError(f"--vamp-padding: expected metres from 0 to 0.5, got {args.vamp_padding:g}")
     for name in ("segment_fraction", "simplify_time", "octomap_resolution"):
         if not getattr(args, name) > 0:
             raise UserError(f"--{name.replace('_', '-')}: expected a positive number, got {getattr(args, name):g}")
@@ -261,7 +272,8 @@ def run(args) -> int:
                           octomap_resolution=args.octomap_resolution, segment_fraction=args.segment_fraction,
                           simplify=args.simplify or kind == "simplified", simplify_time=args.simplify_time,
                           paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor,
-                          seed=args.seed, id=args.job_id)
+                          seed=args.seed, id=args.job_id, vamp_padding=args.vamp_padding,
+                          vamp_self_check=not args.no_vamp_self_check)
         worker = WorkerProcess(engine=args.engine)
         progress = ValidationProgress() if args.validate else None
         try:
@@ -279,7 +291,10 @@ def run(args) -> int:
                "job_id": args.job_id, "segment_fraction": args.segment_fraction, "max_runs": max_runs,
                "status": outcome.status.value, "message": outcome.message, "engine": outcome.engine,
                "ompl_version": outcome.ompl_version, "representation": args.representation,
-               "collision": args.collision, "problems": {}}
+               "collision": args.collision,
+               **({"vamp": {"padding": args.vamp_padding, "self_check": not args.no_vamp_self_check}}
+                  if args.collision == "vamp" else {}),
+               "problems": {}}
     best_paths = _solution_paths(outcome, problems, planner, engine_name, kind) if want_paths else {}
     for pid, recs in by_problem.items():
         solved = [r for r in recs if r.status == "exact"]

@@ -18,6 +18,7 @@ from ..planners import DEFAULT_PROJECTION, PlannerSpec, Registry
 from ..errors import UserError
 from ..problem import Problem, load_problem
 from ..records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
+from ..vamp import VampOptions
 
 
 @dataclass
@@ -76,23 +77,25 @@ class Engine(ABC):
         return self.registry()
 
     def prepare(self, path: str, representation: str = "mesh",
-                resolution: float = DEFAULT_OCTOMAP_RESOLUTION, collision: str = "mesh") -> Prepared:
+                resolution: float = DEFAULT_OCTOMAP_RESOLUTION, collision: str = "mesh",
+                vamp: VampOptions = VampOptions()) -> Prepared:
         """Load a problem (robot, scene, collision world) once; later jobs reuse it.
 
         ``collision`` is the robot's model: ``mesh`` or ``spheres``; an engine
         without a sphere model raises :class:`UserError` for ``spheres``.
+        ``vamp``: how ``collision: vamp`` pads the scene and checks self-collisions.
         """
-        key = (str(path), representation, resolution, collision)
+        key = (str(path), representation, resolution, collision, vamp if collision == "vamp" else None)
         if key not in self._prepared:
             problem = load_problem(path)
-            world, model = self._world(problem, representation, resolution, collision)
+            world, model = self._world(problem, representation, resolution, collision, vamp)
             self._prepared[key] = Prepared(problem, world, world.contact(problem.start),
                                            world.contact(problem.goal), model)
         return self._prepared[key]
 
     @abstractmethod
     def _world(self, problem: Problem, representation: str, resolution: float,
-               collision: str = "mesh") -> tuple[Any, Any]:
+               collision: str = "mesh", vamp: VampOptions = VampOptions()) -> tuple[Any, Any]:
         """(collision world, per-problem model) of a loaded problem, the robot as ``collision``."""
 
     def run(self, job: PlanningJob) -> Iterator[RunRecord]:
@@ -103,7 +106,8 @@ class Engine(ABC):
         spec = self.registry().get(job.planner)
         params = spec.parse_params(job.params)
         for path in job.problems:
-            prep = self.prepare(path, job.representation, job.octomap_resolution, job.collision)
+            prep = self.prepare(path, job.representation, job.octomap_resolution, job.collision,
+                                VampOptions.of(job))
             invalid = invalid_status(prep.start_contact, prep.goal_contact)
             if invalid:
                 yield from invalid_records(prep.problem.id, invalid, job)

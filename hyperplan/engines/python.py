@@ -92,7 +92,8 @@ class PythonEngine(Engine):
             ou.setLogLevel(ou.LogLevel.LOG_WARN)
 
     # -- problems -----------------------------------------------------------
-    def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
+    def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh",
+               vamp=None):
         if collision != "mesh":
             raise UserError(f"collision: {collision} needs the native engine (engine: native); "
                             "the Python engine checks meshes only")

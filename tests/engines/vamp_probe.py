@@ -6,7 +6,8 @@ prints one JSON object on its last line of stdout. Commands:
 - ``info``: what the engine says about collision: vamp;
 - ``states``: VAMP's and the meshes' verdicts on given states of a problem;
 - ``last_valid``: the lastValid overload against single-state checks along edges;
-- ``plan``: planners with collision: vamp on one problem, each path checked again edge by edge.
+- ``plan``: planners with collision: vamp on one problem, each path checked again edge by edge;
+- ``options``: verdicts on states and edges under collision: vamp's options (padding, self check).
 """
 
 from __future__ import annotations
@@ -120,6 +121,50 @@ def plan(args):
             edges_ok = all(checker.check_motion(raw[k], raw[k + 1])[0] for k in range(len(raw) - 1))
         out[name] = {"status": rec.status, "time": rec.time, "checks": rec.checks, "edges_valid": edges_ok}
     return out
+
+
+def options(args):
+    """Per side (NAME: [padding, self check]): verdicts on ``states``, contacts, and the edges
+    ``edges`` ([a, b] pairs) as the planner's motion validator checks them."""
+    from hyperplan.engines.native import _native
+    from hyperplan.vamp import VampOptions
+
+    engine = _engine()
+    mesh = engine.prepare(args["problem"])
+    robot = mesh.problem.robot
+    qs = [np.asarray(q, dtype=float) for q in args.get("states", [])]
+    out = {"mesh": [bool(mesh.world.is_valid(q)) for q in qs], "mesh_contact": [mesh.world.contact(q) for q in qs]}
+    for side, (pad, own) in args["sides"].items():
+        world = engine.prepare(args["problem"], collision="vamp", vamp=VampOptions(pad, own)).world
+        out[side] = [bool(world.is_valid(q)) for q in qs]
+        out[side + "_contact"] = [world.contact(q) for q in qs]
+        if args.get("edges"):
+            a = np.array([e[0] for e in args["edges"]], dtype=float)
+            b = np.array([e[1] for e in args["edges"]], dtype=float)
+            for lv in (False, True):
+                valid, _ = _native.check_motions(world, list(robot.lower), list(robot.upper), 0.005, a, b, lv)
+                out[side + ("_edges_last_valid" if lv else "_edges")] = [bool(v) for v in valid]
+    return out
+
+
+def scene_false_frees(args):
+    """States near the meshes' obstacles (the box scene) that VAMP unpadded calls free and the
+    meshes colliding, and how many of them a padded VAMP refuses; and whether padding ever frees
+    a state the unpadded VAMP refuses."""
+    from hyperplan.engines.native.spheres import near_states
+    from hyperplan.vamp import VampOptions
+
+    engine = _engine()
+    mesh = engine.prepare(args["problem"])
+    robot = mesh.problem.robot
+    names = {o.name for o in mesh.problem.scene.obstacles}
+    plain = engine.prepare(args["problem"], collision="vamp", vamp=VampOptions(0.0, False)).world
+    padded = engine.prepare(args["problem"], collision="vamp", vamp=VampOptions(args["padding"], False)).world
+    qs = near_states(mesh.world, robot.lower, robot.upper, args["n"], np.random.default_rng(0))
+    m, v, p = (w.is_valid_many(np.ascontiguousarray(qs)) for w in (mesh.world, plain, padded))
+    scene = [i for i in np.nonzero(v & ~m)[0] if (mesh.world.contact(qs[i]) or "").split(" touches ")[-1] in names]
+    return {"scene_false_free": len(scene), "refused_padded": int(sum(not p[i] for i in scene)),
+            "padding_frees": int((p & ~v).sum())}
 
 
 if __name__ == "__main__":

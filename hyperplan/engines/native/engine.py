@@ -42,7 +42,7 @@ from ..base import Engine, Prepared, finish_record, projection_of, records_costs
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
-from ...vamp import robot_match, scene_arrays, vamp_unavailable
+from ...vamp import VampOptions, robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -187,19 +187,26 @@ class NativeEngine(Engine):
         return {"built": bool(_native.VAMP_BUILT), "cpu": cpu,
                 "robots": list(_native.vamp_robots()) if cpu else []}
 
-    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION):
-        """VAMP's robot and the problem's scene (collision: vamp), raising UserError when it has none."""
+    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION,
+                     padding: float = 0.0):
+        """VAMP's robot and the problem's scene, obstacles grown by ``padding`` (collision: vamp),
+        raising UserError when it has none."""
         info = self.vamp_info()
         why = vamp_unavailable(info, self.name)
         if why:
             raise UserError(why)
         name, qindex, held = robot_match(problem.robot, problem.other_joints, info["robots"])
-        return _native.VampChecker(name, qindex, held, **scene_arrays(problem.scene, representation, resolution))
+        return _native.VampChecker(name, qindex, held,
+                                   **scene_arrays(problem.scene, representation, resolution, padding))
 
-    def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
+    def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh",
+               vamp: VampOptions = VampOptions()):
         robot = self.robot(problem.robot, problem.other_joints)
         if collision == "vamp":
-            return _native.World(robot, [], vamp=self.vamp_checker(problem, representation, resolution)), None
+            checker = self.vamp_checker(problem, representation, resolution, vamp.padding)
+            # our sphere model with no obstacles: self-collisions only, after VAMP's check
+            own = self.spheres(problem.robot, problem.other_joints) if vamp.self_check else None
+            return _native.World(robot, [], spheres=own, vamp=checker), None
         spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
         if representation == "octomap":
             octree = bytes(scene_octree_bytes(problem.scene, resolution))

@@ -121,13 +121,43 @@ bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
 
 VampMotionValidator::VampMotionValidator(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
                                          std::shared_ptr<std::atomic<std::uint64_t>> checks)
-    : ob::MotionValidator(si), world_(std::move(world)), checks_(std::move(checks)) {}
+    : ob::MotionValidator(si), world_(std::move(world)), checks_(std::move(checks)),
+      dof_(si->getStateDimension()) {}
+
+int VampMotionValidator::firstSelfCollision(const ob::State* s1, const ob::State* s2, double until,
+                                            int* n_out, std::uint64_t* checked) const {
+    const SphereChecker* sc = world_->spheres();
+    // the states the meshes' own validator (and the re-validation at factor 1) would check, so a
+    // path planned here has no self-collision there; in order, stopping past `until`
+    const int n = static_cast<int>(si_->getStateSpace()->validSegmentCount(s1, s2));
+    *n_out = n;
+    if (!sc) return -1;
+    const double* a = values(s1);
+    const double* b = values(s2);
+    thread_local std::vector<double> buf;
+    buf.resize(static_cast<std::size_t>(BatchMotionValidator::kBatch) * dof_);
+    int count = 0;
+    int bad = -1;
+    for (int start = 1; bad < 0 && start <= n && static_cast<double>(start) / n <= until; start += BatchMotionValidator::kBatch) {
+        const int k = std::min(BatchMotionValidator::kBatch, n - start + 1);
+        for (int i = 0; i < k; ++i) {
+            const double t = static_cast<double>(start + i) / n;
+            for (unsigned int d = 0; d < dof_; ++d) buf[i * dof_ + d] = a[d] + t * (b[d] - a[d]);
+        }
+        const int first = sc->firstInvalid(buf.data(), k, &count);
+        if (first < k) bad = start + first;
+    }
+    *checked += static_cast<std::uint64_t>(count);
+    return bad;
+}
 
 bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
     const CheckTimer timer;
     std::uint64_t checked = 0;
     // as OMPL's discrete validator, no bounds check: the planners keep states inside them
-    const bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &checked);
+    bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &checked);
+    int n = 0;
+    if (ok) ok = firstSelfCollision(s1, s2, 1.0, &n, &checked) < 0;
     checks_->fetch_add(checked, std::memory_order_relaxed);
     if (ok)
         valid_++;
@@ -141,7 +171,13 @@ bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     const CheckTimer timer;
     std::uint64_t checked = 0;
     double t = 1.0;
-    const bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &t, &checked);
+    bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &t, &checked);
+    int n = 0;
+    const int bad = firstSelfCollision(s1, s2, t, &n, &checked);
+    if (bad > 0 && static_cast<double>(bad - 1) / n < t) {
+        t = static_cast<double>(bad - 1) / n;
+        ok = false;
+    }
     checks_->fetch_add(checked, std::memory_order_relaxed);
     if (ok) {
         valid_++;

@@ -34,6 +34,8 @@ private:
 
 // collision: vamp: OMPL 2.0's VAMP motion validator (VAMP's rake at the robot's resolution), plus
 // the lastValid overload it leaves out, which the KPIECE family, PDST and STRIDE extend with.
+// When the world holds a self-collision model (World::spheres()), an edge VAMP passes is also
+// checked for self-collisions at the states the meshes' validator checks.
 class VampMotionValidator : public ompl::base::MotionValidator {
 public:
     VampMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const World> world,
@@ -44,8 +46,14 @@ public:
                      std::pair<ompl::base::State*, double>& lastValid) const override;
 
 private:
+    // index (1..n) of the first self-colliding state of the n (validSegmentCount) along the edge,
+    // checking those at fractions up to `until`; -1 when none (or no self-collision model)
+    int firstSelfCollision(const ompl::base::State* s1, const ompl::base::State* s2, double until, int* n,
+                           std::uint64_t* checked) const;
+
     std::shared_ptr<const World> world_;
     std::shared_ptr<std::atomic<std::uint64_t>> checks_;
+    unsigned int dof_;
 };
 
 }  // namespace hp

@@ -418,7 +418,9 @@ const std::vector<std::string>& World::staticCollisions() const {
 }
 
 bool World::isValid(const double* q) const {
-    if (vamp_) return vamp_->isValid(q);
+    // collision: vamp with a sphere model: VAMP for robot and scene, then the model (no obstacles)
+    // for self-collisions, where VAMP's spheres fall millimetres inside the meshes
+    if (vamp_) return vamp_->isValid(q) && (!spheres_ || spheres_->isValid(q));
     if (spheres_) return spheres_->isValid(q);
     if (!static_collisions_.empty()) return false;
     return !firstContact<false>(q, nullptr);
@@ -426,8 +428,9 @@ bool World::isValid(const double* q) const {
 
 std::optional<std::string> World::contact(const double* q) const {
     if (vamp_) {
-        if (vamp_->isValid(q)) return std::nullopt;
-        return std::string("in collision (VAMP's spheres)");
+        if (!vamp_->isValid(q)) return std::string("in collision (VAMP's spheres)");
+        if (spheres_) return spheres_->contact(q);
+        return std::nullopt;
     }
     if (spheres_) return spheres_->contact(q);
     if (!static_collisions_.empty()) return static_collisions_.front();

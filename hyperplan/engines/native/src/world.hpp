@@ -115,7 +115,8 @@ public:
     const std::vector<std::string>& staticCollisions() const;
     const std::vector<std::string>& notes() const { return notes_; }
     bool hasOctree() const { return octree_ != nullptr; }
-    // the sphere model this world checks, or null (meshes)
+    // the sphere model this world checks, or null (meshes); with vamp(), a model of the robot
+    // alone that checks its self-collisions after VAMP (confirmed on the meshes), or null
     const SphereChecker* spheres() const { return spheres_.get(); }
     // VAMP's model of the robot and this world's scene (collision: vamp), or null
     const VampChecker* vamp() const { return vamp_.get(); }
