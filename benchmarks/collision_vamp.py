@@ -21,7 +21,10 @@ and every checker checks the same ones in this one process:
 
 Then VAMP's false frees on the single states: states VAMP calls free that
 collide on the meshes (VAMP's spheres are not conservative), and its false
-collisions. Rates are per CPU-second of this process (``time.process_time``),
+collisions. ``vamp+pad+self`` is collision: vamp as planned by default: the
+obstacles padded by ``VAMP_PADDING``, and self-collisions checked again on
+our sphere model (on an edge VAMP passes, at the states the meshes' validator
+checks; those count among its states). Rates are per CPU-second of this process (``time.process_time``),
 the best of 3 passes.
 """
 
@@ -65,6 +68,7 @@ def main() -> None:
     from hyperplan.robot.model import RobotModel
     from hyperplan.robot.spheres import robot_spheres
     from hyperplan.scene.scene import load_scene
+    from hyperplan.constants import VAMP_PADDING
     from hyperplan.vamp import robot_match, scene_arrays
 
     desc = load_robot(ROOT / "robots" / "fetch.yaml")
@@ -79,9 +83,13 @@ def main() -> None:
     obstacles = obstacle_dicts(scene.obstacles)
     name, qindex, held = robot_match(desc, {}, info["robots"])
     vamp = _native.VampChecker(name, qindex, held, **scene_arrays(scene))
+    own = sphere_arrays(desc, robot_spheres(desc))
+    padded = _native.VampChecker(name, qindex, held, **scene_arrays(scene, padding=VAMP_PADDING))
     worlds = {"mesh": _native.World(robot, obstacles),
-              "spheres": _native.World(robot, obstacles, spheres=sphere_arrays(desc, robot_spheres(desc))),
-              "vamp": _native.World(robot, [], vamp=vamp)}
+              "spheres": _native.World(robot, obstacles, spheres=own),
+              "vamp": _native.World(robot, [], vamp=vamp),
+              # collision: vamp's defaults: obstacles padded, self-collisions checked again on our spheres
+              "vamp+pad+self": _native.World(robot, [], spheres=own, vamp=padded)}
     print(f"Fetch in the Box scene: {len(states)} states (collision.py's: half uniform, half on segments), "
           f"VAMP's {name} ({next(r for r in info['robots'] if r['name'] == name)['spheres']} spheres)")
 
@@ -94,7 +102,7 @@ def main() -> None:
     for side, r in rates.items():
         print(f"  {side:26s} {r:12,.0f}   {r / rates['mesh']:6.1f}x mesh")
     mesh = verdicts["mesh"]
-    for side in ("spheres", "vamp"):
+    for side in ("spheres", "vamp", "vamp+pad+self"):
         v = verdicts[side]
         print(f"  {side}: false free {int((v & ~mesh).sum())} (free for it, colliding on meshes), false collision "
               f"{int((~v & mesh).sum())}, of {int((~mesh).sum())} colliding and {int(mesh.sum())} free states")
@@ -123,7 +131,7 @@ def main() -> None:
                 best = min(best, time.process_time() - t0)
             per[side] = (checks / best, len(a) / best, float(np.mean(valid)), checks / len(a))
         for side, (sr, er, vf, spe) in per.items():
-            print(f"  {side:8s} {sr:12,.0f} states ({sr / per['mesh'][0]:6.1f}x mesh), {er:10,.0f} edges "
+            print(f"  {side:13s} {sr:12,.0f} states ({sr / per['mesh'][0]:6.1f}x mesh), {er:10,.0f} edges "
                   f"({er / per['mesh'][1]:6.1f}x mesh); {spe:6.1f} states per edge, valid fraction {vf:.3f}")
 
 

@@ -14,6 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -252,3 +253,62 @@ def test_optimize_under_vamp_records_the_model_and_counts_rejected_paths(tmp_pat
     assert "re-validation (1x finer, on the meshes)" in r.stdout, r.stdout
     run = yaml.safe_load((tmp_path / "run" / "run.yaml").read_text())
     assert run["collision"] == "vamp" and run["validate_paths"] == {"factor": 1.0}
+
+
+# A Fetch state (fetch_mbm.yaml) whose head and upper arm overlap on the meshes by a few
+# millimetres that VAMP's spheres miss (found by benchmarks/vamp_trust.py's uniform states).
+HEAD_ON_UPPERARM = [0.3392860275793114, -1.4063692948310333, -1.1704290407039137, -1.4356118468025516,
+                    -0.7697762475882992, -1.456432693011078, -1.3441032848342715, -1.3755476425167574]
+HOME = [0.1, 1.32, 1.4, -0.2, 1.72, 0.0, 1.66, 0.0]
+
+
+def _empty_mbm_problem(tmp_path: Path) -> Path:
+    return write_problem(tmp_path, [], robot=str(ROOT / "robots" / "fetch_mbm.yaml"), name="empty")
+
+
+def test_a_head_on_upperarm_state_vamp_alone_frees_is_refused_by_default(tmp_path):
+    problem = _empty_mbm_problem(tmp_path)
+    r = probe("options", {"problem": str(problem), "states": [HEAD_ON_UPPERARM, HOME],
+                          "sides": {"vamp_alone": [0.0, False], "default": [0.01, True]}})
+    assert r["mesh"] == [False, True] and r["mesh_contact"][0] == "head_pan_link touches upperarm_roll_link"
+    assert r["vamp_alone"] == [True, True]       # VAMP's own spheres: free
+    assert r["default"] == [False, True], r      # the self check on our spheres, confirmed on the meshes
+    assert r["default_contact"][0] == "head_pan_link touches upperarm_roll_link"
+
+
+def test_an_edge_through_a_self_collision_is_refused_by_both_overloads(tmp_path):
+    problem = _empty_mbm_problem(tmp_path)
+    # into the colliding state from a free one 0.3 rad away (the edge's end state is checked)
+    q = np.asarray(HEAD_ON_UPPERARM)
+    a = q.copy()
+    a[1] -= 0.3
+    edges = [[list(a), list(q)], [HOME, HOME]]
+    r = probe("options", {"problem": str(problem), "states": [list(a)], "edges": edges,
+                          "sides": {"vamp_alone": [0.0, False], "default": [0.01, True]}})
+    assert r["mesh"] == [True], r                # the edge starts free on the meshes
+    assert r["vamp_alone_edges"] == [True, True] and r["vamp_alone_edges_last_valid"] == [True, True], r
+    assert r["default_edges"] == [False, True] and r["default_edges_last_valid"] == [False, True], r
+
+
+def test_padding_refuses_states_grazing_an_obstacle_and_frees_none():
+    r = probe("scene_false_frees", {"problem": FETCH_BOX, "padding": 0.01, "n": 600})
+    assert r["scene_false_free"] >= 10, r        # near the box, VAMP alone frees states the meshes do not
+    assert r["refused_padded"] >= 0.8 * r["scene_false_free"], r
+    assert r["padding_frees"] == 0, r            # a grown obstacle only ever adds collisions
+
+
+def test_vamp_options_in_run_config_and_plan_are_checked(tmp_path):
+    base = {"problems": [FETCH_BOX], "loss": "L_q", "budgets": {"max": 0.5}, "output": str(tmp_path / "run")}
+    for extra, word in [({"collision": "vamp", "vamp": {"padding": -0.01}}, "padding"),
+                        ({"collision": "vamp", "vamp": {"pad": 0.01}}, "pad"),
+                        ({"collision": "mesh", "vamp": {"padding": 0.01}}, "collision: vamp")]:
+        (tmp_path / "c.yaml").write_text(yaml.safe_dump({**base, **extra}))
+        r = cli("optimize", str(tmp_path / "c.yaml"), "--no-baseline")
+        assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and word in r.stderr, r.stderr
+        assert not (tmp_path / "run").exists()
+    r = cli("plan", FETCH_BOX, "--vamp-padding", "0.02", "--once")
+    assert r.returncode == 2 and "only with --collision vamp" in r.stderr
+    r = cli("plan", FETCH_BOX, "--collision", "vamp", "--vamp-padding", "0.02", "--no-vamp-self-check", "--once",
+            "--time", "5", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["vamp"] == {"padding": 0.02, "self_check": False}
