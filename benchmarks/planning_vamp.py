@@ -46,12 +46,14 @@ def median(times: list[float]) -> float:
 DEFAULT_VARIANTS = "vamp=0:0,vamp+pad+self=0.01:1"
 
 
-def variants(text: str) -> dict[str, tuple[float, bool]]:
+def variants(text: str) -> dict[str, tuple[float, bool | str | list[str]]]:
+    """``NAME=PADDING:SELF,...``; SELF 0 (off), 1 (the robot's default links), all, or link+link."""
     out = {}
     for item in text.split(","):
         name, _, spec = item.partition("=")
         pad, _, own = spec.partition(":")
-        out[name] = (float(pad), bool(int(own or 0)))
+        own = own or "0"
+        out[name] = (float(pad), own == "1" if own in "01" else own if own == "all" else own.split("+"))
     return out
 
 
@@ -86,7 +88,7 @@ def main() -> None:
     t_start = time.time()
     print(f"# {len(configs)} configuration(s): " + "; ".join(f"{k} = {p} {q or ''}" for k, (p, q) in configs.items())
           + f"; t = {args.time:g} s, one run per problem and side, seed {args.seed}; VAMP sides: "
-          + ", ".join(f"{k} (padding {p:g} m, self check {'on' if o else 'off'})" for k, (p, o) in vamps.items()))
+          + ", ".join(f"{k} (padding {p:g} m, self check {o if o not in (True, False) else 'default' if o else 'off'})" for k, (p, o) in vamps.items()))
     for name, files in problem_sets(args):
         per = {c: fresh() for c in configs}
         for k, path in enumerate(files):

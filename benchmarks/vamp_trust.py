@@ -79,7 +79,7 @@ def main() -> None:
     from planning_vamp import variants
     from hyperplan.vamp import VampOptions
 
-    sides = {k: VampOptions(p, o) for k, (p, o) in variants(args.vamp).items()}
+    sides = {k: VampOptions(p, o if isinstance(o, (bool, str)) else tuple(o)) for k, (p, o) in variants(args.vamp).items()}
 
     from hyperplan.engines.native import NativeEngine
     from hyperplan.engines.native.spheres import near_states

@@ -19,7 +19,8 @@
     collision: mesh                    # the robot: mesh (exact) | spheres (native engine) | vamp (VAMP's
                                        # robots; solutions re-validated on meshes by default: docs/vamp.md)
     vamp: {padding: 0.01, self_check: true}  # collision: vamp only (these are the defaults): obstacles
-                                       # grown by padding (m); self-collisions checked again on meshes
+                                       # grown by padding (m); self-collisions checked again (true: the
+                                       # robot's default links, false, or [link, ...]): docs/vamp.md
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
@@ -426,12 +427,17 @@ def _vamp_options(f: Fields, collision: str) -> VampOptions:
     vf = f.sub("vamp")
     vf.reject_unknown({"padding", "self_check"})
     default = VampOptions()
-    return VampOptions(float(vf.number("padding", default=default.padding, low=0, high=0.5)),
-                       bool(vf.bool("self_check", default=default.self_check)))
+    own = vf.get("self_check", default.self_check)
+    if not isinstance(own, bool) and own != "all":
+        if not isinstance(own, list) or not own or not all(isinstance(x, str) for x in own):
+            raise vf.error("self_check", f"expected true, false, all or a list of link names, got {short_repr(own)}")
+        own = tuple(own)
+    return VampOptions(float(vf.number("padding", default=default.padding, low=0, high=0.5)), own)
 
 
 def _vamp_dict(v: VampOptions) -> dict[str, Any]:
-    return {"padding": v.padding, "self_check": v.self_check}
+    own = v.self_check
+    return {"padding": v.padding, "self_check": own if isinstance(own, (bool, str)) else list(own)}
 
 
 def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:

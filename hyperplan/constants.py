@@ -40,3 +40,7 @@ VALIDATION_FACTOR = 10.0
 VAMP_PADDING = 0.01
 #: collision: vamp: check self-collisions again with our sphere model, confirmed on the meshes
 VAMP_SELF_CHECK = True
+#: ... for the pairs of these links, per VAMP robot (others: every pair). Fetch: VAMP's head and
+#: base spheres are where its self false frees are (87 % of them on MotionBenchMaker); the torso's
+#: pairs would be checked on the meshes in every tucked state, at 20x the cost (docs/results/vamp.md)
+VAMP_SELF_LINKS = {"fetch": ("head_pan_link", "base_link")}

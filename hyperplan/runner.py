@@ -37,7 +37,9 @@ def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_i
                        simplify_time=cfg.simplify_time, segment_fraction=cfg.segment_fraction, id=job_id,
                        validate_paths=cfg.validate_paths is not None,
                        validation_factor=cfg.validate_paths or VALIDATION_FACTOR, seed=cfg.seed, check_rate=cfg.check_rate,
-                       vamp_padding=cfg.vamp.padding, vamp_self_check=cfg.vamp.self_check)
+                       vamp_padding=cfg.vamp.padding,
+                       vamp_self_check=cfg.vamp.self_check if isinstance(cfg.vamp.self_check, (bool, str))
+                       else list(cfg.vamp.self_check))
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float,

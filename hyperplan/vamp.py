@@ -31,11 +31,11 @@ scene's ``base_offset``):
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable
+from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-from .constants import OCTOMAP_RESOLUTION, VAMP_PADDING, VAMP_SELF_CHECK
+from .constants import OCTOMAP_RESOLUTION, VAMP_PADDING, VAMP_SELF_CHECK, VAMP_SELF_LINKS
 from .errors import UserError
 from .scene.octomap import occupied_cells
 
@@ -50,15 +50,26 @@ class VampOptions:
     ``padding``: metres every obstacle grows by on every side before VAMP checks it.
     ``self_check``: after VAMP, self-collisions are checked again with our sphere model
     (which covers the meshes), a hit confirmed on the meshes; on an edge at the states the
-    meshes' own motion validator checks.
+    meshes' own motion validator checks. True: the pairs of the robot's
+    :data:`~hyperplan.constants.VAMP_SELF_LINKS` (every pair for a robot not listed there);
+    ``"all"``: every pair; a tuple of link names: the pairs with one of those links; False: none.
     """
 
     padding: float = VAMP_PADDING
-    self_check: bool = VAMP_SELF_CHECK
+    self_check: bool | str | tuple[str, ...] = VAMP_SELF_CHECK
 
     @classmethod
     def of(cls, job) -> "VampOptions":
-        return cls(float(job.vamp_padding), bool(job.vamp_self_check))
+        own = job.vamp_self_check
+        return cls(float(job.vamp_padding), own if isinstance(own, (bool, str)) else tuple(own))
+
+    def self_links(self, robot: str) -> tuple[str, ...] | None:
+        """The links whose pairs the self check covers (None: every pair), for VAMP's ``robot``."""
+        if self.self_check == "all":
+            return None
+        if isinstance(self.self_check, bool):
+            return VAMP_SELF_LINKS.get(robot)
+        return self.self_check
 
 
 def _known(robots: list[dict]) -> str:
@@ -109,41 +120,85 @@ def check_scene(scene, representation: str, file: str | None = None) -> None:
                         "octomap (its cells become VAMP's point cloud)", file=file)
 
 
+def _shape_row(o, pad: float) -> tuple[str, np.ndarray] | None:
+    """One obstacle as a row of VAMP's cuboids, capsules or spheres, grown by ``pad`` on every side."""
+    pose = np.asarray(o.pose, dtype=float)
+    rot, centre = pose[:3, :3], pose[:3, 3]
+    if o.shape.kind == "box":
+        half = np.asarray(o.shape.size, dtype=float) / 2.0 + pad
+        return "cuboids", np.concatenate([centre, rot[:, 0], rot[:, 1], rot[:, 2], half])
+    if o.shape.kind == "cylinder":
+        radius, length = (float(v) for v in o.shape.size)
+        axis = rot[:, 2] * length / 2.0
+        return "capsules", np.concatenate([centre + axis, centre - axis, [radius + pad]])
+    if o.shape.kind == "sphere":
+        return "spheres", np.concatenate([centre, [float(o.shape.size[0]) + pad]])
+    return None
+
+
+_WIDTH = {"cuboids": 15, "capsules": 7, "spheres": 4}
+
+
+def _arrays(rows: dict[str, list], points: np.ndarray, point_radius: float) -> dict:
+    out = {k: np.array(rows.get(k, []), dtype=float).reshape(-1, w) for k, w in _WIDTH.items()}
+    out["points"] = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
+    out["point_radius"] = float(point_radius)
+    return out
+
+
 def scene_arrays(scene, representation: str = "mesh", resolution: float = OCTOMAP_RESOLUTION,
-                 padding: float = 0.0) -> dict:
+                 padding: float | Sequence[float] = 0.0) -> dict:
     """The keyword arguments of ``_native.VampChecker`` for ``scene`` (cuboids, capsules, spheres, points).
 
-    ``padding`` (metres) grows every obstacle by that much on every side (half extents, radii, the
+    ``padding`` (metres) grows the obstacles by that much on every side (half extents, radii, the
     point radius): VAMP's spheres sit millimetres inside the links' meshes, so a pad keeps the
-    states VAMP calls free off the meshes' obstacles (``docs/vamp.md``).
+    states VAMP calls free off the meshes' obstacles (``docs/vamp.md``). A sequence gives one pad
+    per obstacle of the scene (primitives only).
     """
-    cuboids, capsules, spheres = [], [], []
-    points = np.zeros((0, 3))
-    point_radius = 0.0
     if representation == "octomap":
+        if not np.isscalar(padding):
+            raise ValueError("an octomap's cells take one padding")
         cells = occupied_cells(scene, resolution)
         points = (np.asarray(cells, dtype=float) + 0.5) * resolution
-        point_radius = resolution * np.sqrt(3.0) / 2.0 + padding
-    else:
-        check_scene(scene, representation)
-        for o in scene.obstacles:
-            pose = np.asarray(o.pose, dtype=float)
-            rot, centre = pose[:3, :3], pose[:3, 3]
-            if o.shape.kind == "box":
-                half = np.asarray(o.shape.size, dtype=float) / 2.0 + padding
-                cuboids.append(np.concatenate([centre, rot[:, 0], rot[:, 1], rot[:, 2], half]))
-            elif o.shape.kind == "cylinder":
-                radius, length = (float(v) for v in o.shape.size)
-                axis = rot[:, 2] * length / 2.0
-                capsules.append(np.concatenate([centre + axis, centre - axis, [radius + padding]]))
-            elif o.shape.kind == "sphere":
-                spheres.append(np.concatenate([centre, [float(o.shape.size[0]) + padding]]))
+        return _arrays({}, points, resolution * np.sqrt(3.0) / 2.0 + float(padding))
+    check_scene(scene, representation)
+    pads = [float(padding)] * len(scene.obstacles) if np.isscalar(padding) else [float(p) for p in padding]
+    rows: dict[str, list] = {}
+    for o, pad in zip(scene.obstacles, pads):
+        row = _shape_row(o, pad)
+        if row is not None:
+            rows.setdefault(row[0], []).append(row[1])
+    return _arrays(rows, np.zeros((0, 3)), 0.0)
 
-    def rows(items, width):
-        return np.array(items, dtype=float).reshape(-1, width)
 
-    return {"cuboids": rows(cuboids, 15), "capsules": rows(capsules, 7), "spheres": rows(spheres, 4),
-            "points": np.ascontiguousarray(points, dtype=float).reshape(-1, 3), "point_radius": float(point_radius)}
+def fitted_padding(scene, representation: str, resolution: float, padding: float,
+                   free: Callable[[dict], bool]) -> float | list[float]:
+    """``padding`` for each obstacle, or less where the problem's start or goal would collide with it.
+
+    ``free(arrays)`` says whether start and goal are free for VAMP in the scene ``arrays``. A
+    grasp's fingers sit millimetres from its object, so a full pad would wall the goal in: each
+    obstacle gets the largest of padding, padding/2, ..., padding/16 and 0 that leaves both free
+    against it alone (a state collides with a union of obstacles exactly when it collides with
+    one of them, so the pads can be fitted one obstacle at a time). An octomap's cells share one
+    radius, fitted the same way for the whole cloud.
+    """
+    tries = [padding / 2 ** k for k in range(5)] + [0.0]
+    if padding <= 0:
+        return 0.0
+    if representation == "octomap":
+        base = scene_arrays(scene, representation, resolution, 0.0)
+        for pad in tries:
+            if pad == 0.0 or free({**base, "point_radius": base["point_radius"] + pad}):
+                return pad
+    check_scene(scene, representation)
+    pads = []
+    for o in scene.obstacles:
+        for pad in tries:
+            row = _shape_row(o, pad)
+            if pad == 0.0 or row is None or free(_arrays({row[0]: [row[1]]}, np.zeros((0, 3)), 0.0)):
+                pads.append(pad)
+                break
+    return pads
 
 
 def vamp_unavailable(info: dict | None, engine: str) -> str | None:

@@ -42,7 +42,7 @@ from ..base import Engine, Prepared, finish_record, projection_of, records_costs
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
-from ...vamp import VampOptions, robot_match, scene_arrays, vamp_unavailable
+from ...vamp import VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -189,23 +189,44 @@ class NativeEngine(Engine):
 
     def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION,
                      padding: float = 0.0):
-        """VAMP's robot and the problem's scene, obstacles grown by ``padding`` (collision: vamp),
-        raising UserError when it has none."""
+        """VAMP's robot and the problem's scene, obstacles grown by up to ``padding`` (collision: vamp;
+        :func:`hyperplan.vamp.fitted_padding`), raising UserError when it has none."""
         info = self.vamp_info()
         why = vamp_unavailable(info, self.name)
         if why:
             raise UserError(why)
         name, qindex, held = robot_match(problem.robot, problem.other_joints, info["robots"])
-        return _native.VampChecker(name, qindex, held,
-                                   **scene_arrays(problem.scene, representation, resolution, padding))
+        ends = [np.asarray(problem.start, dtype=float), np.asarray(problem.goal, dtype=float)]
+
+        def free(arrays: dict) -> bool:
+            checker = _native.VampChecker(name, qindex, held, **arrays)
+            return all(checker.is_valid(q) for q in ends)
+
+        pads = fitted_padding(problem.scene, representation, resolution, padding, free)
+        return _native.VampChecker(name, qindex, held, **scene_arrays(problem.scene, representation, resolution, pads))
+
+    def _vamp_self_model(self, problem: Problem, vamp: VampOptions) -> dict:
+        """Our sphere model with no obstacles, for the self-collisions VAMP's check is followed by:
+        the pairs of :meth:`VampOptions.self_links`."""
+        own = self.spheres(problem.robot, problem.other_joints)
+        name, _, _ = robot_match(problem.robot, problem.other_joints, self.vamp_info()["robots"])
+        links = vamp.self_links(name)
+        if links is None:
+            return own
+        unknown = sorted(set(links) - {g["link"] for g in own["groups"]})
+        if unknown:
+            raise UserError(f"collision: vamp: self_check: robot {problem.robot.name} has no link(s) "
+                            f"{', '.join(unknown)} with collision geometry")
+        names = [g["link"] for g in own["groups"]]
+        pairs = [p for p in own["self_pairs"] if names[p[0]] in links or names[p[1]] in links]
+        return {**own, "self_pairs": pairs}
 
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh",
                vamp: VampOptions = VampOptions()):
         robot = self.robot(problem.robot, problem.other_joints)
         if collision == "vamp":
             checker = self.vamp_checker(problem, representation, resolution, vamp.padding)
-            # our sphere model with no obstacles: self-collisions only, after VAMP's check
-            own = self.spheres(problem.robot, problem.other_joints) if vamp.self_check else None
+            own = self._vamp_self_model(problem, vamp) if vamp.self_check else None
             return _native.World(robot, [], spheres=own, vamp=checker), None
         spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
         if representation == "octomap":
