@@ -13,7 +13,8 @@ from hyperplan.errors import UserError
 from hyperplan.geometry import Shape
 from hyperplan.robot.collision import Obstacle
 from hyperplan.scene.scene import Scene
-from hyperplan.vamp import match_robot, scene_arrays, vamp_unavailable
+from hyperplan.config import run_config_dict
+from hyperplan.vamp import VampOptions, fitted_padding, match_robot, scene_arrays, vamp_unavailable
 
 ROOT = Path(__file__).resolve().parent.parent
 FETCH = ["torso_lift_joint", "shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",
@@ -77,3 +78,53 @@ def test_vamp_runs_revalidate_on_the_meshes_by_default(tmp_path):
                         ({"collision": "vamp", "validate_paths": {"factor": 10}}, 10.0)):
         (tmp_path / "c.yaml").write_text(yaml.safe_dump({**base, **extra}))
         assert load_config(tmp_path / "c.yaml").validate_paths == want, extra
+
+
+def test_padding_grows_every_shape_by_its_amount():
+    scene = Scene("s", "s.yaml", [Obstacle("b", Shape("box", (0.2, 0.4, 0.6)), np.eye(4)),
+                                  Obstacle("c", Shape("cylinder", (0.1, 1.0)), np.eye(4)),
+                                  Obstacle("s", Shape("sphere", (0.3,)), np.eye(4))])
+    a = scene_arrays(scene, padding=0.01)
+    assert np.allclose(a["cuboids"][0, 12:], [0.11, 0.21, 0.31])
+    assert np.isclose(a["capsules"][0, 6], 0.11) and np.isclose(a["spheres"][0, 3], 0.31)
+    b = scene_arrays(scene, padding=[0.0, 0.02, 0.005])   # one pad per obstacle
+    assert np.allclose(b["cuboids"][0, 12:], [0.1, 0.2, 0.3])
+    assert np.isclose(b["capsules"][0, 6], 0.12) and np.isclose(b["spheres"][0, 3], 0.305)
+
+
+def test_fitted_padding_shrinks_only_where_start_or_goal_would_collide():
+    # "free" stands for VAMP on start and goal: the goal's fingers are 3 mm from the sphere
+    scene = Scene("s", "s.yaml", [Obstacle("far", Shape("box", (0.2, 0.2, 0.2)), np.eye(4)),
+                                  Obstacle("grasped", Shape("sphere", (0.05,)), np.eye(4))])
+
+    def free(arrays):
+        return not len(arrays["spheres"]) or arrays["spheres"][0, 3] < 0.05 + 0.003
+
+    assert fitted_padding(scene, "mesh", 0.02, 0.01, free) == [0.01, 0.0025]
+    assert fitted_padding(scene, "mesh", 0.02, 0.0, free) == 0.0
+
+
+def test_vamp_options_in_the_run_config(tmp_path):
+    base = {"problems": [str(ROOT / "scenes" / "problems" / "fetch_box.yaml")], "loss": "L_q",
+            "budgets": {"max": 1.0}, "output": str(tmp_path / "run"), "collision": "vamp"}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(base))
+    assert load_config(tmp_path / "c.yaml").vamp == VampOptions(0.01, True)
+    for given, want in (({"padding": 0.0, "self_check": False}, VampOptions(0.0, False)),
+                        ({"self_check": "all"}, VampOptions(0.01, "all")),
+                        ({"self_check": ["head_pan_link"]}, VampOptions(0.01, ("head_pan_link",)))):
+        (tmp_path / "c.yaml").write_text(yaml.safe_dump({**base, "vamp": given}))
+        cfg = load_config(tmp_path / "c.yaml")
+        assert cfg.vamp == want
+        assert run_config_dict(cfg)["vamp"] == {"padding": want.padding, "self_check": (
+            list(want.self_check) if isinstance(want.self_check, tuple) else want.self_check)}
+    for bad in ({"padding": 0.6}, {"self_check": 3}, {"margin": 0.01}):
+        (tmp_path / "c.yaml").write_text(yaml.safe_dump({**base, "vamp": bad}))
+        with pytest.raises(UserError, match="vamp"):
+            load_config(tmp_path / "c.yaml")
+
+
+def test_the_self_check_links_per_robot():
+    assert VampOptions().self_links("fetch") == ("head_pan_link", "base_link")
+    assert VampOptions().self_links("panda") is None          # every pair
+    assert VampOptions(0.01, "all").self_links("fetch") is None
+    assert VampOptions(0.01, ("gripper_link",)).self_links("fetch") == ("gripper_link",)
