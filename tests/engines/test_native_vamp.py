@@ -312,3 +312,17 @@ def test_vamp_options_in_run_config_and_plan_are_checked(tmp_path):
             "--time", "5", "--json")
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["vamp"] == {"padding": 0.02, "self_check": False}
+
+
+def test_self_check_all_covers_the_torso_the_default_leaves_to_vamp(tmp_path):
+    # fetch.yaml, a state the meshes call colliding by the wrist against the torso (from a path
+    # VAMP planned on the shipped Box set): the default (head and base) leaves it to VAMP, all refuses it
+    problem = write_problem(tmp_path, [], name="empty")
+    q = [0.11684798635504846, 1.1070227249013587, 1.269076755523281, -0.11570417845136015, 1.7509078083449905,
+         -0.23243970221311472, 1.61018611045353, 0.17447360363998296]
+    r = probe("options", {"problem": str(problem), "states": [q],
+                          "sides": {"default": [0.01, True], "all": [0.01, "all"], "torso": [0.01, ["torso_lift_link"]]}})
+    assert r["mesh"] == [False] and r["mesh_contact"] == ["torso_lift_link touches wrist_flex_link"]
+    assert r["default"] == [True], r
+    assert r["all"] == [False] and r["torso"] == [False], r
+    assert r["all_contact"] == ["torso_lift_link touches wrist_flex_link"]
