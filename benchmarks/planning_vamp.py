@@ -1,7 +1,7 @@
 """MotionBenchMaker Fetch with collision: vamp against meshes: default RRTConnect and the quickstart's tuned one.
 
     python benchmarks/planning_vamp.py MBM_DIR [--every 5] [--time 10] [--seed 0] [--sets box,cage]
-                                       [--vamp vamp=0:0,vamp+pad+self=0.01:1]
+                                       [--vamp vamp=0:0,vamp+pad+self=0.005:1]
 
 MBM_DIR holds the sets imported by ``hyperplan problems import-mbm --robot
 fetch --out MBM_DIR`` (one folder per set). Every ``--every``-th problem of
@@ -43,17 +43,17 @@ def median(times: list[float]) -> float:
 
 
 #: VAMP sides: name -> (padding in metres, self-collision check)
-DEFAULT_VARIANTS = "vamp=0:0,vamp+pad+self=0.01:1"
+DEFAULT_VARIANTS = "vamp=0:0,vamp+pad+self=0.005:1"
 
 
-def variants(text: str) -> dict[str, tuple[float, bool | str | list[str]]]:
-    """``NAME=PADDING:SELF,...``; SELF 0 (off), 1 (the robot's default links), all, or link+link."""
+def variants(text: str) -> dict[str, tuple[float, bool | list[str]]]:
+    """``NAME=PADDING:SELF,...``; SELF 0 (off), 1 or all (every pair), or link+link (their pairs)."""
     out = {}
     for item in text.split(","):
         name, _, spec = item.partition("=")
         pad, _, own = spec.partition(":")
         own = own or "0"
-        out[name] = (float(pad), own == "1" if own in "01" else own if own == "all" else own.split("+"))
+        out[name] = (float(pad), own != "0" if own in ("0", "1", "all") else own.split("+"))
     return out
 
 
@@ -88,7 +88,7 @@ def main() -> None:
     t_start = time.time()
     print(f"# {len(configs)} configuration(s): " + "; ".join(f"{k} = {p} {q or ''}" for k, (p, q) in configs.items())
           + f"; t = {args.time:g} s, one run per problem and side, seed {args.seed}; VAMP sides: "
-          + ", ".join(f"{k} (padding {p:g} m, self check {o if o not in (True, False) else 'default' if o else 'off'})" for k, (p, o) in vamps.items()))
+          + ", ".join(f"{k} (padding {p:g} m, self check {'+'.join(o) if isinstance(o, list) else 'on' if o else 'off'})" for k, (p, o) in vamps.items()))
     for name, files in problem_sets(args):
         per = {c: fresh() for c in configs}
         for k, path in enumerate(files):

@@ -1,7 +1,7 @@
 """How often collision: vamp calls a colliding state free: VAMP's verdicts against the meshes.
 
     python benchmarks/vamp_trust.py [MBM_DIR] [--every 5] [--states 1000] [--seed 0]
-                                    [--vamp vamp=0:0,vamp+pad=0.01:0,vamp+pad+self=0.01:1]
+                                    [--vamp vamp=0:0,vamp+pad=0.005:0,vamp+pad+self=0.005:1]
 
 VAMP's sphere models are not conservative. This counts, on the same states
 for both checkers (native engine, one process):
@@ -14,8 +14,9 @@ for both checkers (native engine, one process):
   of a bisected free-colliding segment, so about half collide).
 
 Each ``--vamp`` side is collision: vamp with its options (NAME=PADDING:SELF:
-obstacles grown by PADDING metres; SELF 1: self-collisions checked again on
-our sphere model, confirmed on the meshes). Per group and side: states, mesh-colliding states, false frees (VAMP free, meshes
+obstacles grown by PADDING metres; SELF 1 or all: every self-collision pair
+checked again on our sphere model, confirmed on the meshes; link+link: the
+pairs of those links; 0: none). Per group and side: states, mesh-colliding states, false frees (VAMP free, meshes
 colliding; split into self-collisions and scene contacts, and the links
 most often involved) and false collisions (VAMP colliding, meshes free).
 False frees among paths are in ``benchmarks/planning_vamp.py``.
@@ -73,13 +74,13 @@ def main() -> None:
     parser.add_argument("--states", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--sets", default=None)
-    parser.add_argument("--vamp", default="vamp=0:0,vamp+pad=0.01:0,vamp+pad+self=0.01:1",
+    parser.add_argument("--vamp", default="vamp=0:0,vamp+pad=0.005:0,vamp+pad+self=0.005:1",
                         help="the VAMP sides, NAME=PADDING:SELF,...")
     args = parser.parse_args()
     from planning_vamp import variants
     from hyperplan.vamp import VampOptions
 
-    sides = {k: VampOptions(p, o if isinstance(o, (bool, str)) else tuple(o)) for k, (p, o) in variants(args.vamp).items()}
+    sides = {k: VampOptions(p, o if isinstance(o, bool) else tuple(o)) for k, (p, o) in variants(args.vamp).items()}
 
     from hyperplan.engines.native import NativeEngine
     from hyperplan.engines.native.spheres import near_states

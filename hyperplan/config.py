@@ -18,9 +18,9 @@
     representation: mesh               # mesh | octomap
     collision: mesh                    # the robot: mesh (exact) | spheres (native engine) | vamp (VAMP's
                                        # robots; solutions re-validated on meshes by default: docs/vamp.md)
-    vamp: {padding: 0.01, self_check: true}  # collision: vamp only (these are the defaults): obstacles
-                                       # grown by padding (m); self-collisions checked again (true: the
-                                       # robot's default links, false, or [link, ...]): docs/vamp.md
+    vamp: {padding: 0.005, self_check: true}  # collision: vamp only (these are the defaults): obstacles
+                                       # grown by padding (m); self-collisions checked again (true: every
+                                       # pair, false, or [link, ...]: their pairs): docs/vamp.md
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
@@ -428,16 +428,16 @@ def _vamp_options(f: Fields, collision: str) -> VampOptions:
     vf.reject_unknown({"padding", "self_check"})
     default = VampOptions()
     own = vf.get("self_check", default.self_check)
-    if not isinstance(own, bool) and own != "all":
+    if not isinstance(own, bool):
         if not isinstance(own, list) or not own or not all(isinstance(x, str) for x in own):
-            raise vf.error("self_check", f"expected true, false, all or a list of link names, got {short_repr(own)}")
+            raise vf.error("self_check", f"expected true, false or a list of link names, got {short_repr(own)}")
         own = tuple(own)
     return VampOptions(float(vf.number("padding", default=default.padding, low=0, high=0.5)), own)
 
 
 def _vamp_dict(v: VampOptions) -> dict[str, Any]:
     own = v.self_check
-    return {"padding": v.padding, "self_check": own if isinstance(own, (bool, str)) else list(own)}
+    return {"padding": v.padding, "self_check": own if isinstance(own, bool) else list(own)}
 
 
 def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:

@@ -36,11 +36,8 @@ M = 10
 VALIDATION_FACTOR = 10.0
 
 #: collision: vamp: metres every obstacle grows by before VAMP checks it (VAMP's spheres sit a few
-#: millimetres inside the meshes; docs/results/vamp.md measured the trade-off)
-VAMP_PADDING = 0.01
-#: collision: vamp: check self-collisions again with our sphere model, confirmed on the meshes
+#: millimetres inside the meshes). docs/results/vamp.md measured 5 and 10 mm: 10 mm leaves fewer
+#: rejected paths but closes narrow passages (MotionBenchMaker's narrow, shelf and tall sets)
+VAMP_PADDING = 0.005
+#: collision: vamp: check every self-collision pair again with our sphere model, confirmed on the meshes
 VAMP_SELF_CHECK = True
-#: ... for the pairs of these links, per VAMP robot (others: every pair). Fetch: VAMP's head and
-#: base spheres are where its self false frees are (87 % of them on MotionBenchMaker); the torso's
-#: pairs would be checked on the meshes in every tucked state, at 20x the cost (docs/results/vamp.md)
-VAMP_SELF_LINKS = {"fetch": ("head_pan_link", "base_link")}

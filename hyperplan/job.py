@@ -73,7 +73,7 @@ class PlanningJob:
     validate_paths: bool = False
     validation_factor: float = constants.VALIDATION_FACTOR
     vamp_padding: float = constants.VAMP_PADDING
-    vamp_self_check: bool | str | list[str] = constants.VAMP_SELF_CHECK
+    vamp_self_check: bool | list[str] = constants.VAMP_SELF_CHECK
     id: str = ""
     seed: int = 0
     check_rate: float | None = None

@@ -38,7 +38,7 @@ def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_i
                        validate_paths=cfg.validate_paths is not None,
                        validation_factor=cfg.validate_paths or VALIDATION_FACTOR, seed=cfg.seed, check_rate=cfg.check_rate,
                        vamp_padding=cfg.vamp.padding,
-                       vamp_self_check=cfg.vamp.self_check if isinstance(cfg.vamp.self_check, (bool, str))
+                       vamp_self_check=cfg.vamp.self_check if isinstance(cfg.vamp.self_check, bool)
                        else list(cfg.vamp.self_check))
 
 

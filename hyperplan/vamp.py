@@ -35,7 +35,7 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-from .constants import OCTOMAP_RESOLUTION, VAMP_PADDING, VAMP_SELF_CHECK, VAMP_SELF_LINKS
+from .constants import OCTOMAP_RESOLUTION, VAMP_PADDING, VAMP_SELF_CHECK
 from .errors import UserError
 from .scene.octomap import occupied_cells
 
@@ -50,26 +50,21 @@ class VampOptions:
     ``padding``: metres every obstacle grows by on every side before VAMP checks it.
     ``self_check``: after VAMP, self-collisions are checked again with our sphere model
     (which covers the meshes), a hit confirmed on the meshes; on an edge at the states the
-    meshes' own motion validator checks. True: the pairs of the robot's
-    :data:`~hyperplan.constants.VAMP_SELF_LINKS` (every pair for a robot not listed there);
-    ``"all"``: every pair; a tuple of link names: the pairs with one of those links; False: none.
+    meshes' own motion validator checks. True: every pair the meshes check; a tuple of link
+    names: the pairs with one of those links (cheaper, e.g. Fetch's head and base); False: none.
     """
 
     padding: float = VAMP_PADDING
-    self_check: bool | str | tuple[str, ...] = VAMP_SELF_CHECK
+    self_check: bool | tuple[str, ...] = VAMP_SELF_CHECK
 
     @classmethod
     def of(cls, job) -> "VampOptions":
         own = job.vamp_self_check
-        return cls(float(job.vamp_padding), own if isinstance(own, (bool, str)) else tuple(own))
+        return cls(float(job.vamp_padding), own if isinstance(own, bool) else tuple(own))
 
-    def self_links(self, robot: str) -> tuple[str, ...] | None:
-        """The links whose pairs the self check covers (None: every pair), for VAMP's ``robot``."""
-        if self.self_check == "all":
-            return None
-        if isinstance(self.self_check, bool):
-            return VAMP_SELF_LINKS.get(robot)
-        return self.self_check
+    def self_links(self) -> tuple[str, ...] | None:
+        """The links whose pairs the self check covers (None: every pair)."""
+        return None if isinstance(self.self_check, bool) else self.self_check
 
 
 def _known(robots: list[dict]) -> str:

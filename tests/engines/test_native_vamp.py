@@ -269,7 +269,7 @@ def _empty_mbm_problem(tmp_path: Path) -> Path:
 def test_a_head_on_upperarm_state_vamp_alone_frees_is_refused_by_default(tmp_path):
     problem = _empty_mbm_problem(tmp_path)
     r = probe("options", {"problem": str(problem), "states": [HEAD_ON_UPPERARM, HOME],
-                          "sides": {"vamp_alone": [0.0, False], "default": [0.01, True]}})
+                          "sides": {"vamp_alone": [0.0, False], "default": [0.005, True]}})
     assert r["mesh"] == [False, True] and r["mesh_contact"][0] == "head_pan_link touches upperarm_roll_link"
     assert r["vamp_alone"] == [True, True]       # VAMP's own spheres: free
     assert r["default"] == [False, True], r      # the self check on our spheres, confirmed on the meshes
@@ -284,7 +284,7 @@ def test_an_edge_through_a_self_collision_is_refused_by_both_overloads(tmp_path)
     a[1] -= 0.3
     edges = [[list(a), list(q)], [HOME, HOME]]
     r = probe("options", {"problem": str(problem), "states": [list(a)], "edges": edges,
-                          "sides": {"vamp_alone": [0.0, False], "default": [0.01, True]}})
+                          "sides": {"vamp_alone": [0.0, False], "default": [0.005, True]}})
     assert r["mesh"] == [True], r                # the edge starts free on the meshes
     assert r["vamp_alone_edges"] == [True, True] and r["vamp_alone_edges_last_valid"] == [True, True], r
     assert r["default_edges"] == [False, True] and r["default_edges_last_valid"] == [False, True], r
@@ -314,15 +314,16 @@ def test_vamp_options_in_run_config_and_plan_are_checked(tmp_path):
     assert json.loads(r.stdout)["vamp"] == {"padding": 0.02, "self_check": False}
 
 
-def test_self_check_all_covers_the_torso_the_default_leaves_to_vamp(tmp_path):
+def test_the_default_self_check_covers_the_torso_a_head_and_base_list_leaves_to_vamp(tmp_path):
     # fetch.yaml, a state the meshes call colliding by the wrist against the torso (from a path
-    # VAMP planned on the shipped Box set): the default (head and base) leaves it to VAMP, all refuses it
+    # VAMP planned on the shipped Box set): every pair (the default) refuses it
     problem = write_problem(tmp_path, [], name="empty")
     q = [0.11684798635504846, 1.1070227249013587, 1.269076755523281, -0.11570417845136015, 1.7509078083449905,
          -0.23243970221311472, 1.61018611045353, 0.17447360363998296]
     r = probe("options", {"problem": str(problem), "states": [q],
-                          "sides": {"default": [0.01, True], "all": [0.01, "all"], "torso": [0.01, ["torso_lift_link"]]}})
+                          "sides": {"default": [0.005, True], "head_base": [0.005, ["head_pan_link", "base_link"]],
+                                    "torso": [0.005, ["torso_lift_link"]], "vamp_alone": [0.0, False]}})
     assert r["mesh"] == [False] and r["mesh_contact"] == ["torso_lift_link touches wrist_flex_link"]
-    assert r["default"] == [True], r
-    assert r["all"] == [False] and r["torso"] == [False], r
-    assert r["all_contact"] == ["torso_lift_link touches wrist_flex_link"]
+    assert r["vamp_alone"] == [True] and r["head_base"] == [True], r
+    assert r["default"] == [False] and r["torso"] == [False], r
+    assert r["default_contact"] == ["torso_lift_link touches wrist_flex_link"]

@@ -135,7 +135,7 @@ def options(args):
     qs = [np.asarray(q, dtype=float) for q in args.get("states", [])]
     out = {"mesh": [bool(mesh.world.is_valid(q)) for q in qs], "mesh_contact": [mesh.world.contact(q) for q in qs]}
     for side, (pad, own) in args["sides"].items():
-        own = tuple(own) if isinstance(own, list) else own
+        own = own if isinstance(own, bool) else tuple(own)
         world = engine.prepare(args["problem"], collision="vamp", vamp=VampOptions(pad, own)).world
         out[side] = [bool(world.is_valid(q)) for q in qs]
         out[side + "_contact"] = [world.contact(q) for q in qs]

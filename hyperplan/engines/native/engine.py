@@ -209,8 +209,7 @@ class NativeEngine(Engine):
         """Our sphere model with no obstacles, for the self-collisions VAMP's check is followed by:
         the pairs of :meth:`VampOptions.self_links`."""
         own = self.spheres(problem.robot, problem.other_joints)
-        name, _, _ = robot_match(problem.robot, problem.other_joints, self.vamp_info()["robots"])
-        links = vamp.self_links(name)
+        links = vamp.self_links()
         if links is None:
             return own
         unknown = sorted(set(links) - {g["link"] for g in own["groups"]})
