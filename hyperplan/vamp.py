@@ -25,7 +25,9 @@ scene's ``base_offset``):
   circumscribed sphere (so every cell is covered);
 * scene meshes are refused with ``representation: mesh``: VAMP has no mesh
   shape. Their octomap (``representation: octomap``) is the way to plan
-  around them.
+  around them;
+* every shape grows by the run's padding (:class:`VampOptions`), fitted down
+  per obstacle where the start or goal would collide (:func:`fitted_padding`).
 """
 
 from __future__ import annotations
