@@ -95,7 +95,7 @@ DEFAULT_CHECK_RATE = 150_000.0
 #: the parts of a config that must not change when a run is resumed
 FINGERPRINT_KEYS = ["problems", "loss", "budgets", "optimizer", "space", "engine", "representation",
                     "max_runs", "simplify_time", "segment_fraction", "octomap_resolution", "validate_paths",
-                    "deterministic"]
+                    "deterministic", "vamp"]
 
 
 @dataclass(frozen=True)
