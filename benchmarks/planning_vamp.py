@@ -19,12 +19,22 @@ solved counts, median solve times (unsolved runs count as the time limit),
 the ratio mesh / vamp, how many VAMP paths the meshes reject, VAMP's median
 when a rejected path counts as unsolved, and then every rejected path
 (problem, where, what touches what): none is left out.
+
+Beside each median solve time (the record's wall-clock time) it prints the
+median CPU time of the planning thread for the same runs (``cpu``: the
+Planning object's construction, the solve and the record, problem loading
+excluded; an unsolved run counts as the time limit). On a shared machine a
+run of a few milliseconds is often preempted, so its wall time is mostly
+other processes' time; the CPU time is not, and it is measured alike on both
+sides. Each problem is loaded (``Engine.prepare``) before either side is
+timed.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -70,6 +80,7 @@ def main() -> None:
     from hyperplan.engines.native import NativeEngine
     from hyperplan.job import PlanningJob
     from hyperplan.validation import PathValidator
+    from hyperplan.vamp import VampOptions
 
     planner, params = read_planner_config(ROOT / "configs" / "tuned" / "quickstart_bkpiece1.yaml")
     configs = {"RRTConnect": ("RRTConnect", {}), "tuned": (planner, dict(params))}
@@ -81,14 +92,15 @@ def main() -> None:
     sides = ("mesh", *vamps)
 
     def fresh() -> dict:
-        return {side: {"times": [], "valid_times": [], "solved": 0, "valid": 0, "rej": {"1x": 0, "10x": 0},
+        return {side: {"times": [], "valid_times": [], "cpu": [], "solved": 0, "valid": 0, "rej": {"1x": 0, "10x": 0},
                        "crash": 0, "invalid": 0} for side in sides}
 
     totals = {c: fresh() for c in configs}
     t_start = time.time()
     print(f"# {len(configs)} configuration(s): " + "; ".join(f"{k} = {p} {q or ''}" for k, (p, q) in configs.items())
           + f"; t = {args.time:g} s, one run per problem and side, seed {args.seed}; VAMP sides: "
-          + ", ".join(f"{k} (padding {p:g} m, self check {'+'.join(o) if isinstance(o, list) else 'on' if o else 'off'})" for k, (p, o) in vamps.items()))
+          + ", ".join(f"{k} (padding {p:g} m, self check {'+'.join(o) if isinstance(o, list) else 'on' if o else 'off'})" for k, (p, o) in vamps.items())
+          + "; load average %.2f %.2f %.2f" % os.getloadavg())
     for name, files in problem_sets(args):
         per = {c: fresh() for c in configs}
         for k, path in enumerate(files):
@@ -99,13 +111,18 @@ def main() -> None:
                     job = PlanningJob(problems=[str(path)], planner=pl, params=pp, budget=args.time, max_runs=1,
                                       collision="mesh" if side == "mesh" else "vamp", seed=args.seed,
                                       paths=side != "mesh", vamp_padding=pad, vamp_self_check=own)
+                    engine.prepare(str(path), job.representation, job.octomap_resolution, job.collision,
+                                   VampOptions.of(job))
+                    cpu = time.thread_time()
                     rec = list(engine.run(job))[-1]
+                    cpu = time.thread_time() - cpu
                     t = rec.time if rec.status == "exact" else args.time
                     for P in (per[cname][side], totals[cname][side]):
                         P["crash"] += rec.status == "crash"
                         P["invalid"] += rec.status in ("invalid_start", "invalid_goal")
                     P = per[cname][side]
                     P["times"].append(t)
+                    P["cpu"].append(cpu if rec.status == "exact" else args.time)
                     P["solved"] += rec.status == "exact"
                     ok = rec.status == "exact"
                     if side != "mesh":
@@ -124,7 +141,7 @@ def main() -> None:
         for cname, P in per.items():
             for side in sides:
                 T, S = totals[cname][side], P[side]
-                for key in ("times", "valid_times"):
+                for key in ("times", "valid_times", "cpu"):
                     T[key] += S[key]
                 for key in ("solved", "valid"):
                     T[key] += S[key]
@@ -140,7 +157,7 @@ def main() -> None:
             print(line_)
         print("  crashes: " + ", ".join(f"{s} {T[s]['crash']}" for s in sides) + "; invalid start/goal: "
               + ", ".join(f"{s} {T[s]['invalid']}" for s in sides))
-    print(f"(wall {time.time() - t_start:.0f} s)")
+    print(f"(wall {time.time() - t_start:.0f} s; load average at the end %.2f %.2f %.2f)" % os.getloadavg())
     print(f"\n{len(rejected)} VAMP path(s) rejected on the meshes:")
     for r in rejected:
         print(f"  {r}")
@@ -149,12 +166,13 @@ def main() -> None:
 
 
 def lines(P: dict, sides) -> list[str]:
-    m = median(P["mesh"]["times"])
-    out = [f"  {'mesh':16s} solved {P['mesh']['solved']:3d}, median {m * 1e3:8.1f} ms"]
+    m, cm = median(P["mesh"]["times"]), median(P["mesh"]["cpu"])
+    out = [f"  {'mesh':16s} solved {P['mesh']['solved']:3d}, median {m * 1e3:8.1f} ms (cpu {cm * 1e3:8.1f})"]
     for side in sides[1:]:
         S = P[side]
-        v, vv = median(S["times"]), median(S["valid_times"])
-        out.append(f"  {side:16s} solved {S['solved']:3d}, median {v * 1e3:8.2f} ms, ratio {m / v:6.1f}x; "
+        v, vv, cv = median(S["times"]), median(S["valid_times"]), median(S["cpu"])
+        out.append(f"  {side:16s} solved {S['solved']:3d}, median {v * 1e3:8.2f} ms (cpu {cv * 1e3:8.2f}), ratio "
+                   f"{m / v:6.1f}x (cpu {cm / cv:6.1f}x); "
                    f"rejected on meshes {S['rej']['1x']} (1x), {S['rej']['10x']} (10x); mesh-valid: solved "
                    f"{S['valid']:3d}, median {vv * 1e3:8.2f} ms, ratio {m / vv:6.1f}x")
     return out

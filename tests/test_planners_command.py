@@ -55,9 +55,10 @@ def test_native_engine_lists_ompl_paramset_with_defaults_and_suggestions():
     assert rc["intermediate_states"]["default"] is False
     sst = params(got["SST"])
     assert sst["range"]["default"] == 5.0 and sst["selection_radius"]["default"] == 5.0
-    # unsigned parameters: bounded below by 0, defaults typed as integers
+    # bounds are the catalogue's (a count: at least 1), defaults typed as integers
     n = params(got["AITstar"])["samples_per_batch"]
-    assert n["type"] == "int" and n["low"] == 0 and n["default"] == 100
+    assert n["type"] == "int" and n["low"] == 1 and n["high"] is None and n["default"] == 100
+    assert params(got["RRT"])["goal_bias"]["low"] == 0 and params(got["RRT"])["goal_bias"]["high"] == 1
     assert params(got["BiTRRT"])["cost_threshold"]["default"] == "inf"   # JSON has no infinity
     for name in ("KPIECE1", "BKPIECE1", "SBL", "STRIDE"):
         assert got[name]["projection"] and params(got[name])["projection"]["default"] == "shoulder"
@@ -82,3 +83,12 @@ def test_unknown_planner_is_one_line_exit_2():
     assert proc.returncode == 2
     assert proc.stderr.startswith("hyperplan: error: the python engine has no planner 'RRTConect'; valid: ")
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_parameters_ompl_ignores_are_marked():
+    proc = planners("BITstar", "--engine", "python")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    row = next(line for line in proc.stdout.splitlines() if line.strip().startswith("use_strict_queue_ordering"))
+    assert "ignored by OMPL" in row
+    got = params(listed("python")["BITstar"])
+    assert got["use_strict_queue_ordering"]["inert"] and "inert" not in got["rewire_factor"]

@@ -19,12 +19,11 @@ call it).
 
 from __future__ import annotations
 
-import math
-import sys
 from typing import Any, Iterator
 
 import numpy as np
 
+from ... import planner_catalog
 from ...errors import UserError
 from ...job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
 from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
@@ -38,7 +37,8 @@ from ...robot.reach import geometry_bodies, within_reach
 from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
 from ...seeding import run_seed
-from ..base import Engine, Prepared, finish_record, projection_of, records_costs, schedule_runs
+from ..base import (Engine, Prepared, finish_record, goal_distance, projection_of, records_costs, report_crash,
+                    schedule_runs)
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
@@ -51,30 +51,38 @@ _TYPES = {"bool": "bool", "int": "int", "uint": "int", "float": "float"}
 
 
 def native_registry() -> Registry:
-    """Every planner the extension allocates, with its OMPL ParamSet parameters.
+    """Every planner the extension allocates, as the catalogue describes it, with OMPL's live values.
 
-    Parameter names and types come from the planner's own ``params()``
-    (bool, integer, real); unsigned parameters get a lower bound of 0.
-    OMPL's range suggestions are hints, not limits, so they are kept (for
-    ``hyperplan planners``) but not used to reject values; the default is the
-    value OMPL's ParamSet reports for a planner just made. Planners that take a projection get HyperPlan's
-    ``projection`` parameter (``shoulder`` or ``end_effector``).
+    A planner's parameters are its ParamSet's (bool, integer, real; string
+    parameters are left out), with the catalogue's bounds; the default is the
+    value ParamSet reports for a planner just made, and OMPL's range
+    suggestion is kept as a hint (``hyperplan planners``), not a limit. A
+    parameter or planner the catalogue lacks (an OMPL release other than the
+    one it was written from) keeps what OMPL says of it, unbounded but for
+    unsigned ones; tests/test_planner_catalog.py checks that on the installed
+    OMPL the two agree exactly.
     """
     specs = []
     for name in _native.planner_names():
         info = _native.planner_info(name)
+        entry = planner_catalog.entry(name)
         params: dict[str, ParamSpec] = {}
         for p in info["params"]:
             kind = _TYPES.get(p["type"])
-            if kind is None:  # a string parameter: none of the geometric planners has one today
+            if kind is None:  # a string parameter (AnytimePathShortening's planners)
                 continue
-            params[p["name"]] = ParamSpec(p["name"], kind, "", low=0.0 if p["type"] == "uint" else None,
-                                          default=_default(p["default"], kind), suggested=p["range"])
-        if info["projection"]:
+            known = entry.param(p["name"]) if entry else None
+            low, high = (known.low, known.high) if known else (0.0 if p["type"] == "uint" else None, None)
+            params[p["name"]] = ParamSpec(p["name"], kind, "", low=low, high=high,
+                                          default=_default(p["default"], kind), suggested=p["range"],
+                                          inert=bool(known and known.inert))
+        projection = entry.projection if entry else bool(info["projection"])
+        if projection:
             params["projection"] = ParamSpec("projection", "choice", "", choices=PROJECTIONS,
                                              default=DEFAULT_PROJECTION)
-        specs.append(PlannerSpec(name, params, projection=bool(info["projection"]),
-                                 optimizing=bool(info["optimizing"]), multithreaded=bool(info["multithreaded"])))
+        specs.append(PlannerSpec(name, params, projection=projection,
+                                 optimizing=entry.optimizing if entry else bool(info["optimizing"]),
+                                 multithreaded=entry.multithreaded if entry else bool(info["multithreaded"])))
     return Registry("native", specs)
 
 
@@ -191,30 +199,38 @@ class NativeEngine(Engine):
                      padding: float = 0.0):
         """VAMP's robot and the problem's scene, obstacles grown by up to ``padding`` (collision: vamp;
         :func:`hyperplan.vamp.fitted_padding`), raising UserError when it has none."""
+        return self._vamp(problem.robot, problem.other_joints, problem.scene, representation, resolution, padding,
+                          (problem.start, problem.goal))
+
+    def _vamp(self, desc: RobotDescription, other_joints: dict[str, float] | None, scene,
+              representation: str, resolution: float, padding: float = 0.0, ends=()):
         info = self.vamp_info()
         why = vamp_unavailable(info, self.name)
         if why:
             raise UserError(why)
-        name, qindex, held = robot_match(problem.robot, problem.other_joints, info["robots"])
-        ends = [np.asarray(problem.start, dtype=float), np.asarray(problem.goal, dtype=float)]
+        name, qindex, held = robot_match(desc, other_joints, info["robots"])
+        ends = [np.asarray(q, dtype=float) for q in ends]
 
         def free(arrays: dict) -> bool:
             checker = _native.VampChecker(name, qindex, held, **arrays)
             return all(checker.is_valid(q) for q in ends)
 
-        pads = fitted_padding(problem.scene, representation, resolution, padding, free)
-        return _native.VampChecker(name, qindex, held, **scene_arrays(problem.scene, representation, resolution, pads))
+        # without start and goal nothing to fit the pads to: none (start and goal get the same
+        # verdicts either way, since fitted pads leave them as free as no pad does)
+        pads = fitted_padding(scene, representation, resolution, padding, free) if ends else 0.0
+        return _native.VampChecker(name, qindex, held, **scene_arrays(scene, representation, resolution, pads))
 
-    def _vamp_self_model(self, problem: Problem, vamp: VampOptions) -> dict:
+    def _vamp_self_model(self, desc: RobotDescription, other_joints: dict[str, float] | None,
+                         vamp: VampOptions) -> dict:
         """Our sphere model with no obstacles, for the self-collisions VAMP's check is followed by:
         the pairs of :meth:`VampOptions.self_links`."""
-        own = self.spheres(problem.robot, problem.other_joints)
+        own = self.spheres(desc, other_joints)
         links = vamp.self_links()
         if links is None:
             return own
         unknown = sorted(set(links) - {g["link"] for g in own["groups"]})
         if unknown:
-            raise UserError(f"collision: vamp: self_check: robot {problem.robot.name} has no link(s) "
+            raise UserError(f"collision: vamp: self_check: robot {desc.name} has no link(s) "
                             f"{', '.join(unknown)} with collision geometry")
         names = [g["link"] for g in own["groups"]]
         pairs = [p for p in own["self_pairs"] if names[p[0]] in links or names[p[1]] in links]
@@ -222,23 +238,32 @@ class NativeEngine(Engine):
 
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh",
                vamp: VampOptions = VampOptions()):
-        robot = self.robot(problem.robot, problem.other_joints)
+        return self.state_checker(problem.robot, problem.other_joints, problem.scene, collision,
+                                  representation, resolution, vamp, (problem.start, problem.goal)), None
+
+    def state_checker(self, desc: RobotDescription, other_joints: dict[str, float] | None, scene,
+                      collision: str = "mesh", representation: str = "mesh",
+                      resolution: float = DEFAULT_OCTOMAP_RESOLUTION, vamp: VampOptions = VampOptions(),
+                      ends=()):
+        """The world a job with this robot, scene and collision model plans in (``is_valid(q)``,
+        ``contact(q)``); also what ``problems generate`` checks a start and goal with. ``vamp``:
+        collision: vamp's options, its padding fitted to ``ends`` (a problem's start and goal)."""
+        robot = self.robot(desc, other_joints)
         if collision == "vamp":
-            checker = self.vamp_checker(problem, representation, resolution, vamp.padding)
-            own = self._vamp_self_model(problem, vamp) if vamp.self_check else None
-            return _native.World(robot, [], spheres=own, vamp=checker), None
-        spheres = self.spheres(problem.robot, problem.other_joints) if collision == "spheres" else None
+            checker = self._vamp(desc, other_joints, scene, representation, resolution, vamp.padding, ends)
+            own = self._vamp_self_model(desc, other_joints, vamp) if vamp.self_check else None
+            return _native.World(robot, [], spheres=own, vamp=checker)
+        spheres = self.spheres(desc, other_joints) if collision == "spheres" else None
         if representation == "octomap":
-            octree = bytes(scene_octree_bytes(problem.scene, resolution))
-            return _native.World(robot, [], octree, resolution, spheres=spheres), None
-        obstacles = within_reach(problem.scene.obstacles, self.reach(problem.robot, problem.other_joints,
-                                                                     spheres=collision == "spheres"))
-        return _native.World(robot, obstacle_dicts(obstacles), spheres=spheres), None
+            octree = bytes(scene_octree_bytes(scene, resolution))
+            return _native.World(robot, [], octree, resolution, spheres=spheres)
+        obstacles = within_reach(scene.obstacles, self.reach(desc, other_joints, spheres=collision == "spheres"))
+        return _native.World(robot, obstacle_dicts(obstacles), spheres=spheres)
 
     # -- planning -----------------------------------------------------------
     def _planning(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec, params: dict):
         robot = prep.problem.robot
-        native_params = [(k, _param_string(v)) for k, v in params.items() if k != "projection"]
+        native_params = [(k, _param_string(v)) for k, v in planner_catalog.application_order(params)]
         projection = projection_of(spec, params)
         try:
             return _native.Planning(
@@ -276,10 +301,7 @@ class NativeEngine(Engine):
         if keep and r["raw_path"] is not None and r["status"] == "exact":
             self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:
-            print(f"hyperplan: {job.planner} crashed on {pid}: {r['message']}", file=sys.stderr)
-        goal_distance = r["goal_distance"]
-        if goal_distance is not None and not math.isfinite(goal_distance):
-            goal_distance = None
+            report_crash(job, pid, r["message"])
         return RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
-                         r["duration"], goal_distance, tuple(tuple(p) for p in r["cost_over_time"]),
+                         r["duration"], goal_distance(r["goal_distance"]), tuple(tuple(p) for p in r["cost_over_time"]),
                          int(r["checks"]))
