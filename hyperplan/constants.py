@@ -34,3 +34,10 @@ M = 10
 #: validator: docs/results/path-validation.md found nearly everything 10x finds
 #: already at 2x to 5x, so 10x is a margin, still cheap next to planning
 VALIDATION_FACTOR = 10.0
+
+#: collision: vamp: metres every obstacle grows by before VAMP checks it (VAMP's spheres sit a few
+#: millimetres inside the meshes). docs/results/vamp.md measured 5 and 10 mm: 10 mm leaves fewer
+#: rejected paths but closes narrow passages (MotionBenchMaker's narrow, shelf and tall sets)
+VAMP_PADDING = 0.005
+#: collision: vamp: check every self-collision pair again with our sphere model, confirmed on the meshes
+VAMP_SELF_CHECK = True

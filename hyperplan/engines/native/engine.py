@@ -42,7 +42,7 @@ from ..base import (Engine, Prepared, finish_record, goal_distance, projection_o
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
-from ...vamp import robot_match, scene_arrays, vamp_unavailable
+from ...vamp import VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -195,31 +195,64 @@ class NativeEngine(Engine):
         return {"built": bool(_native.VAMP_BUILT), "cpu": cpu,
                 "robots": list(_native.vamp_robots()) if cpu else []}
 
-    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION):
-        """VAMP's robot and the problem's scene (collision: vamp), raising UserError when it has none."""
-        return self._vamp(problem.robot, problem.other_joints, problem.scene, representation, resolution)
+    def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION,
+                     padding: float = 0.0):
+        """VAMP's robot and the problem's scene, obstacles grown by up to ``padding`` (collision: vamp;
+        :func:`hyperplan.vamp.fitted_padding`), raising UserError when it has none."""
+        return self._vamp(problem.robot, problem.other_joints, problem.scene, representation, resolution, padding,
+                          (problem.start, problem.goal))
 
     def _vamp(self, desc: RobotDescription, other_joints: dict[str, float] | None, scene,
-              representation: str, resolution: float):
+              representation: str, resolution: float, padding: float = 0.0, ends=()):
         info = self.vamp_info()
         why = vamp_unavailable(info, self.name)
         if why:
             raise UserError(why)
         name, qindex, held = robot_match(desc, other_joints, info["robots"])
-        return _native.VampChecker(name, qindex, held, **scene_arrays(scene, representation, resolution))
+        ends = [np.asarray(q, dtype=float) for q in ends]
 
-    def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh"):
+        def free(arrays: dict) -> bool:
+            checker = _native.VampChecker(name, qindex, held, **arrays)
+            return all(checker.is_valid(q) for q in ends)
+
+        # without start and goal nothing to fit the pads to: none (start and goal get the same
+        # verdicts either way, since fitted pads leave them as free as no pad does)
+        pads = fitted_padding(scene, representation, resolution, padding, free) if ends else 0.0
+        return _native.VampChecker(name, qindex, held, **scene_arrays(scene, representation, resolution, pads))
+
+    def _vamp_self_model(self, desc: RobotDescription, other_joints: dict[str, float] | None,
+                         vamp: VampOptions) -> dict:
+        """Our sphere model with no obstacles, for the self-collisions VAMP's check is followed by:
+        the pairs of :meth:`VampOptions.self_links`."""
+        own = self.spheres(desc, other_joints)
+        links = vamp.self_links()
+        if links is None:
+            return own
+        unknown = sorted(set(links) - {g["link"] for g in own["groups"]})
+        if unknown:
+            raise UserError(f"collision: vamp: self_check: robot {desc.name} has no link(s) "
+                            f"{', '.join(unknown)} with collision geometry")
+        names = [g["link"] for g in own["groups"]]
+        pairs = [p for p in own["self_pairs"] if names[p[0]] in links or names[p[1]] in links]
+        return {**own, "self_pairs": pairs}
+
+    def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh",
+               vamp: VampOptions = VampOptions()):
         return self.state_checker(problem.robot, problem.other_joints, problem.scene, collision,
-                                  representation, resolution), None
+                                  representation, resolution, vamp, (problem.start, problem.goal)), None
 
     def state_checker(self, desc: RobotDescription, other_joints: dict[str, float] | None, scene,
                       collision: str = "mesh", representation: str = "mesh",
-                      resolution: float = DEFAULT_OCTOMAP_RESOLUTION):
+                      resolution: float = DEFAULT_OCTOMAP_RESOLUTION, vamp: VampOptions = VampOptions(),
+                      ends=()):
         """The world a job with this robot, scene and collision model plans in (``is_valid(q)``,
-        ``contact(q)``); also what ``problems generate`` checks a start and goal with."""
+        ``contact(q)``); also what ``problems generate`` checks a start and goal with. ``vamp``:
+        collision: vamp's options, its padding fitted to ``ends`` (a problem's start and goal)."""
         robot = self.robot(desc, other_joints)
         if collision == "vamp":
-            return _native.World(robot, [], vamp=self._vamp(desc, other_joints, scene, representation, resolution))
+            checker = self._vamp(desc, other_joints, scene, representation, resolution, vamp.padding, ends)
+            own = self._vamp_self_model(desc, other_joints, vamp) if vamp.self_check else None
+            return _native.World(robot, [], spheres=own, vamp=checker)
         spheres = self.spheres(desc, other_joints) if collision == "spheres" else None
         if representation == "octomap":
             octree = bytes(scene_octree_bytes(scene, resolution))
