@@ -63,7 +63,7 @@ from ..problem import cached_robot
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..scene.scene import scene_from_dict
-from ..vamp import robot_match, vamp_unavailable
+from ..vamp import VampOptions, robot_match, vamp_unavailable
 from .classes import grasp_target, load_class, repo_root
 from .export import dump_yaml, moveit_request, moveit_scene, path_ref, problem_dict
 
@@ -212,7 +212,9 @@ def _model_checkers(s: Settings, desc) -> tuple[tuple[str, ...], object]:
                 pass   # VAMP has no model of this robot: nothing to check it in
 
     def contact(model: str, scene, start, goal) -> str | None:
-        world = engine.state_checker(desc, None, scene, model)
+        # VAMP's own verdict: a run fits its padding so that a start and goal VAMP frees stay free,
+        # and its self check is confirmed on the meshes, which passed these states already
+        world = engine.state_checker(desc, None, scene, model, vamp=VampOptions(padding=0.0, self_check=False))
         for which, q in (("start", start), ("goal", goal)):
             why = world.contact(np.ascontiguousarray(q, dtype=float))
             if why is not None:
