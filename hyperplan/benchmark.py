@@ -43,10 +43,10 @@ from .constants import SEGMENT_FRACTION
 from .job import DEFAULT_OCTOMAP_RESOLUTION
 from .losses import get_loss
 from .problem import load_problem
-from .problem_sets import _problem_header
+from .problem_sets import problem_header
 from .progress import LiveProgress
 from .records import shown
-from .report import _matplotlib
+from .report import matplotlib_figure
 from .robot.model import RobotModel
 from .executors.dask_address import probe_scheduler
 from .runner import Ask, Scored, executor_for, planning_job, run_jobs
@@ -82,7 +82,7 @@ def problem_files(items: list[str], every: int = 1) -> list[Path]:
     for item in items:
         p = Path(item)
         if p.is_dir():
-            found = sorted(f for f in p.rglob("*.yaml") if _problem_header(f) is not None)
+            found = sorted(f for f in p.rglob("*.yaml") if problem_header(f) is not None)
             if not found:
                 raise UserError("no problem files in this folder", file=str(p))
             out += found[::every]
@@ -109,7 +109,7 @@ def check_problem(path: Path) -> ProblemEntry:
                                     f"the {name} state is in collision ({contact})")
         return ProblemEntry(str(path), problem.id, path.parent.name)
     except UserError as err:
-        header = _problem_header(path) or {}
+        header = problem_header(path) or {}
         pid = header.get("id") if isinstance(header.get("id"), str) else path.stem
         return ProblemEntry(str(path), pid, path.parent.name, str(err))
 
@@ -350,7 +350,7 @@ def write_outputs(output: Path, summary: dict, problems: list[ProblemEntry], con
 
 def plot_boxes(times: dict, configs: list[BenchConfig], classes: list[str], budget: float, path: Path) -> None:
     """Box plots of planning time per class, one box per configuration (unsolved runs at t)."""
-    Figure = _matplotlib()
+    Figure = matplotlib_figure()
     fig = Figure(figsize=(max(6.0, 1.2 * len(classes) * len(configs)), 4.0))
     ax = fig.add_subplot(1, 1, 1)
     colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"]

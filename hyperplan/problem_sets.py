@@ -20,7 +20,7 @@ from .yamlio import parse_yaml
 DEFAULT_GENERATED_ROOT = CONFIGS_DIR.parent / "scenes" / "generated"
 
 
-def _problem_header(path: Path) -> dict | None:
+def problem_header(path: Path) -> dict | None:
     """The YAML mapping of a problem file, or None when the file is something else."""
     try:
         data = parse_yaml(path.read_text())
@@ -36,7 +36,7 @@ def _problem_header(path: Path) -> dict | None:
 def problem_robot(path: str | Path) -> str | None:
     """The resolved robot file of a problem file, or None when it is no problem file."""
     path = Path(path)
-    data = _problem_header(path)
+    data = problem_header(path)
     if data is None or not isinstance(data.get("robot"), str):
         return None
     robot = Path(data["robot"])

@@ -47,7 +47,7 @@ GREY = "#9a9a9a"
 TOP_PLANNERS = 7
 
 
-def _matplotlib():
+def matplotlib_figure():
     try:
         import matplotlib
     except ImportError:
@@ -124,7 +124,7 @@ def rounds(rows) -> list[tuple[int, int, float]]:
 
 def plot_search(rows, path: str | Path, *, title: str | None = None, top: int = TOP_PLANNERS) -> Path:
     """Fig. 2: every sampled configuration by round (x), loss (y, log) and planner (colour)."""
-    Figure = _matplotlib()
+    Figure = matplotlib_figure()
     import numpy as np
     from matplotlib.lines import Line2D
     if not rows:
@@ -204,7 +204,7 @@ def incumbent_series(rows) -> dict[float, list[tuple[float, float, dict]]]:
 
 
 def plot_incumbent(rows, path: str | Path, *, title: str | None = None) -> Path:
-    Figure = _matplotlib()
+    Figure = matplotlib_figure()
     series = incumbent_series(rows)
     if not series:
         raise UserError("the run has no successful evaluation to plot")

@@ -69,6 +69,10 @@ class VampOptions:
         return None if isinstance(self.self_check, bool) else self.self_check
 
 
+#: the options of a job that names none (frozen, so one instance serves as every default)
+DEFAULT_VAMP_OPTIONS = VampOptions()
+
+
 def _known(robots: list[dict]) -> str:
     names = [r["name"] for r in robots] or [n.lower() for n in VAMP_ROBOT_NAMES]
     return ", ".join(names)

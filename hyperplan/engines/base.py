@@ -20,7 +20,7 @@ from ..planners import DEFAULT_PROJECTION, PlannerSpec, Registry
 from ..errors import UserError
 from ..problem import Problem, load_problem
 from ..records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
-from ..vamp import VampOptions
+from ..vamp import DEFAULT_VAMP_OPTIONS, VampOptions
 
 
 @dataclass
@@ -80,7 +80,7 @@ class Engine(ABC):
 
     def prepare(self, path: str, representation: str = "mesh",
                 resolution: float = DEFAULT_OCTOMAP_RESOLUTION, collision: str = "mesh",
-                vamp: VampOptions = VampOptions()) -> Prepared:
+                vamp: VampOptions = DEFAULT_VAMP_OPTIONS) -> Prepared:
         """Load a problem (robot, scene, collision world) once; later jobs reuse it.
 
         ``collision`` is the robot's model: ``mesh`` or ``spheres``; an engine
@@ -97,7 +97,7 @@ class Engine(ABC):
 
     @abstractmethod
     def _world(self, problem: Problem, representation: str, resolution: float,
-               collision: str = "mesh", vamp: VampOptions = VampOptions()) -> tuple[Any, Any]:
+               collision: str = "mesh", vamp: VampOptions = DEFAULT_VAMP_OPTIONS) -> tuple[Any, Any]:
         """(collision world, per-problem model) of a loaded problem, the robot as ``collision``."""
 
     def run(self, job: PlanningJob) -> Iterator[RunRecord]:

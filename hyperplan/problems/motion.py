@@ -19,7 +19,7 @@ from ..paths import SolutionPath, read_path
 from ..problem import load_problem
 from ..robot.kinematics import Kinematics
 from ..robot.model import RobotModel
-from .render import GOAL_RGBA, SCENE_RGBA, START_RGBA, STATIC_RGBA, TARGET_RGBA, _shade, _triangles, frame_axes
+from .render import GOAL_RGBA, SCENE_RGBA, START_RGBA, STATIC_RGBA, TARGET_RGBA, shade, mesh_triangles, frame_axes
 
 TRACE_RGB = (0.75, 0.05, 0.15)
 GHOST_RGBA = (0.42, 0.36, 0.62, 0.16)  # poses between start and goal
@@ -57,27 +57,27 @@ class _Scene:
                                 field="--highlight")
         self.fixed_tris, self.fixed_colors = [], []
         for o in self.prob.scene.obstacles:
-            self._add_fixed(_triangles(o.shape, o.pose), TARGET_RGBA if o.name in highlight else SCENE_RGBA)
+            self._add_fixed(mesh_triangles(o.shape, o.pose), TARGET_RGBA if o.name in highlight else SCENE_RGBA)
         samples = states_at(self.path, np.linspace(0, self.duration, 24), self.v)
         frames = self.kin.frames(samples)
         self.moving = [i for i in range(len(self.geoms))
                        if not np.allclose(frames[:, i], frames[:1, i], atol=1e-9)]
         for i in range(len(self.geoms)):
             if i not in self.moving:
-                self._add_fixed(_triangles(self.geoms[i].shape, frames[0, i]), STATIC_RGBA)
+                self._add_fixed(mesh_triangles(self.geoms[i].shape, frames[0, i]), STATIC_RGBA)
         dense = states_at(self.path, np.linspace(0, self.duration, TRACE_SAMPLES), self.v)
         self.trace = model.end_effector_pose(dense)[:, :3, 3]
         self.waypoints_ee = model.end_effector_pose(self.path.waypoints)[:, :3, 3]
 
     def _add_fixed(self, tris, rgba):
         self.fixed_tris.append(tris)
-        self.fixed_colors.append(_shade(tris, rgba))
+        self.fixed_colors.append(shade(tris, rgba))
 
     def pose(self, q: np.ndarray, rgba) -> tuple[np.ndarray, np.ndarray]:
         frames = self.kin.frames(np.asarray(q, dtype=float)[None, :])[0]
-        tris = np.concatenate([_triangles(self.geoms[i].shape, frames[i]) for i in self.moving]) \
+        tris = np.concatenate([mesh_triangles(self.geoms[i].shape, frames[i]) for i in self.moving]) \
             if self.moving else np.zeros((0, 3, 3))
-        return tris, _shade(tris, rgba)
+        return tris, shade(tris, rgba)
 
     def collection(self, poses: list[tuple[np.ndarray, np.ndarray]]):
         from mpl_toolkits.mplot3d.art3d import Poly3DCollection

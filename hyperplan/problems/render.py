@@ -28,13 +28,13 @@ TARGET_RGBA = (0.85, 0.1, 0.1, 0.9)
 LIGHT = np.array([0.35, -0.45, 0.82]) / np.linalg.norm([0.35, -0.45, 0.82])
 
 
-def _triangles(shape, pose: np.ndarray) -> np.ndarray:
+def mesh_triangles(shape, pose: np.ndarray) -> np.ndarray:
     mesh = shape.to_trimesh()
     v = np.asarray(mesh.vertices, dtype=float) @ pose[:3, :3].T + pose[:3, 3]
     return v[np.asarray(mesh.faces)]
 
 
-def _shade(tris: np.ndarray, rgba) -> np.ndarray:
+def shade(tris: np.ndarray, rgba) -> np.ndarray:
     n = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
     norm = np.linalg.norm(n, axis=1, keepdims=True)
     n = np.divide(n, norm, out=np.zeros_like(n), where=norm > 0)
@@ -104,24 +104,24 @@ def render_problem(path: str | Path, out: str | Path, *, width: int = 800, heigh
 
     def add(t, rgba):
         tris.append(t)
-        colors.append(_shade(t, rgba))
+        colors.append(shade(t, rgba))
 
     names = {o.name for o in prob.scene.obstacles}
     for n in highlight:
         if n not in names:
             raise UserError(f"no object {n!r} in the scene; objects: {', '.join(sorted(names))}", field="--highlight")
     for o in prob.scene.obstacles:
-        add(_triangles(o.shape, o.pose), TARGET_RGBA if o.name in highlight else SCENE_RGBA)
+        add(mesh_triangles(o.shape, o.pose), TARGET_RGBA if o.name in highlight else SCENE_RGBA)
     moving = []
     for g, ps, pg in zip(geoms, at_start, at_goal):
         if np.allclose(ps, pg, atol=1e-9):
-            add(_triangles(g.shape, ps), STATIC_RGBA)
+            add(mesh_triangles(g.shape, ps), STATIC_RGBA)
         else:
             moving.append((g, ps, pg))
     for g, ps, _ in moving:
-        add(_triangles(g.shape, ps), START_RGBA)
+        add(mesh_triangles(g.shape, ps), START_RGBA)
     for g, _, pg in moving:
-        add(_triangles(g.shape, pg), GOAL_RGBA)
+        add(mesh_triangles(g.shape, pg), GOAL_RGBA)
     fig, ax, all_tris, dpi = mesh_figure(tris, colors, width, height)
     from matplotlib.patches import Patch
     frame_axes(ax, all_tris.reshape(-1, 3), prob, elev=elev, azim=azim, title=title)

@@ -17,7 +17,7 @@ import fcl
 import numpy as np
 
 from ..job import DEFAULT_SEGMENT_FRACTION
-from .collision import _collide, _fcl_transform, self_collision_pairs
+from .collision import collide_objects, fcl_transform, self_collision_pairs
 from .description import RobotDescription, mesh_resolver
 from .kinematics import Kinematics
 from .links import link_geometries
@@ -79,11 +79,11 @@ def touching_links(desc: RobotDescription, q) -> list[tuple[str, str]]:
     pairs, _ = self_collision_pairs(geoms, desc.allowed_pairs, kin.frame_anchors)
     objs = [fcl.CollisionObject(g.shape.to_fcl(), fcl.Transform()) for g in geoms]
     for obj, t in zip(objs, kin.frames(np.asarray(q, dtype=float)[None, :])[0]):
-        obj.setTransform(_fcl_transform(t))
+        obj.setTransform(fcl_transform(t))
     found = []
     for i, j in pairs:
         pair = tuple(sorted((geoms[i].link, geoms[j].link)))
-        if pair not in found and _collide(objs[i], objs[j]):
+        if pair not in found and collide_objects(objs[i], objs[j]):
             found.append(pair)
     return found
 

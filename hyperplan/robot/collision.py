@@ -27,11 +27,11 @@ class Obstacle:
     pose: np.ndarray  # 4x4 in the robot base frame
 
 
-def _fcl_transform(t: np.ndarray) -> "fcl.Transform":
+def fcl_transform(t: np.ndarray) -> "fcl.Transform":
     return fcl.Transform(np.ascontiguousarray(t[:3, :3]), np.ascontiguousarray(t[:3, 3]))
 
 
-def _collide(a, b) -> bool:
+def collide_objects(a, b) -> bool:
     return fcl.collide(a, b, _REQUEST, fcl.CollisionResult()) > 0
 
 
@@ -75,7 +75,7 @@ class CollisionChecker:
         n_act = len(kinematics.active)
         static = anchor == -1  # on the root's rigid body: never moves
         self._robot_objs = [fcl.CollisionObject(g.shape.to_fcl(), fcl.Transform()) for g in geometries]
-        self._obs_objs = [fcl.CollisionObject(o.shape.to_fcl(), _fcl_transform(o.pose)) for o in obstacles]
+        self._obs_objs = [fcl.CollisionObject(o.shape.to_fcl(), fcl_transform(o.pose)) for o in obstacles]
         self._octree_obj = fcl.CollisionObject(octree, fcl.Transform()) if octree is not None else None
 
         centres, radii = zip(*(g.shape.bounding_sphere() for g in geometries)) if geometries else ((), ())
@@ -85,13 +85,13 @@ class CollisionChecker:
         q0 = np.zeros((1, n_act))
         frames0 = kinematics.frames(q0)[0]
         for obj, t in zip(self._robot_objs, frames0):
-            obj.setTransform(_fcl_transform(t))
+            obj.setTransform(fcl_transform(t))
 
         self.static_collisions: list[str] = []
         self.notes: list[str] = []
         self._self_pairs, rigid = self_collision_pairs(geometries, allowed_pairs, anchor)
         for i, j in rigid:
-            if _collide(self._robot_objs[i], self._robot_objs[j]):
+            if collide_objects(self._robot_objs[i], self._robot_objs[j]):
                 self.notes.append(f"{geometries[i].link} and {geometries[j].link} are rigidly attached "
                                   "and touch: not checked")
         self._self_rsum = (self._sphere_r[self._self_pairs[:, 0]] + self._sphere_r[self._self_pairs[:, 1]]
@@ -113,9 +113,9 @@ class CollisionChecker:
         moving = np.nonzero(~static)[0]
         for i in np.nonzero(static)[0]:
             for k, o in enumerate(obstacles):
-                if _collide(self._robot_objs[i], self._obs_objs[k]):
+                if collide_objects(self._robot_objs[i], self._obs_objs[k]):
                     self.static_collisions.append(f"{geometries[i].link} touches {o.name}")
-            if self._octree_obj is not None and _collide(self._robot_objs[i], self._octree_obj):
+            if self._octree_obj is not None and collide_objects(self._robot_objs[i], self._octree_obj):
                 self.static_collisions.append(f"{geometries[i].link} touches the octomap")
         self._moving = moving
         self.checks = 0
@@ -160,7 +160,7 @@ class CollisionChecker:
 
         def place(i):
             if i not in placed:
-                self._robot_objs[i].setTransform(_fcl_transform(frames[i]))
+                self._robot_objs[i].setTransform(fcl_transform(frames[i]))
                 placed.add(i)
 
         if len(self._obs_objs):
@@ -171,12 +171,12 @@ class CollisionChecker:
             for k, m in zip(*np.nonzero(close)):
                 i = int(self._moving[m])
                 place(i)
-                if _collide(self._robot_objs[i], self._obs_objs[k]):
+                if collide_objects(self._robot_objs[i], self._obs_objs[k]):
                     return f"{self.geoms[i].link} touches {self.obstacles[k].name}"
         if self._octree_obj is not None:
             for i in self._moving:
                 place(int(i))
-                if _collide(self._robot_objs[i], self._octree_obj):
+                if collide_objects(self._robot_objs[i], self._octree_obj):
                     return f"{self.geoms[i].link} touches the octomap"
         if len(self._self_pairs):
             d = centres[self._self_pairs[:, 0]] - centres[self._self_pairs[:, 1]]
@@ -185,6 +185,6 @@ class CollisionChecker:
                 i, j = (int(v) for v in self._self_pairs[p])
                 place(i)
                 place(j)
-                if _collide(self._robot_objs[i], self._robot_objs[j]):
+                if collide_objects(self._robot_objs[i], self._robot_objs[j]):
                     return f"{self.geoms[i].link} touches {self.geoms[j].link}"
         return None

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..problems.render import _shade, _triangles, mesh_figure
+from ..problems.render import shade, mesh_triangles, mesh_figure
 from .description import RobotDescription
 from .kinematics import Kinematics
 from .links import link_geometries
@@ -35,9 +35,9 @@ def render_robot(desc: RobotDescription, out: str | Path, q=None, *, touching: s
     frames = kin.frames(np.asarray(q, dtype=float)[None, :])[0]
     tris, colors = [], []
     for g, pose in zip(geoms, frames):
-        t = _triangles(g.shape, pose)
+        t = mesh_triangles(g.shape, pose)
         tris.append(t)
-        colors.append(_shade(t, TOUCHING_RGBA if g.link in touching else ROBOT_RGBA))
+        colors.append(shade(t, TOUCHING_RGBA if g.link in touching else ROBOT_RGBA))
     fig, ax, all_tris, dpi = mesh_figure(tris, colors, width, height)
     from matplotlib.patches import Patch
     pts = all_tris.reshape(-1, 3) if len(all_tris) else np.zeros((1, 3))

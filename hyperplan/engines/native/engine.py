@@ -42,7 +42,7 @@ from ..base import (Engine, Prepared, finish_record, goal_distance, projection_o
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
-from ...vamp import VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
+from ...vamp import DEFAULT_VAMP_OPTIONS, VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -237,13 +237,13 @@ class NativeEngine(Engine):
         return {**own, "self_pairs": pairs}
 
     def _world(self, problem: Problem, representation: str, resolution: float, collision: str = "mesh",
-               vamp: VampOptions = VampOptions()):
+               vamp: VampOptions = DEFAULT_VAMP_OPTIONS):
         return self.state_checker(problem.robot, problem.other_joints, problem.scene, collision,
                                   representation, resolution, vamp, (problem.start, problem.goal)), None
 
     def state_checker(self, desc: RobotDescription, other_joints: dict[str, float] | None, scene,
                       collision: str = "mesh", representation: str = "mesh",
-                      resolution: float = DEFAULT_OCTOMAP_RESOLUTION, vamp: VampOptions = VampOptions(),
+                      resolution: float = DEFAULT_OCTOMAP_RESOLUTION, vamp: VampOptions = DEFAULT_VAMP_OPTIONS,
                       ends=()):
         """The world a job with this robot, scene and collision model plans in (``is_valid(q)``,
         ``contact(q)``); also what ``problems generate`` checks a start and goal with. ``vamp``:
