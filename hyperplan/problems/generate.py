@@ -241,140 +241,177 @@ def _solvable(engine, adir: Path, k: int, s: Settings, scene_data: dict, placeme
     return None
 
 
+@dataclass
+class _Kept:
+    """An attempt that passed every check: what its instance files are made of."""
+
+    scene_data: dict
+    target: str
+    goal: np.ndarray
+    solved_by: str | None
+
+
+@dataclass
+class _Generation:
+    """One ``generate`` call's fixed parts: the class, the robot, its start, the checks."""
+
+    s: Settings
+    out: Path
+    tmp: Path
+    engine: object = None          # the Python engine of the optional solvability check
+    models: tuple[str, ...] = ()
+    model_contact: object = None
+
+    def __post_init__(self):
+        s = self.s
+        self.cls = load_class(s.class_name)
+        self.placement = self.cls.placement(s.robot)
+        self.desc = cached_robot(self.placement.robot)
+        self.model = RobotModel(self.desc)
+        self.start = self.desc.home.copy()
+        self.robot_ref = path_ref(self.placement.robot, self.out)
+
+    def attempt(self, k: int) -> _Kept | tuple[str, str]:
+        """Attempt ``k`` kept, or (reason, detail) of its rejection; seeded by (seed, k) alone."""
+        s, cls, model, start = self.s, self.cls, self.model, self.start
+        rng = np.random.default_rng([s.seed, k])
+        sample = cls.sample(rng, self.placement)
+        scene_data = {"name": f"{cls.name}", "base_offset": sample.base_offset, "objects": sample.objects}
+        scene = scene_from_dict(scene_data, self.out / "scene.yaml")
+        checker = model.checker(scene.obstacles)
+        contact = checker.contact(start)
+        if contact is not None:
+            return "start_in_collision", contact
+        obj = next(o for o in scene.obstacles if o.name == sample.target)
+        target = grasp_target(obj.pose, cls.grasp_offset, self.placement.ee_offset)
+        # triage: a few restarts, no collisions, loose tolerances; most
+        # unreachable targets are dropped here for a tenth of the cost
+        near = solve_ik(model, target, rng, restarts=TRIAGE_RESTARTS, position_tolerance=0.05,
+                        orientation_tolerance=0.35)
+        q = None if near is None else solve_ik(
+            model, target, rng, checker=checker, seed_q=near, restarts=s.ik_restarts,
+            position_tolerance=cls.position_tolerance, orientation_tolerance=cls.orientation_tolerance)
+        if q is None:
+            return "no_ik", f"{sample.target}: " + (
+                "out of reach (triage)" if near is None else
+                f"no collision-free pose within {cls.position_tolerance:g} m, "
+                f"{cls.orientation_tolerance:g} rad in {s.ik_restarts} restarts")
+        goal = _round_inside(q, self.desc.lower, self.desc.upper)
+        dp, dr = pose_error(model.end_effector_pose(goal)[0], target)
+        if dp > cls.position_tolerance or dr > cls.orientation_tolerance or not checker.is_valid(goal):
+            return "goal_after_rounding", f"{dp:.4g} m, {dr:.4g} rad off or in collision"
+        if s.octomap_resolution is not None:
+            contact = _octomap_contact(model, scene, s.octomap_resolution, start, goal)
+            if contact is not None:
+                return "octomap_collision", contact
+        for m in self.models:
+            contact = self.model_contact(m, scene, start, goal)
+            if contact is not None:
+                return f"{m}_collision", contact
+        solved_by = None
+        if self.engine is not None:
+            solved_by = _solvable(self.engine, self.tmp / f"a{k}", k, s, scene_data, self.placement, self.desc,
+                                  start, goal)
+            if solved_by is None:
+                return "not_solvable", f"none of {', '.join(s.check_planners)} within {s.check_time:g} s"
+        return _Kept(scene_data, sample.target, goal, solved_by)
+
+    def write(self, i: int, k: int, kept: _Kept) -> dict:
+        """Instance ``i`` (attempt ``k``) written to the output folder; its manifest entry."""
+        s, cls, desc, out = self.s, self.cls, self.desc, self.out
+        pid = f"{s.robot}-{cls.name}-{i:04d}"
+        scene_file, problem_file = f"scene{i:04d}.yaml", f"problem{i:04d}.yaml"
+        header = (f"{cls.name} class, instance {i} for {s.robot}: made by `hyperplan problems generate`"
+                  f" (seed {s.seed}, attempt {k}); see manifest.yaml")
+        kept.scene_data["name"] = f"{cls.name}-{s.robot}-{i:04d}"
+        dump_yaml(out / scene_file, kept.scene_data, header)
+        pdata = problem_dict(pid, self.robot_ref, scene_file, desc, self.start, kept.goal)
+        pdata["description"] = f"{cls.name}: grasp {kept.target} (start: home; goal: IK of the grasp pose)"
+        dump_yaml(out / problem_file, pdata, header)
+        entry = {"id": pid, "problem": problem_file, "scene": scene_file, "target": kept.target, "attempt": k}
+        if kept.solved_by is not None:
+            entry["solved_by"] = kept.solved_by
+        if s.moveit:
+            written = scene_from_dict(kept.scene_data, out / scene_file)
+            dump_yaml(out / "moveit" / f"scene{i:04d}.yaml", moveit_scene(written, desc.root_link), header)
+            dump_yaml(out / "moveit" / f"request{i:04d}.yaml",
+                      moveit_request(desc, self.start, kept.goal, s.check_time), header)
+            entry["moveit"] = [f"moveit/scene{i:04d}.yaml", f"moveit/request{i:04d}.yaml"]
+        return entry
+
+    def manifest(self, instances: list[dict], rejected: dict, rejections: list[dict]) -> dict:
+        s = self.s
+        attempts = (instances[-1]["attempt"] + 1) if len(instances) == s.count else s.max_attempts
+        return {
+            "command": replace(s, valid_in=self.models).command(_out_text(self.out)),
+            "robot": s.robot,
+            "robot_file": self.robot_ref,
+            "class": self.cls.name,
+            "class_file": path_ref(Path(self.cls.file), self.out),
+            "seed": s.seed,
+            "count": s.count,
+            "solvability_check": ({"planners": list(s.check_planners), "time": float(s.check_time)}
+                                  if s.check_planners else "none"),
+            "ik_restarts": s.ik_restarts,
+            "max_attempts": s.max_attempts,
+            "octomap_check": s.octomap_resolution if s.octomap_resolution is not None else "none",
+            "valid_in": ["mesh", *self.models],
+            "attempts": attempts,
+            "rejected": rejected,
+            "instances": instances,
+            "rejections": rejections,
+        }
+
+
+def _check_engine(s: Settings):
+    """The Python engine of the optional solvability check, its planner names checked; None without one."""
+    if not s.check_planners:
+        return None
+    # the ompl wheel is loaded only when a check asks for it, never on import
+    from ..engines.python import PythonEngine
+    _seed_ompl(s.seed)
+    engine = PythonEngine()
+    for name in s.check_planners:
+        engine.registry().get(name)   # an unknown name is an error listing the valid ones
+    return engine
+
+
 def generate(s: Settings, log=None) -> dict:
     """Generate ``s.count`` instances into ``s.out``; returns the manifest written there."""
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
-    cls = load_class(s.class_name)
-    placement = cls.placement(s.robot)
-    desc = cached_robot(placement.robot)
-    model = RobotModel(desc)
-    start = desc.home.copy()
     out = Path(s.out)
-    _prepare_out(out)
-    if s.moveit:
-        (out / "moveit").mkdir()
-    robot_ref = path_ref(placement.robot, out)
-
-    engine = None
-    if s.check_planners:
-        # the ompl wheel is loaded only when a check asks for it, never on import
-        from ..engines.python import PythonEngine
-        _seed_ompl(s.seed)
-        engine = PythonEngine()
-        for name in s.check_planners:
-            engine.registry().get(name)   # an unknown name is an error listing the valid ones
-
-    models, model_contact = _model_checkers(s, desc)
-    rejected = {r: 0 for r in REASONS}
-    rejections: list[dict] = []
-
-    def reject(k: int, reason: str, detail: str) -> None:
-        rejected[reason] += 1
-        rejections.append({"attempt": k, "reason": reason, "detail": detail})
-        log(f"attempt {k}: {reason.replace('_', ' ')}: {detail}")
-
-    instances = []
-    started = time.time()
     with tempfile.TemporaryDirectory(prefix="hyperplan-gen-") as tmp:
-        tmp = Path(tmp)
+        gen = _Generation(s, out, Path(tmp))
+        _prepare_out(out)
+        if s.moveit:
+            (out / "moveit").mkdir()
+        gen.engine = _check_engine(s)
+        gen.models, gen.model_contact = _model_checkers(s, gen.desc)
+        rejected = {r: 0 for r in REASONS}
+        rejections: list[dict] = []
+        instances: list[dict] = []
+        started = time.time()
         for k in range(s.max_attempts):
-            rng = np.random.default_rng([s.seed, k])
-            sample = cls.sample(rng, placement)
-            scene_data = {"name": f"{cls.name}", "base_offset": sample.base_offset, "objects": sample.objects}
-            scene = scene_from_dict(scene_data, out / "scene.yaml")
-            checker = model.checker(scene.obstacles)
-            contact = checker.contact(start)
-            if contact is not None:
-                reject(k, "start_in_collision", contact)
+            result = gen.attempt(k)
+            if not isinstance(result, _Kept):
+                reason, detail = result
+                rejected[reason] += 1
+                rejections.append({"attempt": k, "reason": reason, "detail": detail})
+                log(f"attempt {k}: {reason.replace('_', ' ')}: {detail}")
                 continue
-            obj = next(o for o in scene.obstacles if o.name == sample.target)
-            target = grasp_target(obj.pose, cls.grasp_offset, placement.ee_offset)
-            # triage: a few restarts, no collisions, loose tolerances; most
-            # unreachable targets are dropped here for a tenth of the cost
-            near = solve_ik(model, target, rng, restarts=TRIAGE_RESTARTS, position_tolerance=0.05,
-                            orientation_tolerance=0.35)
-            q = None if near is None else solve_ik(
-                model, target, rng, checker=checker, seed_q=near, restarts=s.ik_restarts,
-                position_tolerance=cls.position_tolerance, orientation_tolerance=cls.orientation_tolerance)
-            if q is None:
-                reject(k, "no_ik", f"{sample.target}: " + (
-                    "out of reach (triage)" if near is None else
-                    f"no collision-free pose within {cls.position_tolerance:g} m, "
-                    f"{cls.orientation_tolerance:g} rad in {s.ik_restarts} restarts"))
-                continue
-            goal = _round_inside(q, desc.lower, desc.upper)
-            dp, dr = pose_error(model.end_effector_pose(goal)[0], target)
-            if dp > cls.position_tolerance or dr > cls.orientation_tolerance or not checker.is_valid(goal):
-                reject(k, "goal_after_rounding", f"{dp:.4g} m, {dr:.4g} rad off or in collision")
-                continue
-            if s.octomap_resolution is not None:
-                contact = _octomap_contact(model, scene, s.octomap_resolution, start, goal)
-                if contact is not None:
-                    reject(k, "octomap_collision", contact)
-                    continue
-            contact = next(((m, c) for m in models if (c := model_contact(m, scene, start, goal))), None)
-            if contact is not None:
-                reject(k, f"{contact[0]}_collision", contact[1])
-                continue
-            note = ""
-            if engine is not None:
-                solver = _solvable(engine, tmp / f"a{k}", k, s, scene_data, placement, desc, start, goal)
-                if solver is None:
-                    reject(k, "not_solvable", f"none of {', '.join(s.check_planners)} within {s.check_time:g} s")
-                    continue
-                note = f", {solver}"
-            i = len(instances) + 1
-            pid = f"{s.robot}-{cls.name}-{i:04d}"
-            scene_file, problem_file = f"scene{i:04d}.yaml", f"problem{i:04d}.yaml"
-            header = (f"{cls.name} class, instance {i} for {s.robot}: made by `hyperplan problems generate`"
-                      f" (seed {s.seed}, attempt {k}); see manifest.yaml")
-            scene_data["name"] = f"{cls.name}-{s.robot}-{i:04d}"
-            dump_yaml(out / scene_file, scene_data, header)
-            pdata = problem_dict(pid, robot_ref, scene_file, desc, start, goal)
-            pdata["description"] = (f"{cls.name}: grasp {sample.target} "
-                                    f"(start: home; goal: IK of the grasp pose)")
-            dump_yaml(out / problem_file, pdata, header)
-            entry = {"id": pid, "problem": problem_file, "scene": scene_file, "target": sample.target,
-                     "attempt": k}
-            if engine is not None:
-                entry["solved_by"] = note[2:]
-            if s.moveit:
-                written = scene_from_dict(scene_data, out / scene_file)
-                dump_yaml(out / "moveit" / f"scene{i:04d}.yaml", moveit_scene(written, desc.root_link), header)
-                dump_yaml(out / "moveit" / f"request{i:04d}.yaml",
-                          moveit_request(desc, start, goal, s.check_time), header)
-                entry["moveit"] = [f"moveit/scene{i:04d}.yaml", f"moveit/request{i:04d}.yaml"]
-            instances.append(entry)
-            log(f"attempt {k}: kept as {pid} (target {sample.target}{note}); "
-                f"{i}/{s.count} after {time.time() - started:.0f} s")
-            if i == s.count:
+            instances.append(gen.write(len(instances) + 1, k, result))
+            note = f", {result.solved_by}" if result.solved_by else ""
+            log(f"attempt {k}: kept as {instances[-1]['id']} (target {result.target}{note}); "
+                f"{len(instances)}/{s.count} after {time.time() - started:.0f} s")
+            if len(instances) == s.count:
                 break
-    attempts = (instances[-1]["attempt"] + 1) if len(instances) == s.count else s.max_attempts
-    manifest = {
-        "command": replace(s, valid_in=models).command(_out_text(out)),
-        "robot": s.robot,
-        "robot_file": robot_ref,
-        "class": cls.name,
-        "class_file": path_ref(Path(cls.file), out),
-        "seed": s.seed,
-        "count": s.count,
-        "solvability_check": ({"planners": list(s.check_planners), "time": float(s.check_time)}
-                              if s.check_planners else "none"),
-        "ik_restarts": s.ik_restarts,
-        "max_attempts": s.max_attempts,
-        "octomap_check": s.octomap_resolution if s.octomap_resolution is not None else "none",
-        "valid_in": ["mesh", *models],
-        "attempts": attempts,
-        "rejected": rejected,
-        "instances": instances,
-        "rejections": rejections,
-    }
+    manifest = gen.manifest(instances, rejected, rejections)
     dump_yaml(out / "manifest.yaml", manifest, "Written by `hyperplan problems generate`; see README.md.")
-    (out / "README.md").write_text(_readme(manifest, cls, placement))
+    (out / "README.md").write_text(_readme(manifest, gen.cls, gen.placement))
     if len(instances) < s.count:
         why = ", ".join(f"{n} {r.replace('_', ' ')}" for r, n in rejected.items() if n)
         raise UserError(
-            f"class {cls.name!r}, robot {s.robot!r}: only {len(instances)} of {s.count} instances after "
+            f"class {gen.cls.name!r}, robot {s.robot!r}: only {len(instances)} of {s.count} instances after "
             f"{s.max_attempts} attempts (rejected: {why or 'none'}); the target may be out of reach or "
             f"the check too strict; raise --max-attempts or --ik-restarts"
             f"{' or --check-time' if s.check_planners else ''}",
