@@ -136,22 +136,56 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
     base = path.parent
     name = f.str("name")
     f.str("identity", default=None)   # checked here, read by hyperplan.robot.identity
+    urdf_path, srdf_path = _model_files(f, base)
+    packages = read_packages(f, base)
+    urdf = load_urdf(urdf_path, packages)
+    joints = urdf_joints(urdf)
+    link_names = [link.name for link in urdf.robot.links]
+    root = f.str("base_link", default=None) or root_link(joints, link_names)
+    srdf = read_srdf(srdf_path) if srdf_path else SRDF()
+    group = f.str("group", default=None)
+    active, notes = _planned_joints(f, srdf, srdf_path, group, joints, urdf_path)
+    urdf_by_name = {j.name: j for j in urdf.robot.joints}
+    lo_a, hi_a, cont, vel = _joint_bounds(f, active, urdf_by_name)
+    other = _other_joints(f, joints, active, urdf_path)
+    ee = f.str("end_effector")
+    if ee not in link_names:
+        raise f.error("end_effector", f"{ee!r} is not a link of {urdf_path.name}")
+    home = np.array(f.floats("home", length=len(active)))
+    bad = np.nonzero((home < lo_a) | (home > hi_a))[0]
+    if bad.size:
+        i = int(bad[0])
+        raise f.error("home", f"{active[i]} = {home[i]} is outside [{lo_a[i]}, {hi_a[i]}]")
+    pairs, allowed_source = _allowed_pairs(f, base, srdf_path, srdf.disabled, require_allowed, notes)
+    proj = _projection_joints(f, active, urdf_by_name)
+    collision_meshes = _collision_meshes(f, base, link_names)
+    spheres_path = _expand(f.str("spheres"), base) if f.has("spheres") else None
+    if spheres_path is not None and not spheres_path.exists():
+        raise f.error("spheres", f"sphere file {spheres_path} not found")
+
+    return RobotDescription(
+        name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
+        collision_meshes=collision_meshes, joints=active, lower=lo_a, upper=hi_a, continuous=cont,
+        velocity_limits=vel, other_joints=other, end_effector=ee, home=home,
+        allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root,
+        packages=packages, spheres_path=spheres_path, notes=notes, allowed_source=allowed_source)
+
+
+def _model_files(f: Fields, base: Path) -> tuple[Path, Path | None]:
+    """The robot's URDF and SRDF (None without one), each checked to exist."""
     urdf_path = _expand(f.str("urdf"), base)
     srdf_path = _expand(f.str("srdf"), base) if f.has("srdf") else None
     for key, p in (("urdf", urdf_path), ("srdf", srdf_path)):
         if p is not None and not p.is_file():
             raise f.error(key, f"file {p} not found" + (" (run `hyperplan fetch-models` for the model cache)"
                                                       if "{models}" in f.str(key) else ""))
-    packages = read_packages(f, base)
-    urdf = load_urdf(urdf_path, packages)
-    joints = urdf_joints(urdf)
-    by_name = {j.name: j for j in joints}
-    link_names = [link.name for link in urdf.robot.links]
-    root = f.str("base_link", default=None) or root_link(joints, link_names)
+    return urdf_path, srdf_path
 
-    srdf = read_srdf(srdf_path) if srdf_path else SRDF()
-    srdf_pairs = srdf.disabled
-    group = f.str("group", default=None)
+
+def _planned_joints(f: Fields, srdf: SRDF, srdf_path: Path | None, group: str | None, joints,
+                    urdf_path: Path) -> tuple[list[str], list[str]]:
+    """The planned joints (``joints:``, else the SRDF group's moving joints) and notes on them."""
+    by_name = {j.name: j for j in joints}
     notes: list[str] = []
     if group is not None:
         if srdf_path is None:
@@ -178,9 +212,13 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
                                    "group's moving joints are planned)") from None
     else:
         raise f.error("joints", "missing: list the planned joints or name an SRDF group")
+    return active, notes
 
+
+def _joint_bounds(f: Fields, active: list[str], urdf_by_name: dict) -> tuple[np.ndarray, np.ndarray, list[bool],
+                                                                            np.ndarray]:
+    """Lower and upper limits, continuity and velocity limits of the planned joints."""
     continuous_names = set(f.strings("continuous", default=[]) or [])
-    urdf_by_name = {j.name: j for j in urdf.robot.joints}
     for jn in sorted(continuous_names):
         if jn not in active:
             raise f.error("continuous", f"{jn!r} is not one of the planned joints")
@@ -205,30 +243,29 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         upper.append(hi)
         cont.append(is_cont)
         vel.append(float(v))
+    return np.array(lower), np.array(upper), cont, np.array(vel)
 
+
+def _other_joints(f: Fields, joints, active: list[str], urdf_path: Path) -> dict[str, float]:
+    """``other_joints``: a value for every movable joint that is not planned."""
     other = f.get("other_joints") or {}
     if not isinstance(other, dict):
         raise f.error("other_joints", "expected a mapping joint -> value")
-    movable_others = [j.name for j in joints if j.type != "fixed" and j.name not in active]
+    by_name = {j.name: j for j in joints}
     for jn in other:
         if jn not in by_name:
             raise f.error("other_joints", f"{jn!r} is not a joint of {urdf_path.name}")
         if jn in active:
             raise f.error("other_joints", f"{jn!r} is a planned joint")
-    missing = [jn for jn in movable_others if jn not in other]
+    missing = [j.name for j in joints if j.type != "fixed" and j.name not in active and j.name not in other]
     if missing:
         raise f.error("other_joints", f"no value for movable joint(s) {', '.join(missing)}")
+    return {k: float(v) for k, v in other.items()}
 
-    ee = f.str("end_effector")
-    if ee not in link_names:
-        raise f.error("end_effector", f"{ee!r} is not a link of {urdf_path.name}")
-    home = np.array(f.floats("home", length=len(active)))
-    lo_a, hi_a = np.array(lower), np.array(upper)
-    bad = np.nonzero((home < lo_a) | (home > hi_a))[0]
-    if bad.size:
-        i = int(bad[0])
-        raise f.error("home", f"{active[i]} = {home[i]} is outside [{lo_a[i]}, {hi_a[i]}]")
 
+def _allowed_pairs(f: Fields, base: Path, srdf_path: Path | None, srdf_pairs, require_allowed: bool,
+                   notes: list[str]) -> tuple[set, str]:
+    """The link pairs whose collisions are allowed, and where they came from (srdf, file, list, none)."""
     allowed_spec = f.get("allowed_collisions", "srdf" if srdf_path else None)
     allowed_source = "file" if isinstance(allowed_spec, str) else "list" if isinstance(allowed_spec, list) else "none"
     if allowed_spec == "srdf":
@@ -254,28 +291,19 @@ def load_robot(path: str | Path, require_allowed: bool = True) -> RobotDescripti
         raise f.error("allowed_collisions", "expected 'srdf', a file of pairs, or a list of [link, link]")
     if f.has("extra_allowed_collisions"):
         pairs |= _pairs_from_list(f.get("extra_allowed_collisions"), f, "extra_allowed_collisions")
+    return pairs, allowed_source
 
+
+def _projection_joints(f: Fields, active: list[str], urdf_by_name: dict) -> list[int]:
+    """Indices of the joints the shoulder projection uses (default: the first two revolute ones)."""
     proj_names = f.strings("projection_joints", default=None)
     if proj_names is None:
         revolute = [i for i, jn in enumerate(active) if urdf_by_name[jn].type != "prismatic"]
-        proj = revolute[:2]
-    else:
-        for jn in proj_names:
-            if jn not in active:
-                raise f.error("projection_joints", f"{jn!r} is not one of the planned joints")
-        proj = [active.index(jn) for jn in proj_names]
-
-    collision_meshes = _collision_meshes(f, base, link_names)
-    spheres_path = _expand(f.str("spheres"), base) if f.has("spheres") else None
-    if spheres_path is not None and not spheres_path.exists():
-        raise f.error("spheres", f"sphere file {spheres_path} not found")
-
-    return RobotDescription(
-        name=name, file=str(path), urdf_path=urdf_path, srdf_path=srdf_path, group=group,
-        collision_meshes=collision_meshes, joints=active, lower=lo_a, upper=hi_a, continuous=cont, velocity_limits=np.array(vel),
-        other_joints={k: float(v) for k, v in other.items()}, end_effector=ee, home=home,
-        allowed_pairs=pairs, projection_joints=proj, urdf_joints=joints, urdf=urdf, root_link=root,
-        packages=packages, spheres_path=spheres_path, notes=notes, allowed_source=allowed_source)
+        return revolute[:2]
+    for jn in proj_names:
+        if jn not in active:
+            raise f.error("projection_joints", f"{jn!r} is not one of the planned joints")
+    return [active.index(jn) for jn in proj_names]
 
 
 def _collision_meshes(f: Fields, base: Path, link_names: list[str]) -> dict[str, Path | None]:
