@@ -233,12 +233,62 @@ def _seconds(t: float) -> str:
 
 
 def run(args) -> int:
+    planner, params = _planner_of(args)
+    max_runs = _checked_args(args)
+    problems, invalid = check_problems(args.problems)
+    for bad in invalid:
+        print(f"hyperplan: {bad.problem.file}: {bad.field}: {shown(bad.status)}: {bad.reason}; not planned",
+              file=sys.stderr)
+    kind = path_kind(args, args.problems)
+    want_paths = bool(args.path or args.path_all or args.with_path)
+    outcome, engine_name, progress = _plan(args, problems, planner, params, max_runs, kind, want_paths)
+    by_problem: dict[str, list] = {p.id: [] for p in problems}
+    for r in outcome.records:
+        by_problem.setdefault(r.problem, []).append(r)
+    summary = _summary(args, outcome, planner, params, max_runs, by_problem, invalid)
+    best_paths = _solution_paths(outcome, problems, planner, engine_name, kind) if want_paths else {}
+    written = _write_paths(args, problems, best_paths)
+    if args.with_path:
+        for pid, s in summary["problems"].items():
+            best = [p for p in best_paths.get(pid, []) if p.extra["status"] == "exact"]
+            s["path"] = best[0].to_dict(_robot(problems, pid).velocity_limits) if best else None
+    first = next(iter(summary["problems"].values()))
+    summary.update(solved=first["solved"] > 0, time=first["time"], length=first["length"])
+    if args.validate and problems:
+        summary["validation_seconds"] = progress.seconds
+    if args.json:
+        if not args.records:
+            for s in summary["problems"].values():
+                del s["records"]
+        print(json.dumps(summary))
+    else:
+        _print_text(args, summary, outcome, planner, params, max_runs, problems, invalid, engine_name)
+        for line in written:
+            print(line)
+        if args.validate and problems:
+            print(progress.summary(args.time, len(problems)))
+        if planner == "RRTConnect" and not params and by_problem:
+            # the tuning baseline on these problems: say now if there is nothing to tune
+            warning = too_easy(side_of("default", {"planner": planner}, None, by_problem, None, args.time))
+            if warning:
+                print(f"note: {warning}")
+    if outcome.status != Status.SUCCESS:
+        return 1
+    return EXIT_INVALID_PROBLEMS if invalid else 0
+
+
+def _planner_of(args) -> tuple[str, dict]:
+    """The planner and its parameters: --config's, overridden by --planner and --param."""
     planner, params = args.planner, {}
     if args.config:
         planner_cfg, params = read_planner_config(args.config)
         planner = planner or planner_cfg
     params.update(parse_params(args.param))
-    planner = planner or "RRTConnect"
+    return planner or "RRTConnect", params
+
+
+def _checked_args(args) -> int:
+    """Refuse inconsistent or out-of-range options in one line; the runs per problem (max_runs)."""
     if not args.time > 0:
         raise UserError(f"--time: expected a positive number of seconds per problem, got {args.time:g}")
     if args.runs < 1:
@@ -257,36 +307,33 @@ def run(args) -> int:
             raise UserError(f"--{name.replace('_', '-')}: expected a positive number, got {getattr(args, name):g}")
     if args.max_runs is not None and (args.max_runs < 1 or args.once):
         raise UserError("--max-runs: expected at least 1" if args.max_runs < 1 else "--max-runs: not with --once")
-    max_runs = 1 if args.once else args.max_runs or 1000
-    problems, invalid = check_problems(args.problems)
-    for bad in invalid:
-        print(f"hyperplan: {bad.problem.file}: {bad.field}: {shown(bad.status)}: {bad.reason}; not planned",
-              file=sys.stderr)
-    kind = path_kind(args, args.problems)
-    want_paths = bool(args.path or args.path_all or args.with_path)
-    engine_name = args.engine
-    if problems:
-        job = PlanningJob(problems=[p.file for p in problems], planner=planner, params=params,
-                          budget=args.time, mode=args.mode, runs=args.runs, max_runs=max_runs,
-                          representation=args.representation, collision=args.collision,
-                          octomap_resolution=args.octomap_resolution, segment_fraction=args.segment_fraction,
-                          simplify=args.simplify or kind == "simplified", simplify_time=args.simplify_time,
-                          paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor,
-                          seed=args.seed, id=args.job_id, vamp_padding=args.vamp_padding,
-                          vamp_self_check=not args.no_vamp_self_check)
-        worker = WorkerProcess(engine=args.engine)
-        progress = ValidationProgress() if args.validate else None
-        try:
-            outcome = worker.run(job, on_record=progress)
-        finally:
-            worker.close()
-        engine_name = worker.engine_name or args.engine
-    else:
-        outcome = Outcome(Status.SUCCESS, message="no problem could be planned: every start or goal is in "
-                                                  "collision (see above)")
-    by_problem: dict[str, list] = {p.id: [] for p in problems}
-    for r in outcome.records:
-        by_problem.setdefault(r.problem, []).append(r)
+    return 1 if args.once else args.max_runs or 1000
+
+
+def _plan(args, problems, planner: str, params: dict, max_runs: int, kind: str, want_paths: bool):
+    """(outcome, engine name, validation progress) of the job on the plannable problems, in a worker."""
+    if not problems:
+        return Outcome(Status.SUCCESS, message="no problem could be planned: every start or goal is in "
+                                               "collision (see above)"), args.engine, None
+    job = PlanningJob(problems=[p.file for p in problems], planner=planner, params=params,
+                      budget=args.time, mode=args.mode, runs=args.runs, max_runs=max_runs,
+                      representation=args.representation, collision=args.collision,
+                      octomap_resolution=args.octomap_resolution, segment_fraction=args.segment_fraction,
+                      simplify=args.simplify or kind == "simplified", simplify_time=args.simplify_time,
+                      paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor,
+                      seed=args.seed, id=args.job_id, vamp_padding=args.vamp_padding,
+                      vamp_self_check=not args.no_vamp_self_check)
+    worker = WorkerProcess(engine=args.engine)
+    progress = ValidationProgress() if args.validate else None
+    try:
+        outcome = worker.run(job, on_record=progress)
+    finally:
+        worker.close()
+    return outcome, worker.engine_name or args.engine, progress
+
+
+def _summary(args, outcome, planner: str, params: dict, max_runs: int, by_problem: dict, invalid) -> dict:
+    """What ``plan --json`` prints: the job's settings and, per problem, its runs and verdicts."""
     summary = {"planner": planner, "params": params, "time_budget": args.time, "seed": args.seed,
                "job_id": args.job_id, "segment_fraction": args.segment_fraction, "max_runs": max_runs,
                "status": outcome.status.value, "message": outcome.message, "engine": outcome.engine,
@@ -295,7 +342,6 @@ def run(args) -> int:
                **({"vamp": {"padding": args.vamp_padding, "self_check": not args.no_vamp_self_check}}
                   if args.collision == "vamp" else {}),
                "problems": {}}
-    best_paths = _solution_paths(outcome, problems, planner, engine_name, kind) if want_paths else {}
     for pid, recs in by_problem.items():
         solved = [r for r in recs if r.status == "exact"]
         summary["problems"][pid] = {
@@ -315,56 +361,35 @@ def run(args) -> int:
         summary["problems"][bad.problem.id] = {"status": bad.status, "reason": bad.reason, "file": bad.problem.file,
                                                "runs": 0, "solved": 0, "time": None, "length": None,
                                                "simplified_length": None, "records": []}
-    written = _write_paths(args, problems, best_paths)
-    if args.with_path:
-        for pid, s in summary["problems"].items():
-            best = [p for p in best_paths.get(pid, []) if p.extra["status"] == "exact"]
-            s["path"] = best[0].to_dict(_robot(problems, pid).velocity_limits) if best else None
-    first = next(iter(summary["problems"].values()))
-    summary.update(solved=first["solved"] > 0, time=first["time"], length=first["length"])
-    if args.validate and problems:
-        summary["validation_seconds"] = progress.seconds
-    if args.json:
-        if not args.records:
-            for s in summary["problems"].values():
-                del s["records"]
-        print(json.dumps(summary))
-    else:
-        engine = f"{outcome.engine} engine, OMPL {outcome.ompl_version}" if outcome.engine else "no engine started"
-        count = f"{len(problems)} of {len(args.problems)}" if invalid else f"{len(problems)}"
-        knobs = "".join([f", segment fraction {args.segment_fraction:g}"
-                         if args.segment_fraction != DEFAULT_SEGMENT_FRACTION else "",
-                         f", max runs {max_runs}" if max_runs not in (1, 1000) else "",
-                         f", job id {args.job_id}" if args.job_id else ""])
-        print(f"{planner} {params or ''} on {count} problem(s), t = {args.time:g} s, seed {args.seed}{knobs}, "
-              f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
-        for pid, s in summary["problems"].items():
-            if "reason" in s:
-                print(f"  {pid}: {shown(s['status'])} ({s['reason']})")
-            elif s["solved"]:
-                extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
-                print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {_seconds(s['time'])}, "
-                      f"length {s['length']:.2f}{extra}")
-            else:
-                last = s["records"][-1] if s["records"] else None
-                why = f"{shown(last['status'])}, goal distance {last['goal_distance']}" if last else "no runs"
-                print(f"  {pid}: not solved ({why})")
-            if args.validate and "invalid_paths" in s:
-                print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "
-                      f"({args.validation_factor:g}x finer, "
-                      f"{other_checker(engine_name, args.collision)} checker)")
-                for v in s["invalid"]:
-                    print(f"    {planner} on {pid}: {v['path']} path, segment {v['segment']} at "
-                          f"{v['fraction']:.3f}: {v['contact']}")
-        for line in written:
-            print(line)
-        if args.validate and problems:
-            print(progress.summary(args.time, len(problems)))
-        if planner == "RRTConnect" and not params and by_problem:
-            # the tuning baseline on these problems: say now if there is nothing to tune
-            warning = too_easy(side_of("default", {"planner": planner}, None, by_problem, None, args.time))
-            if warning:
-                print(f"note: {warning}")
-    if outcome.status != Status.SUCCESS:
-        return 1
-    return EXIT_INVALID_PROBLEMS if invalid else 0
+    return summary
+
+
+def _print_text(args, summary: dict, outcome, planner: str, params: dict, max_runs: int, problems, invalid,
+                engine_name: str) -> None:
+    """The human-readable form of ``summary``: one header line, then a line or more per problem."""
+    engine = f"{outcome.engine} engine, OMPL {outcome.ompl_version}" if outcome.engine else "no engine started"
+    count = f"{len(problems)} of {len(args.problems)}" if invalid else f"{len(problems)}"
+    knobs = "".join([f", segment fraction {args.segment_fraction:g}"
+                     if args.segment_fraction != DEFAULT_SEGMENT_FRACTION else "",
+                     f", max runs {max_runs}" if max_runs not in (1, 1000) else "",
+                     f", job id {args.job_id}" if args.job_id else ""])
+    print(f"{planner} {params or ''} on {count} problem(s), t = {args.time:g} s, seed {args.seed}{knobs}, "
+          f"{engine}, {outcome.status.value}" + (f": {outcome.message}" if outcome.message else ""))
+    for pid, s in summary["problems"].items():
+        if "reason" in s:
+            print(f"  {pid}: {shown(s['status'])} ({s['reason']})")
+        elif s["solved"]:
+            extra = f", simplified {s['simplified_length']:.2f}" if s["simplified_length"] else ""
+            print(f"  {pid}: solved {s['solved']}/{s['runs']} runs; median time {_seconds(s['time'])}, "
+                  f"length {s['length']:.2f}{extra}")
+        else:
+            last = s["records"][-1] if s["records"] else None
+            why = f"{shown(last['status'])}, goal distance {last['goal_distance']}" if last else "no runs"
+            print(f"  {pid}: not solved ({why})")
+        if args.validate and "invalid_paths" in s:
+            print(f"  {pid}: {s['invalid_paths']} solution(s) failed re-validation "
+                  f"({args.validation_factor:g}x finer, "
+                  f"{other_checker(engine_name, args.collision)} checker)")
+            for v in s["invalid"]:
+                print(f"    {planner} on {pid}: {v['path']} path, segment {v['segment']} at "
+                      f"{v['fraction']:.3f}: {v['contact']}")
