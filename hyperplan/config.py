@@ -219,15 +219,48 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     f.reject_unknown(TOP_FIELDS)
     base = path.parent
     problems = _resolve_problems(f.require("problems"), f, base)
+    loss = _loss(f, path)
+    min_budget, max_budget, eta, iterations = _budgets(f.sub("budgets"))
+    opt = _optimizer(f.sub("optimizer", default={}), base, min_budget, max_budget, eta, iterations)
+    space, space_file = _space(f.get("space", "speed.yaml"), f, base)
+    engine = f.str("engine", default="auto", choices=list(ENGINES))
+    workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
+    output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
+    representation = f.str("representation", default="mesh", choices=list(REPRESENTATIONS))
+    collision = f.str("collision", default="mesh", choices=list(COLLISION_MODELS))
+    memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
+    executor, scheduler = _executor(f.sub("executor", default={}))
+    validate = _validate_paths(f, collision)
+    vamp = _vamp_options(f, collision)
+    robot = f.str("robot", default=None)
+    if robot is not None:
+        robot = str((base / robot).resolve())
+    return RunConfig(
+        file=str(path), problems=problems, loss=loss, min_budget=min_budget, max_budget=max_budget,
+        eta=eta, **opt, space=space, engine=engine, workers=int(workers), output=output,
+        representation=representation, memory_limit_mb=memory,
+        octomap_resolution=float(f.number("octomap_resolution", default=DEFAULT_OCTOMAP_RESOLUTION, low=0,
+                                          strict_low=True)),
+        max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
+        simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
+        segment_fraction=float(f.number("segment_fraction", default=DEFAULT_SEGMENT_FRACTION, low=0, strict_low=True)),
+        robot=robot, collision=collision, executor=executor, scheduler=scheduler,
+        validate_paths=validate, space_file=space_file, check_rate=_deterministic(f, loss), vamp=vamp,
+        test_budget=_optional_float(f.number("test_budget", default=None, low=MIN_BUDGET, high=MAX_BUDGET)))
 
+
+def _loss(f: Fields, path: Path):
+    """``loss:``, a name or a mapping of the loss's settings."""
     loss_value = f.require("loss")
     if isinstance(loss_value, str):
         loss_value = {"name": loss_value}
     lf = Fields(loss_value, path, "loss")
     lf.reject_unknown(LOSS_FIELDS)
-    loss = get_loss(lf.str("name"), q=lf.get("q"), l_max=lf.get("l_max"), m=lf.get("m"), file=str(path))
+    return get_loss(lf.str("name"), q=lf.get("q"), l_max=lf.get("l_max"), m=lf.get("m"), file=str(path))
 
-    bf = f.sub("budgets")
+
+def _budgets(bf: Fields) -> tuple[float, float, int, int | None]:
+    """(min, max, eta, iterations or None) of ``budgets:``; iterations set min = max / eta^iterations."""
     bf.reject_unknown(BUDGET_FIELDS)
     eta = bf.number("eta", default=3, integer=True, low=2, high=100)
     max_budget = float(bf.number("max", low=MIN_BUDGET, high=MAX_BUDGET))
@@ -247,8 +280,12 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
         min_budget = float(bf.number("min", default=max_budget, low=MIN_BUDGET, high=MAX_BUDGET))
     if min_budget > max_budget:
         raise bf.error("min", f"{min_budget} is larger than max {max_budget}")
+    return min_budget, max_budget, int(eta), iterations
 
-    of = f.sub("optimizer", default={})
+
+def _optimizer(of: Fields, base: Path, min_budget: float, max_budget: float, eta: int,
+               iterations: int | None) -> dict[str, Any]:
+    """``optimizer:`` as RunConfig's fields (optimizer, seed, brackets, n_configs, confirm, bohb, warm start)."""
     of.reject_unknown(OPTIMIZER_FIELDS | BOHB_FIELDS)
     optimizer = of.str("name", default="bohb", choices=list(OPTIMIZERS))
     seed = of.number("seed", default=0, integer=True, low=0)
@@ -268,16 +305,13 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
             raise of.error(name, "needs optimizer.warm_start (the earlier runs to take them from)")
     if n_configs is not None and optimizer != "random":
         raise of.error("n_configs", "is for the random optimizer; Hyperband/BOHB use brackets")
-    _check_schedule_size(of, optimizer, min_budget, max_budget, int(eta), brackets, n_configs)
+    _check_schedule_size(of, optimizer, min_budget, max_budget, eta, brackets, n_configs)
+    return {"optimizer": optimizer, "seed": int(seed), "brackets": brackets, "n_configs": n_configs,
+            "confirm": int(confirm), "bohb": bohb, "warm_start": warm_start, "warm_start_first": warm_start_first}
 
-    space, space_file = _space(f.get("space", "speed.yaml"), f, base)
-    engine = f.str("engine", default="auto", choices=list(ENGINES))
-    workers = f.number("workers", default=os.cpu_count() or 1, integer=True, low=1)
-    output = Path(os.path.normpath(base / f.str("output", default=f"../runs/{path.stem}")))
-    representation = f.str("representation", default="mesh", choices=list(REPRESENTATIONS))
-    collision = f.str("collision", default="mesh", choices=list(COLLISION_MODELS))
-    memory = f.number("memory_limit_mb", default=None, integer=True, low=256)
-    ef = f.sub("executor", default={})
+
+def _executor(ef: Fields) -> tuple[str, str | None]:
+    """``executor:``: its kind and, for Dask, the scheduler's address (checked, not contacted)."""
     ef.reject_unknown(EXECUTOR_FIELDS)
     executor = ef.str("kind", default="local", choices=list(EXECUTORS))
     scheduler = ef.str("scheduler", default=None)
@@ -290,26 +324,7 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
             parse_scheduler(scheduler)
         except UserError as exc:
             raise ef.error("scheduler", exc.detail) from None
-    validate = _validate_paths(f, collision)
-    vamp = _vamp_options(f, collision)
-    robot = f.str("robot", default=None)
-    if robot is not None:
-        robot = str((base / robot).resolve())
-    return RunConfig(
-        file=str(path), problems=problems, loss=loss, min_budget=min_budget, max_budget=max_budget,
-        eta=int(eta), optimizer=optimizer, seed=int(seed), brackets=brackets, n_configs=n_configs,
-        confirm=int(confirm),
-        bohb=bohb, space=space, engine=engine, workers=int(workers), output=output,
-        representation=representation, memory_limit_mb=memory,
-        octomap_resolution=float(f.number("octomap_resolution", default=DEFAULT_OCTOMAP_RESOLUTION, low=0,
-                                          strict_low=True)),
-        max_runs=int(f.number("max_runs", default=1000, integer=True, low=1)),
-        simplify_time=float(f.number("simplify_time", default=1.0, low=0, strict_low=True)),
-        segment_fraction=float(f.number("segment_fraction", default=DEFAULT_SEGMENT_FRACTION, low=0, strict_low=True)),
-        robot=robot, collision=collision, warm_start=warm_start, warm_start_first=warm_start_first,
-        executor=executor, scheduler=scheduler,
-        validate_paths=validate, space_file=space_file, check_rate=_deterministic(f, loss), vamp=vamp,
-        test_budget=_optional_float(f.number("test_budget", default=None, low=MIN_BUDGET, high=MAX_BUDGET)))
+    return executor, scheduler
 
 
 def _check_schedule_size(of: Fields, optimizer: str, min_budget: float, max_budget: float, eta: int,
