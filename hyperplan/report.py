@@ -383,82 +383,25 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     fig2 = plot_search(rows, out / "fig2.png", title=f"{name}: sampled configurations", top=top)
     inc = plot_incumbent(rows, out / "incumbent.png", title=f"{name}: incumbent over time")
 
-    statuses = Counter(r["status"] for r in rows)
-    budgets = sorted({r["budget"] for r in rows})
     md = [f"# HyperPlan report: {name}", ""]
     warnings = run_warnings(run_dir)
     md += [f"- {w}" for w in warnings] + ([""] if warnings else [])
     for line in tuned_vs_default(run_dir):
         md += [line, ""]
-    run_yaml = run_dir / RUN_CONFIG
-    loss_name = ""
-    cfg = None
-    if run_yaml.is_file():
-        try:
-            cfg = load_run(run_dir)
-            loss_name = cfg.loss.name
-            lp = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.loss.params().items() if k != "name")
-            probs = ", ".join(Path(p).stem for p in cfg.problems[:6]) + (", ..." if len(cfg.problems) > 6 else "")
-            md += [f"{len(cfg.problems)} problem(s) ({probs}), loss {loss_name} ({lp}), optimizer {cfg.optimizer} "
-                   f"(seed {cfg.seed}), engine {cfg.engine}, budgets {cfg.min_budget:g}..{cfg.max_budget:g} s "
-                   f"(eta {cfg.eta}).", ""]
-        except UserError:
-            cfg = None
-    progress = run_progress(cfg, rows) if cfg is not None else None
-    if progress is not None and progress[0] < progress[1]:
-        md += [f"**interrupted: {progress[0]} of {progress[1]} evaluations** (the run stopped before its "
-               "schedule ended, or is still running; the same `hyperplan optimize` resumes it). Its best "
-               "configuration below is the best so far.", ""]
-    md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
-           f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
-           f"of wall-clock time; planned with {engines_used(rows)}.", ""]
-    ok = [r for r in rows if r["loss"] is not None]
-    by_job = {r["job_id"]: r for r in rows}
-    # the very rule best.yaml is written by (Store.best), so the two never disagree
-    with open_store(run_dir) as store:
-        best = store.best()
-        confirm = int(store.config.get("optimizer", {}).get("confirm", 1))
-    if best is not None:
-        planner, params = split_config(dict(best["config"]))
-        n = best.get("evaluations", 1)
-        over = f"mean of {n} evaluations" if n > 1 else "one evaluation"
-        md += ["## Best configuration", "",
-               f"At the largest budget reached ({best['budget']:g} s), chosen by the incumbent rule that best.yaml "
-               f"and evaluate use (lowest mean loss among the configurations evaluated there "
-               f"{confirm} time(s) or more): **{describe_config(best['config'])}**, loss {best['loss']:.4g}"
-               f"{' (' + loss_name + ')' if loss_name else ''}, {over}, job {best['job_id']}.", ""]
-        # full precision: this block is for copying
-        md += ["```", "planner: " + planner] + [f"{k}: {v}" for k, v in params.items()] + ["```", ""]
-        if cfg is not None and (run_dir / "best.yaml").is_file():
-            md += ["To plan with it as the run did (same settings and seeds):", "",
-                   "```", plan_command(cfg, run_dir / "best.yaml", best["budget"], job_id=best["job_id"], absolute=True),
-                   "```", ""]
-        per_budget = []
-        for b in budgets:
-            got = incumbent_of_rows(rows, confirm, budget=b)
-            if got is not None:
-                r = by_job[got[0]]
-                per_budget.append([f"{b:g}", len([x for x in rows if x["budget"] == b]), got[1], got[2],
-                                   describe_config(r["config"])])
-        md += ["## Best per budget", "", _md_table(["budget (s)", "evaluations", "best loss", "over evaluations",
-                                                    "configuration"], per_budget)]
-    counts = planner_order(rows)
-    md += ["## Planners sampled", "", _md_table(
-        ["planner", "samples", "best single loss", "at budget (s)"],
-        [[p, n, *(lambda rs: [rs[0]["loss"], f"{rs[0]['budget']:g}"] if rs else ["–", "–"])(
-            sorted([r for r in ok if r["planner"] == p], key=lambda r: (-r["budget"], r["loss"])))]
-         for p, n in counts])]
+    cfg, setup = _run_setup(run_dir)
+    md += setup
+    md += _run_summary(cfg, rows)
+    md += _best_sections(run_dir, cfg, rows)
+    md += _planners_section(rows)
     md += ["## Search (Fig. 2)", "", f"![Fig. 2]({fig2.name})", "",
            "Each dot is one sampled configuration: x = Hyperband round (its budget in seconds), "
            "y = loss (log scale), colour = planner; the legend is ordered by how often a planner "
            f"was sampled, planners past the {top} most sampled are grey.", "",
            f"![incumbent]({inc.name})", ""]
-    table1 = run_dir / EVAL_DIR / "table1.md"
-    if table1.is_file():
-        md += ["## Table I (hyperplan evaluate)", "", table1.read_text().rstrip(), ""]
-    portfolio = run_dir / "portfolio" / "portfolio.md"
-    if portfolio.is_file():
-        md += ["## Portfolio (hyperplan portfolio)", "", portfolio.read_text().rstrip(), ""]
+    for heading, file in (("## Table I (hyperplan evaluate)", run_dir / EVAL_DIR / "table1.md"),
+                          ("## Portfolio (hyperplan portfolio)", run_dir / "portfolio" / "portfolio.md")):
+        if file.is_file():
+            md += [heading, "", file.read_text().rstrip(), ""]
     out.mkdir(parents=True, exist_ok=True)
     md_path = out / "report.md"
     text = "\n".join(md).rstrip() + "\n"
@@ -466,3 +409,80 @@ def write_report(run_dir: str | Path, out_dir: str | Path | None = None, *, top:
     html_path = out / "report.html"
     html_path.write_text(_md_to_html(text))
     return {"fig2": fig2, "incumbent": inc, "markdown": md_path, "html": html_path}
+
+
+def _run_setup(run_dir: Path):
+    """(the run's config or None, the report's line on its problems, loss, optimizer and budgets)."""
+    if not (run_dir / RUN_CONFIG).is_file():
+        return None, []
+    try:
+        cfg = load_run(run_dir)
+    except UserError:
+        return None, []
+    lp = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.loss.params().items() if k != "name")
+    probs = ", ".join(Path(p).stem for p in cfg.problems[:6]) + (", ..." if len(cfg.problems) > 6 else "")
+    return cfg, [f"{len(cfg.problems)} problem(s) ({probs}), loss {cfg.loss.name} ({lp}), optimizer "
+                 f"{cfg.optimizer} (seed {cfg.seed}), engine {cfg.engine}, budgets "
+                 f"{cfg.min_budget:g}..{cfg.max_budget:g} s (eta {cfg.eta}).", ""]
+
+
+def _run_summary(cfg, rows: list[dict]) -> list[str]:
+    """Whether the run was cut off, and its evaluations by status, budget and engine."""
+    md = []
+    progress = run_progress(cfg, rows) if cfg is not None else None
+    if progress is not None and progress[0] < progress[1]:
+        md += [f"**interrupted: {progress[0]} of {progress[1]} evaluations** (the run stopped before its "
+               "schedule ended, or is still running; the same `hyperplan optimize` resumes it). Its best "
+               "configuration below is the best so far.", ""]
+    statuses = Counter(r["status"] for r in rows)
+    budgets = sorted({r["budget"] for r in rows})
+    md += [f"{len(rows)} evaluations ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))}) "
+           f"at budgets {', '.join(f'{b:g}' for b in budgets)} s, over {max(r['time'] for r in rows):.0f} s "
+           f"of wall-clock time; planned with {engines_used(rows)}.", ""]
+    return md
+
+
+def _best_sections(run_dir: Path, cfg, rows: list[dict]) -> list[str]:
+    """"Best configuration" (the rule best.yaml is written by) and "Best per budget"."""
+    # the very rule best.yaml is written by (Store.best), so the two never disagree
+    with open_store(run_dir) as store:
+        best = store.best()
+        confirm = int(store.config.get("optimizer", {}).get("confirm", 1))
+    if best is None:
+        return []
+    loss_name = cfg.loss.name if cfg is not None else ""
+    planner, params = split_config(dict(best["config"]))
+    n = best.get("evaluations", 1)
+    over = f"mean of {n} evaluations" if n > 1 else "one evaluation"
+    md = ["## Best configuration", "",
+          f"At the largest budget reached ({best['budget']:g} s), chosen by the incumbent rule that best.yaml "
+          f"and evaluate use (lowest mean loss among the configurations evaluated there "
+          f"{confirm} time(s) or more): **{describe_config(best['config'])}**, loss {best['loss']:.4g}"
+          f"{' (' + loss_name + ')' if loss_name else ''}, {over}, job {best['job_id']}.", ""]
+    # full precision: this block is for copying
+    md += ["```", "planner: " + planner] + [f"{k}: {v}" for k, v in params.items()] + ["```", ""]
+    if cfg is not None and (run_dir / "best.yaml").is_file():
+        md += ["To plan with it as the run did (same settings and seeds):", "",
+               "```", plan_command(cfg, run_dir / "best.yaml", best["budget"], job_id=best["job_id"], absolute=True),
+               "```", ""]
+    by_job = {r["job_id"]: r for r in rows}
+    per_budget = []
+    for b in sorted({r["budget"] for r in rows}):
+        got = incumbent_of_rows(rows, confirm, budget=b)
+        if got is not None:
+            per_budget.append([f"{b:g}", len([x for x in rows if x["budget"] == b]), got[1], got[2],
+                               describe_config(by_job[got[0]]["config"])])
+    return md + ["## Best per budget", "", _md_table(["budget (s)", "evaluations", "best loss", "over evaluations",
+                                                      "configuration"], per_budget)]
+
+
+def _planners_section(rows: list[dict]) -> list[str]:
+    """"Planners sampled": how often each was sampled and its best single loss at the largest budget."""
+    ok = [r for r in rows if r["loss"] is not None]
+    table = []
+    for p, n in planner_order(rows):
+        mine = sorted([r for r in ok if r["planner"] == p], key=lambda r: (-r["budget"], r["loss"]))
+        table.append([p, n, *([mine[0]["loss"], f"{mine[0]['budget']:g}"] if mine else ["–", "–"])])
+    return ["## Planners sampled", "", _md_table(["planner", "samples", "best single loss", "at budget (s)"], table)]
+
+
