@@ -53,6 +53,7 @@ import yaml
 from .engines import ENGINES
 from .errors import UserError
 from .executors.dask_address import parse_scheduler
+from .constants import VALIDATION_FACTOR, VAMP_VALIDATION_FACTOR
 from .fsio import atomic_write_text
 from .job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, REPRESENTATIONS
 from .losses import Loss, get_loss
@@ -61,7 +62,6 @@ from .optimizers.base import DEFAULT_CONFIRM
 from .optimizers.hyperband import from_iterations_budgets, schedule_size
 from .optimizers.warm_start import WARM_FIRST
 from .space import SearchSpace
-from .validation import DEFAULT_FACTOR, VAMP_FACTOR
 from .vamp import VampOptions
 from .yamlio import Fields, load_yaml, short_repr
 
@@ -459,7 +459,7 @@ def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:
     # VAMP's spheres are not conservative: its solutions are re-validated on the meshes unless
     # validate_paths: false says otherwise (at the motion validator's resolution: hyperplan.validation)
     vamp = collision == "vamp"
-    factor = VAMP_FACTOR if vamp else DEFAULT_FACTOR
+    factor = VAMP_VALIDATION_FACTOR if vamp else VALIDATION_FACTOR
     value = f.get("validate_paths", vamp)
     if isinstance(value, bool):
         return factor if value else None

@@ -34,6 +34,9 @@ M = 10
 #: validator: docs/results/path-validation.md found nearly everything 10x finds
 #: already at 2x to 5x, so 10x is a margin, still cheap next to planning
 VALIDATION_FACTOR = 10.0
+#: paths planned with collision: vamp are re-validated at the motion validator's own resolution
+#: (factor 1): the check a path planned on meshes gets, so VAMP's word is replaced by the meshes'
+VAMP_VALIDATION_FACTOR = 1.0
 
 #: collision: vamp: metres every obstacle grows by before VAMP checks it (VAMP's spheres sit a few
 #: millimetres inside the meshes). docs/results/vamp.md measured 5 and 10 mm: 10 mm leaves fewer

@@ -54,7 +54,7 @@ from .scene.octomap import scene_octree
 
 DEFAULT_FACTOR = constants.VALIDATION_FACTOR
 #: the default factor for paths planned with collision: vamp
-VAMP_FACTOR = 1.0
+VAMP_FACTOR = constants.VAMP_VALIDATION_FACTOR
 DEFAULT_SEGMENT_FRACTION = constants.SEGMENT_FRACTION
 CHECKERS = ("fcl", "native")
 #: slack on the joint limits (a path's end states are clipped to them, interpolation is exact)

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import hyperplan
 
 PACKAGE = Path(hyperplan.__file__).resolve().parent
+ROOT = PACKAGE.parent
 #: modules that are compiled, not .py files (engines/native/CMakeLists.txt builds it)
 COMPILED = {"hyperplan.engines.native._native"}
 
@@ -124,7 +127,21 @@ def function_local_imports() -> list[tuple[str, int, str]]:
 
 
 def test_function_local_imports_only_keep_ompl_out():
-    """A package module is imported inside a function only to keep OMPL out of the importing process."""
-    unexplained = [(f, n) for f, n, context in function_local_imports() if "ompl" not in context.lower()]
+    """A package module is imported inside a function only to keep OMPL (or the robot stack, for
+    config loading) out of the importing process, and the line before says so."""
+    unexplained = [(f, n) for f, n, context in function_local_imports()
+                   if not any(why in context.lower() for why in ("ompl", "robot stack"))]
     assert unexplained == []
     assert function_local_imports(), "the engines load OMPL lazily"
+
+
+def test_loading_a_run_config_imports_no_robot_stack():
+    """Reading and checking a run config (the CLI does it before any job) loads no URDF, mesh or
+    collision library and no engine: those belong to the worker that plans."""
+    code = ("import sys; from hyperplan.config import load_config; load_config('configs/quickstart.yaml'); "
+            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('yourdfpy', 'trimesh', 'fcl', 'ompl') "
+            "or m.startswith(('hyperplan.robot', 'hyperplan.engines.native', 'hyperplan.engines.python'))); "
+            "print(heavy)")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]"

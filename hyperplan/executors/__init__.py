@@ -10,7 +10,7 @@ MEMOUT        the worker ran out of its memory limit (also at start)  +inf (wors
 
 The store keeps non-SUCCESS evaluations with a NULL loss and the records
 that arrived before the end.
-=======
+
 The contract is :class:`~hyperplan.executors.base.Executor`; how an
 evaluation can end, and what each ending costs, is in :mod:`hyperplan.status`.
 """
@@ -18,16 +18,20 @@ evaluation can end, and what each ending costs, is in :mod:`hyperplan.status`.
 from __future__ import annotations
 
 import sys
+from typing import TYPE_CHECKING
 
-from .base import Executor
-from .dask import DaskExecutor
-from .local import LocalExecutor, usable_cores
+if TYPE_CHECKING:   # the executors load the robot stack (bundles); reading a run config should not
+    from .base import Executor
 
 
 def make_executor(cfg, workers: int | None = None) -> Executor:
     """The executor a run config asks for (``executor.kind``)."""
     if cfg.executor == "dask":
+        # here, not at the top: the executors load the robot stack, which reading a run config must not
+        from .dask import DaskExecutor
         return DaskExecutor(cfg.scheduler, engine=cfg.engine, memory_limit_mb=cfg.memory_limit_mb)
+    # here, not at the top: the executors load the robot stack, which reading a run config must not
+    from .local import LocalExecutor, usable_cores
     n = workers or cfg.workers
     cores = usable_cores()
     if n > cores:  # wall-clock losses of workers sharing a core would measure the contention
