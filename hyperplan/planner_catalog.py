@@ -85,6 +85,20 @@ class Entry:
 
 P = Param
 
+#: OMPL derives RRTsharp from RRTXstatic (an RRTX with threshold 0): both take these parameters
+_RRTX_PARAMS = (
+        P('goal_bias', FLOAT, 0.05, 0, 1),
+        P('informed_sampling', BOOL, False),
+        P('number_sampling_attempts', INT, 100, 1, _),
+        P('range', FLOAT, 0.0, 0, _),
+        P('rejection_variant', INT, 0, 0, 3),
+        P('rejection_variant_alpha', FLOAT, 1.0, 0, 1),
+        P('rewire_factor', FLOAT, 1.1, 0, _),
+        P('sample_rejection', BOOL, False),
+        P('update_children', BOOL, True),
+        P('use_k_nearest', BOOL, True),
+)
+
 CATALOG = (
     Entry('ABITstar', NATIVE, optimizing=True, params=(
         P('delay_rewiring_to_first_solution', BOOL, False, inert=True),
@@ -250,18 +264,7 @@ CATALOG = (
         P('intermediate_states', BOOL, False, wheel='setIntermediateStates'),
         P('range', FLOAT, 0.0, 0, _, wheel='setRange'),
     )),
-    Entry('RRTsharp', NATIVE, optimizing=True, params=(
-        P('goal_bias', FLOAT, 0.05, 0, 1),
-        P('informed_sampling', BOOL, False),
-        P('number_sampling_attempts', INT, 100, 1, _),
-        P('range', FLOAT, 0.0, 0, _),
-        P('rejection_variant', INT, 0, 0, 3),
-        P('rejection_variant_alpha', FLOAT, 1.0, 0, 1),
-        P('rewire_factor', FLOAT, 1.1, 0, _),
-        P('sample_rejection', BOOL, False),
-        P('update_children', BOOL, True),
-        P('use_k_nearest', BOOL, True),
-    )),
+    Entry('RRTsharp', NATIVE, optimizing=True, params=_RRTX_PARAMS),
     Entry('RRTstar', BOTH, optimizing=True, params=(
         P('delay_collision_checking', BOOL, True, wheel='setDelayCC'),
         P('focus_search', BOOL, False, wheel='setFocusSearch'),
@@ -280,19 +283,7 @@ CATALOG = (
         P('use_admissible_heuristic', BOOL, True, wheel='setAdmissibleCostToCome'),
         P('use_k_nearest', BOOL, True, wheel='setKNearest'),
     )),
-    Entry('RRTXstatic', NATIVE, optimizing=True, params=(
-        P('epsilon', FLOAT, 0.0, 0, _),
-        P('goal_bias', FLOAT, 0.05, 0, 1),
-        P('informed_sampling', BOOL, False),
-        P('number_sampling_attempts', INT, 100, 1, _),
-        P('range', FLOAT, 0.0, 0, _),
-        P('rejection_variant', INT, 0, 0, 3),
-        P('rejection_variant_alpha', FLOAT, 1.0, 0, 1),
-        P('rewire_factor', FLOAT, 1.1, 0, _),
-        P('sample_rejection', BOOL, False),
-        P('update_children', BOOL, True),
-        P('use_k_nearest', BOOL, True),
-    )),
+    Entry('RRTXstatic', NATIVE, optimizing=True, params=(P('epsilon', FLOAT, 0.0, 0, _),) + _RRTX_PARAMS),
     Entry('SBL', NATIVE, projection=True, params=(
         P('range', FLOAT, 0.0, 0, _),
     )),
