@@ -17,12 +17,16 @@ on fewer states (``--python-states``).
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from collision import draw_states  # noqa: E402  (the states collision.py measures, drawn the same way)
 
 
 def far_boxes(n: int, rng: np.random.Generator):
@@ -36,17 +40,6 @@ def far_boxes(n: int, rng: np.random.Generator):
         pose[:3, 3] = d * rng.uniform(3.0, 30.0)
         out.append(Obstacle(f"far{i}", Shape("box", (0.2, 0.2, 0.2)), pose))
     return out
-
-
-def states(model, checker, n: int, rng: np.random.Generator) -> np.ndarray:
-    desc = model.desc
-    uniform = rng.uniform(desc.lower, desc.upper, size=(n // 2, desc.dof))
-    valid = [q for q in uniform if checker.is_valid(q)][:50]
-    segs = []
-    while len(segs) < n - len(uniform):
-        a, b = rng.choice(len(valid), 2, replace=False)
-        segs.extend((1 - s) * valid[a] + s * valid[b] for s in np.linspace(0, 1, 20))
-    return np.vstack([uniform, np.array(segs[: n - len(uniform)])])
 
 
 def timed(fn, qs) -> tuple[float, np.ndarray]:
@@ -77,7 +70,7 @@ def main() -> None:
     kept = within_reach(crowded, model.reach)
     print(f"Fetch reach bound {model.reach:.3f} m; Box scene {len(scene.obstacles)} obstacles, "
           f"+ {args.boxes} far boxes; culling keeps {len(kept)}")
-    qs = states(model, model.checker(scene.obstacles), args.states, rng)
+    qs = draw_states(model, model.checker(scene.obstacles), args.states, rng)
 
     try:
         from hyperplan.engines.native import _native

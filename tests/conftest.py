@@ -1,9 +1,22 @@
+import functools
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+@functools.cache
+def vamp_available() -> bool:
+    """Whether the native engine was built with collision: vamp and this CPU runs it (asked in a
+    child process, so the extension never loads next to the ompl wheel of other tests)."""
+    proc = subprocess.run([sys.executable, "-c", "from hyperplan.engines.native import _native as n; "
+                           "import sys; sys.exit(not (n.VAMP_BUILT and n.vamp_cpu()))"],
+                          cwd=ROOT, capture_output=True)
+    return proc.returncode == 0
 
 
 @pytest.fixture(scope="session")

@@ -5,32 +5,18 @@ thread of OMPL's, which ``solve(seconds)`` starts for limits of 1 s and more);
 these tests make sure such limits still end a run, and that a speed job stops
 re-planning after ``max_runs`` runs while budget is left (the stopping rule
 of docs/stopping.md). Engine checks run in a child process
-(``native_probe.py``), as in test_native.py.
+(``native_probe.py``) through test_native.py's ``probe``.
 """
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-PROBE = Path(__file__).with_name("native_probe.py")
+from tests.engines.test_native import _AVAILABLE, probe
+
 BOX = "scenes/problems/fetch_box.yaml"
 
-
-def probe(command: str, args: dict, timeout: float = 600) -> dict:
-    proc = subprocess.run([sys.executable, str(PROBE), command, json.dumps(args)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=timeout)
-    if proc.returncode != 0:
-        raise AssertionError(f"probe {command} failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
-    return json.loads(proc.stdout.strip().splitlines()[-1])
-
-
-pytestmark = pytest.mark.skipif(not probe("available", {})["available"], reason="native engine not built")
+pytestmark = pytest.mark.skipif(not _AVAILABLE["available"], reason="native engine not built")
 
 
 @pytest.fixture(scope="module")

@@ -18,6 +18,8 @@ import numpy as np
 import pytest
 import yaml
 
+from tests.conftest import vamp_available
+
 ROOT = Path(__file__).resolve().parents[2]
 PROBE = Path(__file__).with_name("vamp_probe.py")
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
@@ -36,14 +38,7 @@ def cli(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
                           text=True, timeout=timeout)
 
 
-def _vamp_here() -> bool:
-    proc = subprocess.run([sys.executable, "-c", "from hyperplan.engines.native import _native as n; "
-                           "import sys; sys.exit(not (n.VAMP_BUILT and n.vamp_cpu()))"],
-                          cwd=ROOT, capture_output=True)
-    return proc.returncode == 0
-
-
-pytestmark = pytest.mark.skipif(not _vamp_here(), reason="native engine without collision: vamp, or no AVX2")
+pytestmark = pytest.mark.skipif(not vamp_available(), reason="native engine without collision: vamp, or no AVX2")
 
 
 STICK_URDF = """<?xml version="1.0"?>

@@ -16,31 +16,6 @@ from hyperplan.problems.generate import Settings, generate  # noqa: E402
 from hyperplan.robot.model import RobotModel  # noqa: E402
 from hyperplan.yamlio import load_yaml  # noqa: E402
 
-# A small, easy class: a can on a low table in front of Fetch, grasped from the front.
-EASY = """
-name: easy
-objects:
-  - {{name: top, box: [0.5, 0.8, 0.04], position: [0.95, 0, 0.6]}}
-  - {{name: Can1, cylinder: {{radius: 0.03, length: 0.12}}, position: [0.8, 0, 0.68]}}
-variation:
-  scene: {{position: [0.05, 0.05, 0.05], rpy: [0, 0, 0.3]}}
-  objects:
-    - {{names: [Can1], position: [0.03, 0.1, 0]}}
-grasp:
-  objects: [Can1]
-  offset: {{position: [-0.2, 0, 0.02]}}
-robots:
-  fetch: {{robot: {robot}}}
-"""
-
-
-@pytest.fixture()
-def easy_class(tmp_path, root):
-    p = tmp_path / "easy.yaml"
-    p.write_text(EASY.format(robot=root / "robots" / "fetch.yaml"))
-    return p
-
-
 def _generate(easy_class, out, **kw):
     s = Settings(robot="fetch", class_name=str(easy_class), count=2, seed=7, out=out,
                  ik_restarts=20, **kw)
@@ -114,9 +89,9 @@ def test_the_optional_check_keeps_what_another_planner_solves(easy_class, tmp_pa
     assert all(e["solved_by"].split()[0] in ("BKPIECE1", "PRM") for e in checked["instances"])
 
 
-def test_unreachable_target_ends_with_a_clear_error(tmp_path, root):
+def test_unreachable_target_ends_with_a_clear_error(easy_class, tmp_path):
     far = tmp_path / "far.yaml"
-    far.write_text(EASY.format(robot=root / "robots" / "fetch.yaml").replace("[0.8, 0, 0.68]", "[4.0, 0, 0.68]"))
+    far.write_text(easy_class.read_text().replace("[0.8, 0, 0.68]", "[4.0, 0, 0.68]"))
     with pytest.raises(UserError, match=r"only 0 of 1 instances after 2 attempts \(rejected: 2 no ik\)"):
         generate(Settings(robot="fetch", class_name=str(far), count=1, seed=0, out=tmp_path / "o",
                           max_attempts=2, ik_restarts=2), log=lambda msg: None)

@@ -13,25 +13,10 @@ from pathlib import Path
 import pytest
 
 from hyperplan.cli import main
+from tests.conftest import vamp_available
 from hyperplan.yamlio import load_yaml
 
 ROOT = Path(__file__).resolve().parents[2]
-
-EASY = """
-name: easy
-objects:
-  - {{name: top, box: [0.5, 0.8, 0.04], position: [0.95, 0, 0.6]}}
-  - {{name: Can1, cylinder: {{radius: 0.03, length: 0.12}}, position: [0.8, 0, 0.68]}}
-variation:
-  scene: {{position: [0.05, 0.05, 0.05], rpy: [0, 0, 0.3]}}
-  objects:
-    - {{names: [Can1], position: [0.03, 0.1, 0]}}
-grasp:
-  objects: [Can1]
-  offset: {{position: [-0.2, 0, 0.02]}}
-robots:
-  fetch: {{robot: {robot}}}
-"""
 
 # Checks each kept instance's start and goal under every model the manifest names, on the native engine.
 CHECK = """
@@ -50,14 +35,7 @@ print(json.dumps(out))
 """
 
 
-def _native_here() -> bool:
-    proc = subprocess.run([sys.executable, "-c", "from hyperplan.engines.native import _native as n; "
-                           "import sys; sys.exit(not (n.VAMP_BUILT and n.vamp_cpu()))"],
-                          cwd=ROOT, capture_output=True)
-    return proc.returncode == 0
-
-
-needs_vamp = pytest.mark.skipif(not _native_here(), reason="native engine without collision: vamp, or no AVX2")
+needs_vamp = pytest.mark.skipif(not vamp_available(), reason="native engine without collision: vamp, or no AVX2")
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess:
@@ -76,11 +54,9 @@ def test_unknown_models_and_a_clash_with_the_solvability_check_are_one_line_erro
 
 
 @needs_vamp
-def test_by_default_the_set_is_checked_in_every_model_and_each_instance_is_valid_there(tmp_path):
-    cls = tmp_path / "easy.yaml"
-    cls.write_text(EASY.format(robot=ROOT / "robots" / "fetch.yaml"))
+def test_by_default_the_set_is_checked_in_every_model_and_each_instance_is_valid_there(easy_class, tmp_path):
     out = tmp_path / "set"
-    proc = _cli("problems", "generate", "--robot", "fetch", "--class", str(cls), "--count", "2", "--seed", "7",
+    proc = _cli("problems", "generate", "--robot", "fetch", "--class", str(easy_class), "--count", "2", "--seed", "7",
                 "--ik-restarts", "20", "--no-difficulty", "--output", str(out))
     assert proc.returncode == 0, proc.stderr
     m = load_yaml(out / "manifest.yaml")
@@ -94,7 +70,7 @@ def test_by_default_the_set_is_checked_in_every_model_and_each_instance_is_valid
     assert len(verdicts) == 6 and all(v == [True, True] for v in verdicts.values()), verdicts
     # none: the manifest says only the meshes were checked, and the command says none
     out2 = tmp_path / "meshes-only"
-    proc = _cli("problems", "generate", "--robot", "fetch", "--class", str(cls), "--count", "2", "--seed", "7",
+    proc = _cli("problems", "generate", "--robot", "fetch", "--class", str(easy_class), "--count", "2", "--seed", "7",
                 "--ik-restarts", "20", "--no-difficulty", "--valid-in", "none", "--output", str(out2))
     assert proc.returncode == 0, proc.stderr
     m2 = load_yaml(out2 / "manifest.yaml")
