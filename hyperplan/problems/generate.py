@@ -56,6 +56,7 @@ from pathlib import Path
 import numpy as np
 
 from ..baseline import BASELINE
+from ..engines import get_engine, loaded_engine
 from ..errors import UserError
 from ..ik import pose_error, solve_ik
 from ..job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
@@ -192,14 +193,12 @@ def _model_checkers(s: Settings, desc) -> tuple[tuple[str, ...], object]:
     if s.valid_in == () or (s.valid_in is None and s.check_planners):
         return (), None
     try:
-        # the native engine loads OMPL 1.5 on import; only a set checked in other models needs it
-        from ..engines.native import NativeEngine
-    except ImportError as exc:
-        if s.valid_in is None:
-            return (), None
-        raise UserError(f"the native engine is not built ({exc}); it checks the models of --valid-in",
+        engine = get_engine("native")   # it checks the other models; it refuses a process holding the wheel
+    except UserError as exc:
+        if s.valid_in is None and loaded_engine() is None:
+            return (), None   # not built: auto checks the meshes and the octomap only
+        raise UserError(f"{exc.detail}; the native engine checks the models of --valid-in",
                         field="--valid-in") from None
-    engine = NativeEngine()
     models = s.valid_in
     if models is None:
         models = ("spheres",)
@@ -367,10 +366,8 @@ def _check_engine(s: Settings):
     """The Python engine of the optional solvability check, its planner names checked; None without one."""
     if not s.check_planners:
         return None
-    # the ompl wheel is loaded only when a check asks for it, never on import
-    from ..engines.python import PythonEngine
+    engine = get_engine("python")   # loads the ompl wheel, only when a check asks for it
     _seed_ompl(s.seed)
-    engine = PythonEngine()
     for name in s.check_planners:
         engine.registry().get(name)   # an unknown name is an error listing the valid ones
     return engine

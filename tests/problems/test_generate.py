@@ -16,7 +16,14 @@ from hyperplan.problems.generate import Settings, generate  # noqa: E402
 from hyperplan.robot.model import RobotModel  # noqa: E402
 from hyperplan.yamlio import load_yaml  # noqa: E402
 
+# Generation runs in this process here, and the solvability check loads the ompl wheel in it: so no
+# test here asks for the other collision models (--valid-in), whose check loads the native engine;
+# tests/problems/test_generate_models.py tests those in child processes.
+MESHES_ONLY = ()
+
+
 def _generate(easy_class, out, **kw):
+    kw.setdefault("valid_in", MESHES_ONLY)
     s = Settings(robot="fetch", class_name=str(easy_class), count=2, seed=7, out=out,
                  ik_restarts=20, **kw)
     return generate(s, log=lambda msg: None)
@@ -35,7 +42,7 @@ def test_same_seed_same_files(easy_class, tmp_path):
     # another seed gives other scenes
     c = tmp_path / "three" / "set"
     s = Settings(robot="fetch", class_name=str(easy_class), count=1, seed=8, out=c,
-                 ik_restarts=20)
+                 ik_restarts=20, valid_in=MESHES_ONLY)
     generate(s, log=lambda msg: None)
     assert (c / "scene0001.yaml").read_text() != (a / "scene0001.yaml").read_text()
 
@@ -94,7 +101,7 @@ def test_unreachable_target_ends_with_a_clear_error(easy_class, tmp_path):
     far.write_text(easy_class.read_text().replace("[0.8, 0, 0.68]", "[4.0, 0, 0.68]"))
     with pytest.raises(UserError, match=r"only 0 of 1 instances after 2 attempts \(rejected: 2 no ik\)"):
         generate(Settings(robot="fetch", class_name=str(far), count=1, seed=0, out=tmp_path / "o",
-                          max_attempts=2, ik_restarts=2), log=lambda msg: None)
+                          max_attempts=2, ik_restarts=2, valid_in=MESHES_ONLY), log=lambda msg: None)
     m = load_yaml(tmp_path / "o" / "manifest.yaml")
     assert m["rejected"]["no_ik"] == 2
     assert [(r["attempt"], r["reason"]) for r in m["rejections"]] == [(0, "no_ik"), (1, "no_ik")]
