@@ -207,6 +207,9 @@ def test_a_fetch_file_that_holds_the_torso_is_vamps_fetch(tmp_path):
     assert states == {"vamp": [True], "mesh": [True]}
 
 
+# slow tier: on a fresh model cache the default self check fits Baxter's, Panda's and UR5's sphere
+# models first (about a minute each on 2 cores), which alone took the default tier past 5 minutes
+@pytest.mark.slow
 def test_a_one_arm_baxter_file_holds_the_other_arm():
     r = cli("plan", str(ROOT / "scenes" / "problems" / "baxter_table.yaml"), "--collision", "vamp", "--once",
             "--time", "5", "--json", "--no-validate")
@@ -214,6 +217,7 @@ def test_a_one_arm_baxter_file_holds_the_other_arm():
     assert json.loads(r.stdout)["problems"]["baxter_table"]["solved"] == 1
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("robot", ["panda", "ur5"])
 def test_panda_and_ur5_by_joint_names(tmp_path, robot):
     models = Path.home() / ".cache" / "hyperplan" / "models" / "vamp-planner-0.6.4"
