@@ -366,8 +366,10 @@ def _check_engine(s: Settings):
     """The Python engine of the optional solvability check, its planner names checked; None without one."""
     if not s.check_planners:
         return None
-    engine = get_engine("python")   # loads the ompl wheel, only when a check asks for it
+    # the ompl wheel is loaded only when a check asks for it, never on import
+    from ..engines.python import PythonEngine
     _seed_ompl(s.seed)
+    engine = PythonEngine()
     for name in s.check_planners:
         engine.registry().get(name)   # an unknown name is an error listing the valid ones
     return engine
