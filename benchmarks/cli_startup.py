@@ -31,7 +31,7 @@ EAGER = ("import importlib, pkgutil, hyperplan.commands as c\n"
 
 def make_run(folder: Path) -> Path:
     """A run store with one finished evaluation, so ``status`` reads real rows."""
-    from hyperplan.store import open_study
+    from hyperplan.storage.store import open_study
 
     run = folder / "run"
     config = {"problems": ["a.yaml"], "budgets": {"min": 1.0, "max": 9.0, "eta": 3},

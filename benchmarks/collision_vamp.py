@@ -69,7 +69,7 @@ def main() -> None:
     from hyperplan.robot.spheres import robot_spheres
     from hyperplan.scene.scene import load_scene
     from hyperplan.constants import VAMP_PADDING
-    from hyperplan.vamp import robot_match, scene_arrays
+    from hyperplan.engines.vamp import robot_match, scene_arrays
 
     desc = load_robot(ROOT / "robots" / "fetch.yaml")
     model = RobotModel(desc)

@@ -2,7 +2,7 @@
 
     python benchmarks/dask_speedup.py [--brackets 2] [--min 0.1] [--max 0.3] [--seed 3]
 
-The optimization is the one of ``tests/test_optimize.py`` (Fetch in the box
+The optimization is the one of ``tests/study/test_optimize.py`` (Fetch in the box
 scene, Hyperband, loss L_q, budgets 0.1..0.3 s, 2 brackets: 6 evaluations).
 For each cluster size a fresh ``dask scheduler`` and ``dask worker
 --nthreads 1`` processes are started on 127.0.0.1 (not timed), then the
@@ -39,10 +39,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from hyperplan.config import load_config  # noqa: E402
+from hyperplan.study.config import load_config  # noqa: E402
 from hyperplan.executors.dask import DaskExecutor  # noqa: E402
 from hyperplan.executors.dask_cluster import LocalDaskCluster  # noqa: E402
-from hyperplan.optimize import run_optimization  # noqa: E402
+from hyperplan.study.optimize import run_optimization  # noqa: E402
 
 CONFIG = """
 problems: [{problem}]
@@ -60,7 +60,7 @@ def timed_run(config: Path, executor) -> tuple[float, int]:
     summary = run_optimization(cfg, executor=executor, say=lambda s: None, force_new=True)
     elapsed = time.perf_counter() - t0
     assert summary["finished"], "the optimization did not finish"
-    from hyperplan.store import open_store
+    from hyperplan.storage.store import open_store
     with open_store(cfg.output) as s:
         n = len(s.results(include_records=False))
     return elapsed, n

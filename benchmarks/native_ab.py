@@ -183,7 +183,7 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
     import hyperplan.engines.native.engine as engine_module
     from mbm_sets import problem_sets
 
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     names = list(mods)
     first = names[0]
@@ -221,7 +221,7 @@ def share(mod, args: argparse.Namespace) -> None:
     import hyperplan.engines.native.engine as engine_module
     from mbm_sets import problem_sets, solve_time
 
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     sides = ("mesh", "spheres")
     engine = engine_module.NativeEngine()

@@ -42,7 +42,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from hyperplan.engines.native import NativeEngine, _native
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = NativeEngine()
     trees = ("gnat", "kd")

@@ -31,7 +31,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from hyperplan.executors.local import LocalExecutor
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     pool = LocalExecutor(args.workers, args.engine)
     try:

@@ -31,9 +31,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from hyperplan.executors.process import WorkerProcess  # noqa: E402
-from hyperplan.job import PlanningJob  # noqa: E402
-from hyperplan.problem import load_problem  # noqa: E402
-from hyperplan.validation import PathValidator  # noqa: E402
+from hyperplan.planning.job import PlanningJob  # noqa: E402
+from hyperplan.problems.problem import load_problem  # noqa: E402
+from hyperplan.planning.validation import PathValidator  # noqa: E402
 
 CLASSES = ("box", "shelf", "table", "tall", "narrow")
 FACTORS = (1, 2, 5, 10)

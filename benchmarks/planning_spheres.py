@@ -50,7 +50,7 @@ def main() -> None:
 
     from hyperplan.engines.native import NativeEngine
     from hyperplan.engines.native.spheres import sphere_arrays
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
     from hyperplan.robot.spheres import robot_spheres
 
     class WithoutFine(NativeEngine):

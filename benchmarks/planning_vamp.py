@@ -76,11 +76,11 @@ def main() -> None:
                              f"checked again on our sphere model; default {DEFAULT_VARIANTS})")
     args = parser.parse_args()
 
-    from hyperplan.config_file import read_planner_config
+    from hyperplan.study.best_config import read_planner_config
     from hyperplan.engines.native import NativeEngine
-    from hyperplan.job import PlanningJob
-    from hyperplan.validation import PathValidator
-    from hyperplan.vamp import VampOptions
+    from hyperplan.planning.job import PlanningJob
+    from hyperplan.planning.validation import PathValidator
+    from hyperplan.engines.vamp import VampOptions
 
     planner, params = read_planner_config(ROOT / "configs" / "tuned" / "quickstart_bkpiece1.yaml")
     configs = {"RRTConnect": ("RRTConnect", {}), "tuned": (planner, dict(params))}

@@ -38,8 +38,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hyperplan.config_file import split_config  # noqa: E402
-from hyperplan.space import SearchSpace  # noqa: E402
+from hyperplan.study.best_config import split_config  # noqa: E402
+from hyperplan.optimizers.space import SearchSpace  # noqa: E402
 
 TABLES = {
     "fetch-shelf": [f"scenes/generated/fetch/shelf/problem000{i}.yaml" for i in (1, 2, 3)],
@@ -54,7 +54,7 @@ def _plan(task):
     """One (table, config index, config, budget) in a worker process: compact run records."""
     global _ENGINE
     from hyperplan.engines import get_engine
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
     if _ENGINE is None:
         _ENGINE = get_engine("native")
     table, index, config, budget = task

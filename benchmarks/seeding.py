@@ -3,7 +3,7 @@
     python benchmarks/seeding.py [--engine native] [--runs 30] [--planner RRTConnect]
 
 Seeded runs reseed OMPL and build the planner anew before each run
-(:mod:`hyperplan.seeding`); before, one planner was set up per problem and
+(:mod:`hyperplan.planning.seeding`); before, one planner was set up per problem and
 cleared between runs. This plans ``--runs`` single runs on the Fetch box
 problem both ways, in this one process, and prints the mean time per run
 (planner setup + solve) and the ratio seeded / reused.
@@ -28,7 +28,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from hyperplan.engines import get_engine
-    from hyperplan.job import PlanningJob as Job
+    from hyperplan.planning.job import PlanningJob as Job
     engine = get_engine(args.engine)
     job = Job(problems=[BOX], planner=args.planner, budget=10.0, max_runs=1)
     spec = engine.registry().get(job.planner)

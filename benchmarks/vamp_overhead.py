@@ -41,7 +41,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from hyperplan.engines.native import NativeEngine, _native
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
     from hyperplan.robot.description import load_robot
 
     home = [float(v) for v in load_robot(ROOT / "robots" / "fetch.yaml").home]

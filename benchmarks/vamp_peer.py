@@ -158,7 +158,7 @@ def main() -> None:
         parser.error("--repeats: expected at least 1")
 
     vamp = import_vamp()
-    from hyperplan.problem import load_problem
+    from hyperplan.problems.problem import load_problem
 
     sets = problem_sets(args)
     first = load_problem(sets[0][1][0])

@@ -44,7 +44,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     vamp = import_vamp()
-    from hyperplan.problem import load_problem
+    from hyperplan.problems.problem import load_problem
 
     data = pickle.loads(Path(args.problems_pkl).read_bytes())
     robot = data["robot"]

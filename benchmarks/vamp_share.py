@@ -37,7 +37,7 @@ def main() -> None:
     import native_ab
 
     import hyperplan.engines.native.engine as engine_module
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     mod = native_ab.load(args.build)
     if not getattr(mod, "CHECK_TIMERS", False):

@@ -78,7 +78,7 @@ def main() -> None:
                         help="the VAMP sides, NAME=PADDING:SELF,...")
     args = parser.parse_args()
     from planning_vamp import variants
-    from hyperplan.vamp import VampOptions
+    from hyperplan.engines.vamp import VampOptions
 
     sides = {k: VampOptions(p, o if isinstance(o, bool) else tuple(o)) for k, (p, o) in variants(args.vamp).items()}
 

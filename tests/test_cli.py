@@ -11,7 +11,7 @@ import sys
 import pytest
 
 from hyperplan.cli import COMMANDS, build_parser, invoked_command
-from hyperplan.store import open_study
+from hyperplan.storage.store import open_study
 
 #: what ``--help`` and ``status`` must not load: meshes, URDFs, OMPL, FCL, plotting, BOHB's SciPy, Dask
 HEAVY = ("trimesh", "yourdfpy", "ompl", "fcl", "matplotlib", "scipy", "dask", "distributed",

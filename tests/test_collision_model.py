@@ -2,15 +2,15 @@
 
 import pytest
 
-from hyperplan.benchmark import BenchConfig, bench_run_config
+from hyperplan.experiments.benchmark import BenchConfig, bench_run_config
 from hyperplan.cli import main
-from hyperplan.config import load_config
+from hyperplan.study.config import load_config
 from hyperplan.errors import UserError
-from hyperplan.evaluate import _job_id, job_representation
-from hyperplan.job import PlanningJob
-from hyperplan.runner import planning_job
+from hyperplan.experiments.evaluate import _job_id, job_representation
+from hyperplan.planning.job import PlanningJob
+from hyperplan.study.runner import planning_job
 from tests.conftest import ROOT
-from tests.test_config import cfg as config_file
+from tests.study.test_config import cfg as config_file
 
 
 def cfg(tmp_path, extra=""):

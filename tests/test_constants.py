@@ -110,7 +110,10 @@ def test_the_check_sees_assignments_and_defaults_but_not_text():
 
 
 def test_old_names_still_name_the_constants():
-    from hyperplan import job, losses, tables, validation
+    from hyperplan.planning import job
+    from hyperplan.study import losses
+    from hyperplan.experiments import tables
+    from hyperplan.planning import validation
 
     assert job.DEFAULT_OCTOMAP_RESOLUTION == constants.OCTOMAP_RESOLUTION
     assert job.PlanningJob(problems=["p"], planner="RRT").segment_fraction == constants.SEGMENT_FRACTION

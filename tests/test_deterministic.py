@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from hyperplan.store import open_store
+from hyperplan.storage.store import open_store
 from tests.faults import TINY_TOTAL, cli, one_error_line, tiny_config
 
 
@@ -77,9 +77,9 @@ def test_deterministic_is_refused_for_c_q_and_the_python_engine(tmp_path):
 @needs_native
 @pytest.mark.parametrize("deterministic", [False, True])
 def test_results_are_taken_in_submission_order_when_deterministic(tmp_path, deterministic):
-    from hyperplan.config import load_config
+    from hyperplan.study.config import load_config
     from hyperplan.executors.local import LocalExecutor
-    from hyperplan.runner import Ask, planning_job, problem_ids, run_jobs
+    from hyperplan.study.runner import Ask, planning_job, problem_ids, run_jobs
     from tests.faults import FETCH_BOX
     (tmp_path / "c.yaml").write_text(f"problems: [{FETCH_BOX}]\nloss: L_q\nbudgets: {{min: 0.05, max: 1}}\n"
                                      f"engine: native\ndeterministic: {str(deterministic).lower()}\n")

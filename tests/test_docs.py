@@ -60,17 +60,17 @@ def load(kind: str, path: Path):
         from hyperplan.problems.classes import load_class
         return load_class(path)
     if kind == "problem":
-        from hyperplan.benchmark import check_problem
+        from hyperplan.experiments.benchmark import check_problem
         entry = check_problem(path)
         assert entry.invalid is None, entry.invalid   # loads, start and goal valid
         return entry
     if kind == "config":
         if "planner" in path.read_text().split("\n", 1)[0]:
-            from hyperplan.config_file import read_planner_config
+            from hyperplan.study.best_config import read_planner_config
             return read_planner_config(path)
-        from hyperplan.config import load_config
+        from hyperplan.study.config import load_config
         return load_config(path)
-    from hyperplan.space import SearchSpace
+    from hyperplan.optimizers.space import SearchSpace
     return SearchSpace.load(path)
 
 
@@ -108,8 +108,8 @@ def test_readme_worked_example_files_load():
 
 
 def test_run_config_page_lists_every_field_the_loader_reads():
-    """docs/run-config.md's table against the loader's own field lists (hyperplan.config)."""
-    from hyperplan import config
+    """docs/run-config.md's table against the loader's own field lists (hyperplan.study.config)."""
+    from hyperplan.study import config
     page = (DOCS / "run-config.md").read_text()
     table = page[page.index("| Field |"):page.index("\n\n", page.index("| Field |"))]
     named = set(re.findall(r"`([a-z_]+(?:\.[a-z_]+)?)`", "\n".join(row.split("|")[1] for row in table.splitlines()[2:])))

@@ -12,7 +12,7 @@ import sys
 import pytest
 
 from hyperplan.fsio import atomic_write_bytes, atomic_write_text
-from hyperplan.store import open_store
+from hyperplan.storage.store import open_store
 from tests.conftest import ROOT
 from tests.faults import (TINY_TOTAL, cli, killpg, mount, one_error_line, start_cli, tiny_config, umount,
                           wait_for)

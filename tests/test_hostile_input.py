@@ -222,7 +222,7 @@ def test_plan_reports_a_goal_out_of_limits_and_plans_the_rest(tmp_path):
 def test_a_50_mb_problem_file_is_parsed_once_with_libyaml(tmp_path):
     import yaml
 
-    from hyperplan import problem as problem_module
+    from hyperplan.problems import problem as problem_module
     from hyperplan import yamlio
     if yaml.__with_libyaml__:
         assert issubclass(yamlio._Loader, yaml.CSafeLoader)

@@ -138,7 +138,7 @@ def test_function_local_imports_only_keep_ompl_out():
 def test_loading_a_run_config_imports_no_robot_stack():
     """Reading and checking a run config (the CLI does it before any job) loads no URDF, mesh or
     collision library and no engine: those belong to the worker that plans."""
-    code = ("import sys; from hyperplan.config import load_config; load_config('configs/quickstart.yaml'); "
+    code = ("import sys; from hyperplan.study.config import load_config; load_config('configs/quickstart.yaml'); "
             "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('yourdfpy', 'trimesh', 'fcl', 'ompl') "
             "or m.startswith(('hyperplan.robot', 'hyperplan.engines.native', 'hyperplan.engines.python'))); "
             "print(heavy)")

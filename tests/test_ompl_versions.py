@@ -11,9 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from hyperplan.config import load_config
-from hyperplan.optimize import space_warnings, unavailable_planners
-from hyperplan.planners import python_registry
+from hyperplan.study.config import load_config
+from hyperplan.study.optimize import space_warnings, unavailable_planners
+from hyperplan.planning.registry import python_registry
 from tests.faults import cli, tiny_config
 
 ROOT = Path(__file__).resolve().parents[1]

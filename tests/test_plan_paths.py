@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hyperplan.paths import read_path, segment_durations
-from hyperplan.problem import load_problem
+from hyperplan.planning.paths import read_path, segment_durations
+from hyperplan.problems.problem import load_problem
 
 ROOT = Path(__file__).resolve().parent.parent
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")

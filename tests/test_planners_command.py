@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from hyperplan.planners import python_registry
+from hyperplan.planning.registry import python_registry
 
 NATIVE_BUILT = importlib.util.find_spec("hyperplan.engines.native._native") is not None
 

@@ -1,7 +1,7 @@
 """``hyperplan status``: read a store (while its writer holds it open) and show progress, incumbent, failures."""
 
 from hyperplan.cli import main
-from hyperplan.store import open_study
+from hyperplan.storage.store import open_study
 
 CONFIG = {"problems": ["a.yaml", "b.yaml"], "budgets": {"min": 1.0, "max": 9.0, "eta": 3},
           "optimizer": {"name": "hyperband", "seed": 0, "brackets": 1}, "space": {}, "engine": "native"}

@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 import yaml
 
-from hyperplan.config import load_config
+from hyperplan.study.config import load_config
 from hyperplan.errors import UserError
 from hyperplan.geometry import Shape
 from hyperplan.robot.collision import Obstacle
 from hyperplan.scene.scene import Scene
-from hyperplan.config import run_config_dict
-from hyperplan.vamp import VampOptions, fitted_padding, match_robot, scene_arrays, vamp_unavailable
+from hyperplan.study.config import run_config_dict
+from hyperplan.engines.vamp import VampOptions, fitted_padding, match_robot, scene_arrays, vamp_unavailable
 
 ROOT = Path(__file__).resolve().parent.parent
 FETCH = ["torso_lift_joint", "shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from hyperplan.config import load_config
-from hyperplan.optimize import run_optimization
+from hyperplan.study.config import load_config
+from hyperplan.study.optimize import run_optimization
 from tests.conftest import ROOT
 
 CONFIG = f"""

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from hyperplan.optimizers import BOHB, Hyperband, RandomSearch
-from hyperplan.incumbent import select_incumbent
+from hyperplan.optimizers.incumbent import select_incumbent
 from hyperplan.optimizers.base import DEFAULT_CONFIRM
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -105,7 +105,7 @@ def drive(opt, problem, seed: int, budget_cap: float = math.inf) -> list[tuple]:
 def trace(evals: list, problem, confirm: int = 1) -> list[tuple[float, float]]:
     """(cumulative cost, regret of the incumbent) after each evaluation.
 
-    The incumbent is :func:`hyperplan.incumbent.select_incumbent`'s with
+    The incumbent is :func:`hyperplan.optimizers.incumbent.select_incumbent`'s with
     the optimizer's own ``confirm`` (:func:`confirm_of`), as
     :meth:`hyperplan.optimizers.Optimizer.incumbent` picks it; with
     ``confirm = 1`` (the peers, which never repeat a configuration) the best
@@ -138,8 +138,8 @@ def digest_files(peer: bool = False) -> list[Path]:
     drivers and peers. A peer's leave out the modules in :data:`OURS_ONLY`: an edit of BOHB must not
     recompute hours of HpBandSter, Optuna and SMAC results that cannot have changed."""
     hp = ROOT / "hyperplan"
-    files = [*(hp / "optimizers").glob("*.py"), hp / "incumbent.py", hp / "space.py",
-             *(ROOT / "benchmarks" / "optsuite").glob("*.py")]
+    # the incumbent rule and the search space live in optimizers/ too
+    files = [*(hp / "optimizers").glob("*.py"), *(ROOT / "benchmarks" / "optsuite").glob("*.py")]
     if peer:
         files = [f for f in files if not (f.parent.name == "optimizers" and f.name in OURS_ONLY)]
     return sorted(files)

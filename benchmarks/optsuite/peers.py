@@ -35,7 +35,7 @@ import numpy as np
 from hyperplan.optimizers import Hyperband
 
 from .drivers import drive
-from hyperplan.space import Bool, Categorical, Float, Int
+from hyperplan.optimizers.space import Bool, Categorical, Float, Int
 
 _MODULES = {"hpbandster": "hpbandster", "optuna": "optuna", "smac": "smac"}
 

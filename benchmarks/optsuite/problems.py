@@ -38,7 +38,7 @@ import math
 import numpy as np
 from scipy.stats import norm
 
-from hyperplan.space import Bool, Categorical, Float, Int, SearchSpace
+from hyperplan.optimizers.space import Bool, Categorical, Float, Int, SearchSpace
 
 KINDS = ("a", "r", "n", "b", "c")        # float, log float, int, bool, categorical (+ nested t)
 Q = 0.7

@@ -16,7 +16,7 @@ A query (configuration x, budget b <= B) is answered in two steps:
    the longer runs where more time is left: :func:`resample`): a drawn
    solved run whose time fits in the time left is a solved run, otherwise
    it is the cut-off (unsolved) run and the session ends. The L_q loss
-   (q = 0.7, HyperPlan's :mod:`hyperplan.losses`) of the simulated records
+   (q = 0.7, HyperPlan's :mod:`hyperplan.study.losses`) of the simulated records
    is the answer. A cut-off run recorded as unsolved keeps
    its goal distance; a derived cut-off of a run that solved later has no
    distance of its own: it ends as that configuration's recorded cut-off
@@ -52,9 +52,9 @@ from pathlib import Path
 
 import numpy as np
 
-from hyperplan.losses import get_loss
-from hyperplan.records import EXACT, TIMEOUT, RunRecord
-from hyperplan.space import SearchSpace
+from hyperplan.study.losses import get_loss
+from hyperplan.planning.records import EXACT, TIMEOUT, RunRecord
+from hyperplan.optimizers.space import SearchSpace
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "tabular_speed.json.gz"
 CACHE = Path(__file__).resolve().parents[1] / ".cache" / "tabular"

@@ -1,5 +1,5 @@
 # HyperPlan search space for optimizing convergence to optimality (paper,
-# appendix C). Format: see the docstring of hyperplan/space.py. Planner names
+# appendix C). Format: see the docstring of hyperplan/optimizers/space.py. Planner names
 # are spelled as OMPL spells them; parameter names are OMPL's ParamSet names.
 name: convergence
 description: Asymptotically (near-)optimal planners and their main parameters.

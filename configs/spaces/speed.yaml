@@ -1,5 +1,5 @@
 # HyperPlan search space for optimizing planning speed (paper, appendix A).
-# Format: see the docstring of hyperplan/space.py. Planner names are spelled
+# Format: see the docstring of hyperplan/optimizers/space.py. Planner names are spelled
 # as OMPL spells them; parameter names are OMPL's ParamSet names, so a
 # configuration can be applied with setParam(name, value). The one exception
 # is `projection`, HyperPlan's own choice of projection for the planners that

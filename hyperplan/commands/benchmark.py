@@ -6,14 +6,14 @@ import argparse
 import os
 from pathlib import Path
 
-from ..benchmark import (check_problem, problem_files, read_configs, run_benchmark, summarize,
+from ..experiments.benchmark import (check_problem, problem_files, read_configs, run_benchmark, summarize,
                          validate_configs, write_outputs)
 from ..engines.describe import resolve_engine
 from ..executors.dask_address import probe_scheduler
 from ..errors import UserError
-from ..job import COLLISION_MODELS
-from ..losses import DEFAULT_Q
-from ..vamp_check import require_vamp
+from ..planning.job import COLLISION_MODELS
+from ..study.losses import DEFAULT_Q
+from ..engines.vamp_check import require_vamp
 from .plan import parse_params
 
 

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..baseline import default_baseline
-from ..config import load_run
-from ..config_file import best_of_run, read_planner_config
+from ..study.baseline import default_baseline
+from ..study.config import load_run
+from ..study.best_config import best_of_run, read_planner_config
 from ..engines import ENGINES
 from ..engines.describe import engine_registry
 from ..errors import UserError
-from ..evaluate import EVAL_DIR, evaluate
-from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION
-from ..tables import NA_THRESHOLD, print_summary, write_tables
+from ..experiments.evaluate import EVAL_DIR, evaluate
+from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION
+from ..experiments.tables import NA_THRESHOLD, print_summary, write_tables
 from .plan import parse_params
 
 

@@ -5,13 +5,13 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..config import RUN_CONFIG, load_run
-from ..config_file import read_planner_config
+from ..study.config import RUN_CONFIG, load_run
+from ..study.best_config import read_planner_config
 from ..engines.describe import engine_registry
 from ..errors import UserError
 from ..exports.moveit import export_moveit
 from ..exports.ompl_log import export_store
-from ..problem_sets import problem_robot
+from ..problems.sets import problem_robot
 from ..robot.description import load_robot
 from ..yamlio import Fields, load_yaml
 

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import os
 
-from ..baseline import compare_with_baseline, default_baseline, explain_comparison
-from ..comparison import repeat_spread, too_easy, write_comparison
-from ..config import load_config
-from ..config_file import describe_config
+from ..study.baseline import compare_with_baseline, default_baseline, explain_comparison
+from ..study.comparison import repeat_spread, too_easy, write_comparison
+from ..study.config import load_config
+from ..study.best_config import describe_config
 from ..errors import UserError
-from ..optimize import run_optimization
-from ..reproduce import plan_command
-from ..store import open_store
+from ..study.optimize import run_optimization
+from ..study.reproduce import plan_command
+from ..storage.store import open_store
 
 
 def register(sub) -> None:

@@ -17,22 +17,22 @@ from pathlib import Path
 
 import numpy as np
 
-from ..comparison import side_of, too_easy
-from ..config_file import read_planner_config
+from ..study.comparison import side_of, too_easy
+from ..study.best_config import read_planner_config
 from ..constants import VAMP_PADDING
 from ..engines import ENGINES
 from ..errors import UserError
 from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
-from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, MODES, REPRESENTATIONS, PlanningJob
-from ..paths import SolutionPath, write_path
-from ..problem import JointLimitError, load_problem
-from ..problem_check import ProblemChecker, out_of_limits
-from ..records import shown
-from ..status import Status
-from ..validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
-from ..vamp_check import require_vamp
-from ..validation_progress import ValidationProgress
+from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, MODES, REPRESENTATIONS, PlanningJob
+from ..planning.paths import SolutionPath, write_path
+from ..problems.problem import JointLimitError, load_problem
+from ..problems.check import ProblemChecker, out_of_limits
+from ..planning.records import shown
+from ..planning.statuses import Status
+from ..planning.validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
+from ..engines.vamp_check import require_vamp
+from ..planning.validation_cost import ValidationProgress
 
 #: exit status of ``plan`` when some problems were not planned (start or goal in collision)
 EXIT_INVALID_PROBLEMS = 3
@@ -82,7 +82,7 @@ def register(sub) -> None:
 
 def add_run_arguments(p) -> None:
     g = p.add_argument_group("run-config settings that change a plan (as an optimize run plans: see "
-                             "hyperplan.reproduce, whose command optimize and report print)")
+                             "hyperplan.study.reproduce, whose command optimize and report print)")
     g.add_argument("--segment-fraction", type=float, default=DEFAULT_SEGMENT_FRACTION, metavar="F",
                    help="longest valid segment as a fraction of the state space's extent (the run config's "
                         f"segment_fraction; default {DEFAULT_SEGMENT_FRACTION:g}; `hyperplan robot check` "

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..config import load_run
+from ..study.config import load_run
 from ..engines import ENGINES
 from ..errors import UserError
-from ..portfolio import (PORTFOLIO_DIR, compare_races, comparison_markdown, select, selection_markdown,
+from ..experiments.portfolio import (PORTFOLIO_DIR, compare_races, comparison_markdown, select, selection_markdown,
                          write_outputs)
 
 

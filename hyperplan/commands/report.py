@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 from ..errors import UserError
-from ..report import write_report
+from ..experiments.report import write_report
 
 
 def register(sub) -> None:

@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 from ..errors import UserError
 from ..robot.allowed import compute_allowed_pairs
-from ..job import DEFAULT_SEGMENT_FRACTION
+from ..planning.job import DEFAULT_SEGMENT_FRACTION
 from ..robot.check import check_robot, format_check
 from ..robot.description import load_robot
 from ..robot.render import render_robot

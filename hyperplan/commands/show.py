@@ -10,9 +10,9 @@ from __future__ import annotations
 import sys
 
 from ..errors import UserError
-from ..problem import load_problem
-from ..problem_check import ProblemChecker
-from ..records import shown
+from ..problems.problem import load_problem
+from ..problems.check import ProblemChecker
+from ..planning.records import shown
 from ..problems.render import render_problem
 from ..problems.motion import render_motion
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..errors import UserError
-from ..run_status import format_status, read_status
+from ..storage.summary import format_status, read_status
 
 
 def register(sub) -> None:

@@ -15,12 +15,12 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Any, Callable, Iterator
 
-from ..job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
-from ..planners import DEFAULT_PROJECTION, PlannerSpec, Registry
+from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
+from ..planning.registry import DEFAULT_PROJECTION, PlannerSpec, Registry
 from ..errors import UserError
-from ..problem import Problem, load_problem
-from ..records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
-from ..vamp import DEFAULT_VAMP_OPTIONS, VampOptions
+from ..problems.problem import Problem, load_problem
+from ..planning.records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
+from .vamp import DEFAULT_VAMP_OPTIONS, VampOptions
 
 
 @dataclass

@@ -12,8 +12,8 @@ import os
 import subprocess
 import sys
 from ..errors import UserError
-from ..planners import registry_from_dict
-from ..planners import registry_to_dict
+from ..planning.registry import registry_from_dict
+from ..planning.registry import registry_to_dict
 from . import get_engine
 
 

@@ -14,16 +14,16 @@ from typing import Iterator
 import numpy as np
 
 from ..errors import UserError
-from ..job import PlanningJob
-from ..paths import path_duration
-from ..planner_catalog import application_order, slices_on_wheel
-from ..planners import Registry, python_registry, with_defaults
-from ..problem import Problem
-from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
+from ..planning.job import PlanningJob
+from ..planning.paths import path_duration
+from ..planning.catalog import application_order, slices_on_wheel
+from ..planning.registry import Registry, python_registry, with_defaults
+from ..problems.problem import Problem
+from ..planning.records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
                        RunRecord)
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
-from ..seeding import run_seed
+from ..planning.seeding import run_seed
 from .base import (Engine, Prepared, finish_record, projection_of, records_costs, report_crash, schedule_runs,
                    goal_distance as goal_distance_of)
 

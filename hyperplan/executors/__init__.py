@@ -12,7 +12,7 @@ The store keeps non-SUCCESS evaluations with a NULL loss and the records
 that arrived before the end.
 
 The contract is :class:`~hyperplan.executors.base.Executor`; how an
-evaluation can end, and what each ending costs, is in :mod:`hyperplan.status`.
+evaluation can end, and what each ending costs, is in :mod:`hyperplan.planning.statuses`.
 """
 
 from __future__ import annotations

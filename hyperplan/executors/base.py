@@ -1,6 +1,6 @@
 """The executor contract: where planning jobs run (local worker processes, a Dask cluster).
 
-An :class:`Executor` takes :class:`~hyperplan.job.PlanningJob` s and gives
+An :class:`Executor` takes :class:`~hyperplan.planning.job.PlanningJob` s and gives
 back, for each, exactly one :class:`Outcome`:
 
 ``submit(job) -> Future[Outcome]``
@@ -30,14 +30,14 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..job import PlanningJob
-from ..records import RunRecord
-from ..status import Status
+from ..planning.job import PlanningJob
+from ..planning.records import RunRecord
+from ..planning.statuses import Status
 
 
 @dataclass
 class Outcome:
-    """How a job ended (:class:`~hyperplan.status.Status`), its records, and where it ran."""
+    """How a job ended (:class:`~hyperplan.planning.statuses.Status`), its records, and where it ran."""
 
     status: Status
     records: list[RunRecord] = field(default_factory=list)

@@ -31,8 +31,8 @@ import uuid
 
 from ..engines.describe import resolve_engine
 from ..errors import UserError
-from ..job import PlanningJob
-from ..status import Status
+from ..planning.job import PlanningJob
+from ..planning.statuses import Status
 from .base import Executor, Outcome
 from .bundle import Bundle, lexical, make_bundle
 from .dask_address import probe_scheduler

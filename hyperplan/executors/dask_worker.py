@@ -1,7 +1,7 @@
 """The Dask worker's side: bundles unpacked once per worker, a pool of planner subprocesses, the task.
 
 Each Dask worker holds, in the plugin ``hyperplan-planners``, one persistent
-``python -m hyperplan.worker`` subprocess per Dask thread that has run a
+``python -m hyperplan.executors.worker`` subprocess per Dask thread that has run a
 job; they keep loaded robots and scenes between jobs. A planner that crashes
 or hangs ends the job as CRASHED or TIMEOUT as it does locally: the
 subprocess dies, the Dask worker does not. A subprocess exits by itself
@@ -17,13 +17,13 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from ..job import PlanningJob
+from ..planning.job import PlanningJob
 from .bundle import COMPLETE, Bundle, bundle_cache
 from .process import WorkerProcess
 
 POOL_PLUGIN = "hyperplan-planners"
 
-# The worker subprocess as started on a Dask worker: ``python -m hyperplan.worker``
+# The worker subprocess as started on a Dask worker: ``python -m hyperplan.executors.worker``
 # plus a thread that ends the process when its parent (the Dask worker) is gone.
 _WATCHED_WORKER = """\
 import os, runpy, sys, threading, time
@@ -34,8 +34,8 @@ def _watch():
         if os.getppid() != parent:
             os._exit(70)
 threading.Thread(target=_watch, daemon=True, name="parent-watch").start()
-sys.argv = ["hyperplan.worker", *sys.argv[1:]]
-runpy.run_module("hyperplan.worker", run_name="__main__", alter_sys=True)
+sys.argv = ["hyperplan.executors.worker", *sys.argv[1:]]
+runpy.run_module("hyperplan.executors.worker", run_name="__main__", alter_sys=True)
 """
 
 

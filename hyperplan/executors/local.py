@@ -6,7 +6,7 @@ import concurrent.futures as cf
 import os
 import queue
 
-from ..job import PlanningJob
+from ..planning.job import PlanningJob
 from .base import Executor, Outcome
 from .process import WorkerProcess
 

@@ -1,6 +1,6 @@
 """One worker subprocess seen from the caller: send a job, collect its outcome, never hang.
 
-A job ends in one of four ways (the statuses of :mod:`hyperplan.status`): SUCCESS (the worker said ``done``),
+A job ends in one of four ways (the statuses of :mod:`hyperplan.planning.statuses`): SUCCESS (the worker said ``done``),
 TIMEOUT (still running at the job's wall limit: the worker is killed),
 CRASHED (the worker died, or reported a bug), MEMOUT (the worker ran out of
 its memory limit). Records that arrived before the end are kept either way.
@@ -25,10 +25,10 @@ import time
 from typing import Callable
 
 from ..errors import UserError
-from ..job import PlanningJob
-from ..lifeline import Lifeline
-from ..records import RunRecord
-from ..status import Status
+from ..planning.job import PlanningJob
+from .lifeline import Lifeline
+from ..planning.records import RunRecord
+from ..planning.statuses import Status
 from .base import Outcome
 
 STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
@@ -47,7 +47,7 @@ class StartFailure(Exception):
 
 
 class WorkerProcess:
-    """A persistent ``python -m hyperplan.worker`` that runs jobs one at a time."""
+    """A persistent ``python -m hyperplan.executors.worker`` that runs jobs one at a time."""
 
     def __init__(self, engine: str = "python", memory_limit_mb: int | None = None, name: str = "w0",
                  command: list[str] | None = None, env: dict[str, str] | None = None):
@@ -69,7 +69,7 @@ class WorkerProcess:
     # -- process lifetime --------------------------------------------------
     def _start(self) -> None:
         """Start the process and wait for ``ready``; StartFailure if it never gets there."""
-        cmd = self._command or [sys.executable, "-m", "hyperplan.worker", "--engine", self.engine]
+        cmd = self._command or [sys.executable, "-m", "hyperplan.executors.worker", "--engine", self.engine]
         if self.memory_limit_mb and not self._command:
             cmd += ["--memory-limit", str(self.memory_limit_mb)]
         lifeline = Lifeline()

@@ -33,7 +33,7 @@ from typing import Any
 import yaml
 
 from ..errors import UserError
-from ..planner_catalog import DEFAULT_PROJECTION, projection_planners
+from ..planning.catalog import DEFAULT_PROJECTION, projection_planners
 
 #: OMPL class name -> the type name MoveIt's OMPL plugin registers it under
 #: (moveit_planners_ompl, planning_context_manager.cpp). Only these three differ.

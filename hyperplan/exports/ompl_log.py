@@ -47,8 +47,8 @@ from typing import Any, Iterable
 
 from .. import __version__
 from ..errors import UserError
-from ..evaluate import job_representation
-from ..store import open_store
+from ..experiments.evaluate import job_representation
+from ..storage.store import open_store
 
 #: OMPL's PlannerStatus names, in enum order (ompl/base/PlannerStatus.h).
 PLANNER_STATUS = ("Unknown status", "Invalid start", "Invalid goal", "Unrecognized goal type", "Timeout",

@@ -62,9 +62,9 @@ from typing import Any
 import numpy as np
 
 from hyperplan.errors import UserError
-from hyperplan.incumbent import lowest_mean, same_budget, config_key, select_incumbent
-from hyperplan.space import SearchSpace
-from hyperplan.status import Status
+from hyperplan.optimizers.incumbent import lowest_mean, same_budget, config_key, select_incumbent
+from hyperplan.optimizers.space import SearchSpace
+from hyperplan.planning.statuses import Status
 
 __all__ = ["DEFAULT_CONFIRM", "Job", "Optimizer", "Result", "Status", "config_key", "configs_equal",
            "is_repeat", "repeat_id", "select_incumbent"]
@@ -78,7 +78,7 @@ DEFAULT_CONFIRM = 2
 class Job:
     """One evaluation the optimizer asks for: ``config`` at ``budget`` seconds.
 
-    (The :class:`~hyperplan.job.PlanningJob` a worker runs is made from it.)
+    (The :class:`~hyperplan.planning.job.PlanningJob` a worker runs is made from it.)
 
     ``id`` is ``"<iteration>-<config>-<rung>"``: the Hyperband iteration, the
     index of the configuration within that iteration, and the rung (stage of

@@ -28,7 +28,7 @@ from typing import Any
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers.base import DEFAULT_CONFIRM, Job, Optimizer, Result
-from hyperplan.space import SearchSpace
+from hyperplan.optimizers.space import SearchSpace
 
 __all__ = ["Bracket", "Hyperband", "from_iterations_budgets", "hyperband_schedule", "num_stages",
            "schedule_size"]

@@ -1,6 +1,6 @@
 """Product-kernel density estimate over a search space's unit encoding.
 
-Dimensions follow :meth:`hyperplan.space.SearchSpace.encode`: numbers in
+Dimensions follow :meth:`hyperplan.optimizers.space.SearchSpace.encode`: numbers in
 [0, 1] (``cardinality`` 0) and category indices (``cardinality`` c >= 1).
 
 Kernels

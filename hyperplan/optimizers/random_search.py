@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers.base import DEFAULT_CONFIRM, Job, Optimizer
-from hyperplan.space import SearchSpace
+from hyperplan.optimizers.space import SearchSpace
 
 __all__ = ["RandomSearch"]
 

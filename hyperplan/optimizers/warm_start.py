@@ -1,7 +1,7 @@
 """Warm start: seed a BOHB run with the results of earlier runs.
 
 ``optimizer: {warm_start: [RUN_DIR, ...]}`` in a run config. Each earlier
-run's store is read through :class:`hyperplan.store.Store`:
+run's store is read through :class:`hyperplan.storage.store.Store`:
 
 * **Observations** (every finished evaluation; failures count +inf) feed
   BOHB's model, ranked only against the observations of their own run and
@@ -44,10 +44,10 @@ import numpy as np
 
 from hyperplan.errors import UserError
 from hyperplan.fsio import atomic_write_text
-from hyperplan.incumbent import config_key
+from hyperplan.optimizers.incumbent import config_key
 from hyperplan.optimizers.hyperband import hyperband_schedule
-from hyperplan.space import SearchSpace
-from hyperplan.store import db_path, open_store
+from hyperplan.optimizers.space import SearchSpace
+from hyperplan.storage.store import db_path, open_store
 
 __all__ = ["WARM_FIRST", "WarmStart", "from_results", "load_runs", "map_budget", "snapshot", "warm_start_of_run"]
 
@@ -176,7 +176,7 @@ def snapshot(output: Path, fresh: bool, load: Callable[[], WarmStart]) -> WarmSt
 
 
 def warm_start_of_run(cfg, space: SearchSpace, *, fresh: bool, say: Callable[[str], None] = print) -> WarmStart:
-    """The warm start of the run ``cfg`` (a :class:`hyperplan.config.RunConfig`) over ``space``.
+    """The warm start of the run ``cfg`` (a :class:`hyperplan.study.config.RunConfig`) over ``space``.
 
     ``fresh``: the run has no events yet, so the earlier runs are read (and
     snapshotted); otherwise the snapshot of its first session is read back.

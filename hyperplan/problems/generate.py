@@ -7,7 +7,7 @@ For attempt k = 0, 1, 2, ... (each with its own random stream seeded by
    (:meth:`~hyperplan.problems.classes.SceneClass.sample`), rounded to µm and
    read back exactly as the written scene file will be;
 2. reject if the robot's home configuration (the start) collides;
-3. solve collision-aware IK (:func:`hyperplan.ik.solve_ik`, random restarts)
+3. solve collision-aware IK (:func:`hyperplan.problems.ik.solve_ik`, random restarts)
    for object · grasp offset · ee_offset⁻¹ within the class's tolerances;
    reject if none is found. A triage of 12 restarts without collision
    checking and with loose tolerances (5 cm, 0.35 rad) comes first: when it
@@ -31,7 +31,7 @@ set holds hard instances as well as easy ones, so a baseline evaluated on it
 is not favoured by the selection. An optional solvability check
 (``check_planners``, off by default) keeps an instance only if at least one
 of the named planners (Python engine) solves it within ``check_time``
-seconds; the baseline planner (:data:`~hyperplan.baseline.BASELINE`) may not
+seconds; the baseline planner (:data:`~hyperplan.study.baseline.BASELINE`) may not
 be one of them, since it would then pick the problems it is measured on.
 
 Kept instances are numbered 1, 2, ... in attempt order and written as
@@ -55,16 +55,16 @@ from pathlib import Path
 
 import numpy as np
 
-from ..baseline import BASELINE
+from ..study.baseline import BASELINE
 from ..engines import get_engine, loaded_engine
 from ..errors import UserError
-from ..ik import pose_error, solve_ik
-from ..job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
-from ..problem import cached_robot
+from .ik import pose_error, solve_ik
+from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
+from .problem import cached_robot
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..scene.scene import scene_from_dict
-from ..vamp import VampOptions, robot_match, vamp_unavailable
+from ..engines.vamp import VampOptions, robot_match, vamp_unavailable
 from .classes import grasp_target, load_class, repo_root
 from .export import dump_yaml, moveit_request, moveit_scene, path_ref, problem_dict
 

@@ -34,8 +34,8 @@ from ..errors import UserError
 from .classes import repo_root
 from .export import dump_yaml, path_ref
 from ..robot.models import models_dir
-from ..problem import load_problem
-from ..problem_check import ProblemChecker
+from .problem import load_problem
+from .check import ProblemChecker
 
 # our class name -> MBM's set name
 CLASS_TO_MBM = {"box": "box", "shelf": "bookshelf_small", "table": "table_pick",

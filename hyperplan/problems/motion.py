@@ -1,6 +1,6 @@
 """Pictures of a solution path: the end effector's trace and ghosted poses (PNG), or an animation (GIF).
 
-The path is read with :func:`hyperplan.paths.read_path` (our format or a
+The path is read with :func:`hyperplan.planning.paths.read_path` (our format or a
 MoveIt trajectory) and played back in time under the robot's velocity
 limits, as its duration is computed: poses and frames are equally spaced
 in time, not in waypoints. Drawing follows :mod:`hyperplan.problems.render`
@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..paths import SolutionPath, read_path
-from ..problem import load_problem
+from ..planning.paths import SolutionPath, read_path
+from .problem import load_problem
 from ..robot.kinematics import Kinematics
 from ..robot.model import RobotModel
 from .render import GOAL_RGBA, SCENE_RGBA, START_RGBA, STATIC_RGBA, TARGET_RGBA, shade, mesh_triangles, frame_axes

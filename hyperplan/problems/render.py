@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..problem import load_problem
+from .problem import load_problem
 from ..robot.kinematics import Kinematics
 from ..robot.model import RobotModel
 

@@ -16,7 +16,7 @@ from pathlib import Path
 import fcl
 import numpy as np
 
-from ..job import DEFAULT_SEGMENT_FRACTION
+from ..planning.job import DEFAULT_SEGMENT_FRACTION
 from .collision import collide_objects, fcl_transform, self_collision_pairs
 from .description import RobotDescription, mesh_resolver
 from .kinematics import Kinematics

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from ..job import DEFAULT_OCTOMAP_RESOLUTION
+from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION
 
 #: a cell only touching a shape (overlap below this fraction of a cell) is not occupied
 _TOUCH = 1e-6

@@ -1,5 +1,5 @@
 # baxter_left, baxter_table scene; goal: grasp of Can1 (offset [-0.2, 0, 0.025], quat [0, 0, 0, 1], end-effector offset ([0, 0, -0.25], [0, -0.707, 0, 0.707])),
-# found by hyperplan.ik.solve_ik (seed 0); start: home.
+# found by hyperplan.problems.ik.solve_ik (seed 0); start: home.
 id: baxter_table
 robot: ../../robots/baxter_left.yaml
 scene: ../baxter_table.yaml

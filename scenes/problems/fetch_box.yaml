@@ -1,5 +1,5 @@
 # Fetch, box scene at its nominal pose; goal: grasp of Can1 (offset [0, 0, 0.25], quat [0, 0.707, 0, 0.707]),
-# found by hyperplan.ik.solve_ik (seed 0); start: home.
+# found by hyperplan.problems.ik.solve_ik (seed 0); start: home.
 id: fetch-box-nominal
 robot: ../../robots/fetch.yaml
 scene: ../box.yaml

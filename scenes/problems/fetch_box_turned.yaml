@@ -1,5 +1,5 @@
 # fetch, box scene; goal: grasp of Can1 (offset [0, 0, 0.25], quat [-0.209, 0.6755, 0.209, 0.6755]),
-# found by hyperplan.ik.solve_ik (seed 1); start: home.
+# found by hyperplan.problems.ik.solve_ik (seed 1); start: home.
 id: fetch_box_turned
 robot: ../../robots/fetch.yaml
 scene: ../box.yaml

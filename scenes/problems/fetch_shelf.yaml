@@ -1,5 +1,5 @@
 # fetch, shelf scene; goal: grasp of Can1 (offset [-0.2, 0, 0.05], quat [0, 0, 0, 1]),
-# found by hyperplan.ik.solve_ik (seed 0); start: home.
+# found by hyperplan.problems.ik.solve_ik (seed 0); start: home.
 id: fetch_shelf
 robot: ../../robots/fetch.yaml
 scene: ../shelf.yaml

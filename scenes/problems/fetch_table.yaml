@@ -1,5 +1,5 @@
 # Fetch, table scene at its nominal pose; goal: grasp of Can1 (offset [-0.2, 0, 0.025], quat [0, 0, 0, 1]),
-# found by hyperplan.ik.solve_ik (seed 0); start: home.
+# found by hyperplan.problems.ik.solve_ik (seed 0); start: home.
 id: fetch-table-nominal
 robot: ../../robots/fetch.yaml
 scene: ../table.yaml

@@ -67,7 +67,7 @@ def test_confirmation_repeats_are_paid_from_the_same_budget():
     from optsuite.drivers import drive, trace
 
     from hyperplan.optimizers import RandomSearch
-    from hyperplan.space import Float, SearchSpace
+    from hyperplan.optimizers.space import Float, SearchSpace
 
     space = SearchSpace([Float("x", 0.0, 1.0, 0.5)])
     opt = RandomSearch(space, max_budget=1.0, n_configs=10, seed=0, confirm=2)

@@ -13,7 +13,7 @@ Commands:
   on random configurations: verdicts, FK, self pairs;
 - ``registry``: planners and parameters, and the errors for bad ones;
 - ``plan``: run a job with an engine chosen by name, return its records;
-- ``catalog``: the live ParamSet of every planner (tests/test_planner_catalog.py);
+- ``catalog``: the live ParamSet of every planner (tests/planning/test_planner_catalog.py);
 - ``durations``: the C++ path durations of exact runs, with their waypoints.
 """
 
@@ -160,7 +160,7 @@ def octree(args):
 def registry(_args):
     from hyperplan.engines.native import NativeEngine
     from hyperplan.errors import UserError
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = NativeEngine()
     reg = engine.registry()
@@ -198,11 +198,11 @@ def registry(_args):
 
 
 def catalog(args):
-    """The live registry for tests/test_planner_catalog.py: every planner's ParamSet as OMPL reports it,
+    """The live registry for tests/planning/test_planner_catalog.py: every planner's ParamSet as OMPL reports it,
     and what the engine says of each job in ``args["refused"]`` ([planner, params] pairs)."""
     from hyperplan.engines.native import NativeEngine, _native
     from hyperplan.errors import UserError
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     live = {n: _native.planner_info(n) for n in _native.planner_names()}
     engine = NativeEngine()
@@ -226,8 +226,8 @@ def catalog(args):
 def durations(args):
     """Each exact run's duration (C++) and its waypoints, raw and simplified (to time in Python)."""
     from hyperplan.engines import get_engine
-    from hyperplan.job import PlanningJob
-    from hyperplan.problem import load_problem
+    from hyperplan.planning.job import PlanningJob
+    from hyperplan.problems.problem import load_problem
 
     engine = get_engine("native")
     out = []
@@ -246,7 +246,7 @@ def durations(args):
 
 def plan(args):
     from hyperplan.engines import get_engine
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = get_engine(args["engine"])
     if "kd_trees" in args:  # the native engine's nearest neighbours: its k-d tree or OMPL's GNAT
@@ -270,7 +270,7 @@ def gil(_args):
     import threading
 
     from hyperplan.engines.native import NativeEngine
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = NativeEngine()
     problem = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")

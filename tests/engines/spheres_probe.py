@@ -183,7 +183,7 @@ def oracle(args):
 
 def plan(args):
     from hyperplan.engines.native import NativeEngine
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = NativeEngine()
     out = []

@@ -1,6 +1,6 @@
 """The two engines treat what a run hands back alike (issue 34): goal distances, path durations.
 
-The C++ duration is checked against :func:`hyperplan.paths.path_duration` on
+The C++ duration is checked against :func:`hyperplan.planning.paths.path_duration` on
 the native engine's own solution paths (asked of a child process, which never
 shares this process's OMPL).
 """
@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 
 from hyperplan.engines.base import finish_record, goal_distance
-from hyperplan.job import PlanningJob
-from hyperplan.paths import path_duration
-from hyperplan.records import APPROXIMATE, EXACT, RunRecord
+from hyperplan.planning.job import PlanningJob
+from hyperplan.planning.paths import path_duration
+from hyperplan.planning.records import APPROXIMATE, EXACT, RunRecord
 from tests.engines.test_native import _AVAILABLE, probe
 
 

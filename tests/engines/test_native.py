@@ -182,7 +182,7 @@ FAST_CONVERGENCE_BUDGET = {"BITstar": 4.5, "AITstar": 4.5}
 # LazyPRM with the defaults (k = 10, range = 2) solved 9 of 12 10-second runs, with range = 5
 # 12 of 12 (median 0.2 s)
 FAST_SPEED_PARAMS = {"LazyPRM": {"max_nearest_neighbors": 10, "range": 5.0}}
-# Runs are seeded (hyperplan.seeding), so each job's outcome is fixed: EST solved the box with
+# Runs are seeded (hyperplan.planning.seeding), so each job's outcome is fixed: EST solved the box with
 # seeds 1-6 (10-second runs, all within 0.9 s), but seed 0 of this job is one of its failures
 SPEED_SEEDS = {"EST": 1}
 

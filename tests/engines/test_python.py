@@ -9,10 +9,10 @@ import pytest
 
 pytest.importorskip("ompl")
 
-from hyperplan import planner_catalog  # noqa: E402
+from hyperplan.planning import catalog as planner_catalog  # noqa: E402
 from hyperplan.engines.python import PythonEngine  # noqa: E402
 from hyperplan.errors import UserError  # noqa: E402
-from hyperplan.job import PlanningJob  # noqa: E402
+from hyperplan.planning.job import PlanningJob  # noqa: E402
 from tests.conftest import ROOT  # noqa: E402
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")

@@ -41,7 +41,7 @@ def states(args):
 
 
 def last_valid(args):
-    from hyperplan.problem import load_problem
+    from hyperplan.problems.problem import load_problem
 
     engine = _engine()
     problem = load_problem(args["problem"])
@@ -79,7 +79,7 @@ def frames(args):
 
     from hyperplan.engines.native import _native
     from hyperplan.robot.description import load_robot
-    from hyperplan.vamp import robot_match
+    from hyperplan.engines.vamp import robot_match
 
     engine = _engine()
     desc = dataclasses.replace(load_robot(ROOT / args["robot"]), end_effector=args["link"])
@@ -104,7 +104,7 @@ def frames(args):
 
 
 def plan(args):
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = _engine()
     prep = engine.prepare(args["problem"], collision="vamp")
@@ -127,7 +127,7 @@ def options(args):
     """Per side (NAME: [padding, self check]): verdicts on ``states``, contacts, and the edges
     ``edges`` ([a, b] pairs) as the planner's motion validator checks them."""
     from hyperplan.engines.native import _native
-    from hyperplan.vamp import VampOptions
+    from hyperplan.engines.vamp import VampOptions
 
     engine = _engine()
     mesh = engine.prepare(args["problem"])
@@ -153,7 +153,7 @@ def scene_false_frees(args):
     meshes colliding, and how many of them a padded VAMP refuses; and whether padding ever frees
     a state the unpadded VAMP refuses."""
     from hyperplan.engines.native.spheres import near_states
-    from hyperplan.vamp import VampOptions
+    from hyperplan.engines.vamp import VampOptions
 
     engine = _engine()
     mesh = engine.prepare(args["problem"])

@@ -13,9 +13,9 @@ import pytest
 from hyperplan.errors import UserError
 from hyperplan.executors.base import Executor, Outcome
 from hyperplan.executors.local import LocalExecutor
-from hyperplan.job import PlanningJob
-from hyperplan.records import RunRecord
-from hyperplan.status import Status
+from hyperplan.planning.job import PlanningJob
+from hyperplan.planning.records import RunRecord
+from hyperplan.planning.statuses import Status
 from tests.conftest import ROOT
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
@@ -91,7 +91,7 @@ def _planner_processes() -> list:
     out = []
     for p in psutil.Process().children(recursive=True):
         try:
-            if "hyperplan.worker" in " ".join(p.cmdline()):
+            if "hyperplan.executors.worker" in " ".join(p.cmdline()):
                 out.append(p)
         except psutil.NoSuchProcess:
             pass

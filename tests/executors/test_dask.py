@@ -9,16 +9,16 @@ import pytest
 pytest.importorskip("distributed")
 psutil = pytest.importorskip("psutil")
 
-from hyperplan.config import load_config  # noqa: E402
+from hyperplan.study.config import load_config  # noqa: E402
 from hyperplan.executors import make_executor  # noqa: E402
 from hyperplan.executors.bundle import make_bundle  # noqa: E402
 from hyperplan.executors.dask_cluster import LocalDaskCluster  # noqa: E402
 from hyperplan.executors.local import LocalExecutor  # noqa: E402
-from hyperplan.optimize import run_optimization  # noqa: E402
-from hyperplan.store import open_store  # noqa: E402
+from hyperplan.study.optimize import run_optimization  # noqa: E402
+from hyperplan.storage.store import open_store  # noqa: E402
 from tests.conftest import ROOT  # noqa: E402
-from tests.test_optimize import CONFIG as OPTIMIZE_CONFIG  # noqa: E402
-from tests.test_optimize import TOTAL  # noqa: E402
+from tests.study.test_optimize import CONFIG as OPTIMIZE_CONFIG  # noqa: E402
+from tests.study.test_optimize import TOTAL  # noqa: E402
 
 # without confirmation repeats: how many there are depends on the measured losses, and the Dask run is
 # compared job for job with a local one
@@ -187,7 +187,7 @@ def test_bundle_carries_everything_a_problem_needs(tmp_path, monkeypatch):
     assert bundle.unpack(tmp_path / "bundles") == root             # unpacked once
     # on a node without the model cache: the copy must not need it
     monkeypatch.setenv("HYPERPLAN_CACHE", str(tmp_path / "empty-cache"))
-    import hyperplan.problem as problem_mod
+    import hyperplan.problems.problem as problem_mod
     monkeypatch.setattr(problem_mod, "_ROBOT_CACHE", {})
     monkeypatch.setattr(problem_mod, "_SCENE_CACHE", {})
     from hyperplan.robot.links import link_geometries
@@ -262,7 +262,7 @@ def _executor_with(client, resubmits=2):
 
 
 def _job():
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
     return PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=0.1, id="0-1-0")
 
 
@@ -270,7 +270,7 @@ def test_killed_worker_and_lost_futures_are_resubmitted_under_new_keys():
     import concurrent.futures as cf
     from distributed.scheduler import KilledWorker
     from hyperplan.executors.base import Outcome
-    from hyperplan.status import Status
+    from hyperplan.planning.statuses import Status
     done = Outcome(Status.SUCCESS, worker="w")
     client = _FakeClient([KilledWorker("k", _DEAD, 0), cf.CancelledError("lost"), ("outcome", done)])
     ex = _executor_with(client)
@@ -285,7 +285,7 @@ def test_a_job_that_keeps_losing_workers_ends_crashed_and_a_lost_scheduler_stops
     import concurrent.futures as cf
     from distributed.scheduler import KilledWorker
     from hyperplan.errors import UserError
-    from hyperplan.status import Status
+    from hyperplan.planning.statuses import Status
     ex = _executor_with(_FakeClient([KilledWorker("k", _DEAD, 0)] * 3), resubmits=2)
     out = ex.submit(_job()).result(timeout=10)
     assert out.status == Status.CRASHED and "lost 3 times" in out.message

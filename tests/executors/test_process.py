@@ -4,8 +4,8 @@ import time
 
 
 from hyperplan.executors.process import WorkerProcess
-from hyperplan.job import PlanningJob
-from hyperplan.status import Status
+from hyperplan.planning.job import PlanningJob
+from hyperplan.planning.statuses import Status
 from tests import faults
 from tests.conftest import ROOT
 

@@ -5,9 +5,9 @@ import time
 
 from hyperplan.executors.local import LocalExecutor
 from hyperplan.executors.process import START_ATTEMPTS, WorkerProcess
-from hyperplan.job import PlanningJob as Job
-from hyperplan.status import Status
-from hyperplan.store import open_store
+from hyperplan.planning.job import PlanningJob as Job
+from hyperplan.planning.statuses import Status
+from hyperplan.storage.store import open_store
 from tests.faults import (FETCH_BOX, TINY_TOTAL, alive, children, cli, killpg, one_error_line, start_cli,
                           tiny_config, wait_for)
 
@@ -33,8 +33,8 @@ def test_a_worker_that_dies_while_starting_is_retried_then_the_job_is_crashed():
 
 
 def test_the_run_goes_on_when_workers_cannot_start(tmp_path):
-    from hyperplan.config import load_config
-    from hyperplan.optimize import run_optimization
+    from hyperplan.study.config import load_config
+    from hyperplan.study.optimize import run_optimization
     cfg = load_config(tiny_config(tmp_path))
     executor = LocalExecutor(1, command=DIES_AT_START)
     try:

@@ -10,7 +10,7 @@ import pytest
 from hyperplan.cli import main
 from hyperplan.errors import UserError
 from hyperplan.exports.ompl_log import PLANNER_STATUS, collect, write_logs
-from hyperplan.store import open_store
+from hyperplan.storage.store import open_store
 
 
 def ompl_statistics(logs, db):

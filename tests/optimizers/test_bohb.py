@@ -11,7 +11,7 @@ import pytest
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers import BOHB, Hyperband, Status
-from hyperplan.space import Categorical, Float, SearchSpace, load
+from hyperplan.optimizers.space import Categorical, Float, SearchSpace, load
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]

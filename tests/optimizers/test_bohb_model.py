@@ -8,7 +8,7 @@ import pytest
 from hyperplan.optimizers import BOHB
 from hyperplan.optimizers.bohb import _Canonical
 from hyperplan.optimizers.kde import KDE, normal_reference_bandwidth
-from hyperplan.space import Bool, Categorical, Float, Int, SearchSpace, load
+from hyperplan.optimizers.space import Bool, Categorical, Float, Int, SearchSpace, load
 from tests.conftest import ROOT
 
 SPEED = ROOT / "configs" / "spaces" / "speed.yaml"

@@ -6,9 +6,9 @@ import pytest
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers import BOHB, Hyperband, RandomSearch
-from hyperplan.incumbent import select_incumbent
-from hyperplan.space import Categorical, Float, SearchSpace
-from hyperplan.store import open_study
+from hyperplan.optimizers.incumbent import select_incumbent
+from hyperplan.optimizers.space import Categorical, Float, SearchSpace
+from hyperplan.storage.store import open_study
 
 SPACE = SearchSpace([Categorical("planner", ["RRT"], "RRT"), Float("range", 0.1, 10.0, 1.0)])
 

@@ -5,11 +5,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hyperplan.config import load_config
+from hyperplan.study.config import load_config
 from hyperplan.errors import UserError
-from hyperplan.optimize import make_optimizer
+from hyperplan.study.optimize import make_optimizer
 from hyperplan.optimizers import Hyperband, Status, hyperband_schedule, num_stages
-from hyperplan.space import Bool, Categorical, Float, SearchSpace, load
+from hyperplan.optimizers.space import Bool, Categorical, Float, SearchSpace, load
 from tests.conftest import ROOT
 
 SPEED = Path(__file__).resolve().parents[2] / "configs" / "spaces" / "speed.yaml"

@@ -9,7 +9,7 @@ import pytest
 
 from hyperplan.errors import UserError
 from hyperplan.optimizers import RandomSearch, Status
-from hyperplan.space import load
+from hyperplan.optimizers.space import load
 
 ROOT = Path(__file__).resolve().parents[2]
 SPEED = ROOT / "configs" / "spaces" / "speed.yaml"
@@ -68,7 +68,7 @@ def test_seed_reproducibility_and_replay():
     rs.replay(events[:21])  # ends with an ask: one pending job
     assert [j.id for j in rs.pending_jobs()] == ["10-0-0"]
     assert rs.pending_jobs()[0].config == events[20][2]
-    code = ("import json; from hyperplan.optimizers import RandomSearch; from hyperplan.space import load; "
+    code = ("import json; from hyperplan.optimizers import RandomSearch; from hyperplan.optimizers.space import load; "
             f"rs = RandomSearch(load({str(SPEED)!r}), max_budget=729, n_configs=30, seed=3); "
             "print(json.dumps([rs.ask().config for _ in range(30)]))")
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}

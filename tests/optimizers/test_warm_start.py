@@ -6,12 +6,12 @@ import math
 import numpy as np
 import pytest
 
-from hyperplan.config import load_config
+from hyperplan.study.config import load_config
 from hyperplan.errors import UserError
 from hyperplan.optimizers import BOHB
 from hyperplan.optimizers.warm_start import WarmStart, from_results, load_runs, map_budget, snapshot
-from hyperplan.space import load
-from hyperplan.store import open_study, open_store
+from hyperplan.optimizers.space import load
+from hyperplan.storage.store import open_study, open_store
 from tests.conftest import ROOT
 
 SPEED = ROOT / "configs" / "spaces" / "speed.yaml"
@@ -203,7 +203,7 @@ def test_resume_reads_the_store_as_left(tmp_path):
 
 def test_a_warm_run_end_to_end_resumes_identically(tmp_path, tiny_run_copy):
     """Real planning: a tiny earlier run, then a warm BOHB run stopped after 3 evaluations and resumed."""
-    from hyperplan.optimize import run_optimization
+    from hyperplan.study.optimize import run_optimization
     old = tiny_run_copy("warm-old")
     cfg = tmp_path / "warm.yaml"
     cfg.write_text(f"""

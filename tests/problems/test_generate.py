@@ -9,8 +9,8 @@ pytest.importorskip("ompl")
 
 from hyperplan.cli import main  # noqa: E402
 from hyperplan.errors import UserError  # noqa: E402
-from hyperplan.ik import pose_error  # noqa: E402
-from hyperplan.problem import load_problem  # noqa: E402
+from hyperplan.problems.ik import pose_error  # noqa: E402
+from hyperplan.problems.problem import load_problem  # noqa: E402
 from hyperplan.problems.classes import grasp_target, load_class  # noqa: E402
 from hyperplan.problems.generate import Settings, generate  # noqa: E402
 from hyperplan.robot.model import RobotModel  # noqa: E402

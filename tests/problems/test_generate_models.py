@@ -24,7 +24,7 @@ import json, sys
 from pathlib import Path
 import numpy as np
 from hyperplan.engines.native import NativeEngine
-from hyperplan.problem import load_problem
+from hyperplan.problems.problem import load_problem
 engine, out = NativeEngine(), {}
 for f in sorted(Path(sys.argv[1]).glob("problem*.yaml")):
     p = load_problem(str(f))

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from hyperplan.cli import main
-from hyperplan.problem import load_problem
+from hyperplan.problems.problem import load_problem
 from hyperplan.robot.model import RobotModel
 from hyperplan.yamlio import load_yaml
 
@@ -48,7 +48,7 @@ VAMP_INVALID = {"shelf": [38, 81, 84, 88], "table": [56, 70], "table_under_pick"
 
 
 def test_fetch_mbm_robot_file_matches_mbm_validity(tmp_path):
-    from hyperplan.problem_check import ProblemChecker
+    from hyperplan.problems.check import ProblemChecker
     from hyperplan.problems.mbm_import import import_mbm
     from tests.conftest import ROOT
     vamp, mbm = ProblemChecker(), ProblemChecker()

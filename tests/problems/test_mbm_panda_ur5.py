@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from hyperplan.cli import main
-from hyperplan.problem import load_problem
-from hyperplan.problem_check import ProblemChecker
+from hyperplan.problems.problem import load_problem
+from hyperplan.problems.check import ProblemChecker
 from hyperplan.robot.description import load_robot
 from hyperplan.robot.model import RobotModel
 from tests.conftest import ROOT

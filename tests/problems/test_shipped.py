@@ -4,8 +4,8 @@ from pathlib import Path
 
 import pytest
 
-from hyperplan.ik import pose_error
-from hyperplan.problem import load_problem
+from hyperplan.problems.ik import pose_error
+from hyperplan.problems.problem import load_problem
 from hyperplan.problems.classes import grasp_target, load_class
 from hyperplan.robot.model import RobotModel
 from hyperplan.yamlio import load_yaml

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from hyperplan.problem import load_problem
+from hyperplan.problems.problem import load_problem
 from hyperplan.robot.description import load_robot
 from hyperplan.robot.model import RobotModel
 from hyperplan.scene.scene import load_scene

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from hyperplan.errors import UserError
-from hyperplan.problem_sets import across_class_problems, within_class_problems
+from hyperplan.problems.sets import across_class_problems, within_class_problems
 from hyperplan.robot.identity import robot_identity
 from tests.conftest import ROOT
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from hyperplan.errors import UserError
-from hyperplan.problem import load_problem
+from hyperplan.problems.problem import load_problem
 from hyperplan.scene.moveit import read_request
 from hyperplan.scene.scene import load_scene
 from tests.conftest import ROOT

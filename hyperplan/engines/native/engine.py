@@ -1,7 +1,7 @@
 """The native engine: FK, collision checking and OMPL planning in our C++ extension.
 
 The Python side parses robots, scenes and problems as the Python engine does
-(:mod:`hyperplan.problem`, :mod:`hyperplan.robot`) and hands the result over
+(:mod:`hyperplan.problems.problem`, :mod:`hyperplan.robot`) and hands the result over
 as plain arrays: the compiled joint tree of
 :class:`~hyperplan.robot.kinematics.Kinematics`, every link geometry (mesh
 arrays or primitives) with its frame, the self-collision pairs left after the
@@ -23,12 +23,12 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from ... import planner_catalog
+from ...planning import catalog as planner_catalog
 from ...errors import UserError
-from ...job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
-from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
-from ...problem import Problem
-from ...records import RunRecord
+from ...planning.job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
+from ...planning.registry import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
+from ...problems.problem import Problem
+from ...planning.records import RunRecord
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.collision import self_collision_pairs
@@ -36,13 +36,13 @@ from ...robot.links import LinkGeometry, link_geometries
 from ...robot.reach import geometry_bodies, within_reach
 from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
-from ...seeding import run_seed
+from ...planning.seeding import run_seed
 from ..base import (Engine, Prepared, finish_record, goal_distance, projection_of, records_costs, report_crash,
                     schedule_runs)
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
-from ...vamp import DEFAULT_VAMP_OPTIONS, VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
+from ..vamp import DEFAULT_VAMP_OPTIONS, VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -59,7 +59,7 @@ def native_registry() -> Registry:
     suggestion is kept as a hint (``hyperplan planners``), not a limit. A
     parameter or planner the catalogue lacks (an OMPL release other than the
     one it was written from) keeps what OMPL says of it, unbounded but for
-    unsigned ones; tests/test_planner_catalog.py checks that on the installed
+    unsigned ones; tests/planning/test_planner_catalog.py checks that on the installed
     OMPL the two agree exactly.
     """
     specs = []
@@ -190,7 +190,7 @@ class NativeEngine(Engine):
 
     @staticmethod
     def vamp_info() -> dict:
-        """What this build offers for collision: vamp (see :func:`hyperplan.vamp.vamp_unavailable`)."""
+        """What this build offers for collision: vamp (see :func:`hyperplan.engines.vamp.vamp_unavailable`)."""
         cpu = bool(_native.vamp_cpu())
         return {"built": bool(_native.VAMP_BUILT), "cpu": cpu,
                 "robots": list(_native.vamp_robots()) if cpu else []}
@@ -198,7 +198,7 @@ class NativeEngine(Engine):
     def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION,
                      padding: float = 0.0):
         """VAMP's robot and the problem's scene, obstacles grown by up to ``padding`` (collision: vamp;
-        :func:`hyperplan.vamp.fitted_padding`), raising UserError when it has none."""
+        :func:`hyperplan.engines.vamp.fitted_padding`), raising UserError when it has none."""
         return self._vamp(problem.robot, problem.other_joints, problem.scene, representation, resolution, padding,
                           (problem.start, problem.goal))
 

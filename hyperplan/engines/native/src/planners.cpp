@@ -204,8 +204,8 @@ bool trySet(const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& pro
 }
 
 // How to hand a projection to the OMPL classes that take one (they share no base class for it).
-// Which planners get one is the catalogue's (hyperplan/planner_catalog.py) to say, at job time;
-// tests/test_planner_catalog.py checks the two agree.
+// Which planners get one is the catalogue's (hyperplan/planning/catalog.py) to say, at job time;
+// tests/planning/test_planner_catalog.py checks the two agree.
 bool giveProjection(const ob::PlannerPtr& planner, const ob::ProjectionEvaluatorPtr& proj) {
     return trySet<og::BKPIECE1>(planner, proj) || trySet<og::KPIECE1>(planner, proj) ||
            trySet<og::LBKPIECE1>(planner, proj) || trySet<og::PDST>(planner, proj) ||

@@ -169,7 +169,7 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     planner_ = allocatePlanner(name, si);
     std::vector<std::string> names;
     planner_->params().getParamNames(names);
-    // in the caller's order (hyperplan.planner_catalog.application_order: range first), now and after setup()
+    // in the caller's order (hyperplan.planning.catalog.application_order: range first), now and after setup()
     const auto& ordered = params;
     for (const auto& kv : ordered) {
         if (!planner_->params().hasParam(kv.first))

@@ -1,0 +1,2 @@
+"""Experiments over finished or fixed configurations: evaluate, Table I, portfolios,
+benchmarks and reports."""

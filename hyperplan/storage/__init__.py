@@ -1,0 +1,1 @@
+"""Where results live: the SQLite store, its lock, integrity, fingerprints and exports."""
