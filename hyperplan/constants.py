@@ -26,6 +26,11 @@ NA_THRESHOLD = 600.0
 #: median (q = 0.5) and the worst case (docs/losses.md)
 Q = 0.7
 
+#: l_max per loss, the stand-in for a path that is not there (docs/losses.md): D_q 100 s of trajectory,
+#: far above any arm motion yet not swamping a mean over problems; L_q 100 on the same scale, where it
+#: only replaces d² when no run made any path; C_q 1e5, the 2021 code's constant, above any path cost
+L_MAX = {"L_q": 100.0, "D_q": 100.0, "C_q": 1e5}
+
 #: runs per problem of the convergence loss C_q (and a job's ``runs`` otherwise): the
 #: paper's and the 2021 code's value (docs/losses.md)
 M = 10

@@ -145,3 +145,57 @@ def test_loading_a_run_config_imports_no_robot_stack():
     proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip() == "[]"
+
+
+#: the top level holds the command line, the user's errors and utilities every layer uses (docs/architecture.md)
+TOP_LEVEL = {"__init__", "__main__", "cli", "errors", "constants", "yamlio", "fsio", "geometry"}
+
+
+def test_the_top_level_holds_only_the_cli_errors_and_shared_utilities():
+    assert {p.stem for p in PACKAGE.glob("*.py")} == TOP_LEVEL
+
+
+def private_imports() -> list[tuple[str, int, str]]:
+    """(module, line, name) of every ``from X import _name`` where X is another module of the package."""
+    out = []
+    for path in PACKAGE.rglob("*.py"):
+        module = _module_name(path)
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if not isinstance(node, ast.ImportFrom):
+                continue
+            if node.level == 0 and not (node.module or "").startswith("hyperplan"):
+                continue
+            source = _resolve(module, path.name == "__init__.py", node.level, node.module)
+            modules = _modules()
+            out += [(module, node.lineno, a.name) for a in node.names
+                    if a.name.startswith("_") and not a.name.startswith("__") and source != module
+                    and f"{source}.{a.name}" not in modules]   # a submodule such as _native is no private name
+    return out
+
+
+def test_no_module_imports_another_modules_private_name():
+    assert private_imports() == []
+
+
+def test_the_private_import_scan_sees_one(tmp_path, monkeypatch):
+    fake = tmp_path / "hyperplan"
+    (fake / "sub").mkdir(parents=True)
+    (fake / "sub" / "a.py").write_text("from ..b import _hidden\nfrom ..b import visible\n")
+    (fake / "b.py").write_text("_hidden = visible = 1\n")
+    monkeypatch.setattr(sys.modules[__name__], "PACKAGE", fake)
+    assert private_imports() == [("hyperplan.sub.a", 1, "_hidden")]
+
+
+def test_planning_and_storage_load_no_ompl_and_no_engine():
+    """What a job is, what it returns and where it is stored are read by the optimizing process,
+    which never loads OMPL (docs/architecture.md). (Paths and their re-validation need the robot
+    model, so the robot stack may load here; reading a run config may not: the test above.)"""
+    code = ("import importlib, pkgutil, sys, hyperplan.planning, hyperplan.storage\n"
+            "for pkg in (hyperplan.planning, hyperplan.storage):\n"
+            "    for m in pkgutil.iter_modules(pkg.__path__, pkg.__name__ + '.'):\n"
+            "        importlib.import_module(m.name)\n"
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'ompl' "
+            "or m.startswith(('hyperplan.engines.native', 'hyperplan.engines.python'))))")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]"

@@ -46,7 +46,7 @@ def register(sub) -> None:
                    help="octomap resolution in metres (default: the run's octomap_resolution, "
                         f"{DEFAULT_OCTOMAP_RESOLUTION:g})")
     p.add_argument("--na-threshold", type=float, default=NA_THRESHOLD,
-                   help="losses above this print as N/A (default 600, as in the paper)")
+                   help=f"losses above this print as N/A (default {NA_THRESHOLD:g}, as in the paper)")
     p.add_argument("--label", default=None, help="the table row's problem class (default: from the "
                                                  "training problems' folder, else the run's name)")
     p.add_argument("--engine", choices=list(ENGINES), default=None,

@@ -373,7 +373,7 @@ def _invalid(result: dict | None, column: str, out: Path) -> list[str]:
 
 
 def _paper(row: Row, column: str) -> float | None:
-    """The published value; N/A (null) reads as +inf (over 600 or timed out)."""
+    """The published value; N/A (null) reads as +inf (over the N/A threshold or timed out)."""
     if column in row.not_reported:
         return None
     v = row.published[column]
@@ -492,7 +492,7 @@ def notes(grid: GridRun, merged: list[dict] | None = None) -> list[str]:
     s = grid.settings
     merged = merged if merged is not None else merged_rows(grid)
     done = [grid.results[r.key] for r in grid.rows if r.key in grid.results]
-    out = ["Each cell: ours (the paper's). N/A: a loss over 600 or a failed/timed-out test job, as in "
+    out = [f"Each cell: ours (the paper's). N/A: a loss over {NA_THRESHOLD:g} or a failed/timed-out test job, as in "
            "the paper; n.r.: not reported by the paper; –: not run or cannot tell. Agreement columns: "
            "verdict (ours / paper); see `hyperplan.experiments.table1.agreement` for the four questions."]
     marked = [(m["row"].key, c, v) for m in merged for c, v in m["invalid"].items() if v]

@@ -34,7 +34,7 @@ CONVERGENCE = "convergence"
 
 DEFAULT_Q = constants.Q
 DEFAULT_M = constants.M
-DEFAULT_L_MAX = {"L_q": 100.0, "D_q": 100.0, "C_q": 1e5}
+DEFAULT_L_MAX = constants.L_MAX
 
 
 def quantile(values: Sequence[float], q: float) -> float:
