@@ -7,7 +7,8 @@ import os
 from pathlib import Path
 
 from ..experiments.benchmark import (check_problem, problem_files, read_configs, run_benchmark, summarize,
-                         validate_configs, write_outputs)
+                                     validate_configs)
+from ..experiments.benchmark_report import write_outputs
 from ..engines.describe import resolve_engine
 from ..executors.dask_address import probe_scheduler
 from ..errors import UserError

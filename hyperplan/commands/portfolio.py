@@ -8,7 +8,7 @@ from ..study.config import load_run
 from ..engines import ENGINES
 from ..errors import UserError
 from ..experiments.portfolio import (PORTFOLIO_DIR, compare_races, comparison_markdown, select, selection_markdown,
-                         write_outputs)
+                                     write_outputs)
 
 
 def register(sub) -> None:

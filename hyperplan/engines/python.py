@@ -20,7 +20,7 @@ from ..planning.catalog import application_order, slices_on_wheel
 from ..planning.registry import Registry, python_registry, with_defaults
 from ..problems.problem import Problem
 from ..planning.records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
-                       RunRecord)
+                                RunRecord)
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..planning.seeding import run_seed
