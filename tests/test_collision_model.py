@@ -6,7 +6,8 @@ from hyperplan.experiments.benchmark import BenchConfig, bench_run_config
 from hyperplan.cli import main
 from hyperplan.study.config import load_config
 from hyperplan.errors import UserError
-from hyperplan.experiments.evaluate import _job_id, job_representation
+from hyperplan.engines.vamp import VampOptions
+from hyperplan.experiments.evaluate import evaluation_job_id, job_representation
 from hyperplan.planning.job import PlanningJob
 from hyperplan.study.runner import planning_job
 from tests.conftest import ROOT
@@ -36,18 +37,30 @@ def test_python_engine_refuses_spheres():
     with pytest.raises(UserError, match="needs the native engine"):
         PythonEngine().prepare(str(ROOT / "scenes" / "problems" / "fetch_box.yaml"), collision="spheres")
 
-def test_evaluation_job_ids_name_the_collision_model():
-    mesh = _job_id("optimized", {"planner": "RRTConnect"}, "octomap", 0.02, 1.0, "p.yaml")
-    spheres = _job_id("optimized", {"planner": "RRTConnect"}, "octomap", 0.02, 1.0, "p.yaml", "spheres")
+def test_evaluationevaluation_job_ids_name_the_collision_model():
+    mesh = evaluation_job_id("optimized", {"planner": "RRTConnect"}, "octomap", 0.02, 1.0, "p.yaml")
+    spheres = evaluation_job_id("optimized", {"planner": "RRTConnect"}, "octomap", 0.02, 1.0, "p.yaml", "spheres")
     assert mesh != spheres and "octomap@0.02+spheres" in spheres
-    assert _job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml", "mesh") == \
-        _job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml")
+    assert evaluation_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml", "mesh") == \
+        evaluation_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml")
     # OMPL log exports name a sphere job's problem after its variant; mesh jobs keep the bare name
     assert job_representation(spheres) == "octomap@0.02+spheres"
-    assert job_representation(_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml",
+    assert job_representation(evaluation_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml",
                                       "spheres")) == "mesh+spheres"
     assert job_representation(mesh) == "octomap@0.02" and job_representation(
-        _job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml")) == ""
+        evaluation_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml")) == ""
+
+def test_evaluation_job_ids_name_vamps_options_unless_they_are_the_defaults():
+    def jid(vamp):
+        return evaluation_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml", "vamp", vamp)
+
+    assert jid(None) == jid(VampOptions()) and "|mesh+vamp|" in jid(None)   # stores made with the defaults resume
+    unpadded, no_self, head_only = jid(VampOptions(0.0)), jid(VampOptions(self_check=False)), \
+        jid(VampOptions(self_check=("head_pan_link",)))
+    assert len({jid(None), unpadded, no_self, head_only}) == 4
+    assert "padding=0," in unpadded and "self_check=False" in no_self and "self_check=head_pan_link" in head_only
+    assert job_representation(unpadded).startswith("mesh+vamp(padding=0")
+
 
 def test_benchmark_plans_with_the_collision_model(tmp_path, capsys):
     rrt = [BenchConfig("RRTConnect", "RRTConnect", {})]

@@ -35,6 +35,7 @@ from ..study.runner import Ask, Scored, executor_for, planning_job, problem_ids,
 from ..planning.statuses import Status
 from ..storage.store import open_study
 from .tables import COLUMNS, NA_THRESHOLD, Column, Evaluation
+from ..engines.vamp import DEFAULT_VAMP_OPTIONS, VampOptions
 from ..engines.vamp_check import require_vamp
 
 EVAL_DIR = "evaluate"
@@ -52,11 +53,18 @@ class EvalJob:
     problem: str
 
 
-def _job_id(name: str, config: dict, representation: str, resolution: float, budget: float,
-            problem: str, collision: str = "mesh") -> str:
+def evaluation_job_id(name: str, config: dict, representation: str, resolution: float, budget: float,
+                      problem: str, collision: str = "mesh", vamp: VampOptions | None = None) -> str:
+    """The store id of one evaluate job: configuration, problem variant, robot model, budget, problem.
+
+    A ``collision: vamp`` job names VAMP's padding and self check when they are not the defaults,
+    so an evaluation with other options never takes a stored one's losses as its own."""
     rep = representation if representation == "mesh" else f"octomap@{resolution:g}"
     if collision != "mesh":  # robot model; mesh ids stay as they were, so older stores resume
         rep += f"+{collision}"
+    if collision == "vamp" and vamp is not None and vamp != DEFAULT_VAMP_OPTIONS:
+        own = vamp.self_check if isinstance(vamp.self_check, bool) else "+".join(vamp.self_check)
+        rep += f"(padding={vamp.padding:g},self_check={own})"
     return f"{name}:{config_hash(config)}|{rep}|t={budget:g}|{problem}"
 
 
@@ -72,8 +80,8 @@ def plan_jobs(cfg: RunConfig, configs: dict[str, dict], columns: list[Column], b
     for col in columns:
         config = configs[col.config_name]
         for p in col.problems:
-            jid = _job_id(col.config_name, config, col.representation, cfg.octomap_resolution, budget, p,
-                          cfg.collision)
+            jid = evaluation_job_id(col.config_name, config, col.representation, cfg.octomap_resolution,
+                                    budget, p, cfg.collision, cfg.vamp)
             jobs.setdefault(jid, EvalJob(jid, col.config_name, config, col.representation, p))
     return list(jobs.values())
 
@@ -191,8 +199,8 @@ def _fill_columns(cfg, store, evaluation: Evaluation, configs) -> None:
         config = configs[col.config_name]
         per: dict[str, float] = {}
         for p in col.problems:
-            jid = _job_id(col.config_name, config, col.representation, cfg.octomap_resolution,
-                          evaluation.budget, p, cfg.collision)
+            jid = evaluation_job_id(col.config_name, config, col.representation, cfg.octomap_resolution,
+                                    evaluation.budget, p, cfg.collision, cfg.vamp)
             r = results.get(jid)
             pid = load_problem(p).id
             if r is None:

@@ -10,7 +10,7 @@ from hyperplan.errors import UserError
 from hyperplan.study.config import load_run
 from hyperplan.study.losses import get_loss
 from hyperplan.experiments.portfolio import (Estimator, compare_races, load_candidates, race_loss, select,
-                                 write_outputs)
+                                             write_outputs)
 
 
 @pytest.fixture(scope="module")

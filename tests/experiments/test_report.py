@@ -4,7 +4,7 @@ import pytest
 
 from hyperplan.cli import main
 from hyperplan.experiments.report import (GREY, incumbent_series, load_results, planner_colours, planner_order,
-                              rounds, write_report)
+                                          rounds, write_report)
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

@@ -15,7 +15,7 @@ from hyperplan.cli import main
 from hyperplan.study.config import load_config
 from hyperplan.errors import UserError
 from hyperplan.experiments.table1 import (GridRun, GridSettings, agreement, load_grid, markdown, notes, planner_family,
-                              row_seed, run_grid, scaled_overrides, select_rows)
+                                          row_seed, run_grid, scaled_overrides, select_rows)
 from tests.conftest import ROOT
 
 PAPER = ROOT / "configs" / "paper"

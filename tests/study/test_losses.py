@@ -10,8 +10,8 @@ import pytest
 
 from hyperplan.errors import UserError
 from hyperplan.study.losses import (
-    CONVERGENCE, SPEED, ConvergenceLoss, SpeedExecutionLoss, SpeedLoss, get_loss,
-)
+                                    CONVERGENCE, SPEED, ConvergenceLoss, SpeedExecutionLoss, SpeedLoss, get_loss,
+                                    )
 from hyperplan.planning.records import RunRecord
 
 
