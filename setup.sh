@@ -105,6 +105,11 @@ fi
 "$PY" -m hyperplan.robot.models
 "$PY" -m pip install -q -e '.[test]'
 "$PY" -m hyperplan.cli --version
+# The shipped robots' sphere models (collision: spheres, and VAMP's self check) take minutes of CPU
+# to fit the first time; fit them here, once, so neither the first such run nor the tests pay it.
+say "fitting the shipped robots' sphere models (once; cached with the models)"
+"$PY" -m hyperplan.cli robot spheres robots/*.yaml \
+  || say "could not fit the sphere models now; the first run with collision: spheres or vamp fits them"
 if [ -n "$VENV" ]; then
   say "done. Activate the environment in your shell with:  . $VENV/bin/activate"
 else

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import time
 from pathlib import Path
 
 import yaml
@@ -12,6 +13,7 @@ from ..planning.job import DEFAULT_SEGMENT_FRACTION
 from ..robot.check import check_robot, format_check
 from ..robot.description import load_robot
 from ..robot.render import render_robot
+from ..robot.spheres import robot_spheres
 
 
 def register(sub) -> None:
@@ -51,6 +53,14 @@ def register(sub) -> None:
                    help=f"the run config's segment_fraction to explain (default {DEFAULT_SEGMENT_FRACTION:g})")
     c.set_defaults(func=run_check)
 
+    s = rsub.add_parser(
+        "spheres", help="fit and cache robots' sphere models now (collision: spheres, VAMP's self check)",
+        description="Fit the sphere model of each robot file (docs/spheres.md) and cache it, so the first "
+                    "run with collision: spheres or vamp does not spend a minute or so per robot fitting it "
+                    "(setup.sh runs this for the shipped robots). A model already cached is read, not refitted.")
+    s.add_argument("robots", nargs="+", metavar="ROBOT.yaml", help="robot description YAML files (docs/robot.md)")
+    s.set_defaults(func=run_spheres)
+
 
 def run_allowed(args) -> int:
     if args.samples < 1:
@@ -80,3 +90,14 @@ def run_check(args) -> int:
         touching = {link for pair in result.home_contacts for link in pair}
         print(f"wrote {render_robot(desc, args.output, touching=touching)}")
     return 1 if result.home_contacts else 0
+
+
+def run_spheres(args) -> int:
+    for path in args.robots:
+        desc = load_robot(path)
+        t0 = time.perf_counter()
+        model = robot_spheres(desc)
+        count = sum(len(s.radii) for s in model.links)
+        print(f"{path}: {desc.name}, {count} spheres on {len(model.links)} links ({model.source}), "
+              f"{time.perf_counter() - t0:.1f} s")
+    return 0

@@ -10,9 +10,10 @@ results). :func:`check_existing` refuses, with one line naming the file:
   reopening it) a header but no session: the header is written with the
   file, the first session is the first thing committed through the WAL, so
   their absence means the writes were lost, typically because the ``-wal``
-  file beside it was deleted or not copied along. (A run killed in the
-  moment between creating the file and committing its first session looks
-  the same; ``--force-new`` loses nothing then.)
+  file beside it was deleted or not copied along. A run killed in the moment
+  between creating the file and committing its first session left no such
+  loss, and resumes: its file is not yet in WAL mode, or its ``-wal`` file is
+  still there (:func:`wal_lost` tells the two apart).
 
 * a row whose stored JSON (a job's configuration, a result's records,
   per-problem losses or timings, a session's or the header's config) is not
@@ -59,9 +60,11 @@ def check_empty_file(path: Path, hint: str = _HINT) -> None:
                         "so there is no run to resume" + hint, file=str(path))
 
 
-def check_existing(conn: sqlite3.Connection, path: Path, *, resuming: bool = False, hint: str = _HINT) -> None:
+def check_existing(conn: sqlite3.Connection, path: Path, *, resuming: bool = False, wal_was_lost: bool = True,
+                   hint: str = _HINT) -> None:
     """Refuse a store whose pages are damaged or whose run header is missing; when ``resuming``
-    (a writer reopening it), also one that has no session: its WAL writes were lost.
+    (a writer reopening it), also one that has no session when ``wal_was_lost`` (:func:`wal_lost`, asked
+    before the writer's connection made a new ``-wal`` file): its WAL writes were lost.
     ``hint`` ends each refusal (how the command that opened it goes on)."""
     try:
         rows = conn.execute("PRAGMA quick_check").fetchall()
@@ -83,10 +86,22 @@ def check_existing(conn: sqlite3.Connection, path: Path, *, resuming: bool = Fal
     if not header:
         raise UserError("the results store has no run header: the run's writes were lost (was its -wal file "
                         "deleted, or the store copied without it?)" + hint, file=str(path))
-    if resuming and not conn.execute("SELECT 1 FROM sessions LIMIT 1").fetchone():
+    if resuming and wal_was_lost and not conn.execute("SELECT 1 FROM sessions LIMIT 1").fetchone():
         raise UserError("the results store has a run header but no session: the run's writes were lost "
                         "(was its -wal file deleted, or the store copied without it?)" + hint, file=str(path))
     check_rows(conn, path, hint)
+
+
+def wal_lost(path: Path) -> bool:
+    """Whether a store without a session lost its ``-wal`` file, rather than being killed before its
+    first session committed: its header says WAL mode (bytes 18-19 of the file are 2 once a
+    connection switched it) but no ``-wal`` file lies beside it. A run killed with its connection open
+    leaves the ``-wal`` file, and a file renamed into place but never opened is not yet in WAL mode.
+    Ask before opening a connection to the file: a writer's connection makes a new ``-wal`` file."""
+    with open(path, "rb") as fh:
+        header = fh.read(20)
+    in_wal_mode = len(header) == 20 and header[18] == 2 and header[19] == 2
+    return in_wal_mode and not Path(f"{path}-wal").exists()
 
 
 def check_rows(conn: sqlite3.Connection, path: Path, hint: str = _HINT) -> None:

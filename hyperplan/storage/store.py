@@ -55,7 +55,7 @@ from hyperplan.storage.lock import RunLock, lock_path
 from hyperplan.optimizers.incumbent import incumbent_of_rows
 from hyperplan.planning.records import RunRecord
 from hyperplan.planning.statuses import Status
-from hyperplan.storage.integrity import READER_HINT, check_empty_file, check_existing
+from hyperplan.storage.integrity import READER_HINT, check_empty_file, check_existing, wal_lost
 
 DB_NAME = "hyperplan.sqlite"
 SCHEMA_VERSION = 1
@@ -253,6 +253,7 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
     fp = fingerprint_of(now_cfg, keys)
     check_empty_file(p)
     fresh = not p.exists()
+    lost_wal = not fresh and wal_lost(p)   # before our own connection makes a -wal file
     if fresh:
         _create_empty(p, [("schema_version", str(SCHEMA_VERSION)), ("created_at", repr(time.time())),
                           ("config", _dumps(now_cfg)), ("fingerprint_keys", _dumps(keys)), ("fingerprint", fp)])
@@ -264,7 +265,7 @@ def _open_checked(p: Path, config, fingerprint_keys, config_file, force_new) -> 
         raise UserError(f"cannot open the results store: {err}", file=str(p)) from None
     try:
         if not fresh:
-            check_existing(conn, p, resuming=True)
+            check_existing(conn, p, resuming=True, wal_was_lost=lost_wal)
         conn.execute("BEGIN IMMEDIATE")
         # executescript() would COMMIT first: run the statements one by one in this transaction
         for stmt in _SCHEMA.split(";"):
@@ -324,7 +325,8 @@ def _create_empty(p: Path, header: Sequence[tuple[str, str]]) -> None:
     """Create the file with its tables and run header under a temporary name and rename it
     into place, so a reader that finds the file always finds the tables and the header too.
     (The first session is committed later, through the WAL: a store with a header but no
-    session lost its WAL writes, see :mod:`hyperplan.storage.integrity`.)"""
+    session either lost its WAL writes or was killed before that commit; :func:`wal_lost`
+    tells them apart, see :mod:`hyperplan.storage.integrity`.)"""
     tmp = p.with_name(f".{p.name}.init-{os.getpid()}")
     conn = sqlite3.connect(str(tmp), isolation_level=None)
     try:

@@ -79,3 +79,25 @@ def test_check_after_allowed_collisions_says_home_is_free(tmp_path):
     assert "home: collision-free" in run.stdout
     assert "every 0.01086 rad" in run.stdout
     assert "allowed collisions: 4 pair(s) from file" in run.stdout
+
+
+@pytest.mark.slow   # fitting even this small arm's spheres from an empty cache takes half a minute
+def test_robot_spheres_fits_once_then_reads_the_cache(tmp_path, monkeypatch, capsys):
+    robot = write_small_arm(tmp_path)
+    robot.write_text(robot.read_text() + "allowed_collisions: srdf\n")
+    monkeypatch.setenv("HYPERPLAN_CACHE", str(tmp_path / "cache"))
+    assert main(["robot", "spheres", str(robot)]) == 0
+    first = capsys.readouterr()
+    assert "fitting the sphere model of" in first.err
+    assert list((tmp_path / "cache" / "spheres").glob("*.npz"))
+    assert main(["robot", "spheres", str(robot)]) == 0
+    second = capsys.readouterr()
+    assert "fitting" not in second.err                     # read from the cache, not refitted
+    count = first.out.split(": ", 1)[1].split(" spheres")[0]
+    assert int(count.split(", ")[1]) > 0 and count in second.out
+
+
+def test_robot_spheres_of_a_missing_file_is_one_line(tmp_path, capsys):
+    assert main(["robot", "spheres", str(tmp_path / "nope.yaml")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "nope.yaml" in err[0]

@@ -56,6 +56,46 @@ def test_store_whose_wal_was_lost_is_refused(tmp_path):
         assert reader.results() == []
 
 
+#: a writer killed while creating its store: right after the file is renamed into place (before any
+#: connection switched it to WAL mode), or with its connection open and the first session not committed
+KILLED_CREATING = r"""
+import os, signal, sqlite3, sys
+from pathlib import Path
+from hyperplan.storage import store
+real_connect = store._connect
+def killed_at_connect(p, readonly):
+    if sys.argv[2] == "before-connect":
+        os.kill(os.getpid(), signal.SIGKILL)
+    conn = real_connect(p, readonly)
+    conn.execute("SELECT * FROM meta").fetchall()       # the -wal file exists from here on
+    real_execute = conn.execute
+    class Dying:
+        def __getattr__(self, name):
+            return getattr(conn, name)
+        def execute(self, sql, *args):
+            if sql.startswith("INSERT INTO sessions"):
+                os.kill(os.getpid(), signal.SIGKILL)
+            return real_execute(sql, *args)
+    return Dying()
+store._connect = killed_at_connect
+store.open_study(sys.argv[1], {"loss": "L_q", "problems": ["p"]}, ["loss", "problems"])
+"""
+
+
+@pytest.mark.parametrize("moment", ["before-connect", "before-session"])
+def test_a_run_killed_while_creating_its_store_resumes(tmp_path, moment):
+    proc = subprocess.run([sys.executable, "-c", KILLED_CREATING, str(tmp_path), moment], capture_output=True,
+                          text=True)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr
+    db = tmp_path / "hyperplan.sqlite"
+    assert db.is_file() and (tmp_path / "hyperplan.sqlite-wal").exists() == (moment == "before-session")
+    with open_study(tmp_path, CONFIG, KEYS) as s:    # nothing was lost, so nothing is refused
+        s.log_ask("j0", {"planner": "RRT"}, 1.0)
+        s.log_result("j0", "SUCCESS", 0.5)
+    with open_study(tmp_path, CONFIG, KEYS) as s:
+        assert [r["loss"] for r in s.results()] == [0.5]
+
+
 def test_store_with_a_damaged_page_is_refused(tmp_path):
     s = open_study(tmp_path, CONFIG, KEYS)
     for i in range(300):
