@@ -16,7 +16,7 @@ from hyperplan.scene.scene import Scene
 from hyperplan.study.config import run_config_dict
 from hyperplan.engines.vamp import VampOptions, fitted_padding, match_robot, scene_arrays, vamp_unavailable
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 FETCH = ["torso_lift_joint", "shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",
          "elbow_flex_joint", "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint"]
 LEFT = ["left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"]
