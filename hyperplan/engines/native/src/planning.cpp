@@ -7,6 +7,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -93,6 +94,51 @@ std::vector<std::vector<double>> waypoints(og::PathGeometric& path, std::size_t 
     }
     return out;
 }
+
+// OMPL's benchmark tool reads the "best cost" progress property while the planner runs;
+// planners that do not call the intermediate-solution callback report this way. Empty if it has none.
+std::function<std::string()> bestCostProperty(const ob::Planner& planner) {
+    for (const auto& kv : planner.getPlannerProgressProperties())
+        if (kv.first.rfind("best cost", 0) == 0) return kv.second;
+    return nullptr;
+}
+
+// Reads a progress property every 5 ms on a thread of its own, from construction until stop()
+// (or destruction); found() gets each value that parses as a number.
+class CostPoller {
+public:
+    CostPoller(std::function<std::string()> best_cost, std::function<void(double)> found) {
+        if (!best_cost) return;
+        thread_ = std::thread([this, best_cost = std::move(best_cost), found = std::move(found)] {
+            std::unique_lock<std::mutex> lock(mutex_);
+            while (!cv_.wait_for(lock, std::chrono::milliseconds(5), [this] { return done_; })) {
+                const std::string v = best_cost();
+                char* end = nullptr;
+                const double c = std::strtod(v.c_str(), &end);
+                if (end != v.c_str()) found(c);
+            }
+        });
+    }
+    CostPoller(const CostPoller&) = delete;
+    CostPoller& operator=(const CostPoller&) = delete;
+    ~CostPoller() { stop(); }
+
+    void stop() {
+        if (!thread_.joinable()) return;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            done_ = true;
+        }
+        cv_.notify_all();
+        thread_.join();
+    }
+
+private:
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    bool done_ = false;
+    std::thread thread_;
+};
 
 }  // namespace
 
@@ -218,126 +264,86 @@ std::map<std::string, std::string> Planning::paramValues() const {
     return out;
 }
 
-RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path,
-                        std::uint64_t check_limit, std::uint64_t simplify_checks) {
-    RunResult r;
+void Planning::startRun() {
     ss_->clear();
     checks_->store(0);
-    {
-        std::lock_guard<std::mutex> lock(cost_mutex_);
-        costs_.clear();
-    }
-    const auto started = Clock::now();
-    // The callback hands over the cost itself; the progress property prints it with a few
-    // digits only, so a polled value counts as better only when clearly lower (the same
-    // solution reported both ways must not look like an improvement).
-    auto record = [this, started](double cost, double tolerance) {
-        if (!std::isfinite(cost)) return;
-        const double t = seconds(started, Clock::now());
-        std::lock_guard<std::mutex> lock(cost_mutex_);
-        if (costs_.empty() || cost < costs_.back().second * (1.0 - tolerance)) costs_.emplace_back(t, cost);
-    };
-    auto pdef = ss_->getProblemDefinition();
-    if (record_costs)
-        pdef->setIntermediateSolutionCallback(
-            [record](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-                record(cost.value(), 1e-9);
-            });
-    else
-        pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
+    std::lock_guard<std::mutex> lock(cost_mutex_);
+    costs_.clear();
+}
 
-    // OMPL's benchmark tool reads the "best cost" progress property while the
-    // planner runs; planners that do not call the callback report this way
-    std::function<std::string()> best_cost;
-    if (record_costs)
-        for (const auto& kv : planner_->getPlannerProgressProperties())
-            if (kv.first.rfind("best cost", 0) == 0) best_cost = kv.second;
-    std::mutex poll_mutex;
-    std::condition_variable poll_cv;
-    bool done = false;
-    std::thread poller;
-    if (best_cost)
-        poller = std::thread([&] {
-            std::unique_lock<std::mutex> lock(poll_mutex);
-            while (!poll_cv.wait_for(lock, std::chrono::milliseconds(5), [&] { return done; })) {
-                const std::string v = best_cost();
-                char* end = nullptr;
-                const double c = std::strtod(v.c_str(), &end);
-                if (end != v.c_str()) record(c, 1e-4);
-            }
-        });
+void Planning::recordCost(std::chrono::steady_clock::time_point started, double cost, double tolerance) {
+    if (!std::isfinite(cost)) return;
+    const double t = seconds(started, Clock::now());
+    std::lock_guard<std::mutex> lock(cost_mutex_);
+    if (costs_.empty() || cost < costs_.back().second * (1.0 - tolerance)) costs_.emplace_back(t, cost);
+}
 
-    ob::PlannerStatus status;
-    bool crashed = false;
+std::optional<ob::PlannerStatus> Planning::solve(double limit, std::uint64_t check_limit, std::string* message) {
     try {
         if (check_limit > 0) {
             auto checks = checks_;
-            status = ss_->solve(ob::plannerOrTerminationCondition(
+            return ss_->solve(ob::plannerOrTerminationCondition(
                 ob::timedPlannerTerminationCondition(limit),
                 ob::PlannerTerminationCondition([checks, check_limit] { return checks->load() >= check_limit; })));
-        } else {
-            // Not ss_->solve(limit): for limits of 1 s and more OMPL then evaluates the time in a
-            // thread of its own, started and joined inside every run (a millisecond-long VAMP
-            // solve paid for that thread, more so on a loaded machine). The planners call the
-            // condition every iteration anyway, so reading the clock there is all it takes.
-            status = ss_->solve(ob::timedPlannerTerminationCondition(limit));
         }
+        // Not ss_->solve(limit): for limits of 1 s and more OMPL then evaluates the time in a
+        // thread of its own, started and joined inside every run (a millisecond-long VAMP
+        // solve paid for that thread, more so on a loaded machine). The planners call the
+        // condition every iteration anyway, so reading the clock there is all it takes.
+        return ss_->solve(ob::timedPlannerTerminationCondition(limit));
     } catch (const std::exception& e) {
-        crashed = true;
-        r.message = e.what();
+        *message = e.what();
+        return std::nullopt;
     }
-    const auto finished = Clock::now();
-    if (poller.joinable()) {
-        {
-            std::lock_guard<std::mutex> lock(poll_mutex);
-            done = true;
-        }
-        poll_cv.notify_all();
-        poller.join();
-    }
-    r.time = seconds(started, finished);
-    r.checks = checks_->load();
+}
+
+std::string Planning::outcome(const std::optional<ob::PlannerStatus>& status) const {
     using S = ob::PlannerStatus;
-    const auto code = static_cast<S::StatusType>(status);
-    if (crashed || code == S::CRASH)
-        r.status = "crash";
-    else if (code == S::EXACT_SOLUTION && ss_->haveExactSolutionPath())
-        r.status = "exact";
-    else if ((code == S::EXACT_SOLUTION || code == S::APPROXIMATE_SOLUTION) && ss_->haveSolutionPath())
-        r.status = "approximate";
-    else if (code == S::INVALID_START)
-        r.status = "invalid_start";
-    else if (code == S::INVALID_GOAL)
-        r.status = "invalid_goal";
-    else
-        r.status = "timeout";
-    if (r.status == "exact" || r.status == "approximate") {
-        og::PathGeometric& path = ss_->getSolutionPath();
-        r.length = path.length();
-        if (r.status == "exact") {
-            r.goal_distance = 0.0;
-        } else {
-            const double d = pdef->getSolutionDifference();
-            if (std::isfinite(d) && d >= 0) r.goal_distance = d;
-        }
-        if (keep_path) r.raw_path = waypoints(path, problem_.lower.size());
-        if (r.status == "exact" && simplify) {
-            og::PathSimplifier simplifier(ss_->getSpaceInformation());
-            if (check_limit > 0) {
-                auto checks = checks_;
-                const std::uint64_t until = checks_->load() + simplify_checks;
-                simplifier.simplify(path, ob::plannerOrTerminationCondition(
-                                              ob::timedPlannerTerminationCondition(simplify_time),
-                                              ob::PlannerTerminationCondition(
-                                                  [checks, until] { return checks->load() >= until; })));
-            } else {
-                simplifier.simplify(path, simplify_time);
-            }
-            r.simplified_length = path.length();
-            if (keep_path) r.simplified_path = waypoints(path, problem_.lower.size());
-        }
-        r.duration = pathDuration(path, problem_.velocity);
+    if (!status) return "crash";
+    const auto code = static_cast<S::StatusType>(*status);
+    if (code == S::CRASH) return "crash";
+    if (code == S::EXACT_SOLUTION && ss_->haveExactSolutionPath()) return "exact";
+    if ((code == S::EXACT_SOLUTION || code == S::APPROXIMATE_SOLUTION) && ss_->haveSolutionPath())
+        return "approximate";
+    if (code == S::INVALID_START) return "invalid_start";
+    if (code == S::INVALID_GOAL) return "invalid_goal";
+    return "timeout";
+}
+
+void Planning::simplifySolution(og::PathGeometric& path, double simplify_time, std::uint64_t check_limit,
+                                std::uint64_t simplify_checks) {
+    og::PathSimplifier simplifier(ss_->getSpaceInformation());
+    if (check_limit == 0) {
+        simplifier.simplify(path, simplify_time);
+        return;
     }
+    auto checks = checks_;
+    const std::uint64_t until = checks_->load() + simplify_checks;
+    simplifier.simplify(path, ob::plannerOrTerminationCondition(
+                                  ob::timedPlannerTerminationCondition(simplify_time),
+                                  ob::PlannerTerminationCondition([checks, until] { return checks->load() >= until; })));
+}
+
+void Planning::readSolution(RunResult& r, bool simplify, double simplify_time, bool keep_path,
+                            std::uint64_t check_limit, std::uint64_t simplify_checks) {
+    og::PathGeometric& path = ss_->getSolutionPath();
+    r.length = path.length();
+    if (r.status == "exact") {
+        r.goal_distance = 0.0;
+    } else {
+        const double d = ss_->getProblemDefinition()->getSolutionDifference();
+        if (std::isfinite(d) && d >= 0) r.goal_distance = d;
+    }
+    if (keep_path) r.raw_path = waypoints(path, problem_.lower.size());
+    if (r.status == "exact" && simplify) {
+        simplifySolution(path, simplify_time, check_limit, simplify_checks);
+        r.simplified_length = path.length();
+        if (keep_path) r.simplified_path = waypoints(path, problem_.lower.size());
+    }
+    r.duration = pathDuration(path, problem_.velocity);
+}
+
+void Planning::collectCosts(RunResult& r, bool record_costs) {
     {
         std::lock_guard<std::mutex> lock(cost_mutex_);
         for (const auto& c : costs_)
@@ -353,6 +359,38 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
         else if (cot.empty() || *r.length < cot.back().second)
             cot.emplace_back(r.time, *r.length);
     }
+}
+
+RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path,
+                        std::uint64_t check_limit, std::uint64_t simplify_checks) {
+    startRun();
+    const auto started = Clock::now();
+    auto pdef = ss_->getProblemDefinition();
+    // The callback hands over the cost itself; the progress property prints it with a few
+    // digits only, so a polled value counts as better only when clearly lower (the same
+    // solution reported both ways must not look like an improvement).
+    if (record_costs)
+        pdef->setIntermediateSolutionCallback(
+            [this, started](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+                recordCost(started, cost.value(), 1e-9);
+            });
+    else
+        pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
+    RunResult r;
+    std::optional<ob::PlannerStatus> status;
+    Clock::time_point finished;
+    {
+        CostPoller poller(record_costs ? bestCostProperty(*planner_) : nullptr,
+                          [this, started](double cost) { recordCost(started, cost, 1e-4); });
+        status = solve(limit, check_limit, &r.message);
+        finished = Clock::now();
+    }
+    r.time = seconds(started, finished);
+    r.checks = checks_->load();
+    r.status = outcome(status);
+    if (r.status == "exact" || r.status == "approximate")
+        readSolution(r, simplify, simplify_time, keep_path, check_limit, simplify_checks);
+    collectCosts(r, record_costs);
     pdef->setIntermediateSolutionCallback(ob::ReportIntermediateSolutionFn());
     return r;
 }

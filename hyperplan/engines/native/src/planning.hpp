@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -99,6 +100,18 @@ public:
     std::map<std::string, std::string> paramValues() const;
 
 private:
+    // the steps of run()
+    void startRun();
+    void recordCost(std::chrono::steady_clock::time_point started, double cost, double tolerance);
+    // OMPL's status, or nothing when the planner threw (what it said in message)
+    std::optional<ompl::base::PlannerStatus> solve(double limit, std::uint64_t check_limit, std::string* message);
+    std::string outcome(const std::optional<ompl::base::PlannerStatus>& status) const;
+    void readSolution(RunResult& r, bool simplify, double simplify_time, bool keep_path, std::uint64_t check_limit,
+                      std::uint64_t simplify_checks);
+    void simplifySolution(ompl::geometric::PathGeometric& path, double simplify_time, std::uint64_t check_limit,
+                          std::uint64_t simplify_checks);
+    void collectCosts(RunResult& r, bool record_costs);
+
     std::shared_ptr<const World> world_;
     ProblemSpec problem_;
     std::shared_ptr<ompl::geometric::SimpleSetup> ss_;

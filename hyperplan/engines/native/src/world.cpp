@@ -307,109 +307,127 @@ World::World(std::shared_ptr<const Robot> robot_, std::vector<ObstacleSpec> obst
     }
 }
 
-template <bool Describe>
-bool World::firstContact(const double* q, std::string* what) const {
-    const Robot& r = *robot;
-    const std::size_t nf = r.nFrames();
-    thread_local std::vector<Affine> frames;
-    thread_local std::vector<double> centres;
-    thread_local std::vector<fcl::Transform3d> tfs;
-    thread_local std::vector<char> placed;
-    frames.resize(nf);
-    centres.resize(3 * nf);
-    tfs.resize(nf);
-    r.frames(q, frames.data());
-    thread_local std::vector<Affine> boxes;
-    boxes.resize(nf);
-    placed.assign(nf, 0);
-    for (std::size_t f = 0; f < nf; ++f) {
-        frames[f].apply(r.shapes_[f].sphere_centre, &centres[3 * f]);
-        boxes[f] = boxFrame(frames[f], r.shapes_[f].aabb_centre);
+// The robot's geometry at one state: each geometry's frame, bounding-sphere centre and AABB frame,
+// and its FCL transform, made only once a pair reaches FCL. One per thread, reused across checks.
+struct World::Placement {
+    std::vector<Affine> frames, boxes;
+    std::vector<double> centres;  // 3 per geometry
+    std::vector<fcl::Transform3d> tfs;
+    std::vector<char> placed;
+
+    void place(const Robot& r, const double* q) {
+        const std::size_t nf = r.nFrames();
+        frames.resize(nf);
+        centres.resize(3 * nf);
+        tfs.resize(nf);
+        r.frames(q, frames.data());
+        boxes.resize(nf);
+        placed.assign(nf, 0);
+        for (std::size_t f = 0; f < nf; ++f) {
+            frames[f].apply(r.shapes_[f].sphere_centre, &centres[3 * f]);
+            boxes[f] = boxFrame(frames[f], r.shapes_[f].aabb_centre);
+        }
     }
-    auto tf = [&](int i) -> const fcl::Transform3d& {
+
+    const fcl::Transform3d& tf(int i) {
         if (!placed[i]) {
             tfs[i] = frames[i].toFcl();
             placed[i] = 1;
         }
         return tfs[i];
-    };
+    }
+};
 
-    // Pair ids: robot geometry moving_[m] against obstacle k is k * nm + m;
-    // self pair p is no * nm + p. Bounding sphere, then bounding box, then FCL.
+// Each pair is tested bounding sphere first, then bounding box, then FCL.
+bool World::obstacleTouches(Placement& at, int k, int i) const {
+    const Robot& r = *robot;
+    double local[3];
+    obstacle_inv_[k].apply(&at.centres[3 * i], local);
+    const auto& half = obstacle_half_[k];
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        const double e = std::fabs(local[a]) - half[a];
+        if (e > 0) d2 += e * e;
+    }
+    const double rr = r.shapes_[i].sphere_radius + kSlack;
+    if (d2 > rr * rr) return false;
+    if (obbApart(at.boxes[i], r.shapes_[i].aabb_half, obstacle_box_[k], half.data())) return false;
+    return collide(r.geoms_[i].get(), at.tf(i), obstacle_geoms_[k].get(), obstacle_tf_[k]);
+}
+
+bool World::selfTouches(Placement& at, int i, int j) const {
+    const Robot& r = *robot;
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        const double d = at.centres[3 * i + a] - at.centres[3 * j + a];
+        d2 += d * d;
+    }
+    const double rs = r.shapes_[i].sphere_radius + r.shapes_[j].sphere_radius + kSlack;
+    if (d2 > rs * rs) return false;
+    if (obbApart(at.boxes[i], r.shapes_[i].aabb_half, at.boxes[j], r.shapes_[j].aabb_half)) return false;
+    return collide(r.geoms_[i].get(), at.tf(i), r.geoms_[j].get(), at.tf(j));
+}
+
+bool World::octreeTouches(Placement& at, int i) const {
+    const Robot& r = *robot;
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        const double e = std::fabs(at.centres[3 * i + a] - octree_box_.m[4 * a + 3]) - octree_half_[a];
+        if (e > 0) d2 += e * e;
+    }
+    const double rr = r.shapes_[i].sphere_radius + kSlack;
+    if (d2 > rr * rr) return false;
+    if (obbApart(at.boxes[i], r.shapes_[i].aabb_half, octree_box_, octree_half_)) return false;
+    return collide(r.geoms_[i].get(), at.tf(i), octree_.get(), fcl::Transform3d::Identity());
+}
+
+// Pair ids: robot geometry moving_[m] against obstacle k is k * nm + m; self pair p is
+// no * nm + p (nm moving geometries, no obstacles).
+bool World::pairTouches(Placement& at, int id) const {
     const int nm = static_cast<int>(moving_.size());
     const int no = static_cast<int>(obstacle_geoms_.size());
-    const int np = static_cast<int>(r.self_pairs_.size());
-    auto test = [&](int id) -> bool {
-        if (id < no * nm) {
-            const int k = id / nm, i = moving_[id % nm];
-            double local[3];
-            obstacle_inv_[k].apply(&centres[3 * i], local);
-            const auto& half = obstacle_half_[k];
-            double d2 = 0.0;
-            for (int a = 0; a < 3; ++a) {
-                const double e = std::fabs(local[a]) - half[a];
-                if (e > 0) d2 += e * e;
-            }
-            const double rr = r.shapes_[i].sphere_radius + kSlack;
-            if (d2 > rr * rr) return false;
-            if (obbApart(boxes[i], r.shapes_[i].aabb_half, obstacle_box_[k], half.data())) return false;
-            return collide(r.geoms_[i].get(), tf(i), obstacle_geoms_[k].get(), obstacle_tf_[k]);
-        }
-        const auto& p = r.self_pairs_[id - no * nm];
-        const int i = p.first, j = p.second;
-        double d2 = 0.0;
-        for (int a = 0; a < 3; ++a) {
-            const double d = centres[3 * i + a] - centres[3 * j + a];
-            d2 += d * d;
-        }
-        const double rs = r.shapes_[i].sphere_radius + r.shapes_[j].sphere_radius + kSlack;
-        if (d2 > rs * rs) return false;
-        if (obbApart(boxes[i], r.shapes_[i].aabb_half, boxes[j], r.shapes_[j].aabb_half)) return false;
-        return collide(r.geoms_[i].get(), tf(i), r.geoms_[j].get(), tf(j));
-    };
-    auto describe = [&](int id) {
-        if (id < no * nm)
-            *what = r.names_[moving_[id % nm]] + " touches " + obstacle_names_[id / nm];
-        else
-            *what = r.names_[r.self_pairs_[id - no * nm].first] + " touches " +
-                    r.names_[r.self_pairs_[id - no * nm].second];
-    };
+    if (id < no * nm) return obstacleTouches(at, id / nm, moving_[id % nm]);
+    const auto& p = robot->self_pairs_[id - no * nm];
+    return selfTouches(at, p.first, p.second);
+}
+
+std::string World::describePair(int id) const {
+    const Robot& r = *robot;
+    const int nm = static_cast<int>(moving_.size());
+    const int no = static_cast<int>(obstacle_geoms_.size());
+    if (id < no * nm) return r.names_[moving_[id % nm]] + " touches " + obstacle_names_[id / nm];
+    const auto& p = r.self_pairs_[id - no * nm];
+    return r.names_[p.first] + " touches " + r.names_[p.second];
+}
+
+template <bool Describe>
+bool World::firstContact(const double* q, std::string* what) const {
+    thread_local Placement at;
+    at.place(*robot, q);
+    const int obstacle_pairs = static_cast<int>(obstacle_geoms_.size() * moving_.size());
+    const int pairs = obstacle_pairs + static_cast<int>(robot->self_pairs_.size());
     // The pair that collided last (in this thread) is tried first: consecutive
     // states of a planner are close, and the answer does not depend on order.
     thread_local const World* last_world = nullptr;
     thread_local int last_id = -1;
     // (a World built where a freed one was must not inherit its index: hence the range check)
-    if (!Describe && last_world == this && last_id >= 0 && last_id < no * nm + np && test(last_id)) return true;
-    for (int id = 0; id < no * nm; ++id)
-        if (test(id)) {
-            if (Describe) describe(id);
-            last_world = this;
-            last_id = id;
-            return true;
-        }
-    if (octree_) {
-        for (int i : moving_) {
-            double d2 = 0.0;
-            for (int a = 0; a < 3; ++a) {
-                const double e = std::fabs(centres[3 * i + a] - octree_box_.m[4 * a + 3]) - octree_half_[a];
-                if (e > 0) d2 += e * e;
-            }
-            const double rr = r.shapes_[i].sphere_radius + kSlack;
-            if (d2 > rr * rr) continue;
-            if (obbApart(boxes[i], r.shapes_[i].aabb_half, octree_box_, octree_half_)) continue;
-            if (collide(r.geoms_[i].get(), tf(i), octree_.get(), fcl::Transform3d::Identity())) {
-                if (Describe) *what = r.names_[i] + " touches the octomap";
+    if (!Describe && last_world == this && last_id >= 0 && last_id < pairs && pairTouches(at, last_id)) return true;
+    auto found = [&](int id) {
+        if (Describe) *what = describePair(id);
+        last_world = this;
+        last_id = id;
+        return true;
+    };
+    for (int id = 0; id < obstacle_pairs; ++id)
+        if (pairTouches(at, id)) return found(id);
+    if (octree_)
+        for (int i : moving_)
+            if (octreeTouches(at, i)) {
+                if (Describe) *what = robot->names_[i] + " touches the octomap";
                 return true;
             }
-        }
-    }
-    for (int id = no * nm; id < no * nm + np; ++id)
-        if (test(id)) {
-            if (Describe) describe(id);
-            last_world = this;
-            last_id = id;
-            return true;
-        }
+    for (int id = obstacle_pairs; id < pairs; ++id)
+        if (pairTouches(at, id)) return found(id);
     return false;
 }
 

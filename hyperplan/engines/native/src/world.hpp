@@ -122,8 +122,15 @@ public:
     const VampChecker* vamp() const { return vamp_.get(); }
 
 private:
+    struct Placement;  // the robot's geometry at one state (world.cpp)
     template <bool Describe>
     bool firstContact(const double* q, std::string* what) const;
+    // whether a pair (see pairTouches) is in collision at the placement
+    bool pairTouches(Placement& at, int id) const;
+    bool obstacleTouches(Placement& at, int obstacle, int geometry) const;
+    bool selfTouches(Placement& at, int i, int j) const;
+    bool octreeTouches(Placement& at, int geometry) const;
+    std::string describePair(int id) const;
 
     std::vector<std::string> obstacle_names_;
     std::vector<std::shared_ptr<fcl::CollisionGeometryd>> obstacle_geoms_;
