@@ -297,6 +297,11 @@ def main() -> None:
         share(load(args.name), args)
         return
     mods = {name: load(name) for name in args.names}
+    if "installed" not in mods:
+        # the engine's Python code then imports the first build as its extension: with the installed one
+        # loaded too, its global pybind11 types shadow the builds' module-local ones (World(...) refused
+        # a build's own Robot with "incompatible constructor arguments")
+        sys.modules["hyperplan.engines.native._native"] = mods[args.names[0]]
     if args.command == "checks":
         modes = args.modes.split(",")
         bad = sorted(set(modes) - {"confirm", "alone", "mesh"})
