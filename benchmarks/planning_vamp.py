@@ -114,8 +114,9 @@ def main() -> None:
                     engine.prepare(str(path), job.representation, job.octomap_resolution, job.collision,
                                    VampOptions.of(job))
                     cpu = time.thread_time()
-                    rec = list(engine.run(job))[-1]
+                    planned = list(engine.planned_runs(job))[-1]
                     cpu = time.thread_time() - cpu
+                    rec = planned.record
                     t = rec.time if rec.status == "exact" else args.time
                     for P in (per[cname][side], totals[cname][side]):
                         P["crash"] += rec.status == "crash"
@@ -126,10 +127,10 @@ def main() -> None:
                     P["solved"] += rec.status == "exact"
                     ok = rec.status == "exact"
                     if side != "mesh":
-                        kept = engine.take_path(rec.problem, rec.run)
+                        kept = planned.path
                         if ok and kept is not None:
                             for label, v in validators.items():
-                                verdict = v.check(str(path), kept["raw"])
+                                verdict = v.check(str(path), kept.raw)
                                 if not verdict.valid:
                                     P["rej"][label] += 1
                                     rejected.append(f"{side} {cname} {rec.problem} [{label}]: segment "

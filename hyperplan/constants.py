@@ -2,7 +2,7 @@
 
 Modules import these (some keep their older names for them, e.g.
 ``job.DEFAULT_OCTOMAP_RESOLUTION``, ``tables.NA_THRESHOLD``); the native
-engine gets the segment fraction from the job, never its own copy.
+engine gets the segment fraction and the projection's cells with each job, never its own copy.
 ``tests/test_constants.py`` checks that no other module of ``hyperplan/``
 assigns these values itself.
 """
@@ -17,6 +17,13 @@ SEGMENT_FRACTION = 0.005
 #: perception pipeline's map at arm's length; it inflates obstacles by at most one
 #: cell (docs/octomap.md), about the paper's "slightly inflates"
 OCTOMAP_RESOLUTION = 0.02
+
+#: cells per joint range along each axis of the shoulder projection (the grid KPIECE, SBL, ProjEST
+#: and the other projection planners discretize by): 20 is what OMPL itself splits each axis into
+#: when it infers a projection's cell sizes (magic::PROJECTION_DIMENSION_SPLITS, used for the
+#: end-effector projection), so both projections grid alike. Both engines read it from here; the
+#: native one gets it with each job, as it gets the segment fraction
+PROJECTION_CELLS = 20
 
 #: losses above this print as N/A in Table I: the paper's threshold ("such a test case
 #: timed out"), kept so our tables compare cell by cell

@@ -88,10 +88,11 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
                 files[prep.problem.id] = path
             t1 = time.perf_counter()
             send({"type": "started", "id": job_id})
-            for record in engine.run(job):
+            for planned in engine.planned_runs(job):
                 msg = {"type": "record", "id": job_id}
-                if job.paths or job.validate_paths:
-                    record = _with_path(msg, record, engine, job, files, validators)
+                record = planned.record
+                if planned.path is not None:
+                    record = _with_path(msg, planned, engine, job, files, validators)
                 msg["record"] = record.to_dict()
                 send(msg)
             t2 = time.perf_counter()
@@ -110,12 +111,9 @@ def serve(engine_name: str, memory_limit_mb: int | None) -> int:
     os._exit(0)
 
 
-def _with_path(msg: dict, record, engine, job, files: dict[str, str], validators: dict):
+def _with_path(msg: dict, planned, engine, job, files: dict[str, str], validators: dict):
     """Add the run's path to ``msg`` (when asked) and re-validate it (when asked); returns the record."""
-    kept = engine.take_path(record.problem, record.run)
-    if kept is None:
-        return record
-    paths = {k: v for k, v in kept.items() if v is not None}
+    record, paths = planned.record, planned.path.by_kind()
     if job.paths:
         msg["path"] = {k: [[float(x) for x in row] for row in v] for k, v in paths.items()}
     if job.validate_paths and record.status == "exact":

@@ -25,6 +25,7 @@ RULES = {
     "Q": (constants.Q, re.compile(r"\bq\b|quantile", re.I)),
     "M": (constants.M, re.compile(r"\bm\b(?!\s*\[)|\bruns\b", re.I)),   # not a matrix's m[10]
     "VALIDATION_FACTOR": (constants.VALIDATION_FACTOR, re.compile(r"factor", re.I)),
+    "PROJECTION_CELLS": (constants.PROJECTION_CELLS, re.compile(r"cells|projection", re.I)),
 }
 
 
@@ -98,15 +99,17 @@ def test_the_check_sees_assignments_and_defaults_but_not_text():
           'job = Job(validation_factor=x or 10.0)\n'
           '"""docstring: segment_fraction 0.005, resolution 0.02"""\n'
           'x = 0.005  # a time slice, not a segment fraction\n'
-          'y = 0.7 * depth  # segment_fraction 0.005 in a comment\n')
+          'y = 0.7 * depth  # segment_fraction 0.005 in a comment\n'
+          'cells = [span / 20.0 for span in ranges]\n')
     assert [(line, name) for line, name, _ in python_hits(py)] == [
         (2, "SEGMENT_FRACTION"), (3, "OCTOMAP_RESOLUTION"), (3, "NA_THRESHOLD"), (5, "Q"),
-        (6, "VALIDATION_FACTOR")]
+        (6, "VALIDATION_FACTOR"), (10, "PROJECTION_CELLS")]
     cpp = ('double segment_fraction = 0.005;\n'
            'double segment_fraction = 0.0;  // 0.005 by default\n'
            '/* resolution 0.02 */ double r = 1;\n'
-           'const char* s = "segment_fraction 0.005";\n')
-    assert [(line, name) for line, name, _ in cpp_hits(cpp)] == [(1, "SEGMENT_FRACTION")]
+           'const char* s = "segment_fraction 0.005";\n'
+           'cells.push_back((upper[j] - lower[j]) / 20.0);\n')
+    assert [(line, name) for line, name, _ in cpp_hits(cpp)] == [(1, "SEGMENT_FRACTION"), (5, "PROJECTION_CELLS")]
 
 
 def test_old_names_still_name_the_constants():

@@ -15,6 +15,8 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Any, Callable, Iterator
 
+import numpy as np
+
 from ..job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
 from ..planners import DEFAULT_PROJECTION, PlannerSpec, Registry
 from ..errors import UserError
@@ -38,11 +40,34 @@ class Prepared:
     model: Any = None
 
 
+@dataclass(frozen=True)
+class SolutionPath:
+    """A solved run's waypoints, (N, dof) arrays: the planner's, and the simplified one when the job simplifies."""
+
+    raw: np.ndarray
+    simplified: np.ndarray | None = None
+
+    def by_kind(self) -> dict[str, np.ndarray]:
+        """``{"raw": ..., "simplified": ...}``, without a simplified path the run does not have."""
+        return {"raw": self.raw} if self.simplified is None else {"raw": self.raw, "simplified": self.simplified}
+
+
+@dataclass(frozen=True)
+class PlannedRun:
+    """One planning run: its record and, for an exact run of a job with ``paths`` or ``validate_paths``,
+    its solution path. The path travels with its record but is no part of it: records are stored,
+    paths only go where the job asks (``plan --path``, re-validation)."""
+
+    record: RunRecord
+    path: SolutionPath | None = None
+
+
 class Engine(ABC):
     """Runs planning jobs.
 
-    :meth:`run` yields one :class:`RunRecord` per planning run as soon as it
-    is finished, so a caller that is killed keeps every finished run. It
+    :meth:`planned_runs` yields one :class:`PlannedRun` per planning run as soon as it
+    is finished, so a caller that is killed keeps every finished run; :meth:`run`
+    yields just their records. It
     raises :class:`~hyperplan.errors.UserError` for a bad planner or
     parameter before any planning starts, and never for a planner that
     merely fails: that is a record with status ``timeout``/``crash``. A
@@ -57,15 +82,6 @@ class Engine(ABC):
 
     def __init__(self):
         self._prepared: dict[tuple, Prepared] = {}
-        self._kept_paths: dict[tuple[str, int], dict] = {}
-
-    def keep_path(self, problem: str, run: int, raw, simplified=None) -> None:
-        """Hold a run's waypoints ((N, dof) arrays) until :meth:`take_path` (jobs with paths)."""
-        self._kept_paths[(problem, run)] = {"raw": raw, "simplified": simplified}
-
-    def take_path(self, problem: str, run: int) -> dict | None:
-        """``{"raw": states, "simplified": states or None}`` of a run kept by :meth:`keep_path`, once."""
-        return self._kept_paths.pop((problem, run), None)
 
     #: whether runs can end after a number of validity checks (PlanningJob.check_rate)
     counts_checks = False
@@ -102,6 +118,11 @@ class Engine(ABC):
 
     def run(self, job: PlanningJob) -> Iterator[RunRecord]:
         """Plan ``job`` and yield its run records in order, problem by problem."""
+        for planned in self.planned_runs(job):
+            yield planned.record
+
+    def planned_runs(self, job: PlanningJob) -> Iterator[PlannedRun]:
+        """Plan ``job`` and yield its runs in order, problem by problem, each record with its path."""
         if job.check_rate and not self.counts_checks:
             raise UserError(f"--deterministic needs the native engine; the {self.name} engine ends runs by "
                             "wall time only")
@@ -112,14 +133,14 @@ class Engine(ABC):
                                 VampOptions.of(job))
             invalid = invalid_status(prep.start_contact, prep.goal_contact)
             if invalid:
-                yield from invalid_records(prep.problem.id, invalid, job)
+                yield from (PlannedRun(rec) for rec in invalid_records(prep.problem.id, invalid, job))
                 continue
             yield from self._run_problem(prep, job, spec, params)
 
     @abstractmethod
     def _run_problem(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec,
-                     params: dict) -> Iterator[RunRecord]:
-        """The records of one plannable problem (see :func:`schedule_runs` and :func:`finish_record`)."""
+                     params: dict) -> Iterator[PlannedRun]:
+        """The runs of one plannable problem (see :func:`schedule_runs` and :func:`finish_record`)."""
 
 
 def projection_of(spec: PlannerSpec, params: dict) -> str:
@@ -168,7 +189,12 @@ def invalid_records(problem: str, status: str, job: PlanningJob) -> Iterator[Run
         yield RunRecord(problem, run, status, 0.0, None, None, None, None, (), 0)
 
 
-def schedule_runs(job: PlanningJob, one_run: Callable[[int, float, bool], RunRecord]) -> Iterator[RunRecord]:
+def keeps_paths(job: PlanningJob) -> bool:
+    """Whether a job's exact runs carry their solution paths (sent with ``paths``, re-checked with ``validate_paths``)."""
+    return job.paths or job.validate_paths
+
+
+def schedule_runs(job: PlanningJob, one_run: Callable[[int, float, bool], PlannedRun]) -> Iterator[PlannedRun]:
     """The paper's two modes, for every engine.
 
     ``one_run(run, time_limit, convergence)`` plans once. Mode ``convergence``:
@@ -187,10 +213,11 @@ def schedule_runs(job: PlanningJob, one_run: Callable[[int, float, bool], RunRec
         if remaining <= 1e-3:
             break
         started = time.perf_counter()
-        rec = one_run(run, remaining, False)
+        planned = one_run(run, remaining, False)
+        rec = planned.record
         # deterministic: the run's time is its checks at the job's rate, and that is what it used
         used += rec.time if job.check_rate else time.perf_counter() - started
-        yield rec
+        yield planned
         run += 1
         if rec.status != EXACT or used >= job.budget:
             break

@@ -13,6 +13,7 @@ from typing import Iterator
 
 import numpy as np
 
+from ..constants import PROJECTION_CELLS
 from ..errors import UserError
 from ..job import PlanningJob
 from ..paths import path_duration
@@ -24,8 +25,8 @@ from ..records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, T
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..seeding import run_seed
-from .base import (Engine, Prepared, finish_record, projection_of, records_costs, report_crash, schedule_runs,
-                   goal_distance as goal_distance_of)
+from .base import (Engine, PlannedRun, Prepared, SolutionPath, finish_record, keeps_paths, projection_of,
+                   records_costs, report_crash, schedule_runs, goal_distance as goal_distance_of)
 
 
 class PythonEngine(Engine):
@@ -44,12 +45,12 @@ class PythonEngine(Engine):
     def registry(self) -> Registry:
         return self._registry
 
-    def run(self, job: PlanningJob) -> Iterator[RunRecord]:
+    def planned_runs(self, job: PlanningJob) -> Iterator[PlannedRun]:
         if job.mode == "convergence" and not slices_on_wheel(job.planner):
             raise UserError(f"{job.planner} on the python engine cannot record its best cost over time (the "
                             "wheel's planner crashes when solve() resumes): mode convergence needs another "
                             "planner")
-        yield from super().run(job)
+        yield from super().planned_runs(job)
 
     def described_registry(self) -> Registry:
         """The registry with each parameter's default, read from a planner made on a dummy space.
@@ -148,7 +149,7 @@ class PythonEngine(Engine):
         robot = prep.problem.robot
         if kind == "shoulder":
             joints = robot.projection_joints
-            cells = [float(robot.upper[j] - robot.lower[j]) / 20.0 for j in joints]
+            cells = [float(robot.upper[j] - robot.lower[j]) / PROJECTION_CELLS for j in joints]
             return ob.RealVectorOrthogonalProjectionEvaluator(space, cells, joints)
         model = prep.model
         dof = robot.dof
@@ -161,18 +162,18 @@ class PythonEngine(Engine):
                 p = model.end_effector_pose(np.array([state[i] for i in range(dof)]))[0, :3, 3]
                 out[0], out[1], out[2] = p
 
-        # cell sizes are inferred by OMPL from sampled states (20 cells per axis)
+        # cell sizes are inferred by OMPL from sampled states (as many cells per axis as PROJECTION_CELLS)
         return EndEffectorProjection(space)
 
-    def _run_problem(self, prep: Prepared, job: PlanningJob, spec, params) -> Iterator[RunRecord]:
+    def _run_problem(self, prep: Prepared, job: PlanningJob, spec, params) -> Iterator[PlannedRun]:
         anytime = records_costs(job, spec)
 
-        def one_run(run: int, limit: float, _convergence: bool) -> RunRecord:
+        def one_run(run: int, limit: float, _convergence: bool) -> PlannedRun:
             # a fresh planner after reseeding OMPL: the run draws the same numbers whenever it is re-run
             self._seed(run_seed(job.seed, job.id, prep.problem.id, run))
             ss, _planner, counter, _keep = self._setup(prep, job, spec, params)
-            return finish_record(self._one_run(ss, ss.getProblemDefinition(), prep, job, run, limit, counter,
-                                               anytime=anytime), job)
+            planned = self._one_run(ss, ss.getProblemDefinition(), prep, job, run, limit, counter, anytime=anytime)
+            return PlannedRun(finish_record(planned.record, job), planned.path)
 
         yield from schedule_runs(job, one_run)
 
@@ -209,7 +210,7 @@ class PythonEngine(Engine):
         return np.array([[s[i] for i in range(dof)] for s in path.getStates()])
 
     def _one_run(self, ss, pdef, prep: Prepared, job: PlanningJob, run: int, limit: float,
-                 counter, *, anytime: bool) -> RunRecord:
+                 counter, *, anytime: bool) -> PlannedRun:
         ob = self._ob
         ss.clear()
         counter[0] = 0
@@ -239,12 +240,12 @@ class PythonEngine(Engine):
             kind = INVALID_GOAL
         else:
             kind = TIMEOUT
-        length = simplified = duration = goal_distance = None
+        length = simplified = duration = goal_distance = solution = None
         if kind in (EXACT, APPROXIMATE):
             path = ss.getSolutionPath()
             length = float(path.length())
             goal_distance = 0.0 if kind == EXACT else goal_distance_of(pdef.getSolutionDifference())
-            keep = kind == EXACT and (job.paths or job.validate_paths)
+            keep = kind == EXACT and keeps_paths(job)
             raw_states = self._states(path, robot.dof) if keep else None
             if kind == EXACT and job.simplify:
                 simplifier = self._og.PathSimplifier(ss.getSpaceInformation())
@@ -253,6 +254,6 @@ class PythonEngine(Engine):
             states = self._states(path, robot.dof)
             duration = path_duration(states, robot.velocity_limits)
             if keep:
-                self.keep_path(prep.problem.id, run, raw_states, states if job.simplify else None)
-        return RunRecord(prep.problem.id, run, kind, float(elapsed), length,
-                         simplified, duration, goal_distance, tuple(improvements), int(counter[0]))
+                solution = SolutionPath(raw_states, states if job.simplify else None)
+        return PlannedRun(RunRecord(prep.problem.id, run, kind, float(elapsed), length, simplified, duration,
+                                    goal_distance, tuple(improvements), int(counter[0])), solution)

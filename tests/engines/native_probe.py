@@ -233,13 +233,13 @@ def durations(args):
     out = []
     for job in args["jobs"]:
         job = dict(job, problems=[str(ROOT / p) for p in job["problems"]], paths=True)
-        for rec in engine.run(PlanningJob(**job)):
-            kept = engine.take_path(rec.problem, rec.run)
+        for planned in engine.planned_runs(PlanningJob(**job)):
+            rec, kept = planned.record, planned.path
             if rec.status != "exact" or kept is None:
                 continue
             problem = load_problem(job["problems"][0])
-            out.append({"duration": rec.duration, "raw": np.asarray(kept["raw"]).tolist(),
-                        "simplified": None if kept["simplified"] is None else np.asarray(kept["simplified"]).tolist(),
+            out.append({"duration": rec.duration, "raw": np.asarray(kept.raw).tolist(),
+                        "simplified": None if kept.simplified is None else np.asarray(kept.simplified).tolist(),
                         "velocity": [float(v) for v in problem.robot.velocity_limits]})
     return {"runs": out}
 

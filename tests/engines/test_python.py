@@ -95,7 +95,7 @@ def test_a_solve_exception_is_one_crash_record_per_run(engine, capfd, mode, runs
     prep = engine.prepare(FETCH_BOX)
     failing = dataclasses.replace(prep, world=_FailingWorld(prep.world, after=50))
     spec = engine.registry().get("RRTConnect")
-    recs = list(engine._run_problem(failing, job, spec, {}))
+    recs = [planned.record for planned in engine._run_problem(failing, job, spec, {})]
     assert [r.status for r in recs] == ["crash"] * runs and [r.run for r in recs] == list(range(runs))
     assert all(r.length is None and r.goal_distance is None for r in recs)
     line = f"hyperplan: RRTConnect crashed on {prep.problem.id}: collision check failed"

@@ -113,11 +113,11 @@ def plan(args):
     for name in args["planners"]:
         job = PlanningJob(problems=[args["problem"]], planner=name, budget=args.get("budget", 10.0), max_runs=1,
                           collision="vamp", paths=True, seed=args.get("seed", 0))
-        rec = list(engine.run(job))[-1]
-        path = engine.take_path(rec.problem, rec.run)
+        planned = list(engine.planned_runs(job))[-1]
+        rec, path = planned.record, planned.path
         edges_ok = None
         if path is not None:
-            raw = np.asarray(path["raw"])
+            raw = np.asarray(path.raw)
             edges_ok = all(checker.check_motion(raw[k], raw[k + 1])[0] for k in range(len(raw) - 1))
         out[name] = {"status": rec.status, "time": rec.time, "checks": rec.checks, "edges_valid": edges_ok}
     return out

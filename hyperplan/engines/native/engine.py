@@ -24,6 +24,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from ... import planner_catalog
+from ...constants import PROJECTION_CELLS
 from ...errors import UserError
 from ...job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
 from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
@@ -37,8 +38,8 @@ from ...robot.reach import geometry_bodies, within_reach
 from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
 from ...seeding import run_seed
-from ..base import (Engine, Prepared, finish_record, goal_distance, projection_of, records_costs, report_crash,
-                    schedule_runs)
+from ..base import (Engine, PlannedRun, Prepared, SolutionPath, finish_record, goal_distance, keeps_paths,
+                    projection_of, records_costs, report_crash, schedule_runs)
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
@@ -270,26 +271,28 @@ class NativeEngine(Engine):
                 prep.world, [float(v) for v in robot.lower], [float(v) for v in robot.upper],
                 [float(v) for v in prep.problem.start], [float(v) for v in prep.problem.goal],
                 [float(v) for v in robot.velocity_limits], float(job.segment_fraction),
-                [int(j) for j in robot.projection_joints], spec.name, native_params, projection,
-                job.mode == "speed")
+                [int(j) for j in robot.projection_joints], float(PROJECTION_CELLS), spec.name, native_params,
+                projection, job.mode == "speed")
         except ValueError as exc:
             raise UserError(str(exc)) from None
 
     def _run_problem(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec,
-                     params: dict) -> Iterator[RunRecord]:
+                     params: dict) -> Iterator[PlannedRun]:
         pid = prep.problem.id
         record_costs = records_costs(job, spec)
 
-        def one_run(run: int, limit: float, _convergence: bool) -> RunRecord:
+        def one_run(run: int, limit: float, _convergence: bool) -> PlannedRun:
             # a fresh planner after reseeding OMPL: the run draws the same numbers whenever it is re-run
             _native.set_seed(run_seed(job.seed, job.id, pid, run))
             planning = self._planning(prep, job, spec, params)
-            return finish_record(self._one_run(planning, pid, job, run, limit, record_costs=record_costs), job)
+            planned = self._one_run(planning, pid, job, run, limit, record_costs=record_costs)
+            return PlannedRun(finish_record(planned.record, job), planned.path)
 
         yield from schedule_runs(job, one_run)
 
-    def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *, record_costs: bool) -> RunRecord:
-        keep = job.paths or job.validate_paths
+    def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *,
+                 record_costs: bool) -> PlannedRun:
+        keep = keeps_paths(job)
         if job.check_rate:
             # work bounds the run; wall time only as a safety net (see PlanningJob.check_rate)
             r = planning.run(limit * DETERMINISTIC_SLACK, job.simplify, job.simplify_time * DETERMINISTIC_SLACK,
@@ -298,10 +301,11 @@ class NativeEngine(Engine):
             r["time"] = min(limit, r["checks"] / job.check_rate)
         else:
             r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
+        solution = None
         if keep and r["raw_path"] is not None and r["status"] == "exact":
-            self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
+            solution = SolutionPath(r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:
             report_crash(job, pid, r["message"])
-        return RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
-                         r["duration"], goal_distance(r["goal_distance"]), tuple(tuple(p) for p in r["cost_over_time"]),
-                         int(r["checks"]))
+        return PlannedRun(RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
+                                    r["duration"], goal_distance(r["goal_distance"]),
+                                    tuple(tuple(p) for p in r["cost_over_time"]), int(r["checks"])), solution)

@@ -243,6 +243,12 @@ const double* state(const DArray& q, int dof) {
     return q.data();
 }
 
+// the module's classes, one group each (below PYBIND11_MODULE, in the order it binds them)
+void bindVamp(py::module_& m);
+void bindRobot(py::module_& m);
+void bindWorld(py::module_& m);
+void bindPlanning(py::module_& m);
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -296,7 +302,15 @@ PYBIND11_MODULE(_native, m) {
         d["multithreaded"] = info.multithreaded;
         return d;
     });
+    bindVamp(m);
+    bindRobot(m);
+    bindWorld(m);
+    bindPlanning(m);
+}
 
+namespace {
+
+void bindVamp(py::module_& m) {
     m.attr("VAMP_BUILT") = hp::vampBuilt();
     m.def("vamp_cpu", &hp::cpuHasAvx2, "whether this CPU runs AVX2 and FMA code (collision: vamp needs it)");
     m.def("vamp_robots", [] {
@@ -360,7 +374,9 @@ PYBIND11_MODULE(_native, m) {
         .def("edge_states", [](const hp::VampChecker& c, const DArray& a, const DArray& b) {
             return c.edgeStates(state(a, c.dof()), state(b, c.dof()));
         });
+}
 
+void bindRobot(py::module_& m) {
     py::class_<hp::Robot, std::shared_ptr<hp::Robot>>(m, "Robot")
         .def(py::init(&makeRobot), py::arg("tree"), py::arg("dof"), py::arg("shapes"), py::arg("names"),
              py::arg("self_pairs"), py::arg("ee_anchor"), py::arg("ee_const"))
@@ -401,7 +417,9 @@ PYBIND11_MODULE(_native, m) {
                  return out;
              },
              "World transform(s) of the end effector link: (N, 4, 4)");
+}
 
+void bindWorld(py::module_& m) {
     py::class_<hp::World, std::shared_ptr<hp::World>>(m, "World")
         .def(py::init([](std::shared_ptr<hp::Robot> robot, const py::list& obstacles, py::bytes octree,
                          double resolution, const py::object& spheres,
@@ -455,7 +473,9 @@ PYBIND11_MODULE(_native, m) {
                 throw std::invalid_argument("expected one state of dof values");
             return w.contact(q.data());
         });
+}
 
+void bindPlanning(py::module_& m) {
     m.def("check_motions",
           [](std::shared_ptr<hp::World> world, std::vector<double> lower, std::vector<double> upper,
              double segment_fraction, const DArray& a, const DArray& b, bool last_valid) {
@@ -482,7 +502,7 @@ PYBIND11_MODULE(_native, m) {
         .def(py::init([](std::shared_ptr<hp::World> world, std::vector<double> lower, std::vector<double> upper,
                          std::vector<double> start, std::vector<double> goal, std::vector<double> velocity,
                          double segment_fraction, std::vector<unsigned int> projection_joints,
-                         const std::string& planner, const std::vector<std::pair<std::string, std::string>>& params,
+                         double projection_cells, const std::string& planner, const std::vector<std::pair<std::string, std::string>>& params,
                          const std::string& projection, bool speed) {
                  hp::ProblemSpec p;
                  p.lower = std::move(lower);
@@ -492,10 +512,12 @@ PYBIND11_MODULE(_native, m) {
                  p.velocity = std::move(velocity);
                  p.segment_fraction = segment_fraction;
                  p.projection_joints = std::move(projection_joints);
+                 p.projection_cells = projection_cells;
                  return std::make_unique<hp::Planning>(world, p, planner, params, projection, speed);
              }),
              py::arg("world"), py::arg("lower"), py::arg("upper"), py::arg("start"), py::arg("goal"),
-             py::arg("velocity"), py::arg("segment_fraction"), py::arg("projection_joints"), py::arg("planner"),
+             py::arg("velocity"), py::arg("segment_fraction"), py::arg("projection_joints"),
+             py::arg("projection_cells"), py::arg("planner"),
              py::arg("params"), py::arg("projection"), py::arg("speed"))
         .def("run",
              [](hp::Planning& p, double limit, bool simplify, double simplify_time, bool record_costs,
@@ -516,3 +538,5 @@ PYBIND11_MODULE(_native, m) {
         .def_property_readonly("progress_properties", &hp::Planning::progressProperties)
         .def("param_values", &hp::Planning::paramValues, "The planner's parameters as OMPL reports them");
 }
+
+}  // namespace

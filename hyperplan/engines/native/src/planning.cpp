@@ -232,10 +232,12 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     if (!projection.empty()) {
         ob::ProjectionEvaluatorPtr proj;
         if (projection == "shoulder") {
+            if (!(problem.projection_cells > 0))
+                throw std::invalid_argument("projection_cells: expected a positive number of cells");
             std::vector<double> cells;
             for (unsigned int j : problem.projection_joints) {
                 if (j >= dof) throw std::invalid_argument("projection joint out of range");
-                cells.push_back((problem.upper[j] - problem.lower[j]) / 20.0);
+                cells.push_back((problem.upper[j] - problem.lower[j]) / problem.projection_cells);
             }
             proj = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, cells,
                                                                                  problem.projection_joints);

@@ -66,6 +66,9 @@ struct ProblemSpec {
     // otherwise): both bindings take it as a required argument. 0 makes OMPL throw if one forgets.
     double segment_fraction = 0.0;
     std::vector<unsigned int> projection_joints;
+    // cells per joint range along each axis of the shoulder projection: set from the job as the
+    // segment fraction is (hyperplan.constants.PROJECTION_CELLS); 0 makes the shoulder projection throw
+    double projection_cells = 0.0;
 };
 
 // The motion checks a planner on this world makes (same state validity checker and motion validator,
