@@ -36,6 +36,24 @@ def test_rrtconnect_solves(engine, problem):
     assert r.duration > 0 and r.checks > 0
 
 
+def test_an_exact_run_carries_its_path_only_when_the_job_asks(engine):
+    import numpy as np
+    from hyperplan.problem import load_problem
+
+    prob = load_problem(FETCH_BOX)
+    job = PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=3.0, max_runs=2, simplify=True)
+    asked = list(engine.planned_runs(dataclasses.replace(job, paths=True)))
+    assert asked and all((p.path is not None) == (p.record.status == "exact") for p in asked)
+    for p in asked:
+        if p.path is not None:
+            assert set(p.path.by_kind()) == {"raw", "simplified"}
+            for states in p.path.by_kind().values():
+                assert np.allclose(states[0], prob.start) and np.allclose(states[-1], prob.goal)
+    # without paths or validate_paths the runs carry none
+    plain = list(engine.planned_runs(job))
+    assert plain and all(p.path is None for p in plain)
+
+
 def test_speed_mode_replans_until_budget(engine):
     recs = list(engine.run(PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=3.0)))
     assert len(recs) >= 2
