@@ -179,9 +179,22 @@ def registry(_args):
             errors[key] = None
         except UserError as exc:
             errors[key] = str(exc)
+    # the shoulder projection's cells come with the job: the extension has no default of its own
+    import hyperplan.engines.native.engine as engine_module
+
+    prep = engine.prepare(problem)
+    kpiece, cells = engine.registry().get("KPIECE1"), engine_module.PROJECTION_CELLS
+    engine_module.PROJECTION_CELLS = 0
+    try:
+        engine._planning(prep, PlanningJob(problems=[problem], planner="KPIECE1"), kpiece,
+                         kpiece.parse_params({"projection": "shoulder"}))
+        errors["no_cells"] = None
+    except UserError as exc:
+        errors["no_cells"] = str(exc)
+    finally:
+        engine_module.PROJECTION_CELLS = cells
     out["errors"] = errors
     # values set by name come back from OMPL's ParamSet
-    prep = engine.prepare(problem)
     values = {}
     for planner, params in {"RRT": {"range": 1.25, "goal_bias": 0.3, "intermediate_states": True},
                             "RRTXstatic": {"rejection_variant": 2, "use_k_nearest": False},

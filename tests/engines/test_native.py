@@ -142,6 +142,7 @@ def test_bad_names_and_values_list_the_valid_ones(registry):
     assert "goal_bias" in e["bad_value"] and "lots" in e["bad_value"]
     assert "shoulder" in e["bad_projection"] and "end_effector" in e["bad_projection"]
     assert "RRTConnect" in e["unknown_planner"]
+    assert "projection_cells" in e["no_cells"]
 
 
 # -- planning -----------------------------------------------------------------
