@@ -162,7 +162,7 @@ class PythonEngine(Engine):
                 p = model.end_effector_pose(np.array([state[i] for i in range(dof)]))[0, :3, 3]
                 out[0], out[1], out[2] = p
 
-        # cell sizes are inferred by OMPL from sampled states (as many cells per axis as PROJECTION_CELLS)
+        # cell sizes are inferred by OMPL from sampled states (its own 20 per axis, which PROJECTION_CELLS follows)
         return EndEffectorProjection(space)
 
     def _run_problem(self, prep: Prepared, job: PlanningJob, spec, params) -> Iterator[PlannedRun]:
