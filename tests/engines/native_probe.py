@@ -179,9 +179,22 @@ def registry(_args):
             errors[key] = None
         except UserError as exc:
             errors[key] = str(exc)
+    # the shoulder projection's cells come with the job: the extension has no default of its own
+    import hyperplan.engines.native.engine as engine_module
+
+    prep = engine.prepare(problem)
+    kpiece, cells = engine.registry().get("KPIECE1"), engine_module.PROJECTION_CELLS
+    engine_module.PROJECTION_CELLS = 0
+    try:
+        engine._planning(prep, PlanningJob(problems=[problem], planner="KPIECE1"), kpiece,
+                         kpiece.parse_params({"projection": "shoulder"}))
+        errors["no_cells"] = None
+    except UserError as exc:
+        errors["no_cells"] = str(exc)
+    finally:
+        engine_module.PROJECTION_CELLS = cells
     out["errors"] = errors
     # values set by name come back from OMPL's ParamSet
-    prep = engine.prepare(problem)
     values = {}
     for planner, params in {"RRT": {"range": 1.25, "goal_bias": 0.3, "intermediate_states": True},
                             "RRTXstatic": {"rejection_variant": 2, "use_k_nearest": False},
@@ -233,13 +246,13 @@ def durations(args):
     out = []
     for job in args["jobs"]:
         job = dict(job, problems=[str(ROOT / p) for p in job["problems"]], paths=True)
-        for rec in engine.run(PlanningJob(**job)):
-            kept = engine.take_path(rec.problem, rec.run)
+        for planned in engine.planned_runs(PlanningJob(**job)):
+            rec, kept = planned.record, planned.path
             if rec.status != "exact" or kept is None:
                 continue
             problem = load_problem(job["problems"][0])
-            out.append({"duration": rec.duration, "raw": np.asarray(kept["raw"]).tolist(),
-                        "simplified": None if kept["simplified"] is None else np.asarray(kept["simplified"]).tolist(),
+            out.append({"duration": rec.duration, "raw": np.asarray(kept.raw).tolist(),
+                        "simplified": None if kept.simplified is None else np.asarray(kept.simplified).tolist(),
                         "velocity": [float(v) for v in problem.robot.velocity_limits]})
     return {"runs": out}
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -65,6 +66,9 @@ struct ProblemSpec {
     // otherwise): both bindings take it as a required argument. 0 makes OMPL throw if one forgets.
     double segment_fraction = 0.0;
     std::vector<unsigned int> projection_joints;
+    // cells per joint range along each axis of the shoulder projection: set from the job as the
+    // segment fraction is (hyperplan.constants.PROJECTION_CELLS); 0 makes the shoulder projection throw
+    double projection_cells = 0.0;
 };
 
 // The motion checks a planner on this world makes (same state validity checker and motion validator,
@@ -99,6 +103,18 @@ public:
     std::map<std::string, std::string> paramValues() const;
 
 private:
+    // the steps of run()
+    void startRun();
+    void recordCost(std::chrono::steady_clock::time_point started, double cost, double tolerance);
+    // OMPL's status, or nothing when the planner threw (what it said in message)
+    std::optional<ompl::base::PlannerStatus> solve(double limit, std::uint64_t check_limit, std::string* message);
+    std::string outcome(const std::optional<ompl::base::PlannerStatus>& status) const;
+    void readSolution(RunResult& r, bool simplify, double simplify_time, bool keep_path, std::uint64_t check_limit,
+                      std::uint64_t simplify_checks);
+    void simplifySolution(ompl::geometric::PathGeometric& path, double simplify_time, std::uint64_t check_limit,
+                          std::uint64_t simplify_checks);
+    void collectCosts(RunResult& r, bool record_costs);
+
     std::shared_ptr<const World> world_;
     ProblemSpec problem_;
     std::shared_ptr<ompl::geometric::SimpleSetup> ss_;
