@@ -122,11 +122,6 @@ HP_SIMD void boundGaps(const double* lo, const double* hi, const double* __restr
     }
 }
 
-// A hit of the spheres waiting for its mesh test: what touches what (SphereChecker::describe's arguments).
-struct PendingHit {
-    int kind, a, b, sphere;
-};
-
 // Per-thread scratch space, looked up once per check (thread_local access in a
 // shared library is a function call).
 struct Scratch {
@@ -135,7 +130,7 @@ struct Scratch {
     std::vector<char> placed;
     std::vector<int> na, nb;
     std::vector<int> pairs;    // (obstacle, link) pairs whose bounds meet, as obstacle * links + link
-    std::vector<PendingHit> pending;  // sphere hits waiting for their mesh confirmation
+    std::vector<SphereHit> pending;  // sphere hits waiting for their mesh confirmation
     fcl::CollisionResultd result;
 };
 
@@ -397,6 +392,22 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
                              std::shared_ptr<const fcl::CollisionGeometryd> octree_geometry)
     : robot_(std::move(robot)), self_pairs_(model.self_pairs), confirm_(model.confirm),
       octree_geom_(std::move(octree_geometry)) {
+    addGroups(model);
+    for (const auto& p : self_pairs_)
+        if (p.first < 0 || p.second < 0 || p.first >= static_cast<int>(groups_.size()) ||
+            p.second >= static_cast<int>(groups_.size()))
+            throw std::invalid_argument("sphere self pair out of range");
+
+    addObstacles(obstacles);
+    if (octree) {
+        voxels_ = std::make_unique<VoxelField>(*octree);
+        if (voxels_->empty()) voxels_.reset();
+    }
+
+    decideStatic();
+}
+
+void SphereChecker::addGroups(const SphereModelSpec& model) {
     const int nj = static_cast<int>(robot_->tree.parent.size());
     for (const auto& g : model.groups) {
         if (g.anchor < -1 || g.anchor >= nj) throw std::invalid_argument("sphere group " + g.link + ": anchor out of range");
@@ -438,11 +449,9 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
         }
         groups_.push_back(G);
     }
-    for (const auto& p : self_pairs_)
-        if (p.first < 0 || p.second < 0 || p.first >= static_cast<int>(groups_.size()) ||
-            p.second >= static_cast<int>(groups_.size()))
-            throw std::invalid_argument("sphere self pair out of range");
+}
 
+void SphereChecker::addObstacles(const std::vector<ObstacleSpec>& obstacles) {
     for (const auto& o : obstacles) {
         Obstacle ob;
         ob.name = o.name;
@@ -483,11 +492,9 @@ SphereChecker::SphereChecker(std::shared_ptr<const Robot> robot, const SphereMod
         ob.tf = o.pose.toFcl();
         obstacles_.push_back(std::move(ob));
     }
-    if (octree) {
-        voxels_ = std::make_unique<VoxelField>(*octree);
-        if (voxels_->empty()) voxels_.reset();
-    }
+}
 
+void SphereChecker::decideStatic() {
     // spheres on the root's rigid body never move: decide them once
     const std::size_t ng = groups_.size();
     std::vector<double> bx(ng), by(ng), bz(ng);
@@ -786,21 +793,39 @@ bool SphereChecker::meshTouches(const Group& a, const fcl::CollisionGeometryd* g
 
 template <bool Describe>
 bool SphereChecker::collides(const double* q, std::string* what) const {
-    const std::size_t ng = groups_.size(), no = obstacles_.size();
+    const std::size_t ng = groups_.size();
     Scratch& scr = scratch();
     // link bounds first: they are placed before the placement takes the buffer
     std::vector<double>& lb = scr.bounds;
-    lb.resize(3 * ng + (3 + no) * moving_.size());
+    lb.resize(3 * ng + (3 + obstacles_.size()) * moving_.size());
     double* bx = lb.data();
     double* by = bx + ng;
     double* bz = by + ng;
     place(q, bx, by, bz);
     Placement pl = placement();
     Confirm confirm{q, scr.frames, false};  // the meshes' frames, for confirming a sphere hit
+    // Each pair through its verdict (obstacleVerdict and the others). A hit waiting for the meshes
+    // waits until every pair has had its verdict, since a later pair's inner spheres may settle
+    // the state without any mesh test. A free state, the common case in planning, asks no mesh
+    // and no self pair's inner spheres (before, each check tested the inner spheres of every self
+    // pair whose bounds met: benchmarks/native_ab.py plan measured the change at 1.08x summed
+    // solve time on MotionBenchMaker's Fetch problems, and 0.88x on collision.py's states, half
+    // of which collide).
+    std::vector<SphereHit>& pending = scr.pending;
+    pending.clear();
+    SphereHit h{};
+    const bool hit = obstacleHits(bx, by, bz, pl, pending, &h) || voxelHits(bx, by, bz, pl, pending, &h) ||
+                     selfHits(bx, by, bz, pl, pending, &h) || confirmed(pending, confirm, &h);
+    if (Describe && hit) *what = describe(h.kind, h.a, h.b, h.sphere);
+    return hit;
+}
 
+int SphereChecker::obstaclePairs(const double* bx, const double* by, const double* bz) const {
+    const std::size_t ng = groups_.size(), no = obstacles_.size();
+    Scratch& scr = scratch();
     // the links' bounding spheres against each obstacle's world box, all links at once
     const int nm = static_cast<int>(moving_.size());
-    double* mx = bz + ng;
+    double* mx = scr.bounds.data() + 3 * ng;
     double* my = mx + nm;
     double* mz = my + nm;
     for (int k = 0; k < nm; ++k) {
@@ -820,20 +845,6 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         pairs[np] = i;
         np += gaps[i] <= 0.0;
     }
-
-    // Each pair through its verdict (obstacleVerdict and the others). A hit waiting for the meshes
-    // waits until every pair has had its verdict, since a later pair's inner spheres may settle
-    // the state without any mesh test. A free state, the common case in planning, asks no mesh
-    // and no self pair's inner spheres (before, each check tested the inner spheres of every self
-    // pair whose bounds met: benchmarks/native_ab.py plan measured the change at 1.08x summed
-    // solve time on MotionBenchMaker's Fetch problems, and 0.88x on collision.py's states, half
-    // of which collide).
-    std::vector<PendingHit>& pending = scr.pending;
-    pending.clear();
-    auto hit = [&](int kind, int a, int b, int sphere) {
-        if (Describe) *what = describe(kind, a, b, sphere);
-        return true;
-    };
     // Of those, the pairs where the link's bound touches the obstacle itself (a mesh: its box), in
     // the same order: only there can the link's inner spheres or spheres touch it, and on
     // MotionBenchMaker's shelves two thirds of the pairs whose bound meets the world box do not.
@@ -854,44 +865,86 @@ bool SphereChecker::collides(const double* q, std::string* what) const {
         }
         if (touching) pairs[nt++] = pairs[j];
     }
+    return nt;
+}
+
+bool SphereChecker::obstacleHits(const double* bx, const double* by, const double* bz, Placement& pl,
+                                 std::vector<SphereHit>& pending, SphereHit* h) const {
+    if (obstacles_.empty()) return false;
+    const int nt = obstaclePairs(bx, by, bz);
+    const std::vector<int>& pairs = scratch().pairs;
+    const int nm = static_cast<int>(moving_.size());
     // The inner spheres against the obstacles first: a few balls per link, and a touch settles a
     // colliding state before any of its spheres are placed. (Also without confirmation: a sure
     // collision.)
     if (has_inner_)
         for (int j = 0; j < nt; ++j) {
             const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
-            if (innerHitsObstacle(g, obstacles_[oi], pl)) return hit(kObstacleHit, g, oi, -1);
+            if (innerHitsObstacle(g, obstacles_[oi], pl)) {
+                *h = {kObstacleHit, g, oi, -1};
+                return true;
+            }
         }
     for (int j = 0; j < nt; ++j) {
         const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
-        const Obstacle& o = obstacles_[oi];
         int s;
-        const Verdict v = obstacleVerdict(g, o, pl, &s);
-        if (v == kCollision) return hit(kObstacleHit, g, oi, s);
-        if (v == kConfirm) pending.push_back({kObstacleHit, g, oi, s});
-    }
-    if (voxels_) {
-        // (no inner spheres against an octree: its cells are small enough to lie wholly inside a
-        // link, where FCL's surface test calls them free; the verdicts are to stay the meshes')
-        for (int g : moving_) {
-            const double bc[3] = {bx[g], by[g], bz[g]};
-            if (!voxels_->touches(bc, coarse_.br[g])) continue;
-            int s;
-            const Verdict v = voxelVerdict(g, pl, &s);
-            if (v == kCollision) return hit(kVoxelHit, g, 0, s);
-            if (v == kConfirm) pending.push_back({kVoxelHit, g, 0, s});
+        const Verdict v = obstacleVerdict(g, obstacles_[oi], pl, &s);
+        if (v == kMiss) continue;
+        const SphereHit hit{kObstacleHit, g, oi, s};
+        if (v == kCollision) {
+            *h = hit;
+            return true;
         }
+        pending.push_back(hit);
     }
+    return false;
+}
+
+bool SphereChecker::voxelHits(const double* bx, const double* by, const double* bz, Placement& pl,
+                              std::vector<SphereHit>& pending, SphereHit* h) const {
+    if (!voxels_) return false;
+    // (no inner spheres against an octree: its cells are small enough to lie wholly inside a
+    // link, where FCL's surface test calls them free; the verdicts are to stay the meshes')
+    for (int g : moving_) {
+        const double bc[3] = {bx[g], by[g], bz[g]};
+        if (!voxels_->touches(bc, coarse_.br[g])) continue;
+        int s;
+        const Verdict v = voxelVerdict(g, pl, &s);
+        if (v == kMiss) continue;
+        const SphereHit hit{kVoxelHit, g, 0, s};
+        if (v == kCollision) {
+            *h = hit;
+            return true;
+        }
+        pending.push_back(hit);
+    }
+    return false;
+}
+
+bool SphereChecker::selfHits(const double* bx, const double* by, const double* bz, Placement& pl,
+                             std::vector<SphereHit>& pending, SphereHit* h) const {
     // Self-collision: links of one robot sit closer to each other (adjacent links, a tucked arm)
     // than the spheres' outward slack, so a hit between two links is confirmed the same way.
     for (const auto& p : self_pairs_) {
         if (!boundsMeet(p.first, p.second, bx, by, bz)) continue;
         const Verdict v = selfVerdict(p.first, p.second, bx, by, bz, pl);
-        if (v == kCollision) return hit(kSelfHit, p.first, p.second, 0);
-        if (v == kConfirm) pending.push_back({kSelfHit, p.first, p.second, 0});
+        if (v == kMiss) continue;
+        const SphereHit hit{kSelfHit, p.first, p.second, 0};
+        if (v == kCollision) {
+            *h = hit;
+            return true;
+        }
+        pending.push_back(hit);
     }
-    for (const PendingHit& h : pending)
-        if (meshesConfirm(h.kind, h.a, h.b, confirm)) return hit(h.kind, h.a, h.b, h.sphere);
+    return false;
+}
+
+bool SphereChecker::confirmed(const std::vector<SphereHit>& pending, Confirm& c, SphereHit* h) const {
+    for (const SphereHit& p : pending)
+        if (meshesConfirm(p.kind, p.a, p.b, c)) {
+            *h = p;
+            return true;
+        }
     return false;
 }
 

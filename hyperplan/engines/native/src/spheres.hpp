@@ -47,6 +47,11 @@ struct SphereModelSpec {
     bool confirm = true;
 };
 
+// what touches what (SphereChecker::describe's arguments)
+struct SphereHit {
+    int kind, a, b, sphere;
+};
+
 // Occupied cells of an octree on a regular grid, with the distance from each
 // cell centre to the nearest occupied cell centre (metres).
 class VoxelField {
@@ -153,8 +158,23 @@ private:
     const Affine& anchor(const Placed& p, int a) const;
     // the meshes' frames at the state being confirmed, placed on first use
     const std::vector<Affine>& meshFrames(Confirm& c) const;
+    // the constructor's steps: the links' sphere sets, the obstacles, the root's fixed verdicts
+    void addGroups(const SphereModelSpec& model);
+    void addObstacles(const std::vector<ObstacleSpec>& obstacles);
+    void decideStatic();
     template <bool Describe>
     bool collides(const double* q, std::string* what) const;
+    // collides()'s steps, each a kind of contact: true on a sure collision (in *h), and a hit for the
+    // meshes to confirm added to pending; then the pending hits against the meshes
+    int obstaclePairs(const double* bx, const double* by, const double* bz) const;
+    bool obstacleHits(const double* bx, const double* by, const double* bz, Placement& pl,
+                      std::vector<SphereHit>& pending, SphereHit* h) const;
+    bool voxelHits(const double* bx, const double* by, const double* bz, Placement& pl,
+                   std::vector<SphereHit>& pending, SphereHit* h) const;
+    bool selfHits(const double* bx, const double* by, const double* bz, Placement& pl,
+                  std::vector<SphereHit>& pending, SphereHit* h) const;
+    bool confirmed(const std::vector<SphereHit>& pending, Confirm& c, SphereHit* h) const;
+
     // do the meshes of two links touch? / does a link's mesh touch a scene geometry?
     bool meshesTouch(const Group& a, const Group& b, Confirm& c) const;
     bool meshTouches(const Group& a, const fcl::CollisionGeometryd* geom, const fcl::Transform3d& tf,
