@@ -14,6 +14,12 @@
 // The answers are the same as GNAT's (both are exact); only exact distance
 // ties may be broken differently.
 //
+// nearest() first scans a leaf in single precision (a copy of the coordinates,
+// twice the lanes per AVX2 step) and skips it when even its nearest slot there
+// is farther than the best so far by more than float rounding could make up;
+// the leaves it does not skip are scanned in double precision as before, so
+// the answer is the same.
+//
 // nearest() remembers its last query: RRTConnect's connect step asks for the
 // nearest of the same state again after each motion it adds, and the answer
 // is then the remembered one or a point added since, which add() compares
@@ -55,6 +61,8 @@ public:
         last_.valid = false;
         nodes_.assign(1, Node{});
         pts_.clear();
+        ptsf_.clear();
+        reach_ = 0.0;
         newLeaf(0);
         size_ = 0;
     }
@@ -68,7 +76,9 @@ public:
         if (full(leaf)) grow(leaf);  // a leaf of one repeated point (or a split's crowded side)
         Node& n = nodes_[leaf];
         put(n, p, n.items.size());
+        sync(n);
         n.items.push_back(data);
+        for (unsigned int d = 0; d < dim_; ++d) reach_ = std::max(reach_, std::fabs(p[d]));
         ++size_;
         if (last_.valid) {
             const double d2 = squaredDistance(p, last_.q.data(), dim_);
@@ -92,6 +102,7 @@ public:
             n.items[i] = n.items[last];
             n.items.pop_back();
             --size_;
+            sync(n);
             return true;
         }
         return false;
@@ -104,14 +115,34 @@ public:
         Query query(*this, q);
         double best = std::numeric_limits<double>::infinity();
         const T* found = nullptr;
+        // float rounding: each coordinate is off by at most half an ulp of the largest |coordinate|
+        // in the tree or the query, so a float distance is short of the exact one by at most
+        // sqrt(dim) ulps of that; the sum of squares adds a relative error below dim float epsilons
+        double qmax = reach_;
+        for (unsigned int d = 0; d < dim_; ++d) qmax = std::max(qmax, std::fabs(q[d]));
+        const double slack = std::sqrt(static_cast<double>(dim_)) * 2.0 * qmax * 0x1p-23;
+        const double shrink = 1.0 - 4.0 * dim_ * 0x1p-24;
+        alignas(32) float qf[kMaxFloatDim];
+        const bool prefilter = dim_ <= kMaxFloatDim;
+        if (prefilter)
+            for (unsigned int d = 0; d < dim_; ++d) qf[d] = static_cast<float>(q[d]);
+        auto worth = [&](const Node& n) {
+            if (!prefilter || stride(n) != kLeaf || best == std::numeric_limits<double>::infinity()) return true;
+            alignas(32) float d2f[kLeaf];
+            leafDistances16f(ptsf_.data() + n.base, qf, dim_, d2f);
+            const double nearest_f = *std::min_element(d2f, d2f + kLeaf);
+            const double reach = std::sqrt(best) + slack;
+            return nearest_f * shrink <= reach * reach;
+        };
         query.visit(0, 0.0, [&](const Node& n, const double* d2) {
+            if (!d2) return best;  // skipped
             for (std::size_t i = 0; i < n.items.size(); ++i)
                 if (d2[i] < best) {
                     best = d2[i];
                     found = &n.items[i];
                 }
             return best;
-        });
+        }, worth);
         last_.q.assign(q, q + dim_);
         last_.d2 = best;
         last_.found = *found;
@@ -211,29 +242,39 @@ private:
             return buffers[which];
         }
 
-        template <class Scan>
-        double visit(int i, double cell2, const Scan& scan) {
+        // worth(leaf): false to skip the leaf (its slots cannot beat the bound)
+        template <class Scan, class Worth = bool (*)(const Node&)>
+        double visit(int i, double cell2, const Scan& scan, const Worth& worth = always) {
             const Node& n = tree.nodes_[i];
             if (n.leaf()) {
+                if (!worth(n)) return scan(n, nullptr);
                 tree.distances(n, q, d2);
                 return scan(n, d2.data());
             }
             const double off = q[n.axis] - n.cut;
-            double bound = visit(off < 0 ? n.lo : n.hi, cell2, scan);
+            double bound = visit(off < 0 ? n.lo : n.hi, cell2, scan, worth);
             const double old = offset[n.axis];
             const double far2 = cell2 - old * old + off * off;
             if (far2 < bound) {
                 offset[n.axis] = off;
-                bound = visit(off < 0 ? n.hi : n.lo, far2, scan);
+                bound = visit(off < 0 ? n.hi : n.lo, far2, scan, worth);
                 offset[n.axis] = old;
             }
             return bound;
         }
+        static bool always(const Node&) { return true; }
     };
 
     std::size_t stride(const Node& n) const { return kLeaf * static_cast<std::size_t>(n.blocks); }
     double* column(Node& n, unsigned int d) { return pts_.data() + n.base + d * stride(n); }
     const double* column(const Node& n, unsigned int d) const { return pts_.data() + n.base + d * stride(n); }
+
+    // the float copy of leaf n's block, after a change to its coordinates
+    void sync(const Node& n) {
+        if (ptsf_.size() < pts_.size()) ptsf_.resize(pts_.size(), std::numeric_limits<float>::infinity());
+        const std::size_t m = dim_ * stride(n);
+        for (std::size_t i = 0; i < m; ++i) ptsf_[n.base + i] = static_cast<float>(pts_[n.base + i]);
+    }
 
     void put(Node& n, const double* p, std::size_t slot) {
         for (unsigned int d = 0; d < dim_; ++d) column(n, d)[slot] = p[d];
@@ -335,6 +376,8 @@ private:
         node.cut = cut;
         node.lo = a;
         node.hi = a + 1;
+        sync(nodes_[a]);
+        sync(nodes_[a + 1]);
         node.items.clear();  // (moved out above: a moved-from vector is only "valid")
         node.items.shrink_to_fit();
         return true;
@@ -344,6 +387,9 @@ private:
     Coords coords_;
     std::vector<Node> nodes_;
     std::vector<double> pts_;  // the leaves' coordinate blocks
+    std::vector<float> ptsf_;  // the same in single precision (nearest()'s first look at a leaf)
+    double reach_ = 0.0;       // the largest |coordinate| added
+    static constexpr unsigned int kMaxFloatDim = 32;
     std::size_t size_ = 0;
     // nearest()'s last query and its answer, kept up to date by add() (so a query is not thread-safe; nor is GNAT's)
     struct Last {

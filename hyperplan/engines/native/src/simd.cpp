@@ -63,4 +63,21 @@ HP_SIMD void leafDistances16(const double* __restrict cols, const double* __rest
     __builtin_memcpy(out, acc, sizeof acc);
 }
 
+HP_SIMD void leafDistances16f(const float* __restrict cols, const float* __restrict q, unsigned int dim,
+                              float* __restrict out) {
+    typedef float V8 __attribute__((vector_size(32)));
+    V8 acc[2] = {};
+    for (unsigned int d = 0; d < dim; ++d) {
+        const float* c = cols + 16 * static_cast<std::size_t>(d);
+        const float qd = q[d];
+        for (int j = 0; j < 2; ++j) {
+            V8 v;
+            __builtin_memcpy(&v, c + 8 * j, sizeof v);
+            const V8 e = v - qd;
+            acc[j] += e * e;
+        }
+    }
+    __builtin_memcpy(out, acc, sizeof acc);
+}
+
 }  // namespace hp

@@ -22,5 +22,7 @@ void sinCos(const double* x, int n, double* s, double* c);
 // out[i] = sum over d < dim, in that order, of (cols[d * 16 + i] - q[d])^2 for the 16 points of a
 // k-d tree leaf stored axis by axis: the sums stay in registers across the axes.
 void leafDistances16(const double* cols, const double* q, unsigned int dim, double* out);
+// the same in single precision
+void leafDistances16f(const float* cols, const float* q, unsigned int dim, float* out);
 
 }  // namespace hp
