@@ -3,7 +3,7 @@
     python benchmarks/native_ab.py build REV NAME          # the extension at git revision REV, as NAME
     python benchmarks/native_ab.py checks NAME NAME ... [--rounds 20] [--scene box] [--modes confirm,alone]
     python benchmarks/native_ab.py plan NAME NAME ... --mbm-dir DIR [--every 20] [--time 10] [--sets box,cage]
-                                        [--collision spheres|mesh|vamp]
+                                        [--collision spheres|mesh|vamp] [--vamp PADDING:SELF]
     python benchmarks/native_ab.py build REV NAME --timers  # the same, timing its collision checks
     python benchmarks/native_ab.py share NAME --mbm-dir DIR [--every 10] [--time 10] [--sets box,cage]
 
@@ -188,6 +188,8 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
     names = list(mods)
     first = names[0]
     engines = {v: engine_module.NativeEngine() for v in names}
+    pad, _, own = args.vamp.partition(":")
+    vamp = {"vamp_padding": float(pad), "vamp_self_check": own != "0"} if args.vamp else {}
     records: dict[str, dict] = {}
     installed = engine_module._native
     try:
@@ -197,7 +199,7 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
                 for v in names if k % 2 == 0 else names[::-1]:
                     engine_module._native = mods[v]  # the engine builds its worlds from this module
                     job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
-                                      collision=args.collision, seed=args.seed)
+                                      collision=args.collision, seed=args.seed, **vamp)
                     rec = next(iter(engines[v].run(job)))
                     records.setdefault(str(path), {})[v] = rec
                     summed[v] += rec.time
@@ -285,6 +287,8 @@ def main() -> None:
     p = sub.add_parser("plan")
     p.add_argument("names", nargs="+")
     p.add_argument("--collision", default="spheres", choices=("spheres", "mesh", "vamp"))
+    p.add_argument("--vamp", default="", metavar="PADDING:SELF",
+                   help="collision: vamp's options, e.g. 0:0 for VAMP alone, 0.005:1 (the defaults, as without this)")
     problem_options(p, every=20)
     h = sub.add_parser("share")
     h.add_argument("name")

@@ -326,3 +326,16 @@ def test_the_default_self_check_covers_the_torso_a_head_and_base_list_leaves_to_
     assert r["vamp_alone"] == [True] and r["head_base"] == [True], r
     assert r["default"] == [False] and r["torso"] == [False], r
     assert r["default_contact"] == ["torso_lift_link touches wrist_flex_link"]
+
+
+def test_partial_extensions_keep_no_self_colliding_waypoint(tmp_path):
+    """KPIECE1's family keeps an edge's last valid state as a waypoint. With the default self check
+    that state must be self-free too, not only VAMP-free: MotionBenchMaker's box problem 21
+    with the quickstart's tuned BKPIECE1 (seed 0) once gave paths with a waypoint where
+    base_link touches wrist_flex_link on the meshes."""
+    from hyperplan.problems.mbm_import import import_mbm
+
+    import_mbm("fetch", tmp_path, class_name="box", robot_file=str(ROOT / "robots" / "fetch_mbm.yaml"), limit=25)
+    problem = tmp_path / "box" / "problem0021.yaml"
+    r = probe("waypoints", {"problems": [str(problem)]})["problem0021.yaml"]
+    assert r["status"] == "exact" and r["valid"], r

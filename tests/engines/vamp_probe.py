@@ -7,7 +7,8 @@ prints one JSON object on its last line of stdout. Commands:
 - ``states``: VAMP's and the meshes' verdicts on given states of a problem;
 - ``last_valid``: the lastValid overload against single-state checks along edges;
 - ``plan``: planners with collision: vamp on one problem, each path checked again edge by edge;
-- ``options``: verdicts on states and edges under collision: vamp's options (padding, self check).
+- ``options``: verdicts on states and edges under collision: vamp's options (padding, self check);
+- ``waypoints``: the tuned BKPIECE1's paths under collision: vamp's defaults, re-validated on the meshes.
 """
 
 from __future__ import annotations
@@ -120,6 +121,29 @@ def plan(args):
             raw = np.asarray(path["raw"])
             edges_ok = all(checker.check_motion(raw[k], raw[k + 1])[0] for k in range(len(raw) - 1))
         out[name] = {"status": rec.status, "time": rec.time, "checks": rec.checks, "edges_valid": edges_ok}
+    return out
+
+
+def waypoints(args):
+    """BKPIECE1 (the quickstart's tuned one) with collision: vamp's defaults on each problem; each path
+    re-validated on the meshes: whether it passes, and what touches what where it does not."""
+    from hyperplan.config_file import read_planner_config
+    from hyperplan.job import PlanningJob
+    from hyperplan.validation import PathValidator
+
+    planner, params = read_planner_config(ROOT / "configs" / "tuned" / "quickstart_bkpiece1.yaml")
+    engine = _engine()
+    validator = PathValidator("native", 1.0)
+    out = {}
+    for problem in args["problems"]:
+        job = PlanningJob(problems=[problem], planner=planner, params=dict(params), budget=10.0, max_runs=1,
+                          collision="vamp", paths=True, seed=args.get("seed", 0))
+        rec = list(engine.run(job))[-1]
+        path = engine.take_path(rec.problem, rec.run)
+        verdict = validator.check(problem, path["raw"]) if rec.status == "exact" and path is not None else None
+        out[Path(problem).name] = {"status": rec.status, "valid": None if verdict is None else verdict.valid,
+                                   "contact": None if verdict is None or verdict.valid else verdict.contact}
+    validator.close()
     return out
 
 

@@ -151,6 +151,24 @@ int VampMotionValidator::firstSelfCollision(const ob::State* s1, const ob::State
     return bad;
 }
 
+bool VampMotionValidator::lastValidSelfFree(const ob::State* s1, const ob::State* s2, double t,
+                                            std::uint64_t* checked) const {
+    // The last valid state is one of VAMP's (VAMP's fraction) or of the self check's; a planner
+    // that extends partially keeps it as a waypoint, so the self check must have seen it too, or
+    // a path's waypoint may self-collide (measured on MotionBenchMaker's Fetch: BKPIECE1's
+    // waypoints "base_link touches wrist_flex_link" on the meshes). If it does, no progress:
+    // the edge's start is the last valid state.
+    const SphereChecker* sc = world_->spheres();
+    if (!sc) return true;
+    thread_local std::vector<double> q;
+    q.resize(dof_);
+    const double* a = values(s1);
+    const double* b = values(s2);
+    for (unsigned int d = 0; d < dof_; ++d) q[d] = a[d] + t * (b[d] - a[d]);
+    ++*checked;
+    return sc->isValid(q.data());
+}
+
 bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
     const CheckTimer timer;
     std::uint64_t checked = 0;
@@ -178,6 +196,7 @@ bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
         t = static_cast<double>(bad - 1) / n;
         ok = false;
     }
+    if (!ok && t > 0.0 && !lastValidSelfFree(s1, s2, t, &checked)) t = 0.0;
     checks_->fetch_add(checked, std::memory_order_relaxed);
     if (ok) {
         valid_++;

@@ -46,6 +46,9 @@ public:
                      std::pair<ompl::base::State*, double>& lastValid) const override;
 
 private:
+    // is the state at fraction t of the edge (checkMotion's last valid state) free of self-collisions?
+    bool lastValidSelfFree(const ompl::base::State* s1, const ompl::base::State* s2, double t,
+                           std::uint64_t* checked) const;
     // index (1..n) of the first self-colliding state of the n (validSegmentCount) along the edge,
     // checking those at fractions up to `until`; -1 when none (or no self-collision model)
     int firstSelfCollision(const ompl::base::State* s1, const ompl::base::State* s2, double until, int* n,
