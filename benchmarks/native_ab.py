@@ -183,7 +183,7 @@ def plan(mods: dict, args: argparse.Namespace) -> None:
     import hyperplan.engines.native.engine as engine_module
     from mbm_sets import problem_sets
 
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     names = list(mods)
     first = names[0]
@@ -223,7 +223,7 @@ def share(mod, args: argparse.Namespace) -> None:
     import hyperplan.engines.native.engine as engine_module
     from mbm_sets import problem_sets, solve_time
 
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     sides = ("mesh", "spheres")
     engine = engine_module.NativeEngine()
@@ -301,6 +301,11 @@ def main() -> None:
         share(load(args.name), args)
         return
     mods = {name: load(name) for name in args.names}
+    if "installed" not in mods:
+        # the engine's Python code then imports the first build as its extension: with the installed one
+        # loaded too, its global pybind11 types shadow the builds' module-local ones (World(...) refused
+        # a build's own Robot with "incompatible constructor arguments")
+        sys.modules["hyperplan.engines.native._native"] = mods[args.names[0]]
     if args.command == "checks":
         modes = args.modes.split(",")
         bad = sorted(set(modes) - {"confirm", "alone", "mesh"})

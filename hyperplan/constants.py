@@ -2,7 +2,7 @@
 
 Modules import these (some keep their older names for them, e.g.
 ``job.DEFAULT_OCTOMAP_RESOLUTION``, ``tables.NA_THRESHOLD``); the native
-engine gets the segment fraction from the job, never its own copy.
+engine gets the segment fraction and the projection's cells with each job, never its own copy.
 ``tests/test_constants.py`` checks that no other module of ``hyperplan/``
 assigns these values itself.
 """
@@ -18,6 +18,13 @@ SEGMENT_FRACTION = 0.005
 #: cell (docs/octomap.md), about the paper's "slightly inflates"
 OCTOMAP_RESOLUTION = 0.02
 
+#: cells per joint range along each axis of the shoulder projection (the grid KPIECE, SBL, ProjEST
+#: and the other projection planners discretize by): 20 is what OMPL itself splits each axis into
+#: when it infers a projection's cell sizes (magic::PROJECTION_DIMENSION_SPLITS, used for the
+#: end-effector projection), so both projections grid alike. Both engines read it from here; the
+#: native one gets it with each job, as it gets the segment fraction
+PROJECTION_CELLS = 20
+
 #: losses above this print as N/A in Table I: the paper's threshold ("such a test case
 #: timed out"), kept so our tables compare cell by cell
 NA_THRESHOLD = 600.0
@@ -25,6 +32,11 @@ NA_THRESHOLD = 600.0
 #: quantile of L_q, D_q and C_q: the paper's experiments and the 2021 code, between the
 #: median (q = 0.5) and the worst case (docs/losses.md)
 Q = 0.7
+
+#: l_max per loss, the stand-in for a path that is not there (docs/losses.md): D_q 100 s of trajectory,
+#: far above any arm motion yet not swamping a mean over problems; L_q 100 on the same scale, where it
+#: only replaces d² when no run made any path; C_q 1e5, the 2021 code's constant, above any path cost
+L_MAX = {"L_q": 100.0, "D_q": 100.0, "C_q": 1e5}
 
 #: runs per problem of the convergence loss C_q (and a job's ``runs`` otherwise): the
 #: paper's and the 2021 code's value (docs/losses.md)

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..baseline import default_baseline
-from ..config import load_run
-from ..config_file import best_of_run, read_planner_config
+from ..study.baseline import default_baseline
+from ..study.config import load_run
+from ..study.best_config import best_of_run, read_planner_config
 from ..engines import ENGINES
 from ..engines.describe import engine_registry
 from ..errors import UserError
-from ..evaluate import EVAL_DIR, evaluate
-from ..job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION
-from ..tables import NA_THRESHOLD, print_summary, write_tables
+from ..experiments.evaluate import EVAL_DIR, evaluate
+from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION
+from ..experiments.tables import NA_THRESHOLD, print_summary, write_tables
 from .plan import parse_params
 
 
@@ -46,7 +46,7 @@ def register(sub) -> None:
                    help="octomap resolution in metres (default: the run's octomap_resolution, "
                         f"{DEFAULT_OCTOMAP_RESOLUTION:g})")
     p.add_argument("--na-threshold", type=float, default=NA_THRESHOLD,
-                   help="losses above this print as N/A (default 600, as in the paper)")
+                   help=f"losses above this print as N/A (default {NA_THRESHOLD:g}, as in the paper)")
     p.add_argument("--label", default=None, help="the table row's problem class (default: from the "
                                                  "training problems' folder, else the run's name)")
     p.add_argument("--engine", choices=list(ENGINES), default=None,

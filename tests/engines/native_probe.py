@@ -13,7 +13,7 @@ Commands:
   on random configurations: verdicts, FK, self pairs;
 - ``registry``: planners and parameters, and the errors for bad ones;
 - ``plan``: run a job with an engine chosen by name, return its records;
-- ``catalog``: the live ParamSet of every planner (tests/test_planner_catalog.py);
+- ``catalog``: the live ParamSet of every planner (tests/planning/test_planner_catalog.py);
 - ``durations``: the C++ path durations of exact runs, with their waypoints.
 """
 
@@ -160,7 +160,7 @@ def octree(args):
 def registry(_args):
     from hyperplan.engines.native import NativeEngine
     from hyperplan.errors import UserError
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = NativeEngine()
     reg = engine.registry()
@@ -179,9 +179,22 @@ def registry(_args):
             errors[key] = None
         except UserError as exc:
             errors[key] = str(exc)
+    # the shoulder projection's cells come with the job: the extension has no default of its own
+    import hyperplan.engines.native.engine as engine_module
+
+    prep = engine.prepare(problem)
+    kpiece, cells = engine.registry().get("KPIECE1"), engine_module.PROJECTION_CELLS
+    engine_module.PROJECTION_CELLS = 0
+    try:
+        engine._planning(prep, PlanningJob(problems=[problem], planner="KPIECE1"), kpiece,
+                         kpiece.parse_params({"projection": "shoulder"}))
+        errors["no_cells"] = None
+    except UserError as exc:
+        errors["no_cells"] = str(exc)
+    finally:
+        engine_module.PROJECTION_CELLS = cells
     out["errors"] = errors
     # values set by name come back from OMPL's ParamSet
-    prep = engine.prepare(problem)
     values = {}
     for planner, params in {"RRT": {"range": 1.25, "goal_bias": 0.3, "intermediate_states": True},
                             "RRTXstatic": {"rejection_variant": 2, "use_k_nearest": False},
@@ -198,11 +211,11 @@ def registry(_args):
 
 
 def catalog(args):
-    """The live registry for tests/test_planner_catalog.py: every planner's ParamSet as OMPL reports it,
+    """The live registry for tests/planning/test_planner_catalog.py: every planner's ParamSet as OMPL reports it,
     and what the engine says of each job in ``args["refused"]`` ([planner, params] pairs)."""
     from hyperplan.engines.native import NativeEngine, _native
     from hyperplan.errors import UserError
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     live = {n: _native.planner_info(n) for n in _native.planner_names()}
     engine = NativeEngine()
@@ -226,27 +239,27 @@ def catalog(args):
 def durations(args):
     """Each exact run's duration (C++) and its waypoints, raw and simplified (to time in Python)."""
     from hyperplan.engines import get_engine
-    from hyperplan.job import PlanningJob
-    from hyperplan.problem import load_problem
+    from hyperplan.planning.job import PlanningJob
+    from hyperplan.problems.problem import load_problem
 
     engine = get_engine("native")
     out = []
     for job in args["jobs"]:
         job = dict(job, problems=[str(ROOT / p) for p in job["problems"]], paths=True)
-        for rec in engine.run(PlanningJob(**job)):
-            kept = engine.take_path(rec.problem, rec.run)
+        for planned in engine.planned_runs(PlanningJob(**job)):
+            rec, kept = planned.record, planned.path
             if rec.status != "exact" or kept is None:
                 continue
             problem = load_problem(job["problems"][0])
-            out.append({"duration": rec.duration, "raw": np.asarray(kept["raw"]).tolist(),
-                        "simplified": None if kept["simplified"] is None else np.asarray(kept["simplified"]).tolist(),
+            out.append({"duration": rec.duration, "raw": np.asarray(kept.raw).tolist(),
+                        "simplified": None if kept.simplified is None else np.asarray(kept.simplified).tolist(),
                         "velocity": [float(v) for v in problem.robot.velocity_limits]})
     return {"runs": out}
 
 
 def plan(args):
     from hyperplan.engines import get_engine
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = get_engine(args["engine"])
     if "kd_trees" in args:  # the native engine's nearest neighbours: its k-d tree or OMPL's GNAT
@@ -270,7 +283,7 @@ def gil(_args):
     import threading
 
     from hyperplan.engines.native import NativeEngine
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = NativeEngine()
     problem = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")

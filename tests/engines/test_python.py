@@ -9,10 +9,10 @@ import pytest
 
 pytest.importorskip("ompl")
 
-from hyperplan import planner_catalog  # noqa: E402
+from hyperplan.planning import catalog as planner_catalog  # noqa: E402
 from hyperplan.engines.python import PythonEngine  # noqa: E402
 from hyperplan.errors import UserError  # noqa: E402
-from hyperplan.job import PlanningJob  # noqa: E402
+from hyperplan.planning.job import PlanningJob  # noqa: E402
 from tests.conftest import ROOT  # noqa: E402
 
 FETCH_BOX = str(ROOT / "scenes" / "problems" / "fetch_box.yaml")
@@ -34,6 +34,24 @@ def test_rrtconnect_solves(engine, problem):
     assert 0 < r.time < 10 and r.goal_distance == 0
     assert r.simplified_length <= r.length + 1e-9
     assert r.duration > 0 and r.checks > 0
+
+
+def test_an_exact_run_carries_its_path_only_when_the_job_asks(engine):
+    import numpy as np
+    from hyperplan.problems.problem import load_problem
+
+    prob = load_problem(FETCH_BOX)
+    job = PlanningJob(problems=[FETCH_BOX], planner="RRTConnect", budget=3.0, max_runs=2, simplify=True)
+    asked = list(engine.planned_runs(dataclasses.replace(job, paths=True)))
+    assert asked and all((p.path is not None) == (p.record.status == "exact") for p in asked)
+    for p in asked:
+        if p.path is not None:
+            assert set(p.path.by_kind()) == {"raw", "simplified"}
+            for states in p.path.by_kind().values():
+                assert np.allclose(states[0], prob.start) and np.allclose(states[-1], prob.goal)
+    # without paths or validate_paths the runs carry none
+    plain = list(engine.planned_runs(job))
+    assert plain and all(p.path is None for p in plain)
 
 
 def test_speed_mode_replans_until_budget(engine):
@@ -95,7 +113,7 @@ def test_a_solve_exception_is_one_crash_record_per_run(engine, capfd, mode, runs
     prep = engine.prepare(FETCH_BOX)
     failing = dataclasses.replace(prep, world=_FailingWorld(prep.world, after=50))
     spec = engine.registry().get("RRTConnect")
-    recs = list(engine._run_problem(failing, job, spec, {}))
+    recs = [planned.record for planned in engine._run_problem(failing, job, spec, {})]
     assert [r.status for r in recs] == ["crash"] * runs and [r.run for r in recs] == list(range(runs))
     assert all(r.length is None and r.goal_distance is None for r in recs)
     line = f"hyperplan: RRTConnect crashed on {prep.problem.id}: collision check failed"

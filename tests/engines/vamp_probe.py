@@ -42,7 +42,7 @@ def states(args):
 
 
 def last_valid(args):
-    from hyperplan.problem import load_problem
+    from hyperplan.problems.problem import load_problem
 
     engine = _engine()
     problem = load_problem(args["problem"])
@@ -80,7 +80,7 @@ def frames(args):
 
     from hyperplan.engines.native import _native
     from hyperplan.robot.description import load_robot
-    from hyperplan.vamp import robot_match
+    from hyperplan.engines.vamp import robot_match
 
     engine = _engine()
     desc = dataclasses.replace(load_robot(ROOT / args["robot"]), end_effector=args["link"])
@@ -105,7 +105,7 @@ def frames(args):
 
 
 def plan(args):
-    from hyperplan.job import PlanningJob
+    from hyperplan.planning.job import PlanningJob
 
     engine = _engine()
     prep = engine.prepare(args["problem"], collision="vamp")
@@ -114,11 +114,11 @@ def plan(args):
     for name in args["planners"]:
         job = PlanningJob(problems=[args["problem"]], planner=name, budget=args.get("budget", 10.0), max_runs=1,
                           collision="vamp", paths=True, seed=args.get("seed", 0))
-        rec = list(engine.run(job))[-1]
-        path = engine.take_path(rec.problem, rec.run)
+        planned = list(engine.planned_runs(job))[-1]
+        rec, path = planned.record, planned.path
         edges_ok = None
         if path is not None:
-            raw = np.asarray(path["raw"])
+            raw = np.asarray(path.raw)
             edges_ok = all(checker.check_motion(raw[k], raw[k + 1])[0] for k in range(len(raw) - 1))
         out[name] = {"status": rec.status, "time": rec.time, "checks": rec.checks, "edges_valid": edges_ok}
     return out
@@ -151,7 +151,7 @@ def options(args):
     """Per side (NAME: [padding, self check]): verdicts on ``states``, contacts, and the edges
     ``edges`` ([a, b] pairs) as the planner's motion validator checks them."""
     from hyperplan.engines.native import _native
-    from hyperplan.vamp import VampOptions
+    from hyperplan.engines.vamp import VampOptions
 
     engine = _engine()
     mesh = engine.prepare(args["problem"])
@@ -177,7 +177,7 @@ def scene_false_frees(args):
     meshes colliding, and how many of them a padded VAMP refuses; and whether padding ever frees
     a state the unpadded VAMP refuses."""
     from hyperplan.engines.native.spheres import near_states
-    from hyperplan.vamp import VampOptions
+    from hyperplan.engines.vamp import VampOptions
 
     engine = _engine()
     mesh = engine.prepare(args["problem"])

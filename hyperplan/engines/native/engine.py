@@ -1,7 +1,7 @@
 """The native engine: FK, collision checking and OMPL planning in our C++ extension.
 
 The Python side parses robots, scenes and problems as the Python engine does
-(:mod:`hyperplan.problem`, :mod:`hyperplan.robot`) and hands the result over
+(:mod:`hyperplan.problems.problem`, :mod:`hyperplan.robot`) and hands the result over
 as plain arrays: the compiled joint tree of
 :class:`~hyperplan.robot.kinematics.Kinematics`, every link geometry (mesh
 arrays or primitives) with its frame, the self-collision pairs left after the
@@ -23,12 +23,13 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from ... import planner_catalog
+from ...planning import catalog as planner_catalog
+from ...constants import PROJECTION_CELLS
 from ...errors import UserError
-from ...job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
-from ...planners import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
-from ...problem import Problem
-from ...records import RunRecord
+from ...planning.job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
+from ...planning.registry import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
+from ...problems.problem import Problem
+from ...planning.records import RunRecord
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
 from ...robot.collision import self_collision_pairs
@@ -36,13 +37,13 @@ from ...robot.links import LinkGeometry, link_geometries
 from ...robot.reach import geometry_bodies, within_reach
 from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
-from ...seeding import run_seed
-from ..base import (Engine, Prepared, finish_record, goal_distance, projection_of, records_costs, report_crash,
-                    schedule_runs)
+from ...planning.seeding import run_seed
+from ..base import (Engine, PlannedRun, Prepared, SolutionPath, finish_record, goal_distance, keeps_paths,
+                    projection_of, records_costs, report_crash, schedule_runs)
 from . import _native
 from ...scene.octomap import scene_octree_bytes
 from .spheres import sphere_arrays
-from ...vamp import DEFAULT_VAMP_OPTIONS, VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
+from ..vamp import DEFAULT_VAMP_OPTIONS, VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
@@ -59,7 +60,7 @@ def native_registry() -> Registry:
     suggestion is kept as a hint (``hyperplan planners``), not a limit. A
     parameter or planner the catalogue lacks (an OMPL release other than the
     one it was written from) keeps what OMPL says of it, unbounded but for
-    unsigned ones; tests/test_planner_catalog.py checks that on the installed
+    unsigned ones; tests/planning/test_planner_catalog.py checks that on the installed
     OMPL the two agree exactly.
     """
     specs = []
@@ -190,7 +191,7 @@ class NativeEngine(Engine):
 
     @staticmethod
     def vamp_info() -> dict:
-        """What this build offers for collision: vamp (see :func:`hyperplan.vamp.vamp_unavailable`)."""
+        """What this build offers for collision: vamp (see :func:`hyperplan.engines.vamp.vamp_unavailable`)."""
         cpu = bool(_native.vamp_cpu())
         return {"built": bool(_native.VAMP_BUILT), "cpu": cpu,
                 "robots": list(_native.vamp_robots()) if cpu else []}
@@ -198,7 +199,7 @@ class NativeEngine(Engine):
     def vamp_checker(self, problem: Problem, representation: str = "mesh", resolution: float = DEFAULT_OCTOMAP_RESOLUTION,
                      padding: float = 0.0):
         """VAMP's robot and the problem's scene, obstacles grown by up to ``padding`` (collision: vamp;
-        :func:`hyperplan.vamp.fitted_padding`), raising UserError when it has none."""
+        :func:`hyperplan.engines.vamp.fitted_padding`), raising UserError when it has none."""
         return self._vamp(problem.robot, problem.other_joints, problem.scene, representation, resolution, padding,
                           (problem.start, problem.goal))
 
@@ -270,26 +271,28 @@ class NativeEngine(Engine):
                 prep.world, [float(v) for v in robot.lower], [float(v) for v in robot.upper],
                 [float(v) for v in prep.problem.start], [float(v) for v in prep.problem.goal],
                 [float(v) for v in robot.velocity_limits], float(job.segment_fraction),
-                [int(j) for j in robot.projection_joints], spec.name, native_params, projection,
-                job.mode == "speed")
+                [int(j) for j in robot.projection_joints], float(PROJECTION_CELLS), spec.name, native_params,
+                projection, job.mode == "speed")
         except ValueError as exc:
             raise UserError(str(exc)) from None
 
     def _run_problem(self, prep: Prepared, job: PlanningJob, spec: PlannerSpec,
-                     params: dict) -> Iterator[RunRecord]:
+                     params: dict) -> Iterator[PlannedRun]:
         pid = prep.problem.id
         record_costs = records_costs(job, spec)
 
-        def one_run(run: int, limit: float, _convergence: bool) -> RunRecord:
+        def one_run(run: int, limit: float, _convergence: bool) -> PlannedRun:
             # a fresh planner after reseeding OMPL: the run draws the same numbers whenever it is re-run
             _native.set_seed(run_seed(job.seed, job.id, pid, run))
             planning = self._planning(prep, job, spec, params)
-            return finish_record(self._one_run(planning, pid, job, run, limit, record_costs=record_costs), job)
+            planned = self._one_run(planning, pid, job, run, limit, record_costs=record_costs)
+            return PlannedRun(finish_record(planned.record, job), planned.path)
 
         yield from schedule_runs(job, one_run)
 
-    def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *, record_costs: bool) -> RunRecord:
-        keep = job.paths or job.validate_paths
+    def _one_run(self, planning, pid: str, job: PlanningJob, run: int, limit: float, *,
+                 record_costs: bool) -> PlannedRun:
+        keep = keeps_paths(job)
         if job.check_rate:
             # work bounds the run; wall time only as a safety net (see PlanningJob.check_rate)
             r = planning.run(limit * DETERMINISTIC_SLACK, job.simplify, job.simplify_time * DETERMINISTIC_SLACK,
@@ -298,10 +301,11 @@ class NativeEngine(Engine):
             r["time"] = min(limit, r["checks"] / job.check_rate)
         else:
             r = planning.run(limit, job.simplify, job.simplify_time, record_costs, keep)
+        solution = None
         if keep and r["raw_path"] is not None and r["status"] == "exact":
-            self.keep_path(pid, run, r["raw_path"], r["simplified_path"])
+            solution = SolutionPath(r["raw_path"], r["simplified_path"])
         if r["status"] == "crash" and r["message"]:
             report_crash(job, pid, r["message"])
-        return RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
-                         r["duration"], goal_distance(r["goal_distance"]), tuple(tuple(p) for p in r["cost_over_time"]),
-                         int(r["checks"]))
+        return PlannedRun(RunRecord(pid, run, r["status"], float(r["time"]), r["length"], r["simplified_length"],
+                                    r["duration"], goal_distance(r["goal_distance"]),
+                                    tuple(tuple(p) for p in r["cost_over_time"]), int(r["checks"])), solution)
