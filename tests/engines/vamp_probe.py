@@ -127,9 +127,9 @@ def plan(args):
 def waypoints(args):
     """BKPIECE1 (the quickstart's tuned one) with collision: vamp's defaults on each problem; each path
     re-validated on the meshes: whether it passes, and what touches what where it does not."""
-    from hyperplan.config_file import read_planner_config
-    from hyperplan.job import PlanningJob
-    from hyperplan.validation import PathValidator
+    from hyperplan.study.best_config import read_planner_config
+    from hyperplan.planning.job import PlanningJob
+    from hyperplan.planning.validation import PathValidator
 
     planner, params = read_planner_config(ROOT / "configs" / "tuned" / "quickstart_bkpiece1.yaml")
     engine = _engine()
@@ -138,9 +138,9 @@ def waypoints(args):
     for problem in args["problems"]:
         job = PlanningJob(problems=[problem], planner=planner, params=dict(params), budget=10.0, max_runs=1,
                           collision="vamp", paths=True, seed=args.get("seed", 0))
-        rec = list(engine.run(job))[-1]
-        path = engine.take_path(rec.problem, rec.run)
-        verdict = validator.check(problem, path["raw"]) if rec.status == "exact" and path is not None else None
+        planned = list(engine.planned_runs(job))[-1]
+        rec, path = planned.record, planned.path
+        verdict = validator.check(problem, path.raw) if rec.status == "exact" and path is not None else None
         out[Path(problem).name] = {"status": rec.status, "valid": None if verdict is None else verdict.valid,
                                    "contact": None if verdict is None or verdict.valid else verdict.contact}
     validator.close()
