@@ -9,10 +9,9 @@ PACKAGE = Path(__file__).resolve().parents[1] / "hyperplan"
 LIMIT = 80
 NATIVE = PACKAGE / "engines" / "native" / "src"
 CPP_LIMIT = 100
-#: TEMPORARY: still over the limit on this branch; the vampspeed branch splits them, and the lead
-#: removes these entries when merging it (test_the_allow_list_names_only_long_functions then fails
-#: until they are gone)
-CPP_ALLOWED = {("spheres.cpp", "SphereChecker::SphereChecker"), ("spheres.cpp", "SphereChecker::collides")}
+#: functions allowed over the limit for now (the vampspeed branch split the last two, SphereChecker's
+#: constructor and collides())
+CPP_ALLOWED: set[tuple[str, str]] = set()
 
 
 def long_functions(root: Path = PACKAGE, limit: int = LIMIT) -> list[str]:
