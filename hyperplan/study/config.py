@@ -215,7 +215,11 @@ def load_config(path: str | Path, overrides: dict[str, Any] | None = None) -> Ru
     data = load_yaml(path)
     f = Fields(data, path)
     if overrides:
-        f.data = {**f.data, **{k: v for k, v in overrides.items() if v is not None}}
+        given = {k: v for k, v in overrides.items() if v is not None}
+        if given.get("collision", "vamp") != "vamp":
+            # a run tuned under VAMP, evaluated on another model: its vamp options no longer apply
+            f.data = {k: v for k, v in f.data.items() if k != "vamp"}
+        f.data = {**f.data, **given}
     f.reject_unknown(TOP_FIELDS)
     base = path.parent
     problems = _resolve_problems(f.require("problems"), f, base)

@@ -122,6 +122,21 @@ def test_vamp_options_in_the_run_config(tmp_path):
             load_config(tmp_path / "c.yaml")
 
 
+def test_a_vamp_run_config_loads_with_another_collision_model_given(tmp_path):
+    """evaluate RUN --collision mesh: a run tuned under VAMP, its configuration measured on the meshes."""
+    base = {"problems": [str(ROOT / "scenes" / "problems" / "fetch_box.yaml")], "loss": "L_q",
+            "budgets": {"max": 1.0}, "output": str(tmp_path / "run"), "collision": "vamp",
+            "vamp": {"padding": 0.01, "self_check": False}}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(base))
+    cfg = load_config(tmp_path / "c.yaml", overrides={"collision": "mesh"})
+    assert cfg.collision == "mesh" and cfg.vamp == VampOptions()
+    assert "vamp" not in run_config_dict(cfg)
+    assert load_config(tmp_path / "c.yaml", overrides={"collision": None}).vamp == VampOptions(0.01, False)
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump({**base, "collision": "mesh"}))
+    with pytest.raises(UserError, match="vamp: is for collision: vamp, not mesh"):   # in the file itself: refused
+        load_config(tmp_path / "c.yaml")
+
+
 def test_the_self_check_covers_every_pair_or_the_listed_links():
     assert VampOptions().self_links() is None          # every pair
     assert VampOptions(0.01, ("gripper_link",)).self_links() == ("gripper_link",)
