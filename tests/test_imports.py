@@ -138,13 +138,27 @@ def test_function_local_imports_only_keep_ompl_out():
 def test_loading_a_run_config_imports_no_robot_stack():
     """Reading and checking a run config (the CLI does it before any job) loads no URDF, mesh or
     collision library and no engine: those belong to the worker that plans."""
-    code = ("import sys; from hyperplan.study.config import load_config; load_config('configs/quickstart.yaml'); "
-            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('yourdfpy', 'trimesh', 'fcl', 'ompl') "
-            "or m.startswith(('hyperplan.robot', 'hyperplan.engines.native', 'hyperplan.engines.python'))); "
-            "print(heavy)")
-    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    loaded = loaded_after("from hyperplan.study.config import load_config\nload_config('configs/quickstart.yaml')",
+                          ("yourdfpy", "trimesh", "fcl", "ompl"), ("hyperplan.robot",) + ENGINE_MODULES)
+    assert loaded == []
+
+
+#: the modules that load an OMPL
+ENGINE_MODULES = ("hyperplan.engines.native", "hyperplan.engines.python")
+
+
+def loaded_after(code: str, packages: tuple[str, ...], prefixes: tuple[str, ...]) -> list[str]:
+    """The modules of ``packages`` and under ``prefixes`` that a fresh process has loaded after ``code``."""
+    probe = (f"{code}\nimport sys\nprint(sorted(m for m in sys.modules if m.split('.')[0] in {packages!r} "
+             f"or m.startswith({prefixes!r})))")
+    proc = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.strip() == "[]"
+    return ast.literal_eval(proc.stdout)
+
+
+def test_the_probe_sees_what_a_process_loaded():
+    assert "fcl" in loaded_after("import fcl", ("fcl",), ())
+    assert loaded_after("import json", ("fcl",), ENGINE_MODULES) == []
 
 
 #: the top level holds the command line, the user's errors and utilities every layer uses (docs/architecture.md)
@@ -190,12 +204,8 @@ def test_planning_and_storage_load_no_ompl_and_no_engine():
     """What a job is, what it returns and where it is stored are read by the optimizing process,
     which never loads OMPL (docs/architecture.md). (Paths and their re-validation need the robot
     model, so the robot stack may load here; reading a run config may not: the test above.)"""
-    code = ("import importlib, pkgutil, sys, hyperplan.planning, hyperplan.storage\n"
+    code = ("import importlib, pkgutil, hyperplan.planning, hyperplan.storage\n"
             "for pkg in (hyperplan.planning, hyperplan.storage):\n"
             "    for m in pkgutil.iter_modules(pkg.__path__, pkg.__name__ + '.'):\n"
-            "        importlib.import_module(m.name)\n"
-            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'ompl' "
-            "or m.startswith(('hyperplan.engines.native', 'hyperplan.engines.python'))))")
-    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.strip() == "[]"
+            "        importlib.import_module(m.name)")
+    assert loaded_after(code, ("ompl",), ENGINE_MODULES) == []
