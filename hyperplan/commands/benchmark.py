@@ -6,15 +6,15 @@ import argparse
 import os
 from pathlib import Path
 
+from ..engines.describe import resolve_engine
+from ..engines.vamp_check import require_vamp
+from ..errors import UserError
+from ..executors.dask_address import probe_scheduler
 from ..experiments.benchmark import (check_problem, problem_files, read_configs, run_benchmark, summarize,
                                      validate_configs)
 from ..experiments.benchmark_report import write_outputs
-from ..engines.describe import resolve_engine
-from ..executors.dask_address import probe_scheduler
-from ..errors import UserError
 from ..planning.job import COLLISION_MODELS
 from ..study.losses import DEFAULT_Q
-from ..engines.vamp_check import require_vamp
 from .plan import parse_params
 
 

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..study.baseline import default_baseline
-from ..study.config import load_run
-from ..study.best_config import best_of_run, read_planner_config
 from ..engines import ENGINES
 from ..engines.describe import engine_registry
 from ..errors import UserError
 from ..experiments.evaluate import EVAL_DIR, evaluate
-from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION
 from ..experiments.tables import NA_THRESHOLD, print_summary, write_tables
+from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION
+from ..study.baseline import default_baseline
+from ..study.best_config import best_of_run, read_planner_config
+from ..study.config import load_run
 from .plan import parse_params
 
 

@@ -5,14 +5,14 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..study.config import RUN_CONFIG, load_run
-from ..study.best_config import read_planner_config
 from ..engines.describe import engine_registry
 from ..errors import UserError
 from ..exports.moveit import export_moveit
 from ..exports.ompl_log import export_store
 from ..problems.sets import problem_robot
 from ..robot.description import load_robot
+from ..study.best_config import read_planner_config
+from ..study.config import RUN_CONFIG, load_run
 from ..yamlio import Fields, load_yaml
 
 

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import os
 
+from ..errors import UserError
+from ..storage.store import open_store
 from ..study.baseline import compare_with_baseline, default_baseline, explain_comparison
+from ..study.best_config import describe_config
 from ..study.comparison import repeat_spread, too_easy, write_comparison
 from ..study.config import load_config
-from ..study.best_config import describe_config
-from ..errors import UserError
 from ..study.optimize import run_optimization
 from ..study.reproduce import plan_command
-from ..storage.store import open_store
 
 
 def register(sub) -> None:

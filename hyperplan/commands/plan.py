@@ -17,22 +17,22 @@ from pathlib import Path
 
 import numpy as np
 
-from ..study.comparison import side_of, too_easy
-from ..study.best_config import read_planner_config
 from ..constants import VAMP_PADDING
 from ..engines import ENGINES
+from ..engines.vamp_check import require_vamp
 from ..errors import UserError
 from ..executors.base import Outcome
 from ..executors.process import WorkerProcess
 from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, MODES, REPRESENTATIONS, PlanningJob
 from ..planning.paths import SolutionPath, write_path
-from ..problems.problem import JointLimitError, load_problem
-from ..problems.check import ProblemChecker, out_of_limits
 from ..planning.records import shown
 from ..planning.statuses import Status
 from ..planning.validation import DEFAULT_FACTOR, VAMP_FACTOR, other_checker
-from ..engines.vamp_check import require_vamp
 from ..planning.validation_cost import ValidationProgress
+from ..problems.check import ProblemChecker, out_of_limits
+from ..problems.problem import JointLimitError, load_problem
+from ..study.best_config import read_planner_config
+from ..study.comparison import side_of, too_easy
 
 #: exit status of ``plan`` when some problems were not planned (start or goal in collision)
 EXIT_INVALID_PROBLEMS = 3

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..study.config import load_run
 from ..engines import ENGINES
 from ..errors import UserError
 from ..experiments.portfolio import (PORTFOLIO_DIR, compare_races, comparison_markdown, select, selection_markdown,
                                      write_outputs)
+from ..study.config import load_run
 
 
 def register(sub) -> None:

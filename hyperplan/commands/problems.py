@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION
 from ..experiments.difficulty import describe, measure_default
+from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION
 from ..problems.generate import Settings, generate
 from ..problems.mbm_import import import_mbm
 

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import yaml
 from ..errors import UserError
-from ..robot.allowed import compute_allowed_pairs
 from ..planning.job import DEFAULT_SEGMENT_FRACTION
+from ..robot.allowed import compute_allowed_pairs
 from ..robot.check import check_robot, format_check
 from ..robot.description import load_robot
 from ..robot.render import render_robot

@@ -10,11 +10,11 @@ from __future__ import annotations
 import sys
 
 from ..errors import UserError
-from ..problems.problem import load_problem
-from ..problems.check import ProblemChecker
 from ..planning.records import shown
-from ..problems.render import render_problem
+from ..problems.check import ProblemChecker
 from ..problems.motion import render_motion
+from ..problems.problem import load_problem
+from ..problems.render import render_problem
 
 
 def register(sub) -> None:

@@ -6,9 +6,9 @@ import shlex
 import sys
 from pathlib import Path
 
-from ..planning.job import COLLISION_MODELS
 from ..experiments.table1 import GridSettings, check_collision, load_grid, run_grid, select_rows, write_merged
 from ..experiments.table1_estimate import print_estimate
+from ..planning.job import COLLISION_MODELS
 
 
 def register(sub) -> None:

@@ -17,11 +17,11 @@ from typing import Any, Callable, Iterator
 
 import numpy as np
 
-from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
-from ..planning.registry import DEFAULT_PROJECTION, PlannerSpec, Registry
 from ..errors import UserError
-from ..problems.problem import Problem, load_problem
+from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
 from ..planning.records import EXACT, INVALID_GOAL, INVALID_START, RunRecord
+from ..planning.registry import DEFAULT_PROJECTION, PlannerSpec, Registry
+from ..problems.problem import Problem, load_problem
 from .vamp import DEFAULT_VAMP_OPTIONS, VampOptions
 
 

@@ -15,16 +15,16 @@ import numpy as np
 
 from ..constants import PROJECTION_CELLS
 from ..errors import UserError
+from ..planning.catalog import application_order, slices_on_wheel
 from ..planning.job import PlanningJob
 from ..planning.paths import path_duration
-from ..planning.catalog import application_order, slices_on_wheel
-from ..planning.registry import Registry, python_registry, with_defaults
-from ..problems.problem import Problem
 from ..planning.records import (APPROXIMATE, CRASH, EXACT, INVALID_GOAL, INVALID_START, TIMEOUT,
                                 RunRecord)
+from ..planning.registry import Registry, python_registry, with_defaults
+from ..planning.seeding import run_seed
+from ..problems.problem import Problem
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
-from ..planning.seeding import run_seed
 from .base import (Engine, PlannedRun, Prepared, SolutionPath, finish_record, keeps_paths, projection_of,
                    records_costs, report_crash, schedule_runs, goal_distance as goal_distance_of)
 

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from typing import Iterable
 
-from .describe import engine_vamp
 from ..errors import UserError
 from ..problems.problem import load_problem
+from .describe import engine_vamp
 from .vamp import check_scene, robot_match, vamp_unavailable
 
 

@@ -26,10 +26,10 @@ from typing import Callable
 
 from ..errors import UserError
 from ..planning.job import PlanningJob
-from .lifeline import Lifeline
 from ..planning.records import RunRecord
 from ..planning.statuses import Status
 from .base import Outcome
+from .lifeline import Lifeline
 
 STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
 START_ATTEMPTS = 3     # a worker that fails to start is tried this often, then the job is CRASHED/MEMOUT

@@ -36,10 +36,10 @@ import time
 import traceback
 
 from ..engines import ENGINES, get_engine
+from ..engines.vamp import VampOptions
 from ..errors import UserError
 from ..planning.job import PlanningJob
 from ..planning.validation import PathValidator, other_checker
-from ..engines.vamp import VampOptions
 from .lifeline import watch_parent
 
 

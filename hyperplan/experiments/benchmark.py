@@ -33,23 +33,23 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ..study.config import RunConfig
-from ..study.best_config import read_planner_config
+from ..constants import SEGMENT_FRACTION
 from ..engines.describe import engine_registry
 from ..errors import UserError
-from ..constants import SEGMENT_FRACTION
+from ..executors.dask_address import probe_scheduler
+from ..optimizers.space import SearchSpace
 from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION
-from ..study.losses import get_loss
+from ..planning.records import shown
+from ..planning.validation import VAMP_FACTOR
 from ..problems.problem import load_problem
 from ..problems.sets import problem_header
-from ..study.progress import LiveProgress
-from ..planning.records import shown
 from ..robot.model import RobotModel
-from ..executors.dask_address import probe_scheduler
-from ..study.runner import Ask, Scored, executor_for, planning_job, run_jobs
-from ..optimizers.space import SearchSpace
 from ..storage.store import open_store, open_study
-from ..planning.validation import VAMP_FACTOR
+from ..study.best_config import read_planner_config
+from ..study.config import RunConfig
+from ..study.losses import get_loss
+from ..study.progress import LiveProgress
+from ..study.runner import Ask, Scored, executor_for, planning_job, run_jobs
 
 FINGERPRINT_KEYS = ["configs", "problems", "time", "runs", "engine", "representation", "collision"]
 

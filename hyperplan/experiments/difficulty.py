@@ -9,10 +9,10 @@ before an optimization is started on it.
 
 from __future__ import annotations
 
-from ..study.baseline import BASELINE
-from ..study.comparison import Side, side_of, too_easy
 from ..executors.process import WorkerProcess
 from ..planning.job import PlanningJob
+from ..study.baseline import BASELINE
+from ..study.comparison import Side, side_of, too_easy
 
 
 def measure_default(problem_files: list[str], *, engine: str = "auto", time: float = 1.0,

@@ -21,22 +21,22 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Callable
 
-from ..study.baseline import default_baseline
-from ..study.config import RunConfig
-from ..study.best_config import config_hash
 from ..engines.describe import resolve_engine
+from ..engines.vamp import DEFAULT_VAMP_OPTIONS, VampOptions
+from ..engines.vamp_check import require_vamp
 from ..errors import UserError
 from ..executors.base import Executor
 from ..fsio import writable_dir
+from ..planning.statuses import Status
 from ..problems.problem import load_problem
 from ..problems.sets import across_class_problems, first_per_class, within_class_problems
+from ..storage.store import open_study
+from ..study.baseline import default_baseline
+from ..study.best_config import config_hash
+from ..study.config import RunConfig
 from ..study.progress import LiveProgress
 from ..study.runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
-from ..planning.statuses import Status
-from ..storage.store import open_study
 from .tables import COLUMNS, NA_THRESHOLD, Column, Evaluation
-from ..engines.vamp import DEFAULT_VAMP_OPTIONS, VampOptions
-from ..engines.vamp_check import require_vamp
 
 EVAL_DIR = "evaluate"
 #: the parts of the run config an evaluation store is tied to

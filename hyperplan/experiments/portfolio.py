@@ -23,16 +23,16 @@ from typing import Any, Callable
 import numpy as np
 import yaml
 
-from ..study.config import RunConfig
-from ..study.best_config import describe_config, planner_config_dict
 from ..engines.describe import resolve_engine
 from ..errors import UserError
 from ..executors.process import WorkerProcess
-from ..problems.problem import load_problem
 from ..planning.records import EXACT, RunRecord
-from ..study.runner import planning_job
 from ..planning.statuses import Status
+from ..problems.problem import load_problem
 from ..storage.store import open_store
+from ..study.best_config import describe_config, planner_config_dict
+from ..study.config import RunConfig
+from ..study.runner import planning_job
 
 PORTFOLIO_DIR = "portfolio"
 DRAWS = 400

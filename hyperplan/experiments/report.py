@@ -30,17 +30,17 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from ..study.comparison import read_comparison
-from ..study.config import RUN_CONFIG, load_run
-from ..study.best_config import describe_config, split_config
 from ..errors import UserError
 from ..fsio import writable_dir
-from .evaluate import EVAL_DIR
-from ..optimizers.incumbent import incumbent_of_rows
-from ..study.reproduce import plan_command
-from ..study.optimize import make_optimizer
 from ..optimizers.base import is_repeat
+from ..optimizers.incumbent import incumbent_of_rows
 from ..storage.store import open_store
+from ..study.best_config import describe_config, split_config
+from ..study.comparison import read_comparison
+from ..study.config import RUN_CONFIG, load_run
+from ..study.optimize import make_optimizer
+from ..study.reproduce import plan_command
+from .evaluate import EVAL_DIR
 
 GREY = "#9a9a9a"
 #: planners past this rank in the legend are grey

@@ -45,15 +45,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from ..study.config import load_config
 from ..engines.vamp_check import require_vamp
-from ..study.best_config import best_of_run, describe_config
 from ..errors import UserError
-from .evaluate import evaluate
 from ..fsio import atomic_write_text
+from ..study.best_config import best_of_run, describe_config
+from ..study.config import load_config
 from ..study.optimize import run_optimization
-from .tables import NA_THRESHOLD, format_loss, write_tables
 from ..yamlio import Fields, load_yaml
+from .evaluate import evaluate
+from .tables import NA_THRESHOLD, format_loss, write_tables
 
 PUBLISHED = "published.yaml"
 ROW_FILE = "row.json"

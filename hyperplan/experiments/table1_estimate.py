@@ -24,10 +24,10 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..study.config import load_config
 from ..optimizers.hyperband import hyperband_schedule
 from ..problems.sets import across_class_problems, first_per_class, within_class_problems
 from ..storage.store import open_store
+from ..study.config import load_config
 from .table1 import ROW_FILE, GridSettings, Row, scaled_overrides
 
 DEFAULT_OVERHEAD = (0.5, 60.0)   # seconds per job, per row: a guess, used when nothing was measured

@@ -72,12 +72,12 @@ import numpy as np
 from scipy.stats import rankdata, spearmanr
 
 from hyperplan.errors import UserError
-from hyperplan.optimizers.incumbent import config_key
 from hyperplan.optimizers.base import DEFAULT_CONFIRM, Result
 from hyperplan.optimizers.hyperband import Hyperband
+from hyperplan.optimizers.incumbent import config_key
 from hyperplan.optimizers.kde import KDE, impute
-from hyperplan.optimizers.warm_start import WarmStart
 from hyperplan.optimizers.space import Int, SearchSpace
+from hyperplan.optimizers.warm_start import WarmStart
 
 __all__ = ["BOHB"]
 

@@ -44,8 +44,8 @@ import numpy as np
 
 from hyperplan.errors import UserError
 from hyperplan.fsio import atomic_write_text
-from hyperplan.optimizers.incumbent import config_key
 from hyperplan.optimizers.hyperband import hyperband_schedule
+from hyperplan.optimizers.incumbent import config_key
 from hyperplan.optimizers.space import SearchSpace
 from hyperplan.storage.store import db_path, open_store
 

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from typing import Iterable
 
-from . import catalog as planner_catalog
 from ..errors import UserError
+from . import catalog as planner_catalog
 
 #: every planner of the catalogue: OMPL 1.5.2's geometric planners as the native engine allocates them,
 #: and the wheel's (2.0.1) AORRTC

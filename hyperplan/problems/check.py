@@ -13,10 +13,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 from ..errors import UserError
-from .problem import JointLimitError, Problem, load_problem
 from ..planning.records import INVALID_GOAL, INVALID_START
 from ..robot.check import allowed_collisions_hint, self_contact
 from ..robot.model import RobotModel
+from .problem import JointLimitError, Problem, load_problem
 
 
 @dataclass(frozen=True)

@@ -55,18 +55,18 @@ from pathlib import Path
 
 import numpy as np
 
-from ..study.baseline import BASELINE
 from ..engines import get_engine, loaded_engine
+from ..engines.vamp import VampOptions, robot_match, vamp_unavailable
 from ..errors import UserError
-from .ik import pose_error, solve_ik
 from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION, PlanningJob
-from .problem import cached_robot
 from ..robot.model import RobotModel
 from ..scene.octomap import scene_octree
 from ..scene.scene import scene_from_dict
-from ..engines.vamp import VampOptions, robot_match, vamp_unavailable
+from ..study.baseline import BASELINE
 from .classes import grasp_target, load_class, repo_root
 from .export import dump_yaml, moveit_request, moveit_scene, path_ref, problem_dict
+from .ik import pose_error, solve_ik
+from .problem import cached_robot
 
 TRIAGE_RESTARTS = 12
 MODELS = ("spheres", "vamp")   # collision models besides the meshes a set can be checked in

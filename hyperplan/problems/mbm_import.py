@@ -31,11 +31,11 @@ import tarfile
 from pathlib import Path
 
 from ..errors import UserError
+from ..robot.models import models_dir
+from .check import ProblemChecker
 from .classes import repo_root
 from .export import dump_yaml, path_ref
-from ..robot.models import models_dir
 from .problem import load_problem
-from .check import ProblemChecker
 
 # our class name -> MBM's set name
 CLASS_TO_MBM = {"box": "box", "shelf": "bookshelf_small", "table": "table_pick",

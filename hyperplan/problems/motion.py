@@ -16,9 +16,9 @@ import numpy as np
 
 from ..errors import UserError
 from ..planning.paths import SolutionPath, read_path
-from .problem import load_problem
 from ..robot.kinematics import Kinematics
 from ..robot.model import RobotModel
+from .problem import load_problem
 from .render import GOAL_RGBA, SCENE_RGBA, START_RGBA, STATIC_RGBA, TARGET_RGBA, shade, mesh_triangles, frame_axes
 
 TRACE_RGB = (0.75, 0.05, 0.15)

@@ -16,9 +16,9 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from .problem import load_problem
 from ..robot.kinematics import Kinematics
 from ..robot.model import RobotModel
+from .problem import load_problem
 
 SCENE_RGBA = (0.62, 0.66, 0.72, 0.30)
 STATIC_RGBA = (0.45, 0.45, 0.48, 0.55)

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import yaml
 
-from ..study.config import CONFIGS_DIR, RunConfig
 from ..errors import UserError
 from ..robot.identity import robot_identity
+from ..study.config import CONFIGS_DIR, RunConfig
 from ..yamlio import parse_yaml
 
 #: where ``--across-classes`` looks by default

@@ -8,8 +8,8 @@ import json
 import os
 from typing import Any, Mapping
 
-from hyperplan.storage.fingerprint import MISSING
 from hyperplan.fsio import atomic_write_text
+from hyperplan.storage.fingerprint import MISSING
 from hyperplan.storage.store import Store
 
 #: Fixed CSV columns, before the parameters and the per-problem losses.

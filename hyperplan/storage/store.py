@@ -49,13 +49,13 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from hyperplan.errors import UserError
-from hyperplan.storage.fingerprint import diff_configs, fingerprint_of, lookup
 from hyperplan.fsio import StorageError
-from hyperplan.storage.lock import RunLock, lock_path
 from hyperplan.optimizers.incumbent import incumbent_of_rows
 from hyperplan.planning.records import RunRecord
 from hyperplan.planning.statuses import Status
+from hyperplan.storage.fingerprint import diff_configs, fingerprint_of, lookup
 from hyperplan.storage.integrity import READER_HINT, check_empty_file, check_existing, wal_lost
+from hyperplan.storage.lock import RunLock, lock_path
 
 DB_NAME = "hyperplan.sqlite"
 SCHEMA_VERSION = 1

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import math
 
+from ..executors.local import LocalExecutor
 from .comparison import Comparison, side_of
 from .config import RunConfig
-from ..executors.local import LocalExecutor
 from .runner import Ask, Scored, planning_job, problem_ids, run_jobs
 
 BASELINE = {"planner": "RRTConnect"}

@@ -31,8 +31,8 @@ import numpy as np
 
 from ..fsio import atomic_write_text
 from ..optimizers.incumbent import config_key, same_budget
-from .losses import Loss
 from ..planning.records import EXACT, RunRecord
+from .losses import Loss
 
 #: default RRTConnect's median solve time per problem at or under which a set is too easy to tune (s)
 EASY_SECONDS = 0.005

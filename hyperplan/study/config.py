@@ -50,20 +50,20 @@ from typing import Any
 
 import yaml
 
+from ..constants import VALIDATION_FACTOR, VAMP_VALIDATION_FACTOR
 from ..engines import ENGINES
+from ..engines.vamp import VampOptions
 from ..errors import UserError
 from ..executors.dask_address import parse_scheduler
-from ..constants import VALIDATION_FACTOR, VAMP_VALIDATION_FACTOR
 from ..fsio import atomic_write_text
-from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, REPRESENTATIONS
-from .losses import Loss, get_loss
-from ..planning.names import check_planner_names
 from ..optimizers.base import DEFAULT_CONFIRM
 from ..optimizers.hyperband import from_iterations_budgets, schedule_size
-from ..optimizers.warm_start import WARM_FIRST
 from ..optimizers.space import SearchSpace
-from ..engines.vamp import VampOptions
+from ..optimizers.warm_start import WARM_FIRST
+from ..planning.job import COLLISION_MODELS, DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION, REPRESENTATIONS
+from ..planning.names import check_planner_names
 from ..yamlio import Fields, load_yaml, short_repr
+from .losses import Loss, get_loss
 
 TOP_FIELDS = {"problems", "robot", "loss", "budgets", "optimizer", "space", "engine", "workers",
               "output", "representation", "collision", "memory_limit_mb", "octomap_resolution", "max_runs",

@@ -15,29 +15,29 @@ import sys
 import time
 from typing import Callable
 
-from .config import FINGERPRINT_KEYS, RunConfig, write_run_config
-from .best_config import split_config, write_planner_config
 from ..engines.describe import engine_info, engine_registry
+from ..engines.vamp_check import require_vamp
 from ..errors import UserError
 from ..executors.base import Executor
 from ..executors.dask_address import probe_scheduler
 from ..executors.local import usable_cores
 from ..executors.process import check_worker_starts
 from ..fsio import writable_dir
-from ..optimizers.incumbent import config_key, incumbent_of_rows, same_budget
 from ..optimizers import BOHB, Hyperband, Job, RandomSearch
 from ..optimizers.base import is_repeat
+from ..optimizers.incumbent import config_key, incumbent_of_rows, same_budget
 from ..optimizers.warm_start import warm_start_of_run
 from ..planning.catalog import slices_on_wheel
-from ..planning.registry import Registry
-from ..problems.check import require_valid
-from .progress import LiveProgress
 from ..planning.records import EXACT, INVALID_PATH
-from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
+from ..planning.registry import Registry
 from ..planning.statuses import Status
-from ..storage.store import open_study
+from ..problems.check import require_valid
 from ..storage.export import write_csv
-from ..engines.vamp_check import require_vamp
+from ..storage.store import open_study
+from .best_config import split_config, write_planner_config
+from .config import FINGERPRINT_KEYS, RunConfig, write_run_config
+from .progress import LiveProgress
+from .runner import Ask, Scored, executor_for, planning_job, problem_ids, run_jobs
 
 
 def restricted_space(cfg: RunConfig, registry: Registry, say: Callable[[str], None]):

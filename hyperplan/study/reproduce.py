@@ -13,9 +13,9 @@ import os
 import shlex
 from pathlib import Path
 
-from .config import RunConfig
 from ..constants import M
 from ..planning.job import DEFAULT_OCTOMAP_RESOLUTION, DEFAULT_SEGMENT_FRACTION
+from .config import RunConfig
 
 #: plan's defaults for the settings a run config can change
 PLAN_DEFAULTS = {"segment_fraction": DEFAULT_SEGMENT_FRACTION, "max_runs": 1000, "simplify_time": 1.0,

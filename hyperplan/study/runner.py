@@ -13,15 +13,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterator, Mapping
 
-from .config import RunConfig
-from .best_config import split_config
 from ..constants import M, VALIDATION_FACTOR
 from ..errors import UserError
 from ..executors import make_executor
 from ..executors.base import Executor, Outcome
 from ..planning.job import PlanningJob
-from ..problems.problem import load_problem
 from ..planning.statuses import Status
+from ..problems.problem import load_problem
+from .best_config import split_config
+from .config import RunConfig
 
 
 def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_id: str,

@@ -23,27 +23,27 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from ...planning import catalog as planner_catalog
 from ...constants import PROJECTION_CELLS
 from ...errors import UserError
+from ...planning import catalog as planner_catalog
 from ...planning.job import DEFAULT_OCTOMAP_RESOLUTION, DETERMINISTIC_SLACK, PlanningJob
-from ...planning.registry import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
-from ...problems.problem import Problem
 from ...planning.records import RunRecord
+from ...planning.registry import DEFAULT_PROJECTION, PROJECTIONS, ParamSpec, PlannerSpec, Registry
+from ...planning.seeding import run_seed
+from ...problems.problem import Problem
+from ...robot.collision import self_collision_pairs
 from ...robot.description import RobotDescription
 from ...robot.kinematics import Kinematics
-from ...robot.collision import self_collision_pairs
 from ...robot.links import LinkGeometry, link_geometries
 from ...robot.reach import geometry_bodies, within_reach
 from ...robot.reach import reach as robot_reach
 from ...robot.spheres import robot_spheres
-from ...planning.seeding import run_seed
+from ...scene.octomap import scene_octree_bytes
 from ..base import (Engine, PlannedRun, Prepared, SolutionPath, finish_record, goal_distance, keeps_paths,
                     projection_of, records_costs, report_crash, schedule_runs)
-from . import _native
-from ...scene.octomap import scene_octree_bytes
-from .spheres import sphere_arrays
 from ..vamp import DEFAULT_VAMP_OPTIONS, VampOptions, fitted_padding, robot_match, scene_arrays, vamp_unavailable
+from . import _native
+from .spheres import sphere_arrays
 
 #: OMPL's console levels (ompl::msg::LogLevel)
 LOG_WARN = 4
