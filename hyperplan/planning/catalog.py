@@ -99,6 +99,22 @@ _RRTX_PARAMS = (
         P('use_k_nearest', BOOL, True),
 )
 
+
+def _informed_rrtstar_params(ordered_sampling: bool, ordering_batch_size: int) -> tuple[Param, ...]:
+    """InformedRRT*'s parameters; OMPL derives SORRT* from it, changing only these two defaults."""
+    return (
+        P('delay_collision_checking', BOOL, True, wheel='setDelayCC'),
+        P('goal_bias', FLOAT, 0.05, 0, 1, wheel='setGoalBias'),
+        P('number_sampling_attempts', INT, 100, 1, _, wheel='setNumSamplingAttempts'),
+        P('ordered_sampling', BOOL, ordered_sampling, wheel='setOrderedSampling'),
+        P('ordering_batch_size', INT, ordering_batch_size, 1, _, wheel='setBatchSize'),
+        P('prune_threshold', FLOAT, 0.05, 0, 1, wheel='setPruneThreshold'),
+        P('range', FLOAT, 0.0, 0, _, wheel='setRange'),
+        P('rewire_factor', FLOAT, 1.1, 0, _, wheel='setRewireFactor'),
+        P('use_k_nearest', BOOL, True, wheel='setKNearest'),
+    )
+
+
 CATALOG = (
     Entry('ABITstar', NATIVE, optimizing=True, params=(
         P('delay_rewiring_to_first_solution', BOOL, False, inert=True),
@@ -193,17 +209,7 @@ CATALOG = (
         P('radius_multiplier', FLOAT, 1.1, 0, _, wheel='setRadiusMultiplier'),
         P('use_k_nearest', BOOL, True, wheel='setNearestK'),
     )),
-    Entry('InformedRRTstar', BOTH, optimizing=True, params=(
-        P('delay_collision_checking', BOOL, True, wheel='setDelayCC'),
-        P('goal_bias', FLOAT, 0.05, 0, 1, wheel='setGoalBias'),
-        P('number_sampling_attempts', INT, 100, 1, _, wheel='setNumSamplingAttempts'),
-        P('ordered_sampling', BOOL, False, wheel='setOrderedSampling'),
-        P('ordering_batch_size', INT, 1, 1, _, wheel='setBatchSize'),
-        P('prune_threshold', FLOAT, 0.05, 0, 1, wheel='setPruneThreshold'),
-        P('range', FLOAT, 0.0, 0, _, wheel='setRange'),
-        P('rewire_factor', FLOAT, 1.1, 0, _, wheel='setRewireFactor'),
-        P('use_k_nearest', BOOL, True, wheel='setKNearest'),
-    )),
+    Entry('InformedRRTstar', BOTH, optimizing=True, params=_informed_rrtstar_params(False, 1)),
     Entry('KPIECE1', BOTH, projection=True, params=(
         P('border_fraction', FLOAT, 0.9, 0, 1, wheel='setBorderFraction'),
         P('failed_expansion_score_factor', FLOAT, 0.5, 0, 1, wheel='setFailedExpansionCellScoreFactor'),
@@ -287,17 +293,7 @@ CATALOG = (
     Entry('SBL', NATIVE, projection=True, params=(
         P('range', FLOAT, 0.0, 0, _),
     )),
-    Entry('SORRTstar', BOTH, optimizing=True, params=(
-        P('delay_collision_checking', BOOL, True, wheel='setDelayCC'),
-        P('goal_bias', FLOAT, 0.05, 0, 1, wheel='setGoalBias'),
-        P('number_sampling_attempts', INT, 100, 1, _, wheel='setNumSamplingAttempts'),
-        P('ordered_sampling', BOOL, True, wheel='setOrderedSampling'),
-        P('ordering_batch_size', INT, 100, 1, _, wheel='setBatchSize'),
-        P('prune_threshold', FLOAT, 0.05, 0, 1, wheel='setPruneThreshold'),
-        P('range', FLOAT, 0.0, 0, _, wheel='setRange'),
-        P('rewire_factor', FLOAT, 1.1, 0, _, wheel='setRewireFactor'),
-        P('use_k_nearest', BOOL, True, wheel='setKNearest'),
-    )),
+    Entry('SORRTstar', BOTH, optimizing=True, params=_informed_rrtstar_params(True, 100)),
     Entry('SPARS', NATIVE, optimizing=True, multithreaded=True, params=(
         P('dense_delta_fraction', FLOAT, 0.001, 0, 1),
         P('max_failures', INT, 1000, 1, _),
