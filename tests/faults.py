@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from hyperplan.storage.store import open_store
 from tests.conftest import ROOT
 
 FETCH_BOX = ROOT / "scenes" / "problems" / "fetch_box.yaml"
@@ -46,6 +47,16 @@ def cli(*args, timeout: float = 600, **kw) -> subprocess.CompletedProcess:
 def start_cli(*args) -> subprocess.Popen:
     return subprocess.Popen([sys.executable, "-m", "hyperplan.cli", *map(str, args)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, start_new_session=True)
+
+
+def stored(out) -> int:
+    """How many results the store in ``out`` holds (0 while it is not written yet); read-only, so a
+    running writer is not disturbed."""
+    try:
+        with open_store(out) as store:
+            return len(store.results(include_records=False))
+    except Exception:  # noqa: BLE001 - not written yet
+        return 0
 
 
 def wait_for(predicate, timeout: float = 120, what: str = "condition", proc: subprocess.Popen | None = None):

@@ -14,8 +14,8 @@ import pytest
 from hyperplan.fsio import atomic_write_bytes, atomic_write_text
 from hyperplan.storage.store import open_store
 from tests.conftest import ROOT
-from tests.faults import (TINY_TOTAL, cli, killpg, mount, one_error_line, start_cli, tiny_config, umount,
-                          wait_for)
+from tests.faults import (TINY_TOTAL, cli, killpg, mount, one_error_line, start_cli, stored, tiny_config,
+                          umount, wait_for)
 
 
 def test_atomic_write_text_replaces_the_file_and_leaves_no_temp(tmp_path):
@@ -114,16 +114,8 @@ def test_full_disk_mid_run_keeps_the_store_and_the_run_resumes(tmp_path):
         out = disk / "out"
         config = tiny_config(tmp_path, output=out, budgets=(0.5, 1.5))
         proc = start_cli("optimize", config, "--no-baseline")
-
-        def stored():
-            try:
-                with open_store(out) as store:
-                    return len(store.results(include_records=False))
-            except Exception:  # noqa: BLE001 - not written yet
-                return 0
-
         try:
-            wait_for(lambda: stored() >= 1, what="a first stored result", proc=proc)
+            wait_for(lambda: stored(out) >= 1, what="a first stored result", proc=proc)
             with open(disk / "filler", "wb") as fh:   # fill the disk up
                 try:
                     while True:

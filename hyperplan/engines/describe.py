@@ -12,8 +12,7 @@ import os
 import subprocess
 import sys
 from ..errors import UserError
-from ..planning.registry import registry_from_dict
-from ..planning.registry import registry_to_dict
+from ..planning.registry import registry_from_dict, registry_to_dict
 from . import get_engine
 
 

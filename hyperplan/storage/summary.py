@@ -15,8 +15,7 @@ from typing import Any
 
 from ..optimizers.base import is_repeat
 from ..optimizers.hyperband import hyperband_schedule
-from .store import EVAL_STATUSES
-from .store import open_store
+from .store import EVAL_STATUSES, open_store
 
 
 def scheduled_jobs(config: dict[str, Any]) -> int | None:

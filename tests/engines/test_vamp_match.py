@@ -8,13 +8,12 @@ import numpy as np
 import pytest
 import yaml
 
-from hyperplan.study.config import load_config
+from hyperplan.engines.vamp import VampOptions, fitted_padding, match_robot, scene_arrays, vamp_unavailable
 from hyperplan.errors import UserError
 from hyperplan.geometry import Shape
 from hyperplan.robot.collision import Obstacle
 from hyperplan.scene.scene import Scene
-from hyperplan.study.config import run_config_dict
-from hyperplan.engines.vamp import VampOptions, fitted_padding, match_robot, scene_arrays, vamp_unavailable
+from hyperplan.study.config import load_config, run_config_dict
 
 ROOT = Path(__file__).resolve().parents[2]
 FETCH = ["torso_lift_joint", "shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",

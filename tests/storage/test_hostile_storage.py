@@ -15,19 +15,11 @@ import pytest
 from hyperplan.study.best_config import best_of_run
 from hyperplan.fsio import atomic_write_text
 from hyperplan.storage.store import open_store
-from tests.faults import (TINY_TOTAL, alive, children, cli, killpg, mount, one_error_line, start_cli,
+from tests.faults import (TINY_TOTAL, alive, children, cli, killpg, mount, one_error_line, start_cli, stored,
                           tiny_config, umount, wait_for)
 
 WRITER_HINT = "--force-new moves it aside and starts a new run"
 READER_HINT = "rerunning the optimize (or evaluate) command that made it with --force-new"
-
-
-def stored(out) -> int:
-    try:
-        with open_store(out) as store:
-            return len(store.results(include_records=False))
-    except Exception:  # noqa: BLE001 - not written yet
-        return 0
 
 
 @pytest.fixture(scope="module")
