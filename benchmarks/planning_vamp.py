@@ -57,13 +57,28 @@ DEFAULT_VARIANTS = "vamp=0:0,vamp+pad+self=0.005:1"
 
 
 def variants(text: str) -> dict[str, tuple[float, bool | list[str]]]:
-    """``NAME=PADDING:SELF,...``; SELF 0 (off), 1 or all (every pair), or link+link (their pairs)."""
+    """``NAME=PADDING:SELF[:lazy],...``; SELF 0 (off), 1 or all (every pair), or link+link (their
+    pairs); ``:lazy`` (see :func:`lazy_sides`) makes that side's self check lazy."""
     out = {}
     for item in text.split(","):
         name, _, spec = item.partition("=")
         pad, _, own = spec.partition(":")
-        own = own or "0"
+        own = own.partition(":")[0] or "0"
         out[name] = (float(pad), own != "0" if own in ("0", "1", "all") else own.split("+"))
+    return out
+
+
+def lazy_sides(text: str) -> set[str]:
+    """The sides of ``--vamp`` whose self check is lazy (``NAME=PADDING:SELF:lazy``; otherwise on every state)."""
+    out = set()
+    for item in text.split(","):
+        name, _, spec = item.partition("=")
+        if spec.count(":") == 2:
+            mode = spec.rsplit(":", 1)[1]
+            if mode not in ("lazy", "eager"):
+                raise SystemExit(f"--vamp {item}: the third field is lazy or eager, not {mode!r}")
+            if mode == "lazy":
+                out.add(name)
     return out
 
 
@@ -86,6 +101,7 @@ def main() -> None:
     configs = {"RRTConnect": ("RRTConnect", {}), "tuned": (planner, dict(params))}
     configs = {k: configs[k] for k in args.configs.split(",")}
     vamps = variants(args.vamp)
+    lazy = lazy_sides(args.vamp)
     engine = NativeEngine()
     validators = {"1x": PathValidator("native", 1.0), "10x": PathValidator("native", 10.0)}
     rejected: list[str] = []
@@ -99,7 +115,7 @@ def main() -> None:
     t_start = time.time()
     print(f"# {len(configs)} configuration(s): " + "; ".join(f"{k} = {p} {q or ''}" for k, (p, q) in configs.items())
           + f"; t = {args.time:g} s, one run per problem and side, seed {args.seed}; VAMP sides: "
-          + ", ".join(f"{k} (padding {p:g} m, self check {'+'.join(o) if isinstance(o, list) else 'on' if o else 'off'})" for k, (p, o) in vamps.items())
+          + ", ".join(f"{k} (padding {p:g} m, self check {'+'.join(o) if isinstance(o, list) else 'on' if o else 'off'}{', lazy' if k in lazy else ''})" for k, (p, o) in vamps.items())
           + "; load average %.2f %.2f %.2f" % os.getloadavg())
     for name, files in problem_sets(args):
         per = {c: fresh() for c in configs}
@@ -110,7 +126,8 @@ def main() -> None:
                     pad, own = vamps.get(side, (0.0, False))
                     job = PlanningJob(problems=[str(path)], planner=pl, params=pp, budget=args.time, max_runs=1,
                                       collision="mesh" if side == "mesh" else "vamp", seed=args.seed,
-                                      paths=side != "mesh", vamp_padding=pad, vamp_self_check=own)
+                                      paths=side != "mesh", vamp_padding=pad, vamp_self_check=own,
+                                      vamp_lazy=side in lazy)
                     engine.prepare(str(path), job.representation, job.octomap_resolution, job.collision,
                                    VampOptions.of(job))
                     cpu = time.thread_time()

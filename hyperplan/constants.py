@@ -56,3 +56,7 @@ VAMP_VALIDATION_FACTOR = 1.0
 VAMP_PADDING = 0.005
 #: collision: vamp: check every self-collision pair again with our sphere model, confirmed on the meshes
 VAMP_SELF_CHECK = True
+#: collision: vamp: the self check is lazy: a run that stops at its first solution plans with VAMP
+#: alone, checks the solution path, and plans again with the self check on every state only when the
+#: path self-collides (docs/vamp.md, "The lazy self check")
+VAMP_LAZY = False

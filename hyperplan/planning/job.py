@@ -45,7 +45,7 @@ class PlanningJob:
     status ``invalid_path``. Validation time is not planning time: it does
     not count against the budget, and extends the job's wall limit.
 
-    ``vamp_padding`` and ``vamp_self_check`` shape ``collision: vamp``
+    ``vamp_padding``, ``vamp_self_check`` and ``vamp_lazy`` shape ``collision: vamp``
     (:class:`hyperplan.engines.vamp.VampOptions`); other models ignore them.
 
     ``check_rate`` (``--deterministic``): validity checks per second. A run
@@ -74,6 +74,7 @@ class PlanningJob:
     validation_factor: float = constants.VALIDATION_FACTOR
     vamp_padding: float = constants.VAMP_PADDING
     vamp_self_check: bool | list[str] = constants.VAMP_SELF_CHECK
+    vamp_lazy: bool = constants.VAMP_LAZY
     id: str = ""
     seed: int = 0
     check_rate: float | None = None

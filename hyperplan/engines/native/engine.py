@@ -272,7 +272,8 @@ class NativeEngine(Engine):
                 [float(v) for v in prep.problem.start], [float(v) for v in prep.problem.goal],
                 [float(v) for v in robot.velocity_limits], float(job.segment_fraction),
                 [int(j) for j in robot.projection_joints], float(PROJECTION_CELLS), spec.name, native_params,
-                projection, job.mode == "speed")
+                projection, job.mode == "speed",
+                lazy_self_check=job.collision == "vamp" and bool(job.vamp_self_check) and job.vamp_lazy)
         except ValueError as exc:
             raise UserError(str(exc)) from None
 

@@ -120,9 +120,18 @@ bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
 }
 
 VampMotionValidator::VampMotionValidator(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
-                                         std::shared_ptr<std::atomic<std::uint64_t>> checks)
-    : ob::MotionValidator(si), world_(std::move(world)), checks_(std::move(checks)),
+                                         std::shared_ptr<std::atomic<std::uint64_t>> checks,
+                                         std::shared_ptr<const std::atomic<bool>> self_on)
+    : ob::MotionValidator(si), world_(std::move(world)), checks_(std::move(checks)), self_on_(std::move(self_on)),
       dof_(si->getStateDimension()) {}
+
+double VampMotionValidator::selfFreeUntil(const ob::State* s1, const ob::State* s2) const {
+    std::uint64_t checked = 0;
+    int n = 0;
+    const int bad = firstSelfCollision(s1, s2, 1.0, &n, &checked);
+    checks_->fetch_add(checked, std::memory_order_relaxed);
+    return bad < 0 ? 1.0 : static_cast<double>(bad - 1) / n;
+}
 
 int VampMotionValidator::firstSelfCollision(const ob::State* s1, const ob::State* s2, double until,
                                             int* n_out, std::uint64_t* checked) const {
@@ -175,7 +184,7 @@ bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) 
     // as OMPL's discrete validator, no bounds check: the planners keep states inside them
     bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &checked);
     int n = 0;
-    if (ok) ok = firstSelfCollision(s1, s2, 1.0, &n, &checked) < 0;
+    if (ok && selfOn()) ok = firstSelfCollision(s1, s2, 1.0, &n, &checked) < 0;
     checks_->fetch_add(checked, std::memory_order_relaxed);
     if (ok)
         valid_++;
@@ -190,13 +199,15 @@ bool VampMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     std::uint64_t checked = 0;
     double t = 1.0;
     bool ok = world_->vamp()->checkMotion(values(s1), values(s2), &t, &checked);
-    int n = 0;
-    const int bad = firstSelfCollision(s1, s2, t, &n, &checked);
-    if (bad > 0 && static_cast<double>(bad - 1) / n < t) {
-        t = static_cast<double>(bad - 1) / n;
-        ok = false;
+    if (selfOn()) {
+        int n = 0;
+        const int bad = firstSelfCollision(s1, s2, t, &n, &checked);
+        if (bad > 0 && static_cast<double>(bad - 1) / n < t) {
+            t = static_cast<double>(bad - 1) / n;
+            ok = false;
+        }
+        if (!ok && t > 0.0 && !lastValidSelfFree(s1, s2, t, &checked)) t = 0.0;
     }
-    if (!ok && t > 0.0 && !lastValidSelfFree(s1, s2, t, &checked)) t = 0.0;
     checks_->fetch_add(checked, std::memory_order_relaxed);
     if (ok) {
         valid_++;

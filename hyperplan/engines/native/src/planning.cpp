@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -32,19 +33,23 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 
 class Checker : public ob::StateValidityChecker {
 public:
+    // self_on (when given): whether collision: vamp's self check is on now (the lazy self check
+    // turns it off for its first attempt)
     Checker(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
-            std::shared_ptr<std::atomic<std::uint64_t>> count)
-        : ob::StateValidityChecker(si), world_(std::move(world)), count_(std::move(count)) {}
+            std::shared_ptr<std::atomic<std::uint64_t>> count, std::shared_ptr<const std::atomic<bool>> self_on = nullptr)
+        : ob::StateValidityChecker(si), world_(std::move(world)), count_(std::move(count)), self_on_(std::move(self_on)) {}
 
     bool isValid(const ob::State* state) const override {
         const CheckTimer timer;
         count_->fetch_add(1, std::memory_order_relaxed);
-        return world_->isValid(state->as<ob::RealVectorStateSpace::StateType>()->values);
+        return world_->isValid(state->as<ob::RealVectorStateSpace::StateType>()->values,
+                               !self_on_ || self_on_->load(std::memory_order_relaxed));
     }
 
 private:
     std::shared_ptr<const World> world_;
     std::shared_ptr<std::atomic<std::uint64_t>> count_;
+    std::shared_ptr<const std::atomic<bool>> self_on_;
 };
 
 // The end effector's position by forward kinematics (OMPL infers the cell sizes).
@@ -179,8 +184,10 @@ MotionChecks checkMotions(std::shared_ptr<const World> world, const ProblemSpec&
 
 Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& name,
                    const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
-                   bool mode_speed)
-    : world_(std::move(world)), problem_(problem), checks_(std::make_shared<std::atomic<std::uint64_t>>(0)) {
+                   bool mode_speed, bool lazy_self_check)
+    : world_(std::move(world)), problem_(problem), checks_(std::make_shared<std::atomic<std::uint64_t>>(0)),
+      self_on_(std::make_shared<std::atomic<bool>>(true)),
+      lazy_(lazy_self_check && mode_speed && world_->vamp() && world_->spheres()) {
     const std::size_t dof = problem.lower.size();
     if (dof == 0 || problem.upper.size() != dof || problem.start.size() != dof || problem.goal.size() != dof ||
         problem.velocity.size() != dof)
@@ -197,10 +204,11 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     space->setLongestValidSegmentFraction(problem.segment_fraction);
     ss_ = std::make_shared<og::SimpleSetup>(space);
     auto si = ss_->getSpaceInformation();
-    ss_->setStateValidityChecker(std::make_shared<Checker>(si, world_, checks_));
-    if (world_->vamp())
-        si->setMotionValidator(std::make_shared<VampMotionValidator>(si, world_, checks_));
-    else if (world_->spheres())
+    ss_->setStateValidityChecker(std::make_shared<Checker>(si, world_, checks_, self_on_));
+    if (world_->vamp()) {
+        vamp_motions_ = std::make_shared<VampMotionValidator>(si, world_, checks_, self_on_);
+        si->setMotionValidator(vamp_motions_);
+    } else if (world_->spheres())
         si->setMotionValidator(std::make_shared<BatchMotionValidator>(si, world_, checks_));
     ob::ScopedState<> start(space), goal(space);
     for (std::size_t i = 0; i < dof; ++i) {
@@ -269,6 +277,8 @@ std::map<std::string, std::string> Planning::paramValues() const {
 void Planning::startRun() {
     ss_->clear();
     checks_->store(0);
+    self_on_->store(!lazy_);
+    cut_goal_distance_.reset();
     std::lock_guard<std::mutex> lock(cost_mutex_);
     costs_.clear();
 }
@@ -333,7 +343,7 @@ void Planning::readSolution(RunResult& r, bool simplify, double simplify_time, b
     if (r.status == "exact") {
         r.goal_distance = 0.0;
     } else {
-        const double d = ss_->getProblemDefinition()->getSolutionDifference();
+        const double d = cut_goal_distance_ ? *cut_goal_distance_ : ss_->getProblemDefinition()->getSolutionDifference();
         if (std::isfinite(d) && d >= 0) r.goal_distance = d;
     }
     if (keep_path) r.raw_path = waypoints(path, problem_.lower.size());
@@ -363,6 +373,51 @@ void Planning::collectCosts(RunResult& r, bool record_costs) {
     }
 }
 
+std::pair<std::size_t, double> Planning::selfFreePrefix(const og::PathGeometric& path) const {
+    const std::size_t n = path.getStateCount();
+    if (n == 0) return {0, 0.0};
+    if (!world_->isValid(path.getState(0)->as<ob::RealVectorStateSpace::StateType>()->values, true)) return {0, -1.0};
+    checks_->fetch_add(1, std::memory_order_relaxed);
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        const double f = vamp_motions_->selfFreeUntil(path.getState(k), path.getState(k + 1));
+        if (f < 1.0) return {k, f};
+    }
+    return {n, 0.0};
+}
+
+std::optional<ob::PlannerStatus> Planning::lazySelfCheck(std::optional<ob::PlannerStatus> status,
+                                                         Clock::time_point started, double limit,
+                                                         std::uint64_t check_limit, RunResult& r) {
+    self_on_->store(true);
+    const std::string first = outcome(status);
+    if (first != "exact" && first != "approximate") return status;
+    og::PathGeometric& path = ss_->getSolutionPath();
+    const auto [k, f] = selfFreePrefix(path);
+    if (k == path.getStateCount()) return status;
+    if (first == "approximate") {
+        // what the planner reached is not known to be reachable: keep the path's self-free part
+        auto si = ss_->getSpaceInformation();
+        og::PathGeometric cut(si);
+        for (std::size_t i = 0; i <= k && f >= 0.0; ++i) cut.append(path.getState(i));
+        if (f > 0.0) {
+            ob::State* s = si->allocState();
+            si->getStateSpace()->interpolate(path.getState(k), path.getState(k + 1), f, s);
+            cut.append(s);
+            si->freeState(s);
+        }
+        if (cut.getStateCount() == 0) cut.append(path.getState(0));
+        const auto* goal = dynamic_cast<const ob::GoalRegion*>(ss_->getProblemDefinition()->getGoal().get());
+        if (goal) cut_goal_distance_ = goal->distanceGoal(cut.getState(cut.getStateCount() - 1));
+        path = cut;
+        return status;
+    }
+    r.self_replanned = true;
+    ss_->clear();
+    const double left = limit - seconds(started, Clock::now());
+    if (left <= 0.0) return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+    return solve(left, check_limit, &r.message);
+}
+
 RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path,
                         std::uint64_t check_limit, std::uint64_t simplify_checks) {
     startRun();
@@ -385,6 +440,7 @@ RunResult Planning::run(double limit, bool simplify, double simplify_time, bool 
         CostPoller poller(record_costs ? bestCostProperty(*planner_) : nullptr,
                           [this, started](double cost) { recordCost(started, cost, 1e-4); });
         status = solve(limit, check_limit, &r.message);
+        if (lazy_) status = lazySelfCheck(status, started, limit, check_limit, r);
         finished = Clock::now();
     }
     r.time = seconds(started, finished);

@@ -435,10 +435,10 @@ const std::vector<std::string>& World::staticCollisions() const {
     return spheres_ ? spheres_->staticCollisions() : static_collisions_;
 }
 
-bool World::isValid(const double* q) const {
+bool World::isValid(const double* q, bool self_check) const {
     // collision: vamp with a sphere model: VAMP for robot and scene, then the model (no obstacles)
     // for self-collisions, where VAMP's spheres fall millimetres inside the meshes
-    if (vamp_) return vamp_->isValid(q) && (!spheres_ || spheres_->isValid(q));
+    if (vamp_) return vamp_->isValid(q) && (!self_check || !spheres_ || spheres_->isValid(q));
     if (spheres_) return spheres_->isValid(q);
     if (!static_collisions_.empty()) return false;
     return !firstContact<false>(q, nullptr);

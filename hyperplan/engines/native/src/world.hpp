@@ -107,7 +107,9 @@ public:
           const std::string& octree, double octree_resolution, const SphereModelSpec* spheres = nullptr,
           std::shared_ptr<const VampChecker> vamp = nullptr);
 
-    bool isValid(const double* q) const;
+    // self_check false: with vamp(), VAMP's verdict alone (the self-collision model is skipped;
+    // collision: vamp's lazy self check plans so and checks the solution path afterwards)
+    bool isValid(const double* q, bool self_check = true) const;
     // a description of the first collision found at q, or nothing
     std::optional<std::string> contact(const double* q) const;
 
