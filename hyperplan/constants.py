@@ -59,4 +59,4 @@ VAMP_SELF_CHECK = True
 #: collision: vamp: the self check is lazy: a run that stops at its first solution plans with VAMP
 #: alone, checks the solution path, and plans again with the self check on every state only when the
 #: path self-collides (docs/vamp.md, "The lazy self check")
-VAMP_LAZY = False
+VAMP_LAZY = True

@@ -57,8 +57,10 @@ def test_evaluation_job_ids_name_vamps_options_unless_they_are_the_defaults():
     assert jid(None) == jid(VampOptions()) and "|mesh+vamp|" in jid(None)   # stores made with the defaults resume
     unpadded, no_self, head_only = jid(VampOptions(0.0)), jid(VampOptions(self_check=False)), \
         jid(VampOptions(self_check=("head_pan_link",)))
-    assert len({jid(None), unpadded, no_self, head_only}) == 4
+    eager = jid(VampOptions(lazy=False))
+    assert len({jid(None), unpadded, no_self, head_only, eager}) == 5
     assert "padding=0," in unpadded and "self_check=False" in no_self and "self_check=head_pan_link" in head_only
+    assert eager.count(",eager)") == 1 and "eager" not in unpadded
     assert job_representation(unpadded).startswith("mesh+vamp(padding=0")
 
 

@@ -69,6 +69,10 @@ def register(sub) -> None:
     p.add_argument("--no-vamp-self-check", action="store_true",
                    help="with --collision vamp: leave self-collisions to VAMP's spheres alone (by default "
                         "they are checked again with our sphere model, confirmed on the meshes)")
+    p.add_argument("--vamp-eager", action="store_true",
+                   help="with --collision vamp: run the self check on every state from the start (by default "
+                        "it is lazy: a run that stops at its first solution checks the solution path, and "
+                        "plans again with the self check on every state only if that path self-collides)")
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the planner's random numbers: the same seed plans the same paths "
                         "(each run is seeded from it, the problem and the run index; default 0)")
@@ -298,8 +302,8 @@ def _checked_args(args) -> int:
     validation_defaults(args)
     if args.collision == "vamp":
         require_vamp(args.engine, args.problems, args.representation)
-    elif args.vamp_padding != VAMP_PADDING or args.no_vamp_self_check:
-        raise UserError("--vamp-padding, --no-vamp-self-check: only with --collision vamp")
+    elif args.vamp_padding != VAMP_PADDING or args.no_vamp_self_check or args.vamp_eager:
+        raise UserError("--vamp-padding, --no-vamp-self-check, --vamp-eager: only with --collision vamp")
     if not 0 <= args.vamp_padding <= 0.5:
         raise UserError(f"--vamp-padding: expected metres from 0 to 0.5, got {args.vamp_padding:g}")
     for name in ("segment_fraction", "simplify_time", "octomap_resolution"):
@@ -322,7 +326,7 @@ def _plan(args, problems, planner: str, params: dict, max_runs: int, kind: str, 
                       simplify=args.simplify or kind == "simplified", simplify_time=args.simplify_time,
                       paths=want_paths, validate_paths=args.validate, validation_factor=args.validation_factor,
                       seed=args.seed, id=args.job_id, vamp_padding=args.vamp_padding,
-                      vamp_self_check=not args.no_vamp_self_check)
+                      vamp_self_check=not args.no_vamp_self_check, vamp_lazy=not args.vamp_eager)
     worker = WorkerProcess(engine=args.engine)
     progress = ValidationProgress() if args.validate else None
     try:
@@ -339,7 +343,8 @@ def _summary(args, outcome, planner: str, params: dict, max_runs: int, by_proble
                "status": outcome.status.value, "message": outcome.message, "engine": outcome.engine,
                "ompl_version": outcome.ompl_version, "representation": args.representation,
                "collision": args.collision,
-               **({"vamp": {"padding": args.vamp_padding, "self_check": not args.no_vamp_self_check}}
+               **({"vamp": {"padding": args.vamp_padding, "self_check": not args.no_vamp_self_check,
+                            "lazy": not args.vamp_eager and not args.no_vamp_self_check}}
                   if args.collision == "vamp" else {}),
                "problems": {}}
     for pid, recs in by_problem.items():

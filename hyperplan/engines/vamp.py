@@ -37,7 +37,7 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-from ..constants import OCTOMAP_RESOLUTION, VAMP_PADDING, VAMP_SELF_CHECK
+from ..constants import OCTOMAP_RESOLUTION, VAMP_LAZY, VAMP_PADDING, VAMP_SELF_CHECK
 from ..errors import UserError
 from ..scene.octomap import occupied_cells
 
@@ -54,15 +54,20 @@ class VampOptions:
     (which covers the meshes), a hit confirmed on the meshes; on an edge at the states the
     meshes' own motion validator checks. True: every pair the meshes check; a tuple of link
     names: the pairs with one of those links (cheaper, e.g. Fetch's head and base); False: none.
+    ``lazy``: a run that stops at its first solution (the speed losses) plans with VAMP alone,
+    then checks its solution path with the self check, inside the run's time, and plans again
+    with the self check on every state only when the path self-collides (False: on every state
+    from the start). The path a run returns has had the same self check either way.
     """
 
     padding: float = VAMP_PADDING
     self_check: bool | tuple[str, ...] = VAMP_SELF_CHECK
+    lazy: bool = VAMP_LAZY
 
     @classmethod
     def of(cls, job) -> "VampOptions":
         own = job.vamp_self_check
-        return cls(float(job.vamp_padding), own if isinstance(own, bool) else tuple(own))
+        return cls(float(job.vamp_padding), own if isinstance(own, bool) else tuple(own), bool(job.vamp_lazy))
 
     def self_links(self) -> tuple[str, ...] | None:
         """The links whose pairs the self check covers (None: every pair)."""

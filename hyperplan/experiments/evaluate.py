@@ -64,7 +64,7 @@ def evaluation_job_id(name: str, config: dict, representation: str, resolution: 
         rep += f"+{collision}"
     if collision == "vamp" and vamp is not None and vamp != DEFAULT_VAMP_OPTIONS:
         own = vamp.self_check if isinstance(vamp.self_check, bool) else "+".join(vamp.self_check)
-        rep += f"(padding={vamp.padding:g},self_check={own})"
+        rep += f"(padding={vamp.padding:g},self_check={own}" + ("" if vamp.lazy else ",eager") + ")"
     return f"{name}:{config_hash(config)}|{rep}|t={budget:g}|{problem}"
 
 

@@ -18,9 +18,10 @@
     representation: mesh               # mesh | octomap
     collision: mesh                    # the robot: mesh (exact) | spheres (native engine) | vamp (VAMP's
                                        # robots; solutions re-validated on meshes by default: docs/vamp.md)
-    vamp: {padding: 0.005, self_check: true}  # collision: vamp only (these are the defaults): obstacles
+    vamp: {padding: 0.005, self_check: true, lazy: true}  # collision: vamp only (the defaults): obstacles
                                        # grown by padding (m); self-collisions checked again (true: every
-                                       # pair, false, or [link, ...]: their pairs): docs/vamp.md
+                                       # pair, false, or [link, ...]: their pairs); lazy: on the solution
+                                       # path first, on every state only if it fails: docs/vamp.md
     memory_limit_mb: 4096              # per worker; past it an evaluation is MEMOUT
     executor: {kind: local}            # or {kind: dask, scheduler: tcp://host:8786}
     validate_paths: true               # re-validate every solution (default false), or
@@ -444,19 +445,22 @@ def _vamp_options(f: Fields, collision: str) -> VampOptions:
     if collision != "vamp":
         raise f.error("vamp", f"is for collision: vamp, not {collision}")
     vf = f.sub("vamp")
-    vf.reject_unknown({"padding", "self_check"})
+    vf.reject_unknown({"padding", "self_check", "lazy"})
     default = VampOptions()
     own = vf.get("self_check", default.self_check)
     if not isinstance(own, bool):
         if not isinstance(own, list) or not own or not all(isinstance(x, str) for x in own):
             raise vf.error("self_check", f"expected true, false or a list of link names, got {short_repr(own)}")
         own = tuple(own)
-    return VampOptions(float(vf.number("padding", default=default.padding, low=0, high=0.5)), own)
+    lazy = vf.get("lazy", default.lazy)
+    if not isinstance(lazy, bool):
+        raise vf.error("lazy", f"expected true or false, got {short_repr(lazy)}")
+    return VampOptions(float(vf.number("padding", default=default.padding, low=0, high=0.5)), own, lazy)
 
 
 def _vamp_dict(v: VampOptions) -> dict[str, Any]:
     own = v.self_check
-    return {"padding": v.padding, "self_check": own if isinstance(own, bool) else list(own)}
+    return {"padding": v.padding, "self_check": own if isinstance(own, bool) else list(own), "lazy": v.lazy}
 
 
 def _validate_paths(f: Fields, collision: str = "mesh") -> float | None:

@@ -39,7 +39,7 @@ def planning_job(cfg: RunConfig, config: Mapping[str, Any], budget: float, job_i
                        validation_factor=cfg.validate_paths or VALIDATION_FACTOR, seed=cfg.seed, check_rate=cfg.check_rate,
                        vamp_padding=cfg.vamp.padding,
                        vamp_self_check=cfg.vamp.self_check if isinstance(cfg.vamp.self_check, bool)
-                       else list(cfg.vamp.self_check))
+                       else list(cfg.vamp.self_check), vamp_lazy=cfg.vamp.lazy)
 
 
 def score(cfg: RunConfig, outcome: Outcome, budget: float,

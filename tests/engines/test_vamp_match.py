@@ -107,15 +107,16 @@ def test_vamp_options_in_the_run_config(tmp_path):
     base = {"problems": [str(ROOT / "scenes" / "problems" / "fetch_box.yaml")], "loss": "L_q",
             "budgets": {"max": 1.0}, "output": str(tmp_path / "run"), "collision": "vamp"}
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(base))
-    assert load_config(tmp_path / "c.yaml").vamp == VampOptions(0.005, True)
+    assert load_config(tmp_path / "c.yaml").vamp == VampOptions(0.005, True, True)
     for given, want in (({"padding": 0.0, "self_check": False}, VampOptions(0.0, False)),
-                        ({"self_check": ["head_pan_link"]}, VampOptions(0.005, ("head_pan_link",)))):
+                        ({"self_check": ["head_pan_link"]}, VampOptions(0.005, ("head_pan_link",))),
+                        ({"lazy": False}, VampOptions(0.005, True, False))):
         (tmp_path / "c.yaml").write_text(yaml.safe_dump({**base, "vamp": given}))
         cfg = load_config(tmp_path / "c.yaml")
         assert cfg.vamp == want
         assert run_config_dict(cfg)["vamp"] == {"padding": want.padding, "self_check": (
-            list(want.self_check) if isinstance(want.self_check, tuple) else want.self_check)}
-    for bad in ({"padding": 0.6}, {"self_check": 3}, {"self_check": "all"}, {"margin": 0.01}):
+            list(want.self_check) if isinstance(want.self_check, tuple) else want.self_check), "lazy": want.lazy}
+    for bad in ({"padding": 0.6}, {"self_check": 3}, {"self_check": "all"}, {"margin": 0.01}, {"lazy": "yes"}):
         (tmp_path / "c.yaml").write_text(yaml.safe_dump({**base, "vamp": bad}))
         with pytest.raises(UserError, match="vamp"):
             load_config(tmp_path / "c.yaml")

@@ -125,14 +125,6 @@ VampMotionValidator::VampMotionValidator(const ob::SpaceInformationPtr& si, std:
     : ob::MotionValidator(si), world_(std::move(world)), checks_(std::move(checks)), self_on_(std::move(self_on)),
       dof_(si->getStateDimension()) {}
 
-double VampMotionValidator::selfFreeUntil(const ob::State* s1, const ob::State* s2) const {
-    std::uint64_t checked = 0;
-    int n = 0;
-    const int bad = firstSelfCollision(s1, s2, 1.0, &n, &checked);
-    checks_->fetch_add(checked, std::memory_order_relaxed);
-    return bad < 0 ? 1.0 : static_cast<double>(bad - 1) / n;
-}
-
 int VampMotionValidator::firstSelfCollision(const ob::State* s1, const ob::State* s2, double until,
                                             int* n_out, std::uint64_t* checked) const {
     const SphereChecker* sc = world_->spheres();

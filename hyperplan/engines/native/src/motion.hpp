@@ -36,7 +36,7 @@ private:
 // the lastValid overload it leaves out, which the KPIECE family, PDST and STRIDE extend with.
 // When the world holds a self-collision model (World::spheres()), an edge VAMP passes is also
 // checked for self-collisions at the states the meshes' validator checks, unless self_on (when
-// given) reads false: the lazy self check plans without it and checks the path with selfFreeUntil.
+// given) reads false: the lazy self check plans without it and checks the solution path afterwards.
 class VampMotionValidator : public ompl::base::MotionValidator {
 public:
     VampMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const World> world,
@@ -46,11 +46,6 @@ public:
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                      std::pair<ompl::base::State*, double>& lastValid) const override;
-
-    // The fraction of the edge s1-s2 up to the last state before its first self-colliding one,
-    // at the states checkMotion checks for self-collisions (s1 excluded); 1 when none collides.
-    // Always checks, whatever self_on says; the states count as checks.
-    double selfFreeUntil(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
 private:
     bool selfOn() const { return !self_on_ || self_on_->load(std::memory_order_relaxed); }

@@ -2,6 +2,7 @@
 
 #include "check_timer.hpp"
 #include "motion.hpp"
+#include "spheres.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -184,10 +185,13 @@ MotionChecks checkMotions(std::shared_ptr<const World> world, const ProblemSpec&
 
 Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& name,
                    const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
-                   bool mode_speed, bool lazy_self_check)
+                   bool mode_speed, bool lazy_self_check, std::shared_ptr<const World> path_world)
     : world_(std::move(world)), problem_(problem), checks_(std::make_shared<std::atomic<std::uint64_t>>(0)),
-      self_on_(std::make_shared<std::atomic<bool>>(true)),
-      lazy_(lazy_self_check && mode_speed && world_->vamp() && world_->spheres()) {
+      self_on_(std::make_shared<std::atomic<bool>>(true)), path_world_(std::move(path_world)),
+      lazy_(lazy_self_check && mode_speed && world_->vamp() && world_->spheres() && path_world_ &&
+            path_world_->spheres()) {
+    if (path_world_ && path_world_->robot->dof() != world_->robot->dof())
+        throw std::invalid_argument("path_world: its robot's joints do not match the world's");
     const std::size_t dof = problem.lower.size();
     if (dof == 0 || problem.upper.size() != dof || problem.start.size() != dof || problem.goal.size() != dof ||
         problem.velocity.size() != dof)
@@ -205,10 +209,9 @@ Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& proble
     ss_ = std::make_shared<og::SimpleSetup>(space);
     auto si = ss_->getSpaceInformation();
     ss_->setStateValidityChecker(std::make_shared<Checker>(si, world_, checks_, self_on_));
-    if (world_->vamp()) {
-        vamp_motions_ = std::make_shared<VampMotionValidator>(si, world_, checks_, self_on_);
-        si->setMotionValidator(vamp_motions_);
-    } else if (world_->spheres())
+    if (world_->vamp())
+        si->setMotionValidator(std::make_shared<VampMotionValidator>(si, world_, checks_, self_on_));
+    else if (world_->spheres())
         si->setMotionValidator(std::make_shared<BatchMotionValidator>(si, world_, checks_));
     ob::ScopedState<> start(space), goal(space);
     for (std::size_t i = 0; i < dof; ++i) {
@@ -277,7 +280,7 @@ std::map<std::string, std::string> Planning::paramValues() const {
 void Planning::startRun() {
     ss_->clear();
     checks_->store(0);
-    self_on_->store(!lazy_);
+    self_on_->store(!lazy_);  // lazy: VAMP alone until a path self-collides
     cut_goal_distance_.reset();
     std::lock_guard<std::mutex> lock(cost_mutex_);
     costs_.clear();
@@ -373,49 +376,80 @@ void Planning::collectCosts(RunResult& r, bool record_costs) {
     }
 }
 
-std::pair<std::size_t, double> Planning::selfFreePrefix(const og::PathGeometric& path) const {
+std::pair<std::size_t, double> Planning::firstPathContact(const og::PathGeometric& path, bool* self) const {
     const std::size_t n = path.getStateCount();
+    const SphereChecker& exact = *path_world_->spheres();
+    const auto space = ss_->getStateSpace();
+    const std::size_t dof = problem_.lower.size();
+    auto values = [](const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; };
+    auto selfCollides = [&](const double* q) { return !world_->spheres()->isValid(q); };
+    int checked = 1;
     if (n == 0) return {0, 0.0};
-    if (!world_->isValid(path.getState(0)->as<ob::RealVectorStateSpace::StateType>()->values, true)) return {0, -1.0};
-    checks_->fetch_add(1, std::memory_order_relaxed);
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-        const double f = vamp_motions_->selfFreeUntil(path.getState(k), path.getState(k + 1));
-        if (f < 1.0) return {k, f};
+    if (!exact.isValid(values(path.getState(0)))) {
+        *self = selfCollides(values(path.getState(0)));
+        checks_->fetch_add(1, std::memory_order_relaxed);
+        return {0, -1.0};
     }
-    return {n, 0.0};
+    // each edge at the states the meshes' motion validator checks (its end included), in batches
+    thread_local std::vector<double> buf;
+    constexpr int kBatch = 8;
+    buf.resize(kBatch * dof);
+    std::pair<std::size_t, double> found{n, 0.0};
+    for (std::size_t k = 0; k + 1 < n && found.first == n; ++k) {
+        const double* a = values(path.getState(k));
+        const double* b = values(path.getState(k + 1));
+        const int m = static_cast<int>(space->validSegmentCount(path.getState(k), path.getState(k + 1)));
+        for (int start = 1; start <= m; start += kBatch) {
+            const int c = std::min(kBatch, m - start + 1);
+            for (int i = 0; i < c; ++i)
+                for (std::size_t d = 0; d < dof; ++d)
+                    buf[i * dof + d] = a[d] + static_cast<double>(start + i) / m * (b[d] - a[d]);
+            const int first = exact.firstInvalid(buf.data(), c, &checked);
+            if (first < c) {
+                *self = selfCollides(&buf[first * dof]);
+                found = {k, static_cast<double>(start + first - 1) / m};
+                break;
+            }
+        }
+    }
+    checks_->fetch_add(static_cast<std::uint64_t>(checked), std::memory_order_relaxed);
+    return found;
 }
 
 std::optional<ob::PlannerStatus> Planning::lazySelfCheck(std::optional<ob::PlannerStatus> status,
                                                          Clock::time_point started, double limit,
                                                          std::uint64_t check_limit, RunResult& r) {
-    self_on_->store(true);
-    const std::string first = outcome(status);
-    if (first != "exact" && first != "approximate") return status;
-    og::PathGeometric& path = ss_->getSolutionPath();
-    const auto [k, f] = selfFreePrefix(path);
-    if (k == path.getStateCount()) return status;
-    if (first == "approximate") {
-        // what the planner reached is not known to be reachable: keep the path's self-free part
-        auto si = ss_->getSpaceInformation();
-        og::PathGeometric cut(si);
-        for (std::size_t i = 0; i <= k && f >= 0.0; ++i) cut.append(path.getState(i));
-        if (f > 0.0) {
-            ob::State* s = si->allocState();
-            si->getStateSpace()->interpolate(path.getState(k), path.getState(k + 1), f, s);
-            cut.append(s);
-            si->freeState(s);
+    for (;;) {
+        const std::string got = outcome(status);
+        if (got != "exact" && got != "approximate") return status;
+        og::PathGeometric& path = ss_->getSolutionPath();
+        bool self = false;
+        const auto [k, f] = firstPathContact(path, &self);
+        if (k == path.getStateCount()) return status;
+        if (got == "approximate") {
+            // what the planner reached is not known to be reachable: keep the path's collision-free part
+            auto si = ss_->getSpaceInformation();
+            og::PathGeometric cut(si);
+            for (std::size_t i = 0; i <= k && f >= 0.0; ++i) cut.append(path.getState(i));
+            if (f > 0.0) {
+                ob::State* s = si->allocState();
+                si->getStateSpace()->interpolate(path.getState(k), path.getState(k + 1), f, s);
+                cut.append(s);
+                si->freeState(s);
+            }
+            if (cut.getStateCount() == 0) cut.append(path.getState(0));
+            const auto* goal = dynamic_cast<const ob::GoalRegion*>(ss_->getProblemDefinition()->getGoal().get());
+            if (goal) cut_goal_distance_ = goal->distanceGoal(cut.getState(cut.getStateCount() - 1));
+            path = cut;
+            return status;
         }
-        if (cut.getStateCount() == 0) cut.append(path.getState(0));
-        const auto* goal = dynamic_cast<const ob::GoalRegion*>(ss_->getProblemDefinition()->getGoal().get());
-        if (goal) cut_goal_distance_ = goal->distanceGoal(cut.getState(cut.getStateCount() - 1));
-        path = cut;
-        return status;
+        ++r.replans;
+        if (self) self_on_->store(true);
+        ss_->clear();
+        const double left = limit - seconds(started, Clock::now());
+        if (left <= 0.0) return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+        status = solve(left, check_limit, &r.message);
     }
-    r.self_replanned = true;
-    ss_->clear();
-    const double left = limit - seconds(started, Clock::now());
-    if (left <= 0.0) return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-    return solve(left, check_limit, &r.message);
 }
 
 RunResult Planning::run(double limit, bool simplify, double simplify_time, bool record_costs, bool keep_path,

@@ -55,8 +55,8 @@ struct RunResult {
     std::vector<std::pair<double, double>> cost_over_time;
     std::uint64_t checks = 0;
     std::string message;  // what a crash said
-    // collision: vamp's lazy self check threw a self-colliding first solution away and planned again
-    bool self_replanned = false;
+    // how often collision: vamp's lazy self check threw a solution away and planned again
+    int replans = 0;
     // waypoints (one row of dof values each), only when run(keep_path=true):
     // the planner's path, and the simplified one when it was simplified
     std::vector<std::vector<double>> raw_path, simplified_path;
@@ -84,19 +84,19 @@ struct MotionChecks {
 MotionChecks checkMotions(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::vector<double>& a,
                           const std::vector<double>& b, bool last_valid);
 
-class VampMotionValidator;
-
 class Planning {
 public:
     // mode_speed: the first solution ends a run (cost threshold +inf);
     // otherwise the run goes on until its time is up (threshold 0).
-    // lazy_self_check: with collision: vamp and a self-collision model, in mode_speed only: each
-    // run plans with VAMP alone first, then checks the solution path for self-collisions (inside
-    // the run's time); a self-colliding solution is thrown away and the planner starts again with
-    // the self check on every state, for the time left (see lazySelfCheck).
+    // lazy_self_check: with collision: vamp, a self-collision model and path_world (a world with
+    // the meshes' verdicts: our sphere model and the scene, confirmed on the meshes), in mode_speed
+    // only: each run plans with VAMP alone first, then checks the solution path on path_world, at
+    // the states the meshes' motion validator checks, inside the run's time; a path that collides
+    // there is thrown away and the planner starts again for the time left, with the self check on
+    // every state once a path has self-collided (see lazySelfCheck).
     Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& planner,
              const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
-             bool mode_speed, bool lazy_self_check = false);
+             bool mode_speed, bool lazy_self_check = false, std::shared_ptr<const World> path_world = nullptr);
 
     // record_costs: keep the best cost over time (intermediate-solution
     // callback, and OMPL's "best cost" progress property polled meanwhile)
@@ -122,15 +122,17 @@ private:
     void simplifySolution(ompl::geometric::PathGeometric& path, double simplify_time, std::uint64_t check_limit,
                           std::uint64_t simplify_checks);
     void collectCosts(RunResult& r, bool record_costs);
-    // The lazy self check after the first attempt (status): a solution path that self-collides is
-    // thrown away (exact: planned again, self check on, until the run's limit; no time left: a
-    // timeout) or cut before its first self-colliding state (approximate: nothing better is known).
+    // The lazy self check after the first attempt (status): an exact solution path that collides on
+    // path_world is thrown away and planned again (the self check on every state once one has
+    // self-collided), until one passes or the run's limit (then a timeout); an approximate one is
+    // cut before its first colliding state (nothing better is known).
     std::optional<ompl::base::PlannerStatus> lazySelfCheck(std::optional<ompl::base::PlannerStatus> status,
                                                            std::chrono::steady_clock::time_point started,
                                                            double limit, std::uint64_t check_limit, RunResult& r);
     // the waypoint index k and fraction f (of the edge k -> k+1) of the path's last state before its
-    // first self-colliding one; (size, 0) when none collides, (0, -1) when the first waypoint does
-    std::pair<std::size_t, double> selfFreePrefix(const ompl::geometric::PathGeometric& path) const;
+    // first colliding one on path_world; (size, 0) when none collides, (0, -1) when the first waypoint
+    // does. self: whether that state self-collides (on the world's self-collision model).
+    std::pair<std::size_t, double> firstPathContact(const ompl::geometric::PathGeometric& path, bool* self) const;
 
     std::shared_ptr<const World> world_;
     ProblemSpec problem_;
@@ -138,8 +140,8 @@ private:
     ompl::base::PlannerPtr planner_;
     std::shared_ptr<std::atomic<std::uint64_t>> checks_;
     std::shared_ptr<std::atomic<bool>> self_on_;  // collision: vamp's self check is on (off: lazy's first attempt)
+    std::shared_ptr<const World> path_world_;
     bool lazy_;
-    std::shared_ptr<VampMotionValidator> vamp_motions_;  // collision: vamp's, or null
     std::optional<double> cut_goal_distance_;  // an approximate path cut by the lazy self check: its distance
     std::mutex cost_mutex_;
     std::vector<std::pair<double, double>> costs_;
