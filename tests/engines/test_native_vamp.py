@@ -310,7 +310,10 @@ def test_vamp_options_in_run_config_and_plan_are_checked(tmp_path):
     r = cli("plan", FETCH_BOX, "--collision", "vamp", "--vamp-padding", "0.02", "--no-vamp-self-check", "--once",
             "--time", "5", "--json")
     assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout)["vamp"] == {"padding": 0.02, "self_check": False}
+    assert json.loads(r.stdout)["vamp"] == {"padding": 0.02, "self_check": False, "lazy": False}
+    r = cli("plan", FETCH_BOX, "--collision", "vamp", "--vamp-eager", "--once", "--time", "5", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["vamp"] == {"padding": 0.005, "self_check": True, "lazy": False}
 
 
 def test_the_default_self_check_covers_the_torso_a_head_and_base_list_leaves_to_vamp(tmp_path):
@@ -339,3 +342,16 @@ def test_partial_extensions_keep_no_self_colliding_waypoint(tmp_path):
     problem = tmp_path / "box" / "problem0021.yaml"
     r = probe("waypoints", {"problems": [str(problem)]})["problem0021.yaml"]
     assert r["status"] == "exact" and r["valid"], r
+
+
+def test_the_lazy_self_check_hands_over_only_mesh_valid_paths():
+    """With the defaults (lazy) a run plans with VAMP alone first and checks its path on the meshes'
+    verdicts; on the shipped Box problem 11, RRTConnect's first VAMP path (seed 0) collides on the
+    meshes, so the run plans again and hands over a path the meshes accept. The eager self check,
+    the same problem, plans once."""
+    problem = str(ROOT / "scenes" / "generated" / "fetch" / "box" / "problem0011.yaml")
+    r = probe("lazy", {"problem": problem, "sides": {"pad": [0.005, False, False], "lazy": [0.005, True, True],
+                                                     "eager": [0.005, True, False]}})
+    assert r["pad"]["status"] == "exact" and r["pad"]["valid"] is False and r["pad"]["replans"] == 0, r
+    assert r["lazy"]["status"] == "exact" and r["lazy"]["valid"] is True and r["lazy"]["replans"] >= 1, r
+    assert r["eager"]["status"] == "exact" and r["eager"]["replans"] == 0, r

@@ -8,7 +8,9 @@ prints one JSON object on its last line of stdout. Commands:
 - ``last_valid``: the lastValid overload against single-state checks along edges;
 - ``plan``: planners with collision: vamp on one problem, each path checked again edge by edge;
 - ``options``: verdicts on states and edges under collision: vamp's options (padding, self check);
-- ``waypoints``: the tuned BKPIECE1's paths under collision: vamp's defaults, re-validated on the meshes.
+- ``waypoints``: the tuned BKPIECE1's paths under collision: vamp's defaults, re-validated on the meshes;
+- ``lazy``: one RRTConnect run per side (padding, self check, lazy), its path re-validated on the meshes,
+  and how often the lazy self check planned again.
 """
 
 from __future__ import annotations
@@ -143,6 +145,31 @@ def waypoints(args):
         verdict = validator.check(problem, path.raw) if rec.status == "exact" and path is not None else None
         out[Path(problem).name] = {"status": rec.status, "valid": None if verdict is None else verdict.valid,
                                    "contact": None if verdict is None or verdict.valid else verdict.contact}
+    validator.close()
+    return out
+
+
+def lazy(args):
+    from hyperplan.engines.native import _native
+    from hyperplan.engines.vamp import VampOptions
+    from hyperplan.planning.job import PlanningJob
+    from hyperplan.planning.seeding import run_seed
+    from hyperplan.planning.validation import PathValidator
+
+    engine = _engine()
+    validator = PathValidator("native", 1.0)
+    spec = engine.registry().get("RRTConnect")
+    out = {}
+    for side, (pad, own, lazy) in args["sides"].items():
+        vamp = VampOptions(pad, own, lazy)
+        job = PlanningJob(problems=[args["problem"]], planner="RRTConnect", budget=args.get("budget", 5.0),
+                          max_runs=1, collision="vamp", paths=True, vamp_padding=pad, vamp_self_check=own,
+                          vamp_lazy=lazy)
+        prep = engine.prepare(args["problem"], collision="vamp", vamp=vamp)
+        _native.set_seed(run_seed(job.seed, job.id, prep.problem.id, 0))  # as planned_runs seeds run 0
+        r = engine._planning(prep, job, spec, {}).run(job.budget, keep_path=True)
+        valid = validator.check(args["problem"], r["raw_path"]).valid if r["status"] == "exact" else None
+        out[side] = {"status": r["status"], "valid": valid, "replans": r["replans"], "checks": r["checks"]}
     validator.close()
     return out
 
