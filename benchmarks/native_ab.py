@@ -6,6 +6,7 @@
                                         [--collision spheres|mesh|vamp] [--vamp PADDING:SELF]
     python benchmarks/native_ab.py build REV NAME --timers  # the same, timing its collision checks
     python benchmarks/native_ab.py share NAME --mbm-dir DIR [--every 10] [--time 10] [--sets box,cage]
+                                        [--against spheres|vamp]
 
 A change to the sphere checker is judged against the build before it on the
 same states and the same planning problems, alternating between the builds
@@ -41,7 +42,9 @@ time of each (unsolved runs count as ``--time``), the median time the
 spheres' plans spend outside the checker, and their ratio: how much faster
 than meshes planning on spheres could get if its checks cost nothing (the
 planner, its nearest-neighbour search and OMPL's bookkeeping stay). It also
-prints the mean cost of a check during planning, on each side.
+prints the mean cost of a check during planning, on each side. ``--against
+vamp``: the same with VAMP alone (no padding, no self check) in place of
+spheres, an upper bound on what any cheaper check could give RRTConnect here.
 """
 
 from __future__ import annotations
@@ -225,7 +228,10 @@ def share(mod, args: argparse.Namespace) -> None:
 
     from hyperplan.planning.job import PlanningJob
 
-    sides = ("mesh", "spheres")
+    other = args.against
+    sides = ("mesh", other)
+    # collision: vamp as VAMP alone (no padding, no self check): its planner loop around the cheapest checks
+    vamp = {"vamp_padding": 0.0, "vamp_self_check": False} if other == "vamp" else {}
     engine = engine_module.NativeEngine()
     installed = engine_module._native
     engine_module._native = mod  # the engine builds its worlds from this module
@@ -237,7 +243,7 @@ def share(mod, args: argparse.Namespace) -> None:
             for k, path in enumerate(files):
                 for side in sides if k % 2 == 0 else sides[::-1]:
                     job = PlanningJob(problems=[str(path)], planner="RRTConnect", budget=args.time, max_runs=1,
-                                      collision=side, seed=args.seed)
+                                      collision=side, seed=args.seed, **(vamp if side == "vamp" else {}))
                     before = mod.check_seconds()
                     rec = next(iter(engine.run(job)))
                     rows[side].append((set_name, solve_time(rec, args.time), mod.check_seconds() - before,
@@ -247,12 +253,12 @@ def share(mod, args: argparse.Namespace) -> None:
 
     def line(label: str, keep) -> str:
         mesh = [r for r in rows["mesh"] if keep(r)]
-        spheres = [r for r in rows["spheres"] if keep(r)]
+        them = [r for r in rows[other] if keep(r)]
         m = np.median([r[1] for r in mesh])
-        s = np.median([r[1] for r in spheres])
-        outside = np.median([max(r[1] - r[2], 0.0) for r in spheres])
-        return (f"  {label:17s} {len(mesh):3d} problems; median mesh {m * 1e3:8.1f} ms, spheres {s * 1e3:8.1f} ms "
-                f"({m / s:.1f}x), spheres outside the checker {outside * 1e3:7.1f} ms: at most {m / outside:.0f}x "
+        s = np.median([r[1] for r in them])
+        outside = np.median([max(r[1] - r[2], 0.0) for r in them])
+        return (f"  {label:17s} {len(mesh):3d} problems; median mesh {m * 1e3:8.1f} ms, {other} {s * 1e3:8.1f} ms "
+                f"({m / s:.1f}x), {other} outside the checker {outside * 1e3:7.1f} ms: at most {m / outside:.1f}x "
                 "with free checks")
 
     for set_name in set_names:
@@ -292,6 +298,8 @@ def main() -> None:
     problem_options(p, every=20)
     h = sub.add_parser("share")
     h.add_argument("name")
+    h.add_argument("--against", default="spheres", choices=("spheres", "vamp"),
+                   help="the model measured against meshes (vamp: VAMP alone, no padding, no self check)")
     problem_options(h, every=10)
     args = parser.parse_args()
     if args.command == "build":
