@@ -306,7 +306,9 @@ def main() -> None:
         build(args.rev, args.name, timers=args.timers)
         return
     if args.command == "share":
-        share(load(args.name), args)
+        mod = load(args.name)
+        sys.modules["hyperplan.engines.native._native"] = mod  # as for plan, below: one set of pybind11 types
+        share(mod, args)
         return
     mods = {name: load(name) for name in args.names}
     if "installed" not in mods:
