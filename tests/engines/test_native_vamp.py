@@ -355,3 +355,21 @@ def test_the_lazy_self_check_hands_over_only_mesh_valid_paths():
     assert r["pad"]["status"] == "exact" and r["pad"]["valid"] is False and r["pad"]["replans"] == 0, r
     assert r["lazy"]["status"] == "exact" and r["lazy"]["valid"] is True and r["lazy"]["replans"] >= 1, r
     assert r["eager"]["status"] == "exact" and r["eager"]["replans"] == 0, r
+
+
+def test_the_lazy_self_check_cuts_an_approximate_path_before_its_first_collision():
+    """D_q's fallback: a run that ends unsolved hands over the planner's best partial path. Lazily
+    that path was planned on VAMP alone, so it is cut before its first state the meshes' verdicts
+    call colliding. The shipped Narrow problem 2, RRTConnect ending after 5,000 checks (so both
+    sides stop at the same point of the same search): VAMP with padding alone leaves a path the
+    meshes reject; the lazy default keeps its collision-free start, and its goal distance is that
+    of the state it ends at."""
+    problem = str(ROOT / "scenes" / "generated" / "fetch" / "narrow" / "problem0002.yaml")
+    r = probe("lazy", {"problem": problem, "check_limit": 5000,
+                       "sides": {"pad": [0.005, False, False], "lazy": [0.005, True, True]}})
+    pad, lazy = r["pad"], r["lazy"]
+    assert pad["status"] == lazy["status"] == "approximate", r
+    assert pad["valid"] is False and lazy["valid"] is True, r
+    cut = np.asarray(lazy["path"])
+    np.testing.assert_array_equal(cut[:-1], np.asarray(pad["path"])[:len(cut) - 1])
+    assert lazy["goal_distance"] == pytest.approx(float(np.linalg.norm(cut[-1] - np.asarray(lazy["goal"]))))

@@ -9,8 +9,8 @@ prints one JSON object on its last line of stdout. Commands:
 - ``plan``: planners with collision: vamp on one problem, each path checked again edge by edge;
 - ``options``: verdicts on states and edges under collision: vamp's options (padding, self check);
 - ``waypoints``: the tuned BKPIECE1's paths under collision: vamp's defaults, re-validated on the meshes;
-- ``lazy``: one RRTConnect run per side (padding, self check, lazy), its path re-validated on the meshes,
-  and how often the lazy self check planned again.
+- ``lazy``: one RRTConnect run per side (padding, self check, lazy), its path (exact or approximate)
+  re-validated on the meshes, and how often the lazy self check planned again.
 """
 
 from __future__ import annotations
@@ -167,9 +167,13 @@ def lazy(args):
                           vamp_lazy=lazy)
         prep = engine.prepare(args["problem"], collision="vamp", vamp=vamp)
         _native.set_seed(run_seed(job.seed, job.id, prep.problem.id, 0))  # as planned_runs seeds run 0
-        r = engine._planning(prep, job, spec, {}).run(job.budget, keep_path=True)
-        valid = validator.check(args["problem"], r["raw_path"]).valid if r["status"] == "exact" else None
-        out[side] = {"status": r["status"], "valid": valid, "replans": r["replans"], "checks": r["checks"]}
+        r = engine._planning(prep, job, spec, {}).run(job.budget, keep_path=True,
+                                                       check_limit=args.get("check_limit", 0))
+        path = r["raw_path"]
+        valid = validator.check(args["problem"], path).valid if path is not None else None
+        out[side] = {"status": r["status"], "valid": valid, "replans": r["replans"], "checks": r["checks"],
+                     "path": None if path is None else np.asarray(path).tolist(),
+                     "goal_distance": r["goal_distance"], "goal": [float(x) for x in prep.problem.goal]}
     validator.close()
     return out
 
