@@ -35,7 +35,10 @@ STARTUP_LIMIT = 120.0  # seconds for imports and loading a job's problems
 START_ATTEMPTS = 3     # a worker that fails to start is tried this often, then the job is CRASHED/MEMOUT
 _EOF = {"type": "eof"}
 _MEMOUT_MARKERS = ("MemoryError", "std::bad_alloc", "out of memory", "Cannot allocate memory",
-                   "failed to map segment")  # the last: a shared library that no longer fits the address-space limit
+                   "failed to map segment",  # a shared library that no longer fits the address-space limit
+                   # CPython's compile() when an allocation inside it fails (seen at a 256 MB limit while
+                   # the worker imported the planner catalogue; tests/executors/test_worker_faults.py)
+                   "<built-in function compile> returned NULL without setting an exception")
 
 
 class StartFailure(Exception):
