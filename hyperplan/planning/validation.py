@@ -89,7 +89,11 @@ def densify(states: np.ndarray, step: float) -> tuple[np.ndarray, np.ndarray, np
     if len(states) < 2:
         return states.copy(), np.zeros(len(states), dtype=int), np.zeros(len(states))
     delta = np.diff(states, axis=0)
-    pieces = np.maximum(1, np.ceil(np.linalg.norm(delta, axis=1) / step)).astype(int)
+    # A segment a whole number of steps long is cut into that many pieces, as OMPL's motion
+    # validator cuts it: RRTConnect's extensions are exactly `range` long, 40 steps at the
+    # defaults, and a rounding error in the norm made one piece more here, whose states the
+    # planner never checked (MotionBenchMaker shelf 66 under collision: vamp).
+    pieces = np.maximum(1, np.ceil(np.linalg.norm(delta, axis=1) / step - 1e-9)).astype(int)
     segment = np.repeat(np.arange(len(delta)), pieces)
     offsets = np.concatenate([[0], np.cumsum(pieces)[:-1]])
     fraction = (np.arange(len(segment)) - offsets[segment]) / pieces[segment]

@@ -50,6 +50,20 @@ def test_densify_keeps_waypoints_and_the_step():
     assert seg[12] == 1 and np.isclose(frac[12], 0.5)
 
 
+def test_a_segment_a_whole_number_of_steps_long_is_cut_as_ompl_cuts_it():
+    """RRTConnect extends by exactly its range, 40 motion-validator steps at the defaults; the
+    norm of such a segment can round a hair above 40 steps, and one piece more would check
+    states the planner never did (OMPL's validSegmentCount: 40)."""
+    step = 0.06620587116630448
+    v = np.array([1.2701207217903683, 0.13216481286731793, -1.0452296295084547, -1.2957843257709454,
+                  -0.6434822840702761, 0.30955574941629127, -1.419346207601906, -0.2940641955125045])
+    assert np.linalg.norm(v) / step > 40                      # the rounding the pieces must not follow
+    dense, segment, fraction = densify(np.array([np.zeros(8), v]), step)
+    assert len(dense) == 41 and fraction[1] == 1 / 40
+    dense, _, _ = densify(np.array([np.zeros(8), v * 1.001]), step)
+    assert len(dense) == 42                                  # a little longer: one piece more, as before
+
+
 def test_motion_resolution_is_ompls_longest_valid_segment():
     lo, hi = np.array([-1.0, 0.0]), np.array([2.0, 4.0])
     assert np.isclose(motion_resolution(lo, hi, 0.005), 5.0 * 0.005)
