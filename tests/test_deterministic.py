@@ -36,7 +36,7 @@ def records(out) -> dict:
 
 
 @needs_native
-@pytest.mark.parametrize("loss", ["L_q", "D_q"])   # D_q: the simplification is bounded by checks too
+@pytest.mark.parametrize("loss", ["L_q", pytest.param("D_q", marks=pytest.mark.slow)])   # D_q: the simplification is bounded by checks too
 def test_two_deterministic_runs_give_the_same_schedule_losses_and_winner(tmp_path, loss):
     outs = []
     for name in ("a", "b"):

@@ -107,6 +107,7 @@ def test_read_only_file_system_output_and_report(tmp_path):
         assert store.integrity_check() == "ok" and len(store.results(include_records=False)) == TINY_TOTAL
 
 
+@pytest.mark.slow
 def test_full_disk_mid_run_keeps_the_store_and_the_run_resumes(tmp_path):
     disk = tmp_path / "disk"
     mount("tmpfs", disk, "size=3m")

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 import yaml
 
 from hyperplan.planning.paths import read_path, segment_durations
@@ -22,6 +23,7 @@ def cli(*args: str) -> subprocess.CompletedProcess:
                           cwd=ROOT, timeout=600)
 
 
+@pytest.mark.slow
 def test_plan_writes_the_best_path_every_path_and_a_moveit_trajectory(tmp_path):
     best, every, traj = tmp_path / "best.yaml", tmp_path / "all", tmp_path / "traj.yaml"
     proc = cli("plan", FETCH_BOX, "--time", "1", "--simplify", "--validate", "--validation-factor", "2",

@@ -90,6 +90,7 @@ def test_engine_names_vamps_robots_by_their_joints():
     assert len(robots["baxter"]["joints"]) == 14
 
 
+@pytest.mark.slow
 def test_each_planner_of_the_speed_space_solves_a_fetch_problem():
     planners = speed_planners()
     # (a generous budget: a run ends at its first solution; LazyPRM needs about 5 s of CPU here, on meshes
@@ -136,6 +137,7 @@ def test_an_obstacle_on_the_robot_collides_one_away_does_not(tmp_path, shape):
     assert probe("states", {"problem": str(away)}) == {"vamp": [True], "mesh": [True]}
 
 
+@pytest.mark.slow
 def test_octomap_cells_are_vamps_point_cloud(tmp_path):
     box = {"box": {"size": [0.3, 0.3, 0.3]}}
     on = write_problem(tmp_path, [{"name": "on", **box, "position": [0, 0, 0.3]}], name="on")
@@ -296,6 +298,7 @@ def test_padding_refuses_states_grazing_an_obstacle_and_frees_none():
     assert r["padding_frees"] == 0, r            # a grown obstacle only ever adds collisions
 
 
+@pytest.mark.slow
 def test_vamp_options_in_run_config_and_plan_are_checked(tmp_path):
     base = {"problems": [FETCH_BOX], "loss": "L_q", "budgets": {"max": 0.5}, "output": str(tmp_path / "run")}
     for extra, word in [({"collision": "vamp", "vamp": {"padding": -0.01}}, "padding"),

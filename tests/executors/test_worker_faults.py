@@ -3,6 +3,8 @@
 import sys
 import time
 
+import pytest
+
 from hyperplan.executors.local import LocalExecutor
 from hyperplan.executors.process import START_ATTEMPTS, WorkerProcess
 from hyperplan.planning.job import PlanningJob as Job
@@ -32,6 +34,7 @@ def test_a_worker_that_dies_while_starting_is_retried_then_the_job_is_crashed():
         worker.close()
 
 
+@pytest.mark.slow
 def test_the_run_goes_on_when_workers_cannot_start(tmp_path):
     from hyperplan.study.config import load_config
     from hyperplan.study.optimize import run_optimization

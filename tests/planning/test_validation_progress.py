@@ -2,6 +2,8 @@
 
 import io
 
+import pytest
+
 from hyperplan.cli import main
 from hyperplan.planning.validation_cost import ValidationProgress
 
@@ -21,6 +23,7 @@ def test_progress_lines_start_past_the_quiet_time():
                                         "(t = 0.5 s per problem x 2 problem(s) of planning)")
 
 
+@pytest.mark.slow
 def test_plan_validate_prints_its_time(easy_run, capsys):
     problem = str(easy_run[0].parent / "reach1.yaml")
     assert main(["plan", problem, "--time", "0.05", "--once", "--validate"]) == 0

@@ -82,7 +82,7 @@ def _native_built() -> bool:
 
 
 @pytest.mark.parametrize("engine", [pytest.param("native", marks=pytest.mark.skipif(
-    not _native_built(), reason="native engine not built")), "python"])
+    not _native_built(), reason="native engine not built")), pytest.param("python", marks=pytest.mark.slow)])
 def test_ten_thousand_boxes_out_of_reach_plan_the_same_path_at_the_same_speed(tmp_path, engine):
     lines = ["name: crowded", f"include: {ROOT / 'scenes' / 'box.yaml'}", "objects:"]
     for o in far_boxes(10_000):

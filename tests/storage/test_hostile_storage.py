@@ -100,6 +100,7 @@ def test_json_of_the_wrong_kind_in_a_row_is_refused(run_copy):
 
 
 # -- report what a run is ------------------------------------------------------------------
+@pytest.mark.slow
 def test_a_report_of_a_run_cut_off_says_so_and_names_evaluates_incumbent(tmp_path):
     config = tiny_config(tmp_path, budgets=(0.3, 0.9))
     out = tmp_path / "out"
@@ -125,6 +126,7 @@ def test_a_report_of_a_run_cut_off_says_so_and_names_evaluates_incumbent(tmp_pat
 
 
 # -- signals -------------------------------------------------------------------------------
+@pytest.mark.slow
 def test_sigterm_is_handled_like_sigint_exit_143_and_the_run_resumes(tmp_path):
     config = tiny_config(tmp_path, budgets=(0.3, 0.9))
     out = tmp_path / "out"
@@ -153,6 +155,7 @@ def test_sigterm_is_handled_like_sigint_exit_143_and_the_run_resumes(tmp_path):
 
 
 # -- a nearly full disk on the rerun ---------------------------------------------------------
+@pytest.mark.slow
 def test_a_rerun_on_a_nearly_full_disk_is_exit_4_naming_the_store_with_no_temp_file(tmp_path):
     disk = tmp_path / "disk"
     mount("tmpfs", disk, "size=3m")

@@ -1,6 +1,7 @@
 """Tuned vs default: too easy and within noise are said instead of a win."""
 
 import numpy as np
+import pytest
 
 from hyperplan.study.baseline import explain_comparison
 from hyperplan.study.comparison import Comparison, repeat_spread, side_of, too_easy
@@ -67,6 +68,7 @@ def test_repeat_spread_from_stored_rows():
     assert repeat_spread(rows[2:], 2.0) is None
 
 
+@pytest.mark.slow
 def test_optimize_on_easy_problems_warns_and_claims_no_win(easy_run):
     import json
 
@@ -79,6 +81,7 @@ def test_optimize_on_easy_problems_warns_and_claims_no_win(easy_run):
     assert saved["verdict"] == "too easy" and saved["default"]["problems_solved"] == 3
 
 
+@pytest.mark.slow
 def test_measure_default_says_a_set_is_too_easy(easy_run):
     from hyperplan.experiments.difficulty import describe, measure_default
     folder = easy_run[0].parent
@@ -89,6 +92,7 @@ def test_measure_default_says_a_set_is_too_easy(easy_run):
     assert lines[1].startswith("warning: too easy to tune")
 
 
+@pytest.mark.slow
 def test_plan_notes_too_easy_for_default_rrtconnect_only(easy_run, capsys):
     from hyperplan.cli import main
     problem = str(easy_run[0].parent / "reach1.yaml")
