@@ -54,13 +54,14 @@ def test_evaluation_job_ids_name_vamps_options_unless_they_are_the_defaults():
     def jid(vamp):
         return evaluation_job_id("optimized", {"planner": "RRTConnect"}, "mesh", 0.02, 1.0, "p.yaml", "vamp", vamp)
 
-    assert jid(None) == jid(VampOptions()) and "|mesh+vamp|" in jid(None)   # stores made with the defaults resume
+    assert jid(None) == jid(VampOptions()) and "|mesh+vamp(lazy)|" in jid(None)
+    # the stores made before the lazy self check (whose default was eager) resume as eager ones
+    assert "|mesh+vamp|" in jid(VampOptions(lazy=False))
     unpadded, no_self, head_only = jid(VampOptions(0.0)), jid(VampOptions(self_check=False)), \
         jid(VampOptions(self_check=("head_pan_link",)))
-    eager = jid(VampOptions(lazy=False))
-    assert len({jid(None), unpadded, no_self, head_only, eager}) == 5
+    assert len({jid(None), unpadded, no_self, head_only, jid(VampOptions(lazy=False))}) == 5
     assert "padding=0," in unpadded and "self_check=False" in no_self and "self_check=head_pan_link" in head_only
-    assert eager.count(",eager)") == 1 and "eager" not in unpadded
+    assert unpadded.endswith(",lazy)|t=1|p.yaml") and "lazy" not in no_self   # no self check: nothing is lazy
     assert job_representation(unpadded).startswith("mesh+vamp(padding=0")
 
 

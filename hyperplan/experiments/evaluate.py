@@ -58,13 +58,22 @@ def evaluation_job_id(name: str, config: dict, representation: str, resolution: 
     """The store id of one evaluate job: configuration, problem variant, robot model, budget, problem.
 
     A ``collision: vamp`` job names VAMP's padding and self check when they are not the defaults,
-    so an evaluation with other options never takes a stored one's losses as its own."""
+    and ``lazy`` when its self check is lazy, so an evaluation with other options never takes a
+    stored one's losses as its own: the ids without ``lazy`` are those of the stores made before
+    the lazy self check, whose default was the self check on every state."""
     rep = representation if representation == "mesh" else f"octomap@{resolution:g}"
     if collision != "mesh":  # robot model; mesh ids stay as they were, so older stores resume
         rep += f"+{collision}"
-    if collision == "vamp" and vamp is not None and vamp != DEFAULT_VAMP_OPTIONS:
-        own = vamp.self_check if isinstance(vamp.self_check, bool) else "+".join(vamp.self_check)
-        rep += f"(padding={vamp.padding:g},self_check={own}" + ("" if vamp.lazy else ",eager") + ")"
+    if collision == "vamp":
+        vamp = vamp or DEFAULT_VAMP_OPTIONS
+        parts = []
+        if (vamp.padding, vamp.self_check) != (DEFAULT_VAMP_OPTIONS.padding, DEFAULT_VAMP_OPTIONS.self_check):
+            own = vamp.self_check if isinstance(vamp.self_check, bool) else "+".join(vamp.self_check)
+            parts += [f"padding={vamp.padding:g}", f"self_check={own}"]
+        if vamp.lazy and vamp.self_check:  # lazy changes nothing without a self check
+            parts.append("lazy")
+        if parts:
+            rep += "(" + ",".join(parts) + ")"
     return f"{name}:{config_hash(config)}|{rep}|t={budget:g}|{problem}"
 
 
