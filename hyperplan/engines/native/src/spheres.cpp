@@ -889,13 +889,7 @@ bool SphereChecker::obstacleHits(const double* bx, const double* by, const doubl
         const int oi = pairs[j] / nm, g = moving_[pairs[j] % nm];
         int s;
         const Verdict v = obstacleVerdict(g, obstacles_[oi], pl, &s);
-        if (v == kMiss) continue;
-        const SphereHit hit{kObstacleHit, g, oi, s};
-        if (v == kCollision) {
-            *h = hit;
-            return true;
-        }
-        pending.push_back(hit);
+        if (settle(v, {kObstacleHit, g, oi, s}, pending, h)) return true;
     }
     return false;
 }
@@ -910,13 +904,7 @@ bool SphereChecker::voxelHits(const double* bx, const double* by, const double* 
         if (!voxels_->touches(bc, coarse_.br[g])) continue;
         int s;
         const Verdict v = voxelVerdict(g, pl, &s);
-        if (v == kMiss) continue;
-        const SphereHit hit{kVoxelHit, g, 0, s};
-        if (v == kCollision) {
-            *h = hit;
-            return true;
-        }
-        pending.push_back(hit);
+        if (settle(v, {kVoxelHit, g, 0, s}, pending, h)) return true;
     }
     return false;
 }
@@ -928,14 +916,17 @@ bool SphereChecker::selfHits(const double* bx, const double* by, const double* b
     for (const auto& p : self_pairs_) {
         if (!boundsMeet(p.first, p.second, bx, by, bz)) continue;
         const Verdict v = selfVerdict(p.first, p.second, bx, by, bz, pl);
-        if (v == kMiss) continue;
-        const SphereHit hit{kSelfHit, p.first, p.second, 0};
-        if (v == kCollision) {
-            *h = hit;
-            return true;
-        }
-        pending.push_back(hit);
+        if (settle(v, {kSelfHit, p.first, p.second, 0}, pending, h)) return true;
     }
+    return false;
+}
+
+bool SphereChecker::settle(Verdict v, const SphereHit& hit, std::vector<SphereHit>& pending, SphereHit* h) {
+    if (v == kCollision) {
+        *h = hit;
+        return true;
+    }
+    if (v == kConfirm) pending.push_back(hit);
     return false;
 }
 

@@ -196,6 +196,9 @@ private:
     // link free, where the inner spheres call it a collision (it is one): the one case where the
     // verdicts differ from the meshes'.
     enum Verdict { kMiss, kCollision, kConfirm };
+    // a pair's verdict taken: a sure collision ends the check (true, the hit in *h), a hit for the
+    // meshes to confirm waits in pending, a miss is nothing
+    static bool settle(Verdict v, const SphereHit& hit, std::vector<SphereHit>& pending, SphereHit* h);
     Verdict obstacleVerdict(int g, const Obstacle& o, Placement& p, int* sphere) const;
     Verdict voxelVerdict(int g, Placement& p, int* sphere) const;
     Verdict selfVerdict(int a, int b, const double* bx, const double* by, const double* bz, Placement& p) const;
