@@ -69,6 +69,10 @@ class VampOptions:
         own = job.vamp_self_check
         return cls(float(job.vamp_padding), own if isinstance(own, bool) else tuple(own), bool(job.vamp_lazy))
 
+    def checks_lazily(self) -> bool:
+        """Whether runs check their solution path rather than every state: ``lazy``, with a self check."""
+        return self.lazy and bool(self.self_check)
+
     def self_links(self) -> tuple[str, ...] | None:
         """The links whose pairs the self check covers (None: every pair)."""
         return None if isinstance(self.self_check, bool) else self.self_check

@@ -70,7 +70,7 @@ def evaluation_job_id(name: str, config: dict, representation: str, resolution: 
         if (vamp.padding, vamp.self_check) != (DEFAULT_VAMP_OPTIONS.padding, DEFAULT_VAMP_OPTIONS.self_check):
             own = vamp.self_check if isinstance(vamp.self_check, bool) else "+".join(vamp.self_check)
             parts += [f"padding={vamp.padding:g}", f"self_check={own}"]
-        if vamp.lazy and vamp.self_check:  # lazy changes nothing without a self check
+        if vamp.checks_lazily():
             parts.append("lazy")
         if parts:
             rep += "(" + ",".join(parts) + ")"

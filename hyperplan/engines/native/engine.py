@@ -243,7 +243,7 @@ class NativeEngine(Engine):
                                    representation, resolution, vamp, (problem.start, problem.goal))
         # collision: vamp's lazy self check checks each solution path on our sphere model and the
         # scene, confirmed on the meshes (the meshes' verdicts), before the run hands it over
-        lazy = collision == "vamp" and vamp.lazy and bool(vamp.self_check)
+        lazy = collision == "vamp" and vamp.checks_lazily()
         path_world = self.state_checker(problem.robot, problem.other_joints, problem.scene, "spheres",
                                         representation, resolution) if lazy else None
         return world, path_world
@@ -279,7 +279,7 @@ class NativeEngine(Engine):
                 [float(v) for v in robot.velocity_limits], float(job.segment_fraction),
                 [int(j) for j in robot.projection_joints], float(PROJECTION_CELLS), spec.name, native_params,
                 projection, job.mode == "speed",
-                lazy_self_check=prep.model is not None, path_world=prep.model)
+                path_world=prep.model)
         except ValueError as exc:
             raise UserError(str(exc)) from None
 

@@ -504,8 +504,7 @@ void bindPlanning(py::module_& m) {
                          std::vector<double> start, std::vector<double> goal, std::vector<double> velocity,
                          double segment_fraction, std::vector<unsigned int> projection_joints,
                          double projection_cells, const std::string& planner, const std::vector<std::pair<std::string, std::string>>& params,
-                         const std::string& projection, bool speed, bool lazy_self_check,
-                         std::shared_ptr<hp::World> path_world) {
+                         const std::string& projection, bool speed, std::shared_ptr<hp::World> path_world) {
                  hp::ProblemSpec p;
                  p.lower = std::move(lower);
                  p.upper = std::move(upper);
@@ -515,13 +514,13 @@ void bindPlanning(py::module_& m) {
                  p.segment_fraction = segment_fraction;
                  p.projection_joints = std::move(projection_joints);
                  p.projection_cells = projection_cells;
-                 return std::make_unique<hp::Planning>(world, p, planner, params, projection, speed, lazy_self_check,
+                 return std::make_unique<hp::Planning>(world, p, planner, params, projection, speed,
                                                        std::move(path_world));
              }),
              py::arg("world"), py::arg("lower"), py::arg("upper"), py::arg("start"), py::arg("goal"),
              py::arg("velocity"), py::arg("segment_fraction"), py::arg("projection_joints"),
              py::arg("projection_cells"), py::arg("planner"),
-             py::arg("params"), py::arg("projection"), py::arg("speed"), py::arg("lazy_self_check") = false,
+             py::arg("params"), py::arg("projection"), py::arg("speed"),
              py::arg("path_world") = nullptr)
         .def("run",
              [](hp::Planning& p, double limit, bool simplify, double simplify_time, bool record_costs,

@@ -119,6 +119,23 @@ bool BatchMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     return false;
 }
 
+int firstInvalidOnEdge(const SphereChecker& sc, const double* a, const double* b, unsigned int dof, int n,
+                       double until, int* checked) {
+    constexpr int kBatch = BatchMotionValidator::kBatch;
+    thread_local std::vector<double> buf;
+    buf.resize(static_cast<std::size_t>(kBatch) * dof);
+    for (int start = 1; start <= n && static_cast<double>(start) / n <= until; start += kBatch) {
+        const int k = std::min(kBatch, n - start + 1);
+        for (int i = 0; i < k; ++i) {
+            const double t = static_cast<double>(start + i) / n;
+            for (unsigned int d = 0; d < dof; ++d) buf[i * dof + d] = a[d] + t * (b[d] - a[d]);
+        }
+        const int first = sc.firstInvalid(buf.data(), k, checked);
+        if (first < k) return start + first;
+    }
+    return -1;
+}
+
 VampMotionValidator::VampMotionValidator(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world,
                                          std::shared_ptr<std::atomic<std::uint64_t>> checks,
                                          std::shared_ptr<const std::atomic<bool>> self_on)
@@ -133,21 +150,8 @@ int VampMotionValidator::firstSelfCollision(const ob::State* s1, const ob::State
     const int n = static_cast<int>(si_->getStateSpace()->validSegmentCount(s1, s2));
     *n_out = n;
     if (!sc) return -1;
-    const double* a = values(s1);
-    const double* b = values(s2);
-    thread_local std::vector<double> buf;
-    buf.resize(static_cast<std::size_t>(BatchMotionValidator::kBatch) * dof_);
     int count = 0;
-    int bad = -1;
-    for (int start = 1; bad < 0 && start <= n && static_cast<double>(start) / n <= until; start += BatchMotionValidator::kBatch) {
-        const int k = std::min(BatchMotionValidator::kBatch, n - start + 1);
-        for (int i = 0; i < k; ++i) {
-            const double t = static_cast<double>(start + i) / n;
-            for (unsigned int d = 0; d < dof_; ++d) buf[i * dof_ + d] = a[d] + t * (b[d] - a[d]);
-        }
-        const int first = sc->firstInvalid(buf.data(), k, &count);
-        if (first < k) bad = start + first;
-    }
+    const int bad = firstInvalidOnEdge(*sc, values(s1), values(s2), dof_, n, until, &count);
     *checked += static_cast<std::uint64_t>(count);
     return bad;
 }

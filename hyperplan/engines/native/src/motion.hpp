@@ -14,6 +14,14 @@
 
 namespace hp {
 
+class SphereChecker;
+
+// The first of the n states at fractions 1/n, 2/n, ..., 1 of the edge a-b (dof values each) that sc
+// calls invalid, checked in order, BatchMotionValidator::kBatch per call, for as long as a call's
+// first state lies at or before fraction `until`: its index 1..n, or -1. *checked counts the states.
+int firstInvalidOnEdge(const SphereChecker& sc, const double* a, const double* b, unsigned int dof, int n,
+                       double until, int* checked);
+
 class BatchMotionValidator : public ompl::base::MotionValidator {
 public:
     // how many states of an edge go to the checker per call

@@ -185,11 +185,10 @@ MotionChecks checkMotions(std::shared_ptr<const World> world, const ProblemSpec&
 
 Planning::Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& name,
                    const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
-                   bool mode_speed, bool lazy_self_check, std::shared_ptr<const World> path_world)
+                   bool mode_speed, std::shared_ptr<const World> path_world)
     : world_(std::move(world)), problem_(problem), checks_(std::make_shared<std::atomic<std::uint64_t>>(0)),
       self_on_(std::make_shared<std::atomic<bool>>(true)), path_world_(std::move(path_world)),
-      lazy_(lazy_self_check && mode_speed && world_->vamp() && world_->spheres() && path_world_ &&
-            path_world_->spheres()) {
+      lazy_(path_world_ && path_world_->spheres() && mode_speed && world_->vamp() && world_->spheres()) {
     if (path_world_ && path_world_->robot->dof() != world_->robot->dof())
         throw std::invalid_argument("path_world: its robot's joints do not match the world's");
     const std::size_t dof = problem.lower.size();
@@ -378,39 +377,29 @@ void Planning::collectCosts(RunResult& r, bool record_costs) {
 
 std::pair<std::size_t, double> Planning::firstPathContact(const og::PathGeometric& path, bool* self) const {
     const std::size_t n = path.getStateCount();
+    if (n == 0) return {0, 0.0};
     const SphereChecker& exact = *path_world_->spheres();
-    const auto space = ss_->getStateSpace();
-    const std::size_t dof = problem_.lower.size();
+    const unsigned int dof = static_cast<unsigned int>(problem_.lower.size());
     auto values = [](const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; };
     auto selfCollides = [&](const double* q) { return !world_->spheres()->isValid(q); };
     int checked = 1;
-    if (n == 0) return {0, 0.0};
+    std::pair<std::size_t, double> found{n, 0.0};
     if (!exact.isValid(values(path.getState(0)))) {
         *self = selfCollides(values(path.getState(0)));
-        checks_->fetch_add(1, std::memory_order_relaxed);
-        return {0, -1.0};
+        found = {0, -1.0};
     }
-    // each edge at the states the meshes' motion validator checks (its end included), in batches
-    thread_local std::vector<double> buf;
-    constexpr int kBatch = 8;
-    buf.resize(kBatch * dof);
-    std::pair<std::size_t, double> found{n, 0.0};
+    // each edge at the states the meshes' motion validator checks (its end included)
     for (std::size_t k = 0; k + 1 < n && found.first == n; ++k) {
         const double* a = values(path.getState(k));
         const double* b = values(path.getState(k + 1));
-        const int m = static_cast<int>(space->validSegmentCount(path.getState(k), path.getState(k + 1)));
-        for (int start = 1; start <= m; start += kBatch) {
-            const int c = std::min(kBatch, m - start + 1);
-            for (int i = 0; i < c; ++i)
-                for (std::size_t d = 0; d < dof; ++d)
-                    buf[i * dof + d] = a[d] + static_cast<double>(start + i) / m * (b[d] - a[d]);
-            const int first = exact.firstInvalid(buf.data(), c, &checked);
-            if (first < c) {
-                *self = selfCollides(&buf[first * dof]);
-                found = {k, static_cast<double>(start + first - 1) / m};
-                break;
-            }
-        }
+        const int m = static_cast<int>(ss_->getStateSpace()->validSegmentCount(path.getState(k), path.getState(k + 1)));
+        const int bad = firstInvalidOnEdge(exact, a, b, dof, m, 1.0, &checked);
+        if (bad < 0) continue;
+        std::vector<double> q(dof);
+        const double t = static_cast<double>(bad) / m;  // the state firstInvalidOnEdge found
+        for (unsigned int d = 0; d < dof; ++d) q[d] = a[d] + t * (b[d] - a[d]);
+        *self = selfCollides(q.data());
+        found = {k, static_cast<double>(bad - 1) / m};
     }
     checks_->fetch_add(static_cast<std::uint64_t>(checked), std::memory_order_relaxed);
     return found;
@@ -430,14 +419,13 @@ std::optional<ob::PlannerStatus> Planning::lazySelfCheck(std::optional<ob::Plann
             // what the planner reached is not known to be reachable: keep the path's collision-free part
             auto si = ss_->getSpaceInformation();
             og::PathGeometric cut(si);
-            for (std::size_t i = 0; i <= k && f >= 0.0; ++i) cut.append(path.getState(i));
+            for (std::size_t i = 0; i <= k; ++i) cut.append(path.getState(i));  // k = 0: the start collides
             if (f > 0.0) {
                 ob::State* s = si->allocState();
                 si->getStateSpace()->interpolate(path.getState(k), path.getState(k + 1), f, s);
                 cut.append(s);
                 si->freeState(s);
             }
-            if (cut.getStateCount() == 0) cut.append(path.getState(0));
             const auto* goal = dynamic_cast<const ob::GoalRegion*>(ss_->getProblemDefinition()->getGoal().get());
             if (goal) cut_goal_distance_ = goal->distanceGoal(cut.getState(cut.getStateCount() - 1));
             path = cut;

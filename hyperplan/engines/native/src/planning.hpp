@@ -88,15 +88,15 @@ class Planning {
 public:
     // mode_speed: the first solution ends a run (cost threshold +inf);
     // otherwise the run goes on until its time is up (threshold 0).
-    // lazy_self_check: with collision: vamp, a self-collision model and path_world (a world with
-    // the meshes' verdicts: our sphere model and the scene, confirmed on the meshes), in mode_speed
-    // only: each run plans with VAMP alone first, then checks the solution path on path_world, at
+    // path_world (collision: vamp's lazy self check): a world with the meshes' verdicts (our sphere
+    // model and the scene, confirmed on the meshes). Given, with collision: vamp and a self-collision
+    // model, in mode_speed only: each run plans with VAMP alone first, then checks the solution path on path_world, at
     // the states the meshes' motion validator checks, inside the run's time; a path that collides
     // there is thrown away and the planner starts again for the time left, with the self check on
     // every state once a path has self-collided (see lazySelfCheck).
     Planning(std::shared_ptr<const World> world, const ProblemSpec& problem, const std::string& planner,
              const std::vector<std::pair<std::string, std::string>>& params, const std::string& projection,
-             bool mode_speed, bool lazy_self_check = false, std::shared_ptr<const World> path_world = nullptr);
+             bool mode_speed, std::shared_ptr<const World> path_world = nullptr);
 
     // record_costs: keep the best cost over time (intermediate-solution
     // callback, and OMPL's "best cost" progress property polled meanwhile)
