@@ -56,29 +56,19 @@ def median(times: list[float]) -> float:
 DEFAULT_VARIANTS = "vamp=0:0,vamp+pad+self=0.005:1"
 
 
-def variants(text: str) -> dict[str, tuple[float, bool | list[str]]]:
-    """``NAME=PADDING:SELF[:lazy],...``; SELF 0 (off), 1 or all (every pair), or link+link (their
-    pairs); ``:lazy`` (see :func:`lazy_sides`) makes that side's self check lazy."""
+def variants(text: str) -> dict[str, tuple[float, bool | list[str], bool]]:
+    """``NAME=PADDING:SELF[:MODE],...`` -> NAME: (padding, self check, lazy). SELF 0 (off), 1 or all
+    (every pair), or link+link (their pairs); MODE ``lazy`` (the self check on the solution path,
+    collision: vamp's default) or ``eager`` (on every state, the default here)."""
     out = {}
     for item in text.split(","):
         name, _, spec = item.partition("=")
-        pad, _, own = spec.partition(":")
-        own = own.partition(":")[0] or "0"
-        out[name] = (float(pad), own != "0" if own in ("0", "1", "all") else own.split("+"))
-    return out
-
-
-def lazy_sides(text: str) -> set[str]:
-    """The sides of ``--vamp`` whose self check is lazy (``NAME=PADDING:SELF:lazy``; otherwise on every state)."""
-    out = set()
-    for item in text.split(","):
-        name, _, spec = item.partition("=")
-        if spec.count(":") == 2:
-            mode = spec.rsplit(":", 1)[1]
-            if mode not in ("lazy", "eager"):
-                raise SystemExit(f"--vamp {item}: the third field is lazy or eager, not {mode!r}")
-            if mode == "lazy":
-                out.add(name)
+        pad, _, rest = spec.partition(":")
+        own, _, mode = rest.partition(":")
+        own = own or "0"
+        if mode not in ("", "lazy", "eager"):
+            raise SystemExit(f"--vamp {item}: the third field is lazy or eager, not {mode!r}")
+        out[name] = (float(pad), own != "0" if own in ("0", "1", "all") else own.split("+"), mode == "lazy")
     return out
 
 
@@ -101,7 +91,6 @@ def main() -> None:
     configs = {"RRTConnect": ("RRTConnect", {}), "tuned": (planner, dict(params))}
     configs = {k: configs[k] for k in args.configs.split(",")}
     vamps = variants(args.vamp)
-    lazy = lazy_sides(args.vamp)
     engine = NativeEngine()
     validators = {"1x": PathValidator("native", 1.0), "10x": PathValidator("native", 10.0)}
     rejected: list[str] = []
@@ -115,7 +104,7 @@ def main() -> None:
     t_start = time.time()
     print(f"# {len(configs)} configuration(s): " + "; ".join(f"{k} = {p} {q or ''}" for k, (p, q) in configs.items())
           + f"; t = {args.time:g} s, one run per problem and side, seed {args.seed}; VAMP sides: "
-          + ", ".join(f"{k} (padding {p:g} m, self check {'+'.join(o) if isinstance(o, list) else 'on' if o else 'off'}{', lazy' if k in lazy else ''})" for k, (p, o) in vamps.items())
+          + ", ".join(f"{k} (padding {p:g} m, self check {'+'.join(o) if isinstance(o, list) else 'on' if o else 'off'}{', lazy' if lz else ''})" for k, (p, o, lz) in vamps.items())
           + "; load average %.2f %.2f %.2f" % os.getloadavg())
     for name, files in problem_sets(args):
         per = {c: fresh() for c in configs}
@@ -123,11 +112,11 @@ def main() -> None:
             for cname, (pl, pp) in configs.items():
                 order = sides if k % 2 == 0 else sides[::-1]
                 for side in order:
-                    pad, own = vamps.get(side, (0.0, False))
+                    pad, own, lazy = vamps.get(side, (0.0, False, False))
                     job = PlanningJob(problems=[str(path)], planner=pl, params=pp, budget=args.time, max_runs=1,
                                       collision="mesh" if side == "mesh" else "vamp", seed=args.seed,
                                       paths=side != "mesh", vamp_padding=pad, vamp_self_check=own,
-                                      vamp_lazy=side in lazy)
+                                      vamp_lazy=lazy)
                     engine.prepare(str(path), job.representation, job.octomap_resolution, job.collision,
                                    VampOptions.of(job))
                     cpu = time.thread_time()

@@ -80,7 +80,7 @@ def main() -> None:
     from planning_vamp import variants
     from hyperplan.engines.vamp import VampOptions
 
-    sides = {k: VampOptions(p, o if isinstance(o, bool) else tuple(o)) for k, (p, o) in variants(args.vamp).items()}
+    sides = {k: VampOptions(p, o if isinstance(o, bool) else tuple(o)) for k, (p, o, _) in variants(args.vamp).items()}
 
     from hyperplan.engines.native import NativeEngine
     from hyperplan.engines.native.spheres import near_states
